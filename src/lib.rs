@@ -1,0 +1,11 @@
+//! rainpane: water droplets running down a glass pane, after Kaneda, Kagawa
+//! and Yamashita, *Animation of Water Droplets on a Glass Plate*.
+//!
+//! - [`sim`]: the paper's §2, the lattice simulation, pure Rust.
+//! - `web` (wasm only): the browser glue, the only module that touches
+//!   wasm-bindgen, web-sys and js-sys.
+
+pub mod sim;
+
+#[cfg(target_arch = "wasm32")]
+pub mod web;

@@ -1,0 +1,20 @@
+//! The paper's §2 as pure Rust: the lattice of Fig. 1, the affinity field,
+//! the flow rules (eq. 1–7), the droplet shape (eq. 9–11), feeding and the
+//! presets of the paper's figures.
+//!
+//! No GPU, no browser, no clock: time arrives as `dt`, randomness from a seed.
+
+mod affinity;
+mod error;
+mod params;
+pub mod presets;
+mod rng;
+mod shape;
+mod simulation;
+
+pub use error::SimError;
+pub use params::{Params, DEFAULT_PITCH_CM};
+pub use presets::Preset;
+pub use rng::Rng;
+pub use shape::{cap_height, cap_volume, contact_radius, droplet_radius};
+pub use simulation::{residual_mass, Droplet, MoveEvent, Simulation, Source, MAX_POINTS, MAX_STEP_DT, MAX_SUBSTEP};

@@ -1,0 +1,139 @@
+//! Set-ups that reproduce the paper's figures (§4), plus a rainy window.
+//!
+//! Each preset is a lattice size, parameters and the initial water or
+//! feeding; `build` makes the `Simulation`. Lattices default to the paper's
+//! image aspect (512 × 395) at half its resolution: 256 × 198 points, which at
+//! the default pitch of 0.2 cm is a pane of 51 × 40 cm.
+
+use super::{Params, SimError, Simulation};
+
+/// The paper's figures, by name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Preset {
+    /// Fig. 8: droplets of increasing mass from right to left, shown after
+    /// four seconds; the lighter, the shorter the stream.
+    Fig8,
+    /// Fig. 9: random amounts fed every second at ten fixed positions;
+    /// droplets follow the streams.
+    Fig9,
+    /// Fig. 10: random amounts at random positions, in advance; the heavy
+    /// ones run and merge with what lies in their path.
+    Fig10,
+    /// Fig. 11: a windowpane at 90°, Table 1, fed as in Fig. 9.
+    Fig11,
+    /// Fig. 12: a windshield at 35°, water scattered in advance as in Fig. 10
+    /// and raindrops fed every frame.
+    Fig12,
+    /// A vertical window in the rain: Table 1 plus rain, joining, coalescence
+    /// and evaporation. The demo's default.
+    Rain,
+}
+
+impl Preset {
+    pub const ALL: [Preset; 6] = [Preset::Fig8, Preset::Fig9, Preset::Fig10, Preset::Fig11, Preset::Fig12, Preset::Rain];
+
+    /// Short name for URLs and the page: `fig8` … `fig12`, `rain`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::Fig8 => "fig8",
+            Preset::Fig9 => "fig9",
+            Preset::Fig10 => "fig10",
+            Preset::Fig11 => "fig11",
+            Preset::Fig12 => "fig12",
+            Preset::Rain => "rain",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Preset> {
+        Preset::ALL.into_iter().find(|p| p.name().eq_ignore_ascii_case(name))
+    }
+
+    /// One line for a menu.
+    pub fn title(self) -> &'static str {
+        match self {
+            Preset::Fig8 => "Fig. 8 — droplets of increasing mass, right to left",
+            Preset::Fig9 => "Fig. 9 — ten sources fed every second",
+            Preset::Fig10 => "Fig. 10 — random water in advance",
+            Preset::Fig11 => "Fig. 11 — windowpane, 90°, Table 1",
+            Preset::Fig12 => "Fig. 12 — windshield, 35°, rain",
+            Preset::Rain => "Rainy window — Table 1 with rain",
+        }
+    }
+
+    /// Seconds of simulation the figure shows (Fig. 8: four seconds).
+    pub fn showcase_seconds(self) -> f32 {
+        match self {
+            Preset::Fig8 => 4.0,
+            Preset::Fig9 => 12.0,
+            Preset::Fig10 => 6.0,
+            Preset::Fig11 => 20.0,
+            Preset::Fig12 => 8.0,
+            Preset::Rain => 30.0,
+        }
+    }
+
+    pub fn params(self) -> Params {
+        match self {
+            Preset::Fig8 | Preset::Fig9 | Preset::Fig10 | Preset::Fig11 => Params::paper_table1(),
+            Preset::Fig12 => Params::windshield(),
+            Preset::Rain => Params::windowpane_rain(),
+        }
+    }
+
+    /// Default lattice (width, height).
+    pub fn lattice(self) -> (usize, usize) {
+        match self {
+            Preset::Fig8 => (160, 128),
+            _ => (256, 198),
+        }
+    }
+
+    /// The preset on its default lattice.
+    pub fn build(self, seed: u64) -> Simulation {
+        let (w, h) = self.lattice();
+        self.build_sized(w, h, seed).expect("presets are valid on their own lattice")
+    }
+
+    /// The preset on a lattice of another size (positions scale with it).
+    pub fn build_sized(self, width: usize, height: usize, seed: u64) -> Result<Simulation, SimError> {
+        let mut sim = Simulation::new(width, height, self.params(), seed)?;
+        let at = |fx: f32, n: usize| ((fx * n as f32) as usize).min(n - 1);
+        match self {
+            Preset::Fig8 => {
+                // Eight droplets, heavier towards the left (0.16 g … 0.72 g).
+                let n = 8;
+                for d in 0..n {
+                    let i = at(0.9 - 0.8 * d as f32 / (n - 1) as f32, width);
+                    let mass = 0.16 + 0.08 * d as f32;
+                    sim.add_water(i, at(0.06, height), mass)?;
+                }
+            }
+            Preset::Fig9 | Preset::Fig11 => {
+                // Ten sources spread across the upper part of the pane, at
+                // rows that differ a little (a seeded jitter), fed every
+                // second with 0.02–0.12 g (so each starts a droplet every
+                // couple of seconds).
+                let mut rng = super::Rng::new(seed ^ 0xF19);
+                for s in 0..10 {
+                    let fx = (s as f32 + 0.5) / 10.0 + (rng.next_f64() as f32 - 0.5) * 0.04;
+                    let fy = 0.04 + rng.next_f64() as f32 * 0.12;
+                    sim.add_source(at(fx, width), at(fy, height), 0.02, 0.12, 1.0)?;
+                }
+            }
+            Preset::Fig10 => {
+                // About 250 on the default lattice, a fifth of them above m_c^s.
+                let count = width * height / 200;
+                sim.scatter(count, 0.01, 0.2)?;
+            }
+            Preset::Fig12 => {
+                let count = width * height / 60;
+                sim.scatter(count, 0.002, 0.12)?;
+            }
+            Preset::Rain => {
+                let count = width * height / 80;
+                sim.scatter(count, 0.002, 0.06)?;
+            }
+        }
+        Ok(sim)
+    }
+}
