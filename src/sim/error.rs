@@ -4,15 +4,32 @@ use std::fmt;
 #[derive(Clone, Debug, PartialEq)]
 pub enum SimError {
     /// A parameter is NaN, infinite or outside its range.
-    InvalidParam { name: &'static str, value: f64, expected: &'static str },
+    InvalidParam {
+        name: &'static str,
+        value: f64,
+        expected: &'static str,
+    },
     /// Two parameters contradict each other (e.g. `m_min >= m_max`).
     Inconsistent(&'static str),
     /// A lattice point outside `0..width` × `0..height`.
-    OutOfBounds { i: usize, j: usize, width: usize, height: usize },
+    OutOfBounds {
+        i: usize,
+        j: usize,
+        width: usize,
+        height: usize,
+    },
     /// A lattice of zero width or height, or one too large to allocate.
-    BadLatticeSize { width: usize, height: usize, reason: &'static str },
+    BadLatticeSize {
+        width: usize,
+        height: usize,
+        reason: &'static str,
+    },
     /// A mass, affinity or time step that is not finite or out of range.
-    InvalidValue { what: &'static str, value: f64, expected: &'static str },
+    InvalidValue {
+        what: &'static str,
+        value: f64,
+        expected: &'static str,
+    },
 }
 
 impl fmt::Display for SimError {
@@ -22,10 +39,9 @@ impl fmt::Display for SimError {
                 write!(f, "parameter `{name}` = {value} is invalid: expected {expected}")
             }
             SimError::Inconsistent(why) => write!(f, "inconsistent parameters: {why}"),
-            SimError::OutOfBounds { i, j, width, height } => write!(
-                f,
-                "lattice point ({i}, {j}) is outside the {width}×{height} lattice"
-            ),
+            SimError::OutOfBounds { i, j, width, height } => {
+                write!(f, "lattice point ({i}, {j}) is outside the {width}×{height} lattice")
+            }
             SimError::BadLatticeSize { width, height, reason } => {
                 write!(f, "cannot make a {width}×{height} lattice: {reason}")
             }

@@ -145,12 +145,21 @@ impl Params {
     /// Table 1 on a vertical window in the rain: the paper's values plus rain
     /// and the beyond-the-paper behaviours.
     pub fn windowpane_rain() -> Self {
-        Params { rain_rate: 400.0, ..Params::paper_table1() }.with_weather()
+        Params {
+            rain_rate: 400.0,
+            ..Params::paper_table1()
+        }
+        .with_weather()
     }
 
     /// The windshield of Fig. 12: inclined at 35°, rain fed every frame.
     pub fn windshield() -> Self {
-        Params { angle_deg: 35.0, rain_rate: 600.0, ..Params::paper_table1() }.with_weather()
+        Params {
+            angle_deg: 35.0,
+            rain_rate: 600.0,
+            ..Params::paper_table1()
+        }
+        .with_weather()
     }
 
     /// Switches on what a person watching rain expects beyond the paper.
@@ -210,14 +219,22 @@ impl Params {
             if v.is_finite() && v >= lo && v <= hi {
                 Ok(())
             } else {
-                Err(SimError::InvalidParam { name, value: v as f64, expected })
+                Err(SimError::InvalidParam {
+                    name,
+                    value: v as f64,
+                    expected,
+                })
             }
         }
         fn positive(name: &'static str, v: f32, hi: f32) -> Result<(), SimError> {
             if v.is_finite() && v > 0.0 && v <= hi {
                 Ok(())
             } else {
-                Err(SimError::InvalidParam { name, value: v as f64, expected: "a finite value > 0" })
+                Err(SimError::InvalidParam {
+                    name,
+                    value: v as f64,
+                    expected: "a finite value > 0",
+                })
             }
         }
         range("angle_deg", self.angle_deg, 0.0, 90.0, "degrees in 0..=90")?;
@@ -233,24 +250,58 @@ impl Params {
         range("accel_dry", self.accel_dry, 0.0, 1.0e4, "cm/s² in 0..=10000")?;
         range("decel_dry", self.decel_dry, 0.0, 1.0e4, "cm/s² in 0..=10000")?;
         range("accel_wet", self.accel_wet, 0.0, 1.0e4, "cm/s² in 0..=10000")?;
-        range("contact_angle_deg", self.contact_angle_deg, 1.0, 179.0, "degrees in 1..=179")?;
-        range("advancing_angle_deg", self.advancing_angle_deg, 1.0, 179.0, "degrees in 1..=179")?;
-        range("receding_angle_deg", self.receding_angle_deg, 1.0, 179.0, "degrees in 1..=179")?;
+        range(
+            "contact_angle_deg",
+            self.contact_angle_deg,
+            1.0,
+            179.0,
+            "degrees in 1..=179",
+        )?;
+        range(
+            "advancing_angle_deg",
+            self.advancing_angle_deg,
+            1.0,
+            179.0,
+            "degrees in 1..=179",
+        )?;
+        range(
+            "receding_angle_deg",
+            self.receding_angle_deg,
+            1.0,
+            179.0,
+            "degrees in 1..=179",
+        )?;
         range("affinity_mean", self.affinity_mean, 0.0, 1.0, "a value in 0..=1")?;
-        range("affinity_contrast", self.affinity_contrast, 0.0, 1.0, "a value in 0..=1")?;
-        range("affinity_scale_cm", self.affinity_scale_cm, 0.01, 1.0e4, "cm in 0.01..=10000")?;
+        range(
+            "affinity_contrast",
+            self.affinity_contrast,
+            0.0,
+            1.0,
+            "a value in 0..=1",
+        )?;
+        range(
+            "affinity_scale_cm",
+            self.affinity_scale_cm,
+            0.01,
+            1.0e4,
+            "cm in 0.01..=10000",
+        )?;
         range("rain_rate", self.rain_rate, 0.0, 1.0e6, "drops/s/m² in 0..=1e6")?;
         positive("rain_mass_min", self.rain_mass_min, 1.0e3)?;
         positive("rain_mass_max", self.rain_mass_max, 1.0e3)?;
         range("evaporation_rate", self.evaporation_rate, 0.0, 1.0, "g/s/cm in 0..=1")?;
         if self.dynamic_critical_mass > self.static_critical_mass {
-            return Err(SimError::Inconsistent("m_c^d must not exceed m_c^s (a droplet that may start must be able to keep running)"));
+            return Err(SimError::Inconsistent(
+                "m_c^d must not exceed m_c^s (a droplet that may start must be able to keep running)",
+            ));
         }
         if self.m_min >= self.m_max {
             return Err(SimError::Inconsistent("m_min must be less than m_max"));
         }
         if self.receding_angle_deg >= self.advancing_angle_deg {
-            return Err(SimError::Inconsistent("θ_R must be less than θ_A (contact angle hysteresis)"));
+            return Err(SimError::Inconsistent(
+                "θ_R must be less than θ_A (contact angle hysteresis)",
+            ));
         }
         if self.rain_mass_min > self.rain_mass_max {
             return Err(SimError::Inconsistent("rain_mass_min must not exceed rain_mass_max"));

@@ -30,7 +30,14 @@ pub enum Preset {
 }
 
 impl Preset {
-    pub const ALL: [Preset; 6] = [Preset::Fig8, Preset::Fig9, Preset::Fig10, Preset::Fig11, Preset::Fig12, Preset::Rain];
+    pub const ALL: [Preset; 6] = [
+        Preset::Fig8,
+        Preset::Fig9,
+        Preset::Fig10,
+        Preset::Fig11,
+        Preset::Fig12,
+        Preset::Rain,
+    ];
 
     /// Short name for URLs and the page: `fig8` … `fig12`, `rain`.
     pub fn name(self) -> &'static str {
@@ -91,7 +98,8 @@ impl Preset {
     /// The preset on its default lattice.
     pub fn build(self, seed: u64) -> Simulation {
         let (w, h) = self.lattice();
-        self.build_sized(w, h, seed).expect("presets are valid on their own lattice")
+        self.build_sized(w, h, seed)
+            .expect("presets are valid on their own lattice")
     }
 
     /// The preset on a lattice of another size (positions scale with it).

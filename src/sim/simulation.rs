@@ -33,8 +33,10 @@ pub const MAX_STEP_DT: f32 = 1.0;
 /// Largest lattice, in points (4096 × 4096).
 pub const MAX_POINTS: usize = 1 << 24;
 /// Evaporation visits one slice of the wet points per sub-step, with the time
-/// step scaled up to match, so its cost is `wet / EVAP_SLICES`.
-const EVAP_SLICES: usize = 8;
+/// step scaled up to match, so its cost is `wet / EVAP_SLICES` a sub-step and
+/// each point loses its water about once a simulated second (evaporation
+/// takes minutes, so the coarse clock does not show).
+const EVAP_SLICES: usize = 60;
 /// Water below this (g) is too little to draw or to matter: it evaporates
 /// at once.
 const EVAP_FLOOR: f64 = 1.0e-6;
@@ -142,6 +144,18 @@ pub struct Simulation {
     evap_cursor: usize,
     raindrops: u64,
     moves: Option<Vec<MoveEvent>>,
+    /// Contact radius of 1 g of water at θ, θ_A, θ_R (cm): `r_c(m) = k·m^(1/3)`
+    /// by eq. 11, so the hot loops take one cube root and no trigonometry.
+    contact_k: [f64; 3],
+}
+
+const RESTING: usize = 0;
+const ADVANCING: usize = 1;
+const RECEDING: usize = 2;
+
+fn contact_constants(p: &Params) -> [f64; 3] {
+    [p.contact_angle_deg, p.advancing_angle_deg, p.receding_angle_deg]
+        .map(|deg| contact_radius(1.0, deg.to_radians()) as f64)
 }
 
 impl Simulation {
@@ -149,14 +163,23 @@ impl Simulation {
     /// affinity field drawn from `seed`.
     pub fn new(width: usize, height: usize, params: Params, seed: u64) -> Result<Simulation, SimError> {
         if width == 0 || height == 0 {
-            return Err(SimError::BadLatticeSize { width, height, reason: "width and height must be at least 1" });
+            return Err(SimError::BadLatticeSize {
+                width,
+                height,
+                reason: "width and height must be at least 1",
+            });
         }
         if width.checked_mul(height).map_or(true, |n| n > MAX_POINTS) {
-            return Err(SimError::BadLatticeSize { width, height, reason: "more than 4096×4096 points" });
+            return Err(SimError::BadLatticeSize {
+                width,
+                height,
+                reason: "more than 4096×4096 points",
+            });
         }
         params.validate()?;
         let n = width * height;
         let affinity = affinity::generate(width, height, &params, seed);
+        let contact_k = contact_constants(&params);
         Ok(Simulation {
             width,
             height,
@@ -180,6 +203,7 @@ impl Simulation {
             evap_cursor: 0,
             raindrops: 0,
             moves: None,
+            contact_k,
         })
     }
 
@@ -207,7 +231,10 @@ impl Simulation {
     }
     /// The pane's size in cm (width, height).
     pub fn size_cm(&self) -> (f32, f32) {
-        (self.width as f32 * self.params.pitch_cm, self.height as f32 * self.params.pitch_cm)
+        (
+            self.width as f32 * self.params.pitch_cm,
+            self.height as f32 * self.params.pitch_cm,
+        )
     }
 
     /// `m_ij`, g; 0 outside the lattice.
@@ -298,7 +325,14 @@ impl Simulation {
                 (0.0, theta)
             };
             let mass = self.mass[k] as f32;
-            Droplet { i, j, mass, velocity, radius: droplet_radius(mass, angle), contact_angle: angle }
+            Droplet {
+                i,
+                j,
+                mass,
+                velocity,
+                radius: droplet_radius(mass, angle),
+                contact_angle: angle,
+            }
         })
     }
 
@@ -355,7 +389,11 @@ impl Simulation {
     pub fn set_affinity(&mut self, i: usize, j: usize, f: f32) -> Result<(), SimError> {
         let k = self.checked_index(i, j)?;
         if !(f.is_finite() && (0.0..=1.0).contains(&f)) {
-            return Err(SimError::InvalidValue { what: "affinity", value: f as f64, expected: "a value in 0..=1" });
+            return Err(SimError::InvalidValue {
+                what: "affinity",
+                value: f as f64,
+                expected: "a value in 0..=1",
+            });
         }
         self.affinity[k] = f;
         Ok(())
@@ -372,6 +410,7 @@ impl Simulation {
             || params.affinity_scale_cm != self.params.affinity_scale_cm
             || params.pitch_cm != self.params.pitch_cm;
         self.params = params;
+        self.contact_k = contact_constants(&self.params);
         if field_changed {
             self.affinity = affinity::generate(self.width, self.height, &self.params, self.seed);
         }
@@ -381,17 +420,37 @@ impl Simulation {
     }
 
     /// Adds a source of Fig. 9, fed first at the next step.
-    pub fn add_source(&mut self, i: usize, j: usize, mass_min: f32, mass_max: f32, period_s: f32) -> Result<(), SimError> {
+    pub fn add_source(
+        &mut self,
+        i: usize,
+        j: usize,
+        mass_min: f32,
+        mass_max: f32,
+        period_s: f32,
+    ) -> Result<(), SimError> {
         self.checked_index(i, j)?;
         check_mass("mass_min", mass_min)?;
         check_mass("mass_max", mass_max)?;
         if mass_min > mass_max {
-            return Err(SimError::Inconsistent("a source's mass_min must not exceed its mass_max"));
+            return Err(SimError::Inconsistent(
+                "a source's mass_min must not exceed its mass_max",
+            ));
         }
         if !(period_s.is_finite() && period_s >= 0.01) {
-            return Err(SimError::InvalidValue { what: "period_s", value: period_s as f64, expected: "seconds >= 0.01" });
+            return Err(SimError::InvalidValue {
+                what: "period_s",
+                value: period_s as f64,
+                expected: "seconds >= 0.01",
+            });
         }
-        self.sources.push(Source { i, j, mass_min, mass_max, period_s, next_at: self.time });
+        self.sources.push(Source {
+            i,
+            j,
+            mass_min,
+            mass_max,
+            period_s,
+            next_at: self.time,
+        });
         Ok(())
     }
 
@@ -423,7 +482,9 @@ impl Simulation {
         check_mass("mass_min", mass_min)?;
         check_mass("mass_max", mass_max)?;
         if mass_min > mass_max {
-            return Err(SimError::Inconsistent("scatter's mass_min must not exceed its mass_max"));
+            return Err(SimError::Inconsistent(
+                "scatter's mass_min must not exceed its mass_max",
+            ));
         }
         for _ in 0..count {
             let k = self.rng.below(self.mass.len());
@@ -439,7 +500,11 @@ impl Simulation {
     /// `MAX_SUBSTEP`. A negative or non-finite `dt` is refused.
     pub fn step(&mut self, dt: f32) -> Result<(), SimError> {
         if !(dt.is_finite() && dt >= 0.0) {
-            return Err(SimError::InvalidValue { what: "dt", value: dt as f64, expected: "finite seconds >= 0" });
+            return Err(SimError::InvalidValue {
+                what: "dt",
+                value: dt as f64,
+                expected: "finite seconds >= 0",
+            });
         }
         let dt = dt.min(MAX_STEP_DT);
         let n = (dt / MAX_SUBSTEP).ceil().max(1.0) as usize;
@@ -520,7 +585,7 @@ impl Simulation {
                 }
                 // Lattice points sit at the centres of their cells.
                 let (dx, dy) = ((pi as f64 + 0.5 - x) * pitch, (pj as f64 + 0.5 - y) * pitch);
-                let rc = contact_radius(m as f32, self.angle_of(k)) as f64;
+                let rc = self.contact_radius_of(k);
                 if dx * dx + dy * dy <= rc * rc && best.map_or(true, |(_, bm)| m > bm) {
                     best = Some((k, m));
                 }
@@ -577,7 +642,7 @@ impl Simulation {
     /// largest of them. Returns where the merged droplet is.
     fn coalesce_at(&mut self, k: usize) -> usize {
         let pitch = self.params.pitch_cm as f64;
-        let rc_k = contact_radius(self.mass[k] as f32, self.angle_of(k)) as f64;
+        let rc_k = self.contact_radius_of(k);
         let reach = self.reach_points(rc_k);
         let (ci, cj) = ((k % self.width) as i64, (k / self.width) as i64);
         let mut group: Vec<usize> = Vec::new();
@@ -591,7 +656,7 @@ impl Simulation {
                 if self.mass[q] <= 0.0 || self.runner_at[q] != NONE {
                     continue;
                 }
-                let rc_q = contact_radius(self.mass[q] as f32, self.angle_of(q)) as f64;
+                let rc_q = self.contact_radius_of(q);
                 let (dx, dy) = (di as f64 * pitch, dj as f64 * pitch);
                 if (dx * dx + dy * dy).sqrt() < rc_k + rc_q {
                     group.push(q);
@@ -626,27 +691,38 @@ impl Simulation {
     /// `rc` may sit, bounded by the largest droplet that can rest here.
     fn reach_points(&self, rc: f64) -> i64 {
         let biggest = self.params.static_critical_mass_at().min(2.0);
-        let rc_max = contact_radius(biggest, self.params.contact_angle_deg.to_radians()) as f64;
+        let rc_max = self.contact_k[RESTING] * fast_cbrt(biggest as f64);
         (((rc + rc_max) / self.params.pitch_cm as f64).ceil() as i64).clamp(1, MAX_REACH)
     }
 
-    /// Contact angle of the water at `k` (see `Droplet::contact_angle`).
-    fn angle_of(&self, k: usize) -> f32 {
-        let p = &self.params;
+    /// Which contact angle the water at `k` has (see `Droplet::contact_angle`).
+    fn angle_kind(&self, k: usize) -> usize {
         if self.runner_at[k] != NONE {
             let (i, j) = (k % self.width, k / self.width);
-            if self.water_ahead(i, j) { p.receding_angle_deg } else { p.advancing_angle_deg }
+            if self.water_ahead(i, j) {
+                RECEDING
+            } else {
+                ADVANCING
+            }
         } else if self.flags[k] & TRAIL != 0 {
-            p.receding_angle_deg
+            RECEDING
         } else {
-            p.contact_angle_deg
+            RESTING
         }
-        .to_radians()
+    }
+
+    /// Footprint radius of the water at `k`, cm (`r sin θ`, eq. 11).
+    fn contact_radius_of(&self, k: usize) -> f64 {
+        self.contact_k[self.angle_kind(k)] * fast_cbrt(self.mass[k])
     }
 
     fn start_runner(&mut self, k: usize) {
         self.runner_at[k] = self.runners.len() as u32;
-        self.runners.push(Runner { idx: k as u32, v: 0.0, progress: 0.0 });
+        self.runners.push(Runner {
+            idx: k as u32,
+            v: 0.0,
+            progress: 0.0,
+        });
         self.flags[k] &= !TRAIL;
     }
 
@@ -811,7 +887,6 @@ impl Simulation {
         }
         let slice = self.wet.len().div_ceil(EVAP_SLICES);
         let dt = h as f64 * EVAP_SLICES as f64;
-        let theta = self.params.contact_angle_deg.to_radians();
         let mut pos = self.evap_cursor.min(self.wet.len());
         let mut visited = 0;
         while visited < slice && !self.wet.is_empty() {
@@ -825,8 +900,7 @@ impl Simulation {
                 continue;
             }
             let m = self.mass[k];
-            let angle = if self.flags[k] & TRAIL != 0 { self.params.receding_angle_deg.to_radians() } else { theta };
-            let loss = rate * contact_radius(m as f32, angle) as f64 * dt;
+            let loss = rate * self.contact_radius_of(k) * dt;
             if m - loss <= EVAP_FLOOR {
                 self.evaporated += m;
                 self.mass[k] = 0.0;
@@ -869,15 +943,42 @@ impl Simulation {
     }
 
     fn checked_index(&self, i: usize, j: usize) -> Result<usize, SimError> {
-        self.index(i, j).ok_or(SimError::OutOfBounds { i, j, width: self.width, height: self.height })
+        self.index(i, j).ok_or(SimError::OutOfBounds {
+            i,
+            j,
+            width: self.width,
+            height: self.height,
+        })
     }
+}
+
+/// Cube root for the hot loops (footprint radii): an exponent-halving first
+/// guess refined by two Newton steps, relative error below 1e-6 over
+/// 1e-9..1e3 g, several times cheaper than the correctly rounded `f64::cbrt`
+/// (which profiling showed was most of a step's time).
+#[inline]
+fn fast_cbrt(x: f64) -> f64 {
+    if x <= 0.0 {
+        return 0.0;
+    }
+    let bits = x.to_bits();
+    // Divide the biased exponent (and mantissa, as a linear guess) by three.
+    let mut y = f64::from_bits(bits / 3 + 0x2A9F_7893_782D_A1CE);
+    y = (2.0 * y + x / (y * y)) * (1.0 / 3.0);
+    y = (2.0 * y + x / (y * y)) * (1.0 / 3.0);
+    y = (2.0 * y + x / (y * y)) * (1.0 / 3.0);
+    y
 }
 
 fn check_mass(what: &'static str, m: f32) -> Result<(), SimError> {
     if m.is_finite() && m > 0.0 && m <= 1.0e3 {
         Ok(())
     } else {
-        Err(SimError::InvalidValue { what, value: m as f64, expected: "grams, finite, > 0 and <= 1000" })
+        Err(SimError::InvalidValue {
+            what,
+            value: m as f64,
+            expected: "grams, finite, > 0 and <= 1000",
+        })
     }
 }
 
@@ -902,5 +1003,20 @@ pub fn residual_mass(m: f64, f: f64, p: &Params) -> f64 {
         w2 * f * (m - lo) + lo
     } else {
         f * m_max
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn fast_cbrt_is_accurate() {
+        let mut x = 1e-9;
+        while x < 1e3 {
+            let e = (super::fast_cbrt(x) / x.cbrt() - 1.0).abs();
+            assert!(e < 1e-6, "cbrt({x}): relative error {e}");
+            x *= 1.37;
+        }
+        assert_eq!(super::fast_cbrt(0.0), 0.0);
+        assert_eq!(super::fast_cbrt(-1.0), 0.0);
     }
 }
