@@ -142,6 +142,10 @@ pub struct Simulation {
     drained: f64,
     evaporated: f64,
     evap_cursor: usize,
+    /// Fractional visits owed to evaporation: `wet / EVAP_SLICES` accrue each
+    /// sub-step, so every point is visited once per EVAP_SLICES sub-steps on
+    /// average however few points are wet.
+    evap_credit: f64,
     raindrops: u64,
     moves: Option<Vec<MoveEvent>>,
     /// Contact radius of 1 g of water at θ, θ_A, θ_R (cm): `r_c(m) = k·m^(1/3)`
@@ -201,6 +205,7 @@ impl Simulation {
             drained: 0.0,
             evaporated: 0.0,
             evap_cursor: 0,
+            evap_credit: 0.0,
             raindrops: 0,
             moves: None,
             contact_k,
@@ -885,7 +890,9 @@ impl Simulation {
         if rate <= 0.0 || self.wet.is_empty() {
             return;
         }
-        let slice = self.wet.len().div_ceil(EVAP_SLICES);
+        self.evap_credit += self.wet.len() as f64 / EVAP_SLICES as f64;
+        let slice = self.evap_credit.floor() as usize;
+        self.evap_credit -= slice as f64;
         let dt = h as f64 * EVAP_SLICES as f64;
         let mut pos = self.evap_cursor.min(self.wet.len());
         let mut visited = 0;
