@@ -2,9 +2,11 @@
 //! and Yamashita, *Animation of Water Droplets on a Glass Plate*.
 //!
 //! - [`sim`]: the paper's §2, the lattice simulation, pure Rust.
+//! - [`lattice_view`]: the mass and affinity as images (Figs. 8–10).
 //! - `web` (wasm only): the browser glue, the only module that touches
 //!   wasm-bindgen, web-sys and js-sys.
 
+pub mod lattice_view;
 pub mod sim;
 
 #[cfg(target_arch = "wasm32")]
