@@ -1,1 +1,409 @@
-fn main() {}
+//! Build, serve, test and bench orchestration (`cargo xtask …`), the
+//! convention wgpu itself uses. Std only, so it builds in seconds.
+//!
+//! Every command first installs what it needs and is missing, and skips what
+//! is already there, so it works on a bare machine and on a warm one alike.
+
+use std::io::{BufRead, BufReader, Read, Write};
+use std::net::{TcpListener, TcpStream};
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+const WASM_BINDGEN_VERSION: &str = "0.2.130";
+const WASM_TARGET: &str = "wasm32-unknown-unknown";
+
+const USAGE: &str = "\
+cargo xtask <command>
+
+  serve [--port N] [--debug]  install what is missing, build the wasm demo and
+                              serve www/ on http://127.0.0.1:8080
+  build [--debug]             build the wasm demo into www/pkg
+  test                        install what is missing and run every test:
+                              native, then wasm-bindgen-test in headless Chromium
+  bench                       run the benchmarks (release builds)
+  still <preset> [s] [out]    render a preset's mass lattice after s seconds to PNG
+";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("serve") => serve(&args[1..]),
+        Some("build") => build_web(!args.iter().any(|a| a == "--debug")),
+        Some("test") => test(),
+        Some("bench") => bench(),
+        Some("still") => still(&args[1..]),
+        _ => {
+            eprint!("{USAGE}");
+            return ExitCode::from(2);
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+type Result<T = ()> = std::result::Result<T, String>;
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+}
+
+fn cargo() -> String {
+    std::env::var("CARGO").unwrap_or_else(|_| "cargo".into())
+}
+
+/// Runs a command in the repository root, failing on a non-zero exit.
+fn run(cmd: &mut Command) -> Result {
+    let shown = format!("{cmd:?}");
+    eprintln!("xtask: $ {shown}");
+    if cmd.get_current_dir().is_none() {
+        cmd.current_dir(root());
+    }
+    let status = cmd.status().map_err(|e| format!("cannot start {shown}: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{shown} failed with {status}"))
+    }
+}
+
+fn output(cmd: &mut Command) -> Option<String> {
+    let out = cmd.output().ok()?;
+    out.status
+        .success()
+        .then(|| String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+fn is_root() -> bool {
+    output(Command::new("id").arg("-u")).is_some_and(|s| s.trim() == "0")
+}
+
+// ----- installing what is missing ---------------------------------------------
+
+fn ensure_wasm_target() -> Result {
+    let installed = output(Command::new("rustup").args(["target", "list", "--installed"])).unwrap_or_default();
+    if installed.lines().any(|l| l.trim() == WASM_TARGET) {
+        return Ok(());
+    }
+    run(Command::new("rustup").args(["target", "add", WASM_TARGET]))
+}
+
+fn cargo_bin(name: &str) -> PathBuf {
+    let home = std::env::var("CARGO_HOME")
+        .map(PathBuf::from)
+        .unwrap_or_else(|_| PathBuf::from(std::env::var("HOME").unwrap_or_default()).join(".cargo"));
+    home.join("bin").join(name)
+}
+
+/// wasm-bindgen's CLI must match the `wasm-bindgen` crate exactly.
+fn ensure_wasm_bindgen() -> Result {
+    let have = output(Command::new(cargo_bin("wasm-bindgen")).arg("--version")).unwrap_or_default();
+    if have.split_whitespace().nth(1) == Some(WASM_BINDGEN_VERSION) {
+        return Ok(());
+    }
+    eprintln!("xtask: installing wasm-bindgen-cli {WASM_BINDGEN_VERSION} (a few minutes, once)");
+    // Not --locked: its lock file pins crates this registry lacks.
+    run(Command::new(cargo()).args([
+        "install",
+        "wasm-bindgen-cli",
+        "--version",
+        &format!("={WASM_BINDGEN_VERSION}"),
+        "--force",
+    ]))
+}
+
+/// Debian's packages, installed with apt when running as root; otherwise a
+/// message that names them.
+fn ensure_debian(packages: &[(&str, &str)]) -> Result {
+    let missing: Vec<&str> = packages
+        .iter()
+        .filter(|(_, path)| !Path::new(path).exists())
+        .map(|(p, _)| *p)
+        .collect();
+    if missing.is_empty() {
+        return Ok(());
+    }
+    if !is_root() {
+        return Err(format!(
+            "missing Debian packages: {}. Install them with: sudo apt-get install -y {}",
+            missing.join(", "),
+            missing.join(" ")
+        ));
+    }
+    run(Command::new("apt-get")
+        .arg("update")
+        .env("DEBIAN_FRONTEND", "noninteractive"))?;
+    let mut cmd = Command::new("apt-get");
+    cmd.args(["install", "-y", "--no-install-recommends"])
+        .args(&missing)
+        .env("DEBIAN_FRONTEND", "noninteractive");
+    run(&mut cmd)
+}
+
+fn ensure_browser() -> Result {
+    ensure_debian(&[
+        ("chromium", "/usr/bin/chromium"),
+        ("chromium-driver", "/usr/bin/chromedriver"),
+    ])
+}
+
+/// Node.js and npm for the end-to-end tests, and playwright-core from npm
+/// (driving Debian's Chromium: Playwright's own browser download does not
+/// work on these machines).
+fn ensure_e2e_deps() -> Result {
+    if output(Command::new("node").arg("--version")).is_none() || output(Command::new("npm").arg("--version")).is_none()
+    {
+        ensure_debian(&[("nodejs", "/usr/bin/node"), ("npm", "/usr/bin/npm")])?;
+    }
+    let e2e = root().join("tests").join("e2e");
+    if e2e
+        .join("node_modules")
+        .join("playwright-core")
+        .join("package.json")
+        .exists()
+    {
+        return Ok(());
+    }
+    run(Command::new("npm")
+        .args(["ci", "--no-audit", "--no-fund"])
+        .current_dir(&e2e))
+}
+
+// ----- build and serve ----------------------------------------------------------
+
+fn build_web(release: bool) -> Result {
+    ensure_wasm_target()?;
+    ensure_wasm_bindgen()?;
+    let mut build = Command::new(cargo());
+    build.args(["build", "--lib", "--target", WASM_TARGET, "-p", "rainpane"]);
+    if release {
+        build.arg("--release");
+    }
+    run(&mut build)?;
+    let profile = if release { "release" } else { "debug" };
+    let wasm = root()
+        .join("target")
+        .join(WASM_TARGET)
+        .join(profile)
+        .join("rainpane.wasm");
+    let out = root().join("www").join("pkg");
+    run(Command::new(cargo_bin("wasm-bindgen"))
+        .args(["--target", "web", "--no-typescript", "--out-dir"])
+        .arg(&out)
+        .arg(&wasm))?;
+    let size = std::fs::metadata(out.join("rainpane_bg.wasm"))
+        .map(|m| m.len())
+        .unwrap_or(0);
+    eprintln!("xtask: built www/pkg ({} KB of wasm)", size / 1024);
+    Ok(())
+}
+
+fn serve(args: &[String]) -> Result {
+    let mut port = 8080u16;
+    let mut release = true;
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--port" => {
+                port = it.next().and_then(|p| p.parse().ok()).ok_or("--port needs a number")?;
+            }
+            "--debug" => release = false,
+            other => return Err(format!("unknown argument {other:?}\n{USAGE}")),
+        }
+    }
+    build_web(release)?;
+    let listener =
+        TcpListener::bind(("127.0.0.1", port)).map_err(|e| format!("cannot listen on 127.0.0.1:{port}: {e}"))?;
+    println!("rainpane demo: http://127.0.0.1:{port}/  (Ctrl-C to stop)");
+    serve_forever(listener, root().join("www"));
+    Ok(())
+}
+
+fn serve_forever(listener: TcpListener, dir: PathBuf) {
+    for stream in listener.incoming() {
+        let Ok(stream) = stream else { continue };
+        let dir = dir.clone();
+        std::thread::spawn(move || {
+            let _ = handle(stream, &dir);
+        });
+    }
+}
+
+/// Serves `www/` on a free loopback port in a background thread.
+fn spawn_server() -> Result<u16> {
+    let listener = TcpListener::bind("127.0.0.1:0").map_err(|e| format!("cannot listen on loopback: {e}"))?;
+    let port = listener.local_addr().map_err(|e| e.to_string())?.port();
+    std::thread::spawn(move || serve_forever(listener, root().join("www")));
+    Ok(port)
+}
+
+fn content_type(path: &Path) -> &'static str {
+    match path.extension().and_then(|e| e.to_str()).unwrap_or("") {
+        "html" => "text/html; charset=utf-8",
+        "js" | "mjs" => "text/javascript; charset=utf-8",
+        "css" => "text/css; charset=utf-8",
+        "wasm" => "application/wasm",
+        "json" => "application/json",
+        "png" => "image/png",
+        "jpg" | "jpeg" => "image/jpeg",
+        "svg" => "image/svg+xml",
+        "wgsl" | "txt" | "md" => "text/plain; charset=utf-8",
+        _ => "application/octet-stream",
+    }
+}
+
+/// A minimal static file server: GET and HEAD, no directory listings, no
+/// paths outside `dir`.
+fn handle(mut stream: TcpStream, dir: &Path) -> std::io::Result<()> {
+    let mut reader = BufReader::new(stream.try_clone()?);
+    let mut request = String::new();
+    reader.read_line(&mut request)?;
+    loop {
+        let mut line = String::new();
+        if reader.read_line(&mut line)? == 0 || line == "\r\n" || line == "\n" {
+            break;
+        }
+    }
+    let mut parts = request.split_whitespace();
+    let method = parts.next().unwrap_or("");
+    let target = parts.next().unwrap_or("/");
+    let path = target.split(['?', '#']).next().unwrap_or("/");
+    let mut rel = PathBuf::new();
+    for seg in path.split('/') {
+        match seg {
+            "" | "." => {}
+            ".." => return respond(&mut stream, "403 Forbidden", "text/plain", b"forbidden", method),
+            s => rel.push(percent_decode(s)),
+        }
+    }
+    let mut file = dir.join(&rel);
+    if file.is_dir() {
+        file = file.join("index.html");
+    }
+    if method != "GET" && method != "HEAD" {
+        return respond(&mut stream, "405 Method Not Allowed", "text/plain", b"GET only", method);
+    }
+    match std::fs::File::open(&file) {
+        Ok(mut f) => {
+            let mut body = Vec::new();
+            f.read_to_end(&mut body)?;
+            respond(&mut stream, "200 OK", content_type(&file), &body, method)
+        }
+        Err(_) => respond(&mut stream, "404 Not Found", "text/plain", b"not found", method),
+    }
+}
+
+fn percent_decode(s: &str) -> String {
+    let b = s.as_bytes();
+    let mut out = Vec::with_capacity(b.len());
+    let mut i = 0;
+    while i < b.len() {
+        if b[i] == b'%' && i + 2 < b.len() {
+            if let Ok(v) = u8::from_str_radix(&s[i + 1..i + 3], 16) {
+                out.push(v);
+                i += 3;
+                continue;
+            }
+        }
+        out.push(b[i]);
+        i += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+fn respond(stream: &mut TcpStream, status: &str, ctype: &str, body: &[u8], method: &str) -> std::io::Result<()> {
+    let head = format!(
+        "HTTP/1.1 {status}\r\nContent-Type: {ctype}\r\nContent-Length: {}\r\nCache-Control: no-cache\r\nConnection: close\r\n\r\n",
+        body.len()
+    );
+    stream.write_all(head.as_bytes())?;
+    if method != "HEAD" {
+        stream.write_all(body)?;
+    }
+    stream.flush()
+}
+
+// ----- tests and benches --------------------------------------------------------
+
+fn test() -> Result {
+    ensure_wasm_target()?;
+    ensure_wasm_bindgen()?;
+    ensure_browser()?;
+    // Native: every test of the crate and of xtask.
+    run(Command::new(cargo()).args(["test", "--workspace"]))?;
+    // wasm-bindgen-test in headless Chromium; the runner reads webdriver.json.
+    let mut wasm = Command::new(cargo());
+    wasm.args(["test", "--target", WASM_TARGET, "-p", "rainpane", "--test", "web"])
+        .env("CHROMEDRIVER", "/usr/bin/chromedriver")
+        .env("PATH", path_with_cargo_bin());
+    run(&mut wasm)?;
+    // End-to-end: the built page in Chromium, driven by playwright-core.
+    ensure_e2e_deps()?;
+    build_web(true)?;
+    let port = spawn_server()?;
+    let artifacts = root().join("artifacts").join("e2e");
+    run(Command::new("node")
+        .args(["--test", "--test-concurrency=1", "tests/e2e/"])
+        .env("RAINPANE_URL", format!("http://127.0.0.1:{port}/"))
+        .env("RAINPANE_ARTIFACTS", &artifacts))?;
+    eprintln!("xtask: all tests passed; screenshots in {}", artifacts.display());
+    Ok(())
+}
+
+fn bench() -> Result {
+    run(Command::new(cargo()).args(["bench", "-p", "rainpane", "--bench", "sim_step"]))
+}
+
+fn still(args: &[String]) -> Result {
+    run(Command::new(cargo())
+        .args(["run", "--release", "-p", "rainpane", "--bin", "rainpane-still", "--"])
+        .args(args))
+}
+
+/// PATH with ~/.cargo/bin first, so cargo finds wasm-bindgen-test-runner.
+fn path_with_cargo_bin() -> String {
+    let bin = cargo_bin("");
+    format!("{}:{}", bin.display(), std::env::var("PATH").unwrap_or_default())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn percent_decoding() {
+        assert_eq!(percent_decode("a%20b"), "a b");
+        assert_eq!(percent_decode("plain"), "plain");
+        assert_eq!(percent_decode("bad%2"), "bad%2");
+    }
+
+    #[test]
+    fn serves_files_and_refuses_escapes() {
+        let dir = std::env::temp_dir().join(format!("xtask-serve-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join("index.html"), "<p>hi</p>").unwrap();
+        let listener = TcpListener::bind("127.0.0.1:0").unwrap();
+        let addr = listener.local_addr().unwrap();
+        let d = dir.clone();
+        std::thread::spawn(move || {
+            for s in listener.incoming().take(3) {
+                let _ = handle(s.unwrap(), &d);
+            }
+        });
+        let get = |path: &str| {
+            let mut s = TcpStream::connect(addr).unwrap();
+            write!(s, "GET {path} HTTP/1.1\r\nHost: x\r\n\r\n").unwrap();
+            let mut r = String::new();
+            s.read_to_string(&mut r).unwrap();
+            r
+        };
+        let ok = get("/");
+        assert!(ok.starts_with("HTTP/1.1 200") && ok.contains("text/html") && ok.ends_with("<p>hi</p>"));
+        assert!(get("/../etc/passwd").starts_with("HTTP/1.1 403"));
+        assert!(get("/missing.js").starts_with("HTTP/1.1 404"));
+    }
+}
