@@ -1,40 +1,105 @@
-//! Renders the mass lattice of a preset (the paper's Figs. 8–10 style) to PNG.
+//! Renders a still of a preset to PNG: the mass lattice (Figs. 8–10), or the
+//! view through the pane by the CPU reference renderer or the GPU renderer.
 //!
-//! cargo run --release --bin rainpane-still -- <preset> [seconds] [out.png] [scale]
-//! (or `cargo xtask still <preset> …`)
+//! cargo run --release --bin rainpane-still -- [options]   (or `cargo xtask still …`)
+//!   --preset NAME    fig8 fig9 fig10 fig11 fig12 rain        (fig11)
+//!   --seconds S      simulated seconds before the still      (the figure's own)
+//!   --seed N                                                 (1)
+//!   --view V         lattice | cpu | gpu                     (cpu)
+//!   --scene S        day | night | test                      (day)
+//!   --rule R         paper | blend                           (paper)
+//!   --size WxH                                               (512x395, the paper's)
+//!   --out FILE                                               (<preset>-<view>.png)
+use rainpane::optics::{Cuboid, RayRule, StreetScene, TimeOfDay, View};
 use rainpane::{lattice_view, sim::Preset};
+use std::time::Instant;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let name = args.first().map(String::as_str).unwrap_or("fig9");
-    let preset = Preset::from_name(name).ok_or_else(|| format!("unknown preset {name:?}"))?;
-    // Seconds: a number, or "-" (or nothing) for the figure's own.
-    let seconds: f32 = match args.get(1).map(String::as_str) {
-        Some(s) if !s.is_empty() && s != "-" => s.parse()?,
-        _ => preset.showcase_seconds(),
-    };
-    let out = args.get(2).cloned().unwrap_or_else(|| format!("{name}.png"));
-    let scale: u32 = args.get(3).map(|s| s.parse()).transpose()?.unwrap_or(2);
-    let mut sim = preset.build(1);
+    let mut preset = Preset::Fig11;
+    let mut seconds: Option<f32> = None;
+    let mut seed = 1u64;
+    let mut view_kind = "cpu".to_string();
+    let mut scene = "day".to_string();
+    let mut rule = RayRule::OneDirection;
+    let (mut width, mut height) = (512u32, 395u32);
+    let mut out: Option<String> = None;
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        let mut val = || args.next().ok_or(format!("{a} needs a value"));
+        match a.as_str() {
+            "--preset" => {
+                let v = val()?;
+                preset = Preset::from_name(&v).ok_or(format!("unknown preset {v:?}"))?;
+            }
+            "--seconds" => seconds = Some(val()?.parse()?),
+            "--seed" => seed = val()?.parse()?,
+            "--view" => view_kind = val()?,
+            "--scene" => scene = val()?,
+            "--rule" => {
+                rule = match val()?.as_str() {
+                    "paper" => RayRule::OneDirection,
+                    "blend" => RayRule::FresnelBlend,
+                    other => return Err(format!("unknown rule {other:?}").into()),
+                }
+            }
+            "--size" => {
+                let v = val()?;
+                let (w, h) = v.split_once('x').ok_or("--size wants WxH")?;
+                (width, height) = (w.parse()?, h.parse()?);
+            }
+            "--out" => out = Some(val()?),
+            other => return Err(format!("unknown argument {other:?}").into()),
+        }
+    }
+    let seconds = seconds.unwrap_or(preset.showcase_seconds());
+    let out = out.unwrap_or_else(|| format!("{}-{}.png", preset.name(), view_kind));
+    let mut sim = preset.build(seed);
     for _ in 0..(seconds * 60.0).round() as usize {
         sim.step(1.0 / 60.0)?;
     }
-    let mut rgba = Vec::new();
-    lattice_view::mass_rgba(&sim, &mut rgba);
-    let img = image::RgbaImage::from_raw(sim.width() as u32, sim.height() as u32, rgba).ok_or("bad image size")?;
-    let img = image::imageops::resize(
-        &img,
-        img.width() * scale,
-        img.height() * scale,
-        image::imageops::FilterType::Nearest,
-    );
+    let mut view = if sim.params().angle_deg < 60.0 {
+        View::windshield()
+    } else {
+        View::windowpane()
+    };
+    view.rule = rule;
+    let eye_height = if sim.params().angle_deg < 60.0 { 120.0 } else { 400.0 };
+    let t0 = Instant::now();
+    let cuboid = match scene.as_str() {
+        "day" => StreetScene::new(TimeOfDay::Day, eye_height).cuboid(view.cuboid_half_extents, 1024),
+        "night" => StreetScene::new(TimeOfDay::Night, eye_height).cuboid(view.cuboid_half_extents, 1024),
+        "test" => Cuboid::test_pattern(512),
+        other => return Err(format!("unknown scene {other:?}").into()),
+    };
+    let scene_ms = t0.elapsed().as_secs_f64() * 1e3;
+    let t1 = Instant::now();
+    let img = match view_kind.as_str() {
+        "lattice" => {
+            let mut rgba = Vec::new();
+            lattice_view::mass_rgba(&sim, &mut rgba);
+            let img = image::RgbaImage::from_raw(sim.width() as u32, sim.height() as u32, rgba).ok_or("bad size")?;
+            image::imageops::resize(
+                &img,
+                img.width() * 2,
+                img.height() * 2,
+                image::imageops::FilterType::Nearest,
+            )
+        }
+        "cpu" => rainpane::optics::render_reference(&sim, &view, &cuboid, width, height),
+        "gpu" => {
+            let mut off = rainpane::render::Offscreen::new()?;
+            off.render(&sim, &view, &cuboid, width, height)?
+        }
+        other => return Err(format!("unknown view {other:?}").into()),
+    };
     img.save(&out)?;
     eprintln!(
-        "{}: {:.1} s, {} running, {} wet points → {out}",
+        "{}: {:.1} s simulated, {} running, {} wet points; scene {scene_ms:.0} ms, {view_kind} render {:.0} ms → {out}",
         preset.title(),
         sim.time(),
         sim.running_count(),
-        sim.wet_count()
+        sim.wet_count(),
+        t1.elapsed().as_secs_f64() * 1e3
     );
     Ok(())
 }

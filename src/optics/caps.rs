@@ -1,0 +1,163 @@
+//! Droplets as spherical caps on the outer surface S2 (eq. 9–10), from the
+//! simulation's per-point mass, radius and contact angle (eq. 11).
+//!
+//! Droplets sit at lattice points; a fixed per-point offset (up to 0.3 of the
+//! pitch each way, drawn from a hash of the simulation's seed and the point)
+//! hides the grid. The simulation itself stays on the lattice.
+
+use crate::sim::Simulation;
+
+/// One cap, in pane coordinates (cm from the pane's top-left, `a` across, `b`
+/// down the slope), heights along the outward normal from S2.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Cap {
+    /// Where the sphere's axis meets S2.
+    pub a: f32,
+    pub b: f32,
+    /// Sphere radius `r` (eq. 11).
+    pub r: f32,
+    /// Height of the sphere's centre above S2: `−r cos θ` (eq. 10 cuts the
+    /// sphere at `z0 + r cos θ`, which is S2).
+    pub z0: f32,
+    /// Footprint radius on S2: `r sin θ`.
+    pub foot: f32,
+}
+
+impl Cap {
+    pub fn new(a: f32, b: f32, r: f32, contact_angle: f32) -> Cap {
+        Cap {
+            a,
+            b,
+            r,
+            z0: -r * contact_angle.cos(),
+            foot: r * contact_angle.sin(),
+        }
+    }
+
+    /// Radius of the cap's shadow on S2 (wider than the footprint when θ > 90°).
+    pub fn extent(&self) -> f32 {
+        if self.z0 > 0.0 {
+            self.r
+        } else {
+            self.foot
+        }
+    }
+
+    /// Height of the cap's surface above S2 at `(a, b)`, if the point is on
+    /// its footprint.
+    pub fn height_at(&self, a: f32, b: f32) -> Option<f32> {
+        let d2 = (a - self.a).powi(2) + (b - self.b).powi(2);
+        (d2 <= self.foot * self.foot).then(|| self.z0 + (self.r * self.r - d2).max(0.0).sqrt())
+    }
+}
+
+fn hash01(seed: u64, i: u64, j: u64, k: u64) -> f32 {
+    let mut z = seed
+        ^ i.wrapping_mul(0x9E37_79B9_7F4A_7C15)
+        ^ j.wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
+        ^ k.wrapping_mul(0x1656_67B1_9E37_79F9);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    (z >> 40) as f32 / (1u64 << 24) as f32
+}
+
+/// Largest offset of a droplet from its lattice point, in pitches.
+pub const JITTER: f32 = 0.3;
+
+/// The fixed offset (in pitches) of lattice point `(i, j)`.
+pub fn jitter(seed: u64, i: usize, j: usize) -> (f32, f32) {
+    let dx = (hash01(seed, i as u64, j as u64, 1) * 2.0 - 1.0) * JITTER;
+    let dy = (hash01(seed, i as u64, j as u64, 2) * 2.0 - 1.0) * JITTER;
+    (dx, dy)
+}
+
+/// One cap per wet point.
+pub fn caps_from_sim(sim: &Simulation) -> Vec<Cap> {
+    let pitch = sim.params().pitch_cm;
+    let seed = sim.seed();
+    sim.droplets()
+        .filter(|d| d.radius > 0.0)
+        .map(|d| {
+            let (dx, dy) = jitter(seed, d.i, d.j);
+            let a = (d.i as f32 + 0.5 + dx) * pitch;
+            let b = (d.j as f32 + 0.5 + dy) * pitch;
+            Cap::new(a, b, d.radius, d.contact_angle)
+        })
+        .collect()
+}
+
+/// A uniform grid over the pane for exact union queries: which cap's
+/// surface is highest at a point (the union of overlapping caps, §2.3).
+pub struct CapGrid {
+    caps: Vec<Cap>,
+    cell: f32,
+    cols: usize,
+    rows: usize,
+    start: Vec<u32>,
+    items: Vec<u32>,
+}
+
+impl CapGrid {
+    pub fn new(caps: Vec<Cap>, width_cm: f32, height_cm: f32) -> CapGrid {
+        let max_extent = caps.iter().map(|c| c.extent()).fold(0.05f32, f32::max);
+        let cell = max_extent.max(0.05);
+        let cols = ((width_cm / cell).ceil() as usize).clamp(1, 4096);
+        let rows = ((height_cm / cell).ceil() as usize).clamp(1, 4096);
+        let cell_of = |a: f32, b: f32| {
+            let c = ((a / cell).floor() as i64).clamp(0, cols as i64 - 1) as usize;
+            let r = ((b / cell).floor() as i64).clamp(0, rows as i64 - 1) as usize;
+            r * cols + c
+        };
+        // Counting sort of caps by cell (each cap in the cell of its centre;
+        // queries look at the 3×3 neighbourhood, enough since extent <= cell).
+        let mut count = vec![0u32; cols * rows + 1];
+        for c in &caps {
+            count[cell_of(c.a, c.b) + 1] += 1;
+        }
+        for k in 1..count.len() {
+            count[k] += count[k - 1];
+        }
+        let start = count.clone();
+        let mut fill = count;
+        let mut items = vec![0u32; caps.len()];
+        for (n, c) in caps.iter().enumerate() {
+            let k = cell_of(c.a, c.b);
+            items[fill[k] as usize] = n as u32;
+            fill[k] += 1;
+        }
+        CapGrid {
+            caps,
+            cell,
+            cols,
+            rows,
+            start,
+            items,
+        }
+    }
+
+    pub fn caps(&self) -> &[Cap] {
+        &self.caps
+    }
+
+    /// The cap whose surface is highest at `(a, b)`, if any covers it.
+    pub fn highest_at(&self, a: f32, b: f32) -> Option<&Cap> {
+        let c = (a / self.cell).floor() as i64;
+        let r = (b / self.cell).floor() as i64;
+        let mut best: Option<(&Cap, f32)> = None;
+        for rr in (r - 1).max(0)..=(r + 1).min(self.rows as i64 - 1) {
+            for cc in (c - 1).max(0)..=(c + 1).min(self.cols as i64 - 1) {
+                let k = rr as usize * self.cols + cc as usize;
+                for &n in &self.items[self.start[k] as usize..self.start[k + 1] as usize] {
+                    let cap = &self.caps[n as usize];
+                    if let Some(h) = cap.height_at(a, b) {
+                        if best.map_or(true, |(_, bh)| h > bh) {
+                            best = Some((cap, h));
+                        }
+                    }
+                }
+            }
+        }
+        best.map(|(c, _)| c)
+    }
+}

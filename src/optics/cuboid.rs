@@ -1,0 +1,253 @@
+//! The cuboid of background textures (§3.1, Fig. 4) and the look-up of
+//! §3.3: a ray's face and texel come from intersecting the ray, from where it
+//! leaves the glass or water, with the cuboid (Fig. 7's five regions are the
+//! 2D form of this), not from its direction alone.
+//!
+//! Face order `[right, left, top, bottom, front, back]`, i.e. `+x, −x, +y,
+//! −y, +z, −z` of the camera frame (`px nx py ny pz nz`): front is what lies
+//! beyond the pane, back the room behind the viewer. Each image is seen from
+//! the cuboid's centre with its top row up, as in OpenGL cube maps: looking
+//! at the right face, image-right is `−z`; at the left face `+z`; at the back
+//! face `−x`; at the top face image-right is `+x` and image-up is `−z`; at the
+//! bottom face image-right is `+x` and image-up is `+z`. So the usual
+//! `posx … negz` photo sets work as they come.
+
+use glam::{Vec3, Vec4};
+use image::RgbaImage;
+use std::fmt;
+
+/// Names of the faces in their order.
+pub const FACE_NAMES: [&str; 6] = ["right", "left", "top", "bottom", "front", "back"];
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Face {
+    Right = 0,
+    Left = 1,
+    Top = 2,
+    Bottom = 3,
+    Front = 4,
+    Back = 5,
+}
+
+impl Face {
+    pub const ALL: [Face; 6] = [
+        Face::Right,
+        Face::Left,
+        Face::Top,
+        Face::Bottom,
+        Face::Front,
+        Face::Back,
+    ];
+    pub fn name(self) -> &'static str {
+        FACE_NAMES[self as usize]
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum CuboidError {
+    /// A face with no pixels, or larger than `MAX_FACE`.
+    BadSize {
+        face: &'static str,
+        width: u32,
+        height: u32,
+    },
+}
+
+impl fmt::Display for CuboidError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CuboidError::BadSize { face, width, height } => write!(
+                f,
+                "{face} face is {width}×{height}: each face must be 1×1 to {MAX_FACE}×{MAX_FACE} pixels"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for CuboidError {}
+
+/// Largest face, pixels a side.
+pub const MAX_FACE: u32 = 8192;
+
+/// Six face images, sRGB, each at a resolution of its own.
+#[derive(Clone, Debug)]
+pub struct Cuboid {
+    faces: [RgbaImage; 6],
+}
+
+/// sRGB (0..=255) to linear light.
+pub fn srgb_to_linear(c: u8) -> f32 {
+    let c = c as f32 / 255.0;
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// Linear light to sRGB (0..=1).
+pub fn linear_to_srgb(c: f32) -> f32 {
+    let c = c.clamp(0.0, 1.0);
+    if c <= 0.003_130_8 {
+        c * 12.92
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    }
+}
+
+impl Cuboid {
+    /// The cuboid from six images in the order `[right, left, top, bottom,
+    /// front, back]`.
+    pub fn from_faces(faces: [RgbaImage; 6]) -> Result<Cuboid, CuboidError> {
+        for (k, f) in faces.iter().enumerate() {
+            let (w, h) = f.dimensions();
+            if w == 0 || h == 0 || w > MAX_FACE || h > MAX_FACE {
+                return Err(CuboidError::BadSize {
+                    face: FACE_NAMES[k],
+                    width: w,
+                    height: h,
+                });
+            }
+        }
+        Ok(Cuboid { faces })
+    }
+
+    pub fn face(&self, f: Face) -> &RgbaImage {
+        &self.faces[f as usize]
+    }
+
+    pub fn faces(&self) -> &[RgbaImage; 6] {
+        &self.faces
+    }
+
+    /// Replaces one face, keeping the others.
+    pub fn set_face(&mut self, f: Face, img: RgbaImage) -> Result<(), CuboidError> {
+        let (w, h) = img.dimensions();
+        if w == 0 || h == 0 || w > MAX_FACE || h > MAX_FACE {
+            return Err(CuboidError::BadSize {
+                face: f.name(),
+                width: w,
+                height: h,
+            });
+        }
+        self.faces[f as usize] = img;
+        Ok(())
+    }
+
+    /// The faces converted to linear light once, for the CPU renderer.
+    pub fn linear(&self) -> LinearCuboid {
+        let lut: Vec<f32> = (0..=255u8).map(srgb_to_linear).collect();
+        LinearCuboid {
+            faces: self.faces.clone().map(|img| {
+                let (w, h) = img.dimensions();
+                let data = img
+                    .pixels()
+                    .map(|p| {
+                        Vec4::new(
+                            lut[p[0] as usize],
+                            lut[p[1] as usize],
+                            lut[p[2] as usize],
+                            p[3] as f32 / 255.0,
+                        )
+                    })
+                    .collect();
+                LinearFace { w, h, data }
+            }),
+        }
+    }
+}
+
+pub struct LinearFace {
+    pub w: u32,
+    pub h: u32,
+    data: Vec<Vec4>,
+}
+
+impl LinearFace {
+    fn texel(&self, x: i64, y: i64) -> Vec4 {
+        let x = x.clamp(0, self.w as i64 - 1) as usize;
+        let y = y.clamp(0, self.h as i64 - 1) as usize;
+        self.data[y * self.w as usize + x]
+    }
+
+    /// Bilinear sample at texture coordinates `(s, t)` in [0, 1], texel
+    /// centres at `(k + 0.5)/size`, clamped to the edge: what the GPU's
+    /// linear sampler with `ClampToEdge` does.
+    pub fn sample(&self, s: f32, t: f32) -> Vec4 {
+        let x = s * self.w as f32 - 0.5;
+        let y = t * self.h as f32 - 0.5;
+        let (x0, y0) = (x.floor(), y.floor());
+        let (fx, fy) = (x - x0, y - y0);
+        let (x0, y0) = (x0 as i64, y0 as i64);
+        let a = self.texel(x0, y0).lerp(self.texel(x0 + 1, y0), fx);
+        let b = self.texel(x0, y0 + 1).lerp(self.texel(x0 + 1, y0 + 1), fx);
+        a.lerp(b, fy)
+    }
+}
+
+/// The six faces in linear light.
+pub struct LinearCuboid {
+    pub faces: [LinearFace; 6],
+}
+
+/// Where a ray from `origin` (inside the cuboid) along `dir` leaves the
+/// cuboid: the face and its texture coordinates `(s, t)`. `origin` and `dir`
+/// are in the cuboid's frame (camera axes, centre at the pane's centre).
+pub fn intersect(origin: Vec3, dir: Vec3, half: Vec3) -> (Face, f32, f32) {
+    // Exit distance along each axis; the smallest is the face hit.
+    let exit = |o: f32, d: f32, h: f32| {
+        if d > 1e-12 {
+            (h - o) / d
+        } else if d < -1e-12 {
+            (-h - o) / d
+        } else {
+            f32::INFINITY
+        }
+    };
+    let tx = exit(origin.x, dir.x, half.x);
+    let ty = exit(origin.y, dir.y, half.y);
+    let tz = exit(origin.z, dir.z, half.z);
+    let t = tx.min(ty).min(tz).max(0.0);
+    let p = origin + t * dir;
+    let q = p / half; // -1..1 on the face's axes
+    let st = |a: f32, b: f32| ((a + 1.0) * 0.5, (1.0 - b) * 0.5);
+    if tz <= tx && tz <= ty {
+        if dir.z > 0.0 {
+            let (s, t) = st(q.x, q.y);
+            (Face::Front, s, t)
+        } else {
+            let (s, t) = st(-q.x, q.y);
+            (Face::Back, s, t)
+        }
+    } else if tx <= ty {
+        if dir.x > 0.0 {
+            let (s, t) = st(-q.z, q.y);
+            (Face::Right, s, t)
+        } else {
+            let (s, t) = st(q.z, q.y);
+            (Face::Left, s, t)
+        }
+    } else if dir.y > 0.0 {
+        let (s, t) = st(q.x, -q.z);
+        (Face::Top, s, t)
+    } else {
+        let (s, t) = st(q.x, q.z);
+        (Face::Bottom, s, t)
+    }
+}
+
+/// The point on the cuboid (cuboid frame) seen at `(s, t)` of a face: the
+/// inverse of `intersect`'s mapping, used to project a scene onto the faces
+/// from the centre (§3.1 step 1).
+pub fn face_point(face: Face, s: f32, t: f32, half: Vec3) -> Vec3 {
+    let a = 2.0 * s - 1.0; // image right
+    let b = 1.0 - 2.0 * t; // image up
+    match face {
+        Face::Front => Vec3::new(a * half.x, b * half.y, half.z),
+        Face::Back => Vec3::new(-a * half.x, b * half.y, -half.z),
+        Face::Right => Vec3::new(half.x, b * half.y, -a * half.z),
+        Face::Left => Vec3::new(-half.x, b * half.y, a * half.z),
+        Face::Top => Vec3::new(a * half.x, half.y, -b * half.z),
+        Face::Bottom => Vec3::new(a * half.x, -half.y, b * half.z),
+    }
+}

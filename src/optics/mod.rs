@@ -1,0 +1,19 @@
+//! Pure geometry and light (§3): the slab and the caps, Snell and Fresnel,
+//! the cuboid look-up, the background textures and the CPU reference
+//! renderer. glam and image only; no GPU, no browser.
+
+pub mod caps;
+pub mod cuboid;
+pub mod fresnel;
+pub mod photos;
+pub mod reference;
+pub mod scene;
+pub mod trace;
+pub mod view;
+
+pub use caps::{caps_from_sim, Cap, CapGrid};
+pub use cuboid::{Cuboid, CuboidError, Face, FACE_NAMES};
+pub use reference::{pane_of, render_reference};
+pub use scene::{StreetScene, TimeOfDay};
+pub use trace::{TraceInfo, Tracer};
+pub use view::{Camera, Glass, Pane, RayRule, View};

@@ -1,0 +1,96 @@
+//! The user's own six photos as the cuboid's faces: decoded with the
+//! `image` crate under `image::Limits` (at most 8192 × 8192 a face and a
+//! bounded allocation), EXIF orientation honoured, greyscale, alpha and
+//! 16-bit inputs converted to 8-bit RGBA, and a clear error per face for
+//! anything else. A failed face leaves the cuboid as it was.
+
+use super::cuboid::{Cuboid, Face, MAX_FACE};
+use image::{DynamicImage, ImageDecoder, ImageReader, RgbaImage};
+use std::fmt;
+use std::io::Cursor;
+
+/// Most memory one decode may allocate: an 8192² RGBA16 image is 512 MiB;
+/// we stop at 8-bit RGBA of that size plus the decoder's own buffers.
+pub const MAX_DECODE_BYTES: u64 = 384 * 1024 * 1024;
+
+/// Why a photo could not be used.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PhotoError {
+    Empty,
+    /// Not a format we read (PNG and JPEG are).
+    UnknownFormat,
+    /// Larger than 8192 × 8192 or than the allocation limit.
+    TooLarge(String),
+    /// A PNG or JPEG whose data is broken.
+    Corrupt(String),
+}
+
+impl fmt::Display for PhotoError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            PhotoError::Empty => write!(f, "the file is empty"),
+            PhotoError::UnknownFormat => write!(f, "not a PNG or JPEG image"),
+            PhotoError::TooLarge(why) => write!(f, "too large (at most {MAX_FACE}×{MAX_FACE} pixels): {why}"),
+            PhotoError::Corrupt(why) => write!(f, "the image data is damaged: {why}"),
+        }
+    }
+}
+
+impl std::error::Error for PhotoError {}
+
+fn limits() -> image::Limits {
+    let mut l = image::Limits::default();
+    l.max_image_width = Some(MAX_FACE);
+    l.max_image_height = Some(MAX_FACE);
+    l.max_alloc = Some(MAX_DECODE_BYTES);
+    l
+}
+
+/// Decodes one photo to 8-bit sRGB RGBA, upright.
+pub fn decode_photo(bytes: &[u8]) -> Result<RgbaImage, PhotoError> {
+    if bytes.is_empty() {
+        return Err(PhotoError::Empty);
+    }
+    let mut reader = ImageReader::new(Cursor::new(bytes))
+        .with_guessed_format()
+        .map_err(|e| PhotoError::Corrupt(e.to_string()))?;
+    if reader.format().is_none() {
+        return Err(PhotoError::UnknownFormat);
+    }
+    reader.limits(limits());
+    let classify = |e: image::ImageError| match e {
+        image::ImageError::Limits(l) => PhotoError::TooLarge(l.to_string()),
+        image::ImageError::Unsupported(u) => PhotoError::Corrupt(u.to_string()),
+        other => PhotoError::Corrupt(other.to_string()),
+    };
+    let mut decoder = reader.into_decoder().map_err(classify)?;
+    let orientation = decoder.orientation().map_err(classify)?;
+    let mut img = DynamicImage::from_decoder(decoder).map_err(classify)?;
+    img.apply_orientation(orientation);
+    // Greyscale, alpha, 16-bit and float inputs all become 8-bit RGBA.
+    Ok(img.to_rgba8())
+}
+
+/// Result of loading a set of photos: which faces were replaced and the
+/// error for each that was not.
+#[derive(Debug, Default)]
+pub struct LoadReport {
+    pub loaded: Vec<Face>,
+    pub failed: Vec<(Face, PhotoError)>,
+}
+
+/// Decodes each given photo and replaces its face; faces whose photo fails
+/// keep their previous image.
+pub fn load_faces(cuboid: &mut Cuboid, photos: &[(Face, &[u8])]) -> LoadReport {
+    let mut report = LoadReport::default();
+    for &(face, bytes) in photos {
+        match decode_photo(bytes) {
+            Ok(img) => {
+                cuboid.set_face(face, img).expect("decoded photos are within MAX_FACE");
+                report.loaded.push(face);
+            }
+            Err(e) => report.failed.push((face, e)),
+        }
+    }
+    report
+}

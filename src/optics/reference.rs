@@ -1,0 +1,32 @@
+//! The CPU reference renderer: slow, exact, and what the GPU path is tested
+//! against; also what renders stills natively.
+
+use super::caps::{caps_from_sim, CapGrid};
+use super::cuboid::{linear_to_srgb, Cuboid};
+use super::trace::Tracer;
+use super::view::{Pane, View};
+use crate::sim::Simulation;
+use image::RgbaImage;
+
+/// The pane of `sim` (its angle and lattice size) with the view's glass.
+pub fn pane_of(sim: &Simulation, view: &View) -> Pane {
+    let (w, h) = sim.size_cm();
+    Pane::new(sim.params().angle_deg, w, h, view.glass.thickness_cm)
+}
+
+/// Renders the view through the pane with `sim`'s droplets, by the paper's
+/// extended environment mapping, as an sRGB image.
+pub fn render_reference(sim: &Simulation, view: &View, cuboid: &Cuboid, width: u32, height: u32) -> RgbaImage {
+    let pane = pane_of(sim, view);
+    let grid = CapGrid::new(caps_from_sim(sim), pane.width_cm, pane.height_cm);
+    let linear = cuboid.linear();
+    let tracer = Tracer::new(view, pane, &linear, |a, b| grid.highest_at(a, b).copied());
+    let mut img = RgbaImage::new(width.max(1), height.max(1));
+    for (x, y, px) in img.enumerate_pixels_mut() {
+        let d = view.primary_ray(x as f32, y as f32, width, height);
+        let (c, _) = tracer.trace(d);
+        let enc = |v: f32| (linear_to_srgb(v) * 255.0 + 0.5) as u8;
+        *px = image::Rgba([enc(c.x), enc(c.y), enc(c.z), 255]);
+    }
+    img
+}

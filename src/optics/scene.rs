@@ -1,0 +1,646 @@
+//! Background textures (§3.1): the built-in street scene projected onto the
+//! cuboid's six faces from its centre (the paper's step 1), and a test
+//! pattern that shows at a glance which face a ray reached (Fig. 7).
+//!
+//! The scene is made here from simple geometry and procedural shading, no
+//! downloaded art: a street running ahead from the window, buildings with
+//! windows on both sides, trees and street lamps along the pavements, parked
+//! cars, an overcast rainy sky (or a night sky with a city glow), and a wet
+//! road that mirrors it all. Behind the pane is the room. Every ray is cast
+//! from the cuboid's centre, so the faces hold exactly what the paper's
+//! projection would.
+
+use super::cuboid::{face_point, linear_to_srgb, srgb_to_linear, Cuboid, Face};
+use glam::{Vec2, Vec3};
+use image::{Rgba, RgbaImage};
+
+/// Daylight or night.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TimeOfDay {
+    Day,
+    Night,
+}
+
+/// The built-in scene.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StreetScene {
+    pub time: TimeOfDay,
+    /// Height of the pane's centre above the street, cm (a first-floor
+    /// window ≈ 400, a driver's eye ≈ 120).
+    pub eye_height_cm: f32,
+    pub seed: u64,
+}
+
+/// Texture sizes of the faces `[right, left, top, bottom, front, back]` for
+/// a front face `front_width` pixels wide and the cuboid's half extents: the
+/// front at full resolution, the others at half (§3.1: fewer rays reach them).
+pub fn face_sizes(front_width: u32, half: Vec3) -> [(u32, u32); 6] {
+    let px_per_cm = front_width as f32 / (2.0 * half.x);
+    let size = |a: f32, b: f32, scale: f32| {
+        (
+            ((2.0 * a * px_per_cm * scale).round() as u32).clamp(8, 8192),
+            ((2.0 * b * px_per_cm * scale).round() as u32).clamp(8, 8192),
+        )
+    };
+    [
+        size(half.z, half.y, 0.5),
+        size(half.z, half.y, 0.5),
+        size(half.x, half.z, 0.5),
+        size(half.x, half.z, 0.5),
+        size(half.x, half.y, 1.0),
+        size(half.x, half.y, 0.5),
+    ]
+}
+
+fn hash(seed: u64, a: i64, b: i64) -> f32 {
+    let mut z = seed ^ (a as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ (b as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    (z >> 40) as f32 / (1u64 << 24) as f32
+}
+
+fn noise(seed: u64, p: Vec2) -> f32 {
+    let f = p.floor();
+    let t = p - f;
+    let t = t * t * (Vec2::splat(3.0) - 2.0 * t);
+    let (x, y) = (f.x as i64, f.y as i64);
+    let a = hash(seed, x, y);
+    let b = hash(seed, x + 1, y);
+    let c = hash(seed, x, y + 1);
+    let d = hash(seed, x + 1, y + 1);
+    let top = a + (b - a) * t.x;
+    let bot = c + (d - c) * t.x;
+    top + (bot - top) * t.y
+}
+
+fn fbm(seed: u64, p: Vec2, octaves: u32) -> f32 {
+    let (mut s, mut a, mut q, mut norm) = (0.0, 0.5, p, 0.0);
+    for o in 0..octaves {
+        s += a * noise(seed.wrapping_add(o as u64), q);
+        norm += a;
+        a *= 0.5;
+        q *= 2.03;
+    }
+    s / norm
+}
+
+fn rgb(r: u8, g: u8, b: u8) -> Vec3 {
+    Vec3::new(srgb_to_linear(r), srgb_to_linear(g), srgb_to_linear(b))
+}
+
+// The street, cm, origin at the pane's centre: the road runs along +z.
+const ROAD_HALF: f32 = 420.0;
+const FACADE_X: f32 = 720.0;
+const STREET_START: f32 = 250.0;
+const STREET_END: f32 = 9000.0;
+const BLOCK: f32 = 1300.0;
+const LAMP_X: f32 = 520.0;
+const LAMP_EVERY: f32 = 2200.0;
+const LAMP_H: f32 = 650.0;
+const TREE_X: f32 = 600.0;
+const TREE_EVERY: f32 = 1700.0;
+const CAR_X: f32 = 300.0;
+
+struct Hit {
+    t: f32,
+    colour: Vec3,
+}
+
+impl StreetScene {
+    pub fn new(time: TimeOfDay, eye_height_cm: f32) -> StreetScene {
+        StreetScene {
+            time,
+            eye_height_cm,
+            seed: 0x5EED_CAFE,
+        }
+    }
+
+    fn night(&self) -> bool {
+        self.time == TimeOfDay::Night
+    }
+
+    fn ground_y(&self) -> f32 {
+        -self.eye_height_cm
+    }
+
+    /// Linear RGB seen from the cuboid's centre along `d` (unit).
+    pub fn radiance(&self, d: Vec3) -> Vec3 {
+        if d.z < 0.0 {
+            return self.room(d);
+        }
+        self.outdoor(Vec3::ZERO, d, 0)
+    }
+
+    fn sky(&self, d: Vec3) -> Vec3 {
+        let up = d.y.max(0.0);
+        let az = Vec2::new(d.x, d.z) / (d.y.abs() + 0.25);
+        let cloud = fbm(self.seed ^ 7, az * 1.6, 5);
+        if self.night() {
+            let base = rgb(10, 13, 24).lerp(rgb(3, 4, 9), up.powf(0.5));
+            // Low clouds lit orange from below by the city.
+            let glow = rgb(70, 42, 30) * (1.0 - up).powi(6);
+            base + glow * (0.6 + 0.6 * cloud)
+        } else {
+            let horizon = rgb(196, 202, 208);
+            let zenith = rgb(126, 136, 150);
+            let c = horizon.lerp(zenith, up.powf(0.6));
+            // Overcast: soft darker cloud masses.
+            c * (0.82 + 0.3 * cloud)
+        }
+    }
+
+    fn room(&self, d: Vec3) -> Vec3 {
+        // A dim room behind the viewer: the back wall, floor and ceiling.
+        let n = self.night();
+        let wall = if n { rgb(58, 46, 36) } else { rgb(46, 44, 42) };
+        let floor = if n { rgb(30, 22, 17) } else { rgb(24, 22, 21) };
+        let ceiling = if n { rgb(80, 66, 50) } else { rgb(60, 60, 62) };
+        let mut c = if d.y < -0.35 {
+            floor
+        } else if d.y > 0.45 {
+            ceiling
+        } else {
+            wall
+        };
+        // A lamp on the back wall at night, a doorway's light by day.
+        let lamp_dir = Vec3::new(-0.45, 0.25, -0.86).normalize();
+        let k = d.dot(lamp_dir).max(0.0);
+        c += if n {
+            rgb(255, 200, 140) * k.powf(80.0) * 1.2 + rgb(60, 40, 20) * k.powf(6.0)
+        } else {
+            rgb(120, 120, 118) * k.powf(30.0)
+        };
+        c
+    }
+
+    /// The first surface along `o + t·d` outdoors, shaded; `depth` limits the
+    /// wet road's reflection to one bounce.
+    fn outdoor(&self, o: Vec3, d: Vec3, depth: u32) -> Vec3 {
+        let mut best: Option<Hit> = None;
+        let mut consider = |h: Option<Hit>| {
+            if let Some(h) = h {
+                if h.t > 1e-3 && best.as_ref().map_or(true, |b| h.t < b.t) {
+                    best = Some(h);
+                }
+            }
+        };
+        consider(self.hit_facades(o, d));
+        consider(self.hit_end(o, d));
+        consider(self.hit_cars(o, d));
+        consider(self.hit_spheres(o, d));
+        if depth == 0 {
+            consider(self.hit_ground(o, d));
+        } else if d.y < 0.0 {
+            // Reflections see the road as plain dark asphalt.
+            let t = (self.ground_y() - o.y) / d.y;
+            consider(Some(Hit {
+                t,
+                colour: rgb(22, 23, 25),
+            }));
+        }
+        let t_hit = best.as_ref().map_or(f32::INFINITY, |h| h.t);
+        let mut c = match best {
+            Some(h) => {
+                // Rain haze: far things fade into the sky's colour.
+                let fog = 1.0 - (-h.t / 6000.0).exp();
+                h.colour.lerp(self.haze(), fog * 0.85)
+            }
+            None => self.sky(d),
+        };
+        c += self.lamp_glow(o, d, t_hit);
+        c
+    }
+
+    fn haze(&self) -> Vec3 {
+        if self.night() {
+            rgb(24, 20, 22)
+        } else {
+            rgb(178, 184, 190)
+        }
+    }
+
+    fn hit_ground(&self, o: Vec3, d: Vec3) -> Option<Hit> {
+        if d.y >= -1e-5 {
+            return None;
+        }
+        let t = (self.ground_y() - o.y) / d.y;
+        let p = o + t * d;
+        let x = p.x.abs();
+        let night = self.night();
+        let grain = fbm(self.seed ^ 3, Vec2::new(p.x, p.z) / 60.0, 3);
+        let (base, wetness) = if x < ROAD_HALF {
+            let mut c = rgb(44, 45, 47) * (0.8 + 0.4 * grain);
+            // Dashed centre line and solid edge lines.
+            let dash = (p.z / 300.0).rem_euclid(1.0) < 0.5;
+            if (x < 8.0 && dash) || (x > ROAD_HALF - 30.0 && x < ROAD_HALF - 18.0) {
+                c = rgb(190, 188, 176);
+            }
+            (c, 0.55)
+        } else {
+            // Pavement with slab joints; the kerb.
+            let joint = (p.z / 150.0).rem_euclid(1.0) < 0.04 || ((x - ROAD_HALF) / 150.0).rem_euclid(1.0) < 0.04;
+            let mut c = rgb(110, 108, 104) * (0.85 + 0.3 * grain);
+            if joint {
+                c *= 0.7;
+            }
+            if x < ROAD_HALF + 18.0 {
+                c = rgb(140, 138, 132);
+            }
+            (c, 0.35)
+        };
+        let lit = if night {
+            base * 0.08 + self.lamp_light(p) * base * 2.0
+        } else {
+            base * 0.9
+        };
+        // Wet: a Fresnel-like mirror that grows towards grazing angles.
+        let cos = (-d.y).clamp(0.0, 1.0);
+        let mirror = wetness * (0.25 + 0.75 * (1.0 - cos).powi(4));
+        let r = Vec3::new(d.x, -d.y, d.z);
+        let ripple = (fbm(self.seed ^ 9, Vec2::new(p.x, p.z) / 25.0, 2) - 0.5) * 0.08;
+        let refl = self.outdoor(p, (r + Vec3::new(ripple, 0.0, ripple)).normalize(), 1);
+        Some(Hit {
+            t,
+            colour: lit.lerp(refl, mirror),
+        })
+    }
+
+    fn lamp_light(&self, p: Vec3) -> Vec3 {
+        // Pools of warm light under the lamps.
+        let k = (p.z / LAMP_EVERY).round();
+        let mut sum = Vec3::ZERO;
+        for side in [-1.0f32, 1.0] {
+            for dk in [-1.0f32, 0.0, 1.0] {
+                let lz = (k + dk) * LAMP_EVERY + if side > 0.0 { LAMP_EVERY * 0.5 } else { 0.0 };
+                let dx = p.x - side * (LAMP_X - 60.0);
+                let dz = p.z - lz;
+                let d2 = dx * dx + dz * dz + LAMP_H * LAMP_H;
+                sum += rgb(255, 190, 120) * (LAMP_H * LAMP_H / d2).powi(2);
+            }
+        }
+        sum
+    }
+
+    fn building(&self, side: i64, k: i64) -> (f32, Vec3, bool) {
+        let h = 700.0 + 1900.0 * hash(self.seed, side * 7 + 1, k);
+        let palette = [
+            rgb(130, 84, 66),
+            rgb(150, 142, 128),
+            rgb(104, 100, 96),
+            rgb(170, 160, 140),
+            rgb(92, 70, 62),
+            rgb(120, 124, 128),
+        ];
+        let c = palette[(hash(self.seed, side * 13 + 5, k) * palette.len() as f32) as usize % palette.len()];
+        let gap = hash(self.seed, side * 17 + 3, k) < 0.25;
+        (h, c, gap)
+    }
+
+    fn facade(&self, side: i64, k: i64, along: f32, y: f32, h: f32, base: Vec3) -> Vec3 {
+        // Windows: 130 × 160 cm on a 320 × 330 cm grid, from 150 cm up.
+        let night = self.night();
+        let u = along.rem_euclid(320.0);
+        let v = (y - self.ground_y() - 150.0).rem_euclid(330.0);
+        let col = (along / 320.0).floor() as i64;
+        let row = ((y - self.ground_y() - 150.0) / 330.0).floor() as i64;
+        let in_window = (95.0..225.0).contains(&u) && (80.0..240.0).contains(&v) && row >= 0 && y < h - 120.0;
+        let grime = fbm(self.seed ^ 11, Vec2::new(along, y) / 90.0, 3);
+        if in_window {
+            let r = hash(self.seed ^ 99, side * 100_000 + col, k * 1000 + row);
+            if night {
+                if r < 0.42 {
+                    let warm = rgb(255, 196, 120).lerp(rgb(200, 220, 255), hash(self.seed ^ 5, col, row));
+                    return warm * (0.55 + 0.45 * r / 0.42);
+                }
+                return rgb(8, 9, 12);
+            }
+            // Glass reflecting the grey sky, a few with lights on.
+            let glass = rgb(70, 80, 92) * (0.8 + 0.4 * r);
+            return if r < 0.08 { rgb(200, 180, 140) } else { glass };
+        }
+        let frame = (85.0..235.0).contains(&u) && (70.0..250.0).contains(&v) && row >= 0 && y < h - 110.0;
+        let mut c = base * (0.8 + 0.35 * grime);
+        if frame {
+            c = rgb(200, 198, 192) * 0.7;
+        }
+        // A cornice at the top.
+        if y > h - 40.0 {
+            c *= 0.7;
+        }
+        if night {
+            c * 0.06
+                + c * 0.5 * self.lamp_light(Vec3::new(side as f32 * FACADE_X, y.min(self.ground_y() + 300.0), along))
+        } else {
+            c * 0.85
+        }
+    }
+
+    fn hit_facades(&self, o: Vec3, d: Vec3) -> Option<Hit> {
+        if d.x.abs() < 1e-6 {
+            return None;
+        }
+        let side = d.x.signum();
+        let t = (side * FACADE_X - o.x) / d.x;
+        if t <= 0.0 {
+            return None;
+        }
+        let p = o + t * d;
+        if p.z < STREET_START || p.z > STREET_END || p.y < self.ground_y() {
+            return None;
+        }
+        let s = side as i64;
+        let k = ((p.z - STREET_START) / BLOCK).floor() as i64;
+        let (h, base, gap) = self.building(s, k);
+        let top = self.ground_y() + h;
+        if p.y > top {
+            return None;
+        }
+        let along = p.z - STREET_START - k as f32 * BLOCK;
+        if gap && along > BLOCK - 350.0 {
+            // An alley between buildings: shadowed depth.
+            let c = if self.night() { rgb(4, 4, 6) } else { rgb(40, 40, 42) };
+            return Some(Hit { t, colour: c });
+        }
+        Some(Hit {
+            t,
+            colour: self.facade(s, k, along, p.y, top, base),
+        })
+    }
+
+    fn hit_end(&self, o: Vec3, d: Vec3) -> Option<Hit> {
+        if d.z <= 1e-6 {
+            return None;
+        }
+        let t = (STREET_END - o.z) / d.z;
+        let p = o + t * d;
+        // A hazy skyline across the street's end.
+        let h = 1200.0
+            + 2200.0 * fbm(self.seed ^ 21, Vec2::new(p.x / 900.0, 0.0), 2)
+            + 600.0 * ((p.x / 700.0).floor().sin() * 0.5 + 0.5);
+        if p.y > self.ground_y() + h || p.y < self.ground_y() {
+            return None;
+        }
+        let c = if self.night() {
+            let lit = hash(
+                self.seed ^ 31,
+                (p.x / 180.0).floor() as i64,
+                (p.y / 220.0).floor() as i64,
+            ) < 0.25;
+            if lit {
+                rgb(150, 120, 80)
+            } else {
+                rgb(12, 12, 16)
+            }
+        } else {
+            rgb(120, 126, 134)
+        };
+        Some(Hit { t, colour: c })
+    }
+
+    fn hit_cars(&self, o: Vec3, d: Vec3) -> Option<Hit> {
+        // Parked cars along both kerbs: boxes 180 wide, 440 long, 145 high.
+        let mut best: Option<Hit> = None;
+        for side in [-1.0f32, 1.0] {
+            let x0 = side * CAR_X;
+            let x1 = side * (CAR_X + 180.0);
+            let slot = 700.0;
+            // Candidates: the slots the ray passes over between x0 and x1.
+            for xp in [x0, x1] {
+                if d.x.abs() < 1e-6 {
+                    continue;
+                }
+                let t = (xp - o.x) / d.x;
+                if t <= 0.0 {
+                    continue;
+                }
+                let p = o + t * d;
+                let k = (p.z / slot).floor();
+                if k < 1.0 || hash(self.seed ^ 41, side as i64, k as i64) < 0.35 {
+                    continue;
+                }
+                let z0 = k * slot + 120.0;
+                if p.z < z0 || p.z > z0 + 440.0 {
+                    continue;
+                }
+                let y = p.y - self.ground_y();
+                if !(15.0..145.0).contains(&y) {
+                    continue;
+                }
+                let palette = [
+                    rgb(160, 20, 24),
+                    rgb(30, 50, 110),
+                    rgb(200, 200, 204),
+                    rgb(30, 30, 32),
+                    rgb(90, 96, 100),
+                    rgb(170, 140, 60),
+                ];
+                let c = palette[(hash(self.seed ^ 43, side as i64, k as i64) * 6.0) as usize % 6];
+                let window = y > 90.0 && (p.z - z0) > 90.0 && (p.z - z0) < 340.0;
+                let mut col = if window { rgb(40, 46, 54) } else { c * 0.8 };
+                if self.night() {
+                    col *= 0.1;
+                    // Tail lights at the back, head lights at the front.
+                    if (55.0..80.0).contains(&y) && (p.z - z0) < 25.0 {
+                        col = rgb(255, 40, 30);
+                    }
+                }
+                if best.as_ref().map_or(true, |b| t < b.t) {
+                    best = Some(Hit { t, colour: col });
+                }
+            }
+        }
+        best
+    }
+
+    fn hit_spheres(&self, o: Vec3, d: Vec3) -> Option<Hit> {
+        let mut best: Option<Hit> = None;
+        let mut test = |c: Vec3, r: f32, colour: &dyn Fn(Vec3) -> Vec3| {
+            let oc = o - c;
+            let b = oc.dot(d);
+            let q = oc.dot(oc) - r * r;
+            let disc = b * b - q;
+            if disc < 0.0 {
+                return;
+            }
+            let t = -b - disc.sqrt();
+            if t > 1e-3 && best.as_ref().map_or(true, |h| t < h.t) {
+                let p = o + t * d;
+                best = Some(Hit { t, colour: colour(p) });
+            }
+        };
+        let night = self.night();
+        for side in [-1.0f32, 1.0] {
+            if d.x.abs() < 1e-6 {
+                continue;
+            }
+            // Trees: crowns of 230 cm radius at 480 cm, near where the ray crosses x = ±TREE_X.
+            let t = (side * TREE_X - o.x) / d.x;
+            if t > 0.0 {
+                let z = o.z + t * d.z;
+                let k = (z / TREE_EVERY).round();
+                for dk in [-1.0f32, 0.0, 1.0] {
+                    let kz = k + dk;
+                    if kz < 1.0 {
+                        continue;
+                    }
+                    let c = Vec3::new(side * TREE_X, self.ground_y() + 480.0, kz * TREE_EVERY + 400.0 * side);
+                    let seed = self.seed;
+                    test(c, 230.0, &|p: Vec3| {
+                        let n = fbm(seed ^ 51, Vec2::new(p.x + p.y, p.z - p.y) / 40.0, 4);
+                        let g = rgb(52, 78, 40).lerp(rgb(92, 120, 58), n);
+                        if night {
+                            g * 0.05
+                        } else {
+                            g * (0.55 + 0.5 * ((p.y - c.y) / 230.0 + 0.5).clamp(0.0, 1.0))
+                        }
+                    });
+                    // Trunk as a thin sphere stack would be costly; a dark post is enough.
+                    let trunk = Vec3::new(side * TREE_X, self.ground_y() + 150.0, kz * TREE_EVERY + 400.0 * side);
+                    test(trunk, 35.0, &|_| if night { rgb(4, 3, 2) } else { rgb(50, 38, 30) });
+                }
+            }
+            // Lamps.
+            let t = (side * (LAMP_X - 60.0) - o.x) / d.x;
+            if t > 0.0 {
+                let z = o.z + t * d.z;
+                let off = if side > 0.0 { LAMP_EVERY * 0.5 } else { 0.0 };
+                let k = ((z - off) / LAMP_EVERY).round();
+                for dk in [-1.0f32, 0.0, 1.0] {
+                    let lz = (k + dk) * LAMP_EVERY + off;
+                    if lz < STREET_START {
+                        continue;
+                    }
+                    let c = Vec3::new(side * (LAMP_X - 60.0), self.ground_y() + LAMP_H, lz);
+                    test(c, 28.0, &|_| {
+                        if night {
+                            rgb(255, 236, 200)
+                        } else {
+                            rgb(210, 210, 200)
+                        }
+                    });
+                }
+            }
+        }
+        best
+    }
+
+    /// Halos around the lamps at night (light scattered by the rain).
+    fn lamp_glow(&self, o: Vec3, d: Vec3, t_max: f32) -> Vec3 {
+        if !self.night() {
+            return Vec3::ZERO;
+        }
+        let mut sum = Vec3::ZERO;
+        for side in [-1.0f32, 1.0] {
+            let off = if side > 0.0 { LAMP_EVERY * 0.5 } else { 0.0 };
+            for k in 0..5 {
+                let lz = k as f32 * LAMP_EVERY + off;
+                if lz < STREET_START {
+                    continue;
+                }
+                let c = Vec3::new(side * (LAMP_X - 60.0), self.ground_y() + LAMP_H, lz);
+                let oc = c - o;
+                let t = oc.dot(d);
+                if t <= 0.0 || t > t_max + 50.0 {
+                    continue;
+                }
+                let miss = (oc - t * d).length() / t; // angular distance
+                sum += rgb(255, 180, 110) * (0.5 * (-miss * 60.0).exp() + 0.08 * (-miss * 12.0).exp());
+            }
+        }
+        sum
+    }
+
+    /// The six faces, projected from the cuboid's centre.
+    pub fn cuboid(&self, half: Vec3, front_width: u32) -> Cuboid {
+        let sizes = face_sizes(front_width, half);
+        let faces = Face::ALL.map(|f| {
+            let (w, h) = sizes[f as usize];
+            let mut img = RgbaImage::new(w, h);
+            for (x, y, px) in img.enumerate_pixels_mut() {
+                let p = face_point(f, (x as f32 + 0.5) / w as f32, (y as f32 + 0.5) / h as f32, half);
+                let c = self.radiance(p.normalize());
+                let e = |v: f32| (linear_to_srgb(v) * 255.0 + 0.5) as u8;
+                *px = Rgba([e(c.x), e(c.y), e(c.z), 255]);
+            }
+            img
+        });
+        Cuboid::from_faces(faces).expect("sizes are within limits")
+    }
+}
+
+// ----- the test pattern ---------------------------------------------------------
+
+/// 5×7 bitmap glyphs for the face names.
+fn glyph(c: char) -> [u8; 7] {
+    match c {
+        'R' => [0b11110, 0b10001, 0b10001, 0b11110, 0b10100, 0b10010, 0b10001],
+        'I' => [0b01110, 0b00100, 0b00100, 0b00100, 0b00100, 0b00100, 0b01110],
+        'G' => [0b01110, 0b10001, 0b10000, 0b10111, 0b10001, 0b10001, 0b01111],
+        'H' => [0b10001, 0b10001, 0b10001, 0b11111, 0b10001, 0b10001, 0b10001],
+        'T' => [0b11111, 0b00100, 0b00100, 0b00100, 0b00100, 0b00100, 0b00100],
+        'L' => [0b10000, 0b10000, 0b10000, 0b10000, 0b10000, 0b10000, 0b11111],
+        'E' => [0b11111, 0b10000, 0b10000, 0b11110, 0b10000, 0b10000, 0b11111],
+        'F' => [0b11111, 0b10000, 0b10000, 0b11110, 0b10000, 0b10000, 0b10000],
+        'O' => [0b01110, 0b10001, 0b10001, 0b10001, 0b10001, 0b10001, 0b01110],
+        'P' => [0b11110, 0b10001, 0b10001, 0b11110, 0b10000, 0b10000, 0b10000],
+        'B' => [0b11110, 0b10001, 0b10001, 0b11110, 0b10001, 0b10001, 0b11110],
+        'M' => [0b10001, 0b11011, 0b10101, 0b10101, 0b10001, 0b10001, 0b10001],
+        'N' => [0b10001, 0b11001, 0b10101, 0b10011, 0b10001, 0b10001, 0b10001],
+        'A' => [0b01110, 0b10001, 0b10001, 0b11111, 0b10001, 0b10001, 0b10001],
+        'C' => [0b01110, 0b10001, 0b10000, 0b10000, 0b10000, 0b10001, 0b01110],
+        'K' => [0b10001, 0b10010, 0b10100, 0b11000, 0b10100, 0b10010, 0b10001],
+        _ => [0; 7],
+    }
+}
+
+/// The colour of each face in the test pattern.
+pub const TEST_COLOURS: [[u8; 3]; 6] = [
+    [220, 60, 50],   // right: red
+    [60, 170, 70],   // left: green
+    [70, 120, 230],  // top: blue
+    [200, 160, 50],  // bottom: ochre
+    [225, 225, 225], // front: light grey
+    [170, 70, 190],  // back: purple
+];
+
+impl Cuboid {
+    /// Each face its own colour, a grid of 8 × 8 cells (lines darker, every
+    /// second cell a little lighter) and its name in large letters, `size`
+    /// pixels a side.
+    pub fn test_pattern(size: u32) -> Cuboid {
+        let size = size.clamp(16, 8192);
+        let faces = Face::ALL.map(|f| {
+            let [r, g, b] = TEST_COLOURS[f as usize];
+            let name: Vec<char> = f.name().to_uppercase().chars().collect();
+            let scale = (size / (6 * name.len() as u32 + 2)).max(1);
+            let text_w = scale * 6 * name.len() as u32;
+            let (tx, ty) = ((size - text_w.min(size)) / 2, size / 2 - (7 * scale) / 2);
+            let mut img = RgbaImage::new(size, size);
+            for (x, y, px) in img.enumerate_pixels_mut() {
+                let cell = size / 8;
+                let line = x % cell < (size / 128).max(1) || y % cell < (size / 128).max(1);
+                let checker = ((x / cell) + (y / cell)) % 2 == 0;
+                let k = if line {
+                    0.45
+                } else if checker {
+                    1.0
+                } else {
+                    0.85
+                };
+                let mut c = [(r as f32 * k) as u8, (g as f32 * k) as u8, (b as f32 * k) as u8];
+                if x >= tx && y >= ty && y < ty + 7 * scale {
+                    let gi = ((x - tx) / scale / 6) as usize;
+                    let gx = ((x - tx) / scale % 6) as usize;
+                    let gy = ((y - ty) / scale) as usize;
+                    if gi < name.len() && gx < 5 && glyph(name[gi])[gy] & (1 << (4 - gx)) != 0 {
+                        c = [20, 20, 20];
+                    }
+                }
+                *px = Rgba([c[0], c[1], c[2], 255]);
+            }
+            img
+        });
+        Cuboid::from_faces(faces).expect("test pattern sizes are valid")
+    }
+}

@@ -1,0 +1,257 @@
+//! The ray of Fig. 6, traced through the slab and the droplets, and the
+//! pixel colour of §3.3. The GPU's fragment shader (`shaders/pane.wgsl`)
+//! follows the same steps in the same order; this is the reference.
+//!
+//! eye → S1 (refract) → S2: if the point P2 lies on a droplet's footprint
+//! the ray enters the water (of the cap whose surface is highest at P2, which
+//! is the union of §2.3) and leaves it through the cap's sphere at P3, or
+//! reflects there and goes on inside; otherwise it leaves through S2. At
+//! every interface Snell's law and the Fresnel equations for unpolarised
+//! light decide, and only the stronger direction is followed (the paper's
+//! rule; `RayRule::FresnelBlend` also adds the weaker one as a direct
+//! look-up). Reflected rays may go back through the glass into the room,
+//! where they meet the cuboid's back face: the dark rims of the paper's
+//! droplets (Fig. 6 c, d).
+
+use super::caps::Cap;
+use super::cuboid::{self, LinearCuboid};
+use super::fresnel::{reflect, reflectance, refract};
+use super::view::{Pane, RayRule, View};
+use glam::Vec3;
+
+/// Interfaces a ray may cross after S1 before it is looked up as it is.
+pub const MAX_EVENTS: usize = 8;
+
+/// What a traced ray went through, for tests and teaching.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TraceInfo {
+    /// Whether the primary ray met the pane at all.
+    pub hit_pane: bool,
+    /// Whether it entered a droplet.
+    pub entered_water: bool,
+    /// Reflections it took (including total internal reflections).
+    pub reflections: u32,
+    /// Where it ended: in the room (true) or outside (false).
+    pub ended_in_room: bool,
+    /// The face of its final look-up.
+    pub face: Option<cuboid::Face>,
+}
+
+pub struct Tracer<'a, Q: Fn(f32, f32) -> Option<Cap>> {
+    pub view: &'a View,
+    pub pane: Pane,
+    pub cuboid: &'a LinearCuboid,
+    /// The cap highest at pane point `(a, b)`, if any.
+    pub caps_at: Q,
+    basis: (Vec3, Vec3, Vec3),
+}
+
+enum Medium {
+    Glass,
+    Water(Cap),
+}
+
+/// One interface's choice: the direction followed, the weaker branch's
+/// share and direction (for the blend), and whether the ray goes on in the
+/// same medium (reflection).
+struct Choice {
+    dir: Vec3,
+    reflected: bool,
+    minor: f32,
+    minor_dir: Vec3,
+}
+
+/// At an interface with unit normal `n` facing the incoming ray `d`, from
+/// index `n1` into `n2`.
+fn choose(d: Vec3, n: Vec3, n1: f32, n2: f32) -> Choice {
+    let cos_i = -d.dot(n);
+    let r = reflectance(cos_i, n1, n2);
+    let refl = reflect(d, n);
+    match refract(d, n, n1, n2) {
+        Some(t) if r <= 0.5 => Choice {
+            dir: t,
+            reflected: false,
+            minor: r,
+            minor_dir: refl,
+        },
+        Some(t) => Choice {
+            dir: refl,
+            reflected: true,
+            minor: 1.0 - r,
+            minor_dir: t,
+        },
+        None => Choice {
+            dir: refl,
+            reflected: true,
+            minor: 0.0,
+            minor_dir: refl,
+        },
+    }
+}
+
+impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
+    pub fn new(view: &'a View, pane: Pane, cuboid: &'a LinearCuboid, caps_at: Q) -> Self {
+        Tracer {
+            view,
+            pane,
+            cuboid,
+            caps_at,
+            basis: view.basis(),
+        }
+    }
+
+    /// Linear RGB of the cuboid seen from world point `p` along `d`.
+    pub fn lookup(&self, p: Vec3, d: Vec3) -> (Vec3, cuboid::Face) {
+        let (r, u, f) = self.basis;
+        let o = Vec3::new(p.dot(r), p.dot(u), p.dot(f));
+        let dd = Vec3::new(d.dot(r), d.dot(u), d.dot(f));
+        let (face, s, t) = cuboid::intersect(o, dd, self.view.cuboid_half_extents);
+        (self.cuboid.faces[face as usize].sample(s, t).truncate(), face)
+    }
+
+    /// Linear RGB seen along the primary ray `d` from the eye.
+    pub fn trace(&self, d: Vec3) -> (Vec3, TraceInfo) {
+        let eye = self.view.camera.eye;
+        let glass = &self.view.glass;
+        let blend = self.view.rule == RayRule::FresnelBlend;
+        let n = self.pane.n;
+        let thick = self.pane.thickness_cm;
+        let mut info = TraceInfo::default();
+        let mut colour = Vec3::ZERO;
+        let mut weight = 1.0f32;
+
+        let finish = |colour: Vec3, weight: f32, p: Vec3, d: Vec3, mut info: TraceInfo, room: bool| {
+            let (c, face) = self.lookup(p, d);
+            info.face = Some(face);
+            info.ended_in_room = room;
+            (colour + weight * c, info)
+        };
+
+        // Eye to S1 (n·x = 0), from the room side.
+        let dn = d.dot(n);
+        if dn <= 1e-6 {
+            return finish(colour, weight, eye, d, info, true);
+        }
+        let t1 = -eye.dot(n) / dn;
+        let p1 = eye + t1 * d;
+        let (a1, b1) = self.pane.to_pane(p1);
+        if t1 <= 0.0 || !self.pane.contains(a1, b1) {
+            return finish(colour, weight, eye, d, info, true);
+        }
+        info.hit_pane = true;
+
+        // Air → glass at S1; its normal facing the ray is −n.
+        let c = choose(d, -n, 1.0, glass.ior);
+        if blend {
+            colour += weight * c.minor * self.lookup(p1, c.minor_dir).0;
+            weight *= 1.0 - c.minor;
+        }
+        if c.reflected {
+            info.reflections += 1;
+            return finish(colour, weight, p1, c.dir, info, true);
+        }
+        let mut pos = p1;
+        let mut dir = c.dir;
+        let mut medium = Medium::Glass;
+
+        for _ in 0..MAX_EVENTS {
+            match medium {
+                Medium::Glass => {
+                    let dn = dir.dot(n);
+                    if dn > 1e-7 {
+                        // To S2 (n·x = thick): water there, or air.
+                        let p = pos + ((thick - pos.dot(n)) / dn) * dir;
+                        let (a, b) = self.pane.to_pane(p);
+                        let cap = if self.pane.contains(a, b) {
+                            (self.caps_at)(a, b)
+                        } else {
+                            None
+                        };
+                        let n2 = if cap.is_some() { glass.water_ior } else { 1.0 };
+                        let c = choose(dir, -n, glass.ior, n2);
+                        if blend {
+                            colour += weight * c.minor * self.lookup(p, c.minor_dir).0;
+                            weight *= 1.0 - c.minor;
+                        }
+                        pos = p;
+                        dir = c.dir;
+                        if c.reflected {
+                            info.reflections += 1;
+                        } else if let Some(cap) = cap {
+                            info.entered_water = true;
+                            medium = Medium::Water(cap);
+                        } else {
+                            return finish(colour, weight, pos, dir, info, false);
+                        }
+                    } else if dn < -1e-7 {
+                        // Back to S1 (n·x = 0), towards the room.
+                        let p = pos + (-pos.dot(n) / dn) * dir;
+                        let c = choose(dir, n, glass.ior, 1.0);
+                        if blend {
+                            colour += weight * c.minor * self.lookup(p, c.minor_dir).0;
+                            weight *= 1.0 - c.minor;
+                        }
+                        pos = p;
+                        dir = c.dir;
+                        if c.reflected {
+                            info.reflections += 1;
+                        } else {
+                            return finish(colour, weight, pos, dir, info, true);
+                        }
+                    } else {
+                        break;
+                    }
+                }
+                Medium::Water(cap) => {
+                    let centre = self.pane.to_world(cap.a, cap.b, thick + cap.z0);
+                    // Leaving the sphere: the far root of |pos + t·dir − centre| = r.
+                    let oc = pos - centre;
+                    let bq = oc.dot(dir);
+                    let cq = oc.dot(oc) - cap.r * cap.r;
+                    let disc = (bq * bq - cq).max(0.0);
+                    let t_sphere = -bq + disc.sqrt();
+                    let dn = dir.dot(n);
+                    let t_plane = if dn < -1e-7 {
+                        (thick - pos.dot(n)) / dn
+                    } else {
+                        f32::INFINITY
+                    };
+                    if t_plane < t_sphere {
+                        // Back into the glass through S2 (normal facing the ray: +n).
+                        let p = pos + t_plane * dir;
+                        let c = choose(dir, n, glass.water_ior, glass.ior);
+                        if blend {
+                            colour += weight * c.minor * self.lookup(p, c.minor_dir).0;
+                            weight *= 1.0 - c.minor;
+                        }
+                        pos = p;
+                        dir = c.dir;
+                        if c.reflected {
+                            info.reflections += 1;
+                        } else {
+                            medium = Medium::Glass;
+                        }
+                    } else {
+                        // P3 on the droplet's surface; outward normal N.
+                        let p = pos + t_sphere.max(0.0) * dir;
+                        let normal = ((p - centre) / cap.r).normalize();
+                        let c = choose(dir, -normal, glass.water_ior, 1.0);
+                        if blend {
+                            colour += weight * c.minor * self.lookup(p, c.minor_dir).0;
+                            weight *= 1.0 - c.minor;
+                        }
+                        pos = p;
+                        dir = c.dir;
+                        if c.reflected {
+                            info.reflections += 1;
+                        } else {
+                            return finish(colour, weight, pos, dir, info, false);
+                        }
+                    }
+                }
+            }
+        }
+        let room = dir.dot(n) < 0.0;
+        finish(colour, weight, pos, dir, info, room)
+    }
+}

@@ -1,0 +1,177 @@
+//! The set-up of Fig. 4 and Fig. 6: a camera inside a room looking through an
+//! inclined glass slab, and the cuboid of background textures centred on the
+//! glass.
+//!
+//! World frame (cm, left-handed like OpenGL's cube maps): `x` to the right,
+//! `y` up, `z` forward, out through the pane to the scene. The pane's centre
+//! is the origin. A pane inclined at φ (from the horizontal) has
+//! - `u = (1, 0, 0)` across it (the lattice's `i`),
+//! - `v = (0, −sin φ, cos φ)` down its slope (the lattice's `j`): a
+//!   windshield's lower edge is further from the driver than its upper edge,
+//! - `n = (0, cos φ, sin φ)` its outward normal, towards the scene.
+//!
+//! S1, the inner surface, is the plane `n·x = 0`; S2, the outer surface with
+//! the droplets on it, is `n·x = thickness`.
+
+use glam::Vec3;
+
+/// A pinhole camera.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Camera {
+    /// Eye position, cm.
+    pub eye: Vec3,
+    /// Viewing direction (normalised on use).
+    pub forward: Vec3,
+    /// Up hint (made orthogonal to `forward` on use).
+    pub up: Vec3,
+    /// Vertical field of view, degrees.
+    pub fov_y_deg: f32,
+}
+
+/// The glass plate and the water on it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Glass {
+    /// Thickness of the slab, cm (S1 to S2).
+    pub thickness_cm: f32,
+    /// Refractive index of the glass.
+    pub ior: f32,
+    /// Refractive index of water.
+    pub water_ior: f32,
+}
+
+impl Default for Glass {
+    fn default() -> Self {
+        Glass {
+            thickness_cm: 0.5,
+            ior: 1.5,
+            water_ior: 1.333,
+        }
+    }
+}
+
+/// How a ray chooses at an interface (§3.2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RayRule {
+    /// The paper's rule: follow only the direction that carries more light
+    /// (reflection when `R > 1/2`, which includes total internal reflection).
+    OneDirection,
+    /// Follow the stronger branch as above, and add the weaker one's share
+    /// `min(R, T)` as a direct look-up of the cuboid from the interface.
+    FresnelBlend,
+}
+
+/// Everything the renderers need besides the droplets and the textures.
+#[derive(Clone, Debug, PartialEq)]
+pub struct View {
+    pub camera: Camera,
+    pub glass: Glass,
+    /// Half sizes of the cuboid of background textures along the camera's
+    /// right, up and forward axes, cm. Its centre is the pane's centre; its
+    /// front face lies beyond the pane, parallel to the projection plane.
+    pub cuboid_half_extents: Vec3,
+    pub rule: RayRule,
+}
+
+impl View {
+    /// Fig. 11's set-up: a vertical window seen straight on from 50 cm, the
+    /// figure presets' 51.2 × 39.6 cm pane filling a 512 × 395 frame.
+    pub fn windowpane() -> View {
+        let distance = 50.0f32;
+        let half_h = 39.6f32 / 2.0;
+        View {
+            camera: Camera {
+                eye: Vec3::new(0.0, 0.0, -distance),
+                forward: Vec3::Z,
+                up: Vec3::Y,
+                fov_y_deg: 2.0 * (half_h / distance).atan().to_degrees(),
+            },
+            glass: Glass::default(),
+            cuboid_half_extents: Vec3::new(800.0, 600.0, 1000.0),
+            rule: RayRule::OneDirection,
+        }
+    }
+
+    /// Fig. 12's set-up: from the driver's seat, looking ahead through a
+    /// windshield inclined at 35°, 60 cm from its centre.
+    pub fn windshield() -> View {
+        View {
+            camera: Camera {
+                eye: Vec3::new(0.0, 3.0, -60.0),
+                forward: Vec3::Z,
+                up: Vec3::Y,
+                fov_y_deg: 20.0,
+            },
+            glass: Glass::default(),
+            cuboid_half_extents: Vec3::new(800.0, 600.0, 1000.0),
+            rule: RayRule::OneDirection,
+        }
+    }
+
+    /// The camera's orthonormal basis (right, up, forward).
+    pub fn basis(&self) -> (Vec3, Vec3, Vec3) {
+        let f = self.camera.forward.normalize();
+        let r = self.camera.up.cross(f).normalize();
+        let u = f.cross(r);
+        (r, u, f)
+    }
+
+    /// The primary ray through the centre of pixel `(px, py)` of a
+    /// `width × height` image (row 0 at the top).
+    pub fn primary_ray(&self, px: f32, py: f32, width: u32, height: u32) -> Vec3 {
+        let (r, u, f) = self.basis();
+        let t = (self.camera.fov_y_deg.to_radians() * 0.5).tan();
+        let aspect = width as f32 / height as f32;
+        let x = (2.0 * (px + 0.5) / width as f32 - 1.0) * t * aspect;
+        let y = (1.0 - 2.0 * (py + 0.5) / height as f32) * t;
+        (f + x * r + y * u).normalize()
+    }
+}
+
+/// The pane in the world: its frame and size, from the simulation's angle
+/// and lattice.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pane {
+    /// Across (lattice `i`).
+    pub u: Vec3,
+    /// Down the slope (lattice `j`).
+    pub v: Vec3,
+    /// Outward normal.
+    pub n: Vec3,
+    /// Width and height, cm.
+    pub width_cm: f32,
+    pub height_cm: f32,
+    /// Slab thickness, cm.
+    pub thickness_cm: f32,
+}
+
+impl Pane {
+    pub fn new(angle_deg: f32, width_cm: f32, height_cm: f32, thickness_cm: f32) -> Pane {
+        let phi = angle_deg.to_radians();
+        Pane {
+            u: Vec3::X,
+            v: Vec3::new(0.0, -phi.sin(), phi.cos()),
+            n: Vec3::new(0.0, phi.cos(), phi.sin()),
+            width_cm,
+            height_cm,
+            thickness_cm,
+        }
+    }
+
+    /// Pane coordinates `(a, b)` (cm from the top-left corner, `a` across,
+    /// `b` down) of a world point.
+    pub fn to_pane(&self, p: Vec3) -> (f32, f32) {
+        (
+            p.dot(self.u) + 0.5 * self.width_cm,
+            p.dot(self.v) + 0.5 * self.height_cm,
+        )
+    }
+
+    /// The world point at pane coordinates `(a, b)` and height `h` above S1.
+    pub fn to_world(&self, a: f32, b: f32, h: f32) -> Vec3 {
+        (a - 0.5 * self.width_cm) * self.u + (b - 0.5 * self.height_cm) * self.v + h * self.n
+    }
+
+    pub fn contains(&self, a: f32, b: f32) -> bool {
+        (0.0..=self.width_cm).contains(&a) && (0.0..=self.height_cm).contains(&b)
+    }
+}

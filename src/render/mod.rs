@@ -1,0 +1,759 @@
+//! The GPU path of §3 on wgpu: built from a device, a queue and a target
+//! format, with `resize` and `render(target_view)`; it knows no window, canvas
+//! or DOM, so native tests render offscreen with it and the page draws on a
+//! canvas with it.
+//!
+//! Two passes, so that a pixel's cost does not grow with the number of
+//! droplets:
+//! 1. `shaders/caps.wgsl`: every wet point's cap drawn as an instanced quad
+//!    into a pane-space texture; a depth test on the cap's height keeps the
+//!    highest surface per texel, which is the union of overlapping caps.
+//! 2. `shaders/pane.wgsl`: a full-screen pass tracing each pixel's ray through
+//!    the slab and the droplet found in that texture (its four texels around
+//!    the ray's point), and looking it up in the cuboid of six textures.
+//!
+//! The teaching view (`shaders/lattice.wgsl`) shows the lattice's mass or
+//! affinity instead. Everything stays within `Limits::downlevel_webgl2_defaults()`:
+//! no compute, no storage buffers, seven sampled textures.
+
+use crate::lattice_view;
+use crate::optics::{caps_from_sim, pane_of, Cuboid, RayRule, View};
+use crate::sim::Simulation;
+use std::fmt;
+
+#[cfg(not(target_arch = "wasm32"))]
+mod offscreen;
+#[cfg(not(target_arch = "wasm32"))]
+pub use offscreen::Offscreen;
+
+/// The WGSL sources, validated by naga in a native test.
+pub const CAPS_WGSL: &str = include_str!("../../shaders/caps.wgsl");
+pub const PANE_WGSL: &str = include_str!("../../shaders/pane.wgsl");
+pub const LATTICE_WGSL: &str = include_str!("../../shaders/lattice.wgsl");
+
+/// Caps texels per lattice pitch: four, so a texel is 0.05 cm at the default
+/// pitch, finer than a pixel of the paper's 512 × 395 frame.
+pub const CAPS_TEXELS_PER_POINT: u32 = 4;
+/// Height (cm) that maps to depth 0 in the caps pass; caps are well under it.
+const CAPS_MAX_HEIGHT: f32 = 8.0;
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum RenderError {
+    /// No GPU adapter (or software one) could be found.
+    NoAdapter(String),
+    /// The adapter refused the device we need.
+    Device(String),
+    /// Reading back a frame failed.
+    Readback(String),
+    /// Width or height zero or above the device's limit.
+    BadSize { width: u32, height: u32, max: u32 },
+}
+
+impl fmt::Display for RenderError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RenderError::NoAdapter(e) => write!(f, "no GPU adapter available: {e}"),
+            RenderError::Device(e) => write!(f, "could not create the GPU device: {e}"),
+            RenderError::Readback(e) => write!(f, "could not read the frame back: {e}"),
+            RenderError::BadSize { width, height, max } => {
+                write!(f, "a {width}×{height} frame is outside 1..={max} pixels a side")
+            }
+        }
+    }
+}
+
+impl std::error::Error for RenderError {}
+
+/// Which picture to draw.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ViewMode {
+    /// The view through the pane (§3).
+    Rendered,
+    /// The lattice's mass as grey levels (Figs. 8–10).
+    Mass,
+    /// The affinity field, water drawn over it.
+    Affinity,
+}
+
+/// Per-instance data of the caps pass: pane cm (a, b), r, z0.
+const INSTANCE_BYTES: u64 = 16;
+
+pub struct Renderer {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    format: wgpu::TextureFormat,
+    width: u32,
+    height: u32,
+    mode: ViewMode,
+
+    caps_pipeline: wgpu::RenderPipeline,
+    caps_uniforms: wgpu::Buffer,
+    caps_bind: wgpu::BindGroup,
+    caps_format: wgpu::TextureFormat,
+    caps_size: (u32, u32),
+    caps_view: wgpu::TextureView,
+    caps_depth: wgpu::TextureView,
+    instances: wgpu::Buffer,
+    instance_count: u32,
+
+    pane_pipeline: wgpu::RenderPipeline,
+    pane_layout: wgpu::BindGroupLayout,
+    pane_uniforms: wgpu::Buffer,
+    pane_bind: wgpu::BindGroup,
+    faces: [wgpu::TextureView; 6],
+    sampler: wgpu::Sampler,
+
+    lattice_pipeline: wgpu::RenderPipeline,
+    lattice_layout: wgpu::BindGroupLayout,
+    lattice_uniforms: wgpu::Buffer,
+    lattice_tex: Option<(wgpu::Texture, wgpu::BindGroup, (u32, u32))>,
+    lattice_pixels: Vec<u8>,
+    lattice_size: (u32, u32),
+}
+
+fn uniform_entry(binding: u32, vis: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: vis,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+fn texture_entry(binding: u32, filterable: bool) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::FRAGMENT,
+        ty: wgpu::BindingType::Texture {
+            sample_type: wgpu::TextureSampleType::Float { filterable },
+            view_dimension: wgpu::TextureViewDimension::D2,
+            multisampled: false,
+        },
+        count: None,
+    }
+}
+
+fn f32s(v: &[f32]) -> Vec<u8> {
+    v.iter().flat_map(|x| x.to_le_bytes()).collect()
+}
+
+impl Renderer {
+    /// A renderer drawing into targets of `format`, from a device created
+    /// with at least `Limits::downlevel_webgl2_defaults()`.
+    pub fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        format: wgpu::TextureFormat,
+        caps_float32: bool,
+    ) -> Renderer {
+        let device = device.clone();
+        let queue = queue.clone();
+        let module = |label: &str, src: &str| {
+            device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(label),
+                source: wgpu::ShaderSource::Wgsl(src.into()),
+            })
+        };
+        let caps_module = module("caps.wgsl", CAPS_WGSL);
+        let pane_module = module("pane.wgsl", PANE_WGSL);
+        let lattice_module = module("lattice.wgsl", LATTICE_WGSL);
+        // Rgba32Float is renderable on WebGPU and on WebGL2 with
+        // EXT_color_buffer_float; the caps are stored relative to their texel
+        // so Rgba16Float would do where it is not.
+        let caps_format = if caps_float32 {
+            wgpu::TextureFormat::Rgba32Float
+        } else {
+            wgpu::TextureFormat::Rgba16Float
+        };
+
+        // Pass 1: caps.
+        let caps_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("caps"),
+            entries: &[uniform_entry(0, wgpu::ShaderStages::VERTEX_FRAGMENT)],
+        });
+        let caps_uniforms = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("caps uniforms"),
+            size: 32,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let caps_bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("caps"),
+            layout: &caps_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: caps_uniforms.as_entire_binding(),
+            }],
+        });
+        let caps_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("caps"),
+            layout: Some(&device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("caps"),
+                bind_group_layouts: &[Some(&caps_layout)],
+                immediate_size: 0,
+            })),
+            vertex: wgpu::VertexState {
+                module: &caps_module,
+                entry_point: Some("vs"),
+                compilation_options: Default::default(),
+                buffers: &[Some(wgpu::VertexBufferLayout {
+                    array_stride: INSTANCE_BYTES,
+                    step_mode: wgpu::VertexStepMode::Instance,
+                    attributes: &wgpu::vertex_attr_array![0 => Float32x4],
+                })],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: wgpu::TextureFormat::Depth32Float,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &caps_module,
+                entry_point: Some("fs"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: caps_format,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+
+        // Pass 2: the view through the pane.
+        let mut entries = vec![uniform_entry(0, wgpu::ShaderStages::FRAGMENT), texture_entry(1, false)];
+        for k in 0..6 {
+            entries.push(texture_entry(2 + k, true));
+        }
+        entries.push(wgpu::BindGroupLayoutEntry {
+            binding: 8,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+            count: None,
+        });
+        let pane_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("pane"),
+            entries: &entries,
+        });
+        let target = [Some(wgpu::ColorTargetState {
+            format,
+            blend: None,
+            write_mask: wgpu::ColorWrites::ALL,
+        })];
+        let fullscreen = |label: &str, module: &wgpu::ShaderModule, layout: &wgpu::BindGroupLayout| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(label),
+                layout: Some(&device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                    label: Some(label),
+                    bind_group_layouts: &[Some(layout)],
+                    immediate_size: 0,
+                })),
+                vertex: wgpu::VertexState {
+                    module,
+                    entry_point: Some("vs"),
+                    compilation_options: Default::default(),
+                    buffers: &[],
+                },
+                primitive: wgpu::PrimitiveState::default(),
+                depth_stencil: None,
+                multisample: Default::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module,
+                    entry_point: Some("fs"),
+                    compilation_options: Default::default(),
+                    targets: &target,
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let pane_pipeline = fullscreen("pane", &pane_module, &pane_layout);
+        let pane_uniforms = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("pane uniforms"),
+            size: 160,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("faces"),
+            address_mode_u: wgpu::AddressMode::ClampToEdge,
+            address_mode_v: wgpu::AddressMode::ClampToEdge,
+            address_mode_w: wgpu::AddressMode::ClampToEdge,
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            ..Default::default()
+        });
+
+        let lattice_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("lattice"),
+            entries: &[uniform_entry(0, wgpu::ShaderStages::FRAGMENT), texture_entry(1, false)],
+        });
+        let lattice_pipeline = fullscreen("lattice", &lattice_module, &lattice_layout);
+        let lattice_uniforms = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("lattice uniforms"),
+            size: 32,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+
+        let instances = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("caps instances"),
+            size: INSTANCE_BYTES * 1024,
+            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let grey = Cuboid::from_faces(std::array::from_fn(|_| {
+            image::RgbaImage::from_pixel(1, 1, image::Rgba([128, 128, 128, 255]))
+        }))
+        .expect("1×1 faces are valid");
+        let faces = Self::upload_faces(&device, &queue, &grey);
+        let (caps_view, caps_depth) = Self::caps_targets(&device, caps_format, (1, 1));
+        let pane_bind = Self::pane_bind_group(&device, &pane_layout, &pane_uniforms, &caps_view, &faces, &sampler);
+        Renderer {
+            device,
+            queue,
+            format,
+            width: 1,
+            height: 1,
+            mode: ViewMode::Rendered,
+            caps_pipeline,
+            caps_uniforms,
+            caps_bind,
+            caps_format,
+            caps_size: (1, 1),
+            caps_view,
+            caps_depth,
+            instances,
+            instance_count: 0,
+            pane_pipeline,
+            pane_layout,
+            pane_uniforms,
+            pane_bind,
+            faces,
+            sampler,
+            lattice_pipeline,
+            lattice_layout,
+            lattice_uniforms,
+            lattice_tex: None,
+            lattice_pixels: Vec::new(),
+            lattice_size: (1, 1),
+        }
+    }
+
+    fn caps_targets(
+        device: &wgpu::Device,
+        format: wgpu::TextureFormat,
+        size: (u32, u32),
+    ) -> (wgpu::TextureView, wgpu::TextureView) {
+        let extent = wgpu::Extent3d {
+            width: size.0,
+            height: size.1,
+            depth_or_array_layers: 1,
+        };
+        let tex = |label, format, usage| {
+            device
+                .create_texture(&wgpu::TextureDescriptor {
+                    label: Some(label),
+                    size: extent,
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format,
+                    usage,
+                    view_formats: &[],
+                })
+                .create_view(&Default::default())
+        };
+        (
+            tex(
+                "caps",
+                format,
+                wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+            ),
+            tex(
+                "caps depth",
+                wgpu::TextureFormat::Depth32Float,
+                wgpu::TextureUsages::RENDER_ATTACHMENT,
+            ),
+        )
+    }
+
+    fn upload_faces(device: &wgpu::Device, queue: &wgpu::Queue, cuboid: &Cuboid) -> [wgpu::TextureView; 6] {
+        std::array::from_fn(|k| {
+            let img = &cuboid.faces()[k];
+            let (w, h) = img.dimensions();
+            let size = wgpu::Extent3d {
+                width: w,
+                height: h,
+                depth_or_array_layers: 1,
+            };
+            let tex = device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(crate::optics::FACE_NAMES[k]),
+                size,
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: wgpu::TextureFormat::Rgba8UnormSrgb,
+                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+                view_formats: &[],
+            });
+            queue.write_texture(
+                wgpu::TexelCopyTextureInfo {
+                    texture: &tex,
+                    mip_level: 0,
+                    origin: wgpu::Origin3d::ZERO,
+                    aspect: wgpu::TextureAspect::All,
+                },
+                img.as_raw(),
+                wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(4 * w),
+                    rows_per_image: Some(h),
+                },
+                size,
+            );
+            tex.create_view(&Default::default())
+        })
+    }
+
+    fn pane_bind_group(
+        device: &wgpu::Device,
+        layout: &wgpu::BindGroupLayout,
+        uniforms: &wgpu::Buffer,
+        caps: &wgpu::TextureView,
+        faces: &[wgpu::TextureView; 6],
+        sampler: &wgpu::Sampler,
+    ) -> wgpu::BindGroup {
+        let mut entries = vec![
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniforms.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 1,
+                resource: wgpu::BindingResource::TextureView(caps),
+            },
+        ];
+        for (k, f) in faces.iter().enumerate() {
+            entries.push(wgpu::BindGroupEntry {
+                binding: 2 + k as u32,
+                resource: wgpu::BindingResource::TextureView(f),
+            });
+        }
+        entries.push(wgpu::BindGroupEntry {
+            binding: 8,
+            resource: wgpu::BindingResource::Sampler(sampler),
+        });
+        device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("pane"),
+            layout,
+            entries: &entries,
+        })
+    }
+
+    /// The target's size in pixels.
+    pub fn resize(&mut self, width: u32, height: u32) {
+        self.width = width.max(1);
+        self.height = height.max(1);
+    }
+
+    pub fn size(&self) -> (u32, u32) {
+        (self.width, self.height)
+    }
+
+    pub fn set_mode(&mut self, mode: ViewMode) {
+        self.mode = mode;
+    }
+
+    pub fn mode(&self) -> ViewMode {
+        self.mode
+    }
+
+    /// Uploads six new faces.
+    pub fn set_cuboid(&mut self, cuboid: &Cuboid) {
+        self.faces = Self::upload_faces(&self.device, &self.queue, cuboid);
+        self.pane_bind = Self::pane_bind_group(
+            &self.device,
+            &self.pane_layout,
+            &self.pane_uniforms,
+            &self.caps_view,
+            &self.faces,
+            &self.sampler,
+        );
+    }
+
+    /// Takes the simulation's state for the next frame: the caps (and, in
+    /// the teaching views, the lattice image), and the view's geometry.
+    pub fn update(&mut self, sim: &Simulation, view: &View) {
+        let pane = pane_of(sim, view);
+        // Caps texture: four texels a lattice point, within WebGL2's 2048.
+        let max = self.device.limits().max_texture_dimension_2d.min(2048);
+        let size = (
+            (sim.width() as u32 * CAPS_TEXELS_PER_POINT).clamp(1, max),
+            (sim.height() as u32 * CAPS_TEXELS_PER_POINT).clamp(1, max),
+        );
+        if size != self.caps_size {
+            let (v, d) = Self::caps_targets(&self.device, self.caps_format, size);
+            self.caps_view = v;
+            self.caps_depth = d;
+            self.caps_size = size;
+            self.pane_bind = Self::pane_bind_group(
+                &self.device,
+                &self.pane_layout,
+                &self.pane_uniforms,
+                &self.caps_view,
+                &self.faces,
+                &self.sampler,
+            );
+        }
+        let texel = (pane.width_cm / size.0 as f32, pane.height_cm / size.1 as f32);
+
+        let caps = caps_from_sim(sim);
+        let mut data = Vec::with_capacity(caps.len() * 16);
+        for c in &caps {
+            data.extend(f32s(&[c.a, c.b, c.r, c.z0]));
+        }
+        let need = (data.len() as u64).max(INSTANCE_BYTES);
+        if need > self.instances.size() {
+            self.instances = self.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("caps instances"),
+                size: need.next_power_of_two(),
+                usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
+        }
+        if !data.is_empty() {
+            self.queue.write_buffer(&self.instances, 0, &data);
+        }
+        self.instance_count = caps.len() as u32;
+        self.queue.write_buffer(
+            &self.caps_uniforms,
+            0,
+            &f32s(&[
+                pane.width_cm,
+                pane.height_cm,
+                texel.0,
+                texel.1,
+                CAPS_MAX_HEIGHT,
+                0.0,
+                0.0,
+                0.0,
+            ]),
+        );
+
+        let (r, u, f) = view.basis();
+        let tan = (view.camera.fov_y_deg.to_radians() * 0.5).tan();
+        let e = view.camera.eye;
+        let h = view.cuboid_half_extents;
+        let encode = if self.format.is_srgb() { 0.0 } else { 1.0 };
+        let blend = if view.rule == RayRule::FresnelBlend { 1.0 } else { 0.0 };
+        let uniforms = [
+            e.x,
+            e.y,
+            e.z,
+            tan,
+            r.x,
+            r.y,
+            r.z,
+            self.width as f32 / self.height as f32,
+            u.x,
+            u.y,
+            u.z,
+            blend,
+            f.x,
+            f.y,
+            f.z,
+            encode,
+            pane.u.x,
+            pane.u.y,
+            pane.u.z,
+            pane.width_cm,
+            pane.v.x,
+            pane.v.y,
+            pane.v.z,
+            pane.height_cm,
+            pane.n.x,
+            pane.n.y,
+            pane.n.z,
+            pane.thickness_cm,
+            view.glass.ior,
+            view.glass.water_ior,
+            texel.0,
+            texel.1,
+            h.x,
+            h.y,
+            h.z,
+            0.0,
+            self.width as f32,
+            self.height as f32,
+            size.0 as f32,
+            size.1 as f32,
+        ];
+        self.queue.write_buffer(&self.pane_uniforms, 0, &f32s(&uniforms));
+
+        if self.mode != ViewMode::Rendered {
+            match self.mode {
+                ViewMode::Mass => lattice_view::mass_rgba(sim, &mut self.lattice_pixels),
+                _ => lattice_view::affinity_rgba(sim, &mut self.lattice_pixels),
+            }
+            let lsize = (sim.width() as u32, sim.height() as u32);
+            if self.lattice_tex.as_ref().map(|t| t.2) != Some(lsize) {
+                let tex = self.device.create_texture(&wgpu::TextureDescriptor {
+                    label: Some("lattice"),
+                    size: wgpu::Extent3d {
+                        width: lsize.0,
+                        height: lsize.1,
+                        depth_or_array_layers: 1,
+                    },
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format: wgpu::TextureFormat::Rgba8UnormSrgb,
+                    usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+                    view_formats: &[],
+                });
+                let view = tex.create_view(&Default::default());
+                let bind = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                    label: Some("lattice"),
+                    layout: &self.lattice_layout,
+                    entries: &[
+                        wgpu::BindGroupEntry {
+                            binding: 0,
+                            resource: self.lattice_uniforms.as_entire_binding(),
+                        },
+                        wgpu::BindGroupEntry {
+                            binding: 1,
+                            resource: wgpu::BindingResource::TextureView(&view),
+                        },
+                    ],
+                });
+                self.lattice_tex = Some((tex, bind, lsize));
+            }
+            let (tex, _, _) = self.lattice_tex.as_ref().expect("made above");
+            self.queue.write_texture(
+                wgpu::TexelCopyTextureInfo {
+                    texture: tex,
+                    mip_level: 0,
+                    origin: wgpu::Origin3d::ZERO,
+                    aspect: wgpu::TextureAspect::All,
+                },
+                &self.lattice_pixels,
+                wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(4 * lsize.0),
+                    rows_per_image: Some(lsize.1),
+                },
+                wgpu::Extent3d {
+                    width: lsize.0,
+                    height: lsize.1,
+                    depth_or_array_layers: 1,
+                },
+            );
+            self.lattice_size = lsize;
+            self.queue.write_buffer(
+                &self.lattice_uniforms,
+                0,
+                &f32s(&[
+                    self.width as f32,
+                    self.height as f32,
+                    lsize.0 as f32,
+                    lsize.1 as f32,
+                    encode,
+                    0.0,
+                    0.0,
+                    0.0,
+                ]),
+            );
+        }
+    }
+
+    /// Records and submits the frame into `target` (of the renderer's format
+    /// and size).
+    pub fn render(&mut self, target: &wgpu::TextureView) {
+        let mut enc = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+        if self.mode == ViewMode::Rendered {
+            let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("caps"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &self.caps_view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &self.caps_depth,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Store,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            if self.instance_count > 0 {
+                pass.set_pipeline(&self.caps_pipeline);
+                pass.set_bind_group(0, &self.caps_bind, &[]);
+                pass.set_vertex_buffer(0, self.instances.slice(..));
+                pass.draw(0..6, 0..self.instance_count);
+            }
+        }
+        {
+            let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("view"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: target,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            match (&self.mode, &self.lattice_tex) {
+                (ViewMode::Rendered, _) | (_, None) => {
+                    pass.set_pipeline(&self.pane_pipeline);
+                    pass.set_bind_group(0, &self.pane_bind, &[]);
+                }
+                (_, Some((_, bind, _))) => {
+                    pass.set_pipeline(&self.lattice_pipeline);
+                    pass.set_bind_group(0, bind, &[]);
+                }
+            }
+            pass.draw(0..3, 0..1);
+        }
+        self.queue.submit([enc.finish()]);
+    }
+
+    pub fn format(&self) -> wgpu::TextureFormat {
+        self.format
+    }
+
+    pub fn device(&self) -> &wgpu::Device {
+        &self.device
+    }
+
+    pub fn queue(&self) -> &wgpu::Queue {
+        &self.queue
+    }
+}

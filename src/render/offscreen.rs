@@ -1,0 +1,196 @@
+//! A native offscreen renderer for tests, stills and benchmarks: its own
+//! instance, adapter and device (any backend, software ones included, e.g.
+//! lavapipe), under WebGL2's limits so that what passes here fits the
+//! browser's fallback too.
+
+use super::{RenderError, Renderer};
+use crate::optics::{Cuboid, View};
+use crate::sim::Simulation;
+use image::RgbaImage;
+
+pub struct Offscreen {
+    renderer: Renderer,
+    adapter_info: wgpu::AdapterInfo,
+    target: Option<(wgpu::Texture, wgpu::TextureView, u32, u32)>,
+    cuboid_id: Option<usize>,
+}
+
+const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+
+impl Offscreen {
+    /// An error, not a panic, when no adapter exists.
+    pub fn new() -> Result<Offscreen, RenderError> {
+        pollster::block_on(Self::new_async())
+    }
+
+    async fn new_async() -> Result<Offscreen, RenderError> {
+        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+        desc.backends = wgpu::Backends::from_env().unwrap_or(wgpu::Backends::PRIMARY);
+        let instance = wgpu::Instance::new(desc);
+        let adapter = instance
+            .request_adapter(&wgpu::RequestAdapterOptions {
+                power_preference: wgpu::PowerPreference::HighPerformance,
+                force_fallback_adapter: false,
+                compatible_surface: None,
+                apply_limit_buckets: false,
+            })
+            .await
+            .map_err(|e| RenderError::NoAdapter(e.to_string()))?;
+        let limits = wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits());
+        let (device, queue) = adapter
+            .request_device(&wgpu::DeviceDescriptor {
+                label: Some("rainpane offscreen"),
+                required_features: wgpu::Features::empty(),
+                required_limits: limits,
+                experimental_features: Default::default(),
+                memory_hints: wgpu::MemoryHints::Performance,
+                trace: Default::default(),
+            })
+            .await
+            .map_err(|e| RenderError::Device(e.to_string()))?;
+        let f32_ok = adapter
+            .get_texture_format_features(wgpu::TextureFormat::Rgba32Float)
+            .allowed_usages
+            .contains(wgpu::TextureUsages::RENDER_ATTACHMENT);
+        Ok(Offscreen {
+            renderer: Renderer::new(&device, &queue, FORMAT, f32_ok),
+            adapter_info: adapter.get_info(),
+            target: None,
+            cuboid_id: None,
+        })
+    }
+
+    /// The adapter in use (name, backend, device type).
+    pub fn adapter_info(&self) -> &wgpu::AdapterInfo {
+        &self.adapter_info
+    }
+
+    pub fn renderer(&mut self) -> &mut Renderer {
+        &mut self.renderer
+    }
+
+    /// Renders one frame of `sim` through `view` over `cuboid`, returning
+    /// sRGB pixels.
+    pub fn render(
+        &mut self,
+        sim: &Simulation,
+        view: &View,
+        cuboid: &Cuboid,
+        width: u32,
+        height: u32,
+    ) -> Result<RgbaImage, RenderError> {
+        self.draw(sim, view, cuboid, width, height)?;
+        self.read_back()
+    }
+
+    /// Renders without reading back (for timing the GPU frame).
+    pub fn draw(
+        &mut self,
+        sim: &Simulation,
+        view: &View,
+        cuboid: &Cuboid,
+        width: u32,
+        height: u32,
+    ) -> Result<(), RenderError> {
+        let max = self.renderer.device().limits().max_texture_dimension_2d;
+        if width == 0 || height == 0 || width > max || height > max {
+            return Err(RenderError::BadSize { width, height, max });
+        }
+        if self.target.as_ref().map(|t| (t.2, t.3)) != Some((width, height)) {
+            let tex = self.renderer.device().create_texture(&wgpu::TextureDescriptor {
+                label: Some("offscreen"),
+                size: wgpu::Extent3d {
+                    width,
+                    height,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: FORMAT,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                view_formats: &[],
+            });
+            let view = tex.create_view(&Default::default());
+            self.target = Some((tex, view, width, height));
+        }
+        // Upload the faces only when the cuboid changes.
+        let id = cuboid as *const Cuboid as usize ^ cuboid.faces()[4].as_raw().as_ptr() as usize;
+        if self.cuboid_id != Some(id) {
+            self.renderer.set_cuboid(cuboid);
+            self.cuboid_id = Some(id);
+        }
+        self.renderer.resize(width, height);
+        self.renderer.update(sim, view);
+        let (_, target, _, _) = self.target.as_ref().expect("made above");
+        self.renderer.render(target);
+        Ok(())
+    }
+
+    /// Waits for the GPU to finish what was submitted.
+    pub fn finish(&self) -> Result<(), RenderError> {
+        self.renderer
+            .device()
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map(|_| ())
+            .map_err(|e| RenderError::Readback(e.to_string()))
+    }
+
+    fn read_back(&mut self) -> Result<RgbaImage, RenderError> {
+        let (tex, _, w, h) = self
+            .target
+            .as_ref()
+            .ok_or(RenderError::Readback("nothing rendered".into()))?;
+        let (w, h) = (*w, *h);
+        let device = self.renderer.device();
+        let row = (4 * w).div_ceil(256) * 256;
+        let buf = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("readback"),
+            size: (row * h) as u64,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut enc = device.create_command_encoder(&Default::default());
+        enc.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo {
+                texture: tex,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::TexelCopyBufferInfo {
+                buffer: &buf,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(row),
+                    rows_per_image: Some(h),
+                },
+            },
+            wgpu::Extent3d {
+                width: w,
+                height: h,
+                depth_or_array_layers: 1,
+            },
+        );
+        self.renderer.queue().submit([enc.finish()]);
+        let (tx, rx) = std::sync::mpsc::channel();
+        buf.map_async(wgpu::MapMode::Read, .., move |r| {
+            let _ = tx.send(r);
+        });
+        self.finish()?;
+        rx.recv()
+            .map_err(|e| RenderError::Readback(e.to_string()))?
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        let data = buf
+            .get_mapped_range(..)
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        let mut img = RgbaImage::new(w, h);
+        for y in 0..h as usize {
+            let src = &data[y * row as usize..y * row as usize + 4 * w as usize];
+            img.as_mut()[y * 4 * w as usize..(y + 1) * 4 * w as usize].copy_from_slice(src);
+        }
+        drop(data);
+        buf.unmap();
+        Ok(img)
+    }
+}

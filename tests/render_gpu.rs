@@ -1,0 +1,183 @@
+//! The GPU path against the CPU reference, on a native offscreen device
+//! (lavapipe where there is no GPU: `cargo xtask test` installs Debian's
+//! `mesa-vulkan-drivers`). 512 × 395 frames, the paper's size, of states with
+//! at least 200 droplets, over the test pattern and the default scene, at 90°
+//! and at 35°: the mean absolute difference at most 2/255 per channel and the
+//! 99th percentile at most 16/255. A failing comparison leaves the images in
+//! `artifacts/render/` to be looked at.
+#![cfg(not(target_arch = "wasm32"))]
+
+use image::RgbaImage;
+use rainpane::optics::{render_reference, Cuboid, RayRule, StreetScene, TimeOfDay, View};
+use rainpane::render::{Offscreen, ViewMode};
+use rainpane::sim::{Preset, Simulation};
+use std::sync::Mutex;
+
+// One device for all tests: lavapipe is happier with one at a time.
+static GPU: Mutex<Option<Offscreen>> = Mutex::new(None);
+
+fn with_gpu<T>(f: impl FnOnce(&mut Offscreen) -> T) -> T {
+    let mut guard = GPU.lock().unwrap_or_else(|e| e.into_inner());
+    if guard.is_none() {
+        match Offscreen::new() {
+            Ok(o) => *guard = Some(o),
+            Err(e) => panic!(
+                "{e}. The GPU tests need an adapter; on a machine without a GPU install \
+                 Debian's mesa-vulkan-drivers (lavapipe), as `cargo xtask test` does."
+            ),
+        }
+    }
+    f(guard.as_mut().unwrap())
+}
+
+fn sim_after(preset: Preset, seconds: f32) -> Simulation {
+    let mut sim = preset.build(1);
+    for _ in 0..(seconds * 60.0) as usize {
+        sim.step(1.0 / 60.0).unwrap();
+    }
+    sim
+}
+
+struct Diff {
+    mean: f64,
+    p99: u8,
+    max: u8,
+}
+
+fn diff(a: &RgbaImage, b: &RgbaImage) -> Diff {
+    assert_eq!(a.dimensions(), b.dimensions());
+    let mut hist = [0u64; 256];
+    let mut sum = 0u64;
+    let mut n = 0u64;
+    for (pa, pb) in a.pixels().zip(b.pixels()) {
+        for c in 0..3 {
+            let d = (pa[c] as i32 - pb[c] as i32).unsigned_abs() as usize;
+            hist[d] += 1;
+            sum += d as u64;
+            n += 1;
+        }
+    }
+    let mut acc = 0;
+    let mut p99 = 255u8;
+    for (d, &h) in hist.iter().enumerate() {
+        acc += h;
+        if acc as f64 >= 0.99 * n as f64 {
+            p99 = d as u8;
+            break;
+        }
+    }
+    let max = hist.iter().rposition(|&h| h > 0).unwrap_or(0) as u8;
+    Diff {
+        mean: sum as f64 / n as f64,
+        p99,
+        max,
+    }
+}
+
+fn save_failure(name: &str, gpu: &RgbaImage, cpu: &RgbaImage) -> String {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("artifacts/render");
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut delta = RgbaImage::new(gpu.width(), gpu.height());
+    for ((d, g), c) in delta.pixels_mut().zip(gpu.pixels()).zip(cpu.pixels()) {
+        let m = (0..3)
+            .map(|k| (g[k] as i32 - c[k] as i32).unsigned_abs())
+            .max()
+            .unwrap();
+        let v = (m * 8).min(255) as u8;
+        *d = image::Rgba([v, v, v, 255]);
+    }
+    gpu.save(dir.join(format!("{name}-gpu.png"))).unwrap();
+    cpu.save(dir.join(format!("{name}-cpu.png"))).unwrap();
+    delta.save(dir.join(format!("{name}-diff-x8.png"))).unwrap();
+    dir.display().to_string()
+}
+
+fn compare(name: &str, sim: &Simulation, view: &View, cuboid: &Cuboid) {
+    assert!(sim.wet_count() >= 200, "{name}: {} droplets", sim.wet_count());
+    let (w, h) = (512, 395);
+    let gpu = with_gpu(|g| g.render(sim, view, cuboid, w, h)).unwrap();
+    let cpu = render_reference(sim, view, cuboid, w, h);
+    let d = diff(&gpu, &cpu);
+    eprintln!("{name}: mean {:.3}/255, p99 {}/255, max {}/255", d.mean, d.p99, d.max);
+    if d.mean > 2.0 || d.p99 > 16 {
+        let dir = save_failure(name, &gpu, &cpu);
+        panic!(
+            "{name}: GPU differs from the reference: mean {:.3}/255, p99 {}/255 (images in {dir})",
+            d.mean, d.p99
+        );
+    }
+}
+
+fn day(view: &View, eye: f32) -> Cuboid {
+    StreetScene::new(TimeOfDay::Day, eye).cuboid(view.cuboid_half_extents, 768)
+}
+
+#[test]
+fn gpu_matches_reference_windowpane_test_pattern() {
+    let sim = sim_after(Preset::Fig11, 12.0);
+    compare("fig11-test", &sim, &View::windowpane(), &Cuboid::test_pattern(256));
+}
+
+#[test]
+fn gpu_matches_reference_windowpane_default_scene() {
+    let sim = sim_after(Preset::Fig11, 12.0);
+    let view = View::windowpane();
+    compare("fig11-day", &sim, &view, &day(&view, 400.0));
+}
+
+#[test]
+fn gpu_matches_reference_windshield_test_pattern() {
+    let sim = sim_after(Preset::Fig12, 6.0);
+    assert_eq!(sim.params().angle_deg, 35.0);
+    compare("fig12-test", &sim, &View::windshield(), &Cuboid::test_pattern(256));
+}
+
+#[test]
+fn gpu_matches_reference_windshield_default_scene() {
+    let sim = sim_after(Preset::Fig12, 6.0);
+    let view = View::windshield();
+    compare("fig12-day", &sim, &view, &day(&view, 120.0));
+}
+
+#[test]
+fn gpu_matches_reference_with_the_fresnel_blend() {
+    let sim = sim_after(Preset::Fig11, 12.0);
+    let view = View {
+        rule: RayRule::FresnelBlend,
+        ..View::windowpane()
+    };
+    compare(
+        "fig11-blend",
+        &sim,
+        &view,
+        &StreetScene::new(TimeOfDay::Night, 400.0).cuboid(view.cuboid_half_extents, 768),
+    );
+}
+
+#[test]
+fn gpu_mass_view_shows_the_lattice() {
+    let sim = sim_after(Preset::Fig9, 6.0);
+    let view = View::windowpane();
+    let cuboid = Cuboid::test_pattern(64);
+    let img = with_gpu(|g| {
+        g.renderer().set_mode(ViewMode::Mass);
+        let img = g.render(&sim, &view, &cuboid, sim.width() as u32, sim.height() as u32);
+        g.renderer().set_mode(ViewMode::Rendered);
+        img
+    })
+    .unwrap();
+    // At the lattice's own size, pixel (i, j) is point (i, j): as lattice_view draws it.
+    let mut want = Vec::new();
+    rainpane::lattice_view::mass_rgba(&sim, &mut want);
+    let want = RgbaImage::from_raw(sim.width() as u32, sim.height() as u32, want).unwrap();
+    let d = diff(&img, &want);
+    assert!(d.max <= 1, "mass view differs by up to {}/255", d.max);
+    assert!(img.pixels().filter(|p| p[0] > 40).count() >= sim.wet_count() / 2);
+}
+
+#[test]
+fn offscreen_refuses_bad_sizes() {
+    let sim = sim_after(Preset::Fig8, 0.1);
+    let r = with_gpu(|g| g.render(&sim, &View::windowpane(), &Cuboid::test_pattern(16), 0, 10));
+    assert!(r.is_err());
+}
