@@ -10,11 +10,15 @@
 //!   --rule R         paper | blend                           (paper)
 //!   --size WxH                                               (512x395, the paper's)
 //!   --out FILE                                               (<preset>-<view>.png)
-use rainpane::optics::{Cuboid, RayRule, StreetScene, TimeOfDay, View};
-use rainpane::{lattice_view, sim::Preset};
-use std::time::Instant;
+#[cfg(target_arch = "wasm32")]
+fn main() {}
 
+#[cfg(not(target_arch = "wasm32"))]
 fn main() -> Result<(), Box<dyn std::error::Error>> {
+    use rainpane::optics::{Cuboid, RayRule, StreetScene, TimeOfDay, View};
+    use rainpane::{lattice_view, sim::Preset};
+    use std::time::Instant;
+
     let mut preset = Preset::Fig11;
     let mut seconds: Option<f32> = None;
     let mut seed = 1u64;

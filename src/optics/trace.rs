@@ -23,7 +23,7 @@ use glam::Vec3;
 pub const MAX_EVENTS: usize = 8;
 
 /// What a traced ray went through, for tests and teaching.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TraceInfo {
     /// Whether the primary ray met the pane at all.
     pub hit_pane: bool,
@@ -35,6 +35,9 @@ pub struct TraceInfo {
     pub ended_in_room: bool,
     /// The face of its final look-up.
     pub face: Option<cuboid::Face>,
+    /// Where and in which direction it left for the cuboid (world frame).
+    pub end_pos: Vec3,
+    pub end_dir: Vec3,
 }
 
 pub struct Tracer<'a, Q: Fn(f32, f32) -> Option<Cap>> {
@@ -116,7 +119,15 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
         let blend = self.view.rule == RayRule::FresnelBlend;
         let n = self.pane.n;
         let thick = self.pane.thickness_cm;
-        let mut info = TraceInfo::default();
+        let mut info = TraceInfo {
+            hit_pane: false,
+            entered_water: false,
+            reflections: 0,
+            ended_in_room: false,
+            face: None,
+            end_pos: eye,
+            end_dir: d,
+        };
         let mut colour = Vec3::ZERO;
         let mut weight = 1.0f32;
 
@@ -124,6 +135,8 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
             let (c, face) = self.lookup(p, d);
             info.face = Some(face);
             info.ended_in_room = room;
+            info.end_pos = p;
+            info.end_dir = d;
             (colour + weight * c, info)
         };
 

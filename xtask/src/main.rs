@@ -144,6 +144,12 @@ fn ensure_debian(packages: &[(&str, &str)]) -> Result {
     run(&mut cmd)
 }
 
+/// A Vulkan driver for the native GPU tests: Debian's lavapipe renders in
+/// software where there is no GPU.
+fn ensure_vulkan() -> Result {
+    ensure_debian(&[("mesa-vulkan-drivers", "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json")])
+}
+
 fn ensure_browser() -> Result {
     ensure_debian(&[
         ("chromium", "/usr/bin/chromium"),
@@ -333,6 +339,7 @@ fn test() -> Result {
     ensure_wasm_target()?;
     ensure_wasm_bindgen()?;
     ensure_browser()?;
+    ensure_vulkan()?;
     // Native: every test of the crate and of xtask.
     run(Command::new(cargo()).args(["test", "--workspace"]))?;
     // wasm-bindgen-test in headless Chromium; the runner reads webdriver.json.
