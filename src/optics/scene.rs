@@ -135,7 +135,7 @@ impl StreetScene {
     fn sky(&self, d: Vec3) -> Vec3 {
         let up = d.y.max(0.0);
         let az = Vec2::new(d.x, d.z) / (d.y.abs() + 0.25);
-        let cloud = fbm(self.seed ^ 7, az * 1.6, 5);
+        let cloud = fbm(self.seed ^ 7, az * 1.6, 3);
         if self.night() {
             let base = rgb(10, 13, 24).lerp(rgb(3, 4, 9), up.powf(0.5));
             // Low clouds lit orange from below by the city.
@@ -228,7 +228,7 @@ impl StreetScene {
         let p = o + t * d;
         let x = p.x.abs();
         let night = self.night();
-        let grain = fbm(self.seed ^ 3, Vec2::new(p.x, p.z) / 60.0, 3);
+        let grain = fbm(self.seed ^ 3, Vec2::new(p.x, p.z) / 60.0, 2);
         let (base, wetness) = if x < ROAD_HALF {
             let mut c = rgb(44, 45, 47) * (0.8 + 0.4 * grain);
             // Dashed centre line and solid edge lines.
@@ -258,7 +258,7 @@ impl StreetScene {
         let cos = (-d.y).clamp(0.0, 1.0);
         let mirror = wetness * (0.25 + 0.75 * (1.0 - cos).powi(4));
         let r = Vec3::new(d.x, -d.y, d.z);
-        let ripple = (fbm(self.seed ^ 9, Vec2::new(p.x, p.z) / 25.0, 2) - 0.5) * 0.08;
+        let ripple = (noise(self.seed ^ 9, Vec2::new(p.x, p.z) / 25.0) - 0.5) * 0.08;
         let refl = self.outdoor(p, (r + Vec3::new(ripple, 0.0, ripple)).normalize(), 1);
         Some(Hit {
             t,
@@ -276,7 +276,7 @@ impl StreetScene {
                 let dx = p.x - side * (LAMP_X - 60.0);
                 let dz = p.z - lz;
                 let d2 = dx * dx + dz * dz + LAMP_H * LAMP_H;
-                sum += rgb(255, 190, 120) * (LAMP_H * LAMP_H / d2).powi(2);
+                sum += rgb(255, 190, 120) * 0.6 * (LAMP_H * LAMP_H / d2).powi(3);
             }
         }
         sum
@@ -305,7 +305,7 @@ impl StreetScene {
         let col = (along / 320.0).floor() as i64;
         let row = ((y - self.ground_y() - 150.0) / 330.0).floor() as i64;
         let in_window = (95.0..225.0).contains(&u) && (80.0..240.0).contains(&v) && row >= 0 && y < h - 120.0;
-        let grime = fbm(self.seed ^ 11, Vec2::new(along, y) / 90.0, 3);
+        let grime = fbm(self.seed ^ 11, Vec2::new(along, y) / 90.0, 2);
         if in_window {
             let r = hash(self.seed ^ 99, side * 100_000 + col, k * 1000 + row);
             if night {
@@ -470,6 +470,32 @@ impl StreetScene {
             }
         };
         let night = self.night();
+        // Vertical posts (trunks, lamp poles): cylinders from the ground up to `top`.
+        let ground = self.ground_y();
+        let post = |cx: f32, cz: f32, r: f32, top: f32, colour: Vec3, best: &mut Option<Hit>| {
+            let (ox, oz) = (o.x - cx, o.z - cz);
+            let a = d.x * d.x + d.z * d.z;
+            if a < 1e-9 {
+                return;
+            }
+            let b = ox * d.x + oz * d.z;
+            let q = ox * ox + oz * oz - r * r;
+            let disc = b * b - a * q;
+            if disc < 0.0 {
+                return;
+            }
+            let t = (-b - disc.sqrt()) / a;
+            let y = o.y + t * d.y;
+            if t > 1e-3 && y > ground && y < top && best.as_ref().map_or(true, |h| t < h.t) {
+                // Lit from one side, so the posts read as round.
+                let nx = (ox + t * d.x) / r;
+                *best = Some(Hit {
+                    t,
+                    colour: colour * (0.6 + 0.4 * nx.abs()),
+                });
+            }
+        };
+        let mut posts: Option<Hit> = None;
         for side in [-1.0f32, 1.0] {
             if d.x.abs() < 1e-6 {
                 continue;
@@ -484,20 +510,26 @@ impl StreetScene {
                     if kz < 1.0 {
                         continue;
                     }
-                    let c = Vec3::new(side * TREE_X, self.ground_y() + 480.0, kz * TREE_EVERY + 400.0 * side);
+                    let c = Vec3::new(side * TREE_X, self.ground_y() + 470.0, kz * TREE_EVERY + 400.0 * side);
                     let seed = self.seed;
-                    test(c, 230.0, &|p: Vec3| {
-                        let n = fbm(seed ^ 51, Vec2::new(p.x + p.y, p.z - p.y) / 40.0, 4);
+                    test(c, 185.0, &|p: Vec3| {
+                        let n = fbm(seed ^ 51, Vec2::new(p.x + p.y, p.z - p.y) / 40.0, 3);
                         let g = rgb(52, 78, 40).lerp(rgb(92, 120, 58), n);
                         if night {
                             g * 0.05
                         } else {
-                            g * (0.55 + 0.5 * ((p.y - c.y) / 230.0 + 0.5).clamp(0.0, 1.0))
+                            g * (0.5 + 0.55 * ((p.y - c.y) / 185.0 + 0.5).clamp(0.0, 1.0))
                         }
                     });
-                    // Trunk as a thin sphere stack would be costly; a dark post is enough.
-                    let trunk = Vec3::new(side * TREE_X, self.ground_y() + 150.0, kz * TREE_EVERY + 400.0 * side);
-                    test(trunk, 35.0, &|_| if night { rgb(4, 3, 2) } else { rgb(50, 38, 30) });
+                    let trunk = if night { rgb(4, 3, 2) } else { rgb(58, 44, 34) };
+                    post(
+                        side * TREE_X,
+                        kz * TREE_EVERY + 400.0 * side,
+                        22.0,
+                        ground + 330.0,
+                        trunk,
+                        &mut posts,
+                    );
                 }
             }
             // Lamps.
@@ -511,6 +543,8 @@ impl StreetScene {
                     if lz < STREET_START {
                         continue;
                     }
+                    let pole = if night { rgb(6, 6, 7) } else { rgb(60, 64, 66) };
+                    post(side * LAMP_X, lz, 9.0, ground + LAMP_H + 20.0, pole, &mut posts);
                     let c = Vec3::new(side * (LAMP_X - 60.0), self.ground_y() + LAMP_H, lz);
                     test(c, 28.0, &|_| {
                         if night {
@@ -522,7 +556,10 @@ impl StreetScene {
                 }
             }
         }
-        best
+        match (best, posts) {
+            (Some(a), Some(b)) => Some(if a.t < b.t { a } else { b }),
+            (a, b) => a.or(b),
+        }
     }
 
     /// Halos around the lamps at night (light scattered by the rain).
@@ -554,13 +591,17 @@ impl StreetScene {
     /// The six faces, projected from the cuboid's centre.
     pub fn cuboid(&self, half: Vec3, front_width: u32) -> Cuboid {
         let sizes = face_sizes(front_width, half);
+        // Linear → sRGB through a table: powf per texel was a tenth of the time.
+        let lut: Vec<u8> = (0..4096)
+            .map(|k| (linear_to_srgb(k as f32 / 4095.0) * 255.0 + 0.5) as u8)
+            .collect();
         let faces = Face::ALL.map(|f| {
             let (w, h) = sizes[f as usize];
             let mut img = RgbaImage::new(w, h);
             for (x, y, px) in img.enumerate_pixels_mut() {
                 let p = face_point(f, (x as f32 + 0.5) / w as f32, (y as f32 + 0.5) / h as f32, half);
                 let c = self.radiance(p.normalize());
-                let e = |v: f32| (linear_to_srgb(v) * 255.0 + 0.5) as u8;
+                let e = |v: f32| lut[(v.clamp(0.0, 1.0) * 4095.0 + 0.5) as usize];
                 *px = Rgba([e(c.x), e(c.y), e(c.z), 255]);
             }
             img

@@ -362,7 +362,9 @@ fn test() -> Result {
 }
 
 fn bench() -> Result {
-    run(Command::new(cargo()).args(["bench", "-p", "rainpane", "--bench", "sim_step"]))
+    run(Command::new(cargo()).args(["bench", "-p", "rainpane", "--bench", "sim_step"]))?;
+    ensure_vulkan()?;
+    run(Command::new(cargo()).args(["bench", "-p", "rainpane", "--bench", "render"]))
 }
 
 fn still(args: &[String]) -> Result {
