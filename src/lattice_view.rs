@@ -59,3 +59,13 @@ pub fn affinity_rgba(sim: &Simulation, out: &mut Vec<u8>) {
         out[k + 2] = 255;
     }
 }
+
+/// The lattice point drawn at pixel `(x, y)` of a `width × height` frame by
+/// the GPU's teaching view (the lattice letterboxed to keep its aspect).
+pub fn pick(sim: &Simulation, x: f32, y: f32, width: u32, height: u32) -> Option<(usize, usize)> {
+    let (gw, gh) = (sim.width() as f32, sim.height() as f32);
+    let scale = (width as f32 / gw).min(height as f32 / gh);
+    let (ox, oy) = ((width as f32 - gw * scale) * 0.5, (height as f32 - gh * scale) * 0.5);
+    let (qx, qy) = ((x - ox) / scale, (y - oy) / scale);
+    (qx >= 0.0 && qy >= 0.0 && qx < gw && qy < gh).then(|| (qx as usize, qy as usize))
+}

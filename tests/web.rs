@@ -67,3 +67,112 @@ fn exported_handle_steps_and_refuses_bad_values() {
     assert_eq!(px.len(), h.width() * h.height() * 4);
     assert!(px.chunks(4).any(|p| p[0] > 0), "wet points drawn");
 }
+
+// ----- the app on a canvas, per backend ------------------------------------------
+
+use rainpane::web::{create_app_for_tests, RainApp};
+use wasm_bindgen::JsCast;
+
+fn canvas(w: u32, h: u32) -> web_sys::HtmlCanvasElement {
+    let doc = web_sys::window().unwrap().document().unwrap();
+    let c: web_sys::HtmlCanvasElement = doc.create_element("canvas").unwrap().dyn_into().unwrap();
+    c.set_width(w);
+    c.set_height(h);
+    doc.body().unwrap().append_child(&c).unwrap();
+    c
+}
+
+/// The canvas's pixels, read in the same task as the frame was drawn.
+fn read_canvas(src: &web_sys::HtmlCanvasElement) -> Vec<u8> {
+    let (w, h) = (src.width(), src.height());
+    let doc = web_sys::window().unwrap().document().unwrap();
+    let c: web_sys::HtmlCanvasElement = doc.create_element("canvas").unwrap().dyn_into().unwrap();
+    c.set_width(w);
+    c.set_height(h);
+    let ctx: web_sys::CanvasRenderingContext2d = c.get_context("2d").unwrap().unwrap().dyn_into().unwrap();
+    ctx.draw_image_with_html_canvas_element(src, 0.0, 0.0).unwrap();
+    ctx.get_image_data(0.0, 0.0, w as f64, h as f64).unwrap().data().0
+}
+
+async fn app_matches_reference(backend: &str) -> RainApp {
+    let (w, h) = (256u32, 198u32);
+    let c = canvas(w, h);
+    let mut app = create_app_for_tests(c, backend, "fig11", "test")
+        .await
+        .unwrap_or_else(|e| panic!("{backend}: {e}"));
+    assert_eq!(app.backend(), backend);
+    app.resize(w as f64, h as f64).map_err(|_| "resize").unwrap();
+    // Let the preset's water run a while, then stop it for the comparison.
+    app.step(600.0).map_err(|_| "step").unwrap();
+    app.pause();
+    assert!(app.simulation().wet_count() >= 200);
+    for _ in 0..3 {
+        assert!(
+            app.frame(1.0 / 60.0).map_err(|_| "frame").unwrap(),
+            "{backend}: the device is alive"
+        );
+    }
+    let got = read_canvas(&app.canvas());
+    let want = rainpane::optics::render_reference(app.simulation(), app.view(), app.cuboid(), w, h);
+    let (mut sum, mut n, mut hist) = (0u64, 0u64, [0u64; 256]);
+    for (g, r) in got.chunks(4).zip(want.as_raw().chunks(4)) {
+        for k in 0..3 {
+            let d = (g[k] as i32 - r[k] as i32).unsigned_abs() as usize;
+            sum += d as u64;
+            n += 1;
+            hist[d] += 1;
+        }
+    }
+    let mean = sum as f64 / n as f64;
+    let mut acc = 0;
+    let p99 = hist.iter().position(|&c| {
+        acc += c;
+        acc as f64 >= 0.99 * n as f64
+    });
+    web_sys::console::log_1(&format!("{backend}: mean {mean:.3}/255, p99 {p99:?}/255").into());
+    assert!(mean <= 2.0, "{backend}: mean difference {mean}");
+    assert!(p99.unwrap() <= 16, "{backend}: p99 {p99:?}");
+    app
+}
+
+#[wasm_bindgen_test]
+async fn webgl2_app_renders_what_the_reference_renders() {
+    let app = app_matches_reference("webgl2").await;
+    let s = app.stats();
+    let backend = js_sys::Reflect::get(&s, &"backend".into())
+        .unwrap()
+        .as_string()
+        .unwrap();
+    assert_eq!(backend, "webgl2");
+}
+
+#[wasm_bindgen_test]
+async fn webgpu_app_renders_what_the_reference_renders() {
+    app_matches_reference("webgpu").await;
+}
+
+#[wasm_bindgen_test]
+async fn app_refuses_bad_values_and_keeps_going() {
+    let c = canvas(64, 48);
+    let mut app = create_app_for_tests(c, "webgl2", "rain", "day").await.unwrap();
+    let before = app.simulation().params().clone();
+    let bad = |k: &str, v: wasm_bindgen::JsValue| {
+        let o = js_sys::Object::new();
+        js_sys::Reflect::set(&o, &k.into(), &v).unwrap();
+        o.into()
+    };
+    assert!(app.set_params(bad("angle", f64::NAN.into())).is_err());
+    assert!(app.set_params(bad("angle", "35".into())).is_err());
+    assert!(app.set_params(bad("rainRate", (-1.0).into())).is_err());
+    assert!(app.set_params(bad("nonsense", 1.0.into())).is_err());
+    assert!(app.set_params(bad("view", "sideways".into())).is_err());
+    assert!(app.step(f64::INFINITY).is_err());
+    assert!(app.frame(f64::NAN).is_err());
+    assert!(app.load_face("front", b"not an image").is_err());
+    assert!(app.set_face("sideways", 1, 1, vec![0; 4]).is_err());
+    assert!(app.set_face("front", 2, 2, vec![0; 4]).is_err());
+    assert_eq!(app.simulation().params(), &before, "refusals changed nothing");
+    assert!(app.frame(1.0 / 60.0).map_err(|_| "frame").unwrap());
+    app.set_params(bad("angle", 35.0.into())).map_err(|_| "angle").unwrap();
+    assert_eq!(app.simulation().params().angle_deg, 35.0);
+}

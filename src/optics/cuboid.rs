@@ -251,3 +251,25 @@ pub fn face_point(face: Face, s: f32, t: f32, half: Vec3) -> Vec3 {
         Face::Bottom => Vec3::new(a * half.x, -half.y, b * half.z),
     }
 }
+
+/// The face a photo's file name stands for, by the common conventions:
+/// `px nx py ny pz nz`, `posx negx posy negy posz negz`, `right left top
+/// bottom front back` (also `up`/`down`, `rt lf up dn ft bk`), case-insensitive,
+/// as the whole name or its last `_`/`-`/space separated word before the
+/// extension (`sky_px.jpg`, `Street-front.png`).
+pub fn face_from_file_name(name: &str) -> Option<Face> {
+    let base = name.rsplit(['/', '\\']).next().unwrap_or(name);
+    let stem = base.rsplit_once('.').map_or(base, |(s, _)| s).to_ascii_lowercase();
+    let word = |w: &str| -> Option<Face> {
+        Some(match w {
+            "px" | "posx" | "right" | "rt" | "+x" => Face::Right,
+            "nx" | "negx" | "left" | "lf" | "-x" => Face::Left,
+            "py" | "posy" | "top" | "up" | "+y" => Face::Top,
+            "ny" | "negy" | "bottom" | "down" | "dn" | "-y" => Face::Bottom,
+            "pz" | "posz" | "front" | "ft" | "+z" => Face::Front,
+            "nz" | "negz" | "back" | "bk" | "-z" => Face::Back,
+            _ => return None,
+        })
+    };
+    word(&stem).or_else(|| stem.rsplit(['_', '-', ' ']).next().and_then(word))
+}

@@ -13,7 +13,7 @@ pub mod view;
 
 pub use caps::{caps_from_sim, Cap, CapGrid};
 pub use cuboid::{Cuboid, CuboidError, Face, FACE_NAMES};
-pub use reference::{pane_of, render_reference};
+pub use reference::{pane_of, pick, render_reference};
 pub use scene::{StreetScene, TimeOfDay};
 pub use trace::{TraceInfo, Tracer};
 pub use view::{Camera, Glass, Pane, RayRule, View};

@@ -30,3 +30,25 @@ pub fn render_reference(sim: &Simulation, view: &View, cuboid: &Cuboid, width: u
     }
     img
 }
+
+/// The lattice point seen at pixel `(x, y)` of a `width × height` frame
+/// (where the primary ray meets the pane's inner surface), if the pane is
+/// there: for putting droplets where the user clicks.
+pub fn pick(sim: &Simulation, view: &View, x: f32, y: f32, width: u32, height: u32) -> Option<(usize, usize)> {
+    let pane = pane_of(sim, view);
+    let d = view.primary_ray(x - 0.5, y - 0.5, width.max(1), height.max(1));
+    let e = view.camera.eye;
+    let dn = d.dot(pane.n);
+    if dn <= 1e-6 {
+        return None;
+    }
+    let t = -e.dot(pane.n) / dn;
+    let (a, b) = pane.to_pane(e + t * d);
+    if t <= 0.0 || !pane.contains(a, b) {
+        return None;
+    }
+    let pitch = sim.params().pitch_cm;
+    let i = ((a / pitch) as usize).min(sim.width() - 1);
+    let j = ((b / pitch) as usize).min(sim.height() - 1);
+    Some((i, j))
+}

@@ -590,22 +590,81 @@ impl StreetScene {
 
     /// The six faces, projected from the cuboid's centre.
     pub fn cuboid(&self, half: Vec3, front_width: u32) -> Cuboid {
+        SceneBuilder::new(*self, half, front_width).finish()
+    }
+}
+
+/// The scene's faces built a slice at a time (so a page can keep animating
+/// while the full-resolution background is made), then `finish`ed.
+pub struct SceneBuilder {
+    scene: StreetScene,
+    half: Vec3,
+    sizes: [(u32, u32); 6],
+    faces: Vec<RgbaImage>,
+    face: usize,
+    row: u32,
+    lut: Vec<u8>,
+}
+
+impl SceneBuilder {
+    pub fn new(scene: StreetScene, half: Vec3, front_width: u32) -> SceneBuilder {
         let sizes = face_sizes(front_width, half);
-        // Linear → sRGB through a table: powf per texel was a tenth of the time.
-        let lut: Vec<u8> = (0..4096)
-            .map(|k| (linear_to_srgb(k as f32 / 4095.0) * 255.0 + 0.5) as u8)
-            .collect();
-        let faces = Face::ALL.map(|f| {
-            let (w, h) = sizes[f as usize];
-            let mut img = RgbaImage::new(w, h);
-            for (x, y, px) in img.enumerate_pixels_mut() {
-                let p = face_point(f, (x as f32 + 0.5) / w as f32, (y as f32 + 0.5) / h as f32, half);
-                let c = self.radiance(p.normalize());
-                let e = |v: f32| lut[(v.clamp(0.0, 1.0) * 4095.0 + 0.5) as usize];
-                *px = Rgba([e(c.x), e(c.y), e(c.z), 255]);
+        SceneBuilder {
+            scene,
+            half,
+            sizes,
+            faces: sizes.iter().map(|&(w, h)| RgbaImage::new(w, h)).collect(),
+            face: 0,
+            row: 0,
+            lut: (0..4096)
+                .map(|k| (linear_to_srgb(k as f32 / 4095.0) * 255.0 + 0.5) as u8)
+                .collect(),
+        }
+    }
+
+    /// Builds about `texels` more texels (whole rows); true when all are done.
+    pub fn step(&mut self, texels: usize) -> bool {
+        let mut budget = texels as i64;
+        while self.face < 6 && budget > 0 {
+            let f = Face::ALL[self.face];
+            let (w, h) = self.sizes[self.face];
+            let img = &mut self.faces[self.face];
+            let y = self.row;
+            for x in 0..w {
+                let p = face_point(f, (x as f32 + 0.5) / w as f32, (y as f32 + 0.5) / h as f32, self.half);
+                let c = self.scene.radiance(p.normalize());
+                let e = |v: f32| self.lut[(v.clamp(0.0, 1.0) * 4095.0 + 0.5) as usize];
+                img.put_pixel(x, y, Rgba([e(c.x), e(c.y), e(c.z), 255]));
             }
-            img
-        });
+            budget -= w as i64;
+            self.row += 1;
+            if self.row == h {
+                self.row = 0;
+                self.face += 1;
+            }
+        }
+        self.face >= 6
+    }
+
+    /// Share of texels built, 0..=1.
+    pub fn progress(&self) -> f32 {
+        let total: u64 = self.sizes.iter().map(|&(w, h)| w as u64 * h as u64).sum();
+        let done: u64 = self.sizes[..self.face.min(6)]
+            .iter()
+            .map(|&(w, h)| w as u64 * h as u64)
+            .sum::<u64>()
+            + if self.face < 6 {
+                self.row as u64 * self.sizes[self.face].0 as u64
+            } else {
+                0
+            };
+        done as f32 / total as f32
+    }
+
+    /// The cuboid, building whatever is left first.
+    pub fn finish(mut self) -> Cuboid {
+        while !self.step(1 << 20) {}
+        let faces: [RgbaImage; 6] = self.faces.try_into().expect("six faces");
         Cuboid::from_faces(faces).expect("sizes are within limits")
     }
 }

@@ -9,6 +9,27 @@
 
 use wasm_bindgen::prelude::*;
 
+mod app;
+mod params;
+
+pub use app::RainApp;
+
+/// `createApp` from Rust, for the browser tests.
+pub async fn create_app_for_tests(
+    canvas: web_sys::HtmlCanvasElement,
+    backend: &str,
+    preset: &str,
+    scene: &str,
+) -> Result<RainApp, String> {
+    let o = js_sys::Object::new();
+    set(&o, "backend", &backend.into());
+    set(&o, "preset", &preset.into());
+    set(&o, "scene", &scene.into());
+    app::create_app(canvas, o.into())
+        .await
+        .map_err(|e| format!("{:?}", JsValue::from(e)))
+}
+
 use crate::lattice_view;
 use crate::sim::{Params, Preset, Simulation};
 
@@ -21,7 +42,7 @@ fn js_err(e: impl std::fmt::Display) -> JsError {
     JsError::new(&e.to_string())
 }
 
-fn finite(name: &str, v: f64, lo: f64, hi: f64) -> Result<f64, JsError> {
+pub(crate) fn finite(name: &str, v: f64, lo: f64, hi: f64) -> Result<f64, JsError> {
     if v.is_finite() && v >= lo && v <= hi {
         Ok(v)
     } else {
@@ -31,7 +52,7 @@ fn finite(name: &str, v: f64, lo: f64, hi: f64) -> Result<f64, JsError> {
     }
 }
 
-fn seed_of(seed: f64) -> Result<u64, JsError> {
+pub(crate) fn seed_of(seed: f64) -> Result<u64, JsError> {
     if seed.is_finite() && seed >= 0.0 && seed.fract() == 0.0 && seed <= 9_007_199_254_740_991.0 {
         Ok(seed as u64)
     } else {
@@ -183,7 +204,7 @@ impl RainSim {
     }
 }
 
-fn set(o: &js_sys::Object, k: &str, v: &JsValue) {
+pub(crate) fn set(o: &js_sys::Object, k: &str, v: &JsValue) {
     // Reflect::set only fails on frozen objects or proxies; ours is neither.
     let _ = js_sys::Reflect::set(o, &k.into(), v);
 }

@@ -181,30 +181,38 @@ fn ensure_e2e_deps() -> Result {
 
 // ----- build and serve ----------------------------------------------------------
 
+/// Builds the two wasm packages the page's loader chooses between:
+/// `www/pkg` (WebGPU only, small) and `www/pkg-webgl` (with the WebGL2
+/// fallback, about 2.4 MB more before compression).
 fn build_web(release: bool) -> Result {
     ensure_wasm_target()?;
     ensure_wasm_bindgen()?;
-    let mut build = Command::new(cargo());
-    build.args(["build", "--lib", "--target", WASM_TARGET, "-p", "rainpane"]);
-    if release {
-        build.arg("--release");
+    for (features, dir) in [(None, "pkg"), (Some("webgl"), "pkg-webgl")] {
+        let mut build = Command::new(cargo());
+        build.args(["build", "--lib", "--target", WASM_TARGET, "-p", "rainpane"]);
+        if release {
+            build.arg("--release");
+        }
+        if let Some(f) = features {
+            build.args(["--features", f]);
+        }
+        run(&mut build)?;
+        let profile = if release { "release" } else { "debug" };
+        let wasm = root()
+            .join("target")
+            .join(WASM_TARGET)
+            .join(profile)
+            .join("rainpane.wasm");
+        let out = root().join("www").join(dir);
+        run(Command::new(cargo_bin("wasm-bindgen"))
+            .args(["--target", "web", "--no-typescript", "--out-dir"])
+            .arg(&out)
+            .arg(&wasm))?;
+        let size = std::fs::metadata(out.join("rainpane_bg.wasm"))
+            .map(|m| m.len())
+            .unwrap_or(0);
+        eprintln!("xtask: built www/{dir} ({} KB of wasm)", size / 1024);
     }
-    run(&mut build)?;
-    let profile = if release { "release" } else { "debug" };
-    let wasm = root()
-        .join("target")
-        .join(WASM_TARGET)
-        .join(profile)
-        .join("rainpane.wasm");
-    let out = root().join("www").join("pkg");
-    run(Command::new(cargo_bin("wasm-bindgen"))
-        .args(["--target", "web", "--no-typescript", "--out-dir"])
-        .arg(&out)
-        .arg(&wasm))?;
-    let size = std::fs::metadata(out.join("rainpane_bg.wasm"))
-        .map(|m| m.len())
-        .unwrap_or(0);
-    eprintln!("xtask: built www/pkg ({} KB of wasm)", size / 1024);
     Ok(())
 }
 
@@ -344,9 +352,19 @@ fn test() -> Result {
     run(Command::new(cargo()).args(["test", "--workspace"]))?;
     // wasm-bindgen-test in headless Chromium; the runner reads webdriver.json.
     let mut wasm = Command::new(cargo());
-    wasm.args(["test", "--target", WASM_TARGET, "-p", "rainpane", "--test", "web"])
-        .env("CHROMEDRIVER", "/usr/bin/chromedriver")
-        .env("PATH", path_with_cargo_bin());
+    wasm.args([
+        "test",
+        "--target",
+        WASM_TARGET,
+        "-p",
+        "rainpane",
+        "--features",
+        "webgl",
+        "--test",
+        "web",
+    ])
+    .env("CHROMEDRIVER", "/usr/bin/chromedriver")
+    .env("PATH", path_with_cargo_bin());
     run(&mut wasm)?;
     // End-to-end: the built page in Chromium, driven by playwright-core.
     ensure_e2e_deps()?;

@@ -1,0 +1,729 @@
+//! The demo app on a canvas: the simulation (wasm) driving the wgpu renderer,
+//! WebGPU where the browser gives a working adapter and WebGL2 otherwise.
+//!
+//! Backend choice, after egui's `web_painter_wgpu.rs`:
+//! - WebGPU first, through an `Instance` made with wgpu's WebGPU detection
+//!   (`navigator.gpu` can exist with no adapter behind it).
+//! - A canvas stays bound to the first context type it hands out, so if
+//!   WebGPU got as far as the canvas and then failed, WebGL2 gets a fresh
+//!   canvas put in the old one's place (`RainApp::canvas` returns it).
+//! - WebGL2 needs the surface at adapter time (`compatible_surface`).
+//! - Headless Chromium can hand out a WebGPU device that is lost at the first
+//!   present; the loss is caught (`lost()`) and `recover()` starts again on
+//!   WebGL2 without losing the simulation.
+//! - Surfaces are configured with a plain (non-sRGB) format: WebGPU canvases
+//!   offer no sRGB format and WebGL2 rejects `view_formats`, so the shaders
+//!   encode sRGB themselves.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+
+use wasm_bindgen::prelude::*;
+use web_sys::HtmlCanvasElement;
+
+use crate::optics::photos::decode_photo;
+use crate::optics::scene::SceneBuilder;
+use crate::optics::{Cuboid, Face, RayRule, StreetScene, TimeOfDay, View};
+use crate::render::{Renderer, ViewMode};
+use crate::sim::{Params, Preset, Simulation};
+
+use super::params::{apply_js_params, params_to_js};
+
+fn err(e: impl std::fmt::Display) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+fn now_ms() -> f64 {
+    web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now())
+}
+
+/// Which background the cuboid holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum SceneKind {
+    Day,
+    Night,
+    Test,
+    Photos,
+}
+
+impl SceneKind {
+    pub(crate) fn parse(s: &str) -> Option<SceneKind> {
+        match s {
+            "day" => Some(SceneKind::Day),
+            "night" => Some(SceneKind::Night),
+            "test" => Some(SceneKind::Test),
+            _ => None,
+        }
+    }
+    fn name(self) -> &'static str {
+        match self {
+            SceneKind::Day => "day",
+            SceneKind::Night => "night",
+            SceneKind::Test => "test",
+            SceneKind::Photos => "photos",
+        }
+    }
+}
+
+struct Gpu {
+    surface: wgpu::Surface<'static>,
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    config: wgpu::SurfaceConfiguration,
+    renderer: Renderer,
+    backend: &'static str,
+}
+
+/// Front-face width of the built-in scene: first a quick low-resolution
+/// pass so the first frame comes at once, then the full one, built a slice
+/// per frame so the animation never stalls.
+const QUICK_FRONT: u32 = 192;
+const FULL_FRONT: u32 = 1024;
+/// Texels of the full scene built per frame (about 5–10 ms in wasm).
+const SCENE_TEXELS_PER_FRAME: usize = 24_000;
+
+#[wasm_bindgen]
+pub struct RainApp {
+    sim: Simulation,
+    preset: Preset,
+    view: View,
+    scene: SceneKind,
+    cuboid: Cuboid,
+    builder: Option<SceneBuilder>,
+    cuboid_dirty: bool,
+    canvas: HtmlCanvasElement,
+    gpu: Option<Gpu>,
+    webgpu_failed: bool,
+    lost: Arc<AtomicBool>,
+    gpu_error: Arc<Mutex<Option<String>>>,
+    paused: bool,
+    mode: ViewMode,
+    size: (u32, u32),
+    fps: f64,
+    frame_ms: f64,
+    sim_ms: f64,
+    last_error: Option<String>,
+}
+
+fn view_for(preset: Preset) -> View {
+    if preset == Preset::Fig12 {
+        View::windshield()
+    } else {
+        View::windowpane()
+    }
+}
+
+fn eye_height(preset: Preset) -> f32 {
+    if preset == Preset::Fig12 {
+        120.0
+    } else {
+        400.0
+    }
+}
+
+async fn try_webgpu(canvas: &HtmlCanvasElement) -> Result<(Gpu, bool), (String, bool)> {
+    let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+    desc.backends = wgpu::Backends::BROWSER_WEBGPU;
+    // Drops BROWSER_WEBGPU when navigator.gpu is missing or gives no adapter.
+    let instance = wgpu::util::new_instance_with_webgpu_detection(desc).await;
+    let surface = instance
+        .create_surface(wgpu::SurfaceTarget::Canvas(canvas.clone()))
+        .map_err(|e| (format!("WebGPU surface: {e}"), false))?;
+    finish_gpu(instance, surface, "webgpu")
+        .await
+        .map(|g| (g, true))
+        .map_err(|e| (e, true))
+}
+
+#[cfg(feature = "webgl")]
+async fn try_webgl2(canvas: &HtmlCanvasElement) -> Result<Gpu, String> {
+    let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+    desc.backends = wgpu::Backends::GL;
+    let instance = wgpu::Instance::new(desc);
+    let surface = instance
+        .create_surface(wgpu::SurfaceTarget::Canvas(canvas.clone()))
+        .map_err(|e| format!("WebGL2 surface: {e}"))?;
+    finish_gpu(instance, surface, "webgl2").await
+}
+
+#[cfg(not(feature = "webgl"))]
+async fn try_webgl2(_canvas: &HtmlCanvasElement) -> Result<Gpu, String> {
+    Err("this build has no WebGL2 (load the webgl build: pkg-webgl/)".into())
+}
+
+async fn finish_gpu(
+    instance: wgpu::Instance,
+    surface: wgpu::Surface<'static>,
+    backend: &'static str,
+) -> Result<Gpu, String> {
+    let adapter = instance
+        .request_adapter(&wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::HighPerformance,
+            force_fallback_adapter: false,
+            compatible_surface: Some(&surface),
+            apply_limit_buckets: false,
+        })
+        .await
+        .map_err(|e| format!("{backend}: no adapter: {e}"))?;
+    let limits = wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits());
+    let (device, queue) = adapter
+        .request_device(&wgpu::DeviceDescriptor {
+            label: Some("rainpane"),
+            required_features: wgpu::Features::empty(),
+            required_limits: limits,
+            experimental_features: Default::default(),
+            memory_hints: wgpu::MemoryHints::Performance,
+            trace: Default::default(),
+        })
+        .await
+        .map_err(|e| format!("{backend}: no device: {e}"))?;
+    let caps = surface.get_capabilities(&adapter);
+    let format = caps
+        .formats
+        .iter()
+        .copied()
+        .find(|f| matches!(f, wgpu::TextureFormat::Rgba8Unorm | wgpu::TextureFormat::Bgra8Unorm))
+        .or_else(|| caps.formats.first().copied())
+        .ok_or_else(|| format!("{backend}: the surface offers no format"))?;
+    let config = wgpu::SurfaceConfiguration {
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+        format,
+        width: 1,
+        height: 1,
+        present_mode: wgpu::PresentMode::Fifo,
+        desired_maximum_frame_latency: 2,
+        alpha_mode: caps
+            .alpha_modes
+            .first()
+            .copied()
+            .unwrap_or(wgpu::CompositeAlphaMode::Auto),
+        view_formats: vec![],
+        ..surface
+            .get_default_config(&adapter, 1, 1)
+            .ok_or_else(|| format!("{backend}: surface not supported"))?
+    };
+    surface.configure(&device, &config);
+    let f32_ok = adapter
+        .get_texture_format_features(wgpu::TextureFormat::Rgba32Float)
+        .allowed_usages
+        .contains(wgpu::TextureUsages::RENDER_ATTACHMENT);
+    let renderer = Renderer::new(&device, &queue, format, f32_ok);
+    Ok(Gpu {
+        surface,
+        device,
+        queue,
+        config,
+        renderer,
+        backend,
+    })
+}
+
+/// A fresh canvas in `old`'s place, with its attributes.
+fn replace_canvas(old: &HtmlCanvasElement) -> Result<HtmlCanvasElement, String> {
+    let node = old.clone_node().map_err(|e| format!("{e:?}"))?;
+    let fresh: HtmlCanvasElement = node.dyn_into().map_err(|_| "clone is not a canvas".to_string())?;
+    if let Some(parent) = old.parent_node() {
+        parent.replace_child(&fresh, old).map_err(|e| format!("{e:?}"))?;
+    }
+    Ok(fresh)
+}
+
+/// Starts the app on `canvas`. `options`: `{ backend: "auto"|"webgpu"|"webgl2",
+/// preset, seed, scene: "day"|"night"|"test" }`.
+#[wasm_bindgen(js_name = createApp)]
+pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<RainApp, JsError> {
+    let get = |k: &str| {
+        js_sys::Reflect::get(&options, &k.into())
+            .ok()
+            .filter(|v| !v.is_undefined() && !v.is_null())
+    };
+    let backend = get("backend")
+        .and_then(|v| v.as_string())
+        .unwrap_or_else(|| "auto".into());
+    if !matches!(backend.as_str(), "auto" | "webgpu" | "webgl2") {
+        return Err(JsError::new(&format!(
+            "backend {backend:?}: expected auto, webgpu or webgl2"
+        )));
+    }
+    let preset_name = get("preset")
+        .and_then(|v| v.as_string())
+        .unwrap_or_else(|| "rain".into());
+    let preset =
+        Preset::from_name(&preset_name).ok_or_else(|| JsError::new(&format!("unknown preset {preset_name:?}")))?;
+    let seed = match get("seed") {
+        Some(v) => super::seed_of(v.as_f64().ok_or_else(|| JsError::new("seed must be a number"))?)?,
+        None => 1,
+    };
+    let scene_name = get("scene").and_then(|v| v.as_string()).unwrap_or_else(|| "day".into());
+    let scene = SceneKind::parse(&scene_name)
+        .ok_or_else(|| JsError::new(&format!("scene {scene_name:?}: expected day, night or test")))?;
+
+    let view = view_for(preset);
+    let mut app = RainApp {
+        sim: preset.build(seed),
+        preset,
+        cuboid: Cuboid::test_pattern(16),
+        builder: None,
+        cuboid_dirty: true,
+        view,
+        scene,
+        canvas,
+        gpu: None,
+        webgpu_failed: backend == "webgl2",
+        lost: Arc::new(AtomicBool::new(false)),
+        gpu_error: Arc::new(Mutex::new(None)),
+        paused: false,
+        mode: ViewMode::Rendered,
+        size: (1, 1),
+        fps: 0.0,
+        frame_ms: 0.0,
+        sim_ms: 0.0,
+        last_error: None,
+    };
+    app.start_scene();
+    app.connect(backend == "webgpu").await.map_err(|e| JsError::new(&e))?;
+    Ok(app)
+}
+
+/// Decodes a photo with the `image` crate (limits, EXIF orientation,
+/// conversions): `{ width, height, rgba: Uint8Array }`, or a thrown Error
+/// naming what is wrong. Used by the page's decoding worker.
+#[wasm_bindgen(js_name = decodePhoto)]
+pub fn decode_photo_js(bytes: &[u8]) -> Result<js_sys::Object, JsError> {
+    let img = decode_photo(bytes).map_err(err)?;
+    let o = js_sys::Object::new();
+    super::set(&o, "width", &img.width().into());
+    super::set(&o, "height", &img.height().into());
+    super::set(&o, "rgba", &js_sys::Uint8Array::from(img.as_raw().as_slice()).into());
+    Ok(o)
+}
+
+/// The face a file name stands for (`px`, `negx`, `front`, `top.jpg`, …), if any.
+#[wasm_bindgen(js_name = faceForFileName)]
+pub fn face_for_file_name(name: &str) -> Option<String> {
+    crate::optics::cuboid::face_from_file_name(name).map(|f| f.name().to_string())
+}
+
+impl RainApp {
+    /// The simulation, view and background, for Rust-side tests.
+    pub fn simulation(&self) -> &Simulation {
+        &self.sim
+    }
+    pub fn view(&self) -> &View {
+        &self.view
+    }
+    pub fn cuboid(&self) -> &Cuboid {
+        &self.cuboid
+    }
+
+    async fn connect(&mut self, webgpu_only: bool) -> Result<(), String> {
+        self.lost.store(false, Ordering::SeqCst);
+        let mut why = Vec::new();
+        if !self.webgpu_failed {
+            match try_webgpu(&self.canvas).await {
+                Ok((gpu, _)) => {
+                    self.install(gpu);
+                    return Ok(());
+                }
+                Err((e, touched)) => {
+                    why.push(e);
+                    self.webgpu_failed = true;
+                    if touched {
+                        self.canvas = replace_canvas(&self.canvas)?;
+                    }
+                }
+            }
+        }
+        if webgpu_only {
+            return Err(format!("WebGPU is not available: {}", why.join("; ")));
+        }
+        match try_webgl2(&self.canvas).await {
+            Ok(gpu) => {
+                self.install(gpu);
+                Ok(())
+            }
+            Err(e) => {
+                why.push(e);
+                Err(format!("Neither WebGPU nor WebGL2 works here: {}", why.join("; ")))
+            }
+        }
+    }
+
+    fn install(&mut self, mut gpu: Gpu) {
+        let lost = self.lost.clone();
+        gpu.device
+            .set_device_lost_callback(move |_, _| lost.store(true, Ordering::SeqCst));
+        // wgpu's default handler panics; a bad frame must not stop the page.
+        let slot = self.gpu_error.clone();
+        gpu.device.on_uncaptured_error(Arc::new(move |e| {
+            if let Ok(mut s) = slot.lock() {
+                *s = Some(e.to_string());
+            }
+        }));
+        gpu.renderer.set_mode(self.mode);
+        self.gpu = Some(gpu);
+        self.cuboid_dirty = true;
+        let (w, h) = self.size;
+        self.configure(w, h);
+    }
+
+    fn start_scene(&mut self) {
+        let half = self.view.cuboid_half_extents;
+        match self.scene {
+            SceneKind::Day | SceneKind::Night => {
+                let time = if self.scene == SceneKind::Day {
+                    TimeOfDay::Day
+                } else {
+                    TimeOfDay::Night
+                };
+                let scene = StreetScene::new(time, eye_height(self.preset));
+                self.cuboid = scene.cuboid(half, QUICK_FRONT);
+                self.builder = Some(SceneBuilder::new(scene, half, FULL_FRONT));
+            }
+            SceneKind::Test => {
+                self.cuboid = Cuboid::test_pattern(512);
+                self.builder = None;
+            }
+            SceneKind::Photos => {}
+        }
+        self.cuboid_dirty = true;
+    }
+
+    fn configure(&mut self, w: u32, h: u32) {
+        if let Some(gpu) = &mut self.gpu {
+            let max = gpu.device.limits().max_texture_dimension_2d;
+            let (w, h) = (w.clamp(1, max), h.clamp(1, max));
+            self.canvas.set_width(w);
+            self.canvas.set_height(h);
+            gpu.config.width = w;
+            gpu.config.height = h;
+            gpu.surface.configure(&gpu.device, &gpu.config);
+            gpu.renderer.resize(w, h);
+            self.size = (w, h);
+        }
+    }
+
+    fn stat_object(&self) -> js_sys::Object {
+        let s = &self.sim;
+        let o = js_sys::Object::new();
+        let put = |k: &str, v: JsValue| super::set(&o, k, &v);
+        put("backend", self.gpu.as_ref().map_or("none", |g| g.backend).into());
+        put("fps", self.fps.into());
+        put("frameMs", self.frame_ms.into());
+        put("simMs", self.sim_ms.into());
+        put("running", (s.running_count() as f64).into());
+        put("wetPoints", (s.wet_count() as f64).into());
+        put("totalMass", s.total_mass().into());
+        put("fedMass", s.fed_mass().into());
+        put("drainedMass", s.drained_mass().into());
+        put("evaporatedMass", s.evaporated_mass().into());
+        put("steps", (s.steps() as f64).into());
+        put("time", s.time().into());
+        put("paused", self.paused.into());
+        put("preset", self.preset.name().into());
+        put("scene", self.scene.name().into());
+        put("sceneReady", self.builder.is_none().into());
+        put("width", self.size.0.into());
+        put("height", self.size.1.into());
+        put("seed", (s.seed() as f64).into());
+        put("lost", self.lost.load(Ordering::SeqCst).into());
+        if let Some(e) = &self.last_error {
+            put("lastError", e.as_str().into());
+        }
+        o
+    }
+}
+
+#[wasm_bindgen]
+impl RainApp {
+    /// The canvas in use (a fresh one if WebGPU had to give way to WebGL2).
+    pub fn canvas(&self) -> HtmlCanvasElement {
+        self.canvas.clone()
+    }
+
+    /// The backend in use: "webgpu", "webgl2" or "none".
+    pub fn backend(&self) -> String {
+        self.gpu.as_ref().map_or("none", |g| g.backend).to_string()
+    }
+
+    /// Whether the GPU device was lost (then call `recover`).
+    pub fn lost(&self) -> bool {
+        self.lost.load(Ordering::SeqCst)
+    }
+
+    /// Starts the GPU again after a loss, on WebGL2 if WebGPU was what was
+    /// lost; the simulation carries on where it was.
+    pub async fn recover(&mut self) -> Result<(), JsError> {
+        if let Some(g) = &self.gpu {
+            if g.backend == "webgpu" {
+                self.webgpu_failed = true;
+            }
+        }
+        self.gpu = None;
+        self.canvas = replace_canvas(&self.canvas).map_err(|e| JsError::new(&e))?;
+        self.connect(false).await.map_err(|e| JsError::new(&e))
+    }
+
+    /// The drawing buffer's size in pixels; clamped to the device's largest
+    /// texture, never zero.
+    pub fn resize(&mut self, width: f64, height: f64) -> Result<(), JsError> {
+        let w = super::finite("width", width, 1.0, 1.0e5)?;
+        let h = super::finite("height", height, 1.0, 1.0e5)?;
+        self.configure(w as u32, h as u32);
+        Ok(())
+    }
+
+    /// One animation frame: steps the simulation by `dt` seconds (unless
+    /// paused), builds a slice of the scene, draws. Returns false when the
+    /// GPU is lost.
+    pub fn frame(&mut self, dt: f64) -> Result<bool, JsError> {
+        let dt = super::finite("dt", dt, 0.0, f64::MAX)?;
+        if dt > 0.0 {
+            let inst = 1.0 / dt.max(1e-3);
+            self.fps = if self.fps == 0.0 {
+                inst
+            } else {
+                self.fps * 0.95 + inst * 0.05
+            };
+        }
+        let t0 = now_ms();
+        if !self.paused {
+            // A long gap (a hidden tab) is not simulated in one go.
+            self.sim.step(dt.min(0.1) as f32).map_err(err)?;
+        }
+        let t1 = now_ms();
+        self.sim_ms = self.sim_ms * 0.9 + (t1 - t0) * 0.1;
+        if self.lost.load(Ordering::SeqCst) {
+            return Ok(false);
+        }
+        if let Some(b) = &mut self.builder {
+            if b.step(SCENE_TEXELS_PER_FRAME) {
+                let b = self.builder.take().expect("checked above");
+                self.cuboid = b.finish();
+                self.cuboid_dirty = true;
+            }
+        }
+        let Some(gpu) = &mut self.gpu else { return Ok(false) };
+        if self.cuboid_dirty {
+            gpu.renderer.set_cuboid(&self.cuboid);
+            self.cuboid_dirty = false;
+        }
+        gpu.renderer.update(&self.sim, &self.view);
+        let frame = match gpu.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(t) | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
+            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+                gpu.surface.configure(&gpu.device, &gpu.config);
+                return Ok(true);
+            }
+            _ => return Ok(true),
+        };
+        let target = frame.texture.create_view(&Default::default());
+        gpu.renderer.render(&target);
+        gpu.queue.present(frame);
+        if let Ok(mut e) = self.gpu_error.lock() {
+            if let Some(msg) = e.take() {
+                web_sys::console::warn_1(&format!("rainpane: GPU error: {msg}").into());
+                self.last_error = Some(msg);
+            }
+        }
+        self.frame_ms = self.frame_ms * 0.9 + (now_ms() - t0) * 0.1;
+        Ok(true)
+    }
+
+    pub fn pause(&mut self) {
+        self.paused = true;
+    }
+
+    pub fn play(&mut self) {
+        self.paused = false;
+    }
+
+    /// `n` steps of 1/60 s (whole number, 1..=6000), paused or not.
+    pub fn step(&mut self, n: f64) -> Result<(), JsError> {
+        let n = super::finite("n", n, 1.0, 6000.0)?;
+        if n.fract() != 0.0 {
+            return Err(JsError::new(&format!(
+                "n = {n} is invalid: expected a whole number of steps"
+            )));
+        }
+        for _ in 0..n as usize {
+            self.sim.step(1.0 / 60.0).map_err(err)?;
+        }
+        Ok(())
+    }
+
+    /// The same preset again from `seed`, keeping the parameters set live.
+    pub fn reset(&mut self, seed: f64) -> Result<(), JsError> {
+        let seed = super::seed_of(seed)?;
+        let params = self.sim.params().clone();
+        let mut sim = self.preset.build(seed);
+        sim.set_params(params).map_err(err)?;
+        self.sim = sim;
+        Ok(())
+    }
+
+    /// Another of the paper's figures (`fig8` … `fig12`, `rain`), its own
+    /// parameters and view.
+    #[wasm_bindgen(js_name = setPreset)]
+    pub fn set_preset(&mut self, name: &str, seed: f64) -> Result<(), JsError> {
+        let preset = Preset::from_name(name).ok_or_else(|| JsError::new(&format!("unknown preset {name:?}")))?;
+        let seed = super::seed_of(seed)?;
+        self.sim = preset.build(seed);
+        let rule = self.view.rule;
+        self.view = View {
+            rule,
+            ..view_for(preset)
+        };
+        let eye_changed = eye_height(preset) != eye_height(self.preset);
+        self.preset = preset;
+        if eye_changed && matches!(self.scene, SceneKind::Day | SceneKind::Night) {
+            self.start_scene();
+        }
+        Ok(())
+    }
+
+    /// Sets any of `{ angle, rainRate, pitch, mcs, mcd, w1: [l, c, r], mMin,
+    /// mMax, w2, ad, adPrime, aw, theta, thetaA, thetaR, affinityMean,
+    /// affinityContrast, affinityScale, rainMassMin, rainMassMax, join,
+    /// coalesce, evaporation, rule: "paper"|"blend", view:
+    /// "rendered"|"mass"|"affinity", scene: "day"|"night"|"test" }`. All or
+    /// nothing: a value of the wrong type, not finite or out of range throws
+    /// an Error naming it and changes nothing.
+    #[wasm_bindgen(js_name = setParams)]
+    pub fn set_params(&mut self, obj: JsValue) -> Result<(), JsError> {
+        let mut params: Params = self.sim.params().clone();
+        let extra = apply_js_params(&obj, &mut params)?;
+        params.validate().map_err(err)?;
+        let scene = match &extra.scene {
+            Some(s) => Some(
+                SceneKind::parse(s)
+                    .ok_or_else(|| JsError::new(&format!("scene {s:?}: expected day, night or test")))?,
+            ),
+            None => None,
+        };
+        self.sim.set_params(params).map_err(err)?;
+        if let Some(rule) = extra.rule {
+            self.view.rule = rule;
+        }
+        if let Some(mode) = extra.mode {
+            self.mode = mode;
+            if let Some(g) = &mut self.gpu {
+                g.renderer.set_mode(mode);
+            }
+        }
+        if let Some(scene) = scene {
+            if scene != self.scene {
+                self.scene = scene;
+                self.start_scene();
+            }
+        }
+        Ok(())
+    }
+
+    /// All parameters, in `setParams`'s names.
+    pub fn params(&self) -> js_sys::Object {
+        let o = params_to_js(self.sim.params());
+        super::set(
+            &o,
+            "rule",
+            &(if self.view.rule == RayRule::FresnelBlend {
+                "blend"
+            } else {
+                "paper"
+            })
+            .into(),
+        );
+        let mode = match self.mode {
+            ViewMode::Rendered => "rendered",
+            ViewMode::Mass => "mass",
+            ViewMode::Affinity => "affinity",
+        };
+        super::set(&o, "view", &mode.into());
+        super::set(&o, "scene", &self.scene.name().into());
+        super::set(&o, "preset", &self.preset.name().into());
+        o
+    }
+
+    /// Replaces one face with decoded pixels (`decodePhoto`'s output). The
+    /// other faces stay; the background becomes "photos".
+    #[wasm_bindgen(js_name = setFace)]
+    pub fn set_face(&mut self, face: &str, width: u32, height: u32, rgba: Vec<u8>) -> Result<(), JsError> {
+        let f = crate::optics::cuboid::face_from_file_name(face).ok_or_else(|| {
+            JsError::new(&format!(
+                "face {face:?}: expected right, left, top, bottom, front or back (or px … nz)"
+            ))
+        })?;
+        if width as usize * height as usize * 4 != rgba.len() {
+            return Err(JsError::new(&format!(
+                "{} bytes for a {width}×{height} face",
+                rgba.len()
+            )));
+        }
+        let img = image::RgbaImage::from_raw(width, height, rgba).ok_or_else(|| JsError::new("bad face size"))?;
+        if self.scene != SceneKind::Photos {
+            // Start the photo set from the finished scene so unloaded faces show something.
+            if let Some(b) = self.builder.take() {
+                self.cuboid = b.finish();
+            }
+        }
+        self.cuboid.set_face(f, img).map_err(err)?;
+        self.scene = SceneKind::Photos;
+        self.builder = None;
+        self.cuboid_dirty = true;
+        Ok(())
+    }
+
+    /// Decodes and sets one face in one call (simple pages; the main page
+    /// decodes in a worker instead so large photos do not stall it).
+    #[wasm_bindgen(js_name = loadFace)]
+    pub fn load_face(&mut self, face: &str, bytes: &[u8]) -> Result<(), JsError> {
+        let img = decode_photo(bytes).map_err(|e| JsError::new(&format!("{face}: {e}")))?;
+        let (w, h) = img.dimensions();
+        self.set_face(face, w, h, img.into_raw())
+    }
+
+    /// Puts a droplet of `mass` grams where canvas pixel `(x, y)` sees the
+    /// pane (in the lattice views, at the lattice point drawn there).
+    /// Returns whether the point was on the pane.
+    #[wasm_bindgen(js_name = addDropletAt)]
+    pub fn add_droplet_at(&mut self, x: f64, y: f64, mass: f64) -> Result<bool, JsError> {
+        let x = super::finite("x", x, -1.0e6, 1.0e6)? as f32;
+        let y = super::finite("y", y, -1.0e6, 1.0e6)? as f32;
+        let mass = super::finite("mass", mass, 1e-6, 1000.0)? as f32;
+        let (w, h) = self.size;
+        let point = if self.mode == ViewMode::Rendered {
+            crate::optics::pick(&self.sim, &self.view, x, y, w, h)
+        } else {
+            crate::lattice_view::pick(&self.sim, x, y, w, h)
+        };
+        match point {
+            Some((i, j)) => {
+                self.sim.add_water(i, j, mass).map_err(err)?;
+                Ok(true)
+            }
+            None => Ok(false),
+        }
+    }
+
+    /// `{ backend, fps, frameMs, simMs, running, wetPoints, totalMass,
+    /// fedMass, drainedMass, evaporatedMass, steps, time, paused, preset,
+    /// scene, sceneReady, width, height, seed, lost }`.
+    pub fn stats(&self) -> js_sys::Object {
+        self.stat_object()
+    }
+
+    /// The faces as `[name, width, height]`, for the page's readout.
+    pub fn faces(&self) -> js_sys::Array {
+        Face::ALL
+            .iter()
+            .map(|&f| {
+                let img = self.cuboid.face(f);
+                JsValue::from(js_sys::Array::of3(
+                    &f.name().into(),
+                    &img.width().into(),
+                    &img.height().into(),
+                ))
+            })
+            .collect()
+    }
+}

@@ -1,0 +1,153 @@
+//! Parameters from JavaScript objects, checked one by one: a value of the
+//! wrong type, not finite, or an unknown name is refused with an Error that
+//! names it, before anything changes.
+
+use wasm_bindgen::prelude::*;
+
+use crate::optics::RayRule;
+use crate::render::ViewMode;
+use crate::sim::Params;
+
+/// What `setParams` carries besides the simulation's parameters.
+#[derive(Default)]
+pub(crate) struct Extra {
+    pub rule: Option<RayRule>,
+    pub mode: Option<ViewMode>,
+    pub scene: Option<String>,
+}
+
+fn number(key: &str, v: &JsValue) -> Result<f32, JsError> {
+    let x = v
+        .as_f64()
+        .ok_or_else(|| JsError::new(&format!("{key} must be a number, not {}", describe(v))))?;
+    if !x.is_finite() {
+        return Err(JsError::new(&format!(
+            "{key} = {x} is invalid: expected a finite number"
+        )));
+    }
+    Ok(x as f32)
+}
+
+fn boolean(key: &str, v: &JsValue) -> Result<bool, JsError> {
+    v.as_bool()
+        .ok_or_else(|| JsError::new(&format!("{key} must be true or false, not {}", describe(v))))
+}
+
+fn string(key: &str, v: &JsValue) -> Result<String, JsError> {
+    v.as_string()
+        .ok_or_else(|| JsError::new(&format!("{key} must be a string, not {}", describe(v))))
+}
+
+fn describe(v: &JsValue) -> String {
+    v.js_typeof().as_string().unwrap_or_else(|| "?".into())
+}
+
+/// Applies the keys of `obj` to a copy the caller validates and commits.
+pub(crate) fn apply_js_params(obj: &JsValue, p: &mut Params) -> Result<Extra, JsError> {
+    if !obj.is_object() {
+        return Err(JsError::new("setParams expects an object such as { angle: 35 }"));
+    }
+    let mut extra = Extra::default();
+    let keys = js_sys::Object::keys(obj.unchecked_ref::<js_sys::Object>());
+    for key in keys.iter() {
+        let key = key.as_string().unwrap_or_default();
+        let v = js_sys::Reflect::get(obj, &key.as_str().into()).unwrap_or(JsValue::UNDEFINED);
+        let k = key.as_str();
+        match k {
+            "angle" => p.angle_deg = number(k, &v)?,
+            "rainRate" => p.rain_rate = number(k, &v)?,
+            "pitch" => p.pitch_cm = number(k, &v)?,
+            "mcs" => p.static_critical_mass = number(k, &v)?,
+            "mcd" => p.dynamic_critical_mass = number(k, &v)?,
+            "w1" => {
+                let arr: js_sys::Array = v
+                    .dyn_into()
+                    .map_err(|_| JsError::new("w1 must be an array of three numbers"))?;
+                if arr.length() != 3 {
+                    return Err(JsError::new("w1 must be an array of three numbers [k=-1, k=0, k=+1]"));
+                }
+                for n in 0..3 {
+                    p.w1[n] = number("w1[]", &arr.get(n as u32))?;
+                }
+            }
+            "mMin" => p.m_min = number(k, &v)?,
+            "mMax" => p.m_max = number(k, &v)?,
+            "w2" => p.w2 = number(k, &v)?,
+            "ad" => p.accel_dry = number(k, &v)?,
+            "adPrime" => p.decel_dry = number(k, &v)?,
+            "aw" => p.accel_wet = number(k, &v)?,
+            "theta" => p.contact_angle_deg = number(k, &v)?,
+            "thetaA" => p.advancing_angle_deg = number(k, &v)?,
+            "thetaR" => p.receding_angle_deg = number(k, &v)?,
+            "affinityMean" => p.affinity_mean = number(k, &v)?,
+            "affinityContrast" => p.affinity_contrast = number(k, &v)?,
+            "affinityScale" => p.affinity_scale_cm = number(k, &v)?,
+            "rainMassMin" => p.rain_mass_min = number(k, &v)?,
+            "rainMassMax" => p.rain_mass_max = number(k, &v)?,
+            "join" => p.join_on_landing = boolean(k, &v)?,
+            "coalesce" => p.coalesce = boolean(k, &v)?,
+            "evaporation" => p.evaporation_rate = number(k, &v)?,
+            "rule" => {
+                extra.rule = Some(match string(k, &v)?.as_str() {
+                    "paper" => RayRule::OneDirection,
+                    "blend" => RayRule::FresnelBlend,
+                    other => {
+                        return Err(JsError::new(&format!(
+                            "rule {other:?}: expected \"paper\" or \"blend\""
+                        )))
+                    }
+                })
+            }
+            "view" => {
+                extra.mode = Some(match string(k, &v)?.as_str() {
+                    "rendered" => ViewMode::Rendered,
+                    "mass" => ViewMode::Mass,
+                    "affinity" => ViewMode::Affinity,
+                    other => {
+                        return Err(JsError::new(&format!(
+                            "view {other:?}: expected rendered, mass or affinity"
+                        )))
+                    }
+                })
+            }
+            "scene" => extra.scene = Some(string(k, &v)?),
+            other => return Err(JsError::new(&format!("unknown parameter {other:?}"))),
+        }
+    }
+    Ok(extra)
+}
+
+/// The parameters under `setParams`'s names.
+pub(crate) fn params_to_js(p: &Params) -> js_sys::Object {
+    let o = js_sys::Object::new();
+    let n = |k: &str, v: f32| super::set(&o, k, &(v as f64).into());
+    n("angle", p.angle_deg);
+    n("rainRate", p.rain_rate);
+    n("pitch", p.pitch_cm);
+    n("mcs", p.static_critical_mass);
+    n("mcd", p.dynamic_critical_mass);
+    n("mMin", p.m_min);
+    n("mMax", p.m_max);
+    n("w2", p.w2);
+    n("ad", p.accel_dry);
+    n("adPrime", p.decel_dry);
+    n("aw", p.accel_wet);
+    n("theta", p.contact_angle_deg);
+    n("thetaA", p.advancing_angle_deg);
+    n("thetaR", p.receding_angle_deg);
+    n("affinityMean", p.affinity_mean);
+    n("affinityContrast", p.affinity_contrast);
+    n("affinityScale", p.affinity_scale_cm);
+    n("rainMassMin", p.rain_mass_min);
+    n("rainMassMax", p.rain_mass_max);
+    n("evaporation", p.evaporation_rate);
+    let w1 = js_sys::Array::of3(
+        &(p.w1[0] as f64).into(),
+        &(p.w1[1] as f64).into(),
+        &(p.w1[2] as f64).into(),
+    );
+    super::set(&o, "w1", &w1.into());
+    super::set(&o, "join", &p.join_on_landing.into());
+    super::set(&o, "coalesce", &p.coalesce.into());
+    o
+}

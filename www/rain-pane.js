@@ -1,0 +1,495 @@
+// <rain-pane>: water droplets running down a glass pane, after Kaneda,
+// Kagawa & Yamashita. A custom element usable from a plain
+// <script type="module"> on any page, several on one page, each independent.
+//
+//   <rain-pane preset="fig12" angle="35" rain-rate="600" scene="night"
+//              controls="none|basic|full" backend="auto|webgpu|webgl2" seed="1">
+//
+// JavaScript API on the element: setParams({...}), loadFaces(files or URLs),
+// pause(), play(), step(n), reset(seed), stats(); events "ready", "error",
+// "facestatus". Values that are not finite, out of range or of the wrong
+// type are refused with a thrown Error and change nothing.
+//
+// Two wasm builds sit beside this file: pkg/ (WebGPU only, small) and
+// pkg-webgl/ (WebGPU and the WebGL2 fallback). The loader takes the small
+// one when WebGPU works and the big one otherwise.
+
+const here = new URL('.', import.meta.url);
+const modules = {};
+function loadModule(kind) {
+  if (!modules[kind]) {
+    const url = new URL(kind === 'webgl' ? 'pkg-webgl/rainpane.js' : 'pkg/rainpane.js', here);
+    modules[kind] = import(url.href).then(async (m) => { await m.default(); return m; });
+  }
+  return modules[kind];
+}
+
+let worker = null;
+let jobs = 0;
+const pending = new Map();
+function decodeInWorker(bytes) {
+  if (!worker) {
+    worker = new Worker(new URL('decode-worker.js', here), { type: 'module' });
+    worker.onmessage = (e) => {
+      const { id, error, width, height, rgba } = e.data;
+      const p = pending.get(id);
+      pending.delete(id);
+      if (p) error ? p.reject(new Error(error)) : p.resolve({ width, height, rgba });
+    };
+  }
+  const id = ++jobs;
+  return new Promise((resolve, reject) => {
+    pending.set(id, { resolve, reject });
+    worker.postMessage({ id, bytes }, [bytes.buffer]);
+  });
+}
+
+const FACES = ['right', 'left', 'top', 'bottom', 'front', 'back'];
+const PRESETS = [
+  ['rain', 'Rainy window (Table 1 with rain)'],
+  ['fig8', 'Fig. 8 — droplets of increasing mass'],
+  ['fig9', 'Fig. 9 — ten sources fed every second'],
+  ['fig10', 'Fig. 10 — random water in advance'],
+  ['fig11', 'Fig. 11 — windowpane, 90°, Table 1'],
+  ['fig12', 'Fig. 12 — windshield, 35°, rain'],
+];
+// The advanced panel: every Table 1 parameter, [key, label, min, max, step].
+const ADVANCED = [
+  ['mcs', 'm<sub>c</sub><sup>s</sup>(90°) g', 0.01, 2, 0.01],
+  ['mcd', 'm<sub>c</sub><sup>d</sup>(90°) g', 0.01, 2, 0.01],
+  ['mMin', 'm<sub>min</sub> g', 0.0001, 0.05, 0.0001],
+  ['mMax', 'm<sub>max</sub> g', 0.01, 1, 0.01],
+  ['w2', 'w<sub>2</sub>', 0.01, 1, 0.01],
+  ['ad', 'a<sub>d</sub>(90°) cm/s²', 0, 50, 0.5],
+  ['adPrime', "a'<sub>d</sub> cm/s²", 0, 50, 0.5],
+  ['aw', 'a<sub>w</sub>(90°) cm/s²', 0, 50, 0.5],
+  ['theta', 'θ °', 5, 120, 1],
+  ['thetaA', 'θ<sub>A</sub> °', 5, 120, 1],
+  ['thetaR', 'θ<sub>R</sub> °', 5, 120, 1],
+  ['affinityContrast', 'affinity contrast', 0, 1, 0.05],
+];
+
+const STYLE = `
+:host { display: block; position: relative; min-height: 120px; background: #000; color: #dfe6ee;
+        font: 14px/1.4 system-ui, sans-serif; contain: content; }
+.stage { position: absolute; inset: 0; }
+canvas { width: 100%; height: 100%; display: block; touch-action: none; cursor: crosshair; }
+.msg { position: absolute; left: 8px; right: 8px; top: 8px; margin: 0; padding: 8px 10px; border-radius: 6px;
+       background: rgba(70, 20, 20, .92); color: #ffe2e2; white-space: pre-wrap; }
+.msg[hidden] { display: none; }
+.panel { position: absolute; right: 8px; top: 8px; width: min(300px, calc(100% - 16px)); max-height: calc(100% - 16px);
+         overflow: auto; background: rgba(14, 18, 22, .86); border-radius: 8px; padding: 10px 12px; display: grid; gap: 8px;
+         backdrop-filter: blur(4px); }
+.panel.basic { top: auto; bottom: 8px; }
+.panel[hidden] { display: none; }
+label { display: grid; gap: 2px; color: #9aa7b4; }
+label.inline { display: flex; align-items: center; gap: 6px; }
+output { color: #fff; }
+input[type=range], select { width: 100%; }
+button, select, input { font: inherit; color: #e8eef4; background: #222a33; border: 1px solid #3a4856; border-radius: 4px; padding: 2px 6px; }
+button:focus-visible, select:focus-visible, input:focus-visible, canvas:focus-visible { outline: 2px solid #7fb7e6; outline-offset: 1px; }
+.row { display: flex; flex-wrap: wrap; gap: 6px; align-items: center; }
+details > summary { cursor: pointer; color: #9aa7b4; }
+.stats { display: grid; grid-template-columns: auto 1fr; gap: 0 10px; font-variant-numeric: tabular-nums; font-size: 12px; }
+.stats dt { color: #8a97a6; } .stats dd { margin: 0; text-align: right; }
+.faces { display: grid; grid-template-columns: auto 1fr; gap: 2px 8px; font-size: 12px; }
+.faces .bad { color: #ff9c9c; } .faces .ok { color: #9fe0a8; }
+.drop { outline: 2px dashed #7fb7e6; outline-offset: -6px; }
+input[type=number] { width: 6em; }
+`;
+
+function num(name, v) {
+  const x = typeof v === 'string' && v.trim() !== '' ? Number(v) : v;
+  if (typeof x !== 'number' || !Number.isFinite(x)) throw new Error(`${name} must be a finite number, not ${JSON.stringify(v)}`);
+  return x;
+}
+
+export class RainPaneElement extends HTMLElement {
+  static get observedAttributes() { return ['angle', 'rain-rate', 'preset', 'scene', 'controls', 'seed', 'view', 'rule']; }
+
+  constructor() {
+    super();
+    this.app = null;
+    this.module = null;
+    this._paused = false;
+    this._last = 0;
+    this._raf = 0;
+    this._faceStatus = {};
+    this._started = false;
+    const root = this.attachShadow({ mode: 'open' });
+    root.innerHTML = `<style>${STYLE}</style><div class="stage"><canvas tabindex="0" aria-label="Rain on a glass pane. Click to put a droplet."></canvas></div>
+      <p class="msg" role="alert" hidden></p><div class="panel" hidden></div>`;
+    this._stage = root.querySelector('.stage');
+    this._msg = root.querySelector('.msg');
+    this._panel = root.querySelector('.panel');
+  }
+
+  connectedCallback() {
+    if (this._started) return;
+    this._started = true;
+    this._start().catch((e) => this._fail(e));
+  }
+
+  disconnectedCallback() {
+    cancelAnimationFrame(this._raf);
+    this._ro?.disconnect();
+  }
+
+  attributeChangedCallback(name, _old, value) {
+    if (!this.app || value === null) return;
+    try {
+      if (name === 'angle') this.setParams({ angle: num('angle', value) });
+      else if (name === 'rain-rate') this.setParams({ rainRate: num('rain-rate', value) });
+      else if (name === 'scene' || name === 'view' || name === 'rule') this.setParams({ [name]: value });
+      else if (name === 'preset') { this.app.setPreset(value, this.app.stats().seed); this._syncControls(); }
+      else if (name === 'controls') this._buildControls();
+    } catch (e) { this._error(e); }
+  }
+
+  // ----- start-up: backend choice ---------------------------------------------
+
+  async _start() {
+    const backend = this.getAttribute('backend') || 'auto';
+    const options = {
+      backend,
+      preset: this.getAttribute('preset') || 'rain',
+      seed: this.hasAttribute('seed') ? num('seed', this.getAttribute('seed')) : 1,
+      scene: this.getAttribute('scene') || 'day',
+    };
+    const canvas = this._stage.querySelector('canvas');
+    this._sizeCanvas(canvas);
+    if (backend !== 'webgl2' && navigator.gpu) {
+      try {
+        this.module = await loadModule('webgpu');
+        this.app = await this.module.createApp(canvas, { ...options, backend: 'webgpu' });
+      } catch (e) {
+        console.info('rainpane: WebGPU not usable here, using WebGL2:', e.message || e);
+        if (backend === 'webgpu') throw e;
+        this.app = null;
+      }
+    } else if (backend === 'webgpu') {
+      throw new Error('This browser has no WebGPU (navigator.gpu is missing).');
+    }
+    if (!this.app) {
+      this.module = await loadModule('webgl');
+      let c = this._stage.querySelector('canvas');
+      if (c.dataset.used) c = this._freshCanvas(c);
+      this.app = await this.module.createApp(c, { ...options, backend: 'webgl2' });
+    }
+    this._adoptCanvas();
+    // Attributes override the preset's own values where given.
+    const p = {};
+    if (this.hasAttribute('angle')) p.angle = num('angle', this.getAttribute('angle'));
+    if (this.hasAttribute('rain-rate')) p.rainRate = num('rain-rate', this.getAttribute('rain-rate'));
+    if (this.hasAttribute('view')) p.view = this.getAttribute('view');
+    if (this.hasAttribute('rule')) p.rule = this.getAttribute('rule');
+    if (Object.keys(p).length) this.app.setParams(p);
+    this._buildControls();
+    this._ro = new ResizeObserver(() => this._resize());
+    this._ro.observe(this);
+    this._resize();
+    this._last = performance.now();
+    this._raf = requestAnimationFrame((t) => this._animate(t));
+    this.dispatchEvent(new CustomEvent('ready', { detail: { backend: this.app.backend() } }));
+  }
+
+  _freshCanvas(old) {
+    const c = old.cloneNode(false);
+    delete c.dataset.used;
+    old.replaceWith(c);
+    return c;
+  }
+
+  _sizeCanvas(canvas) {
+    canvas.dataset.used = '1';
+    const dpr = Math.min(window.devicePixelRatio || 1, 2);
+    canvas.width = Math.max(1, Math.round((this.clientWidth || 300) * dpr));
+    canvas.height = Math.max(1, Math.round((this.clientHeight || 150) * dpr));
+  }
+
+  _adoptCanvas() {
+    // The app may have put a fresh canvas in place of the first one.
+    const c = this.app.canvas();
+    if (!c.isConnected) this._stage.replaceChildren(c);
+    c.tabIndex = 0;
+    c.setAttribute('aria-label', 'Rain on a glass pane. Click to put a droplet.');
+    c.onpointerdown = (e) => {
+      const r = c.getBoundingClientRect();
+      const sx = c.width / r.width;
+      try { this.app.addDropletAt((e.clientX - r.left) * sx, (e.clientY - r.top) * sx, 0.3); } catch (err) { this._error(err); }
+    };
+    c.onkeydown = (e) => {
+      if (e.key === ' ') { e.preventDefault(); this._paused ? this.play() : this.pause(); }
+    };
+  }
+
+  _resize() {
+    if (!this.app) return;
+    const dpr = Math.min(window.devicePixelRatio || 1, 2);
+    const w = Math.max(1, Math.round(this.clientWidth * dpr));
+    const h = Math.max(1, Math.round(this.clientHeight * dpr));
+    try { this.app.resize(w, h); } catch (e) { this._error(e); }
+  }
+
+  async _animate(t) {
+    this._raf = requestAnimationFrame((tt) => this._animate(tt));
+    const dt = Math.max(0, (t - this._last) / 1000);
+    this._last = t;
+    let alive = true;
+    try {
+      alive = this.app.frame(dt);
+    } catch (e) {
+      this._error(e);
+    }
+    if (!alive && this.app.lost() && !this._recovering) {
+      this._recovering = true;
+      try {
+        if (this.app.backend() === 'webgpu') {
+          // Lost WebGPU (e.g. at the first present in some headless set-ups):
+          // start again on the WebGL2 build with the same settings.
+          const st = this.app.stats();
+          const params = this.app.params();
+          this.module = await loadModule('webgl');
+          const c = this._freshCanvas(this.app.canvas());
+          this.app.free?.();
+          this.app = await this.module.createApp(c, { backend: 'webgl2', preset: st.preset, seed: st.seed, scene: st.scene === 'photos' ? 'day' : st.scene });
+          const { preset, ...rest } = params;
+          this.app.setParams(rest);
+        } else {
+          await this.app.recover();
+        }
+        this._adoptCanvas();
+        this._resize();
+        this._error(new Error(`The GPU context was lost; running again on ${this.app.backend()}.`));
+      } catch (e) {
+        this._fail(e);
+      } finally {
+        this._recovering = false;
+      }
+    }
+    if (((this._n = (this._n || 0) + 1) % 15) === 0) this._renderStats();
+  }
+
+  _fail(e) {
+    cancelAnimationFrame(this._raf);
+    this._msg.textContent = `rainpane cannot run here: ${e && e.message ? e.message : e}`;
+    this._msg.hidden = false;
+    this.dispatchEvent(new CustomEvent('error', { detail: { message: String(e && e.message ? e.message : e), fatal: true } }));
+  }
+
+  _error(e) {
+    const message = e && e.message ? e.message : String(e);
+    this._msg.textContent = message;
+    this._msg.hidden = false;
+    clearTimeout(this._msgTimer);
+    this._msgTimer = setTimeout(() => { this._msg.hidden = true; }, 6000);
+    this.dispatchEvent(new CustomEvent('error', { detail: { message, fatal: false } }));
+  }
+
+  // ----- the JavaScript API -------------------------------------------------------
+
+  _need() {
+    if (!this.app) throw new Error('rain-pane is not ready yet (wait for its "ready" event)');
+    return this.app;
+  }
+
+  /** Any of angle, rainRate, the Table 1 parameters, rule, view, scene. */
+  setParams(p) {
+    if (typeof p !== 'object' || p === null || Array.isArray(p)) throw new Error('setParams expects an object such as { angle: 35 }');
+    this._need().setParams(p);
+    this._syncControls();
+  }
+
+  params() { return this._need().params(); }
+
+  pause() { this._need().pause(); this._paused = true; this._syncControls(); }
+  play() { this._need().play(); this._paused = false; this._syncControls(); }
+
+  step(n = 1) {
+    this._need().step(num('n', n));
+  }
+
+  reset(seed) {
+    this._need().reset(num('seed', seed ?? this.app.stats().seed));
+    this._syncControls();
+  }
+
+  setPreset(name, seed) {
+    this._need().setPreset(String(name), num('seed', seed ?? 1));
+    this._syncControls();
+  }
+
+  /** { backend, fps, frameMs, simMs, running, wetPoints, totalMass, fedMass, drainedMass, steps, … } */
+  stats() { return this._need().stats(); }
+
+  /**
+   * Six photos as File objects, or URLs, or { face: File|URL } by hand.
+   * Files are assigned to faces by their names (px nx py ny pz nz, posx …,
+   * right left top bottom front back). Resolves to a report per file; faces
+   * that fail keep their previous image and the animation goes on.
+   */
+  async loadFaces(input) {
+    const app = this._need();
+    const items = [];
+    if (input && typeof input === 'object' && !Array.isArray(input) && !(input instanceof FileList) && !(input instanceof File)) {
+      for (const [face, src] of Object.entries(input)) items.push({ face, src });
+    } else {
+      for (const src of (input instanceof File ? [input] : Array.from(input || []))) {
+        const name = typeof src === 'string' ? src : src.name;
+        items.push({ face: this.module.faceForFileName(name), src, name });
+      }
+    }
+    const report = await Promise.all(items.map(async ({ face, src, name }) => {
+      const label = name || (typeof src === 'string' ? src : src?.name) || face;
+      if (!face || !FACES.includes(face)) {
+        const r = { file: label, face: null, ok: false, error: 'no face in the name (use px nx py ny pz nz, posx …, or right left top bottom front back)' };
+        this._setFaceStatus(label, r);
+        return r;
+      }
+      this._setFaceStatus(face, { file: label, face, pending: true });
+      try {
+        let bytes;
+        if (typeof src === 'string') {
+          const res = await fetch(src);
+          if (!res.ok) throw new Error(`${res.status} ${res.statusText}`);
+          bytes = new Uint8Array(await res.arrayBuffer());
+        } else if (src instanceof Blob) {
+          bytes = new Uint8Array(await src.arrayBuffer());
+        } else {
+          throw new Error('expected a File, a Blob or a URL');
+        }
+        const img = await decodeInWorker(bytes);
+        app.setFace(face, img.width, img.height, img.rgba);
+        const r = { file: label, face, ok: true, width: img.width, height: img.height };
+        this._setFaceStatus(face, r);
+        return r;
+      } catch (e) {
+        const r = { file: label, face, ok: false, error: e.message || String(e) };
+        this._setFaceStatus(face, r);
+        return r;
+      }
+    }));
+    return report;
+  }
+
+  _setFaceStatus(key, status) {
+    this._faceStatus[key] = status;
+    this.dispatchEvent(new CustomEvent('facestatus', { detail: status }));
+    this._renderFaces();
+  }
+
+  // ----- controls -------------------------------------------------------------------
+
+  _buildControls() {
+    const mode = this.getAttribute('controls') || 'none';
+    const panel = this._panel;
+    panel.hidden = mode === 'none';
+    panel.className = `panel ${mode}`;
+    if (mode === 'none') { panel.innerHTML = ''; return; }
+    const full = mode === 'full';
+    panel.innerHTML = `
+      ${full ? `<label>Preset (the paper's figures)<select data-k="preset">${PRESETS.map(([v, t]) => `<option value="${v}">${t}</option>`).join('')}</select></label>` : ''}
+      <label>Pane angle φ <output data-o="angle"></output><input data-k="angle" type="range" min="0" max="90" step="1"></label>
+      <label>Rain <output data-o="rainRate"></output> drops/s/m²<input data-k="rainRate" type="range" min="0" max="5000" step="50"></label>
+      ${full ? `
+      <label>Background<select data-k="scene"><option value="day">street, day</option><option value="night">street, night</option><option value="test">test pattern (faces)</option><option value="photos" disabled>your photos</option></select></label>
+      <label>View<select data-k="view"><option value="rendered">rendered (§3)</option><option value="mass">mass mᵢⱼ (Figs. 8–10)</option><option value="affinity">affinity fᵢⱼ</option></select></label>
+      <label>Rays<select data-k="rule"><option value="paper">paper: one direction</option><option value="blend">Fresnel blend</option></select></label>` : ''}
+      <div class="row"><button data-a="pause" type="button"></button>${full ? `<button data-a="step" type="button">Step</button>
+        <label class="inline">seed <input data-k="seed" type="number" min="0" step="1" value="1"></label><button data-a="reset" type="button">Reset</button>` : ''}</div>
+      ${full ? `
+      <details><summary>Your cubemap photos</summary>
+        <p style="margin:4px 0;font-size:12px;color:#9aa7b4">Drop six photos on the pane or pick them; names like px/nx/py/ny/pz/nz, posx…, right/left/top/bottom/front/back assign them. Or one face at a time:</p>
+        <input data-a="files" type="file" accept="image/png,image/jpeg" multiple aria-label="Six cubemap photos">
+        <div class="faces">${FACES.map((f) => `<label class="inline" style="grid-column:1">${f}</label><span style="grid-column:2" class="row"><input data-face="${f}" type="file" accept="image/png,image/jpeg" aria-label="${f} face" style="width:100%"><span data-fs="${f}"></span></span>`).join('')}</div>
+        <div data-fs="other" style="font-size:12px"></div>
+      </details>
+      <details><summary>Advanced: Table 1 parameters</summary>
+        <div style="display:grid;gap:4px">${ADVANCED.map(([k, l, mn, mx, st]) => `<label class="inline" style="justify-content:space-between"><span>${l}</span><input data-k="${k}" type="number" min="${mn}" max="${mx}" step="${st}"></label>`).join('')}
+        <label class="inline">w<sub>1</sub>(90°, k) <input data-w1="0" type="number" min="0.01" max="1" step="0.05"><input data-w1="1" type="number" min="0.01" max="1" step="0.05"><input data-w1="2" type="number" min="0.01" max="1" step="0.05"></label></div>
+      </details>
+      <dl class="stats"></dl>` : ''}`;
+    panel.querySelectorAll('[data-k]').forEach((el) => {
+      const k = el.dataset.k;
+      const ev = el.tagName === 'SELECT' || el.type === 'number' ? 'change' : 'input';
+      el.addEventListener(ev, () => {
+        try {
+          if (k === 'preset') this.setPreset(el.value, this.app.stats().seed);
+          else if (k === 'seed') {}
+          else if (['scene', 'view', 'rule'].includes(k)) this.setParams({ [k]: el.value });
+          else this.setParams({ [k]: num(k, el.value) });
+        } catch (e) { this._error(e); this._syncControls(); }
+      });
+    });
+    panel.querySelectorAll('[data-w1]').forEach((el) => el.addEventListener('change', () => {
+      try {
+        const w1 = [...panel.querySelectorAll('[data-w1]')].map((x) => num('w1', x.value));
+        this.setParams({ w1 });
+      } catch (e) { this._error(e); this._syncControls(); }
+    }));
+    panel.querySelector('[data-a=pause]')?.addEventListener('click', () => (this._paused ? this.play() : this.pause()));
+    panel.querySelector('[data-a=step]')?.addEventListener('click', () => { this.pause(); this.step(1); });
+    panel.querySelector('[data-a=reset]')?.addEventListener('click', () => {
+      try { this.reset(num('seed', panel.querySelector('[data-k=seed]').value)); } catch (e) { this._error(e); }
+    });
+    panel.querySelector('[data-a=files]')?.addEventListener('change', (e) => this.loadFaces(e.target.files));
+    panel.querySelectorAll('[data-face]').forEach((el) => el.addEventListener('change', () => {
+      if (el.files[0]) this.loadFaces({ [el.dataset.face]: el.files[0] });
+    }));
+    if (full) {
+      this.addEventListener('dragover', (e) => { e.preventDefault(); this._stage.classList.add('drop'); });
+      this.addEventListener('dragleave', () => this._stage.classList.remove('drop'));
+      this.addEventListener('drop', (e) => {
+        e.preventDefault();
+        this._stage.classList.remove('drop');
+        if (e.dataTransfer?.files?.length) this.loadFaces(e.dataTransfer.files);
+      });
+    }
+    this._syncControls();
+  }
+
+  _syncControls() {
+    if (!this.app || this._panel.hidden) return;
+    const p = this.app.params();
+    const s = this.app.stats();
+    const q = (sel) => this._panel.querySelector(sel);
+    for (const [k, v] of Object.entries(p)) {
+      const el = q(`[data-k="${k}"]`);
+      if (el && document.activeElement !== this && el.type !== 'file') el.value = v;
+    }
+    p.w1?.forEach((v, n) => { const el = q(`[data-w1="${n}"]`); if (el) el.value = v; });
+    const seed = q('[data-k=seed]');
+    if (seed) seed.value = s.seed;
+    const scene = q('[data-k=scene]');
+    if (scene) scene.value = s.scene;
+    q('[data-o=angle]') && (q('[data-o=angle]').textContent = `${Math.round(p.angle)}°`);
+    q('[data-o=rainRate]') && (q('[data-o=rainRate]').textContent = `${Math.round(p.rainRate)}`);
+    const pause = q('[data-a=pause]');
+    if (pause) pause.textContent = this._paused ? 'Play' : 'Pause';
+  }
+
+  _renderStats() {
+    const dl = this._panel.querySelector('.stats');
+    if (!dl || !this.app) return;
+    const s = this.app.stats();
+    const rows = [
+      ['backend', s.backend], ['fps', s.fps.toFixed(0)], ['frame', `${s.frameMs.toFixed(2)} ms`], ['simulation', `${s.simMs.toFixed(2)} ms`],
+      ['running', s.running], ['wet points', s.wetPoints], ['on the pane', `${s.totalMass.toFixed(2)} g`], ['simulated', `${s.time.toFixed(1)} s`],
+      ['background', s.sceneReady ? s.scene : `${s.scene} (sharpening…)`],
+    ];
+    dl.innerHTML = rows.map(([k, v]) => `<dt>${k}</dt><dd>${v}</dd>`).join('');
+  }
+
+  _renderFaces() {
+    for (const [key, st] of Object.entries(this._faceStatus)) {
+      const el = this._panel.querySelector(`[data-fs="${FACES.includes(key) ? key : 'other'}"]`);
+      if (!el) continue;
+      el.className = st.pending ? '' : st.ok ? 'ok' : 'bad';
+      el.textContent = st.pending ? 'decoding…' : st.ok ? `✓ ${st.width}×${st.height}` : `✗ ${st.file}: ${st.error}`;
+    }
+    const scene = this._panel.querySelector('[data-k=scene]');
+    if (scene && this.app) scene.value = this.app.stats().scene;
+  }
+}
+
+if (!customElements.get('rain-pane')) customElements.define('rain-pane', RainPaneElement);
