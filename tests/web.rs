@@ -113,7 +113,7 @@ async fn app_matches_reference(backend: &str) -> RainApp {
         );
     }
     let got = read_canvas(&app.canvas());
-    let want = rainpane::optics::render_reference(app.simulation(), app.view(), app.cuboid(), w, h);
+    let want = rainpane::optics::render_reference(app.simulation(), &app.view(), app.cuboid(), w, h);
     let (mut sum, mut n, mut hist) = (0u64, 0u64, [0u64; 256]);
     for (g, r) in got.chunks(4).zip(want.as_raw().chunks(4)) {
         for k in 0..3 {

@@ -5,6 +5,8 @@ const pane = document.getElementById('pane');
 const q = new URLSearchParams(location.search);
 const attr = { preset: 'preset', angle: 'angle', rain: 'rain-rate', scene: 'scene', view: 'view', rule: 'rule', seed: 'seed', backend: 'backend' };
 for (const [k, a] of Object.entries(attr)) if (q.has(k)) pane.setAttribute(a, q.get(k));
+// Define the element only now, so it starts with the URL's settings.
+await import('./rain-pane.js');
 
 function toUrl() {
   if (!pane.app) return;

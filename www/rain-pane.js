@@ -80,12 +80,14 @@ canvas { width: 100%; height: 100%; display: block; touch-action: none; cursor: 
 .panel { position: absolute; right: 8px; top: 8px; width: min(300px, calc(100% - 16px)); max-height: calc(100% - 16px);
          overflow: auto; background: rgba(14, 18, 22, .86); border-radius: 8px; padding: 10px 12px; display: grid; gap: 8px;
          backdrop-filter: blur(4px); }
-.panel.basic { top: auto; bottom: 8px; }
+.panel.basic { top: auto; bottom: 6px; left: 6px; right: 6px; width: auto; grid-template-columns: 1fr 1fr auto;
+               align-items: end; padding: 6px 8px; gap: 4px 10px; font-size: 12px; }
 .panel[hidden] { display: none; }
-label { display: grid; gap: 2px; color: #9aa7b4; }
+label { display: grid; gap: 2px; color: #9aa7b4; min-width: 0; }
+.panel > * { min-width: 0; }
 label.inline { display: flex; align-items: center; gap: 6px; }
 output { color: #fff; }
-input[type=range], select { width: 100%; }
+input[type=range], select { width: 100%; box-sizing: border-box; margin: 0; }
 button, select, input { font: inherit; color: #e8eef4; background: #222a33; border: 1px solid #3a4856; border-radius: 4px; padding: 2px 6px; }
 button:focus-visible, select:focus-visible, input:focus-visible, canvas:focus-visible { outline: 2px solid #7fb7e6; outline-offset: 1px; }
 .row { display: flex; flex-wrap: wrap; gap: 6px; align-items: center; }

@@ -107,6 +107,30 @@ impl View {
         }
     }
 
+    /// This view with its field of view narrowed, if need be, so that a
+    /// straight-on pane covers a frame of the given aspect (width / height)
+    /// instead of leaving dry glass-less strips at its sides: a wide window
+    /// shows less of the pane's height. Views that look at the pane at an
+    /// angle (the windshield) are left as they are.
+    pub fn fitted(&self, sim: &crate::sim::Simulation, aspect: f32) -> View {
+        let mut v = self.clone();
+        let (w, h) = sim.size_cm();
+        let phi = sim.params().angle_deg;
+        if (phi - 90.0).abs() > 1e-3 || self.camera.forward.normalize().dot(Vec3::Z) < 0.999 || !(aspect > 0.0) {
+            return v;
+        }
+        let d = -self.camera.eye.z;
+        if d <= 0.0 {
+            return v;
+        }
+        // Half height seen at the pane: at most its own, and at most what keeps
+        // the sides on it.
+        let half = (0.5 * h).min(0.5 * w / aspect);
+        let fov = 2.0 * (half / d).atan().to_degrees();
+        v.camera.fov_y_deg = v.camera.fov_y_deg.min(fov);
+        v
+    }
+
     /// The camera's orthonormal basis (right, up, forward).
     pub fn basis(&self) -> (Vec3, Vec3, Vec3) {
         let f = self.camera.forward.normalize();

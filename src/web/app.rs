@@ -77,7 +77,7 @@ struct Gpu {
 /// Front-face width of the built-in scene: first a quick low-resolution
 /// pass so the first frame comes at once, then the full one, built a slice
 /// per frame so the animation never stalls.
-const QUICK_FRONT: u32 = 192;
+const QUICK_FRONT: u32 = 320;
 const FULL_FRONT: u32 = 1024;
 /// Texels of the full scene built per frame (about 5–10 ms in wasm).
 const SCENE_TEXELS_PER_FRAME: usize = 24_000;
@@ -309,8 +309,10 @@ impl RainApp {
     pub fn simulation(&self) -> &Simulation {
         &self.sim
     }
-    pub fn view(&self) -> &View {
-        &self.view
+    /// The view as drawn on the current canvas (fitted to its aspect).
+    pub fn view(&self) -> View {
+        self.view
+            .fitted(&self.sim, self.size.0 as f32 / self.size.1.max(1) as f32)
     }
     pub fn cuboid(&self) -> &Cuboid {
         &self.cuboid
@@ -508,7 +510,10 @@ impl RainApp {
             gpu.renderer.set_cuboid(&self.cuboid);
             self.cuboid_dirty = false;
         }
-        gpu.renderer.update(&self.sim, &self.view);
+        let view = self
+            .view
+            .fitted(&self.sim, self.size.0 as f32 / self.size.1.max(1) as f32);
+        gpu.renderer.update(&self.sim, &view);
         let frame = match gpu.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(t) | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
             wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
@@ -692,7 +697,7 @@ impl RainApp {
         let mass = super::finite("mass", mass, 1e-6, 1000.0)? as f32;
         let (w, h) = self.size;
         let point = if self.mode == ViewMode::Rendered {
-            crate::optics::pick(&self.sim, &self.view, x, y, w, h)
+            crate::optics::pick(&self.sim, &self.view(), x, y, w, h)
         } else {
             crate::lattice_view::pick(&self.sim, x, y, w, h)
         };

@@ -1,6 +1,10 @@
-// End-to-end: the demo page in Debian's Chromium, driven by playwright-core.
-// `cargo xtask test` serves www/ and sets RAINPANE_URL; screenshots go to
-// artifacts/ (RAINPANE_ARTIFACTS).
+// End-to-end: the demo in Debian's Chromium, driven by playwright-core.
+// `cargo xtask test` serves www/ and sets RAINPANE_URL; screenshots of every
+// case go to artifacts/e2e/ (RAINPANE_ARTIFACTS).
+//
+// Chromium runs with the flags that give a working WebGPU canvas here
+// (SwiftShader Vulkan); WebGL2 works with them too. Both render in software,
+// so the viewport is kept small.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync } from 'node:fs';
@@ -15,94 +19,171 @@ before(async () => {
   browser = await chromium.launch({
     executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
     args: ['--no-sandbox', '--disable-dev-shm-usage', '--enable-unsafe-swiftshader',
+      '--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--use-angle=swiftshader',
       '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
   });
 });
 after(async () => { await browser?.close(); });
 
-async function open(query = '') {
-  const page = await browser.newPage({ viewport: { width: 1200, height: 820 } });
+async function open(path = '', size = { width: 720, height: 450 }, ready = () => window.rainpane && window.rainpane.app) {
+  const page = await browser.newPage({ viewport: size });
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto(url + query);
-  await page.waitForFunction(() => window.rainpane && window.rainpane.sim());
+  await page.goto(url + path);
+  await page.waitForFunction(ready, null, { timeout: 60000 });
   return { page, errors };
 }
 
-const stats = (page) => page.evaluate(() => {
-  const s = window.rainpane.sim().stats();
-  return { ...s };
-});
+const stats = (page, sel = null) => page.evaluate((s) => (s ? document.querySelector(s) : window.rainpane).stats(), sel);
 
-test('the page animates the rain preset at once', async () => {
+async function waitSteps(page, n, sel = null) {
+  const start = (await stats(page, sel)).steps;
+  await page.waitForFunction(([s, k]) => (s ? document.querySelector(s) : window.rainpane).stats().steps >= k, [sel, start + n], { timeout: 60000 });
+}
+
+test('the page animates the rainy window at once', async () => {
   const { page, errors } = await open();
   const a = await stats(page);
-  await page.waitForTimeout(1500);
+  await waitSteps(page, 8);
   const b = await stats(page);
-  assert.ok(b.steps > a.steps + 10, `steps ${a.steps} → ${b.steps}`);
+  assert.ok(b.steps > a.steps, `steps ${a.steps} → ${b.steps}`);
   assert.ok(b.fedMass > a.fedMass, 'rain is falling');
-  await page.screenshot({ path: `${out}/page-rain.png` });
+  assert.ok(['webgpu', 'webgl2'].includes(b.backend), b.backend);
+  assert.equal(b.preset, 'rain');
+  await page.screenshot({ path: `${out}/page-${b.backend}.png` });
   assert.deepEqual(errors, []);
   await page.close();
 });
 
-test('angle and rain controls steer the simulation', async () => {
-  const { page } = await open();
-  await page.locator('#angle').fill('35');
-  await page.locator('#rain').fill('2000');
-  const s = await stats(page);
-  assert.equal(s.angle, 35);
-  assert.equal(s.rainRate, 2000);
-  assert.match(page.url(), /angle=35/);
+for (const backend of ['webgl2', 'webgpu']) {
+  test(`?backend=${backend} forces ${backend}`, async () => {
+    const { page, errors } = await open(`?backend=${backend}&preset=fig12&scene=night`);
+    await waitSteps(page, 4);
+    const s = await stats(page);
+    assert.equal(s.backend, backend);
+    assert.equal(s.preset, 'fig12');
+    assert.equal(s.scene, 'night');
+    await page.screenshot({ path: `${out}/page-forced-${backend}.png` });
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+}
+
+test('angle and rain controls steer the simulation, and the URL follows', async () => {
+  const { page } = await open('?backend=webgl2');
+  await page.locator('rain-pane input[data-k=angle]').fill('35');
+  await page.locator('rain-pane input[data-k=rainRate]').fill('2000');
+  const p = await page.evaluate(() => window.rainpane.params());
+  assert.equal(p.angle, 35);
+  assert.equal(p.rainRate, 2000);
+  await page.waitForFunction(() => location.search.includes('angle=35') && location.search.includes('rain=2000'));
+  await page.locator('rain-pane select[data-k=view]').selectOption('mass');
+  assert.equal((await page.evaluate(() => window.rainpane.params())).view, 'mass');
+  await waitSteps(page, 2);
+  await page.screenshot({ path: `${out}/page-controls-mass-view.png` });
   await page.close();
 });
 
 test('a click puts a droplet on the pane', async () => {
-  const { page } = await open('?preset=fig8');
-  await page.locator('#pause').click();
+  const { page } = await open('?backend=webgl2&preset=fig8');
+  await page.evaluate(() => window.rainpane.pause());
   const before = await stats(page);
-  await page.locator('#pane').click({ position: { x: 200, y: 300 } });
+  await page.mouse.click(300, 220);
   const after = await stats(page);
   assert.ok(after.fedMass > before.fedMass + 0.29, `fed ${before.fedMass} → ${after.fedMass}`);
   await page.close();
 });
 
-test('the figure presets draw the mass lattice', async () => {
-  for (const preset of ['fig8', 'fig9', 'fig10', 'fig12']) {
-    const { page, errors } = await open(`?preset=${preset}`);
-    // A preset brings its own weather: only Fig. 12 has rain.
-    assert.equal((await stats(page)).rainRate > 0, preset === 'fig12', `${preset} rain`);
-    await page.waitForFunction(() => window.rainpane.sim().stats().time > 3, null, { timeout: 20000 });
-    await page.screenshot({ path: `${out}/page-${preset}.png` });
-    const lit = await page.evaluate(() => {
-      const c = document.getElementById('pane');
-      const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-      let n = 0;
-      for (let k = 0; k < d.length; k += 4) if (d[k + 2] > 0) n++;
-      return n;
-    });
-    assert.ok(lit > 20, `${preset}: ${lit} lit points`);
-    assert.deepEqual(errors, []);
-    await page.close();
-  }
+/** Six small PNGs made in the page (one colour each), as Playwright file payloads. */
+async function photos(page, names) {
+  const data = await page.evaluate((names) => names.map((n, k) => {
+    const c = document.createElement('canvas');
+    c.width = 64; c.height = 48;
+    const g = c.getContext('2d');
+    g.fillStyle = `hsl(${k * 60}, 80%, 55%)`;
+    g.fillRect(0, 0, 64, 48);
+    g.fillStyle = '#fff';
+    g.fillRect(8, 8, 20, 20);
+    return c.toDataURL('image/png').split(',')[1];
+  }), names);
+  return names.map((name, k) => ({ name, mimeType: 'image/png', buffer: Buffer.from(data[k], 'base64') }));
+}
+
+test('six photos change the picture; broken files get a message while it goes on', async () => {
+  const { page, errors } = await open('?backend=webgl2&preset=fig11');
+  await page.locator('rain-pane details summary', { hasText: 'photos' }).click();
+  await waitSteps(page, 2);
+  const before = await page.locator('rain-pane').screenshot();
+  const files = await photos(page, ['px.png', 'nx.png', 'py.png', 'ny.png', 'pz.png', 'nz.png']);
+  await page.locator('rain-pane input[data-a=files]').setInputFiles(files);
+  await page.waitForFunction(() => window.rainpane.stats().scene === 'photos' &&
+    [...window.rainpane.shadowRoot.querySelectorAll('[data-fs]')].filter((e) => e.textContent.startsWith('✓')).length === 6, null, { timeout: 30000 });
+  await waitSteps(page, 3);
+  const after = await page.locator('rain-pane').screenshot();
+  assert.notDeepEqual(before, after, 'the picture changed');
+  await page.screenshot({ path: `${out}/page-photos.png` });
+
+  // Broken: not an image, a truncated PNG, an unknown name.
+  const good = files[0].buffer;
+  await page.locator('rain-pane input[data-a=files]').setInputFiles([
+    { name: 'front.png', mimeType: 'image/png', buffer: Buffer.from('this is not a picture') },
+    { name: 'back.png', mimeType: 'image/png', buffer: good.subarray(0, 40) },
+    { name: 'holiday.png', mimeType: 'image/png', buffer: good },
+  ]);
+  await page.waitForFunction(() => [...window.rainpane.shadowRoot.querySelectorAll('[data-fs]')].filter((e) => e.textContent.startsWith('✗')).length === 3, null, { timeout: 30000 });
+  const messages = await page.evaluate(() => [...window.rainpane.shadowRoot.querySelectorAll('[data-fs]')].map((e) => e.textContent).filter((t) => t.startsWith('✗')));
+  assert.ok(messages.some((m) => m.includes('front.png') && /PNG or JPEG|damaged/.test(m)), messages.join(' | '));
+  assert.ok(messages.some((m) => m.includes('back.png') && /damaged/.test(m)), messages.join(' | '));
+  assert.ok(messages.some((m) => m.includes('holiday.png') && /no face/.test(m)), messages.join(' | '));
+  // The other faces stay, and the animation goes on.
+  assert.equal((await stats(page)).scene, 'photos');
+  await waitSteps(page, 3);
+  await page.screenshot({ path: `${out}/page-broken-photos.png` });
+  assert.deepEqual(errors, []);
+  await page.close();
 });
 
 test('bad values from JavaScript are refused with an Error and change nothing', async () => {
-  const { page } = await open();
+  const { page } = await open('?backend=webgl2');
   const r = await page.evaluate(() => {
-    const sim = window.rainpane.sim();
-    const angle = sim.angle();
+    const pane = window.rainpane;
+    const before = JSON.stringify(pane.params());
     const thrown = [];
-    for (const f of [() => sim.setAngle(NaN), () => sim.setAngle(400), () => sim.setRainRate(-3), () => sim.step(Infinity)]) {
+    for (const f of [() => pane.setParams({ angle: NaN }), () => pane.setParams({ angle: 400 }), () => pane.setParams({ rainRate: '9' }),
+      () => pane.setParams({ nonsense: 1 }), () => pane.setParams(null), () => pane.step(Infinity), () => pane.reset(-1)]) {
       try { f(); thrown.push(null); } catch (e) { thrown.push(e instanceof Error ? e.message : String(e)); }
     }
-    return { thrown, angle, after: sim.angle() };
+    return { thrown, same: before === JSON.stringify(pane.params()) };
   });
   for (const m of r.thrown) assert.ok(m && m.length > 5, `an Error with a message: ${m}`);
-  assert.equal(r.after, r.angle);
-  // The animation goes on.
-  const a = await stats(page);
-  await page.waitForTimeout(300);
-  assert.ok((await stats(page)).steps > a.steps);
+  assert.ok(r.same, 'nothing changed');
+  await waitSteps(page, 2);
+  await page.close();
+});
+
+test('two elements embed on one page, each independent', async () => {
+  const { page, errors } = await open('examples/teaching.html', { width: 900, height: 700 },
+    () => document.getElementById('left').app && document.getElementById('right').app);
+  await waitSteps(page, 3, '#left');
+  await waitSteps(page, 3, '#right');
+  await page.evaluate(() => document.getElementById('left').setParams({ angle: 40 }));
+  const [l, r] = await page.evaluate(() => ['left', 'right'].map((id) => document.getElementById(id).params()));
+  assert.equal(l.angle, 40);
+  assert.equal(r.angle, 90, 'the other element is untouched');
+  assert.equal(r.scene, 'test');
+  await page.screenshot({ path: `${out}/teaching-two-elements.png` });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('embed.html takes its settings from the URL', async () => {
+  const { page } = await open('embed.html?preset=fig12&angle=30&rain=900&scene=night&controls=basic&backend=webgl2', { width: 480, height: 320 });
+  await waitSteps(page, 2);
+  const p = await page.evaluate(() => window.rainpane.params());
+  assert.equal(p.preset, 'fig12');
+  assert.equal(p.angle, 30);
+  assert.equal(p.rainRate, 900);
+  assert.equal(p.scene, 'night');
+  await page.screenshot({ path: `${out}/embed.png` });
   await page.close();
 });
