@@ -9,6 +9,7 @@ mod error;
 mod params;
 pub mod presets;
 mod rng;
+pub mod scenarios;
 mod shape;
 mod simulation;
 

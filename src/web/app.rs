@@ -103,6 +103,8 @@ pub struct RainApp {
     frame_ms: f64,
     sim_ms: f64,
     last_error: Option<String>,
+    first_frame_ms: Option<f64>,
+    gpu_done: Arc<AtomicBool>,
 }
 
 fn view_for(preset: Preset) -> View {
@@ -279,6 +281,8 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
         frame_ms: 0.0,
         sim_ms: 0.0,
         last_error: None,
+        first_frame_ms: None,
+        gpu_done: Arc::new(AtomicBool::new(true)),
     };
     app.start_scene();
     app.connect(backend == "webgpu").await.map_err(|e| JsError::new(&e))?;
@@ -432,6 +436,10 @@ impl RainApp {
         if let Some(e) = &self.last_error {
             put("lastError", e.as_str().into());
         }
+        if let Some(t) = self.first_frame_ms {
+            // performance.now() counts from the navigation's start.
+            put("firstFrameMs", t.into());
+        }
         o
     }
 }
@@ -525,6 +533,13 @@ impl RainApp {
         let target = frame.texture.create_view(&Default::default());
         gpu.renderer.render(&target);
         gpu.queue.present(frame);
+        let done = self.gpu_done.clone();
+        done.store(false, Ordering::SeqCst);
+        gpu.queue
+            .on_submitted_work_done(move || done.store(true, Ordering::SeqCst));
+        if self.first_frame_ms.is_none() {
+            self.first_frame_ms = Some(now_ms());
+        }
         if let Ok(mut e) = self.gpu_error.lock() {
             if let Some(msg) = e.take() {
                 web_sys::console::warn_1(&format!("rainpane: GPU error: {msg}").into());
@@ -537,6 +552,35 @@ impl RainApp {
 
     pub fn pause(&mut self) {
         self.paused = true;
+    }
+
+    /// Builds the rest of the built-in scene at once (it is otherwise built
+    /// a slice per frame).
+    #[wasm_bindgen(js_name = finishScene)]
+    pub fn finish_scene(&mut self) {
+        if let Some(b) = self.builder.take() {
+            self.cuboid = b.finish();
+            self.cuboid_dirty = true;
+        }
+    }
+
+    /// Whether the GPU has finished the last frame's work (polls the device;
+    /// for timing a frame's work apart from the browser's frame cadence).
+    #[wasm_bindgen(js_name = gpuIdle)]
+    pub fn gpu_idle(&self) -> bool {
+        if let Some(g) = &self.gpu {
+            let _ = g.device.poll(wgpu::PollType::Poll);
+        }
+        self.gpu_done.load(Ordering::SeqCst)
+    }
+
+    /// Fig. 10's random water: `count` droplets of `min`..`max` grams at
+    /// random points (for benchmarks and demonstrations).
+    pub fn scatter(&mut self, count: f64, min: f64, max: f64) -> Result<(), JsError> {
+        let count = super::finite("count", count, 0.0, 1.0e6)? as usize;
+        let min = super::finite("min", min, 1e-6, 1000.0)? as f32;
+        let max = super::finite("max", max, 1e-6, 1000.0)? as f32;
+        self.sim.scatter(count, min, max).map_err(err)
     }
 
     pub fn play(&mut self) {

@@ -208,3 +208,52 @@ pub(crate) fn set(o: &js_sys::Object, k: &str, v: &JsValue) {
     // Reflect::set only fails on frozen objects or proxies; ours is neither.
     let _ = js_sys::Reflect::set(o, &k.into(), v);
 }
+
+/// Benchmark of the simulation step in wasm (for `cargo xtask bench`):
+/// `case` is `"heavy"` (1024² heavy rain) or `"same"` (the same water on an
+/// `n × n` lattice). Returns `{ medianMs, p95Ms, meanMs, running, wet, steps }`
+/// over `steps` timed steps.
+#[wasm_bindgen(js_name = benchSimStep)]
+pub fn bench_sim_step(case: &str, n: u32, steps: u32) -> Result<js_sys::Object, JsError> {
+    use crate::sim::scenarios;
+    let perf = web_sys::window()
+        .and_then(|w| w.performance())
+        .ok_or_else(|| JsError::new("no performance clock"))?;
+    let steps = steps.clamp(10, 100_000) as usize;
+    let mut t = Vec::with_capacity(steps);
+    let (mut running, mut wet) = (0usize, 0usize);
+    match case {
+        "heavy" => {
+            let mut sim = scenarios::heavy_rain_1024().map_err(|e| JsError::new(&e.to_string()))?;
+            for _ in 0..steps {
+                let t0 = perf.now();
+                sim.step(1.0 / 60.0).map_err(|e| JsError::new(&e.to_string()))?;
+                t.push(perf.now() - t0);
+                running += sim.running_count();
+                wet += sim.wet_count();
+            }
+        }
+        "same" => {
+            let mut s = scenarios::SameWater::new(n as usize).map_err(|e| JsError::new(&e.to_string()))?;
+            for _ in 0..steps {
+                let t0 = perf.now();
+                s.step();
+                t.push(perf.now() - t0);
+                running += s.sim.running_count();
+                wet += s.sim.wet_count();
+            }
+        }
+        other => return Err(JsError::new(&format!("unknown case {other:?}"))),
+    }
+    let mean = t.iter().sum::<f64>() / t.len() as f64;
+    t.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
+    let q = |p: f64| t[((t.len() - 1) as f64 * p).round() as usize];
+    let o = js_sys::Object::new();
+    set(&o, "medianMs", &q(0.5).into());
+    set(&o, "p95Ms", &q(0.95).into());
+    set(&o, "meanMs", &mean.into());
+    set(&o, "running", &((running / steps) as f64).into());
+    set(&o, "wet", &((wet / steps) as f64).into());
+    set(&o, "steps", &(steps as f64).into());
+    Ok(o)
+}

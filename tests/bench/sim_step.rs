@@ -12,7 +12,7 @@
 //! Timings are wall-clock per step (median, 95th percentile, mean); on a
 //! shared 2-core machine compare rows from one run, not across runs.
 
-use rainpane::sim::{Params, Rng, Simulation};
+use rainpane::sim::{scenarios, Simulation};
 use std::time::Instant;
 
 const DT: f32 = 1.0 / 60.0;
@@ -27,46 +27,40 @@ struct Row {
     wet: usize,
 }
 
+fn summary(mut t: Vec<f64>) -> (f64, f64, f64) {
+    let mean = t.iter().sum::<f64>() / t.len() as f64;
+    t.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    let q = |p: f64| t[((t.len() - 1) as f64 * p).round() as usize];
+    (q(0.5), q(0.95), mean)
+}
+
 fn time_steps(
     sim: &mut Simulation,
     steps: usize,
-    mut feed: impl FnMut(&mut Simulation),
+    mut step: impl FnMut(&mut Simulation),
 ) -> (f64, f64, f64, usize, usize) {
     let mut t = Vec::with_capacity(steps);
     let (mut running, mut wet) = (0, 0);
     for _ in 0..steps {
         let start = Instant::now();
-        feed(sim);
-        sim.step(DT).unwrap();
+        step(sim);
         t.push(start.elapsed().as_secs_f64() * 1e3);
         running += sim.running_count();
         wet += sim.wet_count();
     }
-    let mean = t.iter().sum::<f64>() / t.len() as f64;
-    t.sort_by(|a, b| a.partial_cmp(b).unwrap());
-    let q = |p: f64| t[((t.len() - 1) as f64 * p).round() as usize];
-    (q(0.5), q(0.95), mean, running / steps, wet / steps)
+    let (m, p, mean) = summary(t);
+    (m, p, mean, running / steps, wet / steps)
 }
 
 fn heavy_rain_1024() -> Row {
-    let p = Params {
-        rain_rate: 1500.0,
-        ..Params::windowpane_rain()
-    };
-    let mut sim = Simulation::new(1024, 1024, p, 2024).unwrap();
-    sim.scatter(40_000, 0.002, 0.05).unwrap();
-    let mut warm = 0;
-    while (sim.running_count() < 1000 || sim.wet_count() < 50_000) && warm < 60 * 120 {
-        sim.step(DT).unwrap();
-        warm += 1;
-    }
+    let mut sim = scenarios::heavy_rain_1024().unwrap();
     eprintln!(
         "warm-up: {:.1} s simulated, {} running, {} wet",
-        warm as f32 * DT,
+        sim.time(),
         sim.running_count(),
         sim.wet_count()
     );
-    let (median_ms, p95_ms, mean_ms, running, wet) = time_steps(&mut sim, 600, |_| {});
+    let (median_ms, p95_ms, mean_ms, running, wet) = time_steps(&mut sim, 600, |s| s.step(DT).unwrap());
     Row {
         name: "heavy rain".into(),
         lattice: 1024,
@@ -78,40 +72,27 @@ fn heavy_rain_1024() -> Row {
     }
 }
 
-/// The same water on any lattice of at least 512 × 400: everything lands in
-/// the top-left 512 × 400 region, from this harness's own seeded generator.
+/// The same water on any lattice (see `sim::scenarios::SameWater`).
 fn same_water(n: usize) -> Row {
-    let p = Params {
-        rain_rate: 0.0,
-        ..Params::windowpane_rain()
-    };
-    let pitch = p.pitch_cm;
-    let mut sim = Simulation::new(n, n, p, 77).unwrap();
-    let mut rng = Rng::new(5);
-    let (w_cm, h_cm) = (512.0 * pitch, 400.0 * pitch);
-    for _ in 0..30_000 {
-        let (x, y) = (rng.next_f64() as f32 * w_cm, rng.next_f64() as f32 * h_cm);
-        sim.drop_rain_at(x, y, rng.log_uniform(0.002, 0.12) as f32).unwrap();
+    let mut s = scenarios::SameWater::new(n).unwrap();
+    let mut t = Vec::new();
+    let (mut running, mut wet) = (0, 0);
+    for _ in 0..240 {
+        let start = Instant::now();
+        s.step();
+        t.push(start.elapsed().as_secs_f64() * 1e3);
+        running += s.sim.running_count();
+        wet += s.sim.wet_count();
     }
-    let mut feed = move |sim: &mut Simulation| {
-        for _ in 0..40 {
-            let (x, y) = (rng.next_f64() as f32 * w_cm, rng.next_f64() as f32 * h_cm);
-            sim.drop_rain_at(x, y, rng.log_uniform(0.002, 0.04) as f32).unwrap();
-        }
-    };
-    for _ in 0..60 {
-        feed(&mut sim);
-        sim.step(DT).unwrap();
-    }
-    let (median_ms, p95_ms, mean_ms, running, wet) = time_steps(&mut sim, 240, feed);
+    let (median_ms, p95_ms, mean_ms) = summary(t);
     Row {
         name: "same water".into(),
         lattice: n,
         median_ms,
         p95_ms,
         mean_ms,
-        running,
-        wet,
+        running: running / 240,
+        wet: wet / 240,
     }
 }
 

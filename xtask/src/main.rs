@@ -382,7 +382,18 @@ fn test() -> Result {
 fn bench() -> Result {
     run(Command::new(cargo()).args(["bench", "-p", "rainpane", "--bench", "sim_step"]))?;
     ensure_vulkan()?;
-    run(Command::new(cargo()).args(["bench", "-p", "rainpane", "--bench", "render"]))
+    run(Command::new(cargo()).args(["bench", "-p", "rainpane", "--bench", "render"]))?;
+    // The browser half: wasm steps, frames per backend, start-up, sizes.
+    ensure_browser()?;
+    ensure_e2e_deps()?;
+    build_web(true)?;
+    let port = spawn_server()?;
+    let frames = std::env::var("BENCH_FRAMES").unwrap_or_else(|_| "300".into());
+    run(Command::new("node")
+        .arg("tests/bench/browser.mjs")
+        .env("RAINPANE_URL", format!("http://127.0.0.1:{port}/"))
+        .env("BENCH_FRAMES", frames)
+        .env("BENCH_OUT", root().join("target/bench/browser.json")))
 }
 
 fn still(args: &[String]) -> Result {

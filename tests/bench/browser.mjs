@@ -1,0 +1,94 @@
+// The browser half of `cargo xtask bench`: wasm simulation steps, frame
+// times per backend, start-up and download sizes, in Debian's Chromium
+// driven by playwright-core. Prints a table and writes target/bench/browser.json.
+//
+// Env: RAINPANE_URL (the served www/), BENCH_FRAMES (timed frames per case,
+// default 300), BENCH_OUT (JSON path).
+// playwright-core is installed once, for the e2e tests.
+import { chromium } from '../e2e/node_modules/playwright-core/index.mjs';
+import { gzipSync } from 'node:zlib';
+import { writeFileSync, mkdirSync } from 'node:fs';
+import { dirname } from 'node:path';
+
+const url = process.env.RAINPANE_URL || 'http://127.0.0.1:8080/';
+const frames = Number(process.env.BENCH_FRAMES || 300);
+const outPath = process.env.BENCH_OUT || 'target/bench/browser.json';
+const args = ['--no-sandbox', '--disable-dev-shm-usage', '--enable-unsafe-swiftshader',
+  '--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--use-angle=swiftshader',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'];
+const browser = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', args });
+const result = { frames, sim: [], startup: {}, sizes: {}, frame: [] };
+
+async function bench(query, timeout = 900000) {
+  const ctx = await browser.newContext({ viewport: { width: 2000, height: 1200 } });
+  const page = await ctx.newPage();
+  await page.goto(`${url}bench/index.html?${query}`);
+  await page.waitForFunction(() => window.benchResult, null, { timeout, polling: 500 });
+  const r = await page.evaluate(() => window.benchResult);
+  await ctx.close();
+  if (r.error) throw new Error(`${query}: ${r.error}`);
+  return r;
+}
+
+// 1. The simulation step in wasm.
+result.sim.push({ case: 'heavy rain', n: 1024, ...(await bench('case=sim&kind=heavy&steps=600')) });
+for (const n of [512, 1024, 2048]) result.sim.push({ case: 'same water', n, ...(await bench(`case=sim&kind=same&n=${n}&steps=240`)) });
+
+// 2. Start-up and what a visitor downloads, per backend: cold loads.
+for (const backend of ['webgpu', 'webgl2']) {
+  const times = [];
+  let files = {};
+  for (let k = 0; k < 5; k++) {
+    const ctx = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+    const page = await ctx.newPage();
+    const got = {};
+    page.on('response', async (res) => {
+      try { const b = await res.body(); got[new URL(res.url()).pathname] = b; } catch { /* redirects, data: */ }
+    });
+    await page.goto(`${url}?backend=${backend}`);
+    await page.waitForFunction(() => window.rainpane?.app?.stats().firstFrameMs > 0, null, { timeout: 120000, polling: 50 });
+    times.push(await page.evaluate(() => window.rainpane.app.stats().firstFrameMs));
+    await page.waitForTimeout(300);
+    files = got;
+    await ctx.close();
+  }
+  times.sort((a, b) => a - b);
+  result.startup[backend] = { medianMs: times[2], allMs: times };
+  const list = Object.entries(files).map(([path, b]) => ({ path, raw: b.length, gzip: gzipSync(b, { level: 9 }).length }));
+  result.sizes[backend] = { files: list, raw: list.reduce((s, f) => s + f.raw, 0), gzip: list.reduce((s, f) => s + f.gzip, 0) };
+}
+
+// 3. Frame time per backend, size and droplet count.
+for (const backend of ['webgpu', 'webgl2']) {
+  for (const [w, h] of [[1280, 720], [1920, 1080]]) {
+    for (const drops of [200, 2000, 10000]) {
+      const r = await bench(`case=frame&backend=${backend}&w=${w}&h=${h}&drops=${drops}&frames=${frames}&warm=10`);
+      result.frame.push(r);
+      console.error(`frame ${backend} ${w}x${h} ${r.droplets} droplets: median ${r.medianMs.toFixed(1)} ms`);
+    }
+  }
+}
+await browser.close();
+
+mkdirSync(dirname(outPath), { recursive: true });
+writeFileSync(outPath, JSON.stringify(result, null, 2));
+
+const f = (x, d = 2) => (typeof x === 'number' ? x.toFixed(d) : String(x));
+const verdict = (ok) => (ok ? 'pass' : 'falls short');
+console.log('\n## wasm simulation step (headless Chromium)\n');
+console.log('| case | lattice | median ms | p95 ms | running | wet points |\n|---|---|---|---|---|---|');
+for (const r of result.sim) console.log(`| ${r.case} | ${r.n}² | ${f(r.medianMs, 3)} | ${f(r.p95Ms, 3)} | ${r.running} | ${r.wet} |`);
+const heavy = result.sim[0];
+const ratio = result.sim[3].medianMs / result.sim[1].medianMs;
+console.log(`\nbudget: ≤ 1.5 ms/step in wasm at 1024² (≥ 1,000 running, ≥ 50,000 wet): ${f(heavy.medianMs, 3)} ms — ${verdict(heavy.medianMs <= 1.5 && heavy.running >= 1000 && heavy.wet >= 50000)}`);
+console.log(`budget: 2048² within 1.3× of 512² for the same water (wasm): ${f(ratio)}× — ${verdict(ratio <= 1.3)}`);
+console.log('\n## start-up (navigation to first frame, median of 5 cold loads) and download\n');
+console.log('| backend | first frame ms | downloaded raw KB | gzip KB |\n|---|---|---|---|');
+for (const b of ['webgpu', 'webgl2']) console.log(`| ${b} | ${f(result.startup[b].medianMs, 0)} | ${f(result.sizes[b].raw / 1024, 0)} | ${f(result.sizes[b].gzip / 1024, 0)} |`);
+for (const b of ['webgpu', 'webgl2']) console.log(`budget: first frame within 1.5 s (${b}): ${f(result.startup[b].medianMs, 0)} ms — ${verdict(result.startup[b].medianMs <= 1500)}`);
+console.log(`budget: WebGPU path ≤ 400 KB gzip: ${f(result.sizes.webgpu.gzip / 1024, 0)} KB — ${verdict(result.sizes.webgpu.gzip <= 400 * 1024)}`);
+console.log(`budget: WebGL2 path ≤ 1.2 MB gzip: ${f(result.sizes.webgl2.gzip / 1024, 0)} KB — ${verdict(result.sizes.webgl2.gzip <= 1.2 * 1024 * 1024)}`);
+console.log(`\n## frame time in the page (frame's work to GPU completion, ${frames} frames after 10 warm-up)\n`);
+console.log('| backend | size | droplets | median ms | p95 ms | simulation ms | rendering ms |\n|---|---|---|---|---|---|---|');
+for (const r of result.frame) console.log(`| ${r.backend} | ${r.w}×${r.h} | ${r.droplets} | ${f(r.medianMs, 1)} | ${f(r.p95Ms, 1)} | ${f(r.simMedianMs, 2)} | ${f(r.renderMedianMs, 1)} |`);
+console.log('\npeer comparison (raindrop-fx): not measured yet.');
