@@ -112,6 +112,15 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
         (self.cuboid.faces[face as usize].sample(s, t).truncate(), face)
     }
 
+    /// `RayRule::FresnelBlend`: the weaker branch's share `min(R, T)` as a
+    /// direct look-up from the interface; the followed branch keeps the rest.
+    fn blend_minor(&self, blend: bool, colour: &mut Vec3, weight: &mut f32, p: Vec3, c: &Choice) {
+        if blend {
+            *colour += *weight * c.minor * self.lookup(p, c.minor_dir).0;
+            *weight *= 1.0 - c.minor;
+        }
+    }
+
     /// Linear RGB seen along the primary ray `d` from the eye.
     pub fn trace(&self, d: Vec3) -> (Vec3, TraceInfo) {
         let eye = self.view.camera.eye;
@@ -155,10 +164,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
 
         // Air → glass at S1; its normal facing the ray is −n.
         let c = choose(d, -n, 1.0, glass.ior);
-        if blend {
-            colour += weight * c.minor * self.lookup(p1, c.minor_dir).0;
-            weight *= 1.0 - c.minor;
-        }
+        self.blend_minor(blend, &mut colour, &mut weight, p1, &c);
         if c.reflected {
             info.reflections += 1;
             return finish(colour, weight, p1, c.dir, info, true);
@@ -182,10 +188,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
                         };
                         let n2 = if cap.is_some() { glass.water_ior } else { 1.0 };
                         let c = choose(dir, -n, glass.ior, n2);
-                        if blend {
-                            colour += weight * c.minor * self.lookup(p, c.minor_dir).0;
-                            weight *= 1.0 - c.minor;
-                        }
+                        self.blend_minor(blend, &mut colour, &mut weight, p, &c);
                         pos = p;
                         dir = c.dir;
                         if c.reflected {
@@ -200,10 +203,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
                         // Back to S1 (n·x = 0), towards the room.
                         let p = pos + (-pos.dot(n) / dn) * dir;
                         let c = choose(dir, n, glass.ior, 1.0);
-                        if blend {
-                            colour += weight * c.minor * self.lookup(p, c.minor_dir).0;
-                            weight *= 1.0 - c.minor;
-                        }
+                        self.blend_minor(blend, &mut colour, &mut weight, p, &c);
                         pos = p;
                         dir = c.dir;
                         if c.reflected {
@@ -233,10 +233,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
                         // Back into the glass through S2 (normal facing the ray: +n).
                         let p = pos + t_plane * dir;
                         let c = choose(dir, n, glass.water_ior, glass.ior);
-                        if blend {
-                            colour += weight * c.minor * self.lookup(p, c.minor_dir).0;
-                            weight *= 1.0 - c.minor;
-                        }
+                        self.blend_minor(blend, &mut colour, &mut weight, p, &c);
                         pos = p;
                         dir = c.dir;
                         if c.reflected {
@@ -249,10 +246,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
                         let p = pos + t_sphere.max(0.0) * dir;
                         let normal = ((p - centre) / cap.r).normalize();
                         let c = choose(dir, -normal, glass.water_ior, 1.0);
-                        if blend {
-                            colour += weight * c.minor * self.lookup(p, c.minor_dir).0;
-                            weight *= 1.0 - c.minor;
-                        }
+                        self.blend_minor(blend, &mut colour, &mut weight, p, &c);
                         pos = p;
                         dir = c.dir;
                         if c.reflected {

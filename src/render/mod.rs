@@ -64,6 +64,28 @@ impl fmt::Display for RenderError {
 
 impl std::error::Error for RenderError {}
 
+/// The device the renderer needs: WebGL2's limits (at the adapter's own
+/// resolution limits), no optional features. Used natively and in the page.
+pub fn device_descriptor(adapter: &wgpu::Adapter) -> wgpu::DeviceDescriptor<'static> {
+    wgpu::DeviceDescriptor {
+        label: Some("rainpane"),
+        required_features: wgpu::Features::empty(),
+        required_limits: wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
+        experimental_features: Default::default(),
+        memory_hints: wgpu::MemoryHints::Performance,
+        trace: Default::default(),
+    }
+}
+
+/// Whether the caps texture can be Rgba32Float (WebGPU; WebGL2 with
+/// EXT_color_buffer_float) or must be Rgba16Float.
+pub fn caps_float32_supported(adapter: &wgpu::Adapter) -> bool {
+    adapter
+        .get_texture_format_features(wgpu::TextureFormat::Rgba32Float)
+        .allowed_usages
+        .contains(wgpu::TextureUsages::RENDER_ATTACHMENT)
+}
+
 /// Which picture to draw.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ViewMode {

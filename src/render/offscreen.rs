@@ -36,22 +36,11 @@ impl Offscreen {
             })
             .await
             .map_err(|e| RenderError::NoAdapter(e.to_string()))?;
-        let limits = wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits());
         let (device, queue) = adapter
-            .request_device(&wgpu::DeviceDescriptor {
-                label: Some("rainpane offscreen"),
-                required_features: wgpu::Features::empty(),
-                required_limits: limits,
-                experimental_features: Default::default(),
-                memory_hints: wgpu::MemoryHints::Performance,
-                trace: Default::default(),
-            })
+            .request_device(&super::device_descriptor(&adapter))
             .await
             .map_err(|e| RenderError::Device(e.to_string()))?;
-        let f32_ok = adapter
-            .get_texture_format_features(wgpu::TextureFormat::Rgba32Float)
-            .allowed_usages
-            .contains(wgpu::TextureUsages::RENDER_ATTACHMENT);
+        let f32_ok = crate::render::caps_float32_supported(&adapter);
         Ok(Offscreen {
             renderer: Renderer::new(&device, &queue, FORMAT, f32_ok),
             adapter_info: adapter.get_info(),

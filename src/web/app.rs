@@ -167,16 +167,8 @@ async fn finish_gpu(
         })
         .await
         .map_err(|e| format!("{backend}: no adapter: {e}"))?;
-    let limits = wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits());
     let (device, queue) = adapter
-        .request_device(&wgpu::DeviceDescriptor {
-            label: Some("rainpane"),
-            required_features: wgpu::Features::empty(),
-            required_limits: limits,
-            experimental_features: Default::default(),
-            memory_hints: wgpu::MemoryHints::Performance,
-            trace: Default::default(),
-        })
+        .request_device(&crate::render::device_descriptor(&adapter))
         .await
         .map_err(|e| format!("{backend}: no device: {e}"))?;
     let caps = surface.get_capabilities(&adapter);
@@ -205,10 +197,7 @@ async fn finish_gpu(
             .ok_or_else(|| format!("{backend}: surface not supported"))?
     };
     surface.configure(&device, &config);
-    let f32_ok = adapter
-        .get_texture_format_features(wgpu::TextureFormat::Rgba32Float)
-        .allowed_usages
-        .contains(wgpu::TextureUsages::RENDER_ATTACHMENT);
+    let f32_ok = crate::render::caps_float32_supported(&adapter);
     let renderer = Renderer::new(&device, &queue, format, f32_ok);
     Ok(Gpu {
         surface,
