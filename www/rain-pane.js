@@ -83,6 +83,8 @@ canvas { width: 100%; height: 100%; display: block; touch-action: none; cursor: 
 .panel.basic { top: auto; bottom: 6px; left: 6px; right: 6px; width: auto; grid-template-columns: 1fr 1fr auto;
                align-items: end; padding: 6px 8px; gap: 4px 10px; font-size: 12px; }
 .panel[hidden] { display: none; }
+.panel.collapsed { width: auto; }
+.panel.collapsed > :not([data-a=collapse]) { display: none; }
 label { display: grid; gap: 2px; color: #9aa7b4; min-width: 0; }
 .panel > * { min-width: 0; }
 label.inline { display: flex; align-items: center; gap: 6px; }
@@ -390,6 +392,7 @@ export class RainPaneElement extends HTMLElement {
     if (mode === 'none') { panel.innerHTML = ''; return; }
     const full = mode === 'full';
     panel.innerHTML = `
+      ${full ? `<button data-a="collapse" type="button" aria-expanded="true" style="justify-self:end">Hide controls</button>` : ''}
       ${full ? `<label>Preset (the paper's figures)<select data-k="preset">${PRESETS.map(([v, t]) => `<option value="${v}">${t}</option>`).join('')}</select></label>` : ''}
       <label>Pane angle φ <output data-o="angle"></output><input data-k="angle" type="range" min="0" max="90" step="1"></label>
       <label>Rain <output data-o="rainRate"></output> drops/s/m²<input data-k="rainRate" type="range" min="0" max="5000" step="50"></label>
@@ -430,6 +433,11 @@ export class RainPaneElement extends HTMLElement {
       } catch (e) { this._error(e); this._syncControls(); }
     }));
     panel.querySelector('[data-a=pause]')?.addEventListener('click', () => (this._paused ? this.play() : this.pause()));
+    panel.querySelector('[data-a=collapse]')?.addEventListener('click', (e) => {
+      const collapsed = panel.classList.toggle('collapsed');
+      e.target.textContent = collapsed ? 'Show controls' : 'Hide controls';
+      e.target.setAttribute('aria-expanded', String(!collapsed));
+    });
     panel.querySelector('[data-a=step]')?.addEventListener('click', () => { this.pause(); this.step(1); });
     panel.querySelector('[data-a=reset]')?.addEventListener('click', () => {
       try { this.reset(num('seed', panel.querySelector('[data-k=seed]').value)); } catch (e) { this._error(e); }
