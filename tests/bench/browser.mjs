@@ -7,7 +7,7 @@
 // playwright-core is installed once, for the e2e tests.
 import { chromium } from '../e2e/node_modules/playwright-core/index.mjs';
 import { gzipSync } from 'node:zlib';
-import { writeFileSync, mkdirSync } from 'node:fs';
+import { writeFileSync, mkdirSync, copyFileSync } from 'node:fs';
 import { dirname } from 'node:path';
 
 const url = process.env.RAINPANE_URL || 'http://127.0.0.1:8080/';
@@ -19,10 +19,10 @@ const args = ['--no-sandbox', '--disable-dev-shm-usage', '--enable-unsafe-swifts
 const browser = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', args });
 const result = { frames, sim: [], startup: {}, sizes: {}, frame: [] };
 
-async function bench(query, timeout = 900000) {
+async function bench(query, timeout = 900000, pageName = 'index.html') {
   const ctx = await browser.newContext({ viewport: { width: 2000, height: 1200 } });
   const page = await ctx.newPage();
-  await page.goto(`${url}bench/index.html?${query}`);
+  await page.goto(`${url}bench/${pageName}?${query}`);
   await page.waitForFunction(() => window.benchResult, null, { timeout, polling: 500 });
   const r = await page.evaluate(() => window.benchResult);
   await ctx.close();
@@ -68,6 +68,25 @@ for (const backend of ['webgpu', 'webgl2']) {
     }
   }
 }
+// 4. The peer, raindrop-fx (WebGL2), at the same size and comparable counts,
+// against ours on WebGL2 from the same run.
+const www = new URL('../../www/bench/', import.meta.url);
+copyFileSync(new URL('node_modules/raindrop-fx/bundle/index.js', import.meta.url), new URL('raindrop-fx.js', www));
+result.peer = [];
+for (const drops of [200, 2000]) {
+  let r;
+  try {
+    r = await bench(`w=1280&h=720&drops=${drops}&frames=${frames}&warm=10`, 900000, 'peer.html');
+  } catch (e) {
+    // Seen here: the page closed while raindrop-fx filled 2,000 drops on SwiftShader.
+    result.peer.push({ peer: 'raindrop-fx 1.0.8', drops, error: String(e.message || e).split('\n')[0] });
+    console.error(`peer 1280x720 ${drops} drops: failed: ${e.message || e}`);
+    continue;
+  }
+  const ours = result.frame.find((f) => f.backend === 'webgl2' && f.w === 1280 && Math.abs(f.droplets - drops) < drops * 0.2);
+  result.peer.push({ ...r, oursMedianMs: ours?.medianMs, ratio: ours ? ours.medianMs / r.medianMs : null });
+  console.error(`peer 1280x720 ${r.droplets} drops: median ${r.medianMs.toFixed(1)} ms`);
+}
 await browser.close();
 
 mkdirSync(dirname(outPath), { recursive: true });
@@ -91,4 +110,9 @@ console.log(`budget: WebGL2 path ≤ 1.2 MB gzip: ${f(result.sizes.webgl2.gzip /
 console.log(`\n## frame time in the page (frame's work to GPU completion, ${frames} frames after 10 warm-up)\n`);
 console.log('| backend | size | droplets | median ms | p95 ms | simulation ms | rendering ms |\n|---|---|---|---|---|---|---|');
 for (const r of result.frame) console.log(`| ${r.backend} | ${r.w}×${r.h} | ${r.droplets} | ${f(r.medianMs, 1)} | ${f(r.p95Ms, 1)} | ${f(r.simMedianMs, 2)} | ${f(r.renderMedianMs, 1)} |`);
-console.log('\npeer comparison (raindrop-fx): not measured yet.');
+console.log(`\n## against the peer (raindrop-fx 1.0.8, WebGL2), 1280×720, same run\n`);
+console.log('| drops (peer / ours) | peer median ms | ours (WebGL2) median ms | ours / peer |\n|---|---|---|---|');
+for (const r of result.peer.filter((p) => !p.error)) console.log(`| ${r.droplets} / ${result.frame.find((f) => f.backend === 'webgl2' && f.w === 1280 && f.medianMs === r.oursMedianMs)?.droplets} | ${f(r.medianMs, 1)} | ${f(r.oursMedianMs, 1)} | ${f(r.ratio)}× |`);
+for (const r of result.peer.filter((p) => p.error)) console.log(`| ${r.drops} / — | failed: ${r.error} | | |`);
+const p2000 = result.peer.find((r) => r.droplets > 1000);
+if (p2000) console.log(`budget: at 1280×720 with 2,000 droplets ours at most the peer's frame time: ${f(p2000.ratio)}× — ${verdict(p2000.ratio <= 1)}`);
