@@ -390,7 +390,9 @@ fn bench() -> Result {
     // The peer effect, from npm (never committed).
     let bench_dir = root().join("tests").join("bench");
     if !bench_dir.join("node_modules/raindrop-fx/bundle/index.js").exists() {
-        run(Command::new("npm").args(["ci", "--no-audit", "--no-fund"]).current_dir(&bench_dir))?;
+        run(Command::new("npm")
+            .args(["ci", "--no-audit", "--no-fund"])
+            .current_dir(&bench_dir))?;
     }
     let port = spawn_server()?;
     let frames = std::env::var("BENCH_FRAMES").unwrap_or_else(|_| "300".into());
