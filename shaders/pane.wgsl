@@ -188,6 +188,15 @@ fn to_world(ab: vec2<f32>, h: f32) -> vec3<f32> {
 
 // ----- the ray of Fig. 6 (src/optics/trace.rs) --------------------------------
 
+// The Fresnel blend: the weaker branch's share as a direct look-up from the
+// interface; the followed branch keeps the rest.
+fn blend_minor(blend: bool, colour: ptr<function, vec3<f32>>, weight: ptr<function, f32>, p: vec3<f32>, c: Choice) {
+    if (blend) {
+        *colour += *weight * c.minor * lookup(p, c.minor_dir);
+        *weight *= 1.0 - c.minor;
+    }
+}
+
 fn trace(d0: vec3<f32>) -> vec3<f32> {
     let eye = u.eye.xyz;
     let n = u.pane_n.xyz;
@@ -208,10 +217,7 @@ fn trace(d0: vec3<f32>) -> vec3<f32> {
         return lookup(eye, d0);
     }
     var c = choose(d0, -n, 1.0, glass_ior);
-    if (blend) {
-        colour += weight * c.minor * lookup(p1, c.minor_dir);
-        weight *= 1.0 - c.minor;
-    }
+    blend_minor(blend, &colour, &weight, p1, c);
     if (c.reflected) {
         return colour + weight * lookup(p1, c.dir);
     }
@@ -234,10 +240,7 @@ fn trace(d0: vec3<f32>) -> vec3<f32> {
                 }
                 let n2 = select(1.0, water_ior, hit.found);
                 c = choose(dir, -n, glass_ior, n2);
-                if (blend) {
-                    colour += weight * c.minor * lookup(p, c.minor_dir);
-                    weight *= 1.0 - c.minor;
-                }
+                blend_minor(blend, &colour, &weight, p, c);
                 pos = p;
                 dir = c.dir;
                 if (!c.reflected) {
@@ -251,10 +254,7 @@ fn trace(d0: vec3<f32>) -> vec3<f32> {
             } else if (dn < -1e-7) {
                 let p = pos + (-dot(pos, n) / dn) * dir;
                 c = choose(dir, n, glass_ior, 1.0);
-                if (blend) {
-                    colour += weight * c.minor * lookup(p, c.minor_dir);
-                    weight *= 1.0 - c.minor;
-                }
+                blend_minor(blend, &colour, &weight, p, c);
                 pos = p;
                 dir = c.dir;
                 if (!c.reflected) {
@@ -278,10 +278,7 @@ fn trace(d0: vec3<f32>) -> vec3<f32> {
             if (t_plane < t_sphere) {
                 let p = pos + t_plane * dir;
                 c = choose(dir, n, water_ior, glass_ior);
-                if (blend) {
-                    colour += weight * c.minor * lookup(p, c.minor_dir);
-                    weight *= 1.0 - c.minor;
-                }
+                blend_minor(blend, &colour, &weight, p, c);
                 pos = p;
                 dir = c.dir;
                 if (!c.reflected) {
@@ -291,10 +288,7 @@ fn trace(d0: vec3<f32>) -> vec3<f32> {
                 let p = pos + max(t_sphere, 0.0) * dir;
                 let normal = normalize((p - centre) / cap.r);
                 c = choose(dir, -normal, water_ior, 1.0);
-                if (blend) {
-                    colour += weight * c.minor * lookup(p, c.minor_dir);
-                    weight *= 1.0 - c.minor;
-                }
+                blend_minor(blend, &colour, &weight, p, c);
                 pos = p;
                 dir = c.dir;
                 if (!c.reflected) {

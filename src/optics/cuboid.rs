@@ -73,6 +73,14 @@ pub const MAX_FACE: u32 = 8192;
 #[derive(Clone, Debug)]
 pub struct Cuboid {
     faces: [RgbaImage; 6],
+    /// Changes whenever the faces do (a clone keeps it: same pixels), so a
+    /// renderer can tell when to upload them again.
+    version: u64,
+}
+
+fn next_version() -> u64 {
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+    NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
 /// sRGB (0..=255) to linear light.
@@ -109,7 +117,10 @@ impl Cuboid {
                 });
             }
         }
-        Ok(Cuboid { faces })
+        Ok(Cuboid {
+            faces,
+            version: next_version(),
+        })
     }
 
     pub fn face(&self, f: Face) -> &RgbaImage {
@@ -118,6 +129,11 @@ impl Cuboid {
 
     pub fn faces(&self) -> &[RgbaImage; 6] {
         &self.faces
+    }
+
+    /// Identifies these pixels: equal versions, equal faces.
+    pub fn version(&self) -> u64 {
+        self.version
     }
 
     /// Replaces one face, keeping the others.
@@ -131,6 +147,7 @@ impl Cuboid {
             });
         }
         self.faces[f as usize] = img;
+        self.version = next_version();
         Ok(())
     }
 

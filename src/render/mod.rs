@@ -130,7 +130,6 @@ pub struct Renderer {
     lattice_uniforms: wgpu::Buffer,
     lattice_tex: Option<(wgpu::Texture, wgpu::BindGroup, (u32, u32))>,
     lattice_pixels: Vec<u8>,
-    lattice_size: (u32, u32),
 }
 
 fn uniform_entry(binding: u32, vis: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
@@ -157,6 +156,15 @@ fn texture_entry(binding: u32, filterable: bool) -> wgpu::BindGroupLayoutEntry {
         },
         count: None,
     }
+}
+
+fn uniform_buffer(device: &wgpu::Device, label: &str, size: u64) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size,
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
 }
 
 fn f32s(v: &[f32]) -> Vec<u8> {
@@ -197,12 +205,7 @@ impl Renderer {
             label: Some("caps"),
             entries: &[uniform_entry(0, wgpu::ShaderStages::VERTEX_FRAGMENT)],
         });
-        let caps_uniforms = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("caps uniforms"),
-            size: 32,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
+        let caps_uniforms = uniform_buffer(&device, "caps uniforms", 32);
         let caps_bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("caps"),
             layout: &caps_layout,
@@ -299,12 +302,7 @@ impl Renderer {
             })
         };
         let pane_pipeline = fullscreen("pane", &pane_module, &pane_layout);
-        let pane_uniforms = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("pane uniforms"),
-            size: 160,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
+        let pane_uniforms = uniform_buffer(&device, "pane uniforms", 160);
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("faces"),
             address_mode_u: wgpu::AddressMode::ClampToEdge,
@@ -320,12 +318,7 @@ impl Renderer {
             entries: &[uniform_entry(0, wgpu::ShaderStages::FRAGMENT), texture_entry(1, false)],
         });
         let lattice_pipeline = fullscreen("lattice", &lattice_module, &lattice_layout);
-        let lattice_uniforms = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("lattice uniforms"),
-            size: 32,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
+        let lattice_uniforms = uniform_buffer(&device, "lattice uniforms", 32);
 
         let instances = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("caps instances"),
@@ -367,7 +360,6 @@ impl Renderer {
             lattice_uniforms,
             lattice_tex: None,
             lattice_pixels: Vec::new(),
-            lattice_size: (1, 1),
         }
     }
 
@@ -680,7 +672,6 @@ impl Renderer {
                     depth_or_array_layers: 1,
                 },
             );
-            self.lattice_size = lsize;
             self.queue.write_buffer(
                 &self.lattice_uniforms,
                 0,

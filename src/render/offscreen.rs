@@ -12,7 +12,7 @@ pub struct Offscreen {
     renderer: Renderer,
     adapter_info: wgpu::AdapterInfo,
     target: Option<(wgpu::Texture, wgpu::TextureView, u32, u32)>,
-    cuboid_id: Option<usize>,
+    cuboid_version: Option<u64>,
 }
 
 const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
@@ -45,7 +45,7 @@ impl Offscreen {
             renderer: Renderer::new(&device, &queue, FORMAT, f32_ok),
             adapter_info: adapter.get_info(),
             target: None,
-            cuboid_id: None,
+            cuboid_version: None,
         })
     }
 
@@ -104,10 +104,9 @@ impl Offscreen {
             self.target = Some((tex, view, width, height));
         }
         // Upload the faces only when the cuboid changes.
-        let id = cuboid as *const Cuboid as usize ^ cuboid.faces()[4].as_raw().as_ptr() as usize;
-        if self.cuboid_id != Some(id) {
+        if self.cuboid_version != Some(cuboid.version()) {
             self.renderer.set_cuboid(cuboid);
-            self.cuboid_id = Some(id);
+            self.cuboid_version = Some(cuboid.version());
         }
         self.renderer.resize(width, height);
         self.renderer.update(sim, view);
