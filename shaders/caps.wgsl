@@ -57,3 +57,30 @@ fn fs(in: VsOut) -> FsOut {
     out.depth = clamp(1.0 - h / u.misc.x, 0.0, 1.0);
     return out;
 }
+
+// Pass 1b: coverage, a coarser pane-space mask of where any cap's footprint
+// on S2 lies, grown by one of its texels so that the texel holding a point
+// of a footprint is always marked. The view pass skips the trace where it
+// is clear. misc.yz: the coverage texel (cm).
+
+struct CoverOut {
+    @builtin(position) pos: vec4<f32>,
+};
+
+@vertex
+fn vs_cover(@builtin(vertex_index) vi: u32, @location(0) cap: vec4<f32>) -> CoverOut {
+    var corners = array<vec2<f32>, 6>(
+        vec2<f32>(-1.0, -1.0), vec2<f32>(1.0, -1.0), vec2<f32>(-1.0, 1.0),
+        vec2<f32>(-1.0, 1.0), vec2<f32>(1.0, -1.0), vec2<f32>(1.0, 1.0),
+    );
+    let foot = sqrt(max(cap.z * cap.z - cap.w * cap.w, 0.0));
+    let p = cap.xy + corners[vi] * (vec2<f32>(foot) + u.misc.yz);
+    var out: CoverOut;
+    out.pos = vec4<f32>(p.x / u.pane_texel.x * 2.0 - 1.0, 1.0 - p.y / u.pane_texel.y * 2.0, 0.0, 1.0);
+    return out;
+}
+
+@fragment
+fn fs_cover() -> @location(0) vec4<f32> {
+    return vec4<f32>(1.0);
+}

@@ -1,17 +1,23 @@
-// Pass 2: the view through the pane by the paper's extended environment
-// mapping (§3). One full-screen triangle; per pixel the ray of Fig. 6 is
-// traced through the slab and the droplet found in the caps texture, and its
-// colour is looked up in the cuboid of background textures (§3.3).
+// The view through the pane by the paper's extended environment mapping
+// (§3): per pixel the ray of Fig. 6 is traced through the slab and the
+// droplet found in the caps texture, and its colour is looked up in the
+// cuboid of background textures (§3.3).
 //
 // This is src/optics/trace.rs, step for step; the CPU reference is what it
-// is tested against. Within WebGL2's limits: no storage buffers, seven
-// sampled textures, one uniform buffer, textureSampleLevel only (the faces
-// are sampled in non-uniform control flow).
+// is tested against. Two full-screen passes share it:
+// - `fs_dry`, run only when the view, the scene or the size change: the
+//   pane without water, and per pixel whether water could change it (alpha);
+// - `fs`, every frame: that image where the ray's point on S2 is dry in the
+//   coverage texture, the full trace where it is not. A frame's cost follows
+//   the water on the pane, not the canvas's size.
+// Within WebGL2's limits: no storage buffers, nine sampled textures, one
+// uniform buffer, textureSampleLevel only (the faces are sampled in
+// non-uniform control flow).
 
 struct Uniforms {
     eye: vec4<f32>,      // xyz eye (cm); w tan(fov_y / 2)
     right: vec4<f32>,    // xyz camera right; w aspect
-    up: vec4<f32>,       // xyz camera up; w 1 = Fresnel blend, 0 = the paper's rule
+    up: vec4<f32>,       // xyz camera up; w 1 = Fresnel blend, 0 = the paper's rule (as FRESNEL_BLEND)
     fwd: vec4<f32>,      // xyz camera forward; w 1 = encode sRGB in the shader
     pane_u: vec4<f32>,   // xyz across the pane; w pane width (cm)
     pane_v: vec4<f32>,   // xyz down the slope; w pane height (cm)
@@ -19,25 +25,45 @@ struct Uniforms {
     optics: vec4<f32>,   // x glass ior, y water ior, zw caps texel size (cm)
     half: vec4<f32>,     // xyz cuboid half extents (camera frame, cm)
     sizes: vec4<f32>,    // xy target size (px), zw caps texture size (texels)
+    cover: vec4<f32>,    // xy coverage texel size (cm), zw coverage size (texels)
+    face_sizes: array<vec4<f32>, 3>, // per face (w, h) in texels, two a vec4
+    face_layer: vec4<f32>,           // xy the layers' size (texels)
 };
 
 @group(0) @binding(0) var<uniform> u: Uniforms;
 @group(0) @binding(1) var caps: texture_2d<f32>;
-@group(0) @binding(2) var face_right: texture_2d<f32>;
-@group(0) @binding(3) var face_left: texture_2d<f32>;
-@group(0) @binding(4) var face_top: texture_2d<f32>;
-@group(0) @binding(5) var face_bottom: texture_2d<f32>;
-@group(0) @binding(6) var face_front: texture_2d<f32>;
-@group(0) @binding(7) var face_back: texture_2d<f32>;
-@group(0) @binding(8) var face_sampler: sampler;
+// The six faces, one a layer in `Face` order (right, left, top, bottom,
+// front, back), each in its layer's corner at its own size.
+@group(0) @binding(2) var faces: texture_2d_array<f32>;
+@group(0) @binding(3) var face_sampler: sampler;
+// The pane without water, from `fs_dry`; alpha says what water could do.
+@group(0) @binding(4) var dry: texture_2d<f32>;
+// Pane-space: non-zero wherever a cap's footprint, grown by a texel, lies.
+@group(0) @binding(5) var coverage: texture_2d<f32>;
+// Per pixel, from `fs_dry`, what water could do to it: the coverage texel
+// of the ray's one point on S2 when only the water there could change it;
+// else one of these.
+@group(0) @binding(6) var paths: texture_2d<u32>;
+const PATH_NEVER: u32 = 0xffffu;   // the ray never meets S2 on the pane
+const PATH_COMPLEX: u32 = 0xfffeu; // it meets S2 more than once: always trace
 
 const MAX_EVENTS: i32 = 8;
 
-@vertex
-fn vs(@builtin(vertex_index) vi: u32) -> @builtin(position) vec4<f32> {
+// RayRule::FresnelBlend, else the paper's rule: a pipeline constant, not a
+// uniform, so that the paper's rule carries no blend look-ups at all
+// (software rasterisers would run them for every masked-off lane).
+override FRESNEL_BLEND: bool = false;
+
+// One triangle covering the target, at depth z.
+fn corner(vi: u32, z: f32) -> vec4<f32> {
     let x = f32((vi << 1u) & 2u) * 2.0 - 1.0;
     let y = f32(vi & 2u) * 2.0 - 1.0;
-    return vec4<f32>(x, y, 0.0, 1.0);
+    return vec4<f32>(x, y, z, 1.0);
+}
+
+@vertex
+fn vs(@builtin(vertex_index) vi: u32) -> @builtin(position) vec4<f32> {
+    return corner(vi, 0.0);
 }
 
 // ----- Fresnel and Snell (src/optics/fresnel.rs) ------------------------------
@@ -113,22 +139,35 @@ fn lookup(p: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
     let tz = exit_t(o.z, dd.z, half.z);
     let t = max(min(tx, min(ty, tz)), 0.0);
     let q = (o + t * dd) / half;
+    // The face and its (s, t), as cuboid::intersect: the branches only
+    // choose, so there is one sampling site.
+    var k = 5;
+    var st = vec2<f32>((1.0 - q.x) * 0.5, (1.0 - q.y) * 0.5);
     if (tz <= tx && tz <= ty) {
         if (dd.z > 0.0) {
-            return textureSampleLevel(face_front, face_sampler, vec2<f32>((q.x + 1.0) * 0.5, (1.0 - q.y) * 0.5), 0.0).rgb;
+            k = 4;
+            st = vec2<f32>((q.x + 1.0) * 0.5, (1.0 - q.y) * 0.5);
         }
-        return textureSampleLevel(face_back, face_sampler, vec2<f32>((1.0 - q.x) * 0.5, (1.0 - q.y) * 0.5), 0.0).rgb;
-    }
-    if (tx <= ty) {
+    } else if (tx <= ty) {
         if (dd.x > 0.0) {
-            return textureSampleLevel(face_right, face_sampler, vec2<f32>((1.0 - q.z) * 0.5, (1.0 - q.y) * 0.5), 0.0).rgb;
+            k = 0;
+            st = vec2<f32>((1.0 - q.z) * 0.5, (1.0 - q.y) * 0.5);
+        } else {
+            k = 1;
+            st = vec2<f32>((q.z + 1.0) * 0.5, (1.0 - q.y) * 0.5);
         }
-        return textureSampleLevel(face_left, face_sampler, vec2<f32>((q.z + 1.0) * 0.5, (1.0 - q.y) * 0.5), 0.0).rgb;
+    } else if (dd.y > 0.0) {
+        k = 2;
+        st = vec2<f32>((q.x + 1.0) * 0.5, (1.0 + q.z) * 0.5);
+    } else {
+        k = 3;
+        st = vec2<f32>((q.x + 1.0) * 0.5, (1.0 - q.z) * 0.5);
     }
-    if (dd.y > 0.0) {
-        return textureSampleLevel(face_top, face_sampler, vec2<f32>((q.x + 1.0) * 0.5, (1.0 + q.z) * 0.5), 0.0).rgb;
-    }
-    return textureSampleLevel(face_bottom, face_sampler, vec2<f32>((q.x + 1.0) * 0.5, (1.0 - q.z) * 0.5), 0.0).rgb;
+    let pair = u.face_sizes[k >> 1u];
+    let size = select(pair.xy, pair.zw, (k & 1) == 1);
+    // Clamp to the face's own texels: clamp-to-edge within its corner.
+    let texel = clamp(st * size, vec2<f32>(0.5), size - vec2<f32>(0.5));
+    return textureSampleLevel(faces, face_sampler, texel / u.face_layer.xy, k, 0.0).rgb;
 }
 
 // ----- the droplets (src/optics/caps.rs) --------------------------------------
@@ -197,69 +236,90 @@ fn blend_minor(blend: bool, colour: ptr<function, vec3<f32>>, weight: ptr<functi
     }
 }
 
-fn trace(d0: vec3<f32>) -> vec3<f32> {
+// The media a ray can be in: the air on the eye's side, the glass, a drop.
+const AIR: i32 = 0;
+const GLASS: i32 = 1;
+const WATER: i32 = 2;
+
+// One interface per iteration, so the shader has two look-up sites (the
+// Fresnel blend's and the final one) instead of one per branch: software
+// rasterisers run every site a SIMD lane needs, and real GPUs keep fewer
+// registers live.
+struct Traced {
+    colour: vec3<f32>,
+    // For `paths`.
+    path: vec2<u32>,
+};
+
+fn trace(d0: vec3<f32>, water: bool) -> Traced {
     let eye = u.eye.xyz;
     let n = u.pane_n.xyz;
     let thick = u.pane_n.w;
     let glass_ior = u.optics.x;
     let water_ior = u.optics.y;
-    let blend = u.up.w > 0.5;
+    let blend = FRESNEL_BLEND;
     var colour = vec3<f32>(0.0);
     var weight = 1.0;
-
-    let dn0 = dot(d0, n);
-    if (dn0 <= 1e-6) {
-        return lookup(eye, d0);
-    }
-    let t1 = -dot(eye, n) / dn0;
-    let p1 = eye + t1 * d0;
-    if (t1 <= 0.0 || !on_pane(to_pane(p1))) {
-        return lookup(eye, d0);
-    }
-    var c = choose(d0, -n, 1.0, glass_ior);
-    blend_minor(blend, &colour, &weight, p1, c);
-    if (c.reflected) {
-        return colour + weight * lookup(p1, c.dir);
-    }
-    var pos = p1;
-    var dir = c.dir;
-    // 0: glass, 1: water.
-    var medium = 0;
+    var pos = eye;
+    var dir = d0;
+    var medium = AIR;
     var cap: CapHit;
+    // Points on S2 within the pane, and whether the ray ended at the first.
+    var s2_hits = 0;
+    var ended_at_first = false;
+    var first_ab = vec2<f32>(0.0);
 
-    for (var e = 0; e < MAX_EVENTS; e = e + 1) {
-        if (medium == 0) {
+    // Rays that miss the pane see the cuboid directly.
+    let dn0 = dot(d0, n);
+    var done = dn0 <= 1e-6;
+    var t1 = 0.0;
+    if (!done) {
+        t1 = -dot(eye, n) / dn0;
+        done = t1 <= 0.0 || !on_pane(to_pane(eye + t1 * d0));
+    }
+
+    for (var e = 0; e <= MAX_EVENTS && !done; e = e + 1) {
+        // The next interface: its point, the normal facing the ray, the two
+        // indices, the medium beyond it, and whether beyond it is the air.
+        var p = pos;
+        var nrm = -n;
+        var n1 = 1.0;
+        var n2 = glass_ior;
+        var beyond = GLASS;
+        var out = false;
+        var hit: CapHit;
+        hit.found = false;
+        var on_s2 = false;
+        if (medium == AIR) {
+            p = eye + t1 * d0;
+            // Reflected off S1, the ray goes back to the eye's side.
+        } else if (medium == GLASS) {
             let dn = dot(dir, n);
             if (dn > 1e-7) {
-                let p = pos + ((thick - dot(pos, n)) / dn) * dir;
+                // S2: water if a cap stands here, else the air beyond.
+                p = pos + ((thick - dot(pos, n)) / dn) * dir;
                 let ab = to_pane(p);
-                var hit: CapHit;
-                hit.found = false;
                 if (on_pane(ab)) {
-                    hit = cap_at(ab);
-                }
-                let n2 = select(1.0, water_ior, hit.found);
-                c = choose(dir, -n, glass_ior, n2);
-                blend_minor(blend, &colour, &weight, p, c);
-                pos = p;
-                dir = c.dir;
-                if (!c.reflected) {
-                    if (hit.found) {
-                        cap = hit;
-                        medium = 1;
-                    } else {
-                        return colour + weight * lookup(pos, dir);
+                    on_s2 = true;
+                    if (s2_hits == 0) {
+                        first_ab = ab;
+                    }
+                    s2_hits += 1;
+                    if (water) {
+                        hit = cap_at(ab);
                     }
                 }
+                n1 = glass_ior;
+                n2 = select(1.0, water_ior, hit.found);
+                beyond = WATER;
+                out = !hit.found;
             } else if (dn < -1e-7) {
-                let p = pos + (-dot(pos, n) / dn) * dir;
-                c = choose(dir, n, glass_ior, 1.0);
-                blend_minor(blend, &colour, &weight, p, c);
-                pos = p;
-                dir = c.dir;
-                if (!c.reflected) {
-                    return colour + weight * lookup(pos, dir);
-                }
+                // S1 from inside: back to the eye's side.
+                p = pos + (-dot(pos, n) / dn) * dir;
+                nrm = n;
+                n1 = glass_ior;
+                n2 = 1.0;
+                out = true;
             } else {
                 break;
             }
@@ -268,36 +328,50 @@ fn trace(d0: vec3<f32>) -> vec3<f32> {
             let oc = pos - centre;
             let bq = dot(oc, dir);
             let cq = dot(oc, oc) - cap.r * cap.r;
-            let disc = max(bq * bq - cq, 0.0);
-            let t_sphere = -bq + sqrt(disc);
+            let t_sphere = -bq + sqrt(max(bq * bq - cq, 0.0));
             let dn = dot(dir, n);
             var t_plane = 3.0e38;
             if (dn < -1e-7) {
                 t_plane = (thick - dot(pos, n)) / dn;
             }
+            n1 = water_ior;
             if (t_plane < t_sphere) {
-                let p = pos + t_plane * dir;
-                c = choose(dir, n, water_ior, glass_ior);
-                blend_minor(blend, &colour, &weight, p, c);
-                pos = p;
-                dir = c.dir;
-                if (!c.reflected) {
-                    medium = 0;
-                }
+                // S2 from the water side: back into the glass.
+                p = pos + t_plane * dir;
+                nrm = n;
+                n2 = glass_ior;
             } else {
-                let p = pos + max(t_sphere, 0.0) * dir;
-                let normal = normalize((p - centre) / cap.r);
-                c = choose(dir, -normal, water_ior, 1.0);
-                blend_minor(blend, &colour, &weight, p, c);
-                pos = p;
-                dir = c.dir;
-                if (!c.reflected) {
-                    return colour + weight * lookup(pos, dir);
-                }
+                // The cap's surface: out into the air.
+                p = pos + max(t_sphere, 0.0) * dir;
+                nrm = -normalize((p - centre) / cap.r);
+                n2 = 1.0;
+                out = true;
             }
         }
+        let c = choose(dir, nrm, n1, n2);
+        blend_minor(blend, &colour, &weight, p, c);
+        pos = p;
+        dir = c.dir;
+        if (c.reflected) {
+            done = medium == AIR;
+        } else if (out) {
+            done = true;
+            ended_at_first = on_s2 && s2_hits == 1;
+        } else {
+            if (beyond == WATER) {
+                cap = hit;
+            }
+            medium = beyond;
+        }
     }
-    return colour + weight * lookup(pos, dir);
+    var path = vec2<u32>(PATH_COMPLEX, 0u);
+    if (s2_hits == 0) {
+        path = vec2<u32>(PATH_NEVER);
+    } else if (s2_hits == 1 && ended_at_first) {
+        let dims = vec2<i32>(u.cover.zw);
+        path = vec2<u32>(clamp(vec2<i32>(floor(first_ab / u.cover.xy)), vec2<i32>(0), dims - vec2<i32>(1)));
+    }
+    return Traced(colour + weight * lookup(pos, dir), path);
 }
 
 fn encode_srgb(c: vec3<f32>) -> vec3<f32> {
@@ -306,15 +380,56 @@ fn encode_srgb(c: vec3<f32>) -> vec3<f32> {
     return select(hi, lo, c <= vec3<f32>(0.0031308));
 }
 
-@fragment
-fn fs(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
+fn primary_ray(pos: vec4<f32>) -> vec3<f32> {
     let size = u.sizes.xy;
     let x = (2.0 * pos.x / size.x - 1.0) * u.eye.w * u.right.w;
     let y = (1.0 - 2.0 * pos.y / size.y) * u.eye.w;
-    let d = normalize(u.fwd.xyz + x * u.right.xyz + y * u.up.xyz);
-    var c = clamp(trace(d), vec3<f32>(0.0), vec3<f32>(1.0));
+    return normalize(u.fwd.xyz + x * u.right.xyz + y * u.up.xyz);
+}
+
+fn shade(c: vec3<f32>) -> vec3<f32> {
+    var o = clamp(c, vec3<f32>(0.0), vec3<f32>(1.0));
     if (u.fwd.w > 0.5) {
-        c = encode_srgb(c);
+        o = encode_srgb(o);
     }
-    return vec4<f32>(c, 1.0);
+    return o;
+}
+
+struct Dry {
+    @location(0) colour: vec4<f32>,
+    @location(1) path: vec4<u32>,
+};
+
+@fragment
+fn fs_dry(@builtin(position) pos: vec4<f32>) -> Dry {
+    let t = trace(primary_ray(pos), false);
+    return Dry(vec4<f32>(shade(t.colour), 1.0), vec4<u32>(t.path, 0u, 0u));
+}
+
+// The mask draw: the dry image, and depth 1 where the trace must run.
+struct Masked {
+    @location(0) colour: vec4<f32>,
+    @builtin(frag_depth) depth: f32,
+};
+
+@fragment
+fn fs_mask(@builtin(position) pos: vec4<f32>) -> Masked {
+    let px = vec2<i32>(pos.xy);
+    let path = textureLoad(paths, px, 0).xy;
+    var wet = path.x == PATH_COMPLEX;
+    if (path.x < PATH_COMPLEX) {
+        wet = textureLoad(coverage, vec2<i32>(path), 0).r > 0.5;
+    }
+    return Masked(textureLoad(dry, px, 0), select(0.0, 1.0, wet));
+}
+
+// The trace draw, at depth ½: only where the mask wrote 1.
+@vertex
+fn vs_traced(@builtin(vertex_index) vi: u32) -> @builtin(position) vec4<f32> {
+    return corner(vi, 0.5);
+}
+
+@fragment
+fn fs(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
+    return vec4<f32>(shade(trace(primary_ray(pos), true).colour), 1.0);
 }

@@ -69,23 +69,44 @@ fn shaders_validate_within_webgl2_limits_and_translate_to_glsl_es() {
                 ep.stage != naga::ShaderStage::Compute,
                 "{name}: compute shaders are not in WebGL2"
             );
-            let options = glsl::Options {
-                version: glsl::Version::Embedded {
-                    version: 300,
-                    is_webgl: true,
-                },
-                ..Default::default()
+            // Pipeline constants are filled in before translation, as wgpu
+            // does; every value the renderer uses is tried.
+            let choices: Vec<f64> = if module.overrides.is_empty() {
+                vec![0.0]
+            } else {
+                vec![0.0, 1.0]
             };
-            let pipeline = glsl::PipelineOptions {
-                shader_stage: ep.stage,
-                entry_point: ep.name.clone(),
-                multiview: None,
-            };
-            let mut out = String::new();
-            let mut writer = glsl::Writer::new(&mut out, &module, &info, &options, &pipeline, Default::default())
+            for value in choices {
+                let constants: naga::back::PipelineConstants = module
+                    .overrides
+                    .iter()
+                    .filter_map(|(_, o)| o.name.clone().map(|n| (n, value)))
+                    .collect();
+                let (module, info) = naga::back::pipeline_constants::process_overrides(
+                    &module,
+                    &info,
+                    Some((ep.stage, &ep.name)),
+                    &constants,
+                )
                 .unwrap_or_else(|e| panic!("{name}/{}: {e}", ep.name));
-            writer.write().unwrap_or_else(|e| panic!("{name}/{}: {e}", ep.name));
-            assert!(out.starts_with("#version 300 es"), "{name}/{}", ep.name);
+                let options = glsl::Options {
+                    version: glsl::Version::Embedded {
+                        version: 300,
+                        is_webgl: true,
+                    },
+                    ..Default::default()
+                };
+                let pipeline = glsl::PipelineOptions {
+                    shader_stage: ep.stage,
+                    entry_point: ep.name.clone(),
+                    multiview: None,
+                };
+                let mut out = String::new();
+                let mut writer = glsl::Writer::new(&mut out, &module, &info, &options, &pipeline, Default::default())
+                    .unwrap_or_else(|e| panic!("{name}/{}: {e}", ep.name));
+                writer.write().unwrap_or_else(|e| panic!("{name}/{}: {e}", ep.name));
+                assert!(out.starts_with("#version 300 es"), "{name}/{}", ep.name);
+            }
         }
     }
 }

@@ -3,18 +3,24 @@
 //! or DOM, so native tests render offscreen with it and the page draws on a
 //! canvas with it.
 //!
-//! Two passes, so that a pixel's cost does not grow with the number of
-//! droplets:
+//! A frame's passes, so that a pixel's cost does not grow with the number
+//! of droplets and a dry pixel costs a copy:
 //! 1. `shaders/caps.wgsl`: every wet point's cap drawn as an instanced quad
 //!    into a pane-space texture; a depth test on the cap's height keeps the
-//!    highest surface per texel, which is the union of overlapping caps.
-//! 2. `shaders/pane.wgsl`: a full-screen pass tracing each pixel's ray through
-//!    the slab and the droplet found in that texture (its four texels around
-//!    the ray's point), and looking it up in the cuboid of six textures.
+//!    highest surface per texel, which is the union of overlapping caps. The
+//!    same quads, grown, mark a coarser coverage mask.
+//! 2. `shaders/pane.wgsl`, `fs_dry`, only when the view, the scene or the
+//!    size change: the pane without water, traced in full, with a per-pixel
+//!    note of whether water could change it.
+//! 3. `shaders/pane.wgsl`, `fs`: a full-screen pass copying that image where
+//!    the ray's point on S2 is clear in the mask, and elsewhere tracing the
+//!    ray through the slab and the droplet found in the caps texture (its
+//!    four texels around the ray's point), looked up in the cuboid of six
+//!    textures. The result is the full trace's, pixel for pixel.
 //!
 //! The teaching view (`shaders/lattice.wgsl`) shows the lattice's mass or
 //! affinity instead. Everything stays within `Limits::downlevel_webgl2_defaults()`:
-//! no compute, no storage buffers, seven sampled textures.
+//! no compute, no storage buffers, nine sampled textures.
 
 use crate::lattice_view;
 use crate::optics::{caps_from_sim, pane_of, Cuboid, RayRule, View};
@@ -34,6 +40,10 @@ pub const LATTICE_WGSL: &str = include_str!("../../shaders/lattice.wgsl");
 /// Caps texels per lattice pitch: four, so a texel is 0.05 cm at the default
 /// pitch, finer than a pixel of the paper's 512 × 395 frame.
 pub const CAPS_TEXELS_PER_POINT: u32 = 4;
+/// Caps texels per coverage texel (one coverage texel a lattice point).
+const CAPS_PER_COVER: u32 = CAPS_TEXELS_PER_POINT;
+/// Format of the coverage mask: one byte, renderable on WebGL2.
+const COVER_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R8Unorm;
 /// Height (cm) that maps to depth 0 in the caps pass; caps are well under it.
 const CAPS_MAX_HEIGHT: f32 = 8.0;
 
@@ -117,13 +127,35 @@ pub struct Renderer {
     caps_depth: wgpu::TextureView,
     instances: wgpu::Buffer,
     instance_count: u32,
+    cover_pipeline: wgpu::RenderPipeline,
+    cover_size: (u32, u32),
+    cover_view: wgpu::TextureView,
 
-    pane_pipeline: wgpu::RenderPipeline,
+    mask_pipeline: wgpu::RenderPipeline,
+    /// The trace and the dry pass, per ray rule: [paper, Fresnel blend].
+    pane_pipelines: [wgpu::RenderPipeline; 2],
+    dry_pipelines: [wgpu::RenderPipeline; 2],
+    blend: bool,
+    /// The view pass's depth at the target's size.
+    view_depth: wgpu::TextureView,
     pane_layout: wgpu::BindGroupLayout,
     pane_uniforms: wgpu::Buffer,
+    /// The frame pass's bindings (the dry image included) and the dry
+    /// pass's (a 1×1 stand-in where the dry image would be: a texture can't
+    /// be sampled and drawn to in one pass).
     pane_bind: wgpu::BindGroup,
-    faces: [wgpu::TextureView; 6],
+    dry_bind: wgpu::BindGroup,
+    faces: Faces,
     sampler: wgpu::Sampler,
+    /// The pane without water at the target's size, and the uniforms it was
+    /// drawn with (None: draw it again).
+    dry_view: wgpu::TextureView,
+    dry_size: (u32, u32),
+    dry_key: Option<Vec<f32>>,
+    dry_stale: bool,
+    paths_view: wgpu::TextureView,
+    stand_in: wgpu::TextureView,
+    stand_in_paths: wgpu::TextureView,
 
     lattice_pipeline: wgpu::RenderPipeline,
     lattice_layout: wgpu::BindGroupLayout,
@@ -166,6 +198,96 @@ fn uniform_buffer(device: &wgpu::Device, label: &str, size: u64) -> wgpu::Buffer
         mapped_at_creation: false,
     })
 }
+
+/// A 2-D texture to draw into and sample, and its view.
+fn plain_texture(
+    device: &wgpu::Device,
+    label: &str,
+    format: wgpu::TextureFormat,
+    size: (u32, u32),
+) -> wgpu::TextureView {
+    device
+        .create_texture(&wgpu::TextureDescriptor {
+            label: Some(label),
+            size: wgpu::Extent3d {
+                width: size.0,
+                height: size.1,
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+            view_formats: &[],
+        })
+        .create_view(&Default::default())
+}
+
+/// The cuboid's six faces as the layers of one texture array, so that a
+/// look-up is one sample whichever face the ray meets (software rasterisers
+/// pay for every sampling site in a shader). Each face keeps its own size in
+/// the corner of its layer; the shader clamps to it, as clamp-to-edge would.
+struct Faces {
+    view: wgpu::TextureView,
+    /// Per face (in `Face` order) its width and height in texels.
+    sizes: [f32; 12],
+    /// The layers' size.
+    layer: (u32, u32),
+}
+
+/// Largest side of a face layer, and most bytes for the six: a face larger
+/// than that is scaled down to fit (a 12-megapixel photo on WebGL2, say).
+const FACE_SIDE_MAX: u32 = 4096;
+const FACES_BYTES_MAX: u64 = 160 << 20;
+
+/// The view passes' bindings: uniforms, caps, faces, sampler, the dry image,
+/// the coverage mask and the paths (`views`: caps, dry, coverage, paths).
+fn pane_bind_group(
+    device: &wgpu::Device,
+    layout: &wgpu::BindGroupLayout,
+    uniforms: &wgpu::Buffer,
+    views: [&wgpu::TextureView; 4],
+    faces: &Faces,
+    sampler: &wgpu::Sampler,
+) -> wgpu::BindGroup {
+    let tex = |binding, view| wgpu::BindGroupEntry {
+        binding,
+        resource: wgpu::BindingResource::TextureView(view),
+    };
+    let entries = [
+        wgpu::BindGroupEntry {
+            binding: 0,
+            resource: uniforms.as_entire_binding(),
+        },
+        tex(1, views[0]),
+        tex(2, &faces.view),
+        wgpu::BindGroupEntry {
+            binding: 3,
+            resource: wgpu::BindingResource::Sampler(sampler),
+        },
+        tex(4, views[1]),
+        tex(5, views[2]),
+        tex(6, views[3]),
+    ];
+    device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("pane"),
+        layout,
+        entries: &entries,
+    })
+}
+
+/// The view pass's depth: the mask of pixels to trace.
+const VIEW_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// Floats in pane.wgsl's `Uniforms`.
+const PANE_UNIFORM_FLOATS: usize = 60;
+/// Those of them that the dry image does not depend on (caps and coverage
+/// sizes), left out of its key.
+const DRY_KEY_SKIP: [usize; 4] = [30, 31, 38, 39];
+/// Per pixel, the coverage texel that decides whether to trace it (or a
+/// code: never, always), written with the dry image.
+const PATHS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rg16Uint;
 
 fn f32s(v: &[f32]) -> Vec<u8> {
     v.iter().flat_map(|x| x.to_le_bytes()).collect()
@@ -214,57 +336,85 @@ impl Renderer {
                 resource: caps_uniforms.as_entire_binding(),
             }],
         });
-        let caps_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        let caps_pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("caps"),
-            layout: Some(&device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some("caps"),
-                bind_group_layouts: &[Some(&caps_layout)],
-                immediate_size: 0,
-            })),
-            vertex: wgpu::VertexState {
-                module: &caps_module,
-                entry_point: Some("vs"),
-                compilation_options: Default::default(),
-                buffers: &[Some(wgpu::VertexBufferLayout {
-                    array_stride: INSTANCE_BYTES,
-                    step_mode: wgpu::VertexStepMode::Instance,
-                    attributes: &wgpu::vertex_attr_array![0 => Float32x4],
-                })],
-            },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: Some(wgpu::DepthStencilState {
+            bind_group_layouts: &[Some(&caps_layout)],
+            immediate_size: 0,
+        });
+        let instanced = |label: &str, vs: &str, fs: &str, format, depth| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(label),
+                layout: Some(&caps_pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module: &caps_module,
+                    entry_point: Some(vs),
+                    compilation_options: Default::default(),
+                    buffers: &[Some(wgpu::VertexBufferLayout {
+                        array_stride: INSTANCE_BYTES,
+                        step_mode: wgpu::VertexStepMode::Instance,
+                        attributes: &wgpu::vertex_attr_array![0 => Float32x4],
+                    })],
+                },
+                primitive: wgpu::PrimitiveState::default(),
+                depth_stencil: depth,
+                multisample: Default::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &caps_module,
+                    entry_point: Some(fs),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format,
+                        blend: None,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let caps_pipeline = instanced(
+            "caps",
+            "vs",
+            "fs",
+            caps_format,
+            Some(wgpu::DepthStencilState {
                 format: wgpu::TextureFormat::Depth32Float,
                 depth_write_enabled: Some(true),
                 depth_compare: Some(wgpu::CompareFunction::Less),
                 stencil: Default::default(),
                 bias: Default::default(),
             }),
-            multisample: Default::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &caps_module,
-                entry_point: Some("fs"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format: caps_format,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        );
+        let cover_pipeline = instanced("coverage", "vs_cover", "fs_cover", COVER_FORMAT, None);
 
         // Pass 2: the view through the pane.
-        let mut entries = vec![uniform_entry(0, wgpu::ShaderStages::FRAGMENT), texture_entry(1, false)];
-        for k in 0..6 {
-            entries.push(texture_entry(2 + k, true));
+        let mut face_entry = texture_entry(2, true);
+        if let wgpu::BindingType::Texture { view_dimension, .. } = &mut face_entry.ty {
+            *view_dimension = wgpu::TextureViewDimension::D2Array;
         }
-        entries.push(wgpu::BindGroupLayoutEntry {
-            binding: 8,
-            visibility: wgpu::ShaderStages::FRAGMENT,
-            ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-            count: None,
-        });
+        let entries = [
+            uniform_entry(0, wgpu::ShaderStages::FRAGMENT),
+            texture_entry(1, false),
+            face_entry,
+            wgpu::BindGroupLayoutEntry {
+                binding: 3,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                count: None,
+            },
+            texture_entry(4, false),
+            texture_entry(5, false),
+            wgpu::BindGroupLayoutEntry {
+                binding: 6,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Uint,
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: false,
+                },
+                count: None,
+            },
+        ];
         let pane_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("pane"),
             entries: &entries,
@@ -274,7 +424,14 @@ impl Renderer {
             blend: None,
             write_mask: wgpu::ColorWrites::ALL,
         })];
-        let fullscreen = |label: &str, module: &wgpu::ShaderModule, layout: &wgpu::BindGroupLayout| {
+        let fullscreen_with = |label: &str,
+                               module: &wgpu::ShaderModule,
+                               vs: &str,
+                               fs: &str,
+                               layout: &wgpu::BindGroupLayout,
+                               targets: &[Option<wgpu::ColorTargetState>],
+                               depth: Option<wgpu::DepthStencilState>,
+                               constants: &[(&str, f64)]| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(label),
                 layout: Some(&device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -284,25 +441,86 @@ impl Renderer {
                 })),
                 vertex: wgpu::VertexState {
                     module,
-                    entry_point: Some("vs"),
+                    entry_point: Some(vs),
                     compilation_options: Default::default(),
                     buffers: &[],
                 },
                 primitive: wgpu::PrimitiveState::default(),
-                depth_stencil: None,
+                depth_stencil: depth,
                 multisample: Default::default(),
                 fragment: Some(wgpu::FragmentState {
                     module,
-                    entry_point: Some("fs"),
-                    compilation_options: Default::default(),
-                    targets: &target,
+                    entry_point: Some(fs),
+                    compilation_options: wgpu::PipelineCompilationOptions {
+                        constants,
+                        ..Default::default()
+                    },
+                    targets,
                 }),
                 multiview_mask: None,
                 cache: None,
             })
         };
-        let pane_pipeline = fullscreen("pane", &pane_module, &pane_layout);
-        let pane_uniforms = uniform_buffer(&device, "pane uniforms", 160);
+        let fullscreen = |label: &str, module: &wgpu::ShaderModule, fs: &str, layout: &wgpu::BindGroupLayout| {
+            fullscreen_with(label, module, "vs", fs, layout, &target, None, &[])
+        };
+        // The frame's view pass: the mask draw copies the dry image and
+        // writes depth 1 where the ray must be traced, 0 where not; the trace
+        // draw, at depth ½ with `Less`, then shades only the former. The
+        // early depth test is what skips the trace: software rasterisers
+        // (SwiftShader, lavapipe) run both sides of a branch in SIMD.
+        let mask_depth = |compare, write| wgpu::DepthStencilState {
+            format: VIEW_DEPTH_FORMAT,
+            depth_write_enabled: Some(write),
+            depth_compare: Some(compare),
+            stencil: Default::default(),
+            bias: Default::default(),
+        };
+        let mask_pipeline = fullscreen_with(
+            "pane mask",
+            &pane_module,
+            "vs",
+            "fs_mask",
+            &pane_layout,
+            &target,
+            Some(mask_depth(wgpu::CompareFunction::Always, true)),
+            &[],
+        );
+        // [the paper's rule, the Fresnel blend]
+        let blends = [[("FRESNEL_BLEND", 0.0)], [("FRESNEL_BLEND", 1.0)]];
+        let pane_pipelines = blends.map(|c| {
+            fullscreen_with(
+                "pane",
+                &pane_module,
+                "vs_traced",
+                "fs",
+                &pane_layout,
+                &target,
+                Some(mask_depth(wgpu::CompareFunction::Less, false)),
+                &c,
+            )
+        });
+        let dry_targets = [
+            target[0].clone(),
+            Some(wgpu::ColorTargetState {
+                format: PATHS_FORMAT,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            }),
+        ];
+        let dry_pipelines = blends.map(|c| {
+            fullscreen_with(
+                "pane without water",
+                &pane_module,
+                "vs",
+                "fs_dry",
+                &pane_layout,
+                &dry_targets,
+                None,
+                &c,
+            )
+        });
+        let pane_uniforms = uniform_buffer(&device, "pane uniforms", PANE_UNIFORM_FLOATS as u64 * 4);
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("faces"),
             address_mode_u: wgpu::AddressMode::ClampToEdge,
@@ -317,7 +535,7 @@ impl Renderer {
             label: Some("lattice"),
             entries: &[uniform_entry(0, wgpu::ShaderStages::FRAGMENT), texture_entry(1, false)],
         });
-        let lattice_pipeline = fullscreen("lattice", &lattice_module, &lattice_layout);
+        let lattice_pipeline = fullscreen("lattice", &lattice_module, "fs", &lattice_layout);
         let lattice_uniforms = uniform_buffer(&device, "lattice uniforms", 32);
 
         let instances = device.create_buffer(&wgpu::BufferDescriptor {
@@ -332,7 +550,28 @@ impl Renderer {
         .expect("1×1 faces are valid");
         let faces = Self::upload_faces(&device, &queue, &grey);
         let (caps_view, caps_depth) = Self::caps_targets(&device, caps_format, (1, 1));
-        let pane_bind = Self::pane_bind_group(&device, &pane_layout, &pane_uniforms, &caps_view, &faces, &sampler);
+        let cover_view = plain_texture(&device, "coverage", COVER_FORMAT, (1, 1));
+        let dry_view = plain_texture(&device, "pane without water", format, (1, 1));
+        let stand_in = plain_texture(&device, "stand-in", format, (1, 1));
+        let paths_view = plain_texture(&device, "paths", PATHS_FORMAT, (1, 1));
+        let stand_in_paths = plain_texture(&device, "stand-in paths", PATHS_FORMAT, (1, 1));
+        let view_depth = plain_texture(&device, "view depth", VIEW_DEPTH_FORMAT, (1, 1));
+        let pane_bind = pane_bind_group(
+            &device,
+            &pane_layout,
+            &pane_uniforms,
+            [&caps_view, &dry_view, &cover_view, &paths_view],
+            &faces,
+            &sampler,
+        );
+        let dry_bind = pane_bind_group(
+            &device,
+            &pane_layout,
+            &pane_uniforms,
+            [&caps_view, &stand_in, &cover_view, &stand_in_paths],
+            &faces,
+            &sampler,
+        );
         Renderer {
             device,
             queue,
@@ -349,12 +588,27 @@ impl Renderer {
             caps_depth,
             instances,
             instance_count: 0,
-            pane_pipeline,
+            cover_pipeline,
+            cover_size: (1, 1),
+            cover_view,
+            mask_pipeline,
+            pane_pipelines,
+            dry_pipelines,
+            blend: false,
+            view_depth,
             pane_layout,
             pane_uniforms,
             pane_bind,
+            dry_bind,
             faces,
             sampler,
+            dry_view,
+            dry_size: (1, 1),
+            dry_key: None,
+            dry_stale: true,
+            paths_view,
+            stand_in,
+            stand_in_paths,
             lattice_pipeline,
             lattice_layout,
             lattice_uniforms,
@@ -401,30 +655,61 @@ impl Renderer {
         )
     }
 
-    fn upload_faces(device: &wgpu::Device, queue: &wgpu::Queue, cuboid: &Cuboid) -> [wgpu::TextureView; 6] {
-        std::array::from_fn(|k| {
-            let img = &cuboid.faces()[k];
-            let (w, h) = img.dimensions();
-            let size = wgpu::Extent3d {
-                width: w,
-                height: h,
-                depth_or_array_layers: 1,
+    fn upload_faces(device: &wgpu::Device, queue: &wgpu::Queue, cuboid: &Cuboid) -> Faces {
+        let limit = device.limits().max_texture_dimension_2d.min(FACE_SIDE_MAX);
+        let mut layer = cuboid.faces().iter().fold((1, 1), |(w, h), f| {
+            (w.max(f.width().min(limit)), h.max(f.height().min(limit)))
+        });
+        let bytes = 6 * 4 * layer.0 as u64 * layer.1 as u64;
+        if bytes > FACES_BYTES_MAX {
+            let k = (FACES_BYTES_MAX as f64 / bytes as f64).sqrt();
+            layer = (
+                ((layer.0 as f64 * k) as u32).max(1),
+                ((layer.1 as f64 * k) as u32).max(1),
+            );
+        }
+        // wgpu's GL backend makes a square six-layer texture a cube map.
+        if layer.0 == layer.1 {
+            layer.0 += 1;
+        }
+        let tex = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("cuboid faces"),
+            size: wgpu::Extent3d {
+                width: layer.0,
+                height: layer.1,
+                depth_or_array_layers: 6,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: wgpu::TextureFormat::Rgba8UnormSrgb,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            view_formats: &[],
+        });
+        let mut sizes = [0.0; 12];
+        for (k, face) in cuboid.faces().iter().enumerate() {
+            let (w, h) = face.dimensions();
+            let fit = (layer.0 as f32 / w as f32).min(layer.1 as f32 / h as f32);
+            let scaled;
+            let img = if fit < 1.0 {
+                let (sw, sh) = (((w as f32 * fit) as u32).max(1), ((h as f32 * fit) as u32).max(1));
+                scaled = image::imageops::resize(face, sw, sh, image::imageops::FilterType::Triangle);
+                &scaled
+            } else {
+                face
             };
-            let tex = device.create_texture(&wgpu::TextureDescriptor {
-                label: Some(crate::optics::FACE_NAMES[k]),
-                size,
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: wgpu::TextureFormat::Rgba8UnormSrgb,
-                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-                view_formats: &[],
-            });
+            let (w, h) = img.dimensions();
+            sizes[2 * k] = w as f32;
+            sizes[2 * k + 1] = h as f32;
             queue.write_texture(
                 wgpu::TexelCopyTextureInfo {
                     texture: &tex,
                     mip_level: 0,
-                    origin: wgpu::Origin3d::ZERO,
+                    origin: wgpu::Origin3d {
+                        x: 0,
+                        y: 0,
+                        z: k as u32,
+                    },
                     aspect: wgpu::TextureAspect::All,
                 },
                 img.as_raw(),
@@ -433,45 +718,39 @@ impl Renderer {
                     bytes_per_row: Some(4 * w),
                     rows_per_image: Some(h),
                 },
-                size,
+                wgpu::Extent3d {
+                    width: w,
+                    height: h,
+                    depth_or_array_layers: 1,
+                },
             );
-            tex.create_view(&Default::default())
-        })
+        }
+        let view = tex.create_view(&wgpu::TextureViewDescriptor {
+            dimension: Some(wgpu::TextureViewDimension::D2Array),
+            ..Default::default()
+        });
+        Faces { view, sizes, layer }
     }
 
-    fn pane_bind_group(
-        device: &wgpu::Device,
-        layout: &wgpu::BindGroupLayout,
-        uniforms: &wgpu::Buffer,
-        caps: &wgpu::TextureView,
-        faces: &[wgpu::TextureView; 6],
-        sampler: &wgpu::Sampler,
-    ) -> wgpu::BindGroup {
-        let mut entries = vec![
-            wgpu::BindGroupEntry {
-                binding: 0,
-                resource: uniforms.as_entire_binding(),
-            },
-            wgpu::BindGroupEntry {
-                binding: 1,
-                resource: wgpu::BindingResource::TextureView(caps),
-            },
-        ];
-        for (k, f) in faces.iter().enumerate() {
-            entries.push(wgpu::BindGroupEntry {
-                binding: 2 + k as u32,
-                resource: wgpu::BindingResource::TextureView(f),
-            });
-        }
-        entries.push(wgpu::BindGroupEntry {
-            binding: 8,
-            resource: wgpu::BindingResource::Sampler(sampler),
-        });
-        device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("pane"),
-            layout,
-            entries: &entries,
-        })
+    /// Both view passes' bind groups, after any of their textures changed.
+    fn rebind(&mut self) {
+        let views = |dry, paths| [&self.caps_view, dry, &self.cover_view, paths];
+        self.pane_bind = pane_bind_group(
+            &self.device,
+            &self.pane_layout,
+            &self.pane_uniforms,
+            views(&self.dry_view, &self.paths_view),
+            &self.faces,
+            &self.sampler,
+        );
+        self.dry_bind = pane_bind_group(
+            &self.device,
+            &self.pane_layout,
+            &self.pane_uniforms,
+            views(&self.stand_in, &self.stand_in_paths),
+            &self.faces,
+            &self.sampler,
+        );
     }
 
     /// The target's size in pixels.
@@ -495,14 +774,8 @@ impl Renderer {
     /// Uploads six new faces.
     pub fn set_cuboid(&mut self, cuboid: &Cuboid) {
         self.faces = Self::upload_faces(&self.device, &self.queue, cuboid);
-        self.pane_bind = Self::pane_bind_group(
-            &self.device,
-            &self.pane_layout,
-            &self.pane_uniforms,
-            &self.caps_view,
-            &self.faces,
-            &self.sampler,
-        );
+        self.dry_stale = true;
+        self.rebind();
     }
 
     /// Takes the simulation's state for the next frame: the caps (and, in
@@ -515,21 +788,33 @@ impl Renderer {
             (sim.width() as u32 * CAPS_TEXELS_PER_POINT).clamp(1, max),
             (sim.height() as u32 * CAPS_TEXELS_PER_POINT).clamp(1, max),
         );
+        let cover_size = (size.0.div_ceil(CAPS_PER_COVER), size.1.div_ceil(CAPS_PER_COVER));
+        let mut rebind = false;
         if size != self.caps_size {
             let (v, d) = Self::caps_targets(&self.device, self.caps_format, size);
             self.caps_view = v;
             self.caps_depth = d;
             self.caps_size = size;
-            self.pane_bind = Self::pane_bind_group(
-                &self.device,
-                &self.pane_layout,
-                &self.pane_uniforms,
-                &self.caps_view,
-                &self.faces,
-                &self.sampler,
-            );
+            self.cover_view = plain_texture(&self.device, "coverage", COVER_FORMAT, cover_size);
+            self.cover_size = cover_size;
+            rebind = true;
+        }
+        if (self.width, self.height) != self.dry_size {
+            self.dry_size = (self.width, self.height);
+            self.dry_view = plain_texture(&self.device, "pane without water", self.format, self.dry_size);
+            self.paths_view = plain_texture(&self.device, "paths", PATHS_FORMAT, self.dry_size);
+            self.view_depth = plain_texture(&self.device, "view depth", VIEW_DEPTH_FORMAT, self.dry_size);
+            self.dry_key = None;
+            rebind = true;
+        }
+        if rebind {
+            self.rebind();
         }
         let texel = (pane.width_cm / size.0 as f32, pane.height_cm / size.1 as f32);
+        let cover_texel = (
+            pane.width_cm / cover_size.0 as f32,
+            pane.height_cm / cover_size.1 as f32,
+        );
 
         let caps = caps_from_sim(sim);
         let mut data = Vec::with_capacity(caps.len() * 16);
@@ -558,8 +843,8 @@ impl Renderer {
                 texel.0,
                 texel.1,
                 CAPS_MAX_HEIGHT,
-                0.0,
-                0.0,
+                cover_texel.0,
+                cover_texel.1,
                 0.0,
             ]),
         );
@@ -569,7 +854,8 @@ impl Renderer {
         let e = view.camera.eye;
         let h = view.cuboid_half_extents;
         let encode = if self.format.is_srgb() { 0.0 } else { 1.0 };
-        let blend = if view.rule == RayRule::FresnelBlend { 1.0 } else { 0.0 };
+        self.blend = view.rule == RayRule::FresnelBlend;
+        let blend = if self.blend { 1.0 } else { 0.0 };
         let uniforms = [
             e.x,
             e.y,
@@ -611,8 +897,36 @@ impl Renderer {
             self.height as f32,
             size.0 as f32,
             size.1 as f32,
+            cover_texel.0,
+            cover_texel.1,
+            cover_size.0 as f32,
+            cover_size.1 as f32,
+            self.faces.sizes[0],
+            self.faces.sizes[1],
+            self.faces.sizes[2],
+            self.faces.sizes[3],
+            self.faces.sizes[4],
+            self.faces.sizes[5],
+            self.faces.sizes[6],
+            self.faces.sizes[7],
+            self.faces.sizes[8],
+            self.faces.sizes[9],
+            self.faces.sizes[10],
+            self.faces.sizes[11],
+            self.faces.layer.0 as f32,
+            self.faces.layer.1 as f32,
+            0.0,
+            0.0,
         ];
         self.queue.write_buffer(&self.pane_uniforms, 0, &f32s(&uniforms));
+        let mut key = uniforms.to_vec();
+        for k in DRY_KEY_SKIP {
+            key[k] = 0.0;
+        }
+        if self.dry_key.as_ref() != Some(&key) {
+            self.dry_key = Some(key);
+            self.dry_stale = true;
+        }
 
         if self.mode != ViewMode::Rendered {
             match self.mode {
@@ -695,7 +1009,9 @@ impl Renderer {
         let mut enc = self
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
-        if self.mode == ViewMode::Rendered {
+        // The lattice views need their image, made in update().
+        let rendered = self.mode == ViewMode::Rendered || self.lattice_tex.is_none();
+        if rendered {
             let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("caps"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -725,16 +1041,15 @@ impl Renderer {
                 pass.set_vertex_buffer(0, self.instances.slice(..));
                 pass.draw(0..6, 0..self.instance_count);
             }
-        }
-        {
+            drop(pass);
             let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("view"),
+                label: Some("coverage"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: target,
+                    view: &self.cover_view,
                     depth_slice: None,
                     resolve_target: None,
                     ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
                         store: wgpu::StoreOp::Store,
                     },
                 })],
@@ -743,17 +1058,84 @@ impl Renderer {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            match (&self.mode, &self.lattice_tex) {
-                (ViewMode::Rendered, _) | (_, None) => {
-                    pass.set_pipeline(&self.pane_pipeline);
-                    pass.set_bind_group(0, &self.pane_bind, &[]);
-                }
-                (_, Some((_, bind, _))) => {
-                    pass.set_pipeline(&self.lattice_pipeline);
-                    pass.set_bind_group(0, bind, &[]);
-                }
+            if self.instance_count > 0 {
+                pass.set_pipeline(&self.cover_pipeline);
+                pass.set_bind_group(0, &self.caps_bind, &[]);
+                pass.set_vertex_buffer(0, self.instances.slice(..));
+                pass.draw(0..6, 0..self.instance_count);
             }
-            pass.draw(0..3, 0..1);
+            drop(pass);
+            if self.dry_stale {
+                self.dry_stale = false;
+                let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("pane without water"),
+                    color_attachments: &[&self.dry_view, &self.paths_view].map(|view| {
+                        Some(wgpu::RenderPassColorAttachment {
+                            view,
+                            depth_slice: None,
+                            resolve_target: None,
+                            ops: wgpu::Operations {
+                                load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                                store: wgpu::StoreOp::Store,
+                            },
+                        })
+                    }),
+                    depth_stencil_attachment: None,
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                });
+                pass.set_pipeline(&self.dry_pipelines[self.blend as usize]);
+                pass.set_bind_group(0, &self.dry_bind, &[]);
+                pass.draw(0..3, 0..1);
+            }
+        }
+        let clear = wgpu::Operations {
+            load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+            store: wgpu::StoreOp::Store,
+        };
+        let colour = [Some(wgpu::RenderPassColorAttachment {
+            view: target,
+            depth_slice: None,
+            resolve_target: None,
+            ops: clear,
+        })];
+        match (rendered, &self.lattice_tex) {
+            (false, Some((_, bind, _))) => {
+                let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("lattice"),
+                    color_attachments: &colour,
+                    depth_stencil_attachment: None,
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                });
+                pass.set_pipeline(&self.lattice_pipeline);
+                pass.set_bind_group(0, bind, &[]);
+                pass.draw(0..3, 0..1);
+            }
+            _ => {
+                let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("view"),
+                    color_attachments: &colour,
+                    depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                        view: &self.view_depth,
+                        depth_ops: Some(wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(0.0),
+                            store: wgpu::StoreOp::Discard,
+                        }),
+                        stencil_ops: None,
+                    }),
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                });
+                pass.set_bind_group(0, &self.pane_bind, &[]);
+                pass.set_pipeline(&self.mask_pipeline);
+                pass.draw(0..3, 0..1);
+                pass.set_pipeline(&self.pane_pipelines[self.blend as usize]);
+                pass.draw(0..3, 0..1);
+            }
         }
         self.queue.submit([enc.finish()]);
     }
