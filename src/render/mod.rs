@@ -153,6 +153,7 @@ pub struct Renderer {
     dry_size: (u32, u32),
     dry_key: Option<Vec<f32>>,
     dry_stale: bool,
+    dry_draws: u64,
     paths_view: wgpu::TextureView,
     stand_in: wgpu::TextureView,
     stand_in_paths: wgpu::TextureView,
@@ -606,6 +607,7 @@ impl Renderer {
             dry_size: (1, 1),
             dry_key: None,
             dry_stale: true,
+            dry_draws: 0,
             paths_view,
             stand_in,
             stand_in_paths,
@@ -1067,6 +1069,7 @@ impl Renderer {
             drop(pass);
             if self.dry_stale {
                 self.dry_stale = false;
+                self.dry_draws += 1;
                 let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
                     label: Some("pane without water"),
                     color_attachments: &[&self.dry_view, &self.paths_view].map(|view| {
@@ -1138,6 +1141,12 @@ impl Renderer {
             }
         }
         self.queue.submit([enc.finish()]);
+    }
+
+    /// How many times the pane without water has been drawn: once, then
+    /// again only when the view, the scene or the size change.
+    pub fn dry_draws(&self) -> u64 {
+        self.dry_draws
     }
 
     pub fn format(&self) -> wgpu::TextureFormat {

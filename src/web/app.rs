@@ -422,6 +422,10 @@ impl RainApp {
         put("height", self.size.1.into());
         put("seed", (s.seed() as f64).into());
         put("lost", self.lost.load(Ordering::SeqCst).into());
+        put(
+            "dryDraws",
+            (self.gpu.as_ref().map_or(0, |g| g.renderer.dry_draws()) as f64).into(),
+        );
         if let Some(e) = &self.last_error {
             put("lastError", e.as_str().into());
         }
