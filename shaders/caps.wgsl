@@ -1,4 +1,5 @@
-// Pass 1: the droplets' caps (eq. 9–10) drawn as instanced quads into a
+// Pass 1: the droplets' caps (eq. 9–10) drawn as quads (six vertices each,
+// not instances: software rasterisers pay per instance) into a
 // pane-space texture. Each texel keeps the cap whose surface is highest
 // there (depth test on the height): that is the union of §2.3. The texel
 // stores the cap's sphere relative to the texel's centre, so half floats
@@ -27,9 +28,11 @@ fn vs(@builtin(vertex_index) vi: u32, @location(0) cap: vec4<f32>) -> VsOut {
     );
     let r = cap.z;
     let z0 = cap.w;
+    // Only the footprint on S2 is kept (the fragment discards the rest, and
+    // rays meet a cap only through it), so the quad need not cover more.
     let foot = sqrt(max(r * r - z0 * z0, 0.0));
-    let extent = select(foot, r, z0 > 0.0) + max(u.pane_texel.z, u.pane_texel.w);
-    let p = cap.xy + corners[vi] * extent;
+    let extent = foot + max(u.pane_texel.z, u.pane_texel.w);
+    let p = cap.xy + corners[vi % 6u] * extent;
     var out: VsOut;
     out.pos = vec4<f32>(p.x / u.pane_texel.x * 2.0 - 1.0, 1.0 - p.y / u.pane_texel.y * 2.0, 0.0, 1.0);
     out.cap = cap;
@@ -56,31 +59,4 @@ fn fs(in: VsOut) -> FsOut {
     out.cap = vec4<f32>(in.cap.xy - p, r, z0);
     out.depth = clamp(1.0 - h / u.misc.x, 0.0, 1.0);
     return out;
-}
-
-// Pass 1b: coverage, a coarser pane-space mask of where any cap's footprint
-// on S2 lies, grown by one of its texels so that the texel holding a point
-// of a footprint is always marked. The view pass skips the trace where it
-// is clear. misc.yz: the coverage texel (cm).
-
-struct CoverOut {
-    @builtin(position) pos: vec4<f32>,
-};
-
-@vertex
-fn vs_cover(@builtin(vertex_index) vi: u32, @location(0) cap: vec4<f32>) -> CoverOut {
-    var corners = array<vec2<f32>, 6>(
-        vec2<f32>(-1.0, -1.0), vec2<f32>(1.0, -1.0), vec2<f32>(-1.0, 1.0),
-        vec2<f32>(-1.0, 1.0), vec2<f32>(1.0, -1.0), vec2<f32>(1.0, 1.0),
-    );
-    let foot = sqrt(max(cap.z * cap.z - cap.w * cap.w, 0.0));
-    let p = cap.xy + corners[vi] * (vec2<f32>(foot) + u.misc.yz);
-    var out: CoverOut;
-    out.pos = vec4<f32>(p.x / u.pane_texel.x * 2.0 - 1.0, 1.0 - p.y / u.pane_texel.y * 2.0, 0.0, 1.0);
-    return out;
-}
-
-@fragment
-fn fs_cover() -> @location(0) vec4<f32> {
-    return vec4<f32>(1.0);
 }

@@ -4,13 +4,14 @@
 // cuboid of background textures (§3.3).
 //
 // This is src/optics/trace.rs, step for step; the CPU reference is what it
-// is tested against. Two full-screen passes share it:
-// - `fs_dry`, run only when the view, the scene or the size change: the
-//   pane without water, and per pixel whether water could change it (alpha);
-// - `fs`, every frame: that image where the ray's point on S2 is dry in the
-//   coverage texture, the full trace where it is not. A frame's cost follows
-//   the water on the pane, not the canvas's size.
-// Within WebGL2's limits: no storage buffers, nine sampled textures, one
+// is tested against. Three draws share it:
+// - `fs_dry`, only when the view, the scene or the size change: the pane
+//   without water, into a texture;
+// - `fs_copy`, every frame: that texture, full screen;
+// - `vs_tile` + `fs`, every frame: the full trace over the screen tiles
+//   whose rays can meet water (src/optics/tiles.rs chooses them), so a
+//   frame's cost follows the water on the pane, not the canvas's size.
+// Within WebGL2's limits: no storage buffers, four sampled textures, one
 // uniform buffer, textureSampleLevel only (the faces are sampled in
 // non-uniform control flow).
 
@@ -25,7 +26,7 @@ struct Uniforms {
     optics: vec4<f32>,   // x glass ior, y water ior, zw caps texel size (cm)
     half: vec4<f32>,     // xyz cuboid half extents (camera frame, cm)
     sizes: vec4<f32>,    // xy target size (px), zw caps texture size (texels)
-    cover: vec4<f32>,    // xy coverage texel size (cm), zw coverage size (texels)
+    tile: vec4<f32>,     // x tile side (px)
     face_sizes: array<vec4<f32>, 3>, // per face (w, h) in texels, two a vec4
     face_layer: vec4<f32>,           // xy the layers' size (texels)
 };
@@ -36,16 +37,8 @@ struct Uniforms {
 // front, back), each in its layer's corner at its own size.
 @group(0) @binding(2) var faces: texture_2d_array<f32>;
 @group(0) @binding(3) var face_sampler: sampler;
-// The pane without water, from `fs_dry`; alpha says what water could do.
+// The pane without water, from `fs_dry`.
 @group(0) @binding(4) var dry: texture_2d<f32>;
-// Pane-space: non-zero wherever a cap's footprint, grown by a texel, lies.
-@group(0) @binding(5) var coverage: texture_2d<f32>;
-// Per pixel, from `fs_dry`, what water could do to it: the coverage texel
-// of the ray's one point on S2 when only the water there could change it;
-// else one of these.
-@group(0) @binding(6) var paths: texture_2d<u32>;
-const PATH_NEVER: u32 = 0xffffu;   // the ray never meets S2 on the pane
-const PATH_COMPLEX: u32 = 0xfffeu; // it meets S2 more than once: always trace
 
 const MAX_EVENTS: i32 = 8;
 
@@ -54,16 +47,12 @@ const MAX_EVENTS: i32 = 8;
 // (software rasterisers would run them for every masked-off lane).
 override FRESNEL_BLEND: bool = false;
 
-// One triangle covering the target, at depth z.
-fn corner(vi: u32, z: f32) -> vec4<f32> {
-    let x = f32((vi << 1u) & 2u) * 2.0 - 1.0;
-    let y = f32(vi & 2u) * 2.0 - 1.0;
-    return vec4<f32>(x, y, z, 1.0);
-}
-
+// One triangle covering the target.
 @vertex
 fn vs(@builtin(vertex_index) vi: u32) -> @builtin(position) vec4<f32> {
-    return corner(vi, 0.0);
+    let x = f32((vi << 1u) & 2u) * 2.0 - 1.0;
+    let y = f32(vi & 2u) * 2.0 - 1.0;
+    return vec4<f32>(x, y, 0.0, 1.0);
 }
 
 // ----- Fresnel and Snell (src/optics/fresnel.rs) ------------------------------
@@ -245,13 +234,7 @@ const WATER: i32 = 2;
 // Fresnel blend's and the final one) instead of one per branch: software
 // rasterisers run every site a SIMD lane needs, and real GPUs keep fewer
 // registers live.
-struct Traced {
-    colour: vec3<f32>,
-    // For `paths`.
-    path: vec2<u32>,
-};
-
-fn trace(d0: vec3<f32>, water: bool) -> Traced {
+fn trace(d0: vec3<f32>, water: bool) -> vec3<f32> {
     let eye = u.eye.xyz;
     let n = u.pane_n.xyz;
     let thick = u.pane_n.w;
@@ -264,10 +247,6 @@ fn trace(d0: vec3<f32>, water: bool) -> Traced {
     var dir = d0;
     var medium = AIR;
     var cap: CapHit;
-    // Points on S2 within the pane, and whether the ray ended at the first.
-    var s2_hits = 0;
-    var ended_at_first = false;
-    var first_ab = vec2<f32>(0.0);
 
     // Rays that miss the pane see the cuboid directly.
     let dn0 = dot(d0, n);
@@ -289,7 +268,6 @@ fn trace(d0: vec3<f32>, water: bool) -> Traced {
         var out = false;
         var hit: CapHit;
         hit.found = false;
-        var on_s2 = false;
         if (medium == AIR) {
             p = eye + t1 * d0;
             // Reflected off S1, the ray goes back to the eye's side.
@@ -299,15 +277,8 @@ fn trace(d0: vec3<f32>, water: bool) -> Traced {
                 // S2: water if a cap stands here, else the air beyond.
                 p = pos + ((thick - dot(pos, n)) / dn) * dir;
                 let ab = to_pane(p);
-                if (on_pane(ab)) {
-                    on_s2 = true;
-                    if (s2_hits == 0) {
-                        first_ab = ab;
-                    }
-                    s2_hits += 1;
-                    if (water) {
-                        hit = cap_at(ab);
-                    }
+                if (water && on_pane(ab)) {
+                    hit = cap_at(ab);
                 }
                 n1 = glass_ior;
                 n2 = select(1.0, water_ior, hit.found);
@@ -356,7 +327,6 @@ fn trace(d0: vec3<f32>, water: bool) -> Traced {
             done = medium == AIR;
         } else if (out) {
             done = true;
-            ended_at_first = on_s2 && s2_hits == 1;
         } else {
             if (beyond == WATER) {
                 cap = hit;
@@ -364,19 +334,19 @@ fn trace(d0: vec3<f32>, water: bool) -> Traced {
             medium = beyond;
         }
     }
-    var path = vec2<u32>(PATH_COMPLEX, 0u);
-    if (s2_hits == 0) {
-        path = vec2<u32>(PATH_NEVER);
-    } else if (s2_hits == 1 && ended_at_first) {
-        let dims = vec2<i32>(u.cover.zw);
-        path = vec2<u32>(clamp(vec2<i32>(floor(first_ab / u.cover.xy)), vec2<i32>(0), dims - vec2<i32>(1)));
-    }
-    return Traced(colour + weight * lookup(pos, dir), path);
+    return colour + weight * lookup(pos, dir);
 }
 
+// The sRGB curve, 1.055 c^(1/2.4) − 0.055 above the linear toe, fitted
+// (minimax) in c and its square, fourth and eighth roots: within 0.012/255
+// of the exact curve, and sqrt is cheap where pow is not (software
+// rasterisers evaluate pow from exp2 and log2 for every lane).
 fn encode_srgb(c: vec3<f32>) -> vec3<f32> {
     let lo = c * 12.92;
-    let hi = 1.055 * pow(max(c, vec3<f32>(0.0)), vec3<f32>(1.0 / 2.4)) - 0.055;
+    let s1 = sqrt(max(c, vec3<f32>(0.0)));
+    let s2 = sqrt(s1);
+    let s3 = sqrt(s2);
+    let hi = -0.017558932 * c + 0.64235139 * s1 + 0.71212825 * s2 - 0.33687768 * s3;
     return select(hi, lo, c <= vec3<f32>(0.0031308));
 }
 
@@ -395,41 +365,24 @@ fn shade(c: vec3<f32>) -> vec3<f32> {
     return o;
 }
 
-struct Dry {
-    @location(0) colour: vec4<f32>,
-    @location(1) path: vec4<u32>,
-};
-
 @fragment
-fn fs_dry(@builtin(position) pos: vec4<f32>) -> Dry {
-    let t = trace(primary_ray(pos), false);
-    return Dry(vec4<f32>(shade(t.colour), 1.0), vec4<u32>(t.path, 0u, 0u));
+fn fs_dry(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
+    return vec4<f32>(shade(trace(primary_ray(pos), false)), 1.0);
 }
 
-// The mask draw: the dry image, and depth 1 where the trace must run.
-struct Masked {
-    @location(0) colour: vec4<f32>,
-    @builtin(frag_depth) depth: f32,
-};
-
 @fragment
-fn fs_mask(@builtin(position) pos: vec4<f32>) -> Masked {
-    let px = vec2<i32>(pos.xy);
-    let path = textureLoad(paths, px, 0).xy;
-    var wet = path.x == PATH_COMPLEX;
-    if (path.x < PATH_COMPLEX) {
-        wet = textureLoad(coverage, vec2<i32>(path), 0).r > 0.5;
-    }
-    return Masked(textureLoad(dry, px, 0), select(0.0, 1.0, wet));
+fn fs_copy(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
+    return textureLoad(dry, vec2<i32>(pos.xy), 0);
 }
 
-// The trace draw, at depth ½: only where the mask wrote 1.
+// The traced tiles' corners, in tiles from the top left.
 @vertex
-fn vs_traced(@builtin(vertex_index) vi: u32) -> @builtin(position) vec4<f32> {
-    return corner(vi, 0.5);
+fn vs_tile(@location(0) corner: vec2<u32>) -> @builtin(position) vec4<f32> {
+    let px = vec2<f32>(corner) * u.tile.x;
+    return vec4<f32>(2.0 * px.x / u.sizes.x - 1.0, 1.0 - 2.0 * px.y / u.sizes.y, 0.0, 1.0);
 }
 
 @fragment
 fn fs(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
-    return vec4<f32>(shade(trace(primary_ray(pos), true).colour), 1.0);
+    return vec4<f32>(shade(trace(primary_ray(pos), true)), 1.0);
 }

@@ -8,6 +8,7 @@ pub mod fresnel;
 pub mod photos;
 pub mod reference;
 pub mod scene;
+pub mod tiles;
 pub mod trace;
 pub mod view;
 

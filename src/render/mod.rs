@@ -3,26 +3,26 @@
 //! or DOM, so native tests render offscreen with it and the page draws on a
 //! canvas with it.
 //!
-//! A frame's passes, so that a pixel's cost does not grow with the number
-//! of droplets and a dry pixel costs a copy:
+//! A frame's passes, so that its cost follows the water on the pane rather
+//! than the number of droplets or the canvas's size:
 //! 1. `shaders/caps.wgsl`: every wet point's cap drawn as an instanced quad
 //!    into a pane-space texture; a depth test on the cap's height keeps the
-//!    highest surface per texel, which is the union of overlapping caps. The
-//!    same quads, grown, mark a coarser coverage mask.
+//!    highest surface per texel, which is the union of overlapping caps.
 //! 2. `shaders/pane.wgsl`, `fs_dry`, only when the view, the scene or the
-//!    size change: the pane without water, traced in full, with a per-pixel
-//!    note of whether water could change it.
-//! 3. `shaders/pane.wgsl`, `fs`: a full-screen pass copying that image where
-//!    the ray's point on S2 is clear in the mask, and elsewhere tracing the
-//!    ray through the slab and the droplet found in the caps texture (its
-//!    four texels around the ray's point), looked up in the cuboid of six
-//!    textures. The result is the full trace's, pixel for pixel.
+//!    size change: the pane without water, traced in full, into a texture.
+//! 3. The view: that texture copied full screen, then the ray traced through
+//!    the slab and the droplet found in the caps texture (its four texels
+//!    around the ray's point), looked up in the cuboid, over the screen
+//!    tiles whose rays can meet water (`optics::tiles`, on the CPU from the
+//!    caps). Elsewhere the trace would give the copy's colour, so the frame
+//!    is the full trace's, pixel for pixel.
 //!
 //! The teaching view (`shaders/lattice.wgsl`) shows the lattice's mass or
 //! affinity instead. Everything stays within `Limits::downlevel_webgl2_defaults()`:
-//! no compute, no storage buffers, nine sampled textures.
+//! no compute, no storage buffers, four sampled textures.
 
 use crate::lattice_view;
+use crate::optics::tiles::{Occupancy, TileMap, TILE_PX};
 use crate::optics::{caps_from_sim, pane_of, Cuboid, RayRule, View};
 use crate::sim::Simulation;
 use std::fmt;
@@ -40,10 +40,6 @@ pub const LATTICE_WGSL: &str = include_str!("../../shaders/lattice.wgsl");
 /// Caps texels per lattice pitch: four, so a texel is 0.05 cm at the default
 /// pitch, finer than a pixel of the paper's 512 × 395 frame.
 pub const CAPS_TEXELS_PER_POINT: u32 = 4;
-/// Caps texels per coverage texel (one coverage texel a lattice point).
-const CAPS_PER_COVER: u32 = CAPS_TEXELS_PER_POINT;
-/// Format of the coverage mask: one byte, renderable on WebGL2.
-const COVER_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R8Unorm;
 /// Height (cm) that maps to depth 0 in the caps pass; caps are well under it.
 const CAPS_MAX_HEIGHT: f32 = 8.0;
 
@@ -107,8 +103,11 @@ pub enum ViewMode {
     Affinity,
 }
 
-/// Per-instance data of the caps pass: pane cm (a, b), r, z0.
+/// Per-vertex data of the caps pass, six vertices a cap: pane cm (a, b), r,
+/// z0. Not instanced: software rasterisers (SwiftShader) pay a draw's setup
+/// for every instance, which thousands of caps made the frame's largest cost.
 const INSTANCE_BYTES: u64 = 16;
+const CAP_VERTICES: usize = 6;
 
 pub struct Renderer {
     device: wgpu::Device,
@@ -127,17 +126,20 @@ pub struct Renderer {
     caps_depth: wgpu::TextureView,
     instances: wgpu::Buffer,
     instance_count: u32,
-    cover_pipeline: wgpu::RenderPipeline,
-    cover_size: (u32, u32),
-    cover_view: wgpu::TextureView,
 
-    mask_pipeline: wgpu::RenderPipeline,
-    /// The trace and the dry pass, per ray rule: [paper, Fresnel blend].
+    /// The trace over tiles and the dry pass, per ray rule: [paper, Fresnel
+    /// blend]; and the copy of the dry image.
     pane_pipelines: [wgpu::RenderPipeline; 2],
     dry_pipelines: [wgpu::RenderPipeline; 2],
+    copy_pipeline: wgpu::RenderPipeline,
     blend: bool,
-    /// The view pass's depth at the target's size.
-    view_depth: wgpu::TextureView,
+    /// Where each screen tile's rays meet S2 (made with the dry image), the
+    /// caps' footprints on a lattice-sized grid, and the tiles to trace.
+    tile_map: Option<TileMap>,
+    occupancy: Option<Occupancy>,
+    tile_list: Vec<[u16; 2]>,
+    tile_corners: Vec<[u16; 2]>,
+    tiles: wgpu::Buffer,
     pane_layout: wgpu::BindGroupLayout,
     pane_uniforms: wgpu::Buffer,
     /// The frame pass's bindings (the dry image included) and the dry
@@ -154,9 +156,7 @@ pub struct Renderer {
     dry_key: Option<Vec<f32>>,
     dry_stale: bool,
     dry_draws: u64,
-    paths_view: wgpu::TextureView,
     stand_in: wgpu::TextureView,
-    stand_in_paths: wgpu::TextureView,
 
     lattice_pipeline: wgpu::RenderPipeline,
     lattice_layout: wgpu::BindGroupLayout,
@@ -242,13 +242,13 @@ struct Faces {
 const FACE_SIDE_MAX: u32 = 4096;
 const FACES_BYTES_MAX: u64 = 160 << 20;
 
-/// The view passes' bindings: uniforms, caps, faces, sampler, the dry image,
-/// the coverage mask and the paths (`views`: caps, dry, coverage, paths).
+/// The view passes' bindings: uniforms, caps, faces, sampler, the dry image
+/// (`views`: caps, dry).
 fn pane_bind_group(
     device: &wgpu::Device,
     layout: &wgpu::BindGroupLayout,
     uniforms: &wgpu::Buffer,
-    views: [&wgpu::TextureView; 4],
+    views: [&wgpu::TextureView; 2],
     faces: &Faces,
     sampler: &wgpu::Sampler,
 ) -> wgpu::BindGroup {
@@ -268,8 +268,6 @@ fn pane_bind_group(
             resource: wgpu::BindingResource::Sampler(sampler),
         },
         tex(4, views[1]),
-        tex(5, views[2]),
-        tex(6, views[3]),
     ];
     device.create_bind_group(&wgpu::BindGroupDescriptor {
         label: Some("pane"),
@@ -278,17 +276,13 @@ fn pane_bind_group(
     })
 }
 
-/// The view pass's depth: the mask of pixels to trace.
-const VIEW_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
-
 /// Floats in pane.wgsl's `Uniforms`.
 const PANE_UNIFORM_FLOATS: usize = 60;
-/// Those of them that the dry image does not depend on (caps and coverage
+/// Those of them that the dry image does not depend on (the caps texture's
 /// sizes), left out of its key.
 const DRY_KEY_SKIP: [usize; 4] = [30, 31, 38, 39];
-/// Per pixel, the coverage texel that decides whether to trace it (or a
-/// code: never, always), written with the dry image.
-const PATHS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rg16Uint;
+/// Per-vertex data of the tile draw: a corner's (x, y) in tiles.
+const TILE_BYTES: u64 = 4;
 
 fn f32s(v: &[f32]) -> Vec<u8> {
     v.iter().flat_map(|x| x.to_le_bytes()).collect()
@@ -352,7 +346,7 @@ impl Renderer {
                     compilation_options: Default::default(),
                     buffers: &[Some(wgpu::VertexBufferLayout {
                         array_stride: INSTANCE_BYTES,
-                        step_mode: wgpu::VertexStepMode::Instance,
+                        step_mode: wgpu::VertexStepMode::Vertex,
                         attributes: &wgpu::vertex_attr_array![0 => Float32x4],
                     })],
                 },
@@ -386,7 +380,6 @@ impl Renderer {
                 bias: Default::default(),
             }),
         );
-        let cover_pipeline = instanced("coverage", "vs_cover", "fs_cover", COVER_FORMAT, None);
 
         // Pass 2: the view through the pane.
         let mut face_entry = texture_entry(2, true);
@@ -394,7 +387,7 @@ impl Renderer {
             *view_dimension = wgpu::TextureViewDimension::D2Array;
         }
         let entries = [
-            uniform_entry(0, wgpu::ShaderStages::FRAGMENT),
+            uniform_entry(0, wgpu::ShaderStages::VERTEX_FRAGMENT),
             texture_entry(1, false),
             face_entry,
             wgpu::BindGroupLayoutEntry {
@@ -404,17 +397,6 @@ impl Renderer {
                 count: None,
             },
             texture_entry(4, false),
-            texture_entry(5, false),
-            wgpu::BindGroupLayoutEntry {
-                binding: 6,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Texture {
-                    sample_type: wgpu::TextureSampleType::Uint,
-                    view_dimension: wgpu::TextureViewDimension::D2,
-                    multisampled: false,
-                },
-                count: None,
-            },
         ];
         let pane_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("pane"),
@@ -425,13 +407,17 @@ impl Renderer {
             blend: None,
             write_mask: wgpu::ColorWrites::ALL,
         })];
+        let tile_buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: TILE_BYTES,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &wgpu::vertex_attr_array![0 => Uint16x2],
+        })];
         let fullscreen_with = |label: &str,
                                module: &wgpu::ShaderModule,
                                vs: &str,
                                fs: &str,
                                layout: &wgpu::BindGroupLayout,
-                               targets: &[Option<wgpu::ColorTargetState>],
-                               depth: Option<wgpu::DepthStencilState>,
+                               buffers: &[Option<wgpu::VertexBufferLayout>],
                                constants: &[(&str, f64)]| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(label),
@@ -444,10 +430,10 @@ impl Renderer {
                     module,
                     entry_point: Some(vs),
                     compilation_options: Default::default(),
-                    buffers: &[],
+                    buffers,
                 },
                 primitive: wgpu::PrimitiveState::default(),
-                depth_stencil: depth,
+                depth_stencil: None,
                 multisample: Default::default(),
                 fragment: Some(wgpu::FragmentState {
                     module,
@@ -456,59 +442,19 @@ impl Renderer {
                         constants,
                         ..Default::default()
                     },
-                    targets,
+                    targets: &target,
                 }),
                 multiview_mask: None,
                 cache: None,
             })
         };
         let fullscreen = |label: &str, module: &wgpu::ShaderModule, fs: &str, layout: &wgpu::BindGroupLayout| {
-            fullscreen_with(label, module, "vs", fs, layout, &target, None, &[])
+            fullscreen_with(label, module, "vs", fs, layout, &[], &[])
         };
-        // The frame's view pass: the mask draw copies the dry image and
-        // writes depth 1 where the ray must be traced, 0 where not; the trace
-        // draw, at depth ½ with `Less`, then shades only the former. The
-        // early depth test is what skips the trace: software rasterisers
-        // (SwiftShader, lavapipe) run both sides of a branch in SIMD.
-        let mask_depth = |compare, write| wgpu::DepthStencilState {
-            format: VIEW_DEPTH_FORMAT,
-            depth_write_enabled: Some(write),
-            depth_compare: Some(compare),
-            stencil: Default::default(),
-            bias: Default::default(),
-        };
-        let mask_pipeline = fullscreen_with(
-            "pane mask",
-            &pane_module,
-            "vs",
-            "fs_mask",
-            &pane_layout,
-            &target,
-            Some(mask_depth(wgpu::CompareFunction::Always, true)),
-            &[],
-        );
         // [the paper's rule, the Fresnel blend]
         let blends = [[("FRESNEL_BLEND", 0.0)], [("FRESNEL_BLEND", 1.0)]];
-        let pane_pipelines = blends.map(|c| {
-            fullscreen_with(
-                "pane",
-                &pane_module,
-                "vs_traced",
-                "fs",
-                &pane_layout,
-                &target,
-                Some(mask_depth(wgpu::CompareFunction::Less, false)),
-                &c,
-            )
-        });
-        let dry_targets = [
-            target[0].clone(),
-            Some(wgpu::ColorTargetState {
-                format: PATHS_FORMAT,
-                blend: None,
-                write_mask: wgpu::ColorWrites::ALL,
-            }),
-        ];
+        let pane_pipelines =
+            blends.map(|c| fullscreen_with("pane", &pane_module, "vs_tile", "fs", &pane_layout, &tile_buffers, &c));
         let dry_pipelines = blends.map(|c| {
             fullscreen_with(
                 "pane without water",
@@ -516,11 +462,11 @@ impl Renderer {
                 "vs",
                 "fs_dry",
                 &pane_layout,
-                &dry_targets,
-                None,
+                &[],
                 &c,
             )
         });
+        let copy_pipeline = fullscreen("pane copy", &pane_module, "fs_copy", &pane_layout);
         let pane_uniforms = uniform_buffer(&device, "pane uniforms", PANE_UNIFORM_FLOATS as u64 * 4);
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("faces"),
@@ -551,17 +497,19 @@ impl Renderer {
         .expect("1×1 faces are valid");
         let faces = Self::upload_faces(&device, &queue, &grey);
         let (caps_view, caps_depth) = Self::caps_targets(&device, caps_format, (1, 1));
-        let cover_view = plain_texture(&device, "coverage", COVER_FORMAT, (1, 1));
         let dry_view = plain_texture(&device, "pane without water", format, (1, 1));
         let stand_in = plain_texture(&device, "stand-in", format, (1, 1));
-        let paths_view = plain_texture(&device, "paths", PATHS_FORMAT, (1, 1));
-        let stand_in_paths = plain_texture(&device, "stand-in paths", PATHS_FORMAT, (1, 1));
-        let view_depth = plain_texture(&device, "view depth", VIEW_DEPTH_FORMAT, (1, 1));
+        let tiles = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("tiles"),
+            size: TILE_BYTES * 1024,
+            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
         let pane_bind = pane_bind_group(
             &device,
             &pane_layout,
             &pane_uniforms,
-            [&caps_view, &dry_view, &cover_view, &paths_view],
+            [&caps_view, &dry_view],
             &faces,
             &sampler,
         );
@@ -569,7 +517,7 @@ impl Renderer {
             &device,
             &pane_layout,
             &pane_uniforms,
-            [&caps_view, &stand_in, &cover_view, &stand_in_paths],
+            [&caps_view, &stand_in],
             &faces,
             &sampler,
         );
@@ -589,14 +537,15 @@ impl Renderer {
             caps_depth,
             instances,
             instance_count: 0,
-            cover_pipeline,
-            cover_size: (1, 1),
-            cover_view,
-            mask_pipeline,
             pane_pipelines,
             dry_pipelines,
+            copy_pipeline,
             blend: false,
-            view_depth,
+            tile_map: None,
+            occupancy: None,
+            tile_list: Vec::new(),
+            tile_corners: Vec::new(),
+            tiles,
             pane_layout,
             pane_uniforms,
             pane_bind,
@@ -608,9 +557,7 @@ impl Renderer {
             dry_key: None,
             dry_stale: true,
             dry_draws: 0,
-            paths_view,
             stand_in,
-            stand_in_paths,
             lattice_pipeline,
             lattice_layout,
             lattice_uniforms,
@@ -736,12 +683,12 @@ impl Renderer {
 
     /// Both view passes' bind groups, after any of their textures changed.
     fn rebind(&mut self) {
-        let views = |dry, paths| [&self.caps_view, dry, &self.cover_view, paths];
+        let views = |dry| [&self.caps_view, dry];
         self.pane_bind = pane_bind_group(
             &self.device,
             &self.pane_layout,
             &self.pane_uniforms,
-            views(&self.dry_view, &self.paths_view),
+            views(&self.dry_view),
             &self.faces,
             &self.sampler,
         );
@@ -749,7 +696,7 @@ impl Renderer {
             &self.device,
             &self.pane_layout,
             &self.pane_uniforms,
-            views(&self.stand_in, &self.stand_in_paths),
+            views(&self.stand_in),
             &self.faces,
             &self.sampler,
         );
@@ -790,22 +737,17 @@ impl Renderer {
             (sim.width() as u32 * CAPS_TEXELS_PER_POINT).clamp(1, max),
             (sim.height() as u32 * CAPS_TEXELS_PER_POINT).clamp(1, max),
         );
-        let cover_size = (size.0.div_ceil(CAPS_PER_COVER), size.1.div_ceil(CAPS_PER_COVER));
         let mut rebind = false;
         if size != self.caps_size {
             let (v, d) = Self::caps_targets(&self.device, self.caps_format, size);
             self.caps_view = v;
             self.caps_depth = d;
             self.caps_size = size;
-            self.cover_view = plain_texture(&self.device, "coverage", COVER_FORMAT, cover_size);
-            self.cover_size = cover_size;
             rebind = true;
         }
         if (self.width, self.height) != self.dry_size {
             self.dry_size = (self.width, self.height);
             self.dry_view = plain_texture(&self.device, "pane without water", self.format, self.dry_size);
-            self.paths_view = plain_texture(&self.device, "paths", PATHS_FORMAT, self.dry_size);
-            self.view_depth = plain_texture(&self.device, "view depth", VIEW_DEPTH_FORMAT, self.dry_size);
             self.dry_key = None;
             rebind = true;
         }
@@ -813,15 +755,14 @@ impl Renderer {
             self.rebind();
         }
         let texel = (pane.width_cm / size.0 as f32, pane.height_cm / size.1 as f32);
-        let cover_texel = (
-            pane.width_cm / cover_size.0 as f32,
-            pane.height_cm / cover_size.1 as f32,
-        );
 
         let caps = caps_from_sim(sim);
-        let mut data = Vec::with_capacity(caps.len() * 16);
+        let mut data = Vec::with_capacity(caps.len() * 16 * CAP_VERTICES);
         for c in &caps {
-            data.extend(f32s(&[c.a, c.b, c.r, c.z0]));
+            let v = f32s(&[c.a, c.b, c.r, c.z0]);
+            for _ in 0..CAP_VERTICES {
+                data.extend_from_slice(&v);
+            }
         }
         let need = (data.len() as u64).max(INSTANCE_BYTES);
         if need > self.instances.size() {
@@ -845,8 +786,8 @@ impl Renderer {
                 texel.0,
                 texel.1,
                 CAPS_MAX_HEIGHT,
-                cover_texel.0,
-                cover_texel.1,
+                0.0,
+                0.0,
                 0.0,
             ]),
         );
@@ -899,10 +840,10 @@ impl Renderer {
             self.height as f32,
             size.0 as f32,
             size.1 as f32,
-            cover_texel.0,
-            cover_texel.1,
-            cover_size.0 as f32,
-            cover_size.1 as f32,
+            TILE_PX as f32,
+            0.0,
+            0.0,
+            0.0,
             self.faces.sizes[0],
             self.faces.sizes[1],
             self.faces.sizes[2],
@@ -928,6 +869,38 @@ impl Renderer {
         if self.dry_key.as_ref() != Some(&key) {
             self.dry_key = Some(key);
             self.dry_stale = true;
+            self.tile_map = Some(TileMap::new(view, &pane, self.width, self.height));
+            self.occupancy = None;
+        }
+        // The tiles to trace: those whose rays come near a cap's footprint.
+        let grid = (
+            sim.width() * crate::optics::tiles::CELLS_PER_POINT,
+            sim.height() * crate::optics::tiles::CELLS_PER_POINT,
+        );
+        if self.occupancy.as_ref().map(|o| o.grid()) != Some(grid) {
+            self.occupancy = Some(Occupancy::new(grid.0, grid.1, pane.width_cm, pane.height_cm));
+        }
+        let occupancy = self.occupancy.as_mut().expect("made above");
+        occupancy.fill(&caps);
+        let map = self.tile_map.as_ref().expect("made with the dry key");
+        map.select(occupancy, &mut self.tile_list);
+        crate::optics::tiles::runs_as_triangles(&self.tile_list, &mut self.tile_corners);
+        let bytes: Vec<u8> = self
+            .tile_corners
+            .iter()
+            .flat_map(|t| [t[0].to_le_bytes(), t[1].to_le_bytes()])
+            .flatten()
+            .collect();
+        if bytes.len() as u64 > self.tiles.size() {
+            self.tiles = self.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("tiles"),
+                size: (bytes.len() as u64).next_power_of_two(),
+                usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
+        }
+        if !bytes.is_empty() {
+            self.queue.write_buffer(&self.tiles, 0, &bytes);
         }
 
         if self.mode != ViewMode::Rendered {
@@ -1041,30 +1014,7 @@ impl Renderer {
                 pass.set_pipeline(&self.caps_pipeline);
                 pass.set_bind_group(0, &self.caps_bind, &[]);
                 pass.set_vertex_buffer(0, self.instances.slice(..));
-                pass.draw(0..6, 0..self.instance_count);
-            }
-            drop(pass);
-            let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("coverage"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &self.cover_view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            if self.instance_count > 0 {
-                pass.set_pipeline(&self.cover_pipeline);
-                pass.set_bind_group(0, &self.caps_bind, &[]);
-                pass.set_vertex_buffer(0, self.instances.slice(..));
-                pass.draw(0..6, 0..self.instance_count);
+                pass.draw(0..self.instance_count * CAP_VERTICES as u32, 0..1);
             }
             drop(pass);
             if self.dry_stale {
@@ -1072,17 +1022,15 @@ impl Renderer {
                 self.dry_draws += 1;
                 let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
                     label: Some("pane without water"),
-                    color_attachments: &[&self.dry_view, &self.paths_view].map(|view| {
-                        Some(wgpu::RenderPassColorAttachment {
-                            view,
-                            depth_slice: None,
-                            resolve_target: None,
-                            ops: wgpu::Operations {
-                                load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                                store: wgpu::StoreOp::Store,
-                            },
-                        })
-                    }),
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view: &self.dry_view,
+                        depth_slice: None,
+                        resolve_target: None,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                            store: wgpu::StoreOp::Store,
+                        },
+                    })],
                     depth_stencil_attachment: None,
                     timestamp_writes: None,
                     occlusion_query_set: None,
@@ -1121,26 +1069,32 @@ impl Renderer {
                 let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
                     label: Some("view"),
                     color_attachments: &colour,
-                    depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                        view: &self.view_depth,
-                        depth_ops: Some(wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(0.0),
-                            store: wgpu::StoreOp::Discard,
-                        }),
-                        stencil_ops: None,
-                    }),
+                    depth_stencil_attachment: None,
                     timestamp_writes: None,
                     occlusion_query_set: None,
                     multiview_mask: None,
                 });
                 pass.set_bind_group(0, &self.pane_bind, &[]);
-                pass.set_pipeline(&self.mask_pipeline);
+                pass.set_pipeline(&self.copy_pipeline);
                 pass.draw(0..3, 0..1);
-                pass.set_pipeline(&self.pane_pipelines[self.blend as usize]);
-                pass.draw(0..3, 0..1);
+                if !self.tile_corners.is_empty() {
+                    pass.set_pipeline(&self.pane_pipelines[self.blend as usize]);
+                    pass.set_vertex_buffer(0, self.tiles.slice(..));
+                    pass.draw(0..self.tile_corners.len() as u32, 0..1);
+                }
             }
         }
         self.queue.submit([enc.finish()]);
+    }
+
+    /// Tiles traced in the last frame, and all of them (the rest were
+    /// copied from the pane without water).
+    pub fn traced_tiles(&self) -> (usize, usize) {
+        let all = self
+            .tile_map
+            .as_ref()
+            .map_or(0, |m| (m.tiles().0 * m.tiles().1) as usize);
+        (self.tile_list.len(), all)
     }
 
     /// How many times the pane without water has been drawn: once, then

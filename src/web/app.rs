@@ -422,6 +422,9 @@ impl RainApp {
         put("height", self.size.1.into());
         put("seed", (s.seed() as f64).into());
         put("lost", self.lost.load(Ordering::SeqCst).into());
+        let (traced, tiles) = self.gpu.as_ref().map_or((0, 0), |g| g.renderer.traced_tiles());
+        put("tracedTiles", (traced as f64).into());
+        put("tiles", (tiles as f64).into());
         put(
             "dryDraws",
             (self.gpu.as_ref().map_or(0, |g| g.renderer.dry_draws()) as f64).into(),
