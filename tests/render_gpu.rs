@@ -181,3 +181,74 @@ fn offscreen_refuses_bad_sizes() {
     let r = with_gpu(|g| g.render(&sim, &View::windowpane(), &Cuboid::test_pattern(16), 0, 10));
     assert!(r.is_err());
 }
+
+#[test]
+fn gpu_follows_the_water_from_frame_to_frame_over_one_dry_image() {
+    // The pane without water is drawn once for a view and a scene, then
+    // reused while the water moves; a new view draws it again.
+    let view = View::windowpane();
+    let cuboid = Cuboid::test_pattern(128);
+    let (w, h) = (320, 247);
+    let early = sim_after(Preset::Fig11, 4.0);
+    let late = sim_after(Preset::Fig11, 12.0);
+    let (before, after_late, after_view, late_img, tilted_img) = with_gpu(|g| {
+        g.render(&early, &view, &cuboid, w, h).unwrap();
+        let before = g.renderer().dry_draws();
+        let late_img = g.render(&late, &view, &cuboid, w, h).unwrap();
+        let after_late = g.renderer().dry_draws();
+        let tilted = View::windshield();
+        let tilted_img = g.render(&late, &tilted, &cuboid, w, h).unwrap();
+        (before, after_late, g.renderer().dry_draws(), late_img, tilted_img)
+    });
+    assert_eq!(
+        after_late, before,
+        "the water moved, the dry image should not be redrawn"
+    );
+    assert_eq!(after_view, before + 1, "a new view draws the dry image again");
+    for (name, img, v) in [
+        ("late", &late_img, view.clone()),
+        ("tilted", &tilted_img, View::windshield()),
+    ] {
+        let cpu = render_reference(&late, &v, &cuboid, w, h);
+        let d = diff(img, &cpu);
+        assert!(
+            d.mean <= 2.0 && d.p99 <= 16,
+            "{name}: mean {:.3}, p99 {}",
+            d.mean,
+            d.p99
+        );
+    }
+    // The traced tiles are a part of the frame, not all of it.
+    let (traced, all) = with_gpu(|g| g.renderer().traced_tiles());
+    assert!(traced > 0 && traced < all, "{traced} of {all} tiles traced");
+}
+
+#[test]
+fn gpu_faces_of_unequal_sizes_match_the_reference() {
+    // One texture array holds the six faces, each at its own size in its
+    // layer's corner; clamping to it must match each face's own edges.
+    let base = Cuboid::test_pattern(96);
+    let sizes = [(40, 96), (96, 17), (64, 64), (23, 51), (96, 80), (8, 8)];
+    let faces = std::array::from_fn(|k| {
+        let (w, h) = sizes[k];
+        image::imageops::resize(&base.faces()[k], w, h, image::imageops::FilterType::Triangle)
+    });
+    let cuboid = Cuboid::from_faces(faces).unwrap();
+    let sim = sim_after(Preset::Fig11, 12.0);
+    compare("unequal-faces", &sim, &View::windowpane(), &cuboid);
+}
+
+#[test]
+fn gpu_scales_down_a_face_beyond_its_limit_instead_of_failing() {
+    let base = Cuboid::test_pattern(64);
+    let mut faces = base.faces().clone();
+    faces[rainpane::optics::Face::Front as usize] =
+        image::imageops::resize(&faces[4], 4500, 64, image::imageops::FilterType::Nearest);
+    let cuboid = Cuboid::from_faces(faces).unwrap();
+    let sim = sim_after(Preset::Fig11, 2.0);
+    let img = with_gpu(|g| g.render(&sim, &View::windowpane(), &cuboid, 128, 99)).unwrap();
+    let cpu = render_reference(&sim, &View::windowpane(), &cuboid, 128, 99);
+    // Scaled, so not texel for texel; but the same picture.
+    let d = diff(&img, &cpu);
+    assert!(d.mean <= 8.0, "mean {:.3}", d.mean);
+}

@@ -78,7 +78,6 @@ for (const drops of [200, 2000]) {
   try {
     r = await bench(`w=1280&h=720&drops=${drops}&frames=${frames}&warm=10`, 900000, 'peer.html');
   } catch (e) {
-    // Seen here: the page closed while raindrop-fx filled 2,000 drops on SwiftShader.
     result.peer.push({ peer: 'raindrop-fx 1.0.8', drops, error: String(e.message || e).split('\n')[0] });
     console.error(`peer 1280x720 ${drops} drops: failed: ${e.message || e}`);
     continue;
@@ -108,8 +107,8 @@ for (const b of ['webgpu', 'webgl2']) console.log(`budget: first frame within 1.
 console.log(`budget: WebGPU path ≤ 400 KB gzip: ${f(result.sizes.webgpu.gzip / 1024, 0)} KB — ${verdict(result.sizes.webgpu.gzip <= 400 * 1024)}`);
 console.log(`budget: WebGL2 path ≤ 1.2 MB gzip: ${f(result.sizes.webgl2.gzip / 1024, 0)} KB — ${verdict(result.sizes.webgl2.gzip <= 1.2 * 1024 * 1024)}`);
 console.log(`\n## frame time in the page (frame's work to GPU completion, ${frames} frames after 10 warm-up)\n`);
-console.log('| backend | size | droplets | median ms | p95 ms | simulation ms | rendering ms |\n|---|---|---|---|---|---|---|');
-for (const r of result.frame) console.log(`| ${r.backend} | ${r.w}×${r.h} | ${r.droplets} | ${f(r.medianMs, 1)} | ${f(r.p95Ms, 1)} | ${f(r.simMedianMs, 2)} | ${f(r.renderMedianMs, 1)} |`);
+console.log('| backend | size | droplets | median ms | p95 ms | simulation ms | rendering ms | tiles traced |\n|---|---|---|---|---|---|---|---|');
+for (const r of result.frame) console.log(`| ${r.backend} | ${r.w}×${r.h} | ${r.droplets} | ${f(r.medianMs, 1)} | ${f(r.p95Ms, 1)} | ${f(r.simMedianMs, 2)} | ${f(r.renderMedianMs, 1)} | ${f(100 * r.tracedShare, 0)}% |`);
 console.log(`\n## against the peer (raindrop-fx 1.0.8, WebGL2), 1280×720, same run\n`);
 console.log('| drops (peer / ours) | peer median ms | ours (WebGL2) median ms | ours / peer |\n|---|---|---|---|');
 for (const r of result.peer.filter((p) => !p.error)) console.log(`| ${r.droplets} / ${result.frame.find((f) => f.backend === 'webgl2' && f.w === 1280 && f.medianMs === r.oursMedianMs)?.droplets} | ${f(r.medianMs, 1)} | ${f(r.oursMedianMs, 1)} | ${f(r.ratio)}× |`);

@@ -1,0 +1,159 @@
+//! The screen tiles the GPU traces (optics::tiles) against the CPU
+//! reference's trace: every pixel whose ray meets water lies in a traced
+//! tile, so copying the pane without water elsewhere changes no pixel; and
+//! with little water on the pane, most tiles are left out.
+
+use rainpane::optics::tiles::{runs_as_triangles, Occupancy, TileMap, CELLS_PER_POINT, TILE_PX};
+use rainpane::optics::{caps_from_sim, pane_of, CapGrid, Cuboid, Tracer, View};
+use rainpane::sim::{Preset, Simulation};
+use std::collections::HashSet;
+
+struct Coverage {
+    /// Pixels whose ray entered water outside the traced tiles.
+    missed: usize,
+    water_pixels: usize,
+    traced_share: f64,
+}
+
+fn coverage(sim: &Simulation, view: &View, w: u32, h: u32) -> Coverage {
+    let pane = pane_of(sim, view);
+    let caps = caps_from_sim(sim);
+    let grid = CapGrid::new(caps.clone(), pane.width_cm, pane.height_cm);
+    let cuboid = Cuboid::test_pattern(16);
+    let linear = cuboid.linear();
+    let tracer = Tracer::new(view, pane, &linear, |a, b| grid.highest_at(a, b).copied());
+    let map = TileMap::new(view, &pane, w, h);
+    let mut occupancy = Occupancy::new(
+        sim.width() * CELLS_PER_POINT,
+        sim.height() * CELLS_PER_POINT,
+        pane.width_cm,
+        pane.height_cm,
+    );
+    occupancy.fill(&caps);
+    let mut tiles = Vec::new();
+    map.select(&occupancy, &mut tiles);
+    let traced: HashSet<[u16; 2]> = tiles.iter().copied().collect();
+    let (mut missed, mut water_pixels) = (0, 0);
+    for y in 0..h {
+        for x in 0..w {
+            let (_, info) = tracer.trace(view.primary_ray(x as f32, y as f32, w, h));
+            if info.entered_water {
+                water_pixels += 1;
+                if !traced.contains(&[(x / TILE_PX) as u16, (y / TILE_PX) as u16]) {
+                    missed += 1;
+                }
+            }
+        }
+    }
+    let all = map.tiles().0 * map.tiles().1;
+    Coverage {
+        missed,
+        water_pixels,
+        traced_share: tiles.len() as f64 / all as f64,
+    }
+}
+
+fn run(preset: Preset, seconds: f32) -> Simulation {
+    let mut sim = preset.build(3);
+    for _ in 0..(seconds * 60.0) as usize {
+        sim.step(1.0 / 60.0).unwrap();
+    }
+    sim
+}
+
+#[test]
+fn every_pixel_that_sees_water_is_in_a_traced_tile() {
+    let fig11 = run(Preset::Fig11, 10.0);
+    let fig12 = run(Preset::Fig12, 5.0);
+    let rain = run(Preset::Rain, 8.0);
+    let cases = [
+        (
+            "fig11 16:9",
+            &fig11,
+            View::windowpane().fitted(&fig11, 16.0 / 9.0),
+            320,
+            180,
+        ),
+        ("fig11 unfitted", &fig11, View::windowpane(), 256, 256),
+        (
+            "fig12 windshield 35°",
+            &fig12,
+            View::windshield().fitted(&fig12, 4.0 / 3.0),
+            240,
+            180,
+        ),
+        ("rain 3:4", &rain, View::windowpane().fitted(&rain, 0.75), 180, 240),
+    ];
+    for (name, sim, view, w, h) in cases {
+        let c = coverage(sim, &view, w, h);
+        eprintln!(
+            "{name}: {} water pixels, {:.0}% of tiles traced",
+            c.water_pixels,
+            100.0 * c.traced_share
+        );
+        assert!(
+            c.water_pixels > 100,
+            "{name}: too little water to test ({})",
+            c.water_pixels
+        );
+        assert_eq!(
+            c.missed, 0,
+            "{name}: {} pixels see water outside the traced tiles",
+            c.missed
+        );
+    }
+}
+
+#[test]
+fn little_water_leaves_most_tiles_untraced() {
+    let mut sim = Preset::Fig11.build(1);
+    sim.scatter(200, 0.003, 0.12).unwrap();
+    sim.step(1.0 / 60.0).unwrap();
+    let view = View::windowpane().fitted(&sim, 16.0 / 9.0);
+    let c = coverage(&sim, &view, 640, 360);
+    assert_eq!(c.missed, 0);
+    assert!(c.traced_share < 0.3, "{:.0}% of tiles traced", 100.0 * c.traced_share);
+    assert!(c.traced_share > 0.0);
+}
+
+#[test]
+fn a_dry_pane_traces_no_tile() {
+    let sim = Preset::Fig11.build_sized(64, 48, 1).unwrap();
+    let mut dry = Simulation::new(64, 48, sim.params().clone(), 1).unwrap();
+    dry.step(1.0 / 60.0).unwrap();
+    let view = View::windowpane().fitted(&dry, 1.0);
+    let c = coverage(&dry, &view, 64, 64);
+    assert_eq!((c.water_pixels, c.traced_share), (0, 0.0));
+}
+
+#[test]
+fn tile_runs_become_one_quad_each() {
+    let tiles = [[0, 0], [1, 0], [2, 0], [5, 0], [1, 3]];
+    let mut out = Vec::new();
+    runs_as_triangles(&tiles, &mut out);
+    assert_eq!(
+        out,
+        [
+            [0, 0],
+            [3, 0],
+            [0, 1],
+            [0, 1],
+            [3, 0],
+            [3, 1], // tiles 0..3 of row 0
+            [5, 0],
+            [6, 0],
+            [5, 1],
+            [5, 1],
+            [6, 0],
+            [6, 1], // tile 5
+            [1, 3],
+            [2, 3],
+            [1, 4],
+            [1, 4],
+            [2, 3],
+            [2, 4], // tile 1 of row 3
+        ]
+    );
+    runs_as_triangles(&[], &mut out);
+    assert!(out.is_empty());
+}
