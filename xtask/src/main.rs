@@ -157,14 +157,19 @@ fn ensure_browser() -> Result {
     ])
 }
 
-/// Node.js and npm for the end-to-end tests, and playwright-core from npm
-/// (driving Debian's Chromium: Playwright's own browser download does not
-/// work on these machines).
-fn ensure_e2e_deps() -> Result {
+fn ensure_e2e_node() -> Result {
     if output(Command::new("node").arg("--version")).is_none() || output(Command::new("npm").arg("--version")).is_none()
     {
         ensure_debian(&[("nodejs", "/usr/bin/node"), ("npm", "/usr/bin/npm")])?;
     }
+    Ok(())
+}
+
+/// Node.js and npm for the end-to-end tests, and playwright-core from npm
+/// (driving Debian's Chromium: Playwright's own browser download does not
+/// work on these machines).
+fn ensure_e2e_deps() -> Result {
+    ensure_e2e_node()?;
     let e2e = root().join("tests").join("e2e");
     if e2e
         .join("node_modules")
@@ -181,12 +186,39 @@ fn ensure_e2e_deps() -> Result {
 
 // ----- build and serve ----------------------------------------------------------
 
+/// Binaryen's wasm-opt from npm (xtask/wasm-opt), installed once; None with
+/// a message where npm cannot provide it (the build goes on unoptimised).
+fn ensure_wasm_opt() -> Option<PathBuf> {
+    let dir = root().join("xtask").join("wasm-opt");
+    let bin = dir.join("node_modules").join(".bin").join("wasm-opt");
+    if !bin.exists() {
+        if ensure_e2e_node().is_err()
+            || run(Command::new("npm")
+                .args(["ci", "--no-audit", "--no-fund"])
+                .current_dir(&dir))
+            .is_err()
+        {
+            eprintln!("xtask: wasm-opt (npm's binaryen) is not available: the wasm stays as wasm-bindgen wrote it");
+            return None;
+        }
+    }
+    Some(bin)
+}
+
 /// Builds the two wasm packages the page's loader chooses between:
 /// `www/pkg` (WebGPU only, small) and `www/pkg-webgl` (with the WebGL2
-/// fallback, about 2.4 MB more before compression).
+/// fallback: wgpu's GL backend and naga's GLSL writer, about 3 MB more
+/// before compression). Release builds then go through wasm-opt: `-O3` for
+/// the WebGPU build, `-Oz` for the WebGL2 one, whose download budget needs
+/// it (RAINPANE_WASM_OPT=0 skips it, for quick rebuilds).
 fn build_web(release: bool) -> Result {
     ensure_wasm_target()?;
     ensure_wasm_bindgen()?;
+    let wasm_opt = if release && std::env::var("RAINPANE_WASM_OPT").as_deref() != Ok("0") {
+        ensure_wasm_opt()
+    } else {
+        None
+    };
     for (features, dir) in [(None, "pkg"), (Some("webgl"), "pkg-webgl")] {
         let mut build = Command::new(cargo());
         build.args(["build", "--lib", "--target", WASM_TARGET, "-p", "rainpane"]);
@@ -208,10 +240,30 @@ fn build_web(release: bool) -> Result {
             .args(["--target", "web", "--no-typescript", "--out-dir"])
             .arg(&out)
             .arg(&wasm))?;
-        let size = std::fs::metadata(out.join("rainpane_bg.wasm"))
-            .map(|m| m.len())
-            .unwrap_or(0);
-        eprintln!("xtask: built www/{dir} ({} KB of wasm)", size / 1024);
+        let bg = out.join("rainpane_bg.wasm");
+        if let Some(opt) = &wasm_opt {
+            let level = if features.is_some() { "-Oz" } else { "-O3" };
+            // The features rustc's wasm32 target emits by default.
+            run(Command::new(opt)
+                .arg(level)
+                .args([
+                    "--enable-bulk-memory",
+                    "--enable-nontrapping-float-to-int",
+                    "--enable-sign-ext",
+                    "--enable-mutable-globals",
+                    "--enable-reference-types",
+                    "--enable-multivalue",
+                ])
+                .arg(&bg)
+                .arg("-o")
+                .arg(&bg))?;
+        }
+        let size = std::fs::metadata(&bg).map(|m| m.len()).unwrap_or(0);
+        eprintln!(
+            "xtask: built www/{dir} ({} KB of wasm{})",
+            size / 1024,
+            if wasm_opt.is_some() { ", wasm-opt" } else { "" }
+        );
     }
     Ok(())
 }
