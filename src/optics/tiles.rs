@@ -17,7 +17,7 @@ use super::view::{Pane, View};
 use glam::Vec3;
 
 /// Tile side, pixels.
-pub const TILE_PX: u32 = 8;
+pub const TILE_PX: u32 = 4;
 
 /// Slack (cm) on both sides of a test: a tile's S2 image is its corners'
 /// box up to a curvature far below this (the map from pixels to S1 is
