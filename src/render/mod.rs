@@ -5,7 +5,7 @@
 //!
 //! A frame's passes, so that its cost follows the water on the pane rather
 //! than the number of droplets or the canvas's size:
-//! 1. `shaders/caps.wgsl`: every wet point's cap drawn as an instanced quad
+//! 1. `shaders/caps.wgsl`: every wet point's cap drawn as a quad (plain vertices)
 //!    into a pane-space texture; a depth test on the cap's height keeps the
 //!    highest surface per texel, which is the union of overlapping caps.
 //! 2. `shaders/pane.wgsl`, `fs_dry`, only when the view, the scene or the
@@ -505,22 +505,17 @@ impl Renderer {
             usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let pane_bind = pane_bind_group(
-            &device,
-            &pane_layout,
-            &pane_uniforms,
-            [&caps_view, &dry_view],
-            &faces,
-            &sampler,
-        );
-        let dry_bind = pane_bind_group(
-            &device,
-            &pane_layout,
-            &pane_uniforms,
-            [&caps_view, &stand_in],
-            &faces,
-            &sampler,
-        );
+        let bind = |dry| {
+            pane_bind_group(
+                &device,
+                &pane_layout,
+                &pane_uniforms,
+                [&caps_view, dry],
+                &faces,
+                &sampler,
+            )
+        };
+        let (pane_bind, dry_bind) = (bind(&dry_view), bind(&stand_in));
         Renderer {
             device,
             queue,
@@ -683,23 +678,17 @@ impl Renderer {
 
     /// Both view passes' bind groups, after any of their textures changed.
     fn rebind(&mut self) {
-        let views = |dry| [&self.caps_view, dry];
-        self.pane_bind = pane_bind_group(
-            &self.device,
-            &self.pane_layout,
-            &self.pane_uniforms,
-            views(&self.dry_view),
-            &self.faces,
-            &self.sampler,
-        );
-        self.dry_bind = pane_bind_group(
-            &self.device,
-            &self.pane_layout,
-            &self.pane_uniforms,
-            views(&self.stand_in),
-            &self.faces,
-            &self.sampler,
-        );
+        let bind = |dry| {
+            pane_bind_group(
+                &self.device,
+                &self.pane_layout,
+                &self.pane_uniforms,
+                [&self.caps_view, dry],
+                &self.faces,
+                &self.sampler,
+            )
+        };
+        (self.pane_bind, self.dry_bind) = (bind(&self.dry_view), bind(&self.stand_in));
     }
 
     /// The target's size in pixels.
