@@ -219,29 +219,41 @@ pub fn bench_sim_step(case: &str, n: u32, steps: u32) -> Result<js_sys::Object, 
     let perf = web_sys::window()
         .and_then(|w| w.performance())
         .ok_or_else(|| JsError::new("no performance clock"))?;
-    let steps = steps.clamp(10, 100_000) as usize;
-    let mut t = Vec::with_capacity(steps);
+    // Timed in batches of ten: the page's clock ticks in 0.1 ms, about a
+    // step's length, so single steps would read as whole ticks.
+    const BATCH: usize = 10;
+    let steps = (steps.clamp(10, 100_000) as usize).div_ceil(BATCH) * BATCH;
+    let mut t = Vec::with_capacity(steps / BATCH);
     let (mut running, mut wet) = (0usize, 0usize);
+    let mut timed = |step: &mut dyn FnMut() -> Result<(usize, usize), JsError>| -> Result<(), JsError> {
+        for _ in 0..steps / BATCH {
+            let t0 = perf.now();
+            let mut counts = Vec::with_capacity(BATCH);
+            for _ in 0..BATCH {
+                counts.push(step()?);
+            }
+            t.push((perf.now() - t0) / BATCH as f64);
+            for (r, w) in counts {
+                running += r;
+                wet += w;
+            }
+        }
+        Ok(())
+    };
     match case {
         "heavy" => {
             let mut sim = scenarios::heavy_rain_1024().map_err(|e| JsError::new(&e.to_string()))?;
-            for _ in 0..steps {
-                let t0 = perf.now();
+            timed(&mut || {
                 sim.step(1.0 / 60.0).map_err(|e| JsError::new(&e.to_string()))?;
-                t.push(perf.now() - t0);
-                running += sim.running_count();
-                wet += sim.wet_count();
-            }
+                Ok((sim.running_count(), sim.wet_count()))
+            })?;
         }
         "same" => {
             let mut s = scenarios::SameWater::new(n as usize).map_err(|e| JsError::new(&e.to_string()))?;
-            for _ in 0..steps {
-                let t0 = perf.now();
+            timed(&mut || {
                 s.step();
-                t.push(perf.now() - t0);
-                running += s.sim.running_count();
-                wet += s.sim.wet_count();
-            }
+                Ok((s.sim.running_count(), s.sim.wet_count()))
+            })?;
         }
         other => return Err(JsError::new(&format!("unknown case {other:?}"))),
     }
