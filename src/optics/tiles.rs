@@ -40,8 +40,6 @@ enum Reach {
 
 /// Per tile of a `width × height` frame, where its rays meet S2.
 pub struct TileMap {
-    width: u32,
-    height: u32,
     tiles_x: u32,
     tiles_y: u32,
     reach: Vec<Reach>,
@@ -120,19 +118,13 @@ impl TileMap {
             })
             .collect();
         TileMap {
-            width,
-            height,
             tiles_x,
             tiles_y,
             reach,
         }
     }
 
-    /// Frame size and tile counts.
-    pub fn size(&self) -> (u32, u32) {
-        (self.width, self.height)
-    }
-
+    /// Tiles across and down.
     pub fn tiles(&self) -> (u32, u32) {
         (self.tiles_x, self.tiles_y)
     }

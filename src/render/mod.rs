@@ -106,7 +106,7 @@ pub enum ViewMode {
 /// Per-vertex data of the caps pass, six vertices a cap: pane cm (a, b), r,
 /// z0. Not instanced: software rasterisers (SwiftShader) pay a draw's setup
 /// for every instance, which thousands of caps made the frame's largest cost.
-const INSTANCE_BYTES: u64 = 16;
+const CAP_VERTEX_BYTES: u64 = 16;
 const CAP_VERTICES: usize = 6;
 
 pub struct Renderer {
@@ -124,8 +124,8 @@ pub struct Renderer {
     caps_size: (u32, u32),
     caps_view: wgpu::TextureView,
     caps_depth: wgpu::TextureView,
-    instances: wgpu::Buffer,
-    instance_count: u32,
+    cap_vertices: wgpu::Buffer,
+    cap_count: u32,
 
     /// The trace over tiles and the dry pass, per ray rule: [paper, Fresnel
     /// blend]; and the copy of the dry image.
@@ -284,6 +284,26 @@ const DRY_KEY_SKIP: [usize; 4] = [30, 31, 38, 39];
 /// Per-vertex data of the tile draw: a corner's (x, y) in tiles.
 const TILE_BYTES: u64 = 4;
 
+/// Writes `bytes` to a vertex buffer, first growing it (to a power of two)
+/// when they do not fit.
+fn upload_vertices(device: &wgpu::Device, queue: &wgpu::Queue, buf: &mut wgpu::Buffer, label: &str, bytes: &[u8]) {
+    if bytes.len() as u64 > buf.size() {
+        *buf = vertex_buffer(device, label, (bytes.len() as u64).next_power_of_two());
+    }
+    if !bytes.is_empty() {
+        queue.write_buffer(buf, 0, bytes);
+    }
+}
+
+fn vertex_buffer(device: &wgpu::Device, label: &str, size: u64) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size,
+        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
 fn f32s(v: &[f32]) -> Vec<u8> {
     v.iter().flat_map(|x| x.to_le_bytes()).collect()
 }
@@ -336,7 +356,7 @@ impl Renderer {
             bind_group_layouts: &[Some(&caps_layout)],
             immediate_size: 0,
         });
-        let instanced = |label: &str, vs: &str, fs: &str, format, depth| {
+        let caps_pipeline_for = |label: &str, vs: &str, fs: &str, format, depth| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(label),
                 layout: Some(&caps_pipeline_layout),
@@ -345,7 +365,7 @@ impl Renderer {
                     entry_point: Some(vs),
                     compilation_options: Default::default(),
                     buffers: &[Some(wgpu::VertexBufferLayout {
-                        array_stride: INSTANCE_BYTES,
+                        array_stride: CAP_VERTEX_BYTES,
                         step_mode: wgpu::VertexStepMode::Vertex,
                         attributes: &wgpu::vertex_attr_array![0 => Float32x4],
                     })],
@@ -367,7 +387,7 @@ impl Renderer {
                 cache: None,
             })
         };
-        let caps_pipeline = instanced(
+        let caps_pipeline = caps_pipeline_for(
             "caps",
             "vs",
             "fs",
@@ -485,12 +505,7 @@ impl Renderer {
         let lattice_pipeline = fullscreen("lattice", &lattice_module, "fs", &lattice_layout);
         let lattice_uniforms = uniform_buffer(&device, "lattice uniforms", 32);
 
-        let instances = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("caps instances"),
-            size: INSTANCE_BYTES * 1024,
-            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
+        let cap_vertices = vertex_buffer(&device, "cap vertices", CAP_VERTEX_BYTES * 1024);
         let grey = Cuboid::from_faces(std::array::from_fn(|_| {
             image::RgbaImage::from_pixel(1, 1, image::Rgba([128, 128, 128, 255]))
         }))
@@ -499,12 +514,7 @@ impl Renderer {
         let (caps_view, caps_depth) = Self::caps_targets(&device, caps_format, (1, 1));
         let dry_view = plain_texture(&device, "pane without water", format, (1, 1));
         let stand_in = plain_texture(&device, "stand-in", format, (1, 1));
-        let tiles = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("tiles"),
-            size: TILE_BYTES * 1024,
-            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
+        let tiles = vertex_buffer(&device, "tiles", TILE_BYTES * 1024);
         let bind = |dry| {
             pane_bind_group(
                 &device,
@@ -530,8 +540,8 @@ impl Renderer {
             caps_size: (1, 1),
             caps_view,
             caps_depth,
-            instances,
-            instance_count: 0,
+            cap_vertices,
+            cap_count: 0,
             pane_pipelines,
             dry_pipelines,
             copy_pipeline,
@@ -753,19 +763,8 @@ impl Renderer {
                 data.extend_from_slice(&v);
             }
         }
-        let need = (data.len() as u64).max(INSTANCE_BYTES);
-        if need > self.instances.size() {
-            self.instances = self.device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("caps instances"),
-                size: need.next_power_of_two(),
-                usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            });
-        }
-        if !data.is_empty() {
-            self.queue.write_buffer(&self.instances, 0, &data);
-        }
-        self.instance_count = caps.len() as u32;
+        upload_vertices(&self.device, &self.queue, &mut self.cap_vertices, "cap vertices", &data);
+        self.cap_count = caps.len() as u32;
         self.queue.write_buffer(
             &self.caps_uniforms,
             0,
@@ -880,17 +879,7 @@ impl Renderer {
             .flat_map(|t| [t[0].to_le_bytes(), t[1].to_le_bytes()])
             .flatten()
             .collect();
-        if bytes.len() as u64 > self.tiles.size() {
-            self.tiles = self.device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("tiles"),
-                size: (bytes.len() as u64).next_power_of_two(),
-                usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            });
-        }
-        if !bytes.is_empty() {
-            self.queue.write_buffer(&self.tiles, 0, &bytes);
-        }
+        upload_vertices(&self.device, &self.queue, &mut self.tiles, "tiles", &bytes);
 
         if self.mode != ViewMode::Rendered {
             match self.mode {
@@ -999,11 +988,11 @@ impl Renderer {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            if self.instance_count > 0 {
+            if self.cap_count > 0 {
                 pass.set_pipeline(&self.caps_pipeline);
                 pass.set_bind_group(0, &self.caps_bind, &[]);
-                pass.set_vertex_buffer(0, self.instances.slice(..));
-                pass.draw(0..self.instance_count * CAP_VERTICES as u32, 0..1);
+                pass.set_vertex_buffer(0, self.cap_vertices.slice(..));
+                pass.draw(0..self.cap_count * CAP_VERTICES as u32, 0..1);
             }
             drop(pass);
             if self.dry_stale {
