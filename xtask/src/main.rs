@@ -4,8 +4,10 @@
 //! Every command first installs what it needs and is missing, and skips what
 //! is already there, so it works on a bare machine and on a warm one alike.
 
-use std::io::{BufRead, BufReader, Read, Write};
-use std::net::{TcpListener, TcpStream};
+mod serve;
+
+use serve::serve_forever;
+use std::net::TcpListener;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
@@ -289,108 +291,12 @@ fn serve(args: &[String]) -> Result {
     Ok(())
 }
 
-fn serve_forever(listener: TcpListener, dir: PathBuf) {
-    for stream in listener.incoming() {
-        let Ok(stream) = stream else { continue };
-        let dir = dir.clone();
-        std::thread::spawn(move || {
-            let _ = handle(stream, &dir);
-        });
-    }
-}
-
 /// Serves `www/` on a free loopback port in a background thread.
 fn spawn_server() -> Result<u16> {
     let listener = TcpListener::bind("127.0.0.1:0").map_err(|e| format!("cannot listen on loopback: {e}"))?;
     let port = listener.local_addr().map_err(|e| e.to_string())?.port();
     std::thread::spawn(move || serve_forever(listener, root().join("www")));
     Ok(port)
-}
-
-fn content_type(path: &Path) -> &'static str {
-    match path.extension().and_then(|e| e.to_str()).unwrap_or("") {
-        "html" => "text/html; charset=utf-8",
-        "js" | "mjs" => "text/javascript; charset=utf-8",
-        "css" => "text/css; charset=utf-8",
-        "wasm" => "application/wasm",
-        "json" => "application/json",
-        "png" => "image/png",
-        "jpg" | "jpeg" => "image/jpeg",
-        "svg" => "image/svg+xml",
-        "wgsl" | "txt" | "md" => "text/plain; charset=utf-8",
-        _ => "application/octet-stream",
-    }
-}
-
-/// A minimal static file server: GET and HEAD, no directory listings, no
-/// paths outside `dir`.
-fn handle(mut stream: TcpStream, dir: &Path) -> std::io::Result<()> {
-    let mut reader = BufReader::new(stream.try_clone()?);
-    let mut request = String::new();
-    reader.read_line(&mut request)?;
-    loop {
-        let mut line = String::new();
-        if reader.read_line(&mut line)? == 0 || line == "\r\n" || line == "\n" {
-            break;
-        }
-    }
-    let mut parts = request.split_whitespace();
-    let method = parts.next().unwrap_or("");
-    let target = parts.next().unwrap_or("/");
-    let path = target.split(['?', '#']).next().unwrap_or("/");
-    let mut rel = PathBuf::new();
-    for seg in path.split('/') {
-        match seg {
-            "" | "." => {}
-            ".." => return respond(&mut stream, "403 Forbidden", "text/plain", b"forbidden", method),
-            s => rel.push(percent_decode(s)),
-        }
-    }
-    let mut file = dir.join(&rel);
-    if file.is_dir() {
-        file = file.join("index.html");
-    }
-    if method != "GET" && method != "HEAD" {
-        return respond(&mut stream, "405 Method Not Allowed", "text/plain", b"GET only", method);
-    }
-    match std::fs::File::open(&file) {
-        Ok(mut f) => {
-            let mut body = Vec::new();
-            f.read_to_end(&mut body)?;
-            respond(&mut stream, "200 OK", content_type(&file), &body, method)
-        }
-        Err(_) => respond(&mut stream, "404 Not Found", "text/plain", b"not found", method),
-    }
-}
-
-fn percent_decode(s: &str) -> String {
-    let b = s.as_bytes();
-    let mut out = Vec::with_capacity(b.len());
-    let mut i = 0;
-    while i < b.len() {
-        if b[i] == b'%' && i + 2 < b.len() {
-            if let Ok(v) = u8::from_str_radix(&s[i + 1..i + 3], 16) {
-                out.push(v);
-                i += 3;
-                continue;
-            }
-        }
-        out.push(b[i]);
-        i += 1;
-    }
-    String::from_utf8_lossy(&out).into_owned()
-}
-
-fn respond(stream: &mut TcpStream, status: &str, ctype: &str, body: &[u8], method: &str) -> std::io::Result<()> {
-    let head = format!(
-        "HTTP/1.1 {status}\r\nContent-Type: {ctype}\r\nContent-Length: {}\r\nCache-Control: no-cache\r\nConnection: close\r\n\r\n",
-        body.len()
-    );
-    stream.write_all(head.as_bytes())?;
-    if method != "HEAD" {
-        stream.write_all(body)?;
-    }
-    stream.flush()
 }
 
 // ----- tests and benches --------------------------------------------------------
@@ -465,42 +371,4 @@ fn still(args: &[String]) -> Result {
 fn path_with_cargo_bin() -> String {
     let bin = cargo_bin("");
     format!("{}:{}", bin.display(), std::env::var("PATH").unwrap_or_default())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn percent_decoding() {
-        assert_eq!(percent_decode("a%20b"), "a b");
-        assert_eq!(percent_decode("plain"), "plain");
-        assert_eq!(percent_decode("bad%2"), "bad%2");
-    }
-
-    #[test]
-    fn serves_files_and_refuses_escapes() {
-        let dir = std::env::temp_dir().join(format!("xtask-serve-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        std::fs::write(dir.join("index.html"), "<p>hi</p>").unwrap();
-        let listener = TcpListener::bind("127.0.0.1:0").unwrap();
-        let addr = listener.local_addr().unwrap();
-        let d = dir.clone();
-        std::thread::spawn(move || {
-            for s in listener.incoming().take(3) {
-                let _ = handle(s.unwrap(), &d);
-            }
-        });
-        let get = |path: &str| {
-            let mut s = TcpStream::connect(addr).unwrap();
-            write!(s, "GET {path} HTTP/1.1\r\nHost: x\r\n\r\n").unwrap();
-            let mut r = String::new();
-            s.read_to_string(&mut r).unwrap();
-            r
-        };
-        let ok = get("/");
-        assert!(ok.starts_with("HTTP/1.1 200") && ok.contains("text/html") && ok.ends_with("<p>hi</p>"));
-        assert!(get("/../etc/passwd").starts_with("HTTP/1.1 403"));
-        assert!(get("/missing.js").starts_with("HTTP/1.1 404"));
-    }
 }
