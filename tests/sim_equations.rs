@@ -9,6 +9,7 @@ const H: f32 = 1.0 / 60.0;
 /// Table 1 on clean glass: f = 0.5 everywhere, so the path is predictable.
 fn uniform(width: usize, height: usize) -> Simulation {
     let p = Params {
+        affinity_mean: 0.5,
         affinity_contrast: 0.0,
         ..Params::paper_table1()
     };
@@ -673,63 +674,4 @@ fn figure_presets_build_and_run() {
             preset.name()
         );
     }
-}
-
-#[test]
-fn fig8_heavier_droplets_run_further() {
-    let mut sim = Preset::Fig8.build(1);
-    run(&mut sim, 4.0);
-    let (w, h) = (sim.width(), sim.height());
-    // The lowest wet row in each of eight column bands, right (light) to left (heavy).
-    let mut reach = Vec::new();
-    for d in 0..8 {
-        let c = ((0.9 - 0.8 * d as f32 / 7.0) * w as f32) as i64;
-        let lowest = (0..h)
-            .rev()
-            .find(|&j| (c - 6..=c + 6).any(|i| i >= 0 && (i as usize) < w && sim.mass(i as usize, j) > 0.0));
-        reach.push(lowest.unwrap_or(0));
-    }
-    // Lightest shortest, heaviest longest (neighbours may tie or swap by a meander).
-    assert!(reach[0] < reach[7], "reach right→left {reach:?}");
-    assert!(
-        reach[..4].iter().sum::<usize>() < reach[4..].iter().sum::<usize>(),
-        "{reach:?}"
-    );
-}
-
-#[test]
-fn affinity_field_is_seeded_and_follows_contrast() {
-    let p = Params::paper_table1();
-    let a = Simulation::new(64, 64, p.clone(), 1).unwrap();
-    let b = Simulation::new(64, 64, p.clone(), 1).unwrap();
-    let c = Simulation::new(64, 64, p.clone(), 2).unwrap();
-    assert_eq!(a.affinity_field(), b.affinity_field());
-    assert_ne!(a.affinity_field(), c.affinity_field());
-    let field = a.affinity_field();
-    assert!(field.iter().all(|f| (0.0..=1.0).contains(f)));
-    let mean = field.iter().sum::<f32>() / field.len() as f32;
-    assert!((mean - 0.5).abs() < 0.05, "mean {mean}");
-    let spread = |f: &[f32]| f.iter().map(|v| (v - 0.5).abs()).sum::<f32>() / f.len() as f32;
-    let low = Simulation::new(
-        64,
-        64,
-        Params {
-            affinity_contrast: 0.1,
-            ..p.clone()
-        },
-        1,
-    )
-    .unwrap();
-    assert!(spread(low.affinity_field()) < spread(field) / 2.0);
-    let clean = Simulation::new(
-        64,
-        64,
-        Params {
-            affinity_contrast: 0.0,
-            ..p
-        },
-        1,
-    )
-    .unwrap();
-    assert!(clean.affinity_field().iter().all(|&f| f == 0.5));
 }

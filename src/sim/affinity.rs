@@ -1,16 +1,30 @@
 //! The affinity for water `f_ij ∈ [0, 1]` of each lattice point (Fig. 1),
 //! from a seeded noise field standing for impurities on the glass.
 //!
-//! The field is fractal value noise: octaves of bilinearly interpolated
-//! (smoothstep) random values on grids whose cell size starts at
-//! `affinity_scale_cm` and halves down to the lattice pitch, each octave with
-//! half the amplitude of the one before. The sum is mapped to an approximately
-//! uniform `u ∈ [0, 1]` through its own mean and standard deviation (a
-//! logistic approximation of the normal CDF), and then
-//! `f = clamp(affinity_mean + affinity_contrast · (2u − 1), 0, 1)`.
-//! So `contrast = 0` is clean, uniform glass and `contrast = 0.5` spreads
-//! `f` evenly over `mean ± 0.5`. Fine octaves make neighbouring points differ
-//! (meandering, eq. 2); coarse ones make patches where streams wander alike.
+//! `f` enters the model twice: eq. 2 compares it between the three points
+//! below a droplet (meandering), and eq. 3 scales the water left behind by it
+//! (so the mean of `f` along a path sets how far a droplet runs). Fig. 8's
+//! claim, that heavier droplets make longer streams, holds only where that
+//! path mean is about the same in every column; the meandering of Figs. 9–11
+//! needs neighbouring points to differ by more than `w1(0)/w1(±1)` (25 % with
+//! Table 1). So the contrast lives at the finest scale, where a path averages
+//! it out, and the coarse scale varies only how strong that contrast is:
+//!
+//! `f = clamp(mean + contrast · (½ + ½·c) · (2u − 1), 0, 1)`
+//!
+//! - `u ∈ [0, 1]`: an independent uniform value per lattice point, the
+//!   microscopic impurities that decide each move of eq. 2;
+//! - `c ∈ [0, 1]`: fractal value noise (octaves of smoothstep-interpolated
+//!   values on grids from `affinity_scale_cm` down to two pitches, each half
+//!   the amplitude of the one before), mapped to uniform through its own mean
+//!   and standard deviation: patches of rougher glass, where streams meander
+//!   more, beside cleaner glass where they run straighter.
+//!
+//! The mean of `f` is `affinity_mean` in every patch, so eq. 3 takes the same
+//! share everywhere on average. `contrast = 0` is clean, uniform glass. An
+//! earlier field put the contrast in 4 cm patches of `f` itself: the path
+//! mean then differed threefold between columns and outweighed the mass
+//! (issue 10: Fig. 8 came out nearly unordered).
 
 use super::rng::splitmix64;
 use super::Params;
@@ -42,46 +56,63 @@ fn value_noise(seed: u64, octave: u32, x: f32, y: f32) -> f32 {
     top + (bottom - top) * ty
 }
 
-/// Generates the affinity field for a `width × height` lattice, row-major
-/// (`index = j * width + i`).
-pub fn generate(width: usize, height: usize, params: &Params, seed: u64) -> Vec<f32> {
-    let n = width * height;
-    let mut field = vec![0.0f32; n];
-    // Cell sizes in lattice points, coarsest first, down to one point.
-    let mut cells = Vec::new();
-    let mut cell = (params.affinity_scale_cm / params.pitch_cm).max(1.0);
-    while cell >= 1.0 && cells.len() < 10 {
-        cells.push(cell);
-        cell *= 0.5;
-    }
-    if cells.is_empty() {
-        cells.push(1.0);
-    }
-    let seed = splitmix64(seed ^ 0x5EED_AFF1_u64);
+/// Fractal value noise over the lattice at the given cell sizes (lattice
+/// points, coarsest first), mapped to approximately uniform values in [0, 1].
+fn fractal(seed: u64, width: usize, height: usize, cells: &[f32]) -> Vec<f32> {
+    let mut field = vec![0.0f32; width * height];
     for j in 0..height {
         for i in 0..width {
-            let mut sum = 0.0;
-            let mut amp = 1.0;
-            let mut norm = 0.0;
+            let (mut sum, mut amp, mut norm) = (0.0, 1.0, 0.0);
             for (o, &c) in cells.iter().enumerate() {
                 // Offsets so that octaves do not share grid lines.
                 let off = o as f32 * 17.31;
-                sum += amp * value_noise(seed, o as u32, i as f32 / c + off, j as f32 / c + off);
+                sum += amp * value_noise(seed, o as u32 + 1, i as f32 / c + off, j as f32 / c + off);
                 norm += amp;
                 amp *= 0.5;
             }
             field[j * width + i] = sum / norm;
         }
     }
-    // Map to an approximately uniform u via the field's own statistics.
-    let mean = field.iter().map(|&v| v as f64).sum::<f64>() / n as f64;
-    let var = field.iter().map(|&v| (v as f64 - mean).powi(2)).sum::<f64>() / n as f64;
+    to_uniform(&mut field);
+    field
+}
+
+/// Maps a field to approximately uniform values in [0, 1] through its own
+/// mean and standard deviation (a logistic fit of the normal CDF).
+fn to_uniform(field: &mut [f32]) {
+    let n = field.len().max(1) as f64;
+    let mean = field.iter().map(|&v| v as f64).sum::<f64>() / n;
+    let var = field.iter().map(|&v| (v as f64 - mean).powi(2)).sum::<f64>() / n;
     let sd = var.sqrt().max(1e-9);
-    let (fm, fc) = (params.affinity_mean, params.affinity_contrast);
-    for v in &mut field {
+    for v in field {
         let z = (*v as f64 - mean) / sd;
-        let u = 1.0 / (1.0 + (-1.702 * z).exp());
-        *v = (fm + fc * (2.0 * u as f32 - 1.0)).clamp(0.0, 1.0);
+        *v = (1.0 / (1.0 + (-1.702 * z).exp())) as f32;
+    }
+}
+
+/// Generates the affinity field for a `width × height` lattice, row-major
+/// (`index = j * width + i`).
+pub fn generate(width: usize, height: usize, params: &Params, seed: u64) -> Vec<f32> {
+    let seed = splitmix64(seed ^ 0x5EED_AFF1_u64);
+    // Patch sizes in lattice points, coarsest first, down to two points (the
+    // single-point scale is the fine noise's).
+    let mut cells = Vec::new();
+    let mut cell = params.affinity_scale_cm / params.pitch_cm;
+    while cell >= 2.0 && cells.len() < 10 {
+        cells.push(cell);
+        cell *= 0.5;
+    }
+    if cells.is_empty() {
+        cells.push(2.0);
+    }
+    let patches = fractal(seed, width, height, &cells);
+    let (fm, fc) = (params.affinity_mean, params.affinity_contrast);
+    let mut field = patches;
+    for (k, f) in field.iter_mut().enumerate() {
+        let (i, j) = ((k % width) as i64, (k / width) as i64);
+        let u = lattice_value(seed, 0, i, j);
+        let strength = 0.5 + 0.5 * *f;
+        *f = (fm + fc * strength * (2.0 * u - 1.0)).clamp(0.0, 1.0);
     }
     field
 }

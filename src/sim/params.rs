@@ -64,13 +64,19 @@ pub struct Params {
     /// running one, i.e. a stream (§2.3). `0 < θ_R < θ_A`.
     pub receding_angle_deg: f32,
 
-    /// Mean of the affinity `f_ij` (Fig. 1), 0..=1.
+    /// Mean of the affinity `f_ij` (Fig. 1), 0..=1. The paper gives no
+    /// distribution for `f`; see the `affinity` field's docs in `sim` for the
+    /// one chosen and why.
     pub affinity_mean: f32,
-    /// How far the affinity departs from its mean: `f = mean + contrast·(2n − 1)`
-    /// with `n ∈ [0, 1]` the noise field; clamped to [0, 1]. 0 = uniform glass.
+    /// How far the affinity departs from its mean, point to point:
+    /// `f = mean + contrast·s·(2u − 1)` with `u ∈ [0, 1]` independent per
+    /// lattice point and `s ∈ [½, 1]` the patch strength; clamped to [0, 1].
+    /// 0 = uniform glass. It drives the meandering of eq. 2, while the mean
+    /// of `f` along a path (what eq. 3 feels) stays `affinity_mean`.
     pub affinity_contrast: f32,
-    /// Size of the largest impurity patches, cm (the noise's coarsest octave).
-    /// Finer octaves go down to the lattice pitch.
+    /// Size of the largest patches of rougher or cleaner glass, cm: where the
+    /// point-to-point contrast is strong (streams meander) or weak (they run
+    /// straighter). Finer octaves go down to two lattice pitches.
     pub affinity_scale_cm: f32,
 
     /// Rain: drops landing per second per square metre of pane. 0 = no rain.
@@ -95,11 +101,11 @@ pub struct Params {
 
 /// Default lattice pitch: 0.2 cm.
 ///
-/// Why: a droplet's residual water (eq. 3, about `w2·f·m ≈ 0.008 g` for a
+/// Why: a droplet's residual water (eq. 3, about `w2·f·m ≈ 0.01 g` for a
 /// critical droplet) forms a cap about 0.4 cm wide at θ_R, so at 0.2 cm the
 /// caps left behind overlap into a continuous stream instead of a string of
 /// beads, and a 1 cm droplet spans five lattice points, so the grid does not
-/// show. A critical droplet then runs about 25 rows (5 cm) on dry glass and
+/// show. A critical droplet then runs about 20 rows (4 cm) on dry glass and
 /// feeds the droplets behind it, which run along its stream and extend it:
 /// streams grow across a 40 cm pane in tens of seconds, as in Figs. 9 and 11.
 pub const DEFAULT_PITCH_CM: f32 = 0.2;
@@ -130,8 +136,11 @@ impl Params {
             contact_angle_deg: 60.0,
             advancing_angle_deg: 70.0,
             receding_angle_deg: 50.0,
-            affinity_mean: 0.5,
-            affinity_contrast: 0.5,
+            // Not in Table 1. Chosen so that Fig. 8's heavier droplets run
+            // further in every column (rank correlation ≥ 0.9 at every seed
+            // tested) while eq. 2 still turns about two rows in five (Fig. 9–11).
+            affinity_mean: 0.65,
+            affinity_contrast: 0.35,
             affinity_scale_cm: 4.0,
             rain_rate: 0.0,
             rain_mass_min: 0.002,

@@ -108,11 +108,15 @@ impl Preset {
         let at = |fx: f32, n: usize| ((fx * n as f32) as usize).min(n - 1);
         match self {
             Preset::Fig8 => {
-                // Eight droplets, heavier towards the left (0.16 g … 0.72 g).
+                // Eight droplets, heavier towards the left: 0.16 g … 0.96 g,
+                // evenly spaced in ln(m / m_c^d), since a stream's length
+                // grows as that logarithm (eq. 3 takes a share w2·f of the
+                // mass each row until it falls below m_c^d).
                 let n = 8;
+                let (lo, hi) = ((0.16f32 / 0.08).ln(), (0.96f32 / 0.08).ln());
                 for d in 0..n {
                     let i = at(0.9 - 0.8 * d as f32 / (n - 1) as f32, width);
-                    let mass = 0.16 + 0.08 * d as f32;
+                    let mass = 0.08 * (lo + (hi - lo) * d as f32 / (n - 1) as f32).exp();
                     sim.add_water(i, at(0.06, height), mass)?;
                 }
             }
