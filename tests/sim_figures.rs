@@ -85,7 +85,7 @@ fn fig8_preset_shows_longer_streams_for_heavier_droplets() {
         );
         run(&mut sim, Preset::Fig8.showcase_seconds());
         let masses: Vec<f64> = start.iter().map(|s| s.2).collect();
-        let rows: Vec<f64> = start.iter().map(|&(i, j, _)| stream_rows(&sim, i, 8, j)).collect();
+        let rows: Vec<f64> = start.iter().map(|&(i, j, _)| stream_rows(&sim, i, 12, j)).collect();
         assert!(
             rows.iter().all(|&r| r > 0.0 && r < (h - 10) as f64),
             "seed {seed}: {rows:?} on {w}×{h}"

@@ -90,7 +90,10 @@ impl Preset {
     /// Default lattice (width, height).
     pub fn lattice(self) -> (usize, usize) {
         match self {
-            Preset::Fig8 => (160, 128),
+            // Wide enough that the eight streams, 25 columns apart, meander
+            // without meeting (at 18 apart a heavy one sometimes ran into
+            // its neighbour's stream and ended with it).
+            Preset::Fig8 => (224, 128),
             _ => (256, 198),
         }
     }
