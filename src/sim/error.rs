@@ -24,6 +24,9 @@ pub enum SimError {
         height: usize,
         reason: &'static str,
     },
+    /// A snapshot that is not one, is damaged, or comes from a format this
+    /// build does not read (`Simulation::restore`).
+    BadSnapshot(String),
     /// A mass, affinity or time step that is not finite or out of range.
     InvalidValue {
         what: &'static str,
@@ -45,6 +48,7 @@ impl fmt::Display for SimError {
             SimError::BadLatticeSize { width, height, reason } => {
                 write!(f, "cannot make a {width}×{height} lattice: {reason}")
             }
+            SimError::BadSnapshot(why) => write!(f, "not a usable rainpane snapshot: {why}"),
             SimError::InvalidValue { what, value, expected } => {
                 write!(f, "{what} = {value} is invalid: expected {expected}")
             }

@@ -18,4 +18,6 @@ pub use params::{Params, DEFAULT_PITCH_CM};
 pub use presets::Preset;
 pub use rng::Rng;
 pub use shape::{cap_height, cap_volume, contact_radius, droplet_radius};
-pub use simulation::{residual_mass, Droplet, MoveEvent, Simulation, Source, MAX_POINTS, MAX_STEP_DT, MAX_SUBSTEP};
+pub use simulation::{
+    residual_mass, Droplet, MoveEvent, Simulation, Source, MAX_POINTS, MAX_STEP_DT, MAX_SUBSTEP, SNAPSHOT_VERSION,
+};

@@ -28,6 +28,17 @@ impl Rng {
         Rng { s }
     }
 
+    /// The generator's state, for snapshots.
+    pub(crate) fn state(&self) -> [u64; 4] {
+        self.s
+    }
+
+    /// A generator from a saved state; None for the all-zero state, which
+    /// xoshiro never leaves.
+    pub(crate) fn from_state(s: [u64; 4]) -> Option<Self> {
+        (s != [0; 4]).then_some(Rng { s })
+    }
+
     pub fn next_u64(&mut self) -> u64 {
         let result = self.s[1].wrapping_mul(5).rotate_left(7).wrapping_mul(9);
         let t = self.s[1] << 17;

@@ -13,6 +13,10 @@
 //! drained; droplets never leave through the sides (at the side columns only
 //! the moves that stay on the lattice are candidates).
 
+mod snapshot;
+
+pub use snapshot::SNAPSHOT_VERSION;
+
 use super::affinity;
 use super::rng::Rng;
 use super::shape::{contact_radius, droplet_radius};
@@ -125,6 +129,9 @@ pub struct Simulation {
     /// millions of moves.
     mass: Vec<f64>,
     affinity: Vec<f32>,
+    /// Whether `set_affinity` changed the field since it was drawn from the
+    /// seed (then a snapshot must carry it).
+    affinity_edited: bool,
     flags: Vec<u8>,
     /// Index into `wet`, or NONE.
     wet_pos: Vec<u32>,
@@ -192,6 +199,7 @@ impl Simulation {
             params,
             mass: vec![0.0; n],
             affinity,
+            affinity_edited: false,
             flags: vec![0; n],
             wet_pos: vec![NONE; n],
             wet: Vec::new(),
@@ -401,6 +409,7 @@ impl Simulation {
             });
         }
         self.affinity[k] = f;
+        self.affinity_edited = true;
         Ok(())
     }
 
@@ -418,6 +427,7 @@ impl Simulation {
         self.contact_k = contact_constants(&self.params);
         if field_changed {
             self.affinity = affinity::generate(self.width, self.height, &self.params, self.seed);
+            self.affinity_edited = false;
         }
         // The critical mass may have dropped: every resting point is a candidate.
         self.dirty.extend(self.wet.iter().copied());
