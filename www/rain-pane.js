@@ -6,9 +6,15 @@
 //              controls="none|basic|full" backend="auto|webgpu|webgl2" seed="1">
 //
 // JavaScript API on the element: setParams({...}), loadFaces(files or URLs),
-// pause(), play(), step(n), reset(seed), stats(); events "ready", "error",
-// "facestatus". Values that are not finite, out of range or of the wrong
-// type are refused with a thrown Error and change nothing.
+// pause(), play(), step(n), reset(seed), stats(), saveState(), loadState(bytes);
+// events "ready", "error", "facestatus". Values that are not finite, out of
+// range or of the wrong type are refused with a thrown Error and change nothing.
+//
+// Its life in a page: taken out of the document it stops; back within
+// `releaseDelayMs` (3 s) it goes on at once; away longer, it gives its GPU
+// device back and makes a new one when it returns, with the same water. A
+// lost GPU device is replaced the same way (WebGPU first, WebGL2 where WebGPU
+// cannot start again).
 //
 // Two wasm builds sit beside this file: pkg/ (WebGPU only, small) and
 // pkg-webgl/ (WebGPU and the WebGL2 fallback). The loader takes the small
@@ -115,6 +121,10 @@ export class RainPaneElement extends HTMLElement {
     super();
     this.app = null;
     this.module = null;
+    /** Milliseconds out of the document before the GPU device is given back. */
+    this.releaseDelayMs = 3000;
+    this._kind = null;
+    this._jobs = Promise.resolve();
     this._paused = false;
     this._last = 0;
     this._raf = 0;
@@ -129,14 +139,92 @@ export class RainPaneElement extends HTMLElement {
   }
 
   connectedCallback() {
-    if (this._started) return;
-    this._started = true;
-    this._start().catch((e) => this._fail(e));
+    if (!this._started) {
+      this._started = true;
+      this._queue(() => this._start());
+      return;
+    }
+    // Moved (a framework reordering, a new parent) or back after a while.
+    clearTimeout(this._releaseTimer);
+    this._queue(async () => {
+      if (!this.isConnected || !this.app) return;
+      if (this._released) await this._rebuildGpu();
+      this._run();
+    });
   }
 
   disconnectedCallback() {
+    this._stop();
+    clearTimeout(this._releaseTimer);
+    this._releaseTimer = setTimeout(() => this._queue(async () => {
+      if (!this.isConnected && this.app && !this._released) this._releaseGpu();
+    }), this.releaseDelayMs);
+  }
+
+  /** Runs GPU and start-up work one job at a time, in order. */
+  _queue(job) {
+    this._jobs = this._jobs.then(job).catch((e) => this._fail(e));
+    return this._jobs;
+  }
+
+  _run() {
+    if (!this.isConnected || !this.app || this._raf || this._failed) return;
+    this._ro?.observe(this);
+    this._resize();
+    this._last = performance.now();
+    this._raf = requestAnimationFrame((t) => this._animate(t));
+  }
+
+  _stop() {
     cancelAnimationFrame(this._raf);
+    this._raf = 0;
     this._ro?.disconnect();
+  }
+
+  _releaseGpu() {
+    const canvas = this.app.canvas();
+    const webgl = this.app.backend() === 'webgl2';
+    this._released = true;
+    this.app.releaseGpu();
+    // The context would live until the canvas is collected; lose it now.
+    if (webgl) canvas.getContext('webgl2')?.getExtension('WEBGL_lose_context')?.loseContext();
+  }
+
+  /** A new device on a fresh canvas; the other wasm build if this one has no backend left. */
+  async _rebuildGpu() {
+    this._contextLost = false;
+    // The app is not borrowed while the browser makes the device, so the
+    // page may call stats() or setParams() meanwhile.
+    const mayWebgpu = this.app.beginRecovery();
+    const webgpuOnly = this.getAttribute('backend') === 'webgpu';
+    try {
+      const conn = await this.module.connectGpu(this._freshCanvas(this.app.canvas()), mayWebgpu, webgpuOnly);
+      this.app.attachGpu(conn);
+    } catch (e) {
+      if (this._kind !== 'webgpu' || this.getAttribute('backend') === 'webgpu') throw e;
+      await this._moveToWebgl();
+    }
+    this._released = false;
+    this._adoptCanvas();
+  }
+
+  /** WebGPU is gone for good: the same state in the WebGL2 build. */
+  async _moveToWebgl() {
+    const old = this.app;
+    const state = old.saveState();
+    const { preset, scene, ...params } = old.params();
+    const s = old.stats();
+    const faces = scene === 'photos' ? old.faces().map(([face, w, h]) => [face, w, h, old.faceRgba(face)]) : [];
+    this.module = await loadModule('webgl');
+    this._kind = 'webgl';
+    const canvas = this._freshCanvas(old.canvas());
+    const app = await this.module.createApp(canvas, { backend: 'webgl2', preset, seed: s.seed, scene: scene === 'photos' ? 'day' : scene });
+    app.loadState(state);
+    app.setParams(params);
+    for (const [face, w, h, rgba] of faces) app.setFace(face, w, h, rgba);
+    if (this._paused) app.pause();
+    old.free();
+    this.app = app;
   }
 
   attributeChangedCallback(name, _old, value) {
@@ -165,6 +253,7 @@ export class RainPaneElement extends HTMLElement {
     if (backend !== 'webgl2' && navigator.gpu) {
       try {
         this.module = await loadModule('webgpu');
+        this._kind = 'webgpu';
         this.app = await this.module.createApp(canvas, { ...options, backend: 'webgpu' });
       } catch (e) {
         console.info('rainpane: WebGPU not usable here, using WebGL2:', e.message || e);
@@ -176,6 +265,7 @@ export class RainPaneElement extends HTMLElement {
     }
     if (!this.app) {
       this.module = await loadModule('webgl');
+      this._kind = 'webgl';
       let c = this._stage.querySelector('canvas');
       if (c.dataset.used) c = this._freshCanvas(c);
       this.app = await this.module.createApp(c, { ...options, backend: 'webgl2' });
@@ -190,10 +280,9 @@ export class RainPaneElement extends HTMLElement {
     if (Object.keys(p).length) this.app.setParams(p);
     this._buildControls();
     this._ro = new ResizeObserver(() => this._resize());
-    this._ro.observe(this);
-    this._resize();
-    this._last = performance.now();
-    this._raf = requestAnimationFrame((t) => this._animate(t));
+    this._run();
+    // Taken out while it started: give the device back later as usual.
+    if (!this.isConnected) this.disconnectedCallback();
     this.dispatchEvent(new CustomEvent('ready', { detail: { backend: this.app.backend() } }));
   }
 
@@ -225,6 +314,11 @@ export class RainPaneElement extends HTMLElement {
     c.onkeydown = (e) => {
       if (e.key === ' ') { e.preventDefault(); this._paused ? this.play() : this.pause(); }
     };
+    // wgpu does not see a lost WebGL2 context; the canvas says so.
+    c.addEventListener('webglcontextlost', (e) => {
+      e.preventDefault();
+      if (this.app && c === this.app.canvas() && !this._released) this._contextLost = true;
+    });
   }
 
   _resize() {
@@ -235,47 +329,36 @@ export class RainPaneElement extends HTMLElement {
     try { this.app.resize(w, h); } catch (e) { this._error(e); }
   }
 
-  async _animate(t) {
-    this._raf = requestAnimationFrame((tt) => this._animate(tt));
+  _animate(t) {
+    this._raf = 0;
+    if (!this.isConnected || !this.app) return;
     const dt = Math.max(0, (t - this._last) / 1000);
     this._last = t;
-    let alive = true;
-    try {
-      alive = this.app.frame(dt);
-    } catch (e) {
-      this._error(e);
-    }
-    if (!alive && this.app.lost() && !this._recovering) {
-      this._recovering = true;
+    let alive = !this._contextLost;
+    if (alive) {
       try {
-        if (this.app.backend() === 'webgpu') {
-          // Lost WebGPU (e.g. at the first present in some headless set-ups):
-          // start again on the WebGL2 build with the same settings.
-          const st = this.app.stats();
-          const params = this.app.params();
-          this.module = await loadModule('webgl');
-          const c = this._freshCanvas(this.app.canvas());
-          this.app.free?.();
-          this.app = await this.module.createApp(c, { backend: 'webgl2', preset: st.preset, seed: st.seed, scene: st.scene === 'photos' ? 'day' : st.scene });
-          const { preset, ...rest } = params;
-          this.app.setParams(rest);
-        } else {
-          await this.app.recover();
-        }
-        this._adoptCanvas();
-        this._resize();
-        this._error(new Error(`The GPU context was lost; running again on ${this.app.backend()}.`));
+        alive = this.app.frame(dt);
       } catch (e) {
-        this._fail(e);
-      } finally {
-        this._recovering = false;
+        this._error(e);
       }
     }
+    if ((!alive && this.app.lost()) || this._contextLost) {
+      // A lost device: a new one, the same water; the loop resumes after.
+      const was = this.app.backend();
+      this._queue(async () => {
+        await this._rebuildGpu();
+        this._error(new Error(`The GPU device was lost (${was}); running again on ${this.app.backend()}.`));
+        this._run();
+      });
+      return;
+    }
+    this._raf = requestAnimationFrame((tt) => this._animate(tt));
     if (((this._n = (this._n || 0) + 1) % 15) === 0) this._renderStats();
   }
 
   _fail(e) {
-    cancelAnimationFrame(this._raf);
+    this._failed = true;
+    this._stop();
     this._msg.textContent = `rainpane cannot run here: ${e && e.message ? e.message : e}`;
     this._msg.hidden = false;
     this.dispatchEvent(new CustomEvent('error', { detail: { message: String(e && e.message ? e.message : e), fatal: true } }));
@@ -323,8 +406,18 @@ export class RainPaneElement extends HTMLElement {
     this._syncControls();
   }
 
-  /** { backend, fps, frameMs, simMs, running, wetPoints, totalMass, fedMass, drainedMass, steps, … } */
+  /** { backend, fps, frameMs, simMs, running, wetPoints, totalMass, fedMass, drainedMass, steps, frames, recoveries, … } */
   stats() { return this._need().stats(); }
+
+  /** The simulation and its preset as bytes (a Uint8Array), for loadState here or on another page. */
+  saveState() { return this._need().saveState(); }
+
+  /** Puts back what saveState returned; anything else throws an Error and changes nothing. */
+  loadState(bytes) {
+    if (!(bytes instanceof Uint8Array || bytes instanceof ArrayBuffer)) throw new Error('loadState expects the bytes saveState returned (a Uint8Array or ArrayBuffer)');
+    this._need().loadState(bytes instanceof ArrayBuffer ? new Uint8Array(bytes) : bytes);
+    this._syncControls();
+  }
 
   /**
    * Six photos as File objects, or URLs, or { face: File|URL } by hand.

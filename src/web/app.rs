@@ -8,14 +8,22 @@
 //!   WebGPU got as far as the canvas and then failed, WebGL2 gets a fresh
 //!   canvas put in the old one's place (`RainApp::canvas` returns it).
 //! - WebGL2 needs the surface at adapter time (`compatible_surface`).
-//! - Headless Chromium can hand out a WebGPU device that is lost at the first
-//!   present; the loss is caught (`lost()`) and `recover()` starts again on
-//!   WebGL2 without losing the simulation.
+//! - A lost device (`lost()`, with its reason in `stats().lostReason`) is
+//!   replaced (`beginRecovery`, `connectGpu`, `attachGpu`; the app is not
+//!   borrowed while the browser makes the device): a fresh canvas, adapter
+//!   and device on WebGPU
+//!   first (the WebGPU best practice), WebGL2 only where WebGPU cannot start
+//!   again or was lost again before it drew a few frames (headless Chromium
+//!   can hand out a device that is lost at its first present). The
+//!   simulation is never touched; across wasm builds the page carries it with
+//!   `saveState` / `loadState`.
+//! - `releaseGpu()` gives the device back (a pane taken out of the page) and
+//!   the same three calls make a new one when it returns.
 //! - Surfaces are configured with a plain (non-sRGB) format: WebGPU canvases
 //!   offer no sRGB format and WebGL2 rejects `view_formats`, so the shaders
 //!   encode sRGB themselves.
 
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 
 use wasm_bindgen::prelude::*;
@@ -74,6 +82,43 @@ struct Gpu {
     backend: &'static str,
 }
 
+/// Devices this wasm instance holds now (all panes of the page that use it).
+static LIVE_GPUS: AtomicUsize = AtomicUsize::new(0);
+
+impl Drop for Gpu {
+    fn drop(&mut self) {
+        // Give the GPU memory back now rather than when the garbage collector
+        // gets to the JavaScript objects.
+        self.device.destroy();
+        LIVE_GPUS.fetch_sub(1, Ordering::SeqCst);
+    }
+}
+
+/// How many GPU devices this wasm instance holds (for tests of the element's
+/// life in a page).
+#[wasm_bindgen(js_name = liveGpus)]
+pub fn live_gpus() -> usize {
+    LIVE_GPUS.load(Ordering::SeqCst)
+}
+
+/// Bytes of this wasm instance's linear memory (it grows, never shrinks).
+#[wasm_bindgen(js_name = wasmMemoryBytes)]
+pub fn wasm_memory_bytes() -> f64 {
+    wasm_bindgen::memory()
+        .dyn_into::<js_sys::WebAssembly::Memory>()
+        .ok()
+        .and_then(|m| m.buffer().dyn_into::<js_sys::ArrayBuffer>().ok())
+        .map_or(0.0, |b| b.byte_length() as f64)
+}
+
+/// A lost device needs this many frames drawn after it started for WebGPU
+/// to be tried again; a device lost sooner sends the next try to WebGL2.
+const FRAMES_TO_TRUST_WEBGPU: u64 = 3;
+
+/// The start of `saveState`'s bytes (then the preset's name, then the
+/// simulation's snapshot).
+const STATE_MAGIC: &[u8] = b"RAINPANE.STATE1";
+
 /// Front-face width of the built-in scene: first a quick low-resolution
 /// pass so the first frame comes at once, then the full one, built a slice
 /// per frame so the animation never stalls.
@@ -93,9 +138,20 @@ pub struct RainApp {
     cuboid_dirty: bool,
     canvas: HtmlCanvasElement,
     gpu: Option<Gpu>,
+    /// WebGPU is not tried again: the page asked for WebGL2, or WebGPU did
+    /// not start (or was lost before it drew `FRAMES_TO_TRUST_WEBGPU` frames).
     webgpu_failed: bool,
+    /// The current device's loss flag and reason (new ones for each device,
+    /// so an old device's late callback cannot mark the new one lost).
     lost: Arc<AtomicBool>,
+    lost_reason: Arc<Mutex<Option<String>>>,
     gpu_error: Arc<Mutex<Option<String>>>,
+    /// Frames presented in all, and since the current device started.
+    frames: u64,
+    device_frames: u64,
+    recoveries: u32,
+    /// Why the last device that was replaced was lost.
+    last_loss: Option<String>,
     paused: bool,
     mode: ViewMode,
     size: (u32, u32),
@@ -219,6 +275,73 @@ fn replace_canvas(old: &HtmlCanvasElement) -> Result<HtmlCanvasElement, String> 
     Ok(fresh)
 }
 
+/// A device on a canvas, made without the app (so that the app is not
+/// borrowed while the browser answers): `connectGpu`, then
+/// `RainApp.attachGpu`.
+#[wasm_bindgen]
+pub struct GpuConnection {
+    gpu: Option<Gpu>,
+    canvas: HtmlCanvasElement,
+    webgpu_failed: bool,
+}
+
+/// WebGPU first unless `webgpu_failed`; WebGL2 after it unless
+/// `webgpu_only`. A canvas WebGPU touched and then failed on is replaced by
+/// a fresh one for WebGL2 (a canvas keeps its first context type).
+async fn connect(
+    mut canvas: HtmlCanvasElement,
+    mut webgpu_failed: bool,
+    webgpu_only: bool,
+) -> Result<GpuConnection, String> {
+    let mut why = Vec::new();
+    if !webgpu_failed {
+        match try_webgpu(&canvas).await {
+            Ok((gpu, _)) => {
+                return Ok(GpuConnection {
+                    gpu: Some(gpu),
+                    canvas,
+                    webgpu_failed,
+                })
+            }
+            Err((e, touched)) => {
+                why.push(e);
+                webgpu_failed = true;
+                if touched {
+                    canvas = replace_canvas(&canvas)?;
+                }
+            }
+        }
+    }
+    if webgpu_only {
+        return Err(format!("WebGPU is not available: {}", why.join("; ")));
+    }
+    match try_webgl2(&canvas).await {
+        Ok(gpu) => Ok(GpuConnection {
+            gpu: Some(gpu),
+            canvas,
+            webgpu_failed,
+        }),
+        Err(e) => {
+            why.push(e);
+            Err(format!("Neither WebGPU nor WebGL2 works here: {}", why.join("; ")))
+        }
+    }
+}
+
+/// A new device for a pane after a loss or a release (`RainApp.beginRecovery`
+/// says whether WebGPU may be tried): on `canvas`, or on a fresh one put in
+/// its place where WebGPU touched it and failed.
+#[wasm_bindgen(js_name = connectGpu)]
+pub async fn connect_gpu(
+    canvas: HtmlCanvasElement,
+    try_webgpu: bool,
+    webgpu_only: bool,
+) -> Result<GpuConnection, JsError> {
+    connect(canvas, !try_webgpu, webgpu_only)
+        .await
+        .map_err(|e| JsError::new(&e))
+}
+
 /// Starts the app on `canvas`. `options`: `{ backend: "auto"|"webgpu"|"webgl2",
 /// preset, seed, scene: "day"|"night"|"test" }`.
 #[wasm_bindgen(js_name = createApp)]
@@ -262,7 +385,12 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
         gpu: None,
         webgpu_failed: backend == "webgl2",
         lost: Arc::new(AtomicBool::new(false)),
+        lost_reason: Arc::new(Mutex::new(None)),
         gpu_error: Arc::new(Mutex::new(None)),
+        frames: 0,
+        device_frames: 0,
+        recoveries: 0,
+        last_loss: None,
         paused: false,
         mode: ViewMode::Rendered,
         size: (1, 1),
@@ -274,7 +402,10 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
         gpu_done: Arc::new(AtomicBool::new(true)),
     };
     app.start_scene();
-    app.connect(backend == "webgpu").await.map_err(|e| JsError::new(&e))?;
+    let conn = connect(app.canvas.clone(), app.webgpu_failed, backend == "webgpu")
+        .await
+        .map_err(|e| JsError::new(&e))?;
+    app.attach(conn);
     Ok(app)
 }
 
@@ -311,43 +442,35 @@ impl RainApp {
         &self.cuboid
     }
 
-    async fn connect(&mut self, webgpu_only: bool) -> Result<(), String> {
-        self.lost.store(false, Ordering::SeqCst);
-        let mut why = Vec::new();
-        if !self.webgpu_failed {
-            match try_webgpu(&self.canvas).await {
-                Ok((gpu, _)) => {
-                    self.install(gpu);
-                    return Ok(());
-                }
-                Err((e, touched)) => {
-                    why.push(e);
-                    self.webgpu_failed = true;
-                    if touched {
-                        self.canvas = replace_canvas(&self.canvas)?;
-                    }
-                }
-            }
-        }
-        if webgpu_only {
-            return Err(format!("WebGPU is not available: {}", why.join("; ")));
-        }
-        match try_webgl2(&self.canvas).await {
-            Ok(gpu) => {
-                self.install(gpu);
-                Ok(())
-            }
-            Err(e) => {
-                why.push(e);
-                Err(format!("Neither WebGPU nor WebGL2 works here: {}", why.join("; ")))
-            }
+    /// Takes a device made by `connect` (its canvas may be a fresh one).
+    fn attach(&mut self, conn: GpuConnection) {
+        self.canvas = conn.canvas;
+        self.webgpu_failed |= conn.webgpu_failed;
+        if let Some(gpu) = conn.gpu {
+            self.install(gpu);
         }
     }
 
     fn install(&mut self, mut gpu: Gpu) {
-        let lost = self.lost.clone();
-        gpu.device
-            .set_device_lost_callback(move |_, _| lost.store(true, Ordering::SeqCst));
+        LIVE_GPUS.fetch_add(1, Ordering::SeqCst);
+        self.lost = Arc::new(AtomicBool::new(false));
+        self.lost_reason = Arc::new(Mutex::new(None));
+        self.device_frames = 0;
+        let (lost, reason) = (self.lost.clone(), self.lost_reason.clone());
+        gpu.device.set_device_lost_callback(move |r, msg| {
+            if let Ok(mut s) = reason.lock() {
+                let why = match r {
+                    wgpu::DeviceLostReason::Destroyed => "destroyed",
+                    _ => "unknown",
+                };
+                *s = Some(if msg.is_empty() {
+                    why.to_string()
+                } else {
+                    format!("{why}: {msg}")
+                });
+            }
+            lost.store(true, Ordering::SeqCst);
+        });
         // wgpu's default handler panics; a bad frame must not stop the page.
         let slot = self.gpu_error.clone();
         gpu.device.on_uncaptured_error(Arc::new(move |e| {
@@ -422,6 +545,13 @@ impl RainApp {
         put("height", self.size.1.into());
         put("seed", (s.seed() as f64).into());
         put("lost", self.lost.load(Ordering::SeqCst).into());
+        let reason = self.lost_reason.lock().ok().and_then(|r| r.clone());
+        if let Some(r) = reason.or_else(|| self.last_loss.clone()) {
+            put("lostReason", r.into());
+        }
+        put("frames", (self.frames as f64).into());
+        put("recoveries", self.recoveries.into());
+        put("gpuReleased", self.gpu.is_none().into());
         let (traced, tiles) = self.gpu.as_ref().map_or((0, 0), |g| g.renderer.traced_tiles());
         put("tracedTiles", (traced as f64).into());
         put("tiles", (tiles as f64).into());
@@ -452,22 +582,102 @@ impl RainApp {
         self.gpu.as_ref().map_or("none", |g| g.backend).to_string()
     }
 
-    /// Whether the GPU device was lost (then call `recover`).
+    /// Whether the GPU device was lost (then `beginRecovery`, `connectGpu`,
+    /// `attachGpu`).
     pub fn lost(&self) -> bool {
         self.lost.load(Ordering::SeqCst)
     }
 
-    /// Starts the GPU again after a loss, on WebGL2 if WebGPU was what was
-    /// lost; the simulation carries on where it was.
-    pub async fn recover(&mut self) -> Result<(), JsError> {
-        if let Some(g) = &self.gpu {
-            if g.backend == "webgpu" {
+    /// Drops the current device (after a loss, or already released) and
+    /// says whether the next one may be a WebGPU device: no where the page
+    /// asked for WebGL2, where WebGPU never started, or where the lost
+    /// WebGPU device drew fewer than a few frames. Then `connectGpu` and
+    /// `attachGpu`; the simulation carries on where it was.
+    #[wasm_bindgen(js_name = beginRecovery)]
+    pub fn begin_recovery(&mut self) -> bool {
+        if let Some(g) = self.gpu.take() {
+            if g.backend == "webgpu" && self.lost() && self.device_frames < FRAMES_TO_TRUST_WEBGPU {
                 self.webgpu_failed = true;
             }
+            self.recoveries += 1;
+            let reason = self.lost_reason.lock().ok().and_then(|r| r.clone());
+            self.last_loss = Some(reason.unwrap_or_else(|| format!("{} context lost", g.backend)));
         }
+        !self.webgpu_failed
+    }
+
+    /// Takes the device `connectGpu` made (the connection is used up).
+    #[wasm_bindgen(js_name = attachGpu)]
+    pub fn attach_gpu(&mut self, conn: GpuConnection) {
+        self.attach(conn);
+    }
+
+    /// Gives the GPU device back (a pane taken out of the page); the
+    /// simulation stays. `beginRecovery`, `connectGpu` and `attachGpu` make
+    /// a new device.
+    #[wasm_bindgen(js_name = releaseGpu)]
+    pub fn release_gpu(&mut self) {
         self.gpu = None;
-        self.canvas = replace_canvas(&self.canvas).map_err(|e| JsError::new(&e))?;
-        self.connect(false).await.map_err(|e| JsError::new(&e))
+    }
+
+    /// The simulation and the preset as bytes, for `loadState` in this or
+    /// the other wasm build (see `sim::Simulation::snapshot`).
+    #[wasm_bindgen(js_name = saveState)]
+    pub fn save_state(&self) -> Vec<u8> {
+        let mut out = STATE_MAGIC.to_vec();
+        let name = self.preset.name().as_bytes();
+        out.push(name.len() as u8);
+        out.extend_from_slice(name);
+        out.extend(self.sim.snapshot());
+        out
+    }
+
+    /// Puts back what `saveState` returned. Anything else — other bytes, a
+    /// damaged or cut copy, a newer format — throws an Error saying why, and
+    /// nothing changes.
+    #[wasm_bindgen(js_name = loadState)]
+    pub fn load_state(&mut self, bytes: &[u8]) -> Result<(), JsError> {
+        let refuse = |why: &str| JsError::new(&format!("loadState: {why}"));
+        let rest = bytes
+            .strip_prefix(STATE_MAGIC)
+            .ok_or_else(|| refuse("these bytes are not a saved rainpane state"))?;
+        let (&n, rest) = rest
+            .split_first()
+            .ok_or_else(|| refuse("the saved state is cut short"))?;
+        let name = rest
+            .get(..n as usize)
+            .ok_or_else(|| refuse("the saved state is cut short"))?;
+        let preset = std::str::from_utf8(name)
+            .ok()
+            .and_then(Preset::from_name)
+            .ok_or_else(|| refuse("the saved state names no known preset"))?;
+        let sim = Simulation::restore(&rest[n as usize..]).map_err(|e| refuse(&e.to_string()))?;
+        self.sim = sim;
+        if preset != self.preset {
+            let rule = self.view.rule;
+            self.view = View {
+                rule,
+                ..view_for(preset)
+            };
+            let eye_changed = eye_height(preset) != eye_height(self.preset);
+            self.preset = preset;
+            if eye_changed && matches!(self.scene, SceneKind::Day | SceneKind::Night) {
+                self.start_scene();
+            }
+        }
+        Ok(())
+    }
+
+    /// One face's pixels (RGBA, row-major), to carry the visitor's photos to
+    /// the other wasm build.
+    #[wasm_bindgen(js_name = faceRgba)]
+    pub fn face_rgba(&self, face: &str) -> Result<Vec<u8>, JsError> {
+        let f = crate::optics::cuboid::face_from_file_name(face).ok_or_else(|| {
+            JsError::new(&format!(
+                "face {face:?}: expected right, left, top, bottom, front or back"
+            ))
+        })?;
+        Ok(self.cuboid.face(f).as_raw().clone())
     }
 
     /// The drawing buffer's size in pixels; clamped to the device's largest
@@ -529,6 +739,8 @@ impl RainApp {
         let target = frame.texture.create_view(&Default::default());
         gpu.renderer.render(&target);
         gpu.queue.present(frame);
+        self.frames += 1;
+        self.device_frames += 1;
         let done = self.gpu_done.clone();
         done.store(false, Ordering::SeqCst);
         gpu.queue

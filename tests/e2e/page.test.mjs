@@ -7,39 +7,13 @@
 // so the viewport is kept small.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdirSync } from 'node:fs';
-import { chromium } from 'playwright-core';
-
-const url = process.env.RAINPANE_URL || 'http://127.0.0.1:8080/';
-const out = process.env.RAINPANE_ARTIFACTS || 'artifacts';
-mkdirSync(out, { recursive: true });
+import { launch, open as openIn, out, stats, waitSteps } from './helpers.mjs';
 
 let browser;
-before(async () => {
-  browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-    args: ['--no-sandbox', '--disable-dev-shm-usage', '--enable-unsafe-swiftshader',
-      '--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--use-angle=swiftshader',
-      '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
-  });
-});
+before(async () => { browser = await launch(); });
 after(async () => { await browser?.close(); });
 
-async function open(path = '', size = { width: 720, height: 450 }, ready = () => window.rainpane && window.rainpane.app) {
-  const page = await browser.newPage({ viewport: size });
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto(url + path);
-  await page.waitForFunction(ready, null, { timeout: 60000 });
-  return { page, errors };
-}
-
-const stats = (page, sel = null) => page.evaluate((s) => (s ? document.querySelector(s) : window.rainpane).stats(), sel);
-
-async function waitSteps(page, n, sel = null) {
-  const start = (await stats(page, sel)).steps;
-  await page.waitForFunction(([s, k]) => (s ? document.querySelector(s) : window.rainpane).stats().steps >= k, [sel, start + n], { timeout: 60000 });
-}
+const open = (...args) => openIn(browser, ...args);
 
 test('the page animates the rainy window at once', async () => {
   const { page, errors } = await open();
