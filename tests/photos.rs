@@ -90,6 +90,43 @@ fn bad_photos_get_a_clear_error() {
 }
 
 #[test]
+fn webp_photos_are_read() {
+    // Lossless WebP (the encoder the `image` crate has), every pixel exact.
+    let img = image::RgbaImage::from_fn(33, 17, |x, y| image::Rgba([(x * 7) as u8, (y * 13) as u8, 200, 255]));
+    let mut webp = Vec::new();
+    image::codecs::webp::WebPEncoder::new_lossless(&mut webp)
+        .write_image(img.as_raw(), 33, 17, image::ExtendedColorType::Rgba8)
+        .unwrap();
+    assert_eq!(&webp[..4], b"RIFF");
+    assert_eq!(decode_photo(&webp).unwrap(), img);
+    let e = decode_photo(&webp[..webp.len() / 2]).unwrap_err();
+    assert!(matches!(e, PhotoError::Corrupt(_)), "{e:?}");
+}
+
+#[test]
+fn formats_we_do_not_read_are_named_not_called_damaged() {
+    let gif = b"GIF89a\x01\x00\x01\x00\x80\x00\x00\xff\xff\xff\x00\x00\x00!\xf9\x04\x00\x00\x00\x00\x00,\x00\x00\x00\x00\x01\x00\x01\x00\x00\x02\x02D\x01\x00;";
+    let e = decode_photo(gif).unwrap_err();
+    assert_eq!(e, PhotoError::Unsupported("GIF"));
+    assert!(e.to_string().starts_with("not supported: GIF"), "{e}");
+    assert!(e.to_string().contains("WebP"), "names what is read: {e}");
+    let tiff = b"II*\x00\x08\x00\x00\x00\x00\x00";
+    assert_eq!(
+        decode_photo(tiff)
+            .unwrap_err()
+            .to_string()
+            .split(' ')
+            .take(3)
+            .collect::<Vec<_>>(),
+        ["not", "supported:", "TIFF"]
+    );
+    let text = decode_photo(b"this is not an image, just text")
+        .unwrap_err()
+        .to_string();
+    assert!(text.contains("PNG, JPEG, WebP"), "{text}");
+}
+
+#[test]
 fn a_failed_face_keeps_the_previous_one() {
     let mut cuboid = Cuboid::test_pattern(32);
     let before_front = cuboid.face(Face::Front).clone();

@@ -498,8 +498,8 @@ export class RainPaneElement extends HTMLElement {
       ${full ? `
       <details><summary>Your cubemap photos</summary>
         <p style="margin:4px 0;font-size:12px;color:#9aa7b4">Drop six photos on the pane or pick them; names like px/nx/py/ny/pz/nz, posx…, right/left/top/bottom/front/back assign them. Or one face at a time:</p>
-        <input data-a="files" type="file" accept="image/png,image/jpeg" multiple aria-label="Six cubemap photos">
-        <div class="faces">${FACES.map((f) => `<label class="inline" style="grid-column:1">${f}</label><span style="grid-column:2" class="row"><input data-face="${f}" type="file" accept="image/png,image/jpeg" aria-label="${f} face" style="width:100%"><span data-fs="${f}"></span></span>`).join('')}</div>
+        <input data-a="files" type="file" accept="image/png,image/jpeg,image/webp" multiple aria-label="Six cubemap photos">
+        <div class="faces">${FACES.map((f) => `<label class="inline" style="grid-column:1">${f}</label><span style="grid-column:2" class="row"><input data-face="${f}" type="file" accept="image/png,image/jpeg,image/webp" aria-label="${f} face" style="width:100%"><span data-fs="${f}"></span></span>`).join('')}</div>
         <div data-fs="other" style="font-size:12px"></div>
       </details>
       <details><summary>Advanced: Table 1 parameters</summary>

@@ -3,6 +3,11 @@
 //! bounded allocation), EXIF orientation honoured, greyscale, alpha and
 //! 16-bit inputs converted to 8-bit RGBA, and a clear error per face for
 //! anything else. A failed face leaves the cuboid as it was.
+//!
+//! Formats: PNG and JPEG always, WebP with the `webp` feature (on by
+//! default and in the WebGPU wasm build, which the page's decoding worker
+//! uses; the WebGL2 build leaves it out for its download budget). A format
+//! we recognise but do not read is refused as "not supported: GIF".
 
 use super::cuboid::{Cuboid, Face, MAX_FACE};
 use image::{DynamicImage, ImageDecoder, ImageReader, RgbaImage};
@@ -17,11 +22,14 @@ pub const MAX_DECODE_BYTES: u64 = 384 * 1024 * 1024;
 #[derive(Clone, Debug, PartialEq)]
 pub enum PhotoError {
     Empty,
-    /// Not a format we read (PNG and JPEG are).
+    /// Not an image format we recognise.
     UnknownFormat,
+    /// An image format we recognise but do not read (GIF, TIFF, …; WebP in
+    /// a build without the `webp` feature): its name.
+    Unsupported(&'static str),
     /// Larger than 8192 × 8192 or than the allocation limit.
     TooLarge(String),
-    /// A PNG or JPEG whose data is broken.
+    /// A PNG, JPEG or WebP whose data is broken.
     Corrupt(String),
 }
 
@@ -29,7 +37,10 @@ impl fmt::Display for PhotoError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             PhotoError::Empty => write!(f, "the file is empty"),
-            PhotoError::UnknownFormat => write!(f, "not a PNG or JPEG image"),
+            PhotoError::UnknownFormat => {
+                write!(f, "not an image in a format rainpane reads ({})", readable().join(", "))
+            }
+            PhotoError::Unsupported(name) => write!(f, "not supported: {name} (use {})", readable().join(", ")),
             PhotoError::TooLarge(why) => write!(f, "too large (at most {MAX_FACE}×{MAX_FACE} pixels): {why}"),
             PhotoError::Corrupt(why) => write!(f, "the image data is damaged: {why}"),
         }
@@ -37,6 +48,41 @@ impl fmt::Display for PhotoError {
 }
 
 impl std::error::Error for PhotoError {}
+
+/// The formats this build decodes, by name.
+pub fn readable() -> Vec<&'static str> {
+    [
+        image::ImageFormat::Png,
+        image::ImageFormat::Jpeg,
+        image::ImageFormat::WebP,
+    ]
+    .into_iter()
+    .filter(|f| f.reading_enabled())
+    .map(format_name)
+    .collect()
+}
+
+fn format_name(f: image::ImageFormat) -> &'static str {
+    use image::ImageFormat as F;
+    match f {
+        F::Png => "PNG",
+        F::Jpeg => "JPEG",
+        F::WebP => "WebP",
+        F::Gif => "GIF",
+        F::Tiff => "TIFF",
+        F::Bmp => "BMP",
+        F::Avif => "AVIF",
+        F::Ico => "ICO",
+        F::Tga => "TGA",
+        F::Dds => "DDS",
+        F::Hdr => "Radiance HDR",
+        F::OpenExr => "OpenEXR",
+        F::Pnm => "PNM",
+        F::Qoi => "QOI",
+        F::Farbfeld => "farbfeld",
+        _ => "this format",
+    }
+}
 
 fn limits() -> image::Limits {
     let mut l = image::Limits::default();
@@ -54,8 +100,10 @@ pub fn decode_photo(bytes: &[u8]) -> Result<RgbaImage, PhotoError> {
     let mut reader = ImageReader::new(Cursor::new(bytes))
         .with_guessed_format()
         .map_err(|e| PhotoError::Corrupt(e.to_string()))?;
-    if reader.format().is_none() {
-        return Err(PhotoError::UnknownFormat);
+    match reader.format() {
+        None => return Err(PhotoError::UnknownFormat),
+        Some(f) if !f.reading_enabled() => return Err(PhotoError::Unsupported(format_name(f))),
+        Some(_) => {}
     }
     reader.limits(limits());
     let classify = |e: image::ImageError| match e {

@@ -68,9 +68,9 @@ test('a click puts a droplet on the pane', async () => {
   await page.close();
 });
 
-/** Six small PNGs made in the page (one colour each), as Playwright file payloads. */
-async function photos(page, names) {
-  const data = await page.evaluate((names) => names.map((n, k) => {
+/** Six small images made in the page (one colour each; PNG, or the type given), as Playwright file payloads. */
+async function photos(page, names, type = 'image/png') {
+  const data = await page.evaluate(([names, type]) => names.map((n, k) => {
     const c = document.createElement('canvas');
     c.width = 64; c.height = 48;
     const g = c.getContext('2d');
@@ -78,9 +78,9 @@ async function photos(page, names) {
     g.fillRect(0, 0, 64, 48);
     g.fillStyle = '#fff';
     g.fillRect(8, 8, 20, 20);
-    return c.toDataURL('image/png').split(',')[1];
-  }), names);
-  return names.map((name, k) => ({ name, mimeType: 'image/png', buffer: Buffer.from(data[k], 'base64') }));
+    return c.toDataURL(type).split(',')[1];
+  }), [names, type]);
+  return names.map((name, k) => ({ name, mimeType: type, buffer: Buffer.from(data[k], 'base64') }));
 }
 
 test('six photos change the picture; broken files get a message while it goes on', async () => {
@@ -106,13 +106,33 @@ test('six photos change the picture; broken files get a message while it goes on
   ]);
   await page.waitForFunction(() => [...window.rainpane.shadowRoot.querySelectorAll('[data-fs]')].filter((e) => e.textContent.startsWith('✗')).length === 3, null, { timeout: 30000 });
   const messages = await page.evaluate(() => [...window.rainpane.shadowRoot.querySelectorAll('[data-fs]')].map((e) => e.textContent).filter((t) => t.startsWith('✗')));
-  assert.ok(messages.some((m) => m.includes('front.png') && /PNG or JPEG|damaged/.test(m)), messages.join(' | '));
+  assert.ok(messages.some((m) => m.includes('front.png') && /PNG, JPEG|damaged/.test(m)), messages.join(' | '));
   assert.ok(messages.some((m) => m.includes('back.png') && /damaged/.test(m)), messages.join(' | '));
   assert.ok(messages.some((m) => m.includes('holiday.png') && /no face/.test(m)), messages.join(' | '));
   // The other faces stay, and the animation goes on.
   assert.equal((await stats(page)).scene, 'photos');
   await waitSteps(page, 3);
   await page.screenshot({ path: `${out}/page-broken-photos.png` });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('WebP photos are taken on the WebGL2 page too; a GIF is named as not supported', async () => {
+  const { page, errors } = await open('?backend=webgl2&preset=fig11');
+  await page.locator('rain-pane details summary', { hasText: 'photos' }).click();
+  const files = await photos(page, ['px.webp', 'nx.webp', 'py.webp', 'ny.webp', 'pz.webp', 'nz.webp'], 'image/webp');
+  assert.equal(files[0].buffer.subarray(8, 12).toString(), 'WEBP', 'Chromium made WebP files');
+  await page.locator('rain-pane input[data-a=files]').setInputFiles(files);
+  await page.waitForFunction(() => window.rainpane.stats().scene === 'photos' &&
+    [...window.rainpane.shadowRoot.querySelectorAll('[data-fs]')].filter((e) => e.textContent.startsWith('✓')).length === 6, null, { timeout: 30000 });
+  const gif = Buffer.from('R0lGODlhAQABAIAAAP///wAAACH5BAAAAAAALAAAAAABAAEAAAICRAEAOw==', 'base64');
+  await page.locator('rain-pane input[data-a=files]').setInputFiles([{ name: 'front.gif', mimeType: 'image/gif', buffer: gif }]);
+  await page.waitForFunction(() => window.rainpane.shadowRoot.querySelector('[data-fs=front]').textContent.startsWith('✗'), null, { timeout: 30000 });
+  const m = await page.evaluate(() => window.rainpane.shadowRoot.querySelector('[data-fs=front]').textContent);
+  assert.match(m, /not supported: GIF/);
+  assert.doesNotMatch(m, /damaged/);
+  await waitSteps(page, 2);
+  await page.screenshot({ path: `${out}/page-webp-photos.png` });
   assert.deepEqual(errors, []);
   await page.close();
 });

@@ -221,14 +221,15 @@ fn build_web(release: bool) -> Result {
     } else {
         None
     };
-    for (features, dir) in [(None, "pkg"), (Some("webgl"), "pkg-webgl")] {
+    for (webgl, dir) in [(false, "pkg"), (true, "pkg-webgl")] {
         let mut build = Command::new(cargo());
         build.args(["build", "--lib", "--target", WASM_TARGET, "-p", "rainpane"]);
         if release {
             build.arg("--release");
         }
-        if let Some(f) = features {
-            build.args(["--features", f]);
+        if webgl {
+            // Without WebP: the page decodes every photo with pkg/ in its worker.
+            build.args(["--no-default-features", "--features", "webgl"]);
         }
         run(&mut build)?;
         let profile = if release { "release" } else { "debug" };
@@ -244,7 +245,7 @@ fn build_web(release: bool) -> Result {
             .arg(&wasm))?;
         let bg = out.join("rainpane_bg.wasm");
         if let Some(opt) = &wasm_opt {
-            let level = if features.is_some() { "-Oz" } else { "-O3" };
+            let level = if webgl { "-Oz" } else { "-O3" };
             // The features rustc's wasm32 target emits by default.
             run(Command::new(opt)
                 .arg(level)
