@@ -1,29 +1,9 @@
 //! The demo app on a canvas: the simulation (wasm) driving the wgpu renderer,
 //! WebGPU where the browser gives a working adapter and WebGL2 otherwise.
 //!
-//! Backend choice, after egui's `web_painter_wgpu.rs`:
-//! - WebGPU first, through an `Instance` made with wgpu's WebGPU detection
-//!   (`navigator.gpu` can exist with no adapter behind it).
-//! - A canvas stays bound to the first context type it hands out, so if
-//!   WebGPU got as far as the canvas and then failed, WebGL2 gets a fresh
-//!   canvas put in the old one's place (`RainApp::canvas` returns it).
-//! - WebGL2 needs the surface at adapter time (`compatible_surface`).
-//! - A lost device (`lost()`, with its reason in `stats().lostReason`) is
-//!   replaced (`beginRecovery`, `connectGpu`, `attachGpu`; the app is not
-//!   borrowed while the browser makes the device): a fresh canvas, adapter
-//!   and device on WebGPU
-//!   first (the WebGPU best practice), WebGL2 only where WebGPU cannot start
-//!   again or was lost again before it drew a few frames (headless Chromium
-//!   can hand out a device that is lost at its first present). The
-//!   simulation is never touched; across wasm builds the page carries it with
-//!   `saveState` / `loadState`.
-//! - `releaseGpu()` gives the device back (a pane taken out of the page) and
-//!   the same three calls make a new one when it returns.
-//! - Surfaces are configured with a plain (non-sRGB) format: WebGPU canvases
-//!   offer no sRGB format and WebGL2 rejects `view_formats`, so the shaders
-//!   encode sRGB themselves.
+//! Backend choice and device recovery: see `super::gpu`.
 
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 
 use wasm_bindgen::prelude::*;
@@ -32,9 +12,10 @@ use web_sys::HtmlCanvasElement;
 use crate::optics::photos::decode_photo;
 use crate::optics::scene::SceneBuilder;
 use crate::optics::{Cuboid, Face, RayRule, StreetScene, TimeOfDay, View};
-use crate::render::{Renderer, ViewMode};
+use crate::render::ViewMode;
 use crate::sim::{Params, Preset, Simulation};
 
+use super::gpu::{connect, Gpu, GpuConnection, LIVE_GPUS};
 use super::params::{apply_js_params, params_to_js};
 
 fn err(e: impl std::fmt::Display) -> JsError {
@@ -71,44 +52,6 @@ impl SceneKind {
             SceneKind::Photos => "photos",
         }
     }
-}
-
-struct Gpu {
-    surface: wgpu::Surface<'static>,
-    device: wgpu::Device,
-    queue: wgpu::Queue,
-    config: wgpu::SurfaceConfiguration,
-    renderer: Renderer,
-    backend: &'static str,
-}
-
-/// Devices this wasm instance holds now (all panes of the page that use it).
-static LIVE_GPUS: AtomicUsize = AtomicUsize::new(0);
-
-impl Drop for Gpu {
-    fn drop(&mut self) {
-        // Give the GPU memory back now rather than when the garbage collector
-        // gets to the JavaScript objects.
-        self.device.destroy();
-        LIVE_GPUS.fetch_sub(1, Ordering::SeqCst);
-    }
-}
-
-/// How many GPU devices this wasm instance holds (for tests of the element's
-/// life in a page).
-#[wasm_bindgen(js_name = liveGpus)]
-pub fn live_gpus() -> usize {
-    LIVE_GPUS.load(Ordering::SeqCst)
-}
-
-/// Bytes of this wasm instance's linear memory (it grows, never shrinks).
-#[wasm_bindgen(js_name = wasmMemoryBytes)]
-pub fn wasm_memory_bytes() -> f64 {
-    wasm_bindgen::memory()
-        .dyn_into::<js_sys::WebAssembly::Memory>()
-        .ok()
-        .and_then(|m| m.buffer().dyn_into::<js_sys::ArrayBuffer>().ok())
-        .map_or(0.0, |b| b.byte_length() as f64)
 }
 
 /// A lost device needs this many frames drawn after it started for WebGPU
@@ -177,169 +120,6 @@ fn eye_height(preset: Preset) -> f32 {
     } else {
         400.0
     }
-}
-
-async fn try_webgpu(canvas: &HtmlCanvasElement) -> Result<(Gpu, bool), (String, bool)> {
-    let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
-    desc.backends = wgpu::Backends::BROWSER_WEBGPU;
-    // Drops BROWSER_WEBGPU when navigator.gpu is missing or gives no adapter.
-    let instance = wgpu::util::new_instance_with_webgpu_detection(desc).await;
-    let surface = instance
-        .create_surface(wgpu::SurfaceTarget::Canvas(canvas.clone()))
-        .map_err(|e| (format!("WebGPU surface: {e}"), false))?;
-    finish_gpu(instance, surface, "webgpu")
-        .await
-        .map(|g| (g, true))
-        .map_err(|e| (e, true))
-}
-
-#[cfg(feature = "webgl")]
-async fn try_webgl2(canvas: &HtmlCanvasElement) -> Result<Gpu, String> {
-    let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
-    desc.backends = wgpu::Backends::GL;
-    let instance = wgpu::Instance::new(desc);
-    let surface = instance
-        .create_surface(wgpu::SurfaceTarget::Canvas(canvas.clone()))
-        .map_err(|e| format!("WebGL2 surface: {e}"))?;
-    finish_gpu(instance, surface, "webgl2").await
-}
-
-#[cfg(not(feature = "webgl"))]
-async fn try_webgl2(_canvas: &HtmlCanvasElement) -> Result<Gpu, String> {
-    Err("this build has no WebGL2 (load the webgl build: pkg-webgl/)".into())
-}
-
-async fn finish_gpu(
-    instance: wgpu::Instance,
-    surface: wgpu::Surface<'static>,
-    backend: &'static str,
-) -> Result<Gpu, String> {
-    let adapter = instance
-        .request_adapter(&wgpu::RequestAdapterOptions {
-            power_preference: wgpu::PowerPreference::HighPerformance,
-            force_fallback_adapter: false,
-            compatible_surface: Some(&surface),
-            apply_limit_buckets: false,
-        })
-        .await
-        .map_err(|e| format!("{backend}: no adapter: {e}"))?;
-    let (device, queue) = adapter
-        .request_device(&crate::render::device_descriptor(&adapter))
-        .await
-        .map_err(|e| format!("{backend}: no device: {e}"))?;
-    let caps = surface.get_capabilities(&adapter);
-    let format = caps
-        .formats
-        .iter()
-        .copied()
-        .find(|f| matches!(f, wgpu::TextureFormat::Rgba8Unorm | wgpu::TextureFormat::Bgra8Unorm))
-        .or_else(|| caps.formats.first().copied())
-        .ok_or_else(|| format!("{backend}: the surface offers no format"))?;
-    let config = wgpu::SurfaceConfiguration {
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-        format,
-        width: 1,
-        height: 1,
-        present_mode: wgpu::PresentMode::Fifo,
-        desired_maximum_frame_latency: 2,
-        alpha_mode: caps
-            .alpha_modes
-            .first()
-            .copied()
-            .unwrap_or(wgpu::CompositeAlphaMode::Auto),
-        view_formats: vec![],
-        ..surface
-            .get_default_config(&adapter, 1, 1)
-            .ok_or_else(|| format!("{backend}: surface not supported"))?
-    };
-    surface.configure(&device, &config);
-    let f32_ok = crate::render::caps_float32_supported(&adapter);
-    let renderer = Renderer::new(&device, &queue, format, f32_ok);
-    Ok(Gpu {
-        surface,
-        device,
-        queue,
-        config,
-        renderer,
-        backend,
-    })
-}
-
-/// A fresh canvas in `old`'s place, with its attributes.
-fn replace_canvas(old: &HtmlCanvasElement) -> Result<HtmlCanvasElement, String> {
-    let node = old.clone_node().map_err(|e| format!("{e:?}"))?;
-    let fresh: HtmlCanvasElement = node.dyn_into().map_err(|_| "clone is not a canvas".to_string())?;
-    if let Some(parent) = old.parent_node() {
-        parent.replace_child(&fresh, old).map_err(|e| format!("{e:?}"))?;
-    }
-    Ok(fresh)
-}
-
-/// A device on a canvas, made without the app (so that the app is not
-/// borrowed while the browser answers): `connectGpu`, then
-/// `RainApp.attachGpu`.
-#[wasm_bindgen]
-pub struct GpuConnection {
-    gpu: Option<Gpu>,
-    canvas: HtmlCanvasElement,
-    webgpu_failed: bool,
-}
-
-/// WebGPU first unless `webgpu_failed`; WebGL2 after it unless
-/// `webgpu_only`. A canvas WebGPU touched and then failed on is replaced by
-/// a fresh one for WebGL2 (a canvas keeps its first context type).
-async fn connect(
-    mut canvas: HtmlCanvasElement,
-    mut webgpu_failed: bool,
-    webgpu_only: bool,
-) -> Result<GpuConnection, String> {
-    let mut why = Vec::new();
-    if !webgpu_failed {
-        match try_webgpu(&canvas).await {
-            Ok((gpu, _)) => {
-                return Ok(GpuConnection {
-                    gpu: Some(gpu),
-                    canvas,
-                    webgpu_failed,
-                })
-            }
-            Err((e, touched)) => {
-                why.push(e);
-                webgpu_failed = true;
-                if touched {
-                    canvas = replace_canvas(&canvas)?;
-                }
-            }
-        }
-    }
-    if webgpu_only {
-        return Err(format!("WebGPU is not available: {}", why.join("; ")));
-    }
-    match try_webgl2(&canvas).await {
-        Ok(gpu) => Ok(GpuConnection {
-            gpu: Some(gpu),
-            canvas,
-            webgpu_failed,
-        }),
-        Err(e) => {
-            why.push(e);
-            Err(format!("Neither WebGPU nor WebGL2 works here: {}", why.join("; ")))
-        }
-    }
-}
-
-/// A new device for a pane after a loss or a release (`RainApp.beginRecovery`
-/// says whether WebGPU may be tried): on `canvas`, or on a fresh one put in
-/// its place where WebGPU touched it and failed.
-#[wasm_bindgen(js_name = connectGpu)]
-pub async fn connect_gpu(
-    canvas: HtmlCanvasElement,
-    try_webgpu: bool,
-    webgpu_only: bool,
-) -> Result<GpuConnection, JsError> {
-    connect(canvas, !try_webgpu, webgpu_only)
-        .await
-        .map_err(|e| JsError::new(&e))
 }
 
 /// Starts the app on `canvas`. `options`: `{ backend: "auto"|"webgpu"|"webgl2",

@@ -10,6 +10,7 @@
 use wasm_bindgen::prelude::*;
 
 mod app;
+mod gpu;
 mod params;
 
 pub use app::RainApp;
