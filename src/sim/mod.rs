@@ -1,6 +1,7 @@
 //! The paper's §2 as pure Rust: the lattice of Fig. 1, the affinity field,
-//! the flow rules (eq. 1–7), the droplet shape (eq. 9–11), feeding and the
-//! presets of the paper's figures.
+//! the flow rules (eq. 1–7), the droplet shape (eq. 9–11), feeding, the
+//! wipers of the later windshield paper, and the presets of the paper's
+//! figures.
 //!
 //! No GPU, no browser, no clock: time arrives as `dt`, randomness from a seed.
 
@@ -12,6 +13,7 @@ mod rng;
 pub mod scenarios;
 mod shape;
 mod simulation;
+pub mod wiper;
 
 pub use error::SimError;
 pub use params::{Params, DEFAULT_PITCH_CM};
@@ -21,3 +23,4 @@ pub use shape::{cap_height, cap_volume, contact_radius, droplet_radius};
 pub use simulation::{
     residual_mass, Droplet, MoveEvent, Simulation, Source, MAX_POINTS, MAX_STEP_DT, MAX_SUBSTEP, SNAPSHOT_VERSION,
 };
+pub use wiper::{WiperBlade, WiperMode};

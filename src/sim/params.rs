@@ -19,6 +19,7 @@
 //!   `w1(φ, ±1) = 1 − (1 − w1(90°, ±1)) · sin φ`, `w1(φ, 0) = w1(90°, 0)`;
 //! - at φ = 0 nothing runs (the critical masses are infinite).
 
+pub use super::wiper::WiperMode;
 use super::SimError;
 
 /// Every parameter of the model. Fields hold the values at φ = 90° where the
@@ -97,6 +98,26 @@ pub struct Params {
     /// radius (diffusion-limited: loss ∝ footprint radius, so small residual
     /// water goes first). 0 = none.
     pub evaporation_rate: f32,
+
+    /// Beyond the paper (Kaneda, Ikeda and Yamashita 1999 took the model to
+    /// windshields with wipers): how the wipers run. Off in Table 1 and by
+    /// default. See `sim::wiper`.
+    pub wiper: WiperMode,
+    /// Blades: 1 (pivot below the pane's middle) or 2 (pivots below its
+    /// quarters, sweeping in tandem as a car's do).
+    pub wiper_blades: u8,
+    /// Pivot to blade tip, cm.
+    pub wiper_length_cm: f32,
+    /// The rubber blade, cm, from the tip inwards (the arm carries it).
+    pub wiper_blade_cm: f32,
+    /// Sweep from the parked position (along the bottom edge, pointing
+    /// right) up towards the left, degrees, 0 < sweep <= 180.
+    pub wiper_sweep_deg: f32,
+    /// How far below the pane's bottom edge the pivots are, cm.
+    pub wiper_pivot_cm: f32,
+    /// The film a blade leaves: the most water a wiped point keeps, g. A worn
+    /// blade leaves more.
+    pub wiper_film_g: f32,
 }
 
 /// Default lattice pitch: 0.2 cm.
@@ -148,6 +169,13 @@ impl Params {
             join_on_landing: false,
             coalesce: false,
             evaporation_rate: 0.0,
+            wiper: WiperMode::Off,
+            wiper_blades: 2,
+            wiper_length_cm: 30.0,
+            wiper_blade_cm: 22.0,
+            wiper_sweep_deg: 100.0,
+            wiper_pivot_cm: 3.0,
+            wiper_film_g: 1.0e-4,
         }
     }
 
@@ -299,6 +327,30 @@ impl Params {
         positive("rain_mass_min", self.rain_mass_min, 1.0e3)?;
         positive("rain_mass_max", self.rain_mass_max, 1.0e3)?;
         range("evaporation_rate", self.evaporation_rate, 0.0, 1.0, "g/s/cm in 0..=1")?;
+        if !(1..=2).contains(&self.wiper_blades) {
+            return Err(SimError::InvalidParam {
+                name: "wiper_blades",
+                value: self.wiper_blades as f64,
+                expected: "1 or 2 blades",
+            });
+        }
+        range("wiper_length_cm", self.wiper_length_cm, 1.0, 1.0e3, "cm in 1..=1000")?;
+        range(
+            "wiper_blade_cm",
+            self.wiper_blade_cm,
+            0.5,
+            self.wiper_length_cm.max(0.5),
+            "cm from 0.5 up to the wiper's length",
+        )?;
+        range(
+            "wiper_sweep_deg",
+            self.wiper_sweep_deg,
+            1.0,
+            180.0,
+            "degrees in 1..=180",
+        )?;
+        range("wiper_pivot_cm", self.wiper_pivot_cm, 0.0, 1.0e3, "cm in 0..=1000")?;
+        range("wiper_film_g", self.wiper_film_g, 0.0, 0.1, "grams in 0..=0.1")?;
         if self.dynamic_critical_mass > self.static_critical_mass {
             return Err(SimError::Inconsistent(
                 "m_c^d must not exceed m_c^s (a droplet that may start must be able to keep running)",

@@ -14,8 +14,10 @@
 //! the moves that stay on the lattice are candidates).
 
 mod snapshot;
+mod wiping;
 
 pub use snapshot::SNAPSHOT_VERSION;
+use wiping::WiperState;
 
 use super::affinity;
 use super::rng::Rng;
@@ -158,6 +160,8 @@ pub struct Simulation {
     /// Contact radius of 1 g of water at θ, θ_A, θ_R (cm): `r_c(m) = k·m^(1/3)`
     /// by eq. 11, so the hot loops take one cube root and no trigonometry.
     contact_k: [f64; 3],
+    /// Where the wiper blades are in their sweep and the water they carry.
+    wipers: WiperState,
 }
 
 const RESTING: usize = 0;
@@ -188,8 +192,11 @@ impl Simulation {
             });
         }
         params.validate()?;
+        let pitch = params.pitch_cm;
+        super::wiper::check_fit(&params, width as f32 * pitch, height as f32 * pitch)?;
         let n = width * height;
         let affinity = affinity::generate(width, height, &params, seed);
+        let wipers = WiperState::new(&params);
         let contact_k = contact_constants(&params);
         Ok(Simulation {
             width,
@@ -217,6 +224,7 @@ impl Simulation {
             raindrops: 0,
             moves: None,
             contact_k,
+            wipers,
         })
     }
 
@@ -279,8 +287,9 @@ impl Simulation {
     }
 
     /// Water on the pane, g.
+    /// Water on the pane, g, including what the wiper blades carry.
     pub fn total_mass(&self) -> f64 {
-        self.wet.iter().map(|&k| self.mass[k as usize]).sum()
+        self.wet.iter().map(|&k| self.mass[k as usize]).sum::<f64>() + self.wipers.bead_mass()
     }
     /// Water fed so far (rain, sources, `add_water`, `scatter`), g.
     pub fn fed_mass(&self) -> f64 {
@@ -419,6 +428,16 @@ impl Simulation {
     /// the seed (replacing any `set_affinity` edits).
     pub fn set_params(&mut self, params: Params) -> Result<(), SimError> {
         params.validate()?;
+        let pitch = params.pitch_cm;
+        super::wiper::check_fit(&params, self.width as f32 * pitch, self.height as f32 * pitch)?;
+        // New blades: what the old ones carry is left where they stand.
+        if self.wipers.geometry_changes(&self.params, &params) {
+            self.leave_beads();
+            let (phase, pause) = (self.wipers.phase, self.wipers.pause_left);
+            self.wipers = WiperState::new(&params);
+            self.wipers.phase = phase;
+            self.wipers.pause_left = pause;
+        }
         let field_changed = params.affinity_mean != self.params.affinity_mean
             || params.affinity_contrast != self.params.affinity_contrast
             || params.affinity_scale_cm != self.params.affinity_scale_cm
@@ -536,6 +555,7 @@ impl Simulation {
     fn substep(&mut self, h: f32) {
         self.time += h as f64;
         self.feed(h);
+        self.run_wipers(h);
         self.settle();
         self.move_runners(h);
         self.evaporate(h);
@@ -614,6 +634,12 @@ impl Simulation {
     /// (then checked by eq. 1 at the next settle).
     fn deposit(&mut self, k: usize, m: f64) {
         self.fed += m;
+        self.place(k, m);
+    }
+
+    /// Puts `m` grams at point `k` as `deposit` does, without counting them
+    /// as fed (water already on the pane, moved: a wiper's bead).
+    fn place(&mut self, k: usize, m: f64) {
         let old = self.mass[k];
         self.mass[k] = old + m;
         if old <= 0.0 {

@@ -21,7 +21,7 @@
 
 use super::{Runner, Simulation, Source, NONE, TRAIL};
 use crate::sim::rng::Rng;
-use crate::sim::{Params, SimError};
+use crate::sim::{Params, SimError, WiperMode};
 
 const MAGIC: &[u8; 12] = b"RAINPANE.SIM";
 /// The snapshot format this build writes and reads.
@@ -132,6 +132,13 @@ fn write_params(w: &mut Writer, p: &Params) {
         join_on_landing,
         coalesce,
         evaporation_rate,
+        wiper,
+        wiper_blades,
+        wiper_length_cm,
+        wiper_blade_cm,
+        wiper_sweep_deg,
+        wiper_pivot_cm,
+        wiper_film_g,
     } = p;
     for v in [angle_deg, pitch_cm, static_critical_mass, dynamic_critical_mass] {
         w.f32(*v);
@@ -161,6 +168,17 @@ fn write_params(w: &mut Writer, p: &Params) {
     }
     w.u8(*join_on_landing as u8);
     w.u8(*coalesce as u8);
+    w.u8(wiper.code());
+    w.u8(*wiper_blades);
+    for v in [
+        wiper_length_cm,
+        wiper_blade_cm,
+        wiper_sweep_deg,
+        wiper_pivot_cm,
+        wiper_film_g,
+    ] {
+        w.f32(*v);
+    }
 }
 
 fn read_params(r: &mut Reader) -> Result<Params, SimError> {
@@ -192,9 +210,18 @@ fn read_params(r: &mut Reader) -> Result<Params, SimError> {
         evaporation_rate: f("evaporation")?,
         join_on_landing: false,
         coalesce: false,
+        ..Params::paper_table1()
     };
     p.join_on_landing = r.bool("join_on_landing")?;
     p.coalesce = r.bool("coalesce")?;
+    let mode = r.u8("wiper mode")?;
+    p.wiper = WiperMode::from_code(mode).ok_or_else(|| bad(format!("wiper mode {mode}")))?;
+    p.wiper_blades = r.u8("wiper blades")?;
+    p.wiper_length_cm = r.f32("wiper length")?;
+    p.wiper_blade_cm = r.f32("wiper blade")?;
+    p.wiper_sweep_deg = r.f32("wiper sweep")?;
+    p.wiper_pivot_cm = r.f32("wiper pivot")?;
+    p.wiper_film_g = r.f32("wiper film")?;
     Ok(p)
 }
 
@@ -237,6 +264,7 @@ impl Simulation {
             raindrops,
             moves: _,
             contact_k: _,
+            wipers,
         } = self;
         let mut w = Writer(Vec::with_capacity(256 + wet.len() * 13 + runners.len() * 12));
         w.0.extend_from_slice(MAGIC);
@@ -280,6 +308,15 @@ impl Simulation {
             w.f32(s.mass_max);
             w.f32(s.period_s);
             w.f64(s.next_at);
+        }
+        w.f64(wipers.phase);
+        w.f64(wipers.pause_left);
+        w.u32(wipers.beads.len() as u32);
+        for bead in &wipers.beads {
+            w.u32(bead.len() as u32);
+            for &m in bead {
+                w.f64(m);
+            }
         }
         w.u8(*affinity_edited as u8);
         if *affinity_edited {
@@ -380,6 +417,33 @@ impl Simulation {
             }
             let s: &mut Source = sim.sources.last_mut().expect("just added");
             s.next_at = next_at;
+        }
+        let phase = r.f64("wiper phase")?;
+        let pause = r.f64("wiper pause")?;
+        if !((0.0..1.0).contains(&phase) && pause.is_finite() && pause >= 0.0) {
+            return Err(bad(format!("wiper phase {phase}, pause {pause}")));
+        }
+        sim.wipers.phase = phase;
+        sim.wipers.pause_left = pause;
+        let blades = r.u32("wiper beads")? as usize;
+        if blades != sim.wipers.beads.len() {
+            return Err(bad(format!(
+                "{blades} wiper beads for {} blades",
+                sim.wipers.beads.len()
+            )));
+        }
+        for b in 0..blades {
+            let n = r.u32("wiper bead")? as usize;
+            if n != sim.wipers.beads[b].len() {
+                return Err(bad(format!(
+                    "a wiper bead of {n} bins for a blade of {}",
+                    sim.wipers.beads[b].len()
+                )));
+            }
+            for k in 0..n {
+                let m = finite_nonneg("wiper bead mass", r.f64("wiper bead mass")?)?;
+                sim.wipers.beads[b][k] = m;
+            }
         }
         if r.bool("affinity edited")? {
             for k in 0..n {

@@ -1,0 +1,247 @@
+//! The wiper blades on the lattice (see `sim::wiper` for the model): each
+//! sub-step a blade turns from one angle to the next, and every lattice
+//! point its rubber passes gives up its water, all but the film, to the
+//! bead along the blade; at the end of a stroke the bead is left on the
+//! lattice where the blade stands, or drained where that is off the pane.
+
+use super::{Simulation, NONE, TRAIL};
+use crate::sim::wiper::{self, WiperBlade, WiperMode, LOW_CYCLE_S};
+use crate::sim::Params;
+
+/// Where the blades are in their sweep, and what they carry.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct WiperState {
+    /// Position in the current sweep: 0 parked, ½ at the top, 1 parked again.
+    pub(crate) phase: f64,
+    /// Seconds still to wait, parked, before the next sweep (intermittent).
+    pub(crate) pause_left: f64,
+    /// Per blade, water carried along the rubber, g, in bins one lattice
+    /// pitch long from the rubber's inner end to the tip.
+    pub(crate) beads: Vec<Vec<f64>>,
+}
+
+/// Bins along a blade's rubber.
+pub(crate) fn bins(p: &Params) -> usize {
+    ((p.wiper_blade_cm / p.pitch_cm).ceil() as usize).max(1)
+}
+
+impl WiperState {
+    pub(crate) fn new(p: &Params) -> WiperState {
+        WiperState {
+            phase: 0.0,
+            pause_left: 0.0,
+            beads: vec![vec![0.0; bins(p)]; p.wiper_blades.clamp(1, 2) as usize],
+        }
+    }
+
+    pub(crate) fn bead_mass(&self) -> f64 {
+        self.beads.iter().flatten().sum()
+    }
+
+    /// Whether going from `old` to `new` changes the blades themselves.
+    pub(crate) fn geometry_changes(&self, old: &Params, new: &Params) -> bool {
+        (
+            old.wiper_blades,
+            old.wiper_length_cm,
+            old.wiper_blade_cm,
+            old.wiper_sweep_deg,
+            old.wiper_pivot_cm,
+            old.pitch_cm,
+        ) != (
+            new.wiper_blades,
+            new.wiper_length_cm,
+            new.wiper_blade_cm,
+            new.wiper_sweep_deg,
+            new.wiper_pivot_cm,
+            new.pitch_cm,
+        )
+    }
+}
+
+impl Simulation {
+    /// The blades as they stand now; none while the wipers are off and parked.
+    pub fn wiper_blades(&self) -> Vec<WiperBlade> {
+        let p = &self.params;
+        if p.wiper == WiperMode::Off && self.wipers.phase <= 0.0 {
+            return Vec::new();
+        }
+        let (w, h) = self.size_cm();
+        let angle = wiper::angle_at(self.wipers.phase, p.wiper_sweep_deg.to_radians() as f64) as f32;
+        wiper::pivots(p, w, h)
+            .into_iter()
+            .map(|(pivot_a, pivot_b)| WiperBlade {
+                pivot_a,
+                pivot_b,
+                angle_rad: angle,
+                length_cm: p.wiper_length_cm,
+                blade_cm: p.wiper_blade_cm,
+            })
+            .collect()
+    }
+
+    /// Water the blades carry now, g (part of `total_mass`).
+    pub fn wiper_bead_mass(&self) -> f64 {
+        self.wipers.bead_mass()
+    }
+
+    /// Completed sweeps are not counted; the phase says where a sweep is.
+    pub fn wiper_phase(&self) -> f64 {
+        self.wipers.phase
+    }
+
+    /// One sub-step of the wipers.
+    pub(super) fn run_wipers(&mut self, h: f32) {
+        let mode = self.params.wiper;
+        // Switched off mid-sweep, a blade finishes its stroke at the low speed.
+        let Some((cycle, pause)) = mode
+            .timing()
+            .or((self.wipers.phase > 0.0).then_some((LOW_CYCLE_S, 0.0)))
+        else {
+            return;
+        };
+        let mut t = h as f64;
+        if self.wipers.pause_left > 0.0 {
+            let wait = t.min(self.wipers.pause_left);
+            self.wipers.pause_left -= wait;
+            t -= wait;
+            if t <= 0.0 {
+                return;
+            }
+        }
+        let sweep = self.params.wiper_sweep_deg.to_radians() as f64;
+        let p0 = self.wipers.phase;
+        let p1 = (p0 + t / cycle).min(1.0);
+        if p0 < 0.5 && p1 >= 0.5 {
+            // Over the top: up to the full sweep, the bead left there, and down.
+            self.sweep(wiper::angle_at(p0, sweep), sweep);
+            self.leave_beads_at(sweep);
+            self.sweep(sweep, wiper::angle_at(p1, sweep));
+        } else {
+            self.sweep(wiper::angle_at(p0, sweep), wiper::angle_at(p1, sweep));
+        }
+        if p1 >= 1.0 {
+            // Parked: what the blades brought down is left below the pane.
+            self.leave_beads_at(0.0);
+            self.wipers.phase = 0.0;
+            self.wipers.pause_left = if mode == WiperMode::Off { 0.0 } else { pause };
+        } else {
+            self.wipers.phase = p1;
+        }
+    }
+
+    /// Every blade's rubber turns from angle `from` to `to` (radians): the
+    /// points it passes give their water, all but the film, to its bead.
+    fn sweep(&mut self, from: f64, to: f64) {
+        let (lo, hi) = (from.min(to), from.max(to));
+        let pitch = self.params.pitch_cm as f64;
+        let film = self.params.wiper_film_g as f64;
+        let r1 = self.params.wiper_length_cm as f64;
+        let r0 = (r1 - self.params.wiper_blade_cm as f64).max(0.0);
+        let (w_cm, h_cm) = self.size_cm();
+        let pivots = wiper::pivots(&self.params, w_cm, h_cm);
+        for (blade, (pa, pb)) in pivots.into_iter().enumerate() {
+            let (pa, pb) = (pa as f64, pb as f64);
+            // The annular sector's bounding box: its corners, and the
+            // extremes of the outer arc where it crosses an axis.
+            let mut xs = Vec::with_capacity(8);
+            for ang in [lo, hi] {
+                for r in [r0, r1] {
+                    xs.push((r * ang.cos(), r * ang.sin()));
+                }
+            }
+            for axis in [0.0, std::f64::consts::FRAC_PI_2, std::f64::consts::PI] {
+                if (lo..=hi).contains(&axis) {
+                    xs.push((r1 * axis.cos(), r1 * axis.sin()));
+                }
+            }
+            let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+            for &(x, y) in &xs {
+                x0 = x0.min(x);
+                x1 = x1.max(x);
+                y0 = y0.min(y);
+                y1 = y1.max(y);
+            }
+            // (x, y) is right and up from the pivot; the lattice's b runs down.
+            let col = |a: f64| (a / pitch - 0.5).floor();
+            let i0 = col(pa + x0).max(0.0) as usize;
+            let i1 = (col(pa + x1) + 1.0).min(self.width as f64 - 1.0);
+            let j0 = col(pb - y1).max(0.0) as usize;
+            let j1 = (col(pb - y0) + 1.0).min(self.height as f64 - 1.0);
+            if i1 < 0.0 || j1 < 0.0 {
+                continue;
+            }
+            let (i1, j1) = (i1 as usize, j1 as usize);
+            for j in j0..=j1 {
+                let y = pb - (j as f64 + 0.5) * pitch;
+                for i in i0..=i1 {
+                    let k = j * self.width + i;
+                    let m = self.mass[k];
+                    if m <= film {
+                        continue;
+                    }
+                    let x = (i as f64 + 0.5) * pitch - pa;
+                    let r2 = x * x + y * y;
+                    if r2 < r0 * r0 || r2 > r1 * r1 {
+                        continue;
+                    }
+                    let ang = y.atan2(x);
+                    if ang < lo || ang > hi {
+                        continue;
+                    }
+                    let bins = self.wipers.beads[blade].len();
+                    let bin = (((r2.sqrt() - r0) / pitch) as usize).min(bins - 1);
+                    self.wipers.beads[blade][bin] += m - film;
+                    self.take_for_wiper(k, film);
+                }
+            }
+        }
+    }
+
+    /// Point `k` keeps `keep` grams (the film, or nothing); a droplet running
+    /// there stops, since its water went into the bead.
+    fn take_for_wiper(&mut self, k: usize, keep: f64) {
+        let r = self.runner_at[k];
+        if r != NONE {
+            self.remove_runner(r as usize);
+        }
+        self.flags[k] &= !TRAIL;
+        self.mass[k] = keep;
+        if keep <= 0.0 {
+            self.mass[k] = 0.0;
+            self.mark_dry(k);
+        }
+    }
+
+    /// Leaves every bead where its blade stands now (before its geometry
+    /// changes).
+    pub(super) fn leave_beads(&mut self) {
+        let sweep = self.params.wiper_sweep_deg.to_radians() as f64;
+        self.leave_beads_at(wiper::angle_at(self.wipers.phase, sweep));
+    }
+
+    /// Each bin of each bead goes to the lattice point under it with the
+    /// blade at `angle`, or is drained where that is off the pane.
+    fn leave_beads_at(&mut self, angle: f64) {
+        let pitch = self.params.pitch_cm as f64;
+        let r1 = self.params.wiper_length_cm as f64;
+        let r0 = (r1 - self.params.wiper_blade_cm as f64).max(0.0);
+        let (w_cm, h_cm) = self.size_cm();
+        let (ca, sa) = (angle.cos(), angle.sin());
+        for (blade, (pa, pb)) in wiper::pivots(&self.params, w_cm, h_cm).into_iter().enumerate() {
+            for bin in 0..self.wipers.beads[blade].len() {
+                let m = std::mem::take(&mut self.wipers.beads[blade][bin]);
+                if m <= 0.0 {
+                    continue;
+                }
+                let r = r0 + (bin as f64 + 0.5) * pitch;
+                let (a, b) = (pa as f64 + r * ca, pb as f64 - r * sa);
+                let (i, j) = ((a / pitch).floor(), (b / pitch).floor());
+                if i >= 0.0 && j >= 0.0 && (i as usize) < self.width && (j as usize) < self.height {
+                    self.place(j as usize * self.width + i as usize, m);
+                } else {
+                    self.drained += m;
+                }
+            }
+        }
+    }
+}
