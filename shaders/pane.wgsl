@@ -29,6 +29,8 @@ struct Uniforms {
     tile: vec4<f32>,     // x tile side (px)
     face_sizes: array<vec4<f32>, 3>, // per face (w, h) in texels, two a vec4
     face_layer: vec4<f32>,           // xy the layers' size (texels)
+    wipers: array<vec4<f32>, 2>,     // per blade: xy pivot (pane cm), zw cos and sin of its angle
+    wiper: vec4<f32>,                // x pivot to tip (cm), y rubber length (cm), z blades (0 = none)
 };
 
 @group(0) @binding(0) var<uniform> u: Uniforms;
@@ -159,6 +161,59 @@ fn lookup(p: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
     return textureSampleLevel(faces, face_sampler, texel / u.face_layer.xy, k, 0.0).rgb;
 }
 
+// ----- the wiper blades (src/optics/wipers.rs) --------------------------------
+
+// The rubber on the glass and the arm above it: flat strips parallel to S2.
+const RUBBER_HEIGHT: f32 = 0.3;
+const RUBBER_HALF_WIDTH: f32 = 0.4;
+const RUBBER_RGB: vec3<f32> = vec3<f32>(0.010, 0.010, 0.011);
+const ARM_HEIGHT: f32 = 1.2;
+const ARM_HALF_WIDTH: f32 = 0.6;
+const ARM_RGB: vec3<f32> = vec3<f32>(0.030, 0.032, 0.036);
+
+// Whether pane point ab is on blade k's strip from radius r0 to r1.
+fn on_strip(k: i32, ab: vec2<f32>, r0: f32, r1: f32, half_width: f32) -> bool {
+    let w = u.wipers[k];
+    let dir = vec2<f32>(w.z, -w.w);
+    let rel = ab - w.xy;
+    let along = dot(rel, dir);
+    let across = -rel.x * dir.y + rel.y * dir.x;
+    return along >= r0 && along <= r1 && abs(across) <= half_width;
+}
+
+// Whether the ray from p along d, on its way out of the glass, crosses the
+// plane `height` above S2 on any blade's strip from r0 to r1.
+fn meets_strip(p: vec3<f32>, d: vec3<f32>, height: f32, r0: f32, r1: f32, half_width: f32) -> bool {
+    let n = u.pane_n.xyz;
+    let dn = dot(d, n);
+    let plane = u.pane_n.w + height;
+    let pn = dot(p, n);
+    if (dn <= 1e-6 || pn > plane) {
+        return false;
+    }
+    let ab = to_pane(p + ((plane - pn) / dn) * d);
+    var hit = false;
+    for (var k = 0; k < i32(u.wiper.z); k = k + 1) {
+        hit = hit || on_strip(k, ab, r0, r1, half_width);
+    }
+    return hit;
+}
+
+// What the ray from p along d sees: a blade where it meets one leaving the
+// glass (never in the pane without water: the blades move every frame),
+// else the cuboid.
+fn see(p: vec3<f32>, d: vec3<f32>, water: bool) -> vec3<f32> {
+    if (water && u.wiper.z > 0.5 && dot(p, u.pane_n.xyz) >= 0.5 * u.pane_n.w) {
+        if (meets_strip(p, d, RUBBER_HEIGHT, u.wiper.x - u.wiper.y, u.wiper.x, RUBBER_HALF_WIDTH)) {
+            return RUBBER_RGB;
+        }
+        if (meets_strip(p, d, ARM_HEIGHT, 0.0, u.wiper.x, ARM_HALF_WIDTH)) {
+            return ARM_RGB;
+        }
+    }
+    return lookup(p, d);
+}
+
 // ----- the droplets (src/optics/caps.rs) --------------------------------------
 
 struct CapHit {
@@ -218,9 +273,9 @@ fn to_world(ab: vec2<f32>, h: f32) -> vec3<f32> {
 
 // The Fresnel blend: the weaker branch's share as a direct look-up from the
 // interface; the followed branch keeps the rest.
-fn blend_minor(blend: bool, colour: ptr<function, vec3<f32>>, weight: ptr<function, f32>, p: vec3<f32>, c: Choice) {
+fn blend_minor(blend: bool, colour: ptr<function, vec3<f32>>, weight: ptr<function, f32>, p: vec3<f32>, c: Choice, water: bool) {
     if (blend) {
-        *colour += *weight * c.minor * lookup(p, c.minor_dir);
+        *colour += *weight * c.minor * see(p, c.minor_dir, water);
         *weight *= 1.0 - c.minor;
     }
 }
@@ -320,7 +375,7 @@ fn trace(d0: vec3<f32>, water: bool) -> vec3<f32> {
             }
         }
         let c = choose(dir, nrm, n1, n2);
-        blend_minor(blend, &colour, &weight, p, c);
+        blend_minor(blend, &colour, &weight, p, c, water);
         pos = p;
         dir = c.dir;
         if (c.reflected) {
@@ -334,7 +389,7 @@ fn trace(d0: vec3<f32>, water: bool) -> vec3<f32> {
             medium = beyond;
         }
     }
-    return colour + weight * lookup(pos, dir);
+    return colour + weight * see(pos, dir, water);
 }
 
 // The sRGB curve, 1.055 c^(1/2.4) − 0.055 above the linear toe, fitted

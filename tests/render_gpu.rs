@@ -252,3 +252,77 @@ fn gpu_scales_down_a_face_beyond_its_limit_instead_of_failing() {
     let d = diff(&img, &cpu);
     assert!(d.mean <= 8.0, "mean {:.3}", d.mean);
 }
+
+/// Fig. 12 with the wipers on high, stopped mid-sweep.
+fn wiping_after(seconds: f32) -> Simulation {
+    let mut sim = Preset::Fig12.build(1);
+    let p = rainpane::sim::Params {
+        wiper: rainpane::sim::WiperMode::High,
+        ..sim.params().clone()
+    };
+    sim.set_params(p).unwrap();
+    for _ in 0..(seconds * 60.0) as usize {
+        sim.step(1.0 / 60.0).unwrap();
+    }
+    sim
+}
+
+/// The pixel of a `w × h` frame where the eye sees world point `q` (ignoring
+/// the slab's small sideways shift).
+fn pixel_of(view: &View, q: glam::Vec3, w: u32, h: u32) -> (u32, u32) {
+    let (r, u, f) = view.basis();
+    let v = q - view.camera.eye;
+    let t = (view.camera.fov_y_deg.to_radians() * 0.5).tan();
+    let (x, y) = (v.dot(r) / v.dot(f) / (t * w as f32 / h as f32), v.dot(u) / v.dot(f) / t);
+    (((x + 1.0) * 0.5 * w as f32) as u32, ((1.0 - y) * 0.5 * h as f32) as u32)
+}
+
+#[test]
+fn gpu_draws_the_wipers_where_their_angle_says_as_the_reference_does() {
+    let view = View::windshield();
+    let scene = day(&view, 120.0);
+    let (w, h) = (512, 395);
+    // Parked low at the bottom edge (7.55 s), then well up the pane (7.75 s).
+    let low = wiping_after(7.55);
+    let up = wiping_after(7.75);
+    for (name, sim) in [("low", &low), ("up", &up)] {
+        assert_eq!(sim.wiper_blades().len(), 2);
+        compare(&format!("fig12-wipers-{name}"), sim, &view, &scene);
+        compare(
+            &format!("fig12-wipers-{name}-test"),
+            sim,
+            &view,
+            &Cuboid::test_pattern(256),
+        );
+    }
+    let (img_low, img_up, d0, d1) = with_gpu(|g| {
+        let img_low = g.render(&low, &view, &scene, w, h).unwrap();
+        let d0 = g.renderer().dry_draws();
+        let img_up = g.render(&up, &view, &scene, w, h).unwrap();
+        (img_low, img_up, d0, g.renderer().dry_draws())
+    });
+    assert_eq!(d0, d1, "moving blades do not redraw the pane without water");
+    // Along the left blade's rubber at 7.75 s, where the camera sees it: dark
+    // then, and not at 7.55 s when that blade lay low.
+    let pane = rainpane::optics::pane_of(&up, &view);
+    let b = up.wiper_blades()[0];
+    assert!(b.angle_rad.to_degrees() > 40.0, "{}°", b.angle_rad.to_degrees());
+    let mut seen = 0;
+    for q in 0..20 {
+        let r = b.length_cm - b.blade_cm * (0.1 + 0.8 * q as f32 / 19.0);
+        let (a, bb) = b.at(r);
+        let world = pane.to_world(a, bb, pane.thickness_cm + rainpane::optics::wipers::RUBBER.height_cm);
+        let (x, y) = pixel_of(&view, world, w, h);
+        if !(8..w - 8).contains(&x) || !(8..h - 8).contains(&y) || !pane.contains(a, bb) {
+            continue;
+        }
+        seen += 1;
+        let (on, off) = (img_up.get_pixel(x, y), img_low.get_pixel(x, y));
+        assert!(
+            on[0] < 40 && on[1] < 40 && on[2] < 40,
+            "the blade at ({x}, {y}) is {on:?}"
+        );
+        assert!(off[0] > 60, "without the blade ({x}, {y}) is {off:?}");
+    }
+    assert!(seen >= 5, "the blade is in view at {seen} points");
+}

@@ -157,3 +157,69 @@ fn tile_runs_become_one_quad_each() {
     runs_as_triangles(&[], &mut out);
     assert!(out.is_empty());
 }
+
+#[test]
+fn every_pixel_that_sees_a_wiper_blade_is_in_a_traced_tile() {
+    for seconds in [7.6f32, 7.75, 7.9] {
+        let mut sim = Preset::Fig12.build(3);
+        let p = rainpane::sim::Params {
+            wiper: rainpane::sim::WiperMode::High,
+            ..sim.params().clone()
+        };
+        sim.set_params(p).unwrap();
+        for _ in 0..(seconds * 60.0) as usize {
+            sim.step(1.0 / 60.0).unwrap();
+        }
+        let view = View::windshield();
+        let (w, h) = (256, 198);
+        let pane = pane_of(&sim, &view);
+        let caps = caps_from_sim(&sim);
+        let grid = CapGrid::new(caps.clone(), pane.width_cm, pane.height_cm);
+        let cuboid = Cuboid::test_pattern(16);
+        let linear = cuboid.linear();
+        let blades = sim.wiper_blades();
+        let plain = Tracer::new(&view, pane, &linear, |a, b| grid.highest_at(a, b).copied());
+        let wiped =
+            Tracer::new(&view, pane, &linear, |a, b| grid.highest_at(a, b).copied()).with_wipers(blades.clone());
+        let mut marks = caps.clone();
+        marks.extend(
+            rainpane::optics::wipers::footprints(&pane, &blades, view.camera.eye)
+                .into_iter()
+                .map(|(a, b, r)| rainpane::optics::Cap {
+                    a,
+                    b,
+                    r,
+                    z0: 0.0,
+                    foot: r,
+                }),
+        );
+        let map = TileMap::new(&view, &pane, w, h);
+        let mut occupancy = Occupancy::new(
+            sim.width() * CELLS_PER_POINT,
+            sim.height() * CELLS_PER_POINT,
+            pane.width_cm,
+            pane.height_cm,
+        );
+        occupancy.fill(&marks);
+        let mut tiles = Vec::new();
+        map.select(&occupancy, &mut tiles);
+        let traced: HashSet<[u16; 2]> = tiles.iter().copied().collect();
+        let (mut blade_pixels, mut missed) = (0, 0);
+        for y in 0..h {
+            for x in 0..w {
+                let d = view.primary_ray(x as f32, y as f32, w, h);
+                if plain.trace(d).0 != wiped.trace(d).0 {
+                    blade_pixels += 1;
+                    if !traced.contains(&[(x / TILE_PX) as u16, (y / TILE_PX) as u16]) {
+                        missed += 1;
+                    }
+                }
+            }
+        }
+        assert!(blade_pixels > 100, "{seconds} s: {blade_pixels} pixels see a blade");
+        assert_eq!(
+            missed, 0,
+            "{seconds} s: {missed} of {blade_pixels} blade pixels outside the traced tiles"
+        );
+    }
+}

@@ -8,6 +8,7 @@
 //!   --view V         lattice | cpu | gpu                     (cpu)
 //!   --scene S        day | night | test                      (day)
 //!   --rule R         paper | blend                           (paper)
+//!   --wiper M        off | intermittent | low | high         (off)
 //!   --size WxH                                               (512x395, the paper's)
 //!   --out FILE                                               (<preset>-<view>.png)
 #[cfg(target_arch = "wasm32")]
@@ -27,6 +28,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut rule = RayRule::OneDirection;
     let (mut width, mut height) = (512u32, 395u32);
     let mut out: Option<String> = None;
+    let mut wiper = rainpane::sim::WiperMode::Off;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut val = || args.next().ok_or(format!("{a} needs a value"));
@@ -52,12 +54,23 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 (width, height) = (w.parse()?, h.parse()?);
             }
             "--out" => out = Some(val()?),
+            "--wiper" => {
+                let v = val()?;
+                wiper = rainpane::sim::WiperMode::from_name(&v).ok_or(format!("unknown wiper mode {v:?}"))?;
+            }
             other => return Err(format!("unknown argument {other:?}").into()),
         }
     }
     let seconds = seconds.unwrap_or(preset.showcase_seconds());
     let out = out.unwrap_or_else(|| format!("{}-{}.png", preset.name(), view_kind));
     let mut sim = preset.build(seed);
+    if wiper != rainpane::sim::WiperMode::Off {
+        let p = rainpane::sim::Params {
+            wiper,
+            ..sim.params().clone()
+        };
+        sim.set_params(p)?;
+    }
     for _ in 0..(seconds * 60.0).round() as usize {
         sim.step(1.0 / 60.0)?;
     }

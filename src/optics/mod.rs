@@ -11,6 +11,7 @@ pub mod scene;
 pub mod tiles;
 pub mod trace;
 pub mod view;
+pub mod wipers;
 
 pub use caps::{caps_from_sim, Cap, CapGrid};
 pub use cuboid::{Cuboid, CuboidError, Face, FACE_NAMES};

@@ -17,6 +17,7 @@ use super::caps::Cap;
 use super::cuboid::{self, LinearCuboid};
 use super::fresnel::{reflect, reflectance, refract};
 use super::view::{Pane, RayRule, View};
+use crate::sim::WiperBlade;
 use glam::Vec3;
 
 /// Interfaces a ray may cross after S1 before it is looked up as it is.
@@ -46,6 +47,8 @@ pub struct Tracer<'a, Q: Fn(f32, f32) -> Option<Cap>> {
     pub cuboid: &'a LinearCuboid,
     /// The cap highest at pane point `(a, b)`, if any.
     pub caps_at: Q,
+    /// Wiper blades outside the glass (`optics::wipers`), if any.
+    pub wipers: Vec<WiperBlade>,
     basis: (Vec3, Vec3, Vec3),
 }
 
@@ -99,16 +102,27 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
             pane,
             cuboid,
             caps_at,
+            wipers: Vec::new(),
             basis: view.basis(),
         }
     }
 
-    /// Linear RGB of the cuboid seen from world point `p` along `d`.
+    /// The same tracer with wiper blades outside the glass.
+    pub fn with_wipers(mut self, blades: Vec<WiperBlade>) -> Self {
+        self.wipers = blades;
+        self
+    }
+
+    /// Linear RGB seen from world point `p` along `d`: a wiper blade where
+    /// the ray meets one on its way out, else the cuboid (with its face).
     pub fn lookup(&self, p: Vec3, d: Vec3) -> (Vec3, cuboid::Face) {
         let (r, u, f) = self.basis;
         let o = Vec3::new(p.dot(r), p.dot(u), p.dot(f));
         let dd = Vec3::new(d.dot(r), d.dot(u), d.dot(f));
         let (face, s, t) = cuboid::intersect(o, dd, self.view.cuboid_half_extents);
+        if let Some(c) = super::wipers::wiper_hit(&self.pane, &self.wipers, p, d) {
+            return (c, face);
+        }
         (self.cuboid.faces[face as usize].sample(s, t).truncate(), face)
     }
 

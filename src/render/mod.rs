@@ -277,10 +277,12 @@ fn pane_bind_group(
 }
 
 /// Floats in pane.wgsl's `Uniforms`.
-const PANE_UNIFORM_FLOATS: usize = 60;
+const PANE_UNIFORM_FLOATS: usize = 72;
+/// Where the wiper blades start in them (two vec4 per-blade, one shared).
+const WIPER_UNIFORMS: usize = 60;
 /// Those of them that the dry image does not depend on (the caps texture's
-/// sizes), left out of its key.
-const DRY_KEY_SKIP: [usize; 4] = [30, 31, 38, 39];
+/// sizes; the wipers, which it never shows), left out of its key.
+const DRY_KEY_SKIP: [usize; 16] = [30, 31, 38, 39, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71];
 /// Per-vertex data of the tile draw: a corner's (x, y) in tiles.
 const TILE_BYTES: u64 = 4;
 
@@ -787,7 +789,7 @@ impl Renderer {
         let encode = if self.format.is_srgb() { 0.0 } else { 1.0 };
         self.blend = view.rule == RayRule::FresnelBlend;
         let blend = if self.blend { 1.0 } else { 0.0 };
-        let uniforms = [
+        let mut uniforms = [
             e.x,
             e.y,
             e.z,
@@ -848,7 +850,30 @@ impl Renderer {
             self.faces.layer.1 as f32,
             0.0,
             0.0,
+            // The wipers (WIPER_UNIFORMS), filled below.
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
         ];
+        let blades = sim.wiper_blades();
+        for (k, b) in blades.iter().take(2).enumerate() {
+            let w = &mut uniforms[WIPER_UNIFORMS + 4 * k..WIPER_UNIFORMS + 4 * k + 4];
+            w.copy_from_slice(&[b.pivot_a, b.pivot_b, b.angle_rad.cos(), b.angle_rad.sin()]);
+        }
+        if let Some(b) = blades.first() {
+            uniforms[WIPER_UNIFORMS + 8] = b.length_cm;
+            uniforms[WIPER_UNIFORMS + 9] = b.blade_cm;
+            uniforms[WIPER_UNIFORMS + 10] = blades.len().min(2) as f32;
+        }
         self.queue.write_buffer(&self.pane_uniforms, 0, &f32s(&uniforms));
         let mut key = uniforms.to_vec();
         for k in DRY_KEY_SKIP {
@@ -869,7 +894,24 @@ impl Renderer {
             self.occupancy = Some(Occupancy::new(grid.0, grid.1, pane.width_cm, pane.height_cm));
         }
         let occupancy = self.occupancy.as_mut().expect("made above");
-        occupancy.fill(&caps);
+        if blades.is_empty() {
+            occupancy.fill(&caps);
+        } else {
+            // The tiles whose rays may meet a blade, as discs on S2.
+            let mut marks = caps.clone();
+            marks.extend(
+                crate::optics::wipers::footprints(&pane, &blades, view.camera.eye)
+                    .into_iter()
+                    .map(|(a, b, r)| crate::optics::Cap {
+                        a,
+                        b,
+                        r,
+                        z0: 0.0,
+                        foot: r,
+                    }),
+            );
+            occupancy.fill(&marks);
+        }
         let map = self.tile_map.as_ref().expect("made with the dry key");
         map.select(occupancy, &mut self.tile_list);
         crate::optics::tiles::runs_as_triangles(&self.tile_list, &mut self.tile_corners);

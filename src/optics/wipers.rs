@@ -1,0 +1,116 @@
+//! The wiper blades as the camera sees them: outside the glass, so seen
+//! through the slab (and the droplets) like the background, but nearer.
+//! Each blade is two flat strips parallel to S2 along its line from the
+//! pivot: the rubber lying on the glass under the tip's part, and the metal
+//! arm above it from the pivot to the tip. A ray leaving the glass (at S2 or
+//! a droplet's surface) that crosses a strip's plane inside the strip sees
+//! its colour instead of the cuboid. `shaders/pane.wgsl` does the same.
+
+use super::view::Pane;
+use crate::sim::WiperBlade;
+use glam::Vec3;
+
+/// One flat strip of a blade, along its line from the pivot.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Strip {
+    /// Height of its plane above S2, cm.
+    pub height_cm: f32,
+    /// Half its width across the blade, cm.
+    pub half_width_cm: f32,
+    /// Linear RGB.
+    pub colour: Vec3,
+}
+
+/// The rubber, on the glass: 0.8 cm wide, nearly black.
+pub const RUBBER: Strip = Strip {
+    height_cm: 0.3,
+    half_width_cm: 0.4,
+    colour: Vec3::new(0.010, 0.010, 0.011),
+};
+
+/// The arm, above the rubber: 1.2 cm wide, dark painted metal.
+pub const ARM: Strip = Strip {
+    height_cm: 1.2,
+    half_width_cm: 0.6,
+    colour: Vec3::new(0.030, 0.032, 0.036),
+};
+
+/// The radii (from the pivot, cm) a strip of `blade` covers.
+pub fn extent(blade: &WiperBlade, strip: &Strip) -> (f32, f32) {
+    if strip == &RUBBER {
+        (blade.length_cm - blade.blade_cm, blade.length_cm)
+    } else {
+        (0.0, blade.length_cm)
+    }
+}
+
+/// Where a ray leaving the glass at world point `p` along `d` crosses
+/// `strip`'s plane, in pane coordinates; None if it does not go that way.
+fn cross(pane: &Pane, strip: &Strip, p: Vec3, d: Vec3) -> Option<(f32, f32)> {
+    let dn = d.dot(pane.n);
+    let plane = pane.thickness_cm + strip.height_cm;
+    let pn = p.dot(pane.n);
+    if dn <= 1e-6 || pn > plane {
+        return None;
+    }
+    Some(pane.to_pane(p + ((plane - pn) / dn) * d))
+}
+
+/// Whether pane point `(a, b)` is on `strip` of `blade`.
+pub fn on_strip(blade: &WiperBlade, strip: &Strip, a: f32, b: f32) -> bool {
+    let (da, db) = blade.dir();
+    let (x, y) = (a - blade.pivot_a, b - blade.pivot_b);
+    let along = x * da + y * db;
+    let across = -x * db + y * da;
+    let (r0, r1) = extent(blade, strip);
+    along >= r0 && along <= r1 && across.abs() <= strip.half_width_cm
+}
+
+/// The colour of the first blade part the ray from `p` along `d` meets,
+/// if it leaves the glass outwards (from S2 or a droplet) and meets one.
+pub fn wiper_hit(pane: &Pane, blades: &[WiperBlade], p: Vec3, d: Vec3) -> Option<Vec3> {
+    // Rays that go back into the room, or start there, never meet them.
+    if blades.is_empty() || p.dot(pane.n) < 0.5 * pane.thickness_cm {
+        return None;
+    }
+    // The rubber is nearer the glass, so an outgoing ray meets it first.
+    for strip in [&RUBBER, &ARM] {
+        if let Some((a, b)) = cross(pane, strip, p, d) {
+            if blades.iter().any(|bl| on_strip(bl, strip, a, b)) {
+                return Some(strip.colour);
+            }
+        }
+    }
+    None
+}
+
+/// Discs on S2 (centre a, b and radius, cm) that cover every point where a
+/// ray from `eye` through dry glass leaves S2 and then meets a blade: the
+/// strips' points pulled back along the line of sight to S2, with room for
+/// the slab's sideways shift. The renderer traces the screen tiles over them.
+pub fn footprints(pane: &Pane, blades: &[WiperBlade], eye: Vec3) -> Vec<(f32, f32, f32)> {
+    let mut out = Vec::new();
+    for blade in blades {
+        let (da, db) = blade.dir();
+        for strip in [&RUBBER, &ARM] {
+            let (r0, r1) = extent(blade, strip);
+            let step = strip.half_width_cm.max(0.25);
+            let n = ((r1 - r0) / step).ceil().max(1.0) as usize;
+            for k in 0..=n {
+                let r = r0 + (r1 - r0) * k as f32 / n as f32;
+                let (a, b) = (blade.pivot_a + r * da, blade.pivot_b + r * db);
+                let q = pane.to_world(a, b, pane.thickness_cm + strip.height_cm);
+                let d = (q - eye).normalize();
+                let dn = d.dot(pane.n);
+                if dn <= 1e-3 {
+                    continue;
+                }
+                let (sa, sb) = pane.to_pane(q - (strip.height_cm / dn) * d);
+                // The slab shifts a ray sideways by less than its thickness.
+                let radius = strip.half_width_cm + 0.5 * step + pane.thickness_cm + 0.1;
+                out.push((sa, sb, radius));
+            }
+        }
+    }
+    out
+}
