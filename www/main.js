@@ -1,9 +1,9 @@
 // The main page: one full-window <rain-pane>, its state kept in the URL so a
 // view can be shared as a link (?preset=fig12&angle=35&rain=600&scene=night&
-// view=rendered&rule=paper&seed=1&backend=webgl2).
+// view=rendered&rule=paper&seed=1&wiper=high&backend=webgl2).
 const pane = document.getElementById('pane');
 const q = new URLSearchParams(location.search);
-const attr = { preset: 'preset', angle: 'angle', rain: 'rain-rate', scene: 'scene', view: 'view', rule: 'rule', seed: 'seed', backend: 'backend' };
+const attr = { preset: 'preset', angle: 'angle', rain: 'rain-rate', scene: 'scene', view: 'view', rule: 'rule', seed: 'seed', backend: 'backend', wiper: 'wiper' };
 for (const [k, a] of Object.entries(attr)) if (q.has(k)) pane.setAttribute(a, q.get(k));
 // Define the element only now, so it starts with the URL's settings.
 await import('./rain-pane.js');
@@ -13,6 +13,7 @@ function toUrl() {
   const p = pane.params();
   const s = pane.stats();
   const out = new URLSearchParams({ preset: p.preset, angle: Math.round(p.angle * 100) / 100, rain: Math.round(p.rainRate), scene: s.scene === 'photos' ? 'day' : s.scene, view: p.view, rule: p.rule, seed: s.seed });
+  if (p.wiper !== 'off') out.set('wiper', p.wiper);
   if (q.has('backend')) out.set('backend', q.get('backend'));
   const next = '?' + out;
   if (next !== location.search) history.replaceState(null, '', next);

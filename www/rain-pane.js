@@ -88,7 +88,7 @@ canvas { width: 100%; height: 100%; display: block; touch-action: none; cursor: 
          backdrop-filter: blur(4px); }
 .panel.basic { top: auto; bottom: 6px; left: 6px; right: 6px; width: auto; grid-template-columns: 1fr 1fr auto;
                align-items: end; padding: 6px 8px; gap: 4px 10px; font-size: 12px; }
-.panel[hidden] { display: none; }
+.panel[hidden], label[hidden] { display: none; }
 .panel.collapsed { width: auto; }
 .panel.collapsed > :not([data-a=collapse]) { display: none; }
 label { display: grid; gap: 2px; color: #9aa7b4; min-width: 0; }
@@ -115,7 +115,7 @@ function num(name, v) {
 }
 
 export class RainPaneElement extends HTMLElement {
-  static get observedAttributes() { return ['angle', 'rain-rate', 'preset', 'scene', 'controls', 'seed', 'view', 'rule']; }
+  static get observedAttributes() { return ['angle', 'rain-rate', 'preset', 'scene', 'controls', 'seed', 'view', 'rule', 'wiper']; }
 
   constructor() {
     super();
@@ -232,7 +232,7 @@ export class RainPaneElement extends HTMLElement {
     try {
       if (name === 'angle') this.setParams({ angle: num('angle', value) });
       else if (name === 'rain-rate') this.setParams({ rainRate: num('rain-rate', value) });
-      else if (name === 'scene' || name === 'view' || name === 'rule') this.setParams({ [name]: value });
+      else if (name === 'scene' || name === 'view' || name === 'rule' || name === 'wiper') this.setParams({ [name]: value });
       else if (name === 'preset') { this.app.setPreset(value, this.app.stats().seed); this._syncControls(); }
       else if (name === 'controls') this._buildControls();
     } catch (e) { this._error(e); }
@@ -277,6 +277,7 @@ export class RainPaneElement extends HTMLElement {
     if (this.hasAttribute('rain-rate')) p.rainRate = num('rain-rate', this.getAttribute('rain-rate'));
     if (this.hasAttribute('view')) p.view = this.getAttribute('view');
     if (this.hasAttribute('rule')) p.rule = this.getAttribute('rule');
+    if (this.hasAttribute('wiper')) p.wiper = this.getAttribute('wiper');
     if (Object.keys(p).length) this.app.setParams(p);
     this._buildControls();
     this._ro = new ResizeObserver(() => this._resize());
@@ -492,7 +493,8 @@ export class RainPaneElement extends HTMLElement {
       ${full ? `
       <label>Background<select data-k="scene"><option value="day">street, day</option><option value="night">street, night</option><option value="test">test pattern (faces)</option><option value="photos" disabled>your photos</option></select></label>
       <label>View<select data-k="view"><option value="rendered">rendered (§3)</option><option value="mass">mass mᵢⱼ (Figs. 8–10)</option><option value="affinity">affinity fᵢⱼ</option></select></label>
-      <label>Rays<select data-k="rule"><option value="paper">paper: one direction</option><option value="blend">Fresnel blend</option></select></label>` : ''}
+      <label>Rays<select data-k="rule"><option value="paper">paper: one direction</option><option value="blend">Fresnel blend</option></select></label>
+      <label data-windshield>Wipers<select data-k="wiper"><option value="off">off</option><option value="intermittent">intermittent</option><option value="low">low (45 a minute)</option><option value="high">high (65 a minute)</option></select></label>` : ''}
       <div class="row"><button data-a="pause" type="button"></button>${full ? `<button data-a="step" type="button">Step</button>
         <label class="inline">seed <input data-k="seed" type="number" min="0" step="1" value="1"></label><button data-a="reset" type="button">Reset</button>` : ''}</div>
       ${full ? `
@@ -514,7 +516,7 @@ export class RainPaneElement extends HTMLElement {
         try {
           if (k === 'preset') this.setPreset(el.value, this.app.stats().seed);
           else if (k === 'seed') {}
-          else if (['scene', 'view', 'rule'].includes(k)) this.setParams({ [k]: el.value });
+          else if (['scene', 'view', 'rule', 'wiper'].includes(k)) this.setParams({ [k]: el.value });
           else this.setParams({ [k]: num(k, el.value) });
         } catch (e) { this._error(e); this._syncControls(); }
       });
@@ -565,6 +567,9 @@ export class RainPaneElement extends HTMLElement {
     if (seed) seed.value = s.seed;
     const scene = q('[data-k=scene]');
     if (scene) scene.value = s.scene;
+    // Wipers belong to the windshield (Fig. 12), or wherever they were set.
+    const wipers = q('[data-windshield]');
+    if (wipers) wipers.hidden = p.preset !== 'fig12' && p.wiper === 'off';
     q('[data-o=angle]') && (q('[data-o=angle]').textContent = `${Math.round(p.angle)}°`);
     q('[data-o=rainRate]') && (q('[data-o=rainRate]').textContent = `${Math.round(p.rainRate)}`);
     const pause = q('[data-a=pause]');

@@ -319,6 +319,8 @@ impl RainApp {
         put("time", s.time().into());
         put("paused", self.paused.into());
         put("preset", self.preset.name().into());
+        put("wiperPhase", s.wiper_phase().into());
+        put("wiperBead", s.wiper_bead_mass().into());
         put("scene", self.scene.name().into());
         put("sceneReady", self.builder.is_none().into());
         put("width", self.size.0.into());
@@ -622,7 +624,9 @@ impl RainApp {
     /// Sets any of `{ angle, rainRate, pitch, mcs, mcd, w1: [l, c, r], mMin,
     /// mMax, w2, ad, adPrime, aw, theta, thetaA, thetaR, affinityMean,
     /// affinityContrast, affinityScale, rainMassMin, rainMassMax, join,
-    /// coalesce, evaporation, rule: "paper"|"blend", view:
+    /// coalesce, evaporation, wiper: "off"|"intermittent"|"low"|"high",
+    /// wiperBlades, wiperLength, wiperBlade, wiperSweep, wiperPivot,
+    /// wiperFilm, rule: "paper"|"blend", view:
     /// "rendered"|"mass"|"affinity", scene: "day"|"night"|"test" }`. All or
     /// nothing: a value of the wrong type, not finite or out of range throws
     /// an Error naming it and changes nothing.

@@ -6,7 +6,7 @@ use wasm_bindgen::prelude::*;
 
 use crate::optics::RayRule;
 use crate::render::ViewMode;
-use crate::sim::Params;
+use crate::sim::{Params, WiperMode};
 
 /// What `setParams` carries besides the simulation's parameters.
 #[derive(Default)]
@@ -87,6 +87,26 @@ pub(crate) fn apply_js_params(obj: &JsValue, p: &mut Params) -> Result<Extra, Js
             "join" => p.join_on_landing = boolean(k, &v)?,
             "coalesce" => p.coalesce = boolean(k, &v)?,
             "evaporation" => p.evaporation_rate = number(k, &v)?,
+            "wiper" => {
+                let name = string(k, &v)?;
+                p.wiper = WiperMode::from_name(&name).ok_or_else(|| {
+                    JsError::new(&format!(
+                        "wiper {name:?}: expected \"off\", \"intermittent\", \"low\" or \"high\""
+                    ))
+                })?
+            }
+            "wiperBlades" => {
+                let n = number(k, &v)?;
+                if n != 1.0 && n != 2.0 {
+                    return Err(JsError::new(&format!("wiperBlades = {n} is invalid: expected 1 or 2")));
+                }
+                p.wiper_blades = n as u8;
+            }
+            "wiperLength" => p.wiper_length_cm = number(k, &v)?,
+            "wiperBlade" => p.wiper_blade_cm = number(k, &v)?,
+            "wiperSweep" => p.wiper_sweep_deg = number(k, &v)?,
+            "wiperPivot" => p.wiper_pivot_cm = number(k, &v)?,
+            "wiperFilm" => p.wiper_film_g = number(k, &v)?,
             "rule" => {
                 extra.rule = Some(match string(k, &v)?.as_str() {
                     "paper" => RayRule::OneDirection,
@@ -141,6 +161,13 @@ pub(crate) fn params_to_js(p: &Params) -> js_sys::Object {
     n("rainMassMin", p.rain_mass_min);
     n("rainMassMax", p.rain_mass_max);
     n("evaporation", p.evaporation_rate);
+    super::set(&o, "wiper", &p.wiper.name().into());
+    n("wiperBlades", p.wiper_blades as f32);
+    n("wiperLength", p.wiper_length_cm);
+    n("wiperBlade", p.wiper_blade_cm);
+    n("wiperSweep", p.wiper_sweep_deg);
+    n("wiperPivot", p.wiper_pivot_cm);
+    n("wiperFilm", p.wiper_film_g);
     let w1 = js_sys::Array::of3(
         &(p.w1[0] as f64).into(),
         &(p.w1[1] as f64).into(),

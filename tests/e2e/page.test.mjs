@@ -181,3 +181,44 @@ test('embed.html takes its settings from the URL', async () => {
   await page.screenshot({ path: `${out}/embed.png` });
   await page.close();
 });
+
+for (const backend of ['webgl2', 'webgpu']) {
+  test(`${backend}: Fig. 12 with the wipers on high, from the URL and the panel`, async () => {
+    const { page, errors } = await open(`?backend=${backend}&preset=fig12&wiper=high`);
+    assert.equal((await page.evaluate(() => window.rainpane.params())).wiper, 'high');
+    const select = page.locator('rain-pane select[data-k=wiper]');
+    assert.ok(await select.isVisible(), 'the panel offers wipers on the windshield');
+    assert.equal(await select.inputValue(), 'high');
+    // Mid-sweep: the blades carry water and the phase moves.
+    await page.waitForFunction(() => { const s = window.rainpane.stats(); return s.wiperPhase > 0.2 && s.wiperPhase < 0.45; }, null, { timeout: 60000, polling: 'raf' });
+    await page.evaluate(() => window.rainpane.pause());
+    const s = await stats(page);
+    assert.equal(s.backend, backend);
+    assert.ok(s.wiperBead > 0, 'the blades carry water mid-sweep');
+    // A few frames of the paused state, so the screenshot shows it.
+    await waitSteps(page, 3, null, 'frames');
+    await page.screenshot({ path: `${out}/wipers-mid-sweep-${backend}.png` });
+    await page.evaluate(() => window.rainpane.play());
+    await page.waitForFunction(() => location.search.includes('wiper=high'));
+    // Bad values are refused by name and change nothing.
+    const r = await page.evaluate(() => {
+      const pane = window.rainpane;
+      const before = JSON.stringify(pane.params());
+      const thrown = [];
+      for (const f of [() => pane.setParams({ wiper: 'turbo' }), () => pane.setParams({ wiper: 3 }), () => pane.setParams({ wiperLength: 2, wiperBlade: 1 }), () => pane.setParams({ wiperBlades: 3 })]) {
+        try { f(); thrown.push(null); } catch (e) { thrown.push(e.message); }
+      }
+      return { thrown, same: before === JSON.stringify(pane.params()) };
+    });
+    assert.match(r.thrown[0], /wiper "turbo"/);
+    assert.match(r.thrown[1], /wiper must be a string/);
+    assert.match(r.thrown[2], /wiper_length_cm/);
+    assert.match(r.thrown[3], /wiperBlades/);
+    assert.ok(r.same, 'nothing changed');
+    // Another preset without wipers hides the control; off again.
+    await page.evaluate(() => { window.rainpane.setParams({ wiper: 'off' }); window.rainpane.setPreset('fig11', 1); });
+    assert.equal(await select.isVisible(), false);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+}
