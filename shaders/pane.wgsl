@@ -31,6 +31,7 @@ struct Uniforms {
     face_layer: vec4<f32>,           // xy the layers' size (texels)
     wipers: array<vec4<f32>, 2>,     // per blade: xy pivot (pane cm), zw cos and sin of its angle
     wiper: vec4<f32>,                // x pivot to tip (cm), y rubber length (cm), z blades (0 = none)
+    wiper_light: vec4<f32>,          // rgb the sky's light on the blades (linear)
 };
 
 @group(0) @binding(0) var<uniform> u: Uniforms;
@@ -163,13 +164,14 @@ fn lookup(p: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
 
 // ----- the wiper blades (src/optics/wipers.rs) --------------------------------
 
-// The rubber on the glass and the arm above it: flat strips parallel to S2.
+// The rubber on the glass and the arm above it: flat strips parallel to S2,
+// diffuse, lit by the sky.
 const RUBBER_HEIGHT: f32 = 0.3;
 const RUBBER_HALF_WIDTH: f32 = 0.4;
-const RUBBER_RGB: vec3<f32> = vec3<f32>(0.010, 0.010, 0.011);
+const RUBBER_ALBEDO: vec3<f32> = vec3<f32>(0.040, 0.040, 0.044);
 const ARM_HEIGHT: f32 = 1.2;
 const ARM_HALF_WIDTH: f32 = 0.6;
-const ARM_RGB: vec3<f32> = vec3<f32>(0.030, 0.032, 0.036);
+const ARM_ALBEDO: vec3<f32> = vec3<f32>(0.100, 0.105, 0.115);
 
 // Whether pane point ab is on blade k's strip from radius r0 to r1.
 fn on_strip(k: i32, ab: vec2<f32>, r0: f32, r1: f32, half_width: f32) -> bool {
@@ -205,10 +207,10 @@ fn meets_strip(p: vec3<f32>, d: vec3<f32>, height: f32, r0: f32, r1: f32, half_w
 fn see(p: vec3<f32>, d: vec3<f32>, water: bool) -> vec3<f32> {
     if (water && u.wiper.z > 0.5 && dot(p, u.pane_n.xyz) >= 0.5 * u.pane_n.w) {
         if (meets_strip(p, d, RUBBER_HEIGHT, u.wiper.x - u.wiper.y, u.wiper.x, RUBBER_HALF_WIDTH)) {
-            return RUBBER_RGB;
+            return RUBBER_ALBEDO * u.wiper_light.rgb;
         }
         if (meets_strip(p, d, ARM_HEIGHT, 0.0, u.wiper.x, ARM_HALF_WIDTH)) {
-            return ARM_RGB;
+            return ARM_ALBEDO * u.wiper_light.rgb;
         }
     }
     return lookup(p, d);

@@ -179,8 +179,8 @@ fn every_pixel_that_sees_a_wiper_blade_is_in_a_traced_tile() {
         let linear = cuboid.linear();
         let blades = sim.wiper_blades();
         let plain = Tracer::new(&view, pane, &linear, |a, b| grid.highest_at(a, b).copied());
-        let wiped =
-            Tracer::new(&view, pane, &linear, |a, b| grid.highest_at(a, b).copied()).with_wipers(blades.clone());
+        let wiped = Tracer::new(&view, pane, &linear, |a, b| grid.highest_at(a, b).copied())
+            .with_wipers(blades.clone(), glam::Vec3::ONE);
         let mut marks = caps.clone();
         marks.extend(
             rainpane::optics::wipers::footprints(&pane, &blades, view.camera.eye)

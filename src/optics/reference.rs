@@ -20,8 +20,8 @@ pub fn render_reference(sim: &Simulation, view: &View, cuboid: &Cuboid, width: u
     let pane = pane_of(sim, view);
     let grid = CapGrid::new(caps_from_sim(sim), pane.width_cm, pane.height_cm);
     let linear = cuboid.linear();
-    let tracer =
-        Tracer::new(view, pane, &linear, |a, b| grid.highest_at(a, b).copied()).with_wipers(sim.wiper_blades());
+    let tracer = Tracer::new(view, pane, &linear, |a, b| grid.highest_at(a, b).copied())
+        .with_wipers(sim.wiper_blades(), super::wipers::sky_light(cuboid));
     let mut img = RgbaImage::new(width.max(1), height.max(1));
     for (x, y, px) in img.enumerate_pixels_mut() {
         let d = view.primary_ray(x as f32, y as f32, width, height);

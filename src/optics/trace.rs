@@ -47,8 +47,10 @@ pub struct Tracer<'a, Q: Fn(f32, f32) -> Option<Cap>> {
     pub cuboid: &'a LinearCuboid,
     /// The cap highest at pane point `(a, b)`, if any.
     pub caps_at: Q,
-    /// Wiper blades outside the glass (`optics::wipers`), if any.
+    /// Wiper blades outside the glass (`optics::wipers`), if any, and the
+    /// sky light on them.
     pub wipers: Vec<WiperBlade>,
+    pub wiper_light: Vec3,
     basis: (Vec3, Vec3, Vec3),
 }
 
@@ -103,13 +105,16 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
             cuboid,
             caps_at,
             wipers: Vec::new(),
+            wiper_light: Vec3::ZERO,
             basis: view.basis(),
         }
     }
 
-    /// The same tracer with wiper blades outside the glass.
-    pub fn with_wipers(mut self, blades: Vec<WiperBlade>) -> Self {
+    /// The same tracer with wiper blades outside the glass, lit by `sky`
+    /// (`optics::wipers::sky_light`).
+    pub fn with_wipers(mut self, blades: Vec<WiperBlade>, sky: Vec3) -> Self {
         self.wipers = blades;
+        self.wiper_light = sky;
         self
     }
 
@@ -120,7 +125,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
         let o = Vec3::new(p.dot(r), p.dot(u), p.dot(f));
         let dd = Vec3::new(d.dot(r), d.dot(u), d.dot(f));
         let (face, s, t) = cuboid::intersect(o, dd, self.view.cuboid_half_extents);
-        if let Some(c) = super::wipers::wiper_hit(&self.pane, &self.wipers, p, d) {
+        if let Some(c) = super::wipers::wiper_hit(&self.pane, &self.wipers, self.wiper_light, p, d) {
             return (c, face);
         }
         (self.cuboid.faces[face as usize].sample(s, t).truncate(), face)

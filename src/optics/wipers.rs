@@ -4,8 +4,12 @@
 //! pivot: the rubber lying on the glass under the tip's part, and the metal
 //! arm above it from the pivot to the tip. A ray leaving the glass (at S2 or
 //! a droplet's surface) that crosses a strip's plane inside the strip sees
-//! its colour instead of the cuboid. `shaders/pane.wgsl` does the same.
+//! its colour instead of the cuboid. They are diffuse, lit by the sky: the
+//! colour is the strip's albedo times the mean of the cuboid's top face, so
+//! the blades are dark grey by day and nearly black at night.
+//! `shaders/pane.wgsl` does the same.
 
+use super::cuboid::{srgb_to_linear, Cuboid, Face};
 use super::view::Pane;
 use crate::sim::WiperBlade;
 use glam::Vec3;
@@ -17,23 +21,38 @@ pub struct Strip {
     pub height_cm: f32,
     /// Half its width across the blade, cm.
     pub half_width_cm: f32,
-    /// Linear RGB.
-    pub colour: Vec3,
+    /// Diffuse reflectance (linear RGB), lit by the sky.
+    pub albedo: Vec3,
 }
 
 /// The rubber, on the glass: 0.8 cm wide, nearly black.
 pub const RUBBER: Strip = Strip {
     height_cm: 0.3,
     half_width_cm: 0.4,
-    colour: Vec3::new(0.010, 0.010, 0.011),
+    albedo: Vec3::new(0.040, 0.040, 0.044),
 };
 
 /// The arm, above the rubber: 1.2 cm wide, dark painted metal.
 pub const ARM: Strip = Strip {
     height_cm: 1.2,
     half_width_cm: 0.6,
-    colour: Vec3::new(0.030, 0.032, 0.036),
+    albedo: Vec3::new(0.100, 0.105, 0.115),
 };
+
+/// The light falling on the blades: the mean linear colour of the cuboid's
+/// top face (the sky), from every eighth texel each way.
+pub fn sky_light(cuboid: &Cuboid) -> Vec3 {
+    let top = cuboid.face(Face::Top);
+    let (mut sum, mut n) = (Vec3::ZERO, 0u32);
+    for y in (0..top.height()).step_by(8) {
+        for x in (0..top.width()).step_by(8) {
+            let p = top.get_pixel(x, y);
+            sum += Vec3::new(srgb_to_linear(p[0]), srgb_to_linear(p[1]), srgb_to_linear(p[2]));
+            n += 1;
+        }
+    }
+    sum / n.max(1) as f32
+}
 
 /// The radii (from the pivot, cm) a strip of `blade` covers.
 pub fn extent(blade: &WiperBlade, strip: &Strip) -> (f32, f32) {
@@ -67,8 +86,9 @@ pub fn on_strip(blade: &WiperBlade, strip: &Strip, a: f32, b: f32) -> bool {
 }
 
 /// The colour of the first blade part the ray from `p` along `d` meets,
-/// if it leaves the glass outwards (from S2 or a droplet) and meets one.
-pub fn wiper_hit(pane: &Pane, blades: &[WiperBlade], p: Vec3, d: Vec3) -> Option<Vec3> {
+/// if it leaves the glass outwards (from S2 or a droplet) and meets one,
+/// under the light `sky` (`sky_light`).
+pub fn wiper_hit(pane: &Pane, blades: &[WiperBlade], sky: Vec3, p: Vec3, d: Vec3) -> Option<Vec3> {
     // Rays that go back into the room, or start there, never meet them.
     if blades.is_empty() || p.dot(pane.n) < 0.5 * pane.thickness_cm {
         return None;
@@ -77,7 +97,7 @@ pub fn wiper_hit(pane: &Pane, blades: &[WiperBlade], p: Vec3, d: Vec3) -> Option
     for strip in [&RUBBER, &ARM] {
         if let Some((a, b)) = cross(pane, strip, p, d) {
             if blades.iter().any(|bl| on_strip(bl, strip, a, b)) {
-                return Some(strip.colour);
+                return Some(strip.albedo * sky);
             }
         }
     }

@@ -156,6 +156,8 @@ pub struct Renderer {
     dry_key: Option<Vec<f32>>,
     dry_stale: bool,
     dry_draws: u64,
+    /// The sky's light on the wiper blades (from the cuboid's top face).
+    wiper_light: glam::Vec3,
     stand_in: wgpu::TextureView,
 
     lattice_pipeline: wgpu::RenderPipeline,
@@ -277,12 +279,15 @@ fn pane_bind_group(
 }
 
 /// Floats in pane.wgsl's `Uniforms`.
-const PANE_UNIFORM_FLOATS: usize = 72;
-/// Where the wiper blades start in them (two vec4 per-blade, one shared).
+const PANE_UNIFORM_FLOATS: usize = 76;
+/// Where the wiper blades start in them (two vec4 per blade, one shared,
+/// one for the sky's light on them).
 const WIPER_UNIFORMS: usize = 60;
 /// Those of them that the dry image does not depend on (the caps texture's
 /// sizes; the wipers, which it never shows), left out of its key.
-const DRY_KEY_SKIP: [usize; 16] = [30, 31, 38, 39, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71];
+const DRY_KEY_SKIP: [usize; 20] = [
+    30, 31, 38, 39, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75,
+];
 /// Per-vertex data of the tile draw: a corner's (x, y) in tiles.
 const TILE_BYTES: u64 = 4;
 
@@ -564,6 +569,7 @@ impl Renderer {
             dry_key: None,
             dry_stale: true,
             dry_draws: 0,
+            wiper_light: glam::Vec3::ZERO,
             stand_in,
             lattice_pipeline,
             lattice_layout,
@@ -724,6 +730,7 @@ impl Renderer {
     /// Uploads six new faces.
     pub fn set_cuboid(&mut self, cuboid: &Cuboid) {
         self.faces = Self::upload_faces(&self.device, &self.queue, cuboid);
+        self.wiper_light = crate::optics::wipers::sky_light(cuboid);
         self.dry_stale = true;
         self.rebind();
     }
@@ -863,6 +870,10 @@ impl Renderer {
             0.0,
             0.0,
             0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
         ];
         let blades = sim.wiper_blades();
         for (k, b) in blades.iter().take(2).enumerate() {
@@ -873,6 +884,8 @@ impl Renderer {
             uniforms[WIPER_UNIFORMS + 8] = b.length_cm;
             uniforms[WIPER_UNIFORMS + 9] = b.blade_cm;
             uniforms[WIPER_UNIFORMS + 10] = blades.len().min(2) as f32;
+            let sky = self.wiper_light;
+            uniforms[WIPER_UNIFORMS + 12..WIPER_UNIFORMS + 15].copy_from_slice(&[sky.x, sky.y, sky.z]);
         }
         self.queue.write_buffer(&self.pane_uniforms, 0, &f32s(&uniforms));
         let mut key = uniforms.to_vec();
