@@ -857,24 +857,10 @@ impl Renderer {
             self.faces.layer.1 as f32,
             0.0,
             0.0,
-            // The wipers (WIPER_UNIFORMS), filled below.
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-        ];
+        ]
+        .to_vec();
+        // The wipers (WIPER_UNIFORMS), filled below.
+        uniforms.resize(PANE_UNIFORM_FLOATS, 0.0);
         let blades = sim.wiper_blades();
         for (k, b) in blades.iter().take(2).enumerate() {
             let w = &mut uniforms[WIPER_UNIFORMS + 4 * k..WIPER_UNIFORMS + 4 * k + 4];

@@ -265,6 +265,21 @@ impl RainApp {
         self.configure(w, h);
     }
 
+    /// The view of `preset` (keeping the ray rule), and the built-in street
+    /// made again where its eye height changes.
+    fn use_preset(&mut self, preset: Preset) {
+        let rule = self.view.rule;
+        self.view = View {
+            rule,
+            ..view_for(preset)
+        };
+        let eye_changed = eye_height(preset) != eye_height(self.preset);
+        self.preset = preset;
+        if eye_changed && matches!(self.scene, SceneKind::Day | SceneKind::Night) {
+            self.start_scene();
+        }
+    }
+
     fn start_scene(&mut self) {
         let half = self.view.cuboid_half_extents;
         match self.scene {
@@ -433,19 +448,9 @@ impl RainApp {
             .ok()
             .and_then(Preset::from_name)
             .ok_or_else(|| refuse("the saved state names no known preset"))?;
-        let sim = Simulation::restore(&rest[n as usize..]).map_err(|e| refuse(&e.to_string()))?;
-        self.sim = sim;
+        self.sim = Simulation::restore(&rest[n as usize..]).map_err(|e| refuse(&e.to_string()))?;
         if preset != self.preset {
-            let rule = self.view.rule;
-            self.view = View {
-                rule,
-                ..view_for(preset)
-            };
-            let eye_changed = eye_height(preset) != eye_height(self.preset);
-            self.preset = preset;
-            if eye_changed && matches!(self.scene, SceneKind::Day | SceneKind::Night) {
-                self.start_scene();
-            }
+            self.use_preset(preset);
         }
         Ok(())
     }
@@ -608,16 +613,7 @@ impl RainApp {
         let preset = Preset::from_name(name).ok_or_else(|| JsError::new(&format!("unknown preset {name:?}")))?;
         let seed = super::seed_of(seed)?;
         self.sim = preset.build(seed);
-        let rule = self.view.rule;
-        self.view = View {
-            rule,
-            ..view_for(preset)
-        };
-        let eye_changed = eye_height(preset) != eye_height(self.preset);
-        self.preset = preset;
-        if eye_changed && matches!(self.scene, SceneKind::Day | SceneKind::Night) {
-            self.start_scene();
-        }
+        self.use_preset(preset);
         Ok(())
     }
 
