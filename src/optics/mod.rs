@@ -2,6 +2,7 @@
 //! the cuboid look-up, the background textures and the CPU reference
 //! renderer. glam and image only; no GPU, no browser.
 
+pub mod backgrounds;
 pub mod caps;
 pub mod cuboid;
 pub mod fresnel;
@@ -13,6 +14,7 @@ pub mod trace;
 pub mod view;
 pub mod wipers;
 
+pub use backgrounds::BackgroundError;
 pub use caps::{caps_from_sim, Cap, CapGrid};
 pub use cuboid::{Cuboid, CuboidError, Face, FACE_NAMES};
 pub use reference::{pane_of, pick, render_reference};

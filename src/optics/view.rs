@@ -131,6 +131,23 @@ impl View {
         v
     }
 
+    /// The eye in the cuboid's frame (camera axes, origin at the pane's
+    /// centre), where `cuboid::intersect` and the background projections
+    /// work.
+    pub fn eye_in_cuboid(&self) -> Vec3 {
+        let (r, u, f) = self.basis();
+        let e = self.camera.eye;
+        Vec3::new(e.dot(r), e.dot(u), e.dot(f))
+    }
+
+    /// The horizontal field of view, degrees, of a frame of `aspect`
+    /// (width / height).
+    pub fn fov_x_deg(&self, aspect: f32) -> f32 {
+        2.0 * ((self.camera.fov_y_deg.to_radians() * 0.5).tan() * aspect)
+            .atan()
+            .to_degrees()
+    }
+
     /// The camera's orthonormal basis (right, up, forward).
     pub fn basis(&self) -> (Vec3, Vec3, Vec3) {
         let f = self.camera.forward.normalize();
