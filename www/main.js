@@ -12,7 +12,7 @@ function toUrl() {
   if (!pane.app) return;
   const p = pane.params();
   const s = pane.stats();
-  const out = new URLSearchParams({ preset: p.preset, angle: Math.round(p.angle * 100) / 100, rain: Math.round(p.rainRate), scene: s.scene === 'photos' ? 'day' : s.scene, view: p.view, rule: p.rule, seed: s.seed });
+  const out = new URLSearchParams({ preset: p.preset, angle: Math.round(p.angle * 100) / 100, rain: Math.round(p.rainRate), scene: ['day', 'night', 'test'].includes(s.scene) ? s.scene : 'day', view: p.view, rule: p.rule, seed: s.seed });
   if (p.wiper !== 'off') out.set('wiper', p.wiper);
   if (q.has('backend')) out.set('backend', q.get('backend'));
   const next = '?' + out;

@@ -6,6 +6,7 @@
 //              controls="none|basic|full" backend="auto|webgpu|webgl2" seed="1">
 //
 // JavaScript API on the element: setParams({...}), loadFaces(files or URLs),
+// loadPanorama(file or URL), loadPhoto(file or URL, { fov }),
 // pause(), play(), step(n), reset(seed), stats(), saveState(), loadState(bytes);
 // events "ready", "error", "facestatus". Values that are not finite, out of
 // range or of the wrong type are refused with a thrown Error and change nothing.
@@ -20,6 +21,9 @@
 // pkg-webgl/ (WebGPU and the WebGL2 fallback). The loader takes the small
 // one when WebGPU works and the big one otherwise.
 
+import { bytesOf, decodeInWorker } from './decode.js';
+import { STYLE } from './pane-style.js';
+
 const here = new URL('.', import.meta.url);
 const modules = {};
 function loadModule(kind) {
@@ -28,26 +32,6 @@ function loadModule(kind) {
     modules[kind] = import(url.href).then(async (m) => { await m.default(); return m; });
   }
   return modules[kind];
-}
-
-let worker = null;
-let jobs = 0;
-const pending = new Map();
-function decodeInWorker(bytes) {
-  if (!worker) {
-    worker = new Worker(new URL('decode-worker.js', here), { type: 'module' });
-    worker.onmessage = (e) => {
-      const { id, error, width, height, rgba } = e.data;
-      const p = pending.get(id);
-      pending.delete(id);
-      if (p) error ? p.reject(new Error(error)) : p.resolve({ width, height, rgba });
-    };
-  }
-  const id = ++jobs;
-  return new Promise((resolve, reject) => {
-    pending.set(id, { resolve, reject });
-    worker.postMessage({ id, bytes }, [bytes.buffer]);
-  });
 }
 
 const FACES = ['right', 'left', 'top', 'bottom', 'front', 'back'];
@@ -74,39 +58,6 @@ const ADVANCED = [
   ['thetaR', 'θ<sub>R</sub> °', 5, 120, 1],
   ['affinityContrast', 'affinity contrast', 0, 1, 0.05],
 ];
-
-const STYLE = `
-:host { display: block; position: relative; min-height: 120px; background: #000; color: #dfe6ee;
-        font: 14px/1.4 system-ui, sans-serif; contain: content; }
-.stage { position: absolute; inset: 0; }
-canvas { width: 100%; height: 100%; display: block; touch-action: none; cursor: crosshair; }
-.msg { position: absolute; left: 8px; right: 8px; top: 8px; margin: 0; padding: 8px 10px; border-radius: 6px;
-       background: rgba(70, 20, 20, .92); color: #ffe2e2; white-space: pre-wrap; }
-.msg[hidden] { display: none; }
-.panel { position: absolute; right: 8px; top: 8px; width: min(300px, calc(100% - 16px)); max-height: calc(100% - 16px);
-         overflow: auto; background: rgba(14, 18, 22, .86); border-radius: 8px; padding: 10px 12px; display: grid; gap: 8px;
-         backdrop-filter: blur(4px); }
-.panel.basic { top: auto; bottom: 6px; left: 6px; right: 6px; width: auto; grid-template-columns: 1fr 1fr auto;
-               align-items: end; padding: 6px 8px; gap: 4px 10px; font-size: 12px; }
-.panel[hidden], label[hidden] { display: none; }
-.panel.collapsed { width: auto; }
-.panel.collapsed > :not([data-a=collapse]) { display: none; }
-label { display: grid; gap: 2px; color: #9aa7b4; min-width: 0; }
-.panel > * { min-width: 0; }
-label.inline { display: flex; align-items: center; gap: 6px; }
-output { color: #fff; }
-input[type=range], select { width: 100%; box-sizing: border-box; margin: 0; }
-button, select, input { font: inherit; color: #e8eef4; background: #222a33; border: 1px solid #3a4856; border-radius: 4px; padding: 2px 6px; }
-button:focus-visible, select:focus-visible, input:focus-visible, canvas:focus-visible { outline: 2px solid #7fb7e6; outline-offset: 1px; }
-.row { display: flex; flex-wrap: wrap; gap: 6px; align-items: center; }
-details > summary { cursor: pointer; color: #9aa7b4; }
-.stats { display: grid; grid-template-columns: auto 1fr; gap: 0 10px; font-variant-numeric: tabular-nums; font-size: 12px; }
-.stats dt { color: #8a97a6; } .stats dd { margin: 0; text-align: right; }
-.faces { display: grid; grid-template-columns: auto 1fr; gap: 2px 8px; font-size: 12px; }
-.faces .bad { color: #ff9c9c; } .faces .ok { color: #9fe0a8; }
-.drop { outline: 2px dashed #7fb7e6; outline-offset: -6px; }
-input[type=number] { width: 6em; }
-`;
 
 function num(name, v) {
   const x = typeof v === 'string' && v.trim() !== '' ? Number(v) : v;
@@ -214,11 +165,12 @@ export class RainPaneElement extends HTMLElement {
     const state = old.saveState();
     const { preset, scene, ...params } = old.params();
     const s = old.stats();
-    const faces = scene === 'photos' ? old.faces().map(([face, w, h]) => [face, w, h, old.faceRgba(face)]) : [];
+    const own = ['photos', 'panorama', 'photo'].includes(scene);
+    const faces = own ? old.faces().map(([face, w, h]) => [face, w, h, old.faceRgba(face)]) : [];
     this.module = await loadModule('webgl');
     this._kind = 'webgl';
     const canvas = this._freshCanvas(old.canvas());
-    const app = await this.module.createApp(canvas, { backend: 'webgl2', preset, seed: s.seed, scene: scene === 'photos' ? 'day' : scene });
+    const app = await this.module.createApp(canvas, { backend: 'webgl2', preset, seed: s.seed, scene: own ? 'day' : scene });
     app.loadState(state);
     app.setParams(params);
     for (const [face, w, h, rgba] of faces) app.setFace(face, w, h, rgba);
@@ -437,6 +389,8 @@ export class RainPaneElement extends HTMLElement {
         items.push({ face: this.module.faceForFileName(name), src, name });
       }
     }
+    // One image with no face in its name: a panorama if 2:1, else a photo.
+    if (items.length === 1 && !items[0].face) return [await this._loadBackground(items[0].src, 'auto')];
     const report = await Promise.all(items.map(async ({ face, src, name }) => {
       const label = name || (typeof src === 'string' ? src : src?.name) || face;
       if (!face || !FACES.includes(face)) {
@@ -446,17 +400,7 @@ export class RainPaneElement extends HTMLElement {
       }
       this._setFaceStatus(face, { file: label, face, pending: true });
       try {
-        let bytes;
-        if (typeof src === 'string') {
-          const res = await fetch(src);
-          if (!res.ok) throw new Error(`${res.status} ${res.statusText}`);
-          bytes = new Uint8Array(await res.arrayBuffer());
-        } else if (src instanceof Blob) {
-          bytes = new Uint8Array(await src.arrayBuffer());
-        } else {
-          throw new Error('expected a File, a Blob or a URL');
-        }
-        const img = await decodeInWorker(bytes);
+        const img = await decodeInWorker(await bytesOf(src));
         app.setFace(face, img.width, img.height, img.rgba);
         const r = { file: label, face, ok: true, width: img.width, height: img.height };
         this._setFaceStatus(face, r);
@@ -468,6 +412,32 @@ export class RainPaneElement extends HTMLElement {
       }
     }));
     return report;
+  }
+
+  /** A 360° panorama (equirectangular, 2:1) as the background: resolves to { ok, kind, width, height, error }. */
+  loadPanorama(src) { this._need(); return this._loadBackground(src, 'panorama'); }
+
+  /** One photo as the view ahead, spanning `fov` degrees across (default 60): resolves to { ok, kind, width, height, error }. */
+  loadPhoto(src, { fov = 60 } = {}) { this._need(); return this._loadBackground(src, 'photo', fov); }
+
+  async _loadBackground(src, kind, fov = 60) {
+    const file = typeof src === 'string' ? src : src?.name || 'image';
+    const status = (r) => { this._setFaceStatus('other', { ...r, face: null }); return r; };
+    status({ file, pending: true });
+    try {
+      num('fov', fov);
+      const img = await decodeInWorker(await bytesOf(src));
+      const ratio = img.width / img.height;
+      const as = kind === 'auto' ? (Math.abs(ratio / 2 - 1) <= 0.02 ? 'panorama' : 'photo') : kind;
+      if (as === 'panorama') this.app.setPanorama(img.width, img.height, img.rgba);
+      else this.app.setPhoto(img.width, img.height, img.rgba, fov);
+      const opt = this._panel.querySelector(`[data-k=scene] option[value=${as}]`);
+      if (opt) opt.disabled = false;
+      this._syncControls();
+      return status({ file, ok: true, kind: as, width: img.width, height: img.height });
+    } catch (e) {
+      return status({ file, ok: false, kind, error: e.message || String(e) });
+    }
   }
 
   _setFaceStatus(key, status) {
@@ -491,7 +461,7 @@ export class RainPaneElement extends HTMLElement {
       <label>Pane angle φ <output data-o="angle"></output><input data-k="angle" type="range" min="0" max="90" step="1"></label>
       <label>Rain <output data-o="rainRate"></output> drops/s/m²<input data-k="rainRate" type="range" min="0" max="5000" step="50"></label>
       ${full ? `
-      <label>Background<select data-k="scene"><option value="day">street, day</option><option value="night">street, night</option><option value="test">test pattern (faces)</option><option value="photos" disabled>your photos</option></select></label>
+      <label>Background<select data-k="scene"><option value="day">street, day</option><option value="night">street, night</option><option value="test">test pattern (faces)</option><option value="photos" disabled>your photos</option><option value="panorama" disabled>your panorama</option><option value="photo" disabled>your photo</option></select></label>
       <label>View<select data-k="view"><option value="rendered">rendered (§3)</option><option value="mass">mass mᵢⱼ (Figs. 8–10)</option><option value="affinity">affinity fᵢⱼ</option></select></label>
       <label>Rays<select data-k="rule"><option value="paper">paper: one direction</option><option value="blend">Fresnel blend</option></select></label>
       <label data-windshield>Wipers<select data-k="wiper"><option value="off">off</option><option value="intermittent">intermittent</option><option value="low">low (45 a minute)</option><option value="high">high (65 a minute)</option></select></label>` : ''}
@@ -499,7 +469,7 @@ export class RainPaneElement extends HTMLElement {
         <label class="inline">seed <input data-k="seed" type="number" min="0" step="1" value="1"></label><button data-a="reset" type="button">Reset</button>` : ''}</div>
       ${full ? `
       <details><summary>Your cubemap photos</summary>
-        <p style="margin:4px 0;font-size:12px;color:#9aa7b4">Drop six photos on the pane or pick them; names like px/nx/py/ny/pz/nz, posx…, right/left/top/bottom/front/back assign them. Or one face at a time:</p>
+        <p style="margin:4px 0;font-size:12px;color:#9aa7b4">Drop one photo or a 360° panorama (2:1) on the pane, or six cube faces named px/nx/py/ny/pz/nz, posx…, right/left/top/bottom/front/back. Or one face at a time:</p>
         <input data-a="files" type="file" accept="image/png,image/jpeg,image/webp" multiple aria-label="Six cubemap photos">
         <div class="faces">${FACES.map((f) => `<label class="inline" style="grid-column:1">${f}</label><span style="grid-column:2" class="row"><input data-face="${f}" type="file" accept="image/png,image/jpeg,image/webp" aria-label="${f} face" style="width:100%"><span data-fs="${f}"></span></span>`).join('')}</div>
         <div data-fs="other" style="font-size:12px"></div>
@@ -593,7 +563,7 @@ export class RainPaneElement extends HTMLElement {
       const el = this._panel.querySelector(`[data-fs="${FACES.includes(key) ? key : 'other'}"]`);
       if (!el) continue;
       el.className = st.pending ? '' : st.ok ? 'ok' : 'bad';
-      el.textContent = st.pending ? 'decoding…' : st.ok ? `✓ ${st.width}×${st.height}` : `✗ ${st.file}: ${st.error}`;
+      el.textContent = st.pending ? 'decoding…' : st.ok ? `✓ ${st.kind ? `${st.kind} ` : ''}${st.width}×${st.height}` : `✗ ${st.file}: ${st.error}`;
     }
     const scene = this._panel.querySelector('[data-k=scene]');
     if (scene && this.app) scene.value = this.app.stats().scene;

@@ -33,14 +33,22 @@ pub(crate) enum SceneKind {
     Night,
     Test,
     Photos,
+    /// A 360° panorama (`setPanorama`).
+    Panorama,
+    /// One photo (`setPhoto`).
+    Photo,
 }
 
 impl SceneKind {
+    /// The kinds a page may ask for by name (`panorama` and `photo` once one
+    /// was loaded).
     pub(crate) fn parse(s: &str) -> Option<SceneKind> {
         match s {
             "day" => Some(SceneKind::Day),
             "night" => Some(SceneKind::Night),
             "test" => Some(SceneKind::Test),
+            "panorama" => Some(SceneKind::Panorama),
+            "photo" => Some(SceneKind::Photo),
             _ => None,
         }
     }
@@ -50,8 +58,17 @@ impl SceneKind {
             SceneKind::Night => "night",
             SceneKind::Test => "test",
             SceneKind::Photos => "photos",
+            SceneKind::Panorama => "panorama",
+            SceneKind::Photo => "photo",
         }
     }
+}
+
+/// A visitor's own background as it came, kept so that it can be projected
+/// again for another view (a photo's place depends on the eye).
+pub(crate) enum Source {
+    Panorama(image::RgbaImage),
+    Photo(image::RgbaImage, f32),
 }
 
 /// A lost device needs this many frames drawn after it started for WebGPU
@@ -79,6 +96,8 @@ pub struct RainApp {
     cuboid: Cuboid,
     builder: Option<SceneBuilder>,
     cuboid_dirty: bool,
+    /// The visitor's panorama or photo, if one was given.
+    source: Option<Source>,
     canvas: HtmlCanvasElement,
     gpu: Option<Gpu>,
     /// WebGPU is not tried again: the page asked for WebGL2, or WebGPU did
@@ -159,6 +178,7 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
         cuboid: Cuboid::test_pattern(16),
         builder: None,
         cuboid_dirty: true,
+        source: None,
         view,
         scene,
         canvas,
@@ -200,6 +220,16 @@ pub fn decode_photo_js(bytes: &[u8]) -> Result<js_sys::Object, JsError> {
     super::set(&o, "height", &img.height().into());
     super::set(&o, "rgba", &js_sys::Uint8Array::from(img.as_raw().as_slice()).into());
     Ok(o)
+}
+
+fn rgba_image(width: u32, height: u32, rgba: Vec<u8>) -> Result<image::RgbaImage, JsError> {
+    if width as usize * height as usize * 4 != rgba.len() {
+        return Err(JsError::new(&format!(
+            "{} bytes for a {width}×{height} image",
+            rgba.len()
+        )));
+    }
+    image::RgbaImage::from_raw(width, height, rgba).ok_or_else(|| JsError::new("bad image size"))
 }
 
 /// The face a file name stands for (`px`, `negx`, `front`, `top.jpg`, …), if any.
@@ -269,15 +299,31 @@ impl RainApp {
     /// made again where its eye height changes.
     fn use_preset(&mut self, preset: Preset) {
         let rule = self.view.rule;
-        self.view = View {
+        let view = View {
             rule,
             ..view_for(preset)
         };
+        let eye_moved = view.camera.eye != self.view.camera.eye;
+        self.view = view;
         let eye_changed = eye_height(preset) != eye_height(self.preset);
         self.preset = preset;
-        if eye_changed && matches!(self.scene, SceneKind::Day | SceneKind::Night) {
+        let again = match self.scene {
+            SceneKind::Day | SceneKind::Night => eye_changed,
+            SceneKind::Photo => eye_moved,
+            _ => false,
+        };
+        if again {
             self.start_scene();
         }
+    }
+
+    /// The cuboid from the visitor's own background, for the current view.
+    fn project_source(&self) -> Option<Result<Cuboid, crate::optics::BackgroundError>> {
+        let half = self.view.cuboid_half_extents;
+        Some(match self.source.as_ref()? {
+            Source::Panorama(img) => Cuboid::from_equirect(img, half, FULL_FRONT),
+            Source::Photo(img, fov) => Cuboid::from_photo(img, *fov, half, self.view.eye_in_cuboid(), FULL_FRONT),
+        })
     }
 
     fn start_scene(&mut self) {
@@ -297,8 +343,22 @@ impl RainApp {
                 self.cuboid = Cuboid::test_pattern(512);
                 self.builder = None;
             }
+            SceneKind::Panorama | SceneKind::Photo => {
+                if let Some(Ok(c)) = self.project_source() {
+                    self.cuboid = c;
+                }
+                self.builder = None;
+            }
             SceneKind::Photos => {}
         }
+        self.cuboid_dirty = true;
+    }
+
+    fn use_background(&mut self, cuboid: Cuboid, source: Source, kind: SceneKind) {
+        self.cuboid = cuboid;
+        self.source = Some(source);
+        self.scene = kind;
+        self.builder = None;
         self.cuboid_dirty = true;
     }
 
@@ -634,7 +694,19 @@ impl RainApp {
         let scene = match &extra.scene {
             Some(s) => Some(
                 SceneKind::parse(s)
-                    .ok_or_else(|| JsError::new(&format!("scene {s:?}: expected day, night or test")))?,
+                    .filter(|k| {
+                        !matches!(k, SceneKind::Panorama | SceneKind::Photo)
+                            || matches!(
+                                (k, &self.source),
+                                (SceneKind::Panorama, Some(Source::Panorama(_)))
+                                    | (SceneKind::Photo, Some(Source::Photo(..)))
+                            )
+                    })
+                    .ok_or_else(|| {
+                        JsError::new(&format!(
+                            "scene {s:?}: expected day, night or test (or panorama or photo once one is loaded)"
+                        ))
+                    })?,
             ),
             None => None,
         };
@@ -707,6 +779,35 @@ impl RainApp {
         self.scene = SceneKind::Photos;
         self.builder = None;
         self.cuboid_dirty = true;
+        Ok(())
+    }
+
+    /// A 360° panorama (equirectangular, 2:1 within 2 %, decoded RGBA) as
+    /// the background, projected onto the cuboid. Refused, with its aspect
+    /// named and the background kept, if it is not one.
+    #[wasm_bindgen(js_name = setPanorama)]
+    pub fn set_panorama(&mut self, width: u32, height: u32, rgba: Vec<u8>) -> Result<(), JsError> {
+        let img = rgba_image(width, height, rgba)?;
+        let cuboid = Cuboid::from_equirect(&img, self.view.cuboid_half_extents, FULL_FRONT).map_err(err)?;
+        self.use_background(cuboid, Source::Panorama(img), SceneKind::Panorama);
+        Ok(())
+    }
+
+    /// One photo (decoded RGBA, any aspect) as the view ahead, spanning
+    /// `fovDeg` horizontally (1..=170; 60 is a usual camera's).
+    #[wasm_bindgen(js_name = setPhoto)]
+    pub fn set_photo(&mut self, width: u32, height: u32, rgba: Vec<u8>, fov_deg: f64) -> Result<(), JsError> {
+        let fov = super::finite("fov", fov_deg, 1.0, 170.0)? as f32;
+        let img = rgba_image(width, height, rgba)?;
+        let cuboid = Cuboid::from_photo(
+            &img,
+            fov,
+            self.view.cuboid_half_extents,
+            self.view.eye_in_cuboid(),
+            FULL_FRONT,
+        )
+        .map_err(err)?;
+        self.use_background(cuboid, Source::Photo(img, fov), SceneKind::Photo);
         Ok(())
     }
 

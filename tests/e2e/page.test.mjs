@@ -222,3 +222,68 @@ for (const backend of ['webgl2', 'webgpu']) {
     await page.close();
   });
 }
+
+/** A 2:1 panorama (one colour per region) and a 3:2 photo, made in the page as PNG files. */
+async function backgrounds(page) {
+  const data = await page.evaluate(() => {
+    const pano = document.createElement('canvas');
+    pano.width = 512; pano.height = 256;
+    const g = pano.getContext('2d');
+    const band = (x0, x1, c) => { g.fillStyle = c; g.fillRect(x0, 64, x1 - x0, 128); };
+    band(0, 512, '#c83030');            // behind and the sides
+    band(192, 320, '#28b040');          // ahead, ±45° about the centre
+    g.fillStyle = '#f0f0f0'; g.fillRect(0, 0, 512, 64);
+    g.fillStyle = '#505050'; g.fillRect(0, 192, 512, 64);
+    const photo = document.createElement('canvas');
+    photo.width = 300; photo.height = 200;
+    const h = photo.getContext('2d');
+    h.fillStyle = '#2040d0'; h.fillRect(0, 0, 300, 200);
+    h.fillStyle = '#f0c020'; h.fillRect(0, 0, 150, 200);
+    return [pano.toDataURL('image/png'), photo.toDataURL('image/png')].map((u) => u.split(',')[1]);
+  });
+  return data.map((b, k) => ({ name: ['pano.png', 'holiday.png'][k], mimeType: 'image/png', buffer: Buffer.from(b, 'base64') }));
+}
+
+for (const backend of ['webgl2', 'webgpu']) {
+  test(`${backend}: a panorama and a photo as the background; a photo given as a panorama is refused`, async () => {
+    const { page, errors } = await open(`?backend=${backend}&preset=fig11`);
+    const [pano, photo] = await backgrounds(page);
+    // A frame drawn and read back in one task, before the page composites it.
+    const centre = () => page.evaluate(() => {
+      window.rainpane.app.frame(0);
+      const c = window.rainpane.app.canvas();
+      const g = document.createElement('canvas');
+      g.width = c.width; g.height = c.height;
+      const x = g.getContext('2d');
+      x.drawImage(c, 0, 0);
+      return Array.from(x.getImageData(c.width >> 1, c.height >> 1, 1, 1).data);
+    });
+    // Dropped as one file with no face in its name: 2:1, so a panorama.
+    await page.locator('rain-pane input[data-a=files]').setInputFiles([pano]);
+    await page.waitForFunction(() => window.rainpane.stats().scene === 'panorama', null, { timeout: 30000 });
+    await waitSteps(page, 3, null, 'frames');
+    const green = await centre();
+    assert.ok(green[1] > green[0] + 40 && green[1] > green[2] + 40, `ahead is the panorama's green: ${green}`);
+    await page.screenshot({ path: `${out}/background-panorama-${backend}.png` });
+    // A photo by the API: the view ahead is the photo (its left half yellow, right half blue).
+    const r = await page.evaluate(async (b64) => {
+      const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+      const bad = await window.rainpane.loadPanorama(new Blob([bytes]));
+      const good = await window.rainpane.loadPhoto(new Blob([bytes]), { fov: 50 });
+      return { bad, good };
+    }, photo.buffer.toString('base64'));
+    assert.equal(r.bad.ok, false);
+    assert.match(r.bad.error, /not a 360° panorama: 300×200 is 1\.500:1/);
+    assert.deepEqual([r.good.ok, r.good.kind, r.good.width, r.good.height], [true, 'photo', 300, 200]);
+    assert.equal((await stats(page)).scene, 'photo');
+    await waitSteps(page, 3, null, 'frames');
+    await page.screenshot({ path: `${out}/background-photo-${backend}.png` });
+    // The built-in street again, by name; the photo can be chosen back.
+    await page.evaluate(() => window.rainpane.setParams({ scene: 'day' }));
+    assert.equal((await stats(page)).scene, 'day');
+    await page.evaluate(() => window.rainpane.setParams({ scene: 'photo' }));
+    assert.equal((await stats(page)).scene, 'photo');
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+}

@@ -1,0 +1,35 @@
+// The <rain-pane> element's shadow-DOM style: the stage, the message line and
+// the controls panel (full, basic or collapsed).
+export const STYLE = `
+:host { display: block; position: relative; min-height: 120px; background: #000; color: #dfe6ee;
+        font: 14px/1.4 system-ui, sans-serif; contain: content; }
+.stage { position: absolute; inset: 0; }
+canvas { width: 100%; height: 100%; display: block; touch-action: none; cursor: crosshair; }
+.msg { position: absolute; left: 8px; right: 8px; top: 8px; margin: 0; padding: 8px 10px; border-radius: 6px;
+       background: rgba(70, 20, 20, .92); color: #ffe2e2; white-space: pre-wrap; }
+.msg[hidden] { display: none; }
+.panel { position: absolute; right: 8px; top: 8px; width: min(300px, calc(100% - 16px)); max-height: calc(100% - 16px);
+         overflow: auto; background: rgba(14, 18, 22, .86); border-radius: 8px; padding: 10px 12px; display: grid; gap: 8px;
+         backdrop-filter: blur(4px); }
+.panel.basic { top: auto; bottom: 6px; left: 6px; right: 6px; width: auto; grid-template-columns: 1fr 1fr auto;
+               align-items: end; padding: 6px 8px; gap: 4px 10px; font-size: 12px; }
+.panel[hidden], label[hidden] { display: none; }
+.panel.collapsed { width: auto; }
+.panel.collapsed > :not([data-a=collapse]) { display: none; }
+label { display: grid; gap: 2px; color: #9aa7b4; min-width: 0; }
+.panel > * { min-width: 0; }
+label.inline { display: flex; align-items: center; gap: 6px; }
+output { color: #fff; }
+input[type=range], select { width: 100%; box-sizing: border-box; margin: 0; }
+button, select, input { font: inherit; color: #e8eef4; background: #222a33; border: 1px solid #3a4856; border-radius: 4px; padding: 2px 6px; }
+button:focus-visible, select:focus-visible, input:focus-visible, canvas:focus-visible { outline: 2px solid #7fb7e6; outline-offset: 1px; }
+.row { display: flex; flex-wrap: wrap; gap: 6px; align-items: center; }
+details > summary { cursor: pointer; color: #9aa7b4; }
+.stats { display: grid; grid-template-columns: auto 1fr; gap: 0 10px; font-variant-numeric: tabular-nums; font-size: 12px; }
+.stats dt { color: #8a97a6; } .stats dd { margin: 0; text-align: right; }
+.faces { display: grid; grid-template-columns: auto 1fr; gap: 2px 8px; font-size: 12px; }
+.faces .bad { color: #ff9c9c; } .faces .ok { color: #9fe0a8; }
+.drop { outline: 2px dashed #7fb7e6; outline-offset: -6px; }
+input[type=number] { width: 6em; }
+`;
+
