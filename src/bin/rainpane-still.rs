@@ -6,7 +6,9 @@
 //!   --seconds S      simulated seconds before the still      (the figure's own)
 //!   --seed N                                                 (1)
 //!   --view V         lattice | cpu | gpu                     (cpu)
-//!   --scene S        day | night | test                      (day)
+//!   --scene S        day | night | test | street-panorama | street-photo
+//!                    | panorama:FILE | photo:FILE            (day)
+//!   --fov F          a photo's horizontal field of view, °  (60)
 //!   --rule R         paper | blend                           (paper)
 //!   --wiper M        off | intermittent | low | high         (off)
 //!   --size WxH                                               (512x395, the paper's)
@@ -29,6 +31,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (mut width, mut height) = (512u32, 395u32);
     let mut out: Option<String> = None;
     let mut wiper = rainpane::sim::WiperMode::Off;
+    let mut fov = rainpane::optics::backgrounds::DEFAULT_PHOTO_FOV_DEG;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut val = || args.next().ok_or(format!("{a} needs a value"));
@@ -54,6 +57,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 (width, height) = (w.parse()?, h.parse()?);
             }
             "--out" => out = Some(val()?),
+            "--fov" => fov = val()?.parse()?,
             "--wiper" => {
                 let v = val()?;
                 wiper = rainpane::sim::WiperMode::from_name(&v).ok_or(format!("unknown wiper mode {v:?}"))?;
@@ -86,7 +90,43 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "day" => StreetScene::new(TimeOfDay::Day, eye_height).cuboid(view.cuboid_half_extents, 1024),
         "night" => StreetScene::new(TimeOfDay::Night, eye_height).cuboid(view.cuboid_half_extents, 1024),
         "test" => Cuboid::test_pattern(512),
-        other => return Err(format!("unknown scene {other:?}").into()),
+        // The built-in street as a panorama or a photo would bring it: through
+        // the projections of optics::backgrounds.
+        "street-panorama" => {
+            let street = StreetScene::new(TimeOfDay::Night, eye_height);
+            let pano = image::RgbaImage::from_fn(2048, 1024, |x, y| {
+                let lon = ((x as f32 + 0.5) / 2048.0 - 0.5) * std::f32::consts::TAU;
+                let lat = (0.5 - (y as f32 + 0.5) / 1024.0) * std::f32::consts::PI;
+                let d = glam::Vec3::new(lat.cos() * lon.sin(), lat.sin(), lat.cos() * lon.cos());
+                let c = street
+                    .radiance(d)
+                    .to_array()
+                    .map(|v| (rainpane::optics::cuboid::linear_to_srgb(v) * 255.0 + 0.5) as u8);
+                image::Rgba([c[0], c[1], c[2], 255])
+            });
+            Cuboid::from_equirect(&pano, view.cuboid_half_extents, 1024)?
+        }
+        "street-photo" => {
+            let street = StreetScene::new(TimeOfDay::Day, eye_height).cuboid(view.cuboid_half_extents, 1024);
+            // A 3:2 picture of the street at that field of view, with no glass
+            // between (a pane of one lattice point, 2 mm across).
+            let speck = rainpane::sim::Simulation::new(1, 1, rainpane::sim::Params::paper_table1(), 1)?;
+            let mut camera = view.clone();
+            camera.camera.fov_y_deg = 2.0 * ((fov.to_radians() * 0.5).tan() * 2.0 / 3.0).atan().to_degrees();
+            let photo = rainpane::optics::render_reference(&speck, &camera, &street, 900, 600);
+            Cuboid::from_photo(&photo, fov, view.cuboid_half_extents, view.eye_in_cuboid(), 1024)?
+        }
+        other => match other.split_once(':') {
+            Some(("panorama", path)) => {
+                let img = rainpane::optics::photos::decode_photo(&std::fs::read(path)?)?;
+                Cuboid::from_equirect(&img, view.cuboid_half_extents, 1024)?
+            }
+            Some(("photo", path)) => {
+                let img = rainpane::optics::photos::decode_photo(&std::fs::read(path)?)?;
+                Cuboid::from_photo(&img, fov, view.cuboid_half_extents, view.eye_in_cuboid(), 1024)?
+            }
+            _ => return Err(format!("unknown scene {other:?}").into()),
+        },
     };
     let scene_ms = t0.elapsed().as_secs_f64() * 1e3;
     let t1 = Instant::now();
