@@ -24,7 +24,7 @@ struct Uniforms {
     pane_v: vec4<f32>,   // xyz down the slope; w pane height (cm)
     pane_n: vec4<f32>,   // xyz outward normal; w thickness (cm)
     optics: vec4<f32>,   // x glass ior, y water ior, zw caps texel size (cm)
-    half: vec4<f32>,     // xyz cuboid half extents (camera frame, cm)
+    half: vec4<f32>,     // xyz cuboid half extents (camera frame, cm); w 1 = transparent where dry
     sizes: vec4<f32>,    // xy target size (px), zw caps texture size (texels)
     tile: vec4<f32>,     // x tile side (px)
     face_sizes: array<vec4<f32>, 3>, // per face (w, h) in texels, two a vec4
@@ -291,7 +291,9 @@ const WATER: i32 = 2;
 // Fresnel blend's and the final one) instead of one per branch: software
 // rasterisers run every site a SIMD lane needs, and real GPUs keep fewer
 // registers live.
-fn trace(d0: vec3<f32>, water: bool) -> vec3<f32> {
+// Returns the colour, and in w whether the ray went through water (the
+// transparent layer's coverage).
+fn trace(d0: vec3<f32>, water: bool) -> vec4<f32> {
     let eye = u.eye.xyz;
     let n = u.pane_n.xyz;
     let thick = u.pane_n.w;
@@ -304,6 +306,7 @@ fn trace(d0: vec3<f32>, water: bool) -> vec3<f32> {
     var dir = d0;
     var medium = AIR;
     var cap: CapHit;
+    var wet = false;
 
     // Rays that miss the pane see the cuboid directly.
     let dn0 = dot(d0, n);
@@ -387,11 +390,12 @@ fn trace(d0: vec3<f32>, water: bool) -> vec3<f32> {
         } else {
             if (beyond == WATER) {
                 cap = hit;
+                wet = true;
             }
             medium = beyond;
         }
     }
-    return colour + weight * see(pos, dir, water);
+    return vec4<f32>(colour + weight * see(pos, dir, water), select(0.0, 1.0, wet));
 }
 
 // The sRGB curve, 1.055 c^(1/2.4) − 0.055 above the linear toe, fitted
@@ -424,7 +428,7 @@ fn shade(c: vec3<f32>) -> vec3<f32> {
 
 @fragment
 fn fs_dry(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
-    return vec4<f32>(shade(trace(primary_ray(pos), false)), 1.0);
+    return vec4<f32>(shade(trace(primary_ray(pos), false).rgb), 1.0);
 }
 
 @fragment
@@ -441,5 +445,8 @@ fn vs_tile(@location(0) corner: vec2<u32>) -> @builtin(position) vec4<f32> {
 
 @fragment
 fn fs(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
-    return vec4<f32>(shade(trace(primary_ray(pos), true)), 1.0);
+    let t = trace(primary_ray(pos), true);
+    // The transparent layer: premultiplied, clear where the ray met no water.
+    let a = select(1.0, t.w, u.half.w > 0.5);
+    return vec4<f32>(shade(t.rgb) * a, a);
 }

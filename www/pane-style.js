@@ -3,6 +3,7 @@
 export const STYLE = `
 :host { display: block; position: relative; min-height: 120px; background: #000; color: #dfe6ee;
         font: 14px/1.4 system-ui, sans-serif; contain: content; }
+:host([transparent]) { background: transparent; }
 .stage { position: absolute; inset: 0; }
 canvas { width: 100%; height: 100%; display: block; touch-action: none; cursor: crosshair; }
 .msg { position: absolute; left: 8px; right: 8px; top: 8px; margin: 0; padding: 8px 10px; border-radius: 6px;

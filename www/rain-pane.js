@@ -17,6 +17,10 @@
 // lost GPU device is replaced the same way (WebGPU first, WebGL2 where WebGPU
 // cannot start again).
 //
+// With `transparent` the canvas is clear where the glass is dry: a layer of
+// drops over whatever lies under the element (premultiplied alpha), the
+// drops refracting the pane's background (loadPhoto the same picture).
+//
 // Two wasm builds sit beside this file: pkg/ (WebGPU only, small) and
 // pkg-webgl/ (WebGPU and the WebGL2 fallback). The loader takes the small
 // one when WebGPU works and the big one otherwise.
@@ -66,7 +70,7 @@ function num(name, v) {
 }
 
 export class RainPaneElement extends HTMLElement {
-  static get observedAttributes() { return ['angle', 'rain-rate', 'preset', 'scene', 'controls', 'seed', 'view', 'rule', 'wiper']; }
+  static get observedAttributes() { return ['angle', 'rain-rate', 'preset', 'scene', 'controls', 'seed', 'view', 'rule', 'wiper', 'transparent']; }
 
   constructor() {
     super();
@@ -180,7 +184,12 @@ export class RainPaneElement extends HTMLElement {
   }
 
   attributeChangedCallback(name, _old, value) {
-    if (!this.app || value === null) return;
+    if (!this.app) return;
+    if (name === 'transparent') {
+      try { this.setParams({ transparent: value !== null }); } catch (e) { this._error(e); }
+      return;
+    }
+    if (value === null) return;
     try {
       if (name === 'angle') this.setParams({ angle: num('angle', value) });
       else if (name === 'rain-rate') this.setParams({ rainRate: num('rain-rate', value) });
@@ -230,6 +239,7 @@ export class RainPaneElement extends HTMLElement {
     if (this.hasAttribute('view')) p.view = this.getAttribute('view');
     if (this.hasAttribute('rule')) p.rule = this.getAttribute('rule');
     if (this.hasAttribute('wiper')) p.wiper = this.getAttribute('wiper');
+    if (this.hasAttribute('transparent')) p.transparent = true;
     if (Object.keys(p).length) this.app.setParams(p);
     this._buildControls();
     this._ro = new ResizeObserver(() => this._resize());

@@ -116,6 +116,9 @@ pub struct Renderer {
     width: u32,
     height: u32,
     mode: ViewMode,
+    /// Transparent where the glass is dry (premultiplied alpha): a layer of
+    /// drops over whatever lies under the canvas.
+    transparent: bool,
 
     caps_pipeline: wgpu::RenderPipeline,
     caps_uniforms: wgpu::Buffer,
@@ -540,6 +543,7 @@ impl Renderer {
             width: 1,
             height: 1,
             mode: ViewMode::Rendered,
+            transparent: false,
             caps_pipeline,
             caps_uniforms,
             caps_bind,
@@ -723,6 +727,16 @@ impl Renderer {
         self.mode = mode;
     }
 
+    /// Frames transparent where the glass is dry, premultiplied: the canvas
+    /// must then be composited with premultiplied alpha.
+    pub fn set_transparent(&mut self, on: bool) {
+        self.transparent = on;
+    }
+
+    pub fn transparent(&self) -> bool {
+        self.transparent
+    }
+
     pub fn mode(&self) -> ViewMode {
         self.mode
     }
@@ -832,7 +846,7 @@ impl Renderer {
             h.x,
             h.y,
             h.z,
-            0.0,
+            if self.transparent { 1.0 } else { 0.0 },
             self.width as f32,
             self.height as f32,
             size.0 as f32,
@@ -1061,7 +1075,11 @@ impl Renderer {
             }
         }
         let clear = wgpu::Operations {
-            load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+            load: wgpu::LoadOp::Clear(if self.transparent {
+                wgpu::Color::TRANSPARENT
+            } else {
+                wgpu::Color::BLACK
+            }),
             store: wgpu::StoreOp::Store,
         };
         let colour = [Some(wgpu::RenderPassColorAttachment {
@@ -1094,8 +1112,11 @@ impl Renderer {
                     multiview_mask: None,
                 });
                 pass.set_bind_group(0, &self.pane_bind, &[]);
-                pass.set_pipeline(&self.copy_pipeline);
-                pass.draw(0..3, 0..1);
+                // The transparent layer shows only the water: no dry pane.
+                if !self.transparent {
+                    pass.set_pipeline(&self.copy_pipeline);
+                    pass.draw(0..3, 0..1);
+                }
                 if !self.tile_corners.is_empty() {
                     pass.set_pipeline(&self.pane_pipelines[self.blend as usize]);
                     pass.set_vertex_buffer(0, self.tiles.slice(..));

@@ -116,6 +116,8 @@ pub struct RainApp {
     last_loss: Option<String>,
     paused: bool,
     mode: ViewMode,
+    /// Transparent where the glass is dry (`setParams({ transparent })`).
+    transparent: bool,
     size: (u32, u32),
     fps: f64,
     frame_ms: f64,
@@ -193,6 +195,7 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
         last_loss: None,
         paused: false,
         mode: ViewMode::Rendered,
+        transparent: false,
         size: (1, 1),
         fps: 0.0,
         frame_ms: 0.0,
@@ -289,6 +292,7 @@ impl RainApp {
             }
         }));
         gpu.renderer.set_mode(self.mode);
+        gpu.set_transparent(self.transparent);
         self.gpu = Some(gpu);
         self.cuboid_dirty = true;
         let (w, h) = self.size;
@@ -682,7 +686,7 @@ impl RainApp {
     /// affinityContrast, affinityScale, rainMassMin, rainMassMax, join,
     /// coalesce, evaporation, wiper: "off"|"intermittent"|"low"|"high",
     /// wiperBlades, wiperLength, wiperBlade, wiperSweep, wiperPivot,
-    /// wiperFilm, rule: "paper"|"blend", view:
+    /// wiperFilm, transparent: bool, rule: "paper"|"blend", view:
     /// "rendered"|"mass"|"affinity", scene: "day"|"night"|"test" }`. All or
     /// nothing: a value of the wrong type, not finite or out of range throws
     /// an Error naming it and changes nothing.
@@ -720,6 +724,12 @@ impl RainApp {
                 g.renderer.set_mode(mode);
             }
         }
+        if let Some(on) = extra.transparent {
+            self.transparent = on;
+            if let Some(g) = &mut self.gpu {
+                g.set_transparent(on);
+            }
+        }
         if let Some(scene) = scene {
             if scene != self.scene {
                 self.scene = scene;
@@ -750,6 +760,7 @@ impl RainApp {
         super::set(&o, "view", &mode.into());
         super::set(&o, "scene", &self.scene.name().into());
         super::set(&o, "preset", &self.preset.name().into());
+        super::set(&o, "transparent", &self.transparent.into());
         o
     }
 

@@ -36,6 +36,31 @@ pub(crate) struct Gpu {
     pub(crate) config: wgpu::SurfaceConfiguration,
     pub(crate) renderer: Renderer,
     pub(crate) backend: &'static str,
+    /// The surface's alpha modes (a transparent layer needs PreMultiplied).
+    pub(crate) alpha_modes: Vec<wgpu::CompositeAlphaMode>,
+}
+
+impl Gpu {
+    /// Composites the canvas with premultiplied alpha where the surface can
+    /// (WebGPU), else as it came (wgpu's WebGL2 surface reports only Opaque,
+    /// but its context is made with the browser's defaults, premultiplied
+    /// alpha included, so the alpha the shader writes is what the page
+    /// composites).
+    pub(crate) fn set_transparent(&mut self, on: bool) {
+        let want = if on && self.alpha_modes.contains(&wgpu::CompositeAlphaMode::PreMultiplied) {
+            wgpu::CompositeAlphaMode::PreMultiplied
+        } else {
+            self.alpha_modes
+                .first()
+                .copied()
+                .unwrap_or(wgpu::CompositeAlphaMode::Auto)
+        };
+        self.renderer.set_transparent(on);
+        if self.config.alpha_mode != want {
+            self.config.alpha_mode = want;
+            self.surface.configure(&self.device, &self.config);
+        }
+    }
 }
 
 /// Devices this wasm instance holds now (all panes of the page that use it).
@@ -150,6 +175,7 @@ async fn finish_gpu(
         config,
         renderer,
         backend,
+        alpha_modes: caps.alpha_modes.clone(),
     })
 }
 

@@ -14,6 +14,7 @@ pub(crate) struct Extra {
     pub rule: Option<RayRule>,
     pub mode: Option<ViewMode>,
     pub scene: Option<String>,
+    pub transparent: Option<bool>,
 }
 
 fn number(key: &str, v: &JsValue) -> Result<f32, JsError> {
@@ -131,6 +132,7 @@ pub(crate) fn apply_js_params(obj: &JsValue, p: &mut Params) -> Result<Extra, Js
                 })
             }
             "scene" => extra.scene = Some(string(k, &v)?),
+            "transparent" => extra.transparent = Some(boolean(k, &v)?),
             other => return Err(JsError::new(&format!("unknown parameter {other:?}"))),
         }
     }

@@ -287,3 +287,34 @@ for (const backend of ['webgl2', 'webgpu']) {
     await page.close();
   });
 }
+
+for (const backend of ['webgl2', 'webgpu']) {
+  test(`${backend}: the transparent layer is clear on dry glass and covers the drops`, async () => {
+    const { page, errors } = await open(`embed.html?backend=${backend}&preset=fig11&transparent=1&page=%23d04080`, { width: 480, height: 300 });
+    const p = await page.evaluate(() => window.rainpane.params());
+    assert.equal(p.transparent, true);
+    // A big droplet in the middle, paused, drawn and read back in one task.
+    const px = await page.evaluate(() => {
+      const pane = window.rainpane;
+      pane.pause();
+      const c = pane.app.canvas();
+      pane.app.addDropletAt(c.width / 2, c.height / 2, 0.4);
+      pane.app.frame(0);
+      const g = document.createElement('canvas');
+      g.width = c.width; g.height = c.height;
+      const x = g.getContext('2d');
+      x.drawImage(c, 0, 0);
+      const at = (u, v) => Array.from(x.getImageData(Math.round(u * c.width), Math.round(v * c.height), 1, 1).data);
+      return { drop: at(0.5, 0.5), dry: at(0.05, 0.95) };
+    });
+    assert.equal(px.dry[3], 0, `dry glass is clear: ${px.dry}`);
+    assert.ok(px.drop[3] > 200, `the droplet covers: ${px.drop}`);
+    await waitSteps(page, 3, null, 'frames');
+    await page.screenshot({ path: `${out}/transparent-${backend}.png` });
+    // Off again: opaque everywhere.
+    await page.evaluate(() => window.rainpane.removeAttribute('transparent'));
+    assert.equal((await page.evaluate(() => window.rainpane.params())).transparent, false);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+}
