@@ -279,3 +279,30 @@ fn bad_backgrounds_are_refused_with_their_reason() {
         assert!(matches!(e, BackgroundError::BadFov(_)), "{fov}: {e:?}");
     }
 }
+
+#[test]
+fn the_built_in_street_builds_its_front_face_first_and_whole() {
+    use rainpane::optics::scene::SceneBuilder;
+    use rainpane::optics::{StreetScene, TimeOfDay};
+    let scene = StreetScene::new(TimeOfDay::Day, 400.0);
+    let mut builder = SceneBuilder::new(scene, half(), 256);
+    assert_eq!(builder.progress(), 0.0);
+    let front = builder.front().clone();
+    let share = builder.progress();
+    let finished = scene.cuboid(half(), 256);
+    assert_eq!(
+        &front,
+        finished.face(Face::Front),
+        "the same front face as the finished street"
+    );
+    let (w, h) = front.dimensions();
+    let total: u32 = Face::ALL
+        .iter()
+        .map(|&f| finished.face(f).width() * finished.face(f).height())
+        .sum();
+    assert!(
+        (share - (w * h) as f32 / total as f32).abs() < 1e-6,
+        "only the front is built: {share}"
+    );
+    assert!(w == 256 && share < 0.5);
+}

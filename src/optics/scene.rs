@@ -594,6 +594,18 @@ impl StreetScene {
     }
 }
 
+/// The order faces are built in: the front first, since a dry pane shows
+/// only it (the others are seen through droplets and off their rims), so a
+/// page can show it sharp from the first frame and sharpen the rest after.
+const BUILD_ORDER: [Face; 6] = [
+    Face::Front,
+    Face::Right,
+    Face::Left,
+    Face::Top,
+    Face::Bottom,
+    Face::Back,
+];
+
 /// The scene's faces built a slice at a time (so a page can keep animating
 /// while the full-resolution background is made), then `finish`ed.
 pub struct SceneBuilder {
@@ -626,9 +638,9 @@ impl SceneBuilder {
     pub fn step(&mut self, texels: usize) -> bool {
         let mut budget = texels as i64;
         while self.face < 6 && budget > 0 {
-            let f = Face::ALL[self.face];
-            let (w, h) = self.sizes[self.face];
-            let img = &mut self.faces[self.face];
+            let f = BUILD_ORDER[self.face];
+            let (w, h) = self.sizes[f as usize];
+            let img = &mut self.faces[f as usize];
             let y = self.row;
             for x in 0..w {
                 let p = face_point(f, (x as f32 + 0.5) / w as f32, (y as f32 + 0.5) / h as f32, self.half);
@@ -648,17 +660,24 @@ impl SceneBuilder {
 
     /// Share of texels built, 0..=1.
     pub fn progress(&self) -> f32 {
-        let total: u64 = self.sizes.iter().map(|&(w, h)| w as u64 * h as u64).sum();
-        let done: u64 = self.sizes[..self.face.min(6)]
-            .iter()
-            .map(|&(w, h)| w as u64 * h as u64)
-            .sum::<u64>()
+        let texels = |f: &Face| self.sizes[*f as usize].0 as u64 * self.sizes[*f as usize].1 as u64;
+        let total: u64 = BUILD_ORDER.iter().map(texels).sum();
+        let done: u64 = BUILD_ORDER[..self.face.min(6)].iter().map(texels).sum::<u64>()
             + if self.face < 6 {
-                self.row as u64 * self.sizes[self.face].0 as u64
+                self.row as u64 * self.sizes[BUILD_ORDER[self.face] as usize].0 as u64
             } else {
                 0
             };
         done as f32 / total as f32
+    }
+
+    /// Builds the front face now, whole (it is built first), and returns it.
+    pub fn front(&mut self) -> &RgbaImage {
+        if self.face == 0 {
+            let (w, h) = self.sizes[Face::Front as usize];
+            self.step(((h - self.row) * w) as usize);
+        }
+        &self.faces[Face::Front as usize]
     }
 
     /// The cuboid, building whatever is left first.

@@ -79,9 +79,10 @@ const FRAMES_TO_TRUST_WEBGPU: u64 = 3;
 /// simulation's snapshot).
 const STATE_MAGIC: &[u8] = b"RAINPANE.STATE1";
 
-/// Front-face width of the built-in scene: first a quick low-resolution
-/// pass so the first frame comes at once, then the full one, built a slice
-/// per frame so the animation never stalls.
+/// Front-face width of the built-in scene. The first frame has the front
+/// face at full resolution (a dry pane shows only it) over a quick
+/// low-resolution pass of the others; those are then built a slice per
+/// frame so the animation never stalls.
 const QUICK_FRONT: u32 = 320;
 const FULL_FRONT: u32 = 1024;
 /// Texels of the full scene built per frame (about 5–10 ms in wasm).
@@ -340,8 +341,13 @@ impl RainApp {
                     TimeOfDay::Night
                 };
                 let scene = StreetScene::new(time, eye_height(self.preset));
-                self.cuboid = scene.cuboid(half, QUICK_FRONT);
-                self.builder = Some(SceneBuilder::new(scene, half, FULL_FRONT));
+                let mut builder = SceneBuilder::new(scene, half, FULL_FRONT);
+                let mut quick = scene.cuboid(half, QUICK_FRONT);
+                quick
+                    .set_face(Face::Front, builder.front().clone())
+                    .expect("the front face is within the limits");
+                self.cuboid = quick;
+                self.builder = Some(builder);
             }
             SceneKind::Test => {
                 self.cuboid = Cuboid::test_pattern(512);
