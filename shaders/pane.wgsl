@@ -203,17 +203,17 @@ fn meets_strip(p: vec3<f32>, d: vec3<f32>, height: f32, r0: f32, r1: f32, half_w
 
 // What the ray from p along d sees: a blade where it meets one leaving the
 // glass (never in the pane without water: the blades move every frame),
-// else the cuboid.
-fn see(p: vec3<f32>, d: vec3<f32>, water: bool) -> vec3<f32> {
+// else the cuboid; w is 1 on a blade (opaque in the transparent layer).
+fn see(p: vec3<f32>, d: vec3<f32>, water: bool) -> vec4<f32> {
     if (water && u.wiper.z > 0.5 && dot(p, u.pane_n.xyz) >= 0.5 * u.pane_n.w) {
         if (meets_strip(p, d, RUBBER_HEIGHT, u.wiper.x - u.wiper.y, u.wiper.x, RUBBER_HALF_WIDTH)) {
-            return RUBBER_ALBEDO * u.wiper_light.rgb;
+            return vec4<f32>(RUBBER_ALBEDO * u.wiper_light.rgb, 1.0);
         }
         if (meets_strip(p, d, ARM_HEIGHT, 0.0, u.wiper.x, ARM_HALF_WIDTH)) {
-            return ARM_ALBEDO * u.wiper_light.rgb;
+            return vec4<f32>(ARM_ALBEDO * u.wiper_light.rgb, 1.0);
         }
     }
-    return lookup(p, d);
+    return vec4<f32>(lookup(p, d), 0.0);
 }
 
 // ----- the droplets (src/optics/caps.rs) --------------------------------------
@@ -277,7 +277,7 @@ fn to_world(ab: vec2<f32>, h: f32) -> vec3<f32> {
 // interface; the followed branch keeps the rest.
 fn blend_minor(blend: bool, colour: ptr<function, vec3<f32>>, weight: ptr<function, f32>, p: vec3<f32>, c: Choice, water: bool) {
     if (blend) {
-        *colour += *weight * c.minor * see(p, c.minor_dir, water);
+        *colour += *weight * c.minor * see(p, c.minor_dir, water).rgb;
         *weight *= 1.0 - c.minor;
     }
 }
@@ -291,8 +291,8 @@ const WATER: i32 = 2;
 // Fresnel blend's and the final one) instead of one per branch: software
 // rasterisers run every site a SIMD lane needs, and real GPUs keep fewer
 // registers live.
-// Returns the colour, and in w whether the ray went through water (the
-// transparent layer's coverage).
+// Returns the colour, and in w whether the ray went through water or met a
+// wiper blade (the transparent layer's coverage).
 fn trace(d0: vec3<f32>, water: bool) -> vec4<f32> {
     let eye = u.eye.xyz;
     let n = u.pane_n.xyz;
@@ -395,7 +395,8 @@ fn trace(d0: vec3<f32>, water: bool) -> vec4<f32> {
             medium = beyond;
         }
     }
-    return vec4<f32>(colour + weight * see(pos, dir, water), select(0.0, 1.0, wet));
+    let last = see(pos, dir, water);
+    return vec4<f32>(colour + weight * last.rgb, max(select(0.0, 1.0, wet), last.w));
 }
 
 // The sRGB curve, 1.055 c^(1/2.4) − 0.055 above the linear toe, fitted

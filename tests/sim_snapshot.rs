@@ -110,6 +110,30 @@ fn foreign_bytes_and_other_versions_are_named_as_such() {
 }
 
 #[test]
+fn forged_clocks_that_would_hang_a_step_are_refused() {
+    let mut sim = Simulation::new(12, 10, Params::paper_table1(), 3).unwrap();
+    sim.add_source(5, 2, 0.01, 0.02, 0.01).unwrap();
+    sim.step(0.1).unwrap();
+    let snap = sim.snapshot();
+    // The source's next feed: the last value within a period after now
+    // (wet points' masses, earlier, may fall in that range too).
+    let t = sim.time();
+    // Not in the trailer (the affinity flag and the checksum).
+    let pos = (0..snap.len() - 17)
+        .rev()
+        .find(|&k| {
+            let v = f64::from_le_bytes(snap[k..k + 8].try_into().unwrap());
+            v > t && v <= t + 0.0101
+        })
+        .unwrap();
+    for bad in [-1.0e300, 1.0e18, sim.time() - 1.0] {
+        let mut b = snap.clone();
+        b[pos..pos + 8].copy_from_slice(&bad.to_le_bytes());
+        assert!(refused(&resign(b)).contains("next feed"));
+    }
+}
+
+#[test]
 fn forged_contents_with_a_sound_checksum_are_refused() {
     let mut sim = Simulation::new(16, 16, Params::paper_table1(), 2).unwrap();
     sim.add_water(5, 5, 0.05).unwrap();

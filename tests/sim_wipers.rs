@@ -137,6 +137,33 @@ fn the_water_ends_where_the_sweep_ends_or_drained() {
         line > 10.0 * m * 5.0,
         "the bead left at the top: {line} g over ten points"
     );
+    // Every cell holding the bead lies beyond the top of its blade's sweep,
+    // so the way back does not wipe it up again.
+    let pitch = p.pitch_cm;
+    let mut bead_cells = 0;
+    for j in 0..sim.height() {
+        for i in 0..sim.width() {
+            if sim.mass(i, j) < 3.0 * m {
+                continue;
+            }
+            let nearest = blades
+                .iter()
+                .map(|b| polar(&sim, b, i, j))
+                .filter(|&(r, _)| r >= p.wiper_length_cm - p.wiper_blade_cm - pitch && r <= p.wiper_length_cm + pitch)
+                .map(|(_, a)| a)
+                .fold(f32::MIN, f32::max);
+            if nearest > sweep - 0.5 {
+                bead_cells += 1;
+                assert!(
+                    nearest > sweep,
+                    "({i}, {j}) holds {} g inside the sweep at {}°",
+                    sim.mass(i, j),
+                    nearest.to_degrees()
+                );
+            }
+        }
+    }
+    assert!(bead_cells > 50, "{bead_cells} cells of bead");
     // Back down and parked: the blades carry nothing, and what they brought
     // down went off the bottom edge.
     let mut n = 0;

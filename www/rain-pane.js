@@ -166,17 +166,20 @@ export class RainPaneElement extends HTMLElement {
   /** WebGPU is gone for good: the same state in the WebGL2 build. */
   async _moveToWebgl() {
     const old = this.app;
-    const state = old.saveState();
-    const { preset, scene, ...params } = old.params();
-    const s = old.stats();
-    const own = ['photos', 'panorama', 'photo'].includes(scene);
-    const faces = own ? old.faces().map(([face, w, h]) => [face, w, h, old.faceRgba(face)]) : [];
+    const first = old.params();
+    const own = (scene) => ['photos', 'panorama', 'photo'].includes(scene);
     this.module = await loadModule('webgl');
     this._kind = 'webgl';
     const canvas = this._freshCanvas(old.canvas());
-    const app = await this.module.createApp(canvas, { backend: 'webgl2', preset, seed: s.seed, scene: own ? 'day' : scene });
+    const app = await this.module.createApp(canvas, {
+      backend: 'webgl2', preset: first.preset, seed: old.stats().seed, scene: own(first.scene) ? 'day' : first.scene,
+    });
+    // Read only now: the page may have changed the old app while we waited.
+    const state = old.saveState();
+    const { preset, scene, ...params } = old.params();
+    const faces = own(scene) ? old.faces().map(([face, w, h]) => [face, w, h, old.faceRgba(face)]) : [];
     app.loadState(state);
-    app.setParams(params);
+    app.setParams(own(scene) ? params : { ...params, scene });
     for (const [face, w, h, rgba] of faces) app.setFace(face, w, h, rgba);
     if (this._paused) app.pause();
     old.free();
@@ -389,7 +392,7 @@ export class RainPaneElement extends HTMLElement {
    * that fail keep their previous image and the animation goes on.
    */
   async loadFaces(input) {
-    const app = this._need();
+    this._need();
     const items = [];
     if (input && typeof input === 'object' && !Array.isArray(input) && !(input instanceof FileList) && !(input instanceof File)) {
       for (const [face, src] of Object.entries(input)) items.push({ face, src });
@@ -411,7 +414,8 @@ export class RainPaneElement extends HTMLElement {
       this._setFaceStatus(face, { file: label, face, pending: true });
       try {
         const img = await decodeInWorker(await bytesOf(src));
-        app.setFace(face, img.width, img.height, img.rgba);
+        // The app of now: a lost GPU may have moved the pane to another build.
+        this.app.setFace(face, img.width, img.height, img.rgba);
         const r = { file: label, face, ok: true, width: img.width, height: img.height };
         this._setFaceStatus(face, r);
         return r;

@@ -431,6 +431,10 @@ impl Simulation {
         let pitch = params.pitch_cm;
         super::wiper::check_fit(&params, self.width as f32 * pitch, self.height as f32 * pitch)?;
         // New blades: what the old ones carry is left where they stand.
+        // A new mode starts at once: no pause left over from intermittent.
+        if params.wiper != self.params.wiper {
+            self.wipers.pause_left = 0.0;
+        }
         if self.wipers.geometry_changes(&self.params, &params) {
             self.leave_beads();
             let (phase, pause) = (self.wipers.phase, self.wipers.pause_left);

@@ -356,6 +356,11 @@ impl Simulation {
         let state = [r.u64("rng")?, r.u64("rng")?, r.u64("rng")?, r.u64("rng")?];
         sim.rng = Rng::from_state(state).ok_or_else(|| bad("the generator's state is zero"))?;
         sim.time = finite_nonneg("time", r.f64("time")?)?;
+        // About thirty years: far beyond any page, and where f64 still
+        // resolves a sub-step.
+        if sim.time > 1.0e9 {
+            return Err(bad(format!("time = {} s is beyond any pane's life", sim.time)));
+        }
         sim.steps = r.u64("steps")?;
         sim.fed = finite_nonneg("fed mass", r.f64("fed mass")?)?;
         sim.drained = finite_nonneg("drained mass", r.f64("drained mass")?)?;
@@ -412,16 +417,23 @@ impl Simulation {
             let next_at = r.f64("source time")?;
             sim.add_source(i, j, lo, hi, period)
                 .map_err(|e| bad(format!("source: {e}")))?;
-            if !next_at.is_finite() {
-                return Err(bad("a source's next feed is not a finite time"));
+            // Between steps a source's next feed lies within a period of now
+            // (anything else would feed without end, or never).
+            let p = period as f64;
+            if !(next_at.is_finite() && next_at >= sim.time - p && next_at <= sim.time + p * (1.0 + 1e-6) + 1e-9) {
+                return Err(bad(format!(
+                    "a source's next feed at {next_at} s is not within its period of {} s",
+                    sim.time
+                )));
             }
             let s: &mut Source = sim.sources.last_mut().expect("just added");
             s.next_at = next_at;
         }
         let phase = r.f64("wiper phase")?;
         let pause = r.f64("wiper pause")?;
-        if !((0.0..1.0).contains(&phase) && pause.is_finite() && pause >= 0.0) {
-            return Err(bad(format!("wiper phase {phase}, pause {pause}")));
+        let most_pause = crate::sim::wiper::INTERMITTENT_PAUSE_S * (1.0 + 1e-6);
+        if !((0.0..1.0).contains(&phase) && (0.0..=most_pause).contains(&pause)) {
+            return Err(bad(format!("wiper phase {phase}, pause {pause} s")));
         }
         sim.wipers.phase = phase;
         sim.wipers.pause_left = pause;
@@ -444,6 +456,9 @@ impl Simulation {
                 let m = finite_nonneg("wiper bead mass", r.f64("wiper bead mass")?)?;
                 sim.wipers.beads[b][k] = m;
             }
+        }
+        if phase == 0.0 && sim.wipers.bead_mass() > 0.0 {
+            return Err(bad("parked wiper blades carrying water"));
         }
         if r.bool("affinity edited")? {
             for k in 0..n {

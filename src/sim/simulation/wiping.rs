@@ -219,14 +219,18 @@ impl Simulation {
         self.leave_beads_at(wiper::angle_at(self.wipers.phase, sweep));
     }
 
-    /// Each bin of each bead goes to the lattice point under it with the
-    /// blade at `angle`, or is drained where that is off the pane.
+    /// Each bin of each bead goes to the lattice point just beyond the blade
+    /// at `angle` (past the top of the sweep, or below the parked line), or
+    /// is drained where that is off the pane. Beyond, because a cell whose
+    /// centre lay inside the swept sector would be wiped again on the way
+    /// back and its water carried off.
     fn leave_beads_at(&mut self, angle: f64) {
         let pitch = self.params.pitch_cm as f64;
         let r1 = self.params.wiper_length_cm as f64;
         let r0 = (r1 - self.params.wiper_blade_cm as f64).max(0.0);
         let (w_cm, h_cm) = self.size_cm();
-        let (ca, sa) = (angle.cos(), angle.sin());
+        // Outwards from the sector: past the top, or below the parked line.
+        let outwards = if angle > 0.0 { 1.0 } else { -1.0 };
         for (blade, (pa, pb)) in wiper::pivots(&self.params, w_cm, h_cm).into_iter().enumerate() {
             for bin in 0..self.wipers.beads[blade].len() {
                 let m = std::mem::take(&mut self.wipers.beads[blade][bin]);
@@ -234,7 +238,10 @@ impl Simulation {
                     continue;
                 }
                 let r = r0 + (bin as f64 + 0.5) * pitch;
-                let (a, b) = (pa as f64 + r * ca, pb as f64 - r * sa);
+                // 0.75 pitch beyond the line: a cell's centre is within 0.71
+                // pitch of any point in it, so the cell lies wholly outside.
+                let beyond = angle + outwards * 0.75 * pitch / r.max(pitch);
+                let (a, b) = (pa as f64 + r * beyond.cos(), pb as f64 - r * beyond.sin());
                 let (i, j) = ((a / pitch).floor(), (b / pitch).floor());
                 if i >= 0.0 && j >= 0.0 && (i as usize) < self.width && (j as usize) < self.height {
                     self.place(j as usize * self.width + i as usize, m);
