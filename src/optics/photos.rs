@@ -4,10 +4,10 @@
 //! 16-bit inputs converted to 8-bit RGBA, and a clear error per face for
 //! anything else. A failed face leaves the cuboid as it was.
 //!
-//! Formats: PNG and JPEG always, WebP with the `webp` feature (on by
-//! default and in the WebGPU wasm build, which the page's decoding worker
-//! uses; the WebGL2 build leaves it out for its download budget). A format
-//! we recognise but do not read is refused as "not supported: GIF".
+//! Formats: PNG and JPEG with the `photos` feature, WebP with `webp` (both
+//! on by default and in the WebGPU wasm build, which the page's decoding
+//! worker uses; the WebGL2 build has neither, for its download budget). A
+//! format we recognise but do not read is refused as "not supported: GIF".
 
 use super::cuboid::{Cuboid, Face, MAX_FACE};
 use image::{DynamicImage, ImageDecoder, ImageReader, RgbaImage};
@@ -38,9 +38,9 @@ impl fmt::Display for PhotoError {
         match self {
             PhotoError::Empty => write!(f, "the file is empty"),
             PhotoError::UnknownFormat => {
-                write!(f, "not an image in a format rainpane reads ({})", readable().join(", "))
+                write!(f, "not an image in a format rainpane reads ({})", readable_list())
             }
-            PhotoError::Unsupported(name) => write!(f, "not supported: {name} (use {})", readable().join(", ")),
+            PhotoError::Unsupported(name) => write!(f, "not supported: {name} (use {})", readable_list()),
             PhotoError::TooLarge(why) => write!(f, "too large (at most {MAX_FACE}×{MAX_FACE} pixels): {why}"),
             PhotoError::Corrupt(why) => write!(f, "the image data is damaged: {why}"),
         }
@@ -48,6 +48,16 @@ impl fmt::Display for PhotoError {
 }
 
 impl std::error::Error for PhotoError {}
+
+fn readable_list() -> String {
+    let r = readable();
+    if r.is_empty() {
+        // The WebGL2 wasm build: its page decodes with the WebGPU build.
+        "a build with the `photos` feature: this one decodes no images".into()
+    } else {
+        r.join(", ")
+    }
+}
 
 /// The formats this build decodes, by name.
 pub fn readable() -> Vec<&'static str> {
