@@ -1,0 +1,97 @@
+//! Feeding (§4: sources of Fig. 9, rain, water put by hand): where new water
+//! lands and how it joins what is there.
+
+use super::*;
+
+impl Simulation {
+    pub(super) fn feed(&mut self, h: f32) {
+        for s in 0..self.sources.len() {
+            while self.sources[s].next_at <= self.time {
+                let src = &self.sources[s];
+                let (k, lo, hi) = (src.j * self.width + src.i, src.mass_min as f64, src.mass_max as f64);
+                self.sources[s].next_at += self.sources[s].period_s as f64;
+                let m = self.rng.range_f64(lo, hi);
+                self.deposit(k, m);
+            }
+        }
+        if self.params.rain_rate > 0.0 {
+            let (w_cm, h_cm) = self.size_cm();
+            let area_m2 = (w_cm as f64 * h_cm as f64) * 1e-4;
+            let count = self.rng.poisson(self.params.rain_rate as f64 * area_m2 * h as f64);
+            let (lo, hi) = (self.params.rain_mass_min as f64, self.params.rain_mass_max as f64);
+            for _ in 0..count {
+                let x = self.rng.next_f64() * self.width as f64;
+                let y = self.rng.next_f64() * self.height as f64;
+                let m = self.rng.log_uniform(lo, hi);
+                self.rain_drop(x, y, m);
+            }
+        }
+    }
+
+    /// A raindrop of `m` grams landing at lattice coordinates `(x, y)`.
+    pub(super) fn rain_drop(&mut self, x: f64, y: f64, m: f64) {
+        self.raindrops += 1;
+        let i = (x as usize).min(self.width - 1);
+        let j = (y as usize).min(self.height - 1);
+        let mut k = j * self.width + i;
+        if self.params.join_on_landing {
+            if let Some(host) = self.footprint_host(x, y) {
+                k = host;
+            }
+        }
+        self.deposit(k, m);
+    }
+
+    /// The largest droplet whose footprint contains `(x, y)`, if any.
+    pub(super) fn footprint_host(&self, x: f64, y: f64) -> Option<usize> {
+        let pitch = self.params.pitch_cm as f64;
+        let reach = self.reach_points(0.0);
+        let (ci, cj) = (x.floor() as i64, y.floor() as i64);
+        let mut best: Option<(usize, f64)> = None;
+        for dj in -reach..=reach {
+            for di in -reach..=reach {
+                let (pi, pj) = (ci + di, cj + dj);
+                if pi < 0 || pj < 0 || pi >= self.width as i64 || pj >= self.height as i64 {
+                    continue;
+                }
+                let k = pj as usize * self.width + pi as usize;
+                let m = self.mass[k];
+                if m <= 0.0 {
+                    continue;
+                }
+                // Lattice points sit at the centres of their cells.
+                let (dx, dy) = ((pi as f64 + 0.5 - x) * pitch, (pj as f64 + 0.5 - y) * pitch);
+                let rc = self.contact_radius_of(k);
+                if dx * dx + dy * dy <= rc * rc && best.map_or(true, |(_, bm)| m > bm) {
+                    best = Some((k, m));
+                }
+            }
+        }
+        best.map(|(k, _)| k)
+    }
+
+    /// Adds water to point `k`: joins a running droplet there with its
+    /// momentum conserved (eq. 6 with the new water at rest), or a resting one
+    /// (then checked by eq. 1 at the next settle).
+    pub(super) fn deposit(&mut self, k: usize, m: f64) {
+        self.fed += m;
+        self.place(k, m);
+    }
+
+    /// Puts `m` grams at point `k` as `deposit` does, without counting them
+    /// as fed (water already on the pane, moved: a wiper's bead).
+    pub(super) fn place(&mut self, k: usize, m: f64) {
+        let old = self.mass[k];
+        self.mass[k] = old + m;
+        if old <= 0.0 {
+            self.mark_wet(k);
+        }
+        let r = self.runner_at[k];
+        if r != NONE {
+            let run = &mut self.runners[r as usize];
+            run.v = (old * run.v as f64 / (old + m)) as f32;
+        } else {
+            self.dirty.push(k as u32);
+        }
+    }
+}

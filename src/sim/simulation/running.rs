@@ -1,0 +1,147 @@
+//! Eq. 2–7: running droplets move a row at a time, leave residual water
+//! behind, merge, accelerate and stop.
+
+use super::*;
+
+impl Simulation {
+    /// Whether any of the three points below `(i, j)` holds water.
+    pub(super) fn water_ahead(&self, i: usize, j: usize) -> bool {
+        if j + 1 >= self.height {
+            return false;
+        }
+        let row = (j + 1) * self.width;
+        (i > 0 && self.mass[row + i - 1] > 0.0)
+            || self.mass[row + i] > 0.0
+            || (i + 1 < self.width && self.mass[row + i + 1] > 0.0)
+    }
+
+    pub(super) fn move_runners(&mut self, h: f32) {
+        let p = &self.params;
+        let (a_d, a_w, a_dec) = (p.accel_dry_at(), p.accel_wet_at(), p.decel_dry_at());
+        let mcd = p.dynamic_critical_mass_at() as f64;
+        let inv_pitch = 1.0 / p.pitch_cm;
+        let mut r = 0;
+        while r < self.runners.len() {
+            let k = self.runners[r].idx as usize;
+            let (i, j) = (k % self.width, k / self.width);
+            let ahead = self.water_ahead(i, j);
+            let run = &mut self.runners[r];
+            if self.mass[k] < mcd && !ahead {
+                // Eq. 7: v' = v0 − a'_d t, and it stops at v = 0.
+                run.v -= a_dec * h;
+                if run.v <= 0.0 {
+                    run.v = 0.0;
+                    self.remove_runner(r);
+                    continue;
+                }
+            } else {
+                // Eq. 5: v = v0 + a t, a_w onto wet points, a_d onto dry.
+                run.v += if ahead { a_w } else { a_d } * h;
+            }
+            run.progress += run.v * h * inv_pitch;
+            let mut alive = true;
+            while alive && self.runners[r].progress >= 1.0 {
+                self.runners[r].progress -= 1.0;
+                alive = self.move_one_row(r);
+            }
+            if alive {
+                r += 1;
+            }
+        }
+    }
+
+    /// Moves runner `r` one row down (eq. 2–4, 6). Returns false if the
+    /// runner is gone from index `r` (merged, drained or stopped).
+    pub(super) fn move_one_row(&mut self, r: usize) -> bool {
+        let k = self.runners[r].idx as usize;
+        let (i, j) = (k % self.width, k / self.width);
+        let m = self.mass[k];
+        let res = residual_mass(m, self.affinity[k] as f64, &self.params);
+        let moved = m - res;
+        if moved <= 0.0 {
+            // Eq. 3's first case: all of it stays; the droplet cannot go on.
+            self.runners[r].v = 0.0;
+            self.remove_runner(r);
+            return false;
+        }
+        let target = self.next_point(i, j);
+        // Eq. 3: what stays behind is part of the stream.
+        self.mass[k] = res;
+        self.runner_at[k] = NONE;
+        if res > 0.0 {
+            self.flags[k] |= TRAIL;
+            if res > self.params.static_critical_mass_at() as f64 {
+                self.dirty.push(k as u32);
+            }
+        } else {
+            self.mass[k] = 0.0;
+            self.mark_dry(k);
+        }
+        let v_before = self.runners[r].v;
+        let mut event = MoveEvent {
+            from: (i, j),
+            to: target,
+            mass_before: m,
+            residual: res,
+            moved,
+            v_before,
+            target_mass_before: 0.0,
+            target_v_before: 0.0,
+            v_after: v_before,
+        };
+        let Some((ti, tj)) = target else {
+            // Off the bottom edge: drained.
+            self.drained += moved;
+            if let Some(log) = &mut self.moves {
+                log.push(event);
+            }
+            self.runners.swap_remove(r);
+            if r < self.runners.len() {
+                let mv = self.runners[r].idx as usize;
+                self.runner_at[mv] = r as u32;
+            }
+            return false;
+        };
+        let t = tj * self.width + ti;
+        let v = self.runners[r].v as f64;
+        let existing = self.mass[t];
+        // Eq. 4: m'_{i+k,j+1} = m_{i+k,j+1} + m_ij − m'_ij.
+        self.mass[t] = existing + moved;
+        if existing <= 0.0 {
+            self.mark_wet(t);
+        }
+        self.flags[t] &= !TRAIL;
+        let q = self.runner_at[t];
+        if q != NONE {
+            // Eq. 6: two running droplets merge, momentum conserved.
+            let my_progress = self.runners[r].progress;
+            let other = &mut self.runners[q as usize];
+            event.target_mass_before = existing;
+            event.target_v_before = other.v;
+            other.v = ((existing * other.v as f64 + moved * v) / (existing + moved)) as f32;
+            other.progress = other.progress.max(my_progress);
+            event.v_after = other.v;
+            if let Some(log) = &mut self.moves {
+                log.push(event);
+            }
+            // Remove r without touching runner_at[k], already cleared.
+            self.runners.swap_remove(r);
+            if r < self.runners.len() {
+                let mv = self.runners[r].idx as usize;
+                self.runner_at[mv] = r as u32;
+            }
+            return false;
+        }
+        // Eq. 6 with the water met at rest (v2 = 0).
+        let run = &mut self.runners[r];
+        run.v = (moved * v / (moved + existing)) as f32;
+        run.idx = t as u32;
+        event.target_mass_before = existing;
+        event.v_after = run.v;
+        self.runner_at[t] = r as u32;
+        if let Some(log) = &mut self.moves {
+            log.push(event);
+        }
+        true
+    }
+}

@@ -1,0 +1,126 @@
+//! Eq. 1 and coalescence: resting water that touches merges (beyond the
+//! paper), and a resting droplet above the static critical mass starts to run.
+
+use super::*;
+
+impl Simulation {
+    pub(super) fn settle(&mut self) {
+        if self.dirty.is_empty() {
+            return;
+        }
+        let mut dirty = std::mem::take(&mut self.dirty);
+        let mcs = self.params.static_critical_mass_at() as f64;
+        for &k in &dirty {
+            let k = k as usize;
+            if self.mass[k] <= 0.0 || self.runner_at[k] != NONE {
+                continue;
+            }
+            let k = if self.params.coalesce { self.coalesce_at(k) } else { k };
+            // Eq. 1: runs only above the static critical mass.
+            if self.mass[k] > mcs && self.runner_at[k] == NONE {
+                self.start_runner(k);
+            }
+        }
+        dirty.clear();
+        // Points fed while settling (none today) would be lost otherwise.
+        dirty.append(&mut self.dirty);
+        self.dirty = dirty;
+    }
+
+    /// Resting droplets whose footprints touch the one at `k` merge into the
+    /// largest of them. Returns where the merged droplet is.
+    pub(super) fn coalesce_at(&mut self, k: usize) -> usize {
+        let pitch = self.params.pitch_cm as f64;
+        let rc_k = self.contact_radius_of(k);
+        let reach = self.reach_points(rc_k);
+        let (ci, cj) = ((k % self.width) as i64, (k / self.width) as i64);
+        let mut group: Vec<usize> = Vec::new();
+        for dj in -reach..=reach {
+            for di in -reach..=reach {
+                let (pi, pj) = (ci + di, cj + dj);
+                if (di == 0 && dj == 0) || pi < 0 || pj < 0 || pi >= self.width as i64 || pj >= self.height as i64 {
+                    continue;
+                }
+                let q = pj as usize * self.width + pi as usize;
+                if self.mass[q] <= 0.0 || self.runner_at[q] != NONE {
+                    continue;
+                }
+                let rc_q = self.contact_radius_of(q);
+                let (dx, dy) = (di as f64 * pitch, dj as f64 * pitch);
+                if (dx * dx + dy * dy).sqrt() < rc_k + rc_q {
+                    group.push(q);
+                }
+            }
+        }
+        if group.is_empty() {
+            return k;
+        }
+        let mut winner = k;
+        for &q in &group {
+            if self.mass[q] > self.mass[winner] {
+                winner = q;
+            }
+        }
+        group.push(k);
+        let mut gained = 0.0;
+        for &q in &group {
+            if q != winner {
+                gained += self.mass[q];
+                self.mass[q] = 0.0;
+                self.mark_dry(q);
+            }
+        }
+        self.mass[winner] += gained;
+        // The merged droplet is a droplet of its own, no longer part of a stream.
+        self.flags[winner] &= !TRAIL;
+        winner
+    }
+
+    /// How many lattice points away a footprint touching one of contact radius
+    /// `rc` may sit, bounded by the largest droplet that can rest here.
+    pub(super) fn reach_points(&self, rc: f64) -> i64 {
+        let biggest = self.params.static_critical_mass_at().min(2.0);
+        let rc_max = self.contact_k[RESTING] * fast_cbrt(biggest as f64);
+        (((rc + rc_max) / self.params.pitch_cm as f64).ceil() as i64).clamp(1, MAX_REACH)
+    }
+
+    /// Which contact angle the water at `k` has (see `Droplet::contact_angle`).
+    pub(super) fn angle_kind(&self, k: usize) -> usize {
+        if self.runner_at[k] != NONE {
+            let (i, j) = (k % self.width, k / self.width);
+            if self.water_ahead(i, j) {
+                RECEDING
+            } else {
+                ADVANCING
+            }
+        } else if self.flags[k] & TRAIL != 0 {
+            RECEDING
+        } else {
+            RESTING
+        }
+    }
+
+    /// Footprint radius of the water at `k`, cm (`r sin θ`, eq. 11).
+    pub(super) fn contact_radius_of(&self, k: usize) -> f64 {
+        self.contact_k[self.angle_kind(k)] * fast_cbrt(self.mass[k])
+    }
+
+    pub(super) fn start_runner(&mut self, k: usize) {
+        self.runner_at[k] = self.runners.len() as u32;
+        self.runners.push(Runner {
+            idx: k as u32,
+            v: 0.0,
+            progress: 0.0,
+        });
+        self.flags[k] &= !TRAIL;
+    }
+
+    pub(super) fn remove_runner(&mut self, r: usize) {
+        let gone = self.runners.swap_remove(r);
+        self.runner_at[gone.idx as usize] = NONE;
+        if r < self.runners.len() {
+            let moved = self.runners[r].idx as usize;
+            self.runner_at[moved] = r as u32;
+        }
+    }
+}
