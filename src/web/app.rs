@@ -9,14 +9,16 @@ use std::sync::{Arc, Mutex};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
-use crate::optics::photos::decode_photo;
 use crate::optics::scene::SceneBuilder;
-use crate::optics::{Cuboid, Face, RayRule, StreetScene, TimeOfDay, View};
+use crate::optics::{Cuboid, RayRule, View};
 use crate::render::ViewMode;
 use crate::sim::{Params, Preset, Simulation};
 
+mod backgrounds;
+
 use super::gpu::{connect, Gpu, GpuConnection, LIVE_GPUS};
 use super::params::{apply_js_params, params_to_js};
+use backgrounds::{eye_height, SceneKind, Source, SCENE_TEXELS_PER_FRAME};
 
 fn err(e: impl std::fmt::Display) -> JsError {
     JsError::new(&e.to_string())
@@ -26,51 +28,6 @@ fn now_ms() -> f64 {
     web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now())
 }
 
-/// Which background the cuboid holds.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum SceneKind {
-    Day,
-    Night,
-    Test,
-    Photos,
-    /// A 360° panorama (`setPanorama`).
-    Panorama,
-    /// One photo (`setPhoto`).
-    Photo,
-}
-
-impl SceneKind {
-    /// The kinds a page may ask for by name (`panorama` and `photo` once one
-    /// was loaded).
-    pub(crate) fn parse(s: &str) -> Option<SceneKind> {
-        match s {
-            "day" => Some(SceneKind::Day),
-            "night" => Some(SceneKind::Night),
-            "test" => Some(SceneKind::Test),
-            "panorama" => Some(SceneKind::Panorama),
-            "photo" => Some(SceneKind::Photo),
-            _ => None,
-        }
-    }
-    fn name(self) -> &'static str {
-        match self {
-            SceneKind::Day => "day",
-            SceneKind::Night => "night",
-            SceneKind::Test => "test",
-            SceneKind::Photos => "photos",
-            SceneKind::Panorama => "panorama",
-            SceneKind::Photo => "photo",
-        }
-    }
-}
-
-/// A visitor's own background as it came, kept so that it can be projected
-/// again for another view (a photo's place depends on the eye).
-pub(crate) enum Source {
-    Panorama(image::RgbaImage),
-    Photo(image::RgbaImage, f32),
-}
-
 /// A lost device needs this many frames drawn after it started for WebGPU
 /// to be tried again; a device lost sooner sends the next try to WebGL2.
 const FRAMES_TO_TRUST_WEBGPU: u64 = 3;
@@ -78,15 +35,6 @@ const FRAMES_TO_TRUST_WEBGPU: u64 = 3;
 /// The start of `saveState`'s bytes (then the preset's name, then the
 /// simulation's snapshot).
 const STATE_MAGIC: &[u8] = b"RAINPANE.STATE1";
-
-/// Front-face width of the built-in scene. The first frame has the front
-/// face at full resolution (a dry pane shows only it) over a quick
-/// low-resolution pass of the others; those are then built a slice per
-/// frame so the animation never stalls.
-const QUICK_FRONT: u32 = 320;
-const FULL_FRONT: u32 = 1024;
-/// Texels of the full scene built per frame (about 5–10 ms in wasm).
-const SCENE_TEXELS_PER_FRAME: usize = 24_000;
 
 #[wasm_bindgen]
 pub struct RainApp {
@@ -133,14 +81,6 @@ fn view_for(preset: Preset) -> View {
         View::windshield()
     } else {
         View::windowpane()
-    }
-}
-
-fn eye_height(preset: Preset) -> f32 {
-    if preset == Preset::Fig12 {
-        120.0
-    } else {
-        400.0
     }
 }
 
@@ -211,35 +151,6 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
         .map_err(|e| JsError::new(&e))?;
     app.attach(conn);
     Ok(app)
-}
-
-/// Decodes a photo with the `image` crate (limits, EXIF orientation,
-/// conversions): `{ width, height, rgba: Uint8Array }`, or a thrown Error
-/// naming what is wrong. Used by the page's decoding worker.
-#[wasm_bindgen(js_name = decodePhoto)]
-pub fn decode_photo_js(bytes: &[u8]) -> Result<js_sys::Object, JsError> {
-    let img = decode_photo(bytes).map_err(err)?;
-    let o = js_sys::Object::new();
-    super::set(&o, "width", &img.width().into());
-    super::set(&o, "height", &img.height().into());
-    super::set(&o, "rgba", &js_sys::Uint8Array::from(img.as_raw().as_slice()).into());
-    Ok(o)
-}
-
-fn rgba_image(width: u32, height: u32, rgba: Vec<u8>) -> Result<image::RgbaImage, JsError> {
-    if width as usize * height as usize * 4 != rgba.len() {
-        return Err(JsError::new(&format!(
-            "{} bytes for a {width}×{height} image",
-            rgba.len()
-        )));
-    }
-    image::RgbaImage::from_raw(width, height, rgba).ok_or_else(|| JsError::new("bad image size"))
-}
-
-/// The face a file name stands for (`px`, `negx`, `front`, `top.jpg`, …), if any.
-#[wasm_bindgen(js_name = faceForFileName)]
-pub fn face_for_file_name(name: &str) -> Option<String> {
-    crate::optics::cuboid::face_from_file_name(name).map(|f| f.name().to_string())
 }
 
 impl RainApp {
@@ -320,56 +231,6 @@ impl RainApp {
         if again {
             self.start_scene();
         }
-    }
-
-    /// The cuboid from the visitor's own background, for the current view.
-    fn project_source(&self) -> Option<Result<Cuboid, crate::optics::BackgroundError>> {
-        let half = self.view.cuboid_half_extents;
-        Some(match self.source.as_ref()? {
-            Source::Panorama(img) => Cuboid::from_equirect(img, half, FULL_FRONT),
-            Source::Photo(img, fov) => Cuboid::from_photo(img, *fov, half, self.view.eye_in_cuboid(), FULL_FRONT),
-        })
-    }
-
-    fn start_scene(&mut self) {
-        let half = self.view.cuboid_half_extents;
-        match self.scene {
-            SceneKind::Day | SceneKind::Night => {
-                let time = if self.scene == SceneKind::Day {
-                    TimeOfDay::Day
-                } else {
-                    TimeOfDay::Night
-                };
-                let scene = StreetScene::new(time, eye_height(self.preset));
-                let mut builder = SceneBuilder::new(scene, half, FULL_FRONT);
-                let mut quick = scene.cuboid(half, QUICK_FRONT);
-                quick
-                    .set_face(Face::Front, builder.front().clone())
-                    .expect("the front face is within the limits");
-                self.cuboid = quick;
-                self.builder = Some(builder);
-            }
-            SceneKind::Test => {
-                self.cuboid = Cuboid::test_pattern(512);
-                self.builder = None;
-            }
-            SceneKind::Panorama | SceneKind::Photo => {
-                if let Some(Ok(c)) = self.project_source() {
-                    self.cuboid = c;
-                }
-                self.builder = None;
-            }
-            SceneKind::Photos => {}
-        }
-        self.cuboid_dirty = true;
-    }
-
-    fn use_background(&mut self, cuboid: Cuboid, source: Source, kind: SceneKind) {
-        self.cuboid = cuboid;
-        self.source = Some(source);
-        self.scene = kind;
-        self.builder = None;
-        self.cuboid_dirty = true;
     }
 
     fn configure(&mut self, w: u32, h: u32) {
@@ -525,18 +386,6 @@ impl RainApp {
         Ok(())
     }
 
-    /// One face's pixels (RGBA, row-major), to carry the visitor's photos to
-    /// the other wasm build.
-    #[wasm_bindgen(js_name = faceRgba)]
-    pub fn face_rgba(&self, face: &str) -> Result<Vec<u8>, JsError> {
-        let f = crate::optics::cuboid::face_from_file_name(face).ok_or_else(|| {
-            JsError::new(&format!(
-                "face {face:?}: expected right, left, top, bottom, front or back"
-            ))
-        })?;
-        Ok(self.cuboid.face(f).as_raw().clone())
-    }
-
     /// The drawing buffer's size in pixels; clamped to the device's largest
     /// texture, never zero.
     pub fn resize(&mut self, width: f64, height: f64) -> Result<(), JsError> {
@@ -617,16 +466,6 @@ impl RainApp {
 
     pub fn pause(&mut self) {
         self.paused = true;
-    }
-
-    /// Builds the rest of the built-in scene at once (it is otherwise built
-    /// a slice per frame).
-    #[wasm_bindgen(js_name = finishScene)]
-    pub fn finish_scene(&mut self) {
-        if let Some(b) = self.builder.take() {
-            self.cuboid = b.finish();
-            self.cuboid_dirty = true;
-        }
     }
 
     /// Whether the GPU has finished the last frame's work (polls the device;
@@ -770,73 +609,6 @@ impl RainApp {
         o
     }
 
-    /// Replaces one face with decoded pixels (`decodePhoto`'s output). The
-    /// other faces stay; the background becomes "photos".
-    #[wasm_bindgen(js_name = setFace)]
-    pub fn set_face(&mut self, face: &str, width: u32, height: u32, rgba: Vec<u8>) -> Result<(), JsError> {
-        let f = crate::optics::cuboid::face_from_file_name(face).ok_or_else(|| {
-            JsError::new(&format!(
-                "face {face:?}: expected right, left, top, bottom, front or back (or px … nz)"
-            ))
-        })?;
-        if width as usize * height as usize * 4 != rgba.len() {
-            return Err(JsError::new(&format!(
-                "{} bytes for a {width}×{height} face",
-                rgba.len()
-            )));
-        }
-        let img = image::RgbaImage::from_raw(width, height, rgba).ok_or_else(|| JsError::new("bad face size"))?;
-        if self.scene != SceneKind::Photos {
-            // Start the photo set from the finished scene so unloaded faces show something.
-            if let Some(b) = self.builder.take() {
-                self.cuboid = b.finish();
-            }
-        }
-        self.cuboid.set_face(f, img).map_err(err)?;
-        self.scene = SceneKind::Photos;
-        self.builder = None;
-        self.cuboid_dirty = true;
-        Ok(())
-    }
-
-    /// A 360° panorama (equirectangular, 2:1 within 2 %, decoded RGBA) as
-    /// the background, projected onto the cuboid. Refused, with its aspect
-    /// named and the background kept, if it is not one.
-    #[wasm_bindgen(js_name = setPanorama)]
-    pub fn set_panorama(&mut self, width: u32, height: u32, rgba: Vec<u8>) -> Result<(), JsError> {
-        let img = rgba_image(width, height, rgba)?;
-        let cuboid = Cuboid::from_equirect(&img, self.view.cuboid_half_extents, FULL_FRONT).map_err(err)?;
-        self.use_background(cuboid, Source::Panorama(img), SceneKind::Panorama);
-        Ok(())
-    }
-
-    /// One photo (decoded RGBA, any aspect) as the view ahead, spanning
-    /// `fovDeg` horizontally (1..=170; 60 is a usual camera's).
-    #[wasm_bindgen(js_name = setPhoto)]
-    pub fn set_photo(&mut self, width: u32, height: u32, rgba: Vec<u8>, fov_deg: f64) -> Result<(), JsError> {
-        let fov = super::finite("fov", fov_deg, 1.0, 170.0)? as f32;
-        let img = rgba_image(width, height, rgba)?;
-        let cuboid = Cuboid::from_photo(
-            &img,
-            fov,
-            self.view.cuboid_half_extents,
-            self.view.eye_in_cuboid(),
-            FULL_FRONT,
-        )
-        .map_err(err)?;
-        self.use_background(cuboid, Source::Photo(img, fov), SceneKind::Photo);
-        Ok(())
-    }
-
-    /// Decodes and sets one face in one call (simple pages; the main page
-    /// decodes in a worker instead so large photos do not stall it).
-    #[wasm_bindgen(js_name = loadFace)]
-    pub fn load_face(&mut self, face: &str, bytes: &[u8]) -> Result<(), JsError> {
-        let img = decode_photo(bytes).map_err(|e| JsError::new(&format!("{face}: {e}")))?;
-        let (w, h) = img.dimensions();
-        self.set_face(face, w, h, img.into_raw())
-    }
-
     /// Puts a droplet of `mass` grams where canvas pixel `(x, y)` sees the
     /// pane (in the lattice views, at the lattice point drawn there).
     /// Returns whether the point was on the pane.
@@ -865,20 +637,5 @@ impl RainApp {
     /// scene, sceneReady, width, height, seed, lost }`.
     pub fn stats(&self) -> js_sys::Object {
         self.stat_object()
-    }
-
-    /// The faces as `[name, width, height]`, for the page's readout.
-    pub fn faces(&self) -> js_sys::Array {
-        Face::ALL
-            .iter()
-            .map(|&f| {
-                let img = self.cuboid.face(f);
-                JsValue::from(js_sys::Array::of3(
-                    &f.name().into(),
-                    &img.width().into(),
-                    &img.height().into(),
-                ))
-            })
-            .collect()
     }
 }
