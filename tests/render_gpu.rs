@@ -334,16 +334,7 @@ fn gpu_matches_reference_over_a_panorama_and_a_photo() {
     let half = view.cuboid_half_extents;
     // The day street as the two kinds of background would bring it.
     let street = StreetScene::new(TimeOfDay::Day, 400.0);
-    let pano = RgbaImage::from_fn(1024, 512, |x, y| {
-        let lon = ((x as f32 + 0.5) / 1024.0 - 0.5) * std::f32::consts::TAU;
-        let lat = (0.5 - (y as f32 + 0.5) / 512.0) * std::f32::consts::PI;
-        let d = glam::Vec3::new(lat.cos() * lon.sin(), lat.sin(), lat.cos() * lon.cos());
-        let c = street
-            .radiance(d)
-            .to_array()
-            .map(|v| (rainpane::optics::cuboid::linear_to_srgb(v) * 255.0 + 0.5) as u8);
-        image::Rgba([c[0], c[1], c[2], 255])
-    });
+    let pano = street.equirect(1024);
     compare(
         "panorama",
         &sim,

@@ -93,17 +93,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         // The built-in street as a panorama or a photo would bring it: through
         // the projections of optics::backgrounds.
         "street-panorama" => {
-            let street = StreetScene::new(TimeOfDay::Night, eye_height);
-            let pano = image::RgbaImage::from_fn(2048, 1024, |x, y| {
-                let lon = ((x as f32 + 0.5) / 2048.0 - 0.5) * std::f32::consts::TAU;
-                let lat = (0.5 - (y as f32 + 0.5) / 1024.0) * std::f32::consts::PI;
-                let d = glam::Vec3::new(lat.cos() * lon.sin(), lat.sin(), lat.cos() * lon.cos());
-                let c = street
-                    .radiance(d)
-                    .to_array()
-                    .map(|v| (rainpane::optics::cuboid::linear_to_srgb(v) * 255.0 + 0.5) as u8);
-                image::Rgba([c[0], c[1], c[2], 255])
-            });
+            let pano = StreetScene::new(TimeOfDay::Night, eye_height).equirect(2048);
             Cuboid::from_equirect(&pano, view.cuboid_half_extents, 1024)?
         }
         "street-photo" => {

@@ -588,6 +588,22 @@ impl StreetScene {
         sum
     }
 
+    /// The scene as a 360° panorama `width × width/2` (equirectangular, as
+    /// `optics::backgrounds` reads one): what a visitor's own would be.
+    pub fn equirect(&self, width: u32) -> RgbaImage {
+        let (w, h) = (width.max(2), (width / 2).max(1));
+        RgbaImage::from_fn(w, h, |x, y| {
+            let lon = ((x as f32 + 0.5) / w as f32 - 0.5) * std::f32::consts::TAU;
+            let lat = (0.5 - (y as f32 + 0.5) / h as f32) * std::f32::consts::PI;
+            let d = Vec3::new(lat.cos() * lon.sin(), lat.sin(), lat.cos() * lon.cos());
+            let c = self
+                .radiance(d)
+                .to_array()
+                .map(|v| (linear_to_srgb(v) * 255.0 + 0.5) as u8);
+            Rgba([c[0], c[1], c[2], 255])
+        })
+    }
+
     /// The six faces, projected from the cuboid's centre.
     pub fn cuboid(&self, half: Vec3, front_width: u32) -> Cuboid {
         SceneBuilder::new(*self, half, front_width).finish()
