@@ -11,7 +11,7 @@
 // - `vs_tile` + `fs`, every frame: the full trace over the screen tiles
 //   whose rays can meet water (src/optics/tiles.rs chooses them), so a
 //   frame's cost follows the water on the pane, not the canvas's size.
-// Within WebGL2's limits: no storage buffers, four sampled textures, one
+// Within WebGL2's limits: no storage buffers, five sampled textures, one
 // uniform buffer, textureSampleLevel only (the faces are sampled in
 // non-uniform control flow).
 
@@ -32,6 +32,8 @@ struct Uniforms {
     wipers: array<vec4<f32>, 2>,     // per blade: xy pivot (pane cm), zw cos and sin of its angle
     wiper: vec4<f32>,                // x pivot to tip (cm), y rubber length (cm), z blades (0 = none)
     wiper_light: vec4<f32>,          // rgb the sky's light on the blades (linear)
+    live: vec4<f32>,                 // a live background: x tan(fov_x / 2), y tan(fov_y / 2), z last mip level, w 1 = on
+    live_eye: vec4<f32>,             // xyz the eye in the cuboid's frame
 };
 
 @group(0) @binding(0) var<uniform> u: Uniforms;
@@ -42,6 +44,9 @@ struct Uniforms {
 @group(0) @binding(3) var face_sampler: sampler;
 // The pane without water, from `fs_dry`.
 @group(0) @binding(4) var dry: texture_2d<f32>;
+// A live background (src/render/live.rs), with its mip levels; a stand-in
+// texel when there is none.
+@group(0) @binding(5) var live: texture_2d<f32>;
 
 const MAX_EVENTS: i32 = 8;
 
@@ -121,6 +126,24 @@ fn exit_t(o: f32, d: f32, h: f32) -> f32 {
     return 3.0e38;
 }
 
+// A live background seen along unit direction d from the eye (cuboid
+// frame): optics::backgrounds::PhotoLook::colour, the mip levels for its
+// pyramid.
+fn live_photo(d: vec3<f32>) -> vec3<f32> {
+    var xy: vec2<f32>;
+    if (d.z > 1e-4) {
+        xy = d.xy / d.z / u.live.xy;
+    } else {
+        xy = d.xy / max(length(d.xy), 1e-6) * 1e4;
+    }
+    let out = max(max(abs(xy.x) - 1.0, abs(xy.y) - 1.0), 0.0);
+    let uv = vec2<f32>(0.5 + 0.5 * clamp(xy.x, -1.0, 1.0), 0.5 - 0.5 * clamp(xy.y, -1.0, 1.0));
+    let level = clamp(log2(1.0 + 16.0 * out), 0.0, u.live.z);
+    let c = textureSampleLevel(live, face_sampler, uv, level).rgb;
+    let behind = 0.5 * (1.0 - d.z);
+    return c * (1.0 - 0.5 * behind * min(out, 1.0)) / (1.0 + 0.35 * min(out, 8.0));
+}
+
 // Linear RGB of the cuboid seen from world point p along d.
 fn lookup(p: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
     let o = vec3<f32>(dot(p, u.right.xyz), dot(p, u.up.xyz), dot(p, u.fwd.xyz));
@@ -130,6 +153,10 @@ fn lookup(p: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
     let ty = exit_t(o.y, dd.y, half.y);
     let tz = exit_t(o.z, dd.z, half.z);
     let t = max(min(tx, min(ty, tz)), 0.0);
+    if (u.live.w > 0.5) {
+        // What the eye sees at the point of the cuboid the ray reaches.
+        return live_photo(normalize(o + t * dd - u.live_eye.xyz));
+    }
     let q = (o + t * dd) / half;
     // The face and its (s, t), as cuboid::intersect: the branches only
     // choose, so there is one sampling site.

@@ -349,3 +349,44 @@ fn gpu_matches_reference_over_a_panorama_and_a_photo() {
         &Cuboid::from_photo(&photo, 60.0, half, view.eye_in_cuboid(), 512).unwrap(),
     );
 }
+
+#[test]
+fn gpu_matches_reference_over_a_live_background() {
+    // A "video frame": the day street as a 16:9 picture with a bright bar,
+    // uploaded as a live source's frame, against the CPU's PhotoLook.
+    let sim = sim_after(Preset::Fig11, 12.0);
+    let view = View::windowpane();
+    let street = StreetScene::new(TimeOfDay::Day, 400.0).equirect(1024);
+    let mut frame = image::imageops::crop_imm(&street, 352, 160, 320, 180).to_image();
+    for y in 60..80 {
+        for x in 0..320 {
+            frame.put_pixel(x, y, image::Rgba([250, 240, 60, 255]));
+        }
+    }
+    let look = rainpane::optics::backgrounds::PhotoLook::new(&frame, 60.0).unwrap();
+    let grey = Cuboid::test_pattern(16);
+    let (w, h) = (512, 395);
+    let (gpu, dry_draws) = with_gpu(|g| {
+        g.renderer().set_live(320, 180, 60.0);
+        g.renderer().upload_live(frame.as_raw());
+        let img = g.render(&sim, &view, &grey, w, h).unwrap();
+        // The next frame of the source: the dry pane is drawn again.
+        let before = g.renderer().dry_draws();
+        g.renderer().live_frame();
+        g.render(&sim, &view, &grey, w, h).unwrap();
+        let again = g.renderer().dry_draws() - before;
+        g.renderer().clear_live();
+        (img, again)
+    });
+    assert_eq!(dry_draws, 1, "a new frame redraws the pane without water once");
+    let cpu = rainpane::optics::render_reference_live(&sim, &view, &grey, Some(&look), w, h);
+    let d = diff(&gpu, &cpu);
+    eprintln!("live: mean {:.3}/255, p99 {}/255, max {}/255", d.mean, d.p99, d.max);
+    if d.mean > 2.0 || d.p99 > 16 {
+        let dir = save_failure("live", &gpu, &cpu);
+        panic!("live: mean {:.3}, p99 {} (images in {dir})", d.mean, d.p99);
+    }
+    // The bar is where the frame has it: a third of the way down the view.
+    let bar = cpu.get_pixel(w / 2, (h as f32 * 70.0 / 180.0) as u32);
+    assert!(bar[0] > 200 && bar[2] < 120, "the bar at the centre column: {bar:?}");
+}

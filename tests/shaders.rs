@@ -27,11 +27,12 @@ fn shaders() -> Vec<(String, String)> {
 #[test]
 fn every_shader_is_embedded_by_the_renderer() {
     let names: Vec<_> = shaders().into_iter().map(|(n, _)| n).collect();
-    assert_eq!(names, ["caps.wgsl", "lattice.wgsl", "pane.wgsl"]);
+    assert_eq!(names, ["caps.wgsl", "lattice.wgsl", "mip.wgsl", "pane.wgsl"]);
     for (name, src) in shaders() {
         let embedded = match name.as_str() {
             "caps.wgsl" => rainpane::render::CAPS_WGSL,
             "lattice.wgsl" => rainpane::render::LATTICE_WGSL,
+            "mip.wgsl" => rainpane::render::MIP_WGSL,
             _ => rainpane::render::PANE_WGSL,
         };
         assert_eq!(embedded, src, "{name}");

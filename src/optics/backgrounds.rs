@@ -221,6 +221,36 @@ impl Cuboid {
         eye: Vec3,
         face_px: u32,
     ) -> Result<Cuboid, BackgroundError> {
+        let look = PhotoLook::new(photo, fov_deg)?;
+        project_from(half, eye, face_px, |d| look.colour(d))
+    }
+}
+
+/// One photo as the view ahead, looked up by direction from the eye: what
+/// `Cuboid::from_photo` projects onto the faces, and what a live source
+/// (a video, the webcam, a page element) shows frame by frame, where the
+/// renderer does the same on the GPU from the frame's mip levels.
+pub struct PhotoLook {
+    /// The photo and its box-filtered halvings, in linear light.
+    levels: Vec<Linear>,
+    tan_x: f32,
+    tan_y: f32,
+}
+
+/// Pyramid levels kept for a `width × height` photo: halvings down to texels
+/// an eighth of it across, no further, so that a far ray sees the colours of
+/// the edge it lies beyond, not the photo's average.
+pub fn photo_levels(width: u32, height: u32) -> u32 {
+    let (mut w, mut h, mut n) = (width.max(1), height.max(1), 1);
+    while w.max(h) >= 16 && n < 14 {
+        (w, h) = ((w / 2).max(1), (h / 2).max(1));
+        n += 1;
+    }
+    n
+}
+
+impl PhotoLook {
+    pub fn new(photo: &RgbaImage, fov_deg: f32) -> Result<PhotoLook, BackgroundError> {
         let (w, h) = photo.dimensions();
         if w == 0 || h == 0 || w > MAX_FACE || h > MAX_FACE {
             return Err(BackgroundError::BadSize {
@@ -232,43 +262,46 @@ impl Cuboid {
         if !(fov_deg.is_finite() && (1.0..=170.0).contains(&fov_deg)) {
             return Err(BackgroundError::BadFov(fov_deg));
         }
-        // Blurred down to texels an eighth of the photo across, no further:
-        // a far ray sees the colours of the edge it lies beyond, not the
-        // photo's average.
         let mut levels = vec![Linear::new(photo)];
-        while levels.last().is_some_and(|l| l.w.max(l.h) >= 16) && levels.len() < 14 {
+        for _ in 1..photo_levels(w, h) {
             let next = levels.last().expect("not empty").half();
             levels.push(next);
         }
         let tan_x = (0.5 * fov_deg).to_radians().tan();
-        let aspect = w as f32 / h as f32;
-        let tan_y = tan_x / aspect;
-        project_from(half, eye, face_px, |d| {
-            // The photo plane z = 1: (x, y) in half-widths of the photo.
-            let (x, y) = if d.z > 1e-4 {
-                (d.x / d.z / tan_x, d.y / d.z / tan_y)
-            } else {
-                // Beside or behind: far out in the direction it points.
-                let r = (d.x * d.x + d.y * d.y).sqrt().max(1e-6);
-                (d.x / r * 1e4, d.y / r * 1e4)
-            };
-            let out = (x.abs() - 1.0).max(y.abs() - 1.0).max(0.0);
-            let (u, v) = (0.5 + 0.5 * x.clamp(-1.0, 1.0), 0.5 - 0.5 * y.clamp(-1.0, 1.0));
-            // Blur: one pyramid level per doubling of the distance outside,
-            // from a few texels at the edge to an eighth of the photo far away.
-            let level = ((1.0 + 16.0 * out).log2()).clamp(0.0, (levels.len() - 1) as f32);
-            let (l0, f) = (level.floor() as usize, level.fract());
-            let c0 = levels[l0].sample(u, v, false);
-            let c = if l0 + 1 < levels.len() {
-                c0.lerp(levels[l0 + 1].sample(u, v, false), f)
-            } else {
-                c0
-            };
-            // Darker away from the photo, most behind the viewer; the photo
-            // itself keeps its colours.
-            let behind = 0.5 * (1.0 - d.z);
-            let shade = (1.0 - 0.5 * behind * out.min(1.0)) / (1.0 + 0.35 * out.min(8.0));
-            Vec4::new(c.x * shade, c.y * shade, c.z * shade, 1.0)
+        Ok(PhotoLook {
+            levels,
+            tan_x,
+            tan_y: tan_x * h as f32 / w as f32,
         })
+    }
+
+    /// Linear RGB (and alpha 1) seen along unit direction `d` from the eye
+    /// (cuboid frame): the photo ahead, its edges beyond it, blurred one
+    /// pyramid level per doubling of the distance outside and darker away
+    /// from it, most behind the viewer.
+    pub fn colour(&self, d: Vec3) -> Vec4 {
+        let levels = &self.levels;
+        // The photo plane z = 1: (x, y) in half-widths of the photo.
+        let (x, y) = if d.z > 1e-4 {
+            (d.x / d.z / self.tan_x, d.y / d.z / self.tan_y)
+        } else {
+            // Beside or behind: far out in the direction it points.
+            let r = (d.x * d.x + d.y * d.y).sqrt().max(1e-6);
+            (d.x / r * 1e4, d.y / r * 1e4)
+        };
+        let out = (x.abs() - 1.0).max(y.abs() - 1.0).max(0.0);
+        let (u, v) = (0.5 + 0.5 * x.clamp(-1.0, 1.0), 0.5 - 0.5 * y.clamp(-1.0, 1.0));
+        let level = ((1.0 + 16.0 * out).log2()).clamp(0.0, (levels.len() - 1) as f32);
+        let (l0, f) = (level.floor() as usize, level.fract());
+        let c0 = levels[l0].sample(u, v, false);
+        let c = if l0 + 1 < levels.len() {
+            c0.lerp(levels[l0 + 1].sample(u, v, false), f)
+        } else {
+            c0
+        };
+        // The photo itself keeps its colours.
+        let behind = 0.5 * (1.0 - d.z);
+        let shade = (1.0 - 0.5 * behind * out.min(1.0)) / (1.0 + 0.35 * out.min(8.0));
+        Vec4::new(c.x * shade, c.y * shade, c.z * shade, 1.0)
     }
 }

@@ -17,11 +17,25 @@ pub fn pane_of(sim: &Simulation, view: &View) -> Pane {
 /// Renders the view through the pane with `sim`'s droplets, by the paper's
 /// extended environment mapping, as an sRGB image.
 pub fn render_reference(sim: &Simulation, view: &View, cuboid: &Cuboid, width: u32, height: u32) -> RgbaImage {
+    render_reference_live(sim, view, cuboid, None, width, height)
+}
+
+/// As `render_reference`, over a live background (`backgrounds::PhotoLook`)
+/// where one is given, as the GPU shows one set with `Renderer::set_live`.
+pub fn render_reference_live(
+    sim: &Simulation,
+    view: &View,
+    cuboid: &Cuboid,
+    live: Option<&super::backgrounds::PhotoLook>,
+    width: u32,
+    height: u32,
+) -> RgbaImage {
     let pane = pane_of(sim, view);
     let grid = CapGrid::new(caps_from_sim(sim), pane.width_cm, pane.height_cm);
     let linear = cuboid.linear();
-    let tracer = Tracer::new(view, pane, &linear, |a, b| grid.highest_at(a, b).copied())
+    let mut tracer = Tracer::new(view, pane, &linear, |a, b| grid.highest_at(a, b).copied())
         .with_wipers(sim.wiper_blades(), super::wipers::sky_light(cuboid));
+    tracer.live = live.map(|l| (l, view.eye_in_cuboid()));
     let mut img = RgbaImage::new(width.max(1), height.max(1));
     for (x, y, px) in img.enumerate_pixels_mut() {
         let d = view.primary_ray(x as f32, y as f32, width, height);

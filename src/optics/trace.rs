@@ -51,6 +51,9 @@ pub struct Tracer<'a, Q: Fn(f32, f32) -> Option<Cap>> {
     /// sky light on them.
     pub wipers: Vec<WiperBlade>,
     pub wiper_light: Vec3,
+    /// A live background (what `render::Renderer::set_live` shows) and the
+    /// eye in the cuboid's frame, instead of the cuboid's faces.
+    pub live: Option<(&'a super::backgrounds::PhotoLook, Vec3)>,
     basis: (Vec3, Vec3, Vec3),
 }
 
@@ -106,6 +109,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
             caps_at,
             wipers: Vec::new(),
             wiper_light: Vec3::ZERO,
+            live: None,
             basis: view.basis(),
         }
     }
@@ -127,6 +131,11 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
         let (face, s, t) = cuboid::intersect(o, dd, self.view.cuboid_half_extents);
         if let Some(c) = super::wipers::wiper_hit(&self.pane, &self.wipers, self.wiper_light, p, d) {
             return (c, face);
+        }
+        if let Some((look, eye)) = self.live {
+            // What the eye sees at the point of the cuboid the ray reaches.
+            let q = cuboid::face_point(face, s, t, self.view.cuboid_half_extents);
+            return (look.colour((q - eye).normalize()).truncate(), face);
         }
         (self.cuboid.faces[face as usize].sample(s, t).truncate(), face)
     }

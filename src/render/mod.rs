@@ -19,16 +19,19 @@
 //!
 //! The teaching view (`shaders/lattice.wgsl`) shows the lattice's mass or
 //! affinity instead. Everything stays within `Limits::downlevel_webgl2_defaults()`:
-//! no compute, no storage buffers, four sampled textures.
+//! no compute, no storage buffers, five sampled textures.
 
 use crate::optics::tiles::{Occupancy, TileMap, TILE_PX};
 use crate::optics::{caps_from_sim, pane_of, Cuboid, RayRule, View};
 use crate::sim::Simulation;
 use faces::Faces;
+use live::Live;
+pub use live::{LIVE_FORMAT, MIP_WGSL};
 use std::fmt;
 
 mod faces;
 mod lattice;
+mod live;
 #[cfg(not(target_arch = "wasm32"))]
 mod offscreen;
 #[cfg(not(target_arch = "wasm32"))]
@@ -164,6 +167,10 @@ pub struct Renderer {
     /// The sky's light on the wiper blades (from the cuboid's top face).
     wiper_light: glam::Vec3,
     stand_in: wgpu::TextureView,
+    /// Bound where no live background is.
+    live_stand_in: wgpu::TextureView,
+    /// A live background (a video, the webcam, a page element), if any.
+    live: Option<Live>,
 
     lattice_pipeline: wgpu::RenderPipeline,
     lattice_layout: wgpu::BindGroupLayout,
@@ -238,7 +245,7 @@ fn pane_bind_group(
     device: &wgpu::Device,
     layout: &wgpu::BindGroupLayout,
     uniforms: &wgpu::Buffer,
-    views: [&wgpu::TextureView; 2],
+    views: [&wgpu::TextureView; 3],
     faces: &Faces,
     sampler: &wgpu::Sampler,
 ) -> wgpu::BindGroup {
@@ -258,6 +265,7 @@ fn pane_bind_group(
             resource: wgpu::BindingResource::Sampler(sampler),
         },
         tex(4, views[1]),
+        tex(5, views[2]),
     ];
     device.create_bind_group(&wgpu::BindGroupDescriptor {
         label: Some("pane"),
@@ -267,7 +275,9 @@ fn pane_bind_group(
 }
 
 /// Floats in pane.wgsl's `Uniforms`.
-const PANE_UNIFORM_FLOATS: usize = 76;
+const PANE_UNIFORM_FLOATS: usize = 84;
+/// Where the live background's uniforms start.
+const LIVE_UNIFORMS: usize = 76;
 /// Where the wiper blades start in them (two vec4 per blade, one shared,
 /// one for the sky's light on them).
 const WIPER_UNIFORMS: usize = 60;
@@ -412,6 +422,7 @@ impl Renderer {
                 count: None,
             },
             texture_entry(4, false),
+            texture_entry(5, true),
         ];
         let pane_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("pane"),
@@ -490,6 +501,8 @@ impl Renderer {
             address_mode_w: wgpu::AddressMode::ClampToEdge,
             mag_filter: wgpu::FilterMode::Linear,
             min_filter: wgpu::FilterMode::Linear,
+            // Between a live background's mip levels (the faces have one).
+            mipmap_filter: wgpu::MipmapFilterMode::Linear,
             ..Default::default()
         });
 
@@ -509,13 +522,14 @@ impl Renderer {
         let (caps_view, caps_depth) = Self::caps_targets(&device, caps_format, (1, 1));
         let dry_view = plain_texture(&device, "pane without water", format, (1, 1));
         let stand_in = plain_texture(&device, "stand-in", format, (1, 1));
+        let live_stand_in = plain_texture(&device, "live stand-in", LIVE_FORMAT, (1, 1));
         let tiles = vertex_buffer(&device, "tiles", TILE_BYTES * 1024);
         let bind = |dry| {
             pane_bind_group(
                 &device,
                 &pane_layout,
                 &pane_uniforms,
-                [&caps_view, dry],
+                [&caps_view, dry, &live_stand_in],
                 &faces,
                 &sampler,
             )
@@ -560,6 +574,8 @@ impl Renderer {
             dry_draws: 0,
             wiper_light: glam::Vec3::ZERO,
             stand_in,
+            live_stand_in,
+            live: None,
             lattice_pipeline,
             lattice_layout,
             lattice_uniforms,
@@ -613,7 +629,11 @@ impl Renderer {
                 &self.device,
                 &self.pane_layout,
                 &self.pane_uniforms,
-                [&self.caps_view, dry],
+                [
+                    &self.caps_view,
+                    dry,
+                    self.live.as_ref().map_or(&self.live_stand_in, |l| &l.view),
+                ],
                 &self.faces,
                 &self.sampler,
             )
@@ -637,6 +657,43 @@ impl Renderer {
 
     /// Frames transparent where the glass is dry, premultiplied: the canvas
     /// must then be composited with premultiplied alpha.
+    /// A live background of `width × height` texels spanning `fov_deg`
+    /// across, as `optics::backgrounds::PhotoLook` shows a photo; its frames
+    /// go into `live_texture` (level 0), then `live_frame` says one arrived.
+    pub fn set_live(&mut self, width: u32, height: u32, fov_deg: f32) {
+        self.live = Some(Live::new(&self.device, width, height, fov_deg, &self.sampler));
+        self.dry_stale = true;
+        self.rebind();
+    }
+
+    /// Back to the cuboid's faces.
+    pub fn clear_live(&mut self) {
+        if self.live.take().is_some() {
+            self.dry_stale = true;
+            self.rebind();
+        }
+    }
+
+    /// The texture a live source's frames are copied into (level 0).
+    pub fn live_texture(&self) -> Option<&wgpu::Texture> {
+        self.live.as_ref().map(|l| &l.texture)
+    }
+
+    /// A new frame is in `live_texture`: its levels and the pane without
+    /// water are made again before the next frame is drawn.
+    pub fn live_frame(&mut self) {
+        if let Some(l) = &mut self.live {
+            l.stale = true;
+        }
+    }
+
+    /// A frame from RGBA bytes (`width × height × 4`, as `set_live` said).
+    pub fn upload_live(&mut self, rgba: &[u8]) {
+        if let Some(l) = &mut self.live {
+            l.upload(&self.queue, rgba);
+        }
+    }
+
     pub fn set_transparent(&mut self, on: bool) {
         self.transparent = on;
     }
@@ -783,6 +840,20 @@ impl Renderer {
         .to_vec();
         // The wipers (WIPER_UNIFORMS), filled below.
         uniforms.resize(PANE_UNIFORM_FLOATS, 0.0);
+        if let Some(l) = &self.live {
+            let e = view.eye_in_cuboid();
+            let tan_y = l.tan_x * l.size.1 as f32 / l.size.0 as f32;
+            uniforms[LIVE_UNIFORMS..LIVE_UNIFORMS + 8].copy_from_slice(&[
+                l.tan_x,
+                tan_y,
+                (l.mips - 1) as f32,
+                1.0,
+                e.x,
+                e.y,
+                e.z,
+                0.0,
+            ]);
+        }
         let blades = sim.wiper_blades();
         for (k, b) in blades.iter().take(2).enumerate() {
             let w = &mut uniforms[WIPER_UNIFORMS + 4 * k..WIPER_UNIFORMS + 4 * k + 4];
@@ -855,6 +926,10 @@ impl Renderer {
         let mut enc = self
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+        if let Some(l) = self.live.as_mut().filter(|l| l.stale) {
+            l.make_levels(&mut enc);
+            self.dry_stale = true;
+        }
         // The lattice views need their image, made in update().
         let rendered = self.mode == ViewMode::Rendered || self.lattice_tex.is_none();
         if rendered {
