@@ -7,6 +7,7 @@
 //
 // JavaScript API on the element: setParams({...}), loadFaces(files or URLs),
 // loadPanorama(file or URL), loadPhoto(file or URL, { fov }),
+// setBackground(element, selector, MediaStream, video File or 'webcam'),
 // pause(), play(), step(n), reset(seed), stats(), saveState(), loadState(bytes);
 // events "ready", "error", "facestatus". Values that are not finite, out of
 // range or of the wrong type are refused with a thrown Error and change nothing.
@@ -25,8 +26,8 @@
 // pkg-webgl/ (WebGPU and the WebGL2 fallback). The loader takes the small
 // one when WebGPU works and the big one otherwise.
 
-import { bytesOf, decodeInWorker } from './decode.js';
 import { STYLE } from './pane-style.js';
+import { FACES, backgroundMethods, num } from './pane-backgrounds.js';
 
 const here = new URL('.', import.meta.url);
 const modules = {};
@@ -38,7 +39,6 @@ function loadModule(kind) {
   return modules[kind];
 }
 
-const FACES = ['right', 'left', 'top', 'bottom', 'front', 'back'];
 const PRESETS = [
   ['rain', 'Rainy window (Table 1 with rain)'],
   ['fig8', 'Fig. 8 — droplets of increasing mass'],
@@ -63,11 +63,6 @@ const ADVANCED = [
   ['affinityContrast', 'affinity contrast', 0, 1, 0.05],
 ];
 
-function num(name, v) {
-  const x = typeof v === 'string' && v.trim() !== '' ? Number(v) : v;
-  if (typeof x !== 'number' || !Number.isFinite(x)) throw new Error(`${name} must be a finite number, not ${JSON.stringify(v)}`);
-  return x;
-}
 
 export class RainPaneElement extends HTMLElement {
   static get observedAttributes() { return ['angle', 'rain-rate', 'preset', 'scene', 'controls', 'seed', 'view', 'rule', 'wiper', 'transparent']; }
@@ -181,6 +176,7 @@ export class RainPaneElement extends HTMLElement {
     app.loadState(state);
     app.setParams(own(scene) ? params : { ...params, scene });
     for (const [face, w, h, rgba] of faces) app.setFace(face, w, h, rgba);
+    if (scene === 'video' && this._live) app.setLiveSource(...this._live);
     if (this._paused) app.pause();
     old.free();
     this.app = app;
@@ -245,6 +241,7 @@ export class RainPaneElement extends HTMLElement {
     if (this.hasAttribute('transparent')) p.transparent = true;
     if (Object.keys(p).length) this.app.setParams(p);
     this._buildControls();
+    if (this.hasAttribute('background')) this.setBackground(this.getAttribute('background'));
     this._ro = new ResizeObserver(() => this._resize());
     this._run();
     // Taken out while it started: give the device back later as usual.
@@ -350,6 +347,7 @@ export class RainPaneElement extends HTMLElement {
   setParams(p) {
     if (typeof p !== 'object' || p === null || Array.isArray(p)) throw new Error('setParams expects an object such as { angle: 35 }');
     this._need().setParams(p);
+    if (p.scene && this.app.stats().scene !== 'video') this._stopLive?.();
     this._syncControls();
   }
 
@@ -385,75 +383,6 @@ export class RainPaneElement extends HTMLElement {
     this._syncControls();
   }
 
-  /**
-   * Six photos as File objects, or URLs, or { face: File|URL } by hand.
-   * Files are assigned to faces by their names (px nx py ny pz nz, posx …,
-   * right left top bottom front back). Resolves to a report per file; faces
-   * that fail keep their previous image and the animation goes on.
-   */
-  async loadFaces(input) {
-    this._need();
-    const items = [];
-    if (input && typeof input === 'object' && !Array.isArray(input) && !(input instanceof FileList) && !(input instanceof File)) {
-      for (const [face, src] of Object.entries(input)) items.push({ face, src });
-    } else {
-      for (const src of (input instanceof File ? [input] : Array.from(input || []))) {
-        const name = typeof src === 'string' ? src : src.name;
-        items.push({ face: this.module.faceForFileName(name), src, name });
-      }
-    }
-    // One image with no face in its name: a panorama if 2:1, else a photo.
-    if (items.length === 1 && !items[0].face) return [await this._loadBackground(items[0].src, 'auto')];
-    const report = await Promise.all(items.map(async ({ face, src, name }) => {
-      const label = name || (typeof src === 'string' ? src : src?.name) || face;
-      if (!face || !FACES.includes(face)) {
-        const r = { file: label, face: null, ok: false, error: 'no face in the name (use px nx py ny pz nz, posx …, or right left top bottom front back)' };
-        this._setFaceStatus(label, r);
-        return r;
-      }
-      this._setFaceStatus(face, { file: label, face, pending: true });
-      try {
-        const img = await decodeInWorker(await bytesOf(src));
-        // The app of now: a lost GPU may have moved the pane to another build.
-        this.app.setFace(face, img.width, img.height, img.rgba);
-        const r = { file: label, face, ok: true, width: img.width, height: img.height };
-        this._setFaceStatus(face, r);
-        return r;
-      } catch (e) {
-        const r = { file: label, face, ok: false, error: e.message || String(e) };
-        this._setFaceStatus(face, r);
-        return r;
-      }
-    }));
-    return report;
-  }
-
-  /** A 360° panorama (equirectangular, 2:1) as the background: resolves to { ok, kind, width, height, error }. */
-  loadPanorama(src) { this._need(); return this._loadBackground(src, 'panorama'); }
-
-  /** One photo as the view ahead, spanning `fov` degrees across (default 60): resolves to { ok, kind, width, height, error }. */
-  loadPhoto(src, { fov = 60 } = {}) { this._need(); return this._loadBackground(src, 'photo', fov); }
-
-  async _loadBackground(src, kind, fov = 60) {
-    const file = typeof src === 'string' ? src : src?.name || 'image';
-    const status = (r) => { this._setFaceStatus('other', { ...r, face: null }); return r; };
-    status({ file, pending: true });
-    try {
-      num('fov', fov);
-      const img = await decodeInWorker(await bytesOf(src));
-      const ratio = img.width / img.height;
-      const as = kind === 'auto' ? (Math.abs(ratio / 2 - 1) <= 0.02 ? 'panorama' : 'photo') : kind;
-      if (as === 'panorama') this.app.setPanorama(img.width, img.height, img.rgba);
-      else this.app.setPhoto(img.width, img.height, img.rgba, fov);
-      const opt = this._panel.querySelector(`[data-k=scene] option[value=${as}]`);
-      if (opt) opt.disabled = false;
-      this._syncControls();
-      return status({ file, ok: true, kind: as, width: img.width, height: img.height });
-    } catch (e) {
-      return status({ file, ok: false, kind, error: e.message || String(e) });
-    }
-  }
-
   _setFaceStatus(key, status) {
     this._faceStatus[key] = status;
     this.dispatchEvent(new CustomEvent('facestatus', { detail: status }));
@@ -475,7 +404,7 @@ export class RainPaneElement extends HTMLElement {
       <label>Pane angle φ <output data-o="angle"></output><input data-k="angle" type="range" min="0" max="90" step="1"></label>
       <label>Rain <output data-o="rainRate"></output> drops/s/m²<input data-k="rainRate" type="range" min="0" max="5000" step="50"></label>
       ${full ? `
-      <label>Background<select data-k="scene"><option value="day">street, day</option><option value="night">street, night</option><option value="test">test pattern (faces)</option><option value="photos" disabled>your photos</option><option value="panorama" disabled>your panorama</option><option value="photo" disabled>your photo</option></select></label>
+      <label>Background<select data-k="scene"><option value="day">street, day</option><option value="night">street, night</option><option value="test">test pattern (faces)</option><option value="photos" disabled>your photos</option><option value="panorama" disabled>your panorama</option><option value="photo" disabled>your photo</option><option value="video" disabled>a video or live source</option></select></label>
       <label>View<select data-k="view"><option value="rendered">rendered (§3)</option><option value="mass">mass mᵢⱼ (Figs. 8–10)</option><option value="affinity">affinity fᵢⱼ</option></select></label>
       <label>Rays<select data-k="rule"><option value="paper">paper: one direction</option><option value="blend">Fresnel blend</option></select></label>
       <label data-windshield>Wipers<select data-k="wiper"><option value="off">off</option><option value="intermittent">intermittent</option><option value="low">low (45 a minute)</option><option value="high">high (65 a minute)</option></select></label>` : ''}
@@ -487,6 +416,7 @@ export class RainPaneElement extends HTMLElement {
         <input data-a="files" type="file" accept="image/png,image/jpeg,image/webp" multiple aria-label="Six cubemap photos">
         <div class="faces">${FACES.map((f) => `<label class="inline" style="grid-column:1">${f}</label><span style="grid-column:2" class="row"><input data-face="${f}" type="file" accept="image/png,image/jpeg,image/webp" aria-label="${f} face" style="width:100%"><span data-fs="${f}"></span></span>`).join('')}</div>
         <div data-fs="other" style="font-size:12px"></div>
+        <div class="row" style="font-size:12px">A video behind the glass: <input data-a="video" type="file" accept="video/*" aria-label="A video file"><button data-a="webcam" type="button">Webcam</button></div>
       </details>
       <details><summary>Advanced: Table 1 parameters</summary>
         <div style="display:grid;gap:4px">${ADVANCED.map(([k, l, mn, mx, st]) => `<label class="inline" style="justify-content:space-between"><span>${l}</span><input data-k="${k}" type="number" min="${mn}" max="${mx}" step="${st}"></label>`).join('')}
@@ -522,6 +452,9 @@ export class RainPaneElement extends HTMLElement {
       try { this.reset(num('seed', panel.querySelector('[data-k=seed]').value)); } catch (e) { this._error(e); }
     });
     panel.querySelector('[data-a=files]')?.addEventListener('change', (e) => this.loadFaces(e.target.files));
+    panel.querySelector('[data-a=video]')?.addEventListener('change', (e) => e.target.files[0] && this.setBackground(e.target.files[0]));
+    // Asked only now, on the visitor's click.
+    panel.querySelector('[data-a=webcam]')?.addEventListener('click', () => this.setBackground('webcam'));
     panel.querySelectorAll('[data-face]').forEach((el) => el.addEventListener('change', () => {
       if (el.files[0]) this.loadFaces({ [el.dataset.face]: el.files[0] });
     }));
@@ -583,5 +516,7 @@ export class RainPaneElement extends HTMLElement {
     if (scene && this.app) scene.value = this.app.stats().scene;
   }
 }
+
+Object.assign(RainPaneElement.prototype, backgroundMethods);
 
 if (!customElements.get('rain-pane')) customElements.define('rain-pane', RainPaneElement);

@@ -47,6 +47,9 @@ pub struct RainApp {
     cuboid_dirty: bool,
     /// The visitor's panorama or photo, if one was given.
     source: Option<Source>,
+    /// A live source's size and field of view (`setLiveSource`), kept so a
+    /// new device can make its texture again.
+    live: Option<(u32, u32, f32)>,
     canvas: HtmlCanvasElement,
     gpu: Option<Gpu>,
     /// WebGPU is not tried again: the page asked for WebGL2, or WebGPU did
@@ -122,6 +125,7 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
         builder: None,
         cuboid_dirty: true,
         source: None,
+        live: None,
         view,
         scene,
         canvas,
@@ -205,6 +209,9 @@ impl RainApp {
         }));
         gpu.renderer.set_mode(self.mode);
         gpu.set_transparent(self.transparent);
+        if let Some((w, h, fov)) = self.live {
+            gpu.renderer.set_live(w, h, fov);
+        }
         self.gpu = Some(gpu);
         self.cuboid_dirty = true;
         let (w, h) = self.size;
@@ -577,6 +584,7 @@ impl RainApp {
         }
         if let Some(scene) = scene {
             if scene != self.scene {
+                self.stop_live();
                 self.scene = scene;
                 self.start_scene();
             }

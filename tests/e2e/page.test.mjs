@@ -7,7 +7,7 @@
 // so the viewport is kept small.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, open as openIn, out, stats, waitSteps } from './helpers.mjs';
+import { launch, open as openIn, out, stats, url, waitSteps } from './helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -314,6 +314,72 @@ for (const backend of ['webgl2', 'webgpu']) {
     // Off again: opaque everywhere.
     await page.evaluate(() => window.rainpane.removeAttribute('transparent'));
     assert.equal((await page.evaluate(() => window.rainpane.params())).transparent, false);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+}
+
+for (const backend of ['webgl2', 'webgpu']) {
+  test(`${backend}: a live background from a canvas and from its captureStream, frame by frame; a cross-origin image refused`, async () => {
+    const { page, errors } = await open(`?backend=${backend}&preset=fig11`);
+    // A dry pane's centre, drawn and read back in one task.
+    const centre = () => page.evaluate(() => {
+      window.rainpane.app.frame(0);
+      const c = window.rainpane.app.canvas();
+      const g = document.createElement('canvas');
+      g.width = c.width; g.height = c.height;
+      const x = g.getContext('2d');
+      x.drawImage(c, 0, 0);
+      return Array.from(x.getImageData(c.width >> 1, c.height >> 1, 1, 1).data);
+    });
+    const r = await page.evaluate(async () => {
+      const src = document.createElement('canvas');
+      src.width = 320; src.height = 180;
+      window.paint = (colour) => { const g = src.getContext('2d'); g.fillStyle = colour; g.fillRect(0, 0, 320, 180); };
+      window.paint('#e0c020');
+      window.src = src;
+      return window.rainpane.setBackground(src, { fov: 50 });
+    });
+    assert.deepEqual([r.ok, r.kind, r.width, r.height], [true, 'video', 320, 180], JSON.stringify(r));
+    assert.equal((await stats(page)).scene, 'video');
+    await waitSteps(page, 3, null, 'frames');
+    const yellow = await centre();
+    assert.ok(yellow[0] > 150 && yellow[1] > 120 && yellow[2] < 90, `the canvas's yellow: ${yellow}`);
+    // The next frame of the source shows: green.
+    await page.evaluate(() => window.paint('#20b040'));
+    await waitSteps(page, 3, null, 'frames');
+    const green = await centre();
+    assert.ok(green[1] > green[0] + 60 && green[1] > green[2] + 60, `now green: ${green}`);
+    await page.screenshot({ path: `${out}/background-live-${backend}.png` });
+    // A MediaStream (what a video or the webcam gives): its frames come too.
+    const s = await page.evaluate(async () => {
+      window.paint('#3050e0');
+      const stream = window.src.captureStream(30);
+      return window.rainpane.setBackground(stream);
+    });
+    assert.ok(s.ok, JSON.stringify(s));
+    await page.evaluate(() => window.paint('#3050e0'));
+    await waitSteps(page, 6, null, 'frames');
+    const blue = await centre();
+    assert.ok(blue[2] > blue[0] + 60, `the stream's blue: ${blue}`);
+    // Another origin's image without CORS: a clear message, the background kept.
+    const other = url.replace('127.0.0.1', 'localhost');
+    const x = await page.evaluate(async (href) => {
+      const img = new Image();
+      img.src = href;
+      await img.decode();
+      return window.rainpane.setBackground(img);
+    }, `${other}stills/fig11-day.png`);
+    assert.equal(x.ok, false);
+    assert.match(x.error, /cross-origin/);
+    assert.equal((await stats(page)).scene, 'video');
+    // A bad source says why.
+    const bad = await page.evaluate(() => window.rainpane.setBackground('#no-such-element'));
+    assert.match(bad.error, /no element matches/);
+    // Back to the street: the live source stops.
+    await page.evaluate(() => window.rainpane.setParams({ scene: 'day' }));
+    await waitSteps(page, 3, null, 'frames');
+    assert.equal((await stats(page)).scene, 'day');
     assert.deepEqual(errors, []);
     await page.close();
   });

@@ -21,6 +21,8 @@ pub(crate) enum SceneKind {
     Panorama,
     /// One photo (`setPhoto`).
     Photo,
+    /// A live source: a video, the webcam, a page element (`setLiveSource`).
+    Video,
 }
 
 impl SceneKind {
@@ -44,6 +46,7 @@ impl SceneKind {
             SceneKind::Photos => "photos",
             SceneKind::Panorama => "panorama",
             SceneKind::Photo => "photo",
+            SceneKind::Video => "video",
         }
     }
 }
@@ -135,6 +138,7 @@ impl RainApp {
                 self.cuboid = Cuboid::test_pattern(512);
                 self.builder = None;
             }
+            SceneKind::Video => {}
             SceneKind::Panorama | SceneKind::Photo => {
                 if let Some(Ok(c)) = self.project_source() {
                     self.cuboid = c;
@@ -147,6 +151,7 @@ impl RainApp {
     }
 
     pub(super) fn use_background(&mut self, cuboid: Cuboid, source: Source, kind: SceneKind) {
+        self.stop_live();
         self.cuboid = cuboid;
         self.source = Some(source);
         self.scene = kind;
@@ -192,6 +197,7 @@ impl RainApp {
             }
         }
         self.cuboid.set_face(f, img).map_err(err)?;
+        self.stop_live();
         self.scene = SceneKind::Photos;
         self.builder = None;
         self.cuboid_dirty = true;
@@ -258,6 +264,98 @@ impl RainApp {
         if let Some(b) = self.builder.take() {
             self.cuboid = b.finish();
             self.cuboid_dirty = true;
+        }
+    }
+
+    /// A live background (a video, the webcam, an `<img>`, `<video>` or
+    /// `<canvas>` of the page) of `width × height` pixels spanning `fovDeg`
+    /// across, as a photo is shown; its frames come with `liveFrame`.
+    #[wasm_bindgen(js_name = setLiveSource)]
+    pub fn set_live_source(&mut self, width: u32, height: u32, fov_deg: f64) -> Result<(), JsError> {
+        let fov = crate::web::finite("fov", fov_deg, 1.0, 170.0)? as f32;
+        if width == 0
+            || height == 0
+            || width > crate::optics::cuboid::MAX_FACE
+            || height > crate::optics::cuboid::MAX_FACE
+        {
+            return Err(JsError::new(&format!(
+                "a live source of {width}×{height} pixels: expected 1×1 up to 8192×8192"
+            )));
+        }
+        self.live = Some((width, height, fov));
+        if let Some(g) = &mut self.gpu {
+            g.renderer.set_live(width, height, fov);
+        }
+        self.scene = SceneKind::Video;
+        self.builder = None;
+        Ok(())
+    }
+
+    /// The source's current frame into the live background, straight from
+    /// the element (`copyExternalImageToTexture` on WebGPU, `texSubImage2D`
+    /// on WebGL2, both through wgpu): an `HTMLVideoElement`,
+    /// `HTMLCanvasElement`, `HTMLImageElement` or `ImageBitmap`.
+    #[wasm_bindgen(js_name = liveFrame)]
+    pub fn live_frame(&mut self, source: JsValue) -> Result<(), JsError> {
+        use wasm_bindgen::JsCast;
+        let Some((w, h, _)) = self.live else {
+            return Err(JsError::new("no live source: call setLiveSource first"));
+        };
+        let source = if let Some(v) = source.dyn_ref::<web_sys::HtmlVideoElement>() {
+            wgpu::ExternalImageSource::HTMLVideoElement(v.clone())
+        } else if let Some(c) = source.dyn_ref::<web_sys::HtmlCanvasElement>() {
+            wgpu::ExternalImageSource::HTMLCanvasElement(c.clone())
+        } else if let Some(i) = source.dyn_ref::<web_sys::HtmlImageElement>() {
+            wgpu::ExternalImageSource::HTMLImageElement(i.clone())
+        } else if let Some(b) = source.dyn_ref::<web_sys::ImageBitmap>() {
+            wgpu::ExternalImageSource::ImageBitmap(b.clone())
+        } else {
+            return Err(JsError::new(
+                "liveFrame expects a <video>, <canvas> or <img> element, or an ImageBitmap",
+            ));
+        };
+        if source.width() != w || source.height() != h {
+            return Err(JsError::new(&format!(
+                "the source is {}×{} now, the live background {w}×{h}: call setLiveSource again",
+                source.width(),
+                source.height()
+            )));
+        }
+        let Some(g) = &mut self.gpu else { return Ok(()) };
+        let Some(texture) = g.renderer.live_texture() else {
+            return Ok(());
+        };
+        g.queue.copy_external_image_to_texture(
+            &wgpu::CopyExternalImageSourceInfo {
+                source,
+                origin: wgpu::Origin2d::ZERO,
+                flip_y: false,
+            },
+            wgpu::CopyExternalImageDestInfo {
+                texture,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+                color_space: wgpu::PredefinedColorSpace::Srgb,
+                premultiplied_alpha: false,
+            },
+            wgpu::Extent3d {
+                width: w,
+                height: h,
+                depth_or_array_layers: 1,
+            },
+        );
+        g.renderer.live_frame();
+        Ok(())
+    }
+}
+
+impl RainApp {
+    /// Back from a live source to the cuboid's faces.
+    pub(super) fn stop_live(&mut self) {
+        self.live = None;
+        if let Some(g) = &mut self.gpu {
+            g.renderer.clear_live();
         }
     }
 }
