@@ -15,7 +15,9 @@ export function launch() {
       '--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--use-angle=swiftshader',
       '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run',
       // performance.memory with real (not bucketed) numbers, for the soak.
-      '--enable-precise-memory-info'],
+      '--enable-precise-memory-info',
+      // A stand-in camera that needs no click, for setBackground('webcam').
+      '--use-fake-device-for-media-stream', '--use-fake-ui-for-media-stream'],
   });
 }
 

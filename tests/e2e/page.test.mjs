@@ -384,3 +384,39 @@ for (const backend of ['webgl2', 'webgpu']) {
     await page.close();
   });
 }
+
+test('a video file and the webcam as the background', async () => {
+  const { page, errors } = await open('?backend=webgl2&preset=fig11');
+  // A real WebM file, recorded in the page from an animated canvas.
+  const file = await page.evaluate(async () => {
+    const c = document.createElement('canvas');
+    c.width = 320; c.height = 180;
+    const g = c.getContext('2d');
+    let k = 0;
+    const t = setInterval(() => { g.fillStyle = `hsl(${(k += 20) % 360}, 70%, 50%)`; g.fillRect(0, 0, 320, 180); }, 40);
+    const rec = new MediaRecorder(c.captureStream(25), { mimeType: 'video/webm' });
+    const parts = [];
+    rec.ondataavailable = (e) => parts.push(e.data);
+    rec.start();
+    await new Promise((r) => setTimeout(r, 1200));
+    await new Promise((r) => { rec.onstop = r; rec.stop(); });
+    clearInterval(t);
+    window.recorded = new File(parts, 'clip.webm', { type: 'video/webm' });
+    return { size: window.recorded.size, type: window.recorded.type };
+  });
+  assert.ok(file.size > 1000, JSON.stringify(file));
+  const v = await page.evaluate(() => window.rainpane.setBackground(window.recorded));
+  assert.deepEqual([v.ok, v.kind, v.width, v.height], [true, 'video', 320, 180], JSON.stringify(v));
+  await waitSteps(page, 3, null, 'frames');
+  // Not a video: refused, the video stays.
+  const bad = await page.evaluate(() => window.rainpane.setBackground(new File(['text'], 'notes.txt', { type: 'text/plain' })));
+  assert.match(bad.error, /not a video/);
+  assert.equal((await stats(page)).scene, 'video');
+  // The webcam (Chromium's stand-in camera here).
+  const cam = await page.evaluate(() => window.rainpane.setBackground('webcam'));
+  assert.ok(cam.ok && cam.width > 0, JSON.stringify(cam));
+  await waitSteps(page, 3, null, 'frames');
+  await page.screenshot({ path: `${out}/background-webcam.png` });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
