@@ -14,6 +14,13 @@ canvas { width: 100%; height: 100%; display: block; touch-action: none; cursor: 
          backdrop-filter: blur(4px); }
 .panel.basic { top: auto; bottom: 6px; left: 6px; right: 6px; width: auto; grid-template-columns: 1fr 1fr auto;
                align-items: end; padding: 6px 8px; gap: 4px 10px; font-size: 12px; }
+/* The basic controls sit below the picture, never over it: one row on a
+   teaching page, the canvas taking the rest of the element's height. */
+:host([controls=basic]) { display: flex; flex-direction: column; }
+:host([controls=basic]) .stage { position: relative; inset: auto; flex: 1 1 auto; min-height: 60px; }
+:host([controls=basic]) .panel.basic { position: static; flex: 0 0 auto; border-radius: 0; backdrop-filter: none;
+                                        background: #0e1216; }
+.panel.basic label > span { white-space: nowrap; overflow: hidden; text-overflow: ellipsis; }
 .panel[hidden], label[hidden] { display: none; }
 .panel.collapsed { width: auto; }
 .panel.collapsed > :not([data-a=collapse]) { display: none; }

@@ -119,7 +119,7 @@ export class RainPaneElement extends HTMLElement {
 
   _run() {
     if (!this.isConnected || !this.app || this._raf || this._failed) return;
-    this._ro?.observe(this);
+    this._ro?.observe(this._stage);
     this._resize();
     this._last = performance.now();
     this._raf = requestAnimationFrame((t) => this._animate(t));
@@ -259,8 +259,8 @@ export class RainPaneElement extends HTMLElement {
   _sizeCanvas(canvas) {
     canvas.dataset.used = '1';
     const dpr = Math.min(window.devicePixelRatio || 1, 2);
-    canvas.width = Math.max(1, Math.round((this.clientWidth || 300) * dpr));
-    canvas.height = Math.max(1, Math.round((this.clientHeight || 150) * dpr));
+    canvas.width = Math.max(1, Math.round((this._stage.clientWidth || this.clientWidth || 300) * dpr));
+    canvas.height = Math.max(1, Math.round((this._stage.clientHeight || this.clientHeight || 150) * dpr));
   }
 
   _adoptCanvas() {
@@ -287,8 +287,9 @@ export class RainPaneElement extends HTMLElement {
   _resize() {
     if (!this.app) return;
     const dpr = Math.min(window.devicePixelRatio || 1, 2);
-    const w = Math.max(1, Math.round(this.clientWidth * dpr));
-    const h = Math.max(1, Math.round(this.clientHeight * dpr));
+    // The stage, not the element: the basic controls take a row below it.
+    const w = Math.max(1, Math.round(this._stage.clientWidth * dpr));
+    const h = Math.max(1, Math.round(this._stage.clientHeight * dpr));
     try { this.app.resize(w, h); } catch (e) { this._error(e); }
   }
 
@@ -401,8 +402,8 @@ export class RainPaneElement extends HTMLElement {
     panel.innerHTML = `
       ${full ? `<button data-a="collapse" type="button" aria-expanded="true" style="justify-self:end">Hide controls</button>` : ''}
       ${full ? `<label>Preset (the paper's figures)<select data-k="preset">${PRESETS.map(([v, t]) => `<option value="${v}">${t}</option>`).join('')}</select></label>` : ''}
-      <label>Pane angle φ <output data-o="angle"></output><input data-k="angle" type="range" min="0" max="90" step="1"></label>
-      <label>Rain <output data-o="rainRate"></output> drops/s/m²<input data-k="rainRate" type="range" min="0" max="5000" step="50"></label>
+      <label><span>Pane angle φ <output data-o="angle"></output></span><input data-k="angle" type="range" min="0" max="90" step="1"></label>
+      <label><span>Rain <output data-o="rainRate"></output> drops/s/m²</span><input data-k="rainRate" type="range" min="0" max="5000" step="50"></label>
       ${full ? `
       <label>Background<select data-k="scene"><option value="day">street, day</option><option value="night">street, night</option><option value="test">test pattern (faces)</option><option value="photos" disabled>your photos</option><option value="panorama" disabled>your panorama</option><option value="photo" disabled>your photo</option><option value="video" disabled>a video or live source</option></select></label>
       <label>View<select data-k="view"><option value="rendered">rendered (§3)</option><option value="mass">mass mᵢⱼ (Figs. 8–10)</option><option value="affinity">affinity fᵢⱼ</option></select></label>

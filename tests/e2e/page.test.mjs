@@ -420,3 +420,21 @@ test('a video file and the webcam as the background', async () => {
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('a small pane with the basic controls keeps them below the picture, not over it', async () => {
+  const { page, errors } = await open('embed.html?backend=webgl2&controls=basic&preset=fig9', { width: 400, height: 300 });
+  await waitSteps(page, 2, null, 'frames');
+  const boxes = await page.evaluate(() => {
+    const pane = window.rainpane;
+    const box = (el) => { const r = el.getBoundingClientRect(); return { top: r.top, bottom: r.bottom, left: r.left, right: r.right, h: r.height }; };
+    const c = pane.app.canvas();
+    return { canvas: box(c), panel: box(pane.shadowRoot.querySelector('.panel')), backing: [c.width, c.height] };
+  });
+  assert.ok(boxes.panel.h > 0 && boxes.panel.h < 80, `one row of controls: ${JSON.stringify(boxes.panel)}`);
+  assert.ok(boxes.canvas.bottom <= boxes.panel.top + 0.5, `the controls do not cover the picture: ${JSON.stringify(boxes)}`);
+  assert.ok(boxes.canvas.h > 200, `the picture keeps the rest: ${JSON.stringify(boxes.canvas)}`);
+  assert.equal(boxes.backing[1], Math.round(boxes.canvas.h), 'the drawing buffer matches the canvas as shown');
+  await page.screenshot({ path: `${out}/basic-controls-400x300.png` });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
