@@ -2,7 +2,7 @@
 // the controls panel (full, basic or collapsed).
 export const STYLE = `
 :host { display: block; position: relative; min-height: 120px; background: #000; color: #dfe6ee;
-        font: 14px/1.4 system-ui, sans-serif; contain: content; }
+        font: 14px/1.4 system-ui, sans-serif; contain: content; container-type: inline-size; }
 :host([transparent]) { background: transparent; }
 .stage { position: absolute; inset: 0; }
 canvas { width: 100%; height: 100%; display: block; touch-action: none; cursor: crosshair; }
@@ -39,5 +39,14 @@ details > summary { cursor: pointer; color: #9aa7b4; }
 .faces .bad { color: #ff9c9c; } .faces .ok { color: #9fe0a8; }
 .drop { outline: 2px dashed #7fb7e6; outline-offset: -6px; }
 input[type=number] { width: 6em; }
+/* A phone-sized pane: the full controls become a sheet along the bottom,
+   where a thumb reaches, folded to one button until asked for, with touch-
+   sized targets; the picture keeps the rest. */
+@container (max-width: 520px) {
+  .panel:not(.basic) { top: auto; bottom: 0; left: 0; right: 0; width: auto; max-height: 55%;
+                       border-radius: 12px 12px 0 0; padding: 10px 14px 14px; }
+  .panel.collapsed:not(.basic) { left: auto; right: 8px; bottom: 8px; border-radius: 8px; padding: 6px; }
+  button, select { min-height: 40px; padding: 4px 10px; }
+  input[type=range] { min-height: 32px; }
+}
 `;
-

@@ -443,6 +443,13 @@ export class RainPaneElement extends HTMLElement {
       } catch (e) { this._error(e); this._syncControls(); }
     }));
     panel.querySelector('[data-a=pause]')?.addEventListener('click', () => (this._paused ? this.play() : this.pause()));
+    // On a phone-sized pane the full panel starts folded, out of the picture.
+    if (full && this.clientWidth > 0 && this.clientWidth <= 520) {
+      panel.classList.add('collapsed');
+      const b = panel.querySelector('[data-a=collapse]');
+      b.textContent = 'Show controls';
+      b.setAttribute('aria-expanded', 'false');
+    }
     panel.querySelector('[data-a=collapse]')?.addEventListener('click', (e) => {
       const collapsed = panel.classList.toggle('collapsed');
       e.target.textContent = collapsed ? 'Show controls' : 'Hide controls';

@@ -438,3 +438,30 @@ test('a small pane with the basic controls keeps them below the picture, not ove
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('on a phone: it renders, a tap puts a droplet, the controls open as a sheet within a thumb', async () => {
+  const ctx = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, hasTouch: true, isMobile: true });
+  const page = await ctx.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(`${url}?backend=webgl2&preset=fig8`);
+  await page.waitForFunction(() => window.rainpane?.app && window.rainpane.stats().frames > 1, null, { timeout: 120000 });
+  const s0 = await stats(page);
+  assert.ok(s0.width >= 390 * 2 && s0.height >= 700, `drawn at the device's pixels (dpr capped at 2): ${s0.width}×${s0.height}`);
+  await page.evaluate(() => window.rainpane.pause());
+  const fed = (await stats(page)).fedMass;
+  await page.touchscreen.tap(195, 300);
+  assert.ok((await stats(page)).fedMass > fed + 0.29, 'a tap puts a droplet');
+  // Folded to one button near the bottom; tapped, a sheet along the bottom.
+  const button = page.locator('rain-pane button[data-a=collapse]');
+  const b = await button.boundingBox();
+  assert.ok(b.y > 844 * 0.6 && b.height >= 36, `the button within a thumb: ${JSON.stringify(b)}`);
+  await button.tap();
+  const sheet = await page.locator('rain-pane .panel').boundingBox();
+  assert.ok(sheet.y > 844 * 0.4 && sheet.y + sheet.height <= 844 + 0.5 && sheet.width >= 389, `a bottom sheet: ${JSON.stringify(sheet)}`);
+  const angle = await page.locator('rain-pane input[data-k=angle]').boundingBox();
+  assert.ok(angle && angle.y > sheet.y && angle.y + angle.height <= 844, `the angle control in the sheet: ${JSON.stringify(angle)}`);
+  await page.screenshot({ path: `${out}/phone.png` });
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});
