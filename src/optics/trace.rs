@@ -41,6 +41,80 @@ pub struct TraceInfo {
     pub end_dir: Vec3,
 }
 
+/// The surface a ray crossed or turned at (Fig. 6).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Surface {
+    /// The glass's inner surface, the room's side.
+    S1,
+    /// The glass's outer surface, where the droplets sit.
+    S2,
+    /// A droplet's spherical surface (eq. 9–10), at P3.
+    Cap,
+}
+
+impl Surface {
+    pub fn name(self) -> &'static str {
+        match self {
+            Surface::S1 => "S1",
+            Surface::S2 => "S2",
+            Surface::Cap => "cap",
+        }
+    }
+}
+
+/// One interface of a traced ray, as the ray inspector shows it: where,
+/// between which media, the angles, the Fresnel shares, and which branch the
+/// paper's rule followed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Interface {
+    pub surface: Surface,
+    /// World point (cm).
+    pub point: Vec3,
+    /// Unit normal facing the incoming ray.
+    pub normal: Vec3,
+    pub incoming: Vec3,
+    /// The direction followed on.
+    pub outgoing: Vec3,
+    /// Refractive indices before and beyond.
+    pub n1: f32,
+    pub n2: f32,
+    /// Angle of incidence, degrees.
+    pub incidence_deg: f32,
+    /// Angle of refraction, degrees; None where the light is totally
+    /// internally reflected.
+    pub refraction_deg: Option<f32>,
+    /// Fresnel reflectance R (unpolarised); T = 1 − R.
+    pub reflectance: f32,
+    /// Whether the followed branch is the reflection (R > ½ or total).
+    pub reflected: bool,
+}
+
+impl Interface {
+    fn new(surface: Surface, point: Vec3, normal: Vec3, incoming: Vec3, n1: f32, n2: f32, c: &Choice) -> Interface {
+        let cos_i = (-incoming.dot(normal)).clamp(-1.0, 1.0);
+        let sin_t = n1 / n2 * (1.0 - cos_i * cos_i).max(0.0).sqrt();
+        let r = reflectance(cos_i, n1, n2);
+        Interface {
+            surface,
+            point,
+            normal,
+            incoming,
+            outgoing: c.dir,
+            n1,
+            n2,
+            incidence_deg: cos_i.acos().to_degrees(),
+            refraction_deg: (sin_t < 1.0).then(|| sin_t.asin().to_degrees()),
+            reflectance: r,
+            reflected: c.reflected,
+        }
+    }
+
+    /// Total internal reflection.
+    pub fn tir(&self) -> bool {
+        self.refraction_deg.is_none()
+    }
+}
+
 pub struct Tracer<'a, Q: Fn(f32, f32) -> Option<Cap>> {
     pub view: &'a View,
     pub pane: Pane,
@@ -151,6 +225,31 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
 
     /// Linear RGB seen along the primary ray `d` from the eye.
     pub fn trace(&self, d: Vec3) -> (Vec3, TraceInfo) {
+        self.trace_logged(d, None)
+    }
+
+    /// As `trace`, with every interface the ray met, in order (the ray
+    /// inspector's Fig. 6): the same trace, recorded.
+    pub fn trace_path(&self, d: Vec3) -> (Vec3, TraceInfo, Vec<Interface>) {
+        let mut log = Vec::new();
+        let (c, info) = self.trace_logged(d, Some(&mut log));
+        (c, info, log)
+    }
+
+    /// The face and its (s, t) a ray from `p` along `d` reaches (§3.3).
+    pub fn face_at(&self, p: Vec3, d: Vec3) -> (cuboid::Face, f32, f32) {
+        let (r, u, f) = self.basis;
+        let o = Vec3::new(p.dot(r), p.dot(u), p.dot(f));
+        let dd = Vec3::new(d.dot(r), d.dot(u), d.dot(f));
+        cuboid::intersect(o, dd, self.view.cuboid_half_extents)
+    }
+
+    fn trace_logged(&self, d: Vec3, mut log: Option<&mut Vec<Interface>>) -> (Vec3, TraceInfo) {
+        let mut note = |surface, p, nrm, dir, n1, n2, c: &Choice| {
+            if let Some(l) = log.as_deref_mut() {
+                l.push(Interface::new(surface, p, nrm, dir, n1, n2, c));
+            }
+        };
         let eye = self.view.camera.eye;
         let glass = &self.view.glass;
         let blend = self.view.rule == RayRule::FresnelBlend;
@@ -192,6 +291,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
 
         // Air → glass at S1; its normal facing the ray is −n.
         let c = choose(d, -n, 1.0, glass.ior);
+        note(Surface::S1, p1, -n, d, 1.0, glass.ior, &c);
         self.blend_minor(blend, &mut colour, &mut weight, p1, &c);
         if c.reflected {
             info.reflections += 1;
@@ -216,6 +316,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
                         };
                         let n2 = if cap.is_some() { glass.water_ior } else { 1.0 };
                         let c = choose(dir, -n, glass.ior, n2);
+                        note(Surface::S2, p, -n, dir, glass.ior, n2, &c);
                         self.blend_minor(blend, &mut colour, &mut weight, p, &c);
                         pos = p;
                         dir = c.dir;
@@ -231,6 +332,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
                         // Back to S1 (n·x = 0), towards the room.
                         let p = pos + (-pos.dot(n) / dn) * dir;
                         let c = choose(dir, n, glass.ior, 1.0);
+                        note(Surface::S1, p, n, dir, glass.ior, 1.0, &c);
                         self.blend_minor(blend, &mut colour, &mut weight, p, &c);
                         pos = p;
                         dir = c.dir;
@@ -261,6 +363,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
                         // Back into the glass through S2 (normal facing the ray: +n).
                         let p = pos + t_plane * dir;
                         let c = choose(dir, n, glass.water_ior, glass.ior);
+                        note(Surface::S2, p, n, dir, glass.water_ior, glass.ior, &c);
                         self.blend_minor(blend, &mut colour, &mut weight, p, &c);
                         pos = p;
                         dir = c.dir;
@@ -274,6 +377,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
                         let p = pos + t_sphere.max(0.0) * dir;
                         let normal = ((p - centre) / cap.r).normalize();
                         let c = choose(dir, -normal, glass.water_ior, 1.0);
+                        note(Surface::Cap, p, -normal, dir, glass.water_ior, 1.0, &c);
                         self.blend_minor(blend, &mut colour, &mut weight, p, &c);
                         pos = p;
                         dir = c.dir;

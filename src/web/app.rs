@@ -15,6 +15,7 @@ use crate::render::ViewMode;
 use crate::sim::{Params, Preset, Simulation};
 
 mod backgrounds;
+mod inspect;
 
 use super::gpu::{connect, Gpu, GpuConnection, LIVE_GPUS};
 use super::params::{apply_js_params, params_to_js};
