@@ -22,6 +22,13 @@ canvas { width: 100%; height: 100%; display: block; touch-action: none; cursor: 
                                         background: #0e1216; }
 .panel.basic label > span { white-space: nowrap; overflow: hidden; text-overflow: ellipsis; }
 .panel[hidden], label[hidden] { display: none; }
+.inspector { position: absolute; left: 8px; top: 8px; width: min(360px, calc(100% - 16px)); max-height: calc(100% - 16px);
+             overflow: auto; box-sizing: border-box; background: rgba(14, 18, 22, .95); border-radius: 8px; padding: 8px 10px;
+             font-size: 11px; }
+.inspector svg { width: 100%; height: auto; }
+.inspector[hidden] { display: none; }
+.inspector ol { margin: 4px 0; padding-left: 18px; } .inspector p { margin: 2px 0; }
+.inspector [data-a=close-inspector] { float: right; }
 .panel.collapsed { width: auto; }
 .panel.collapsed > :not([data-a=collapse]) { display: none; }
 label { display: grid; gap: 2px; color: #9aa7b4; min-width: 0; }

@@ -28,6 +28,7 @@
 
 import { STYLE } from './pane-style.js';
 import { FACES, backgroundMethods, num } from './pane-backgrounds.js';
+import { legend, sideView } from './inspector.js';
 
 const here = new URL('.', import.meta.url);
 const modules = {};
@@ -82,10 +83,13 @@ export class RainPaneElement extends HTMLElement {
     this._started = false;
     const root = this.attachShadow({ mode: 'open' });
     root.innerHTML = `<style>${STYLE}</style><div class="stage"><canvas tabindex="0" aria-label="Rain on a glass pane. Click to put a droplet."></canvas></div>
-      <p class="msg" role="alert" hidden></p><div class="panel" hidden></div>`;
+      <p class="msg" role="alert" hidden></p><div class="panel" hidden></div>
+      <div class="inspector" hidden role="dialog" aria-label="The ray of this pixel (Fig. 6)"><button type="button" data-a="close-inspector" aria-label="Close">×</button><div class="view"></div><div class="legend"></div></div>`;
     this._stage = root.querySelector('.stage');
     this._msg = root.querySelector('.msg');
     this._panel = root.querySelector('.panel');
+    this._inspector = root.querySelector('.inspector');
+    this._inspector.querySelector('[data-a=close-inspector]').onclick = () => { this._inspector.hidden = true; };
   }
 
   connectedCallback() {
@@ -272,7 +276,12 @@ export class RainPaneElement extends HTMLElement {
     c.onpointerdown = (e) => {
       const r = c.getBoundingClientRect();
       const sx = c.width / r.width;
-      try { this.app.addDropletAt((e.clientX - r.left) * sx, (e.clientY - r.top) * sx, 0.3); } catch (err) { this._error(err); }
+      const [x, y] = [(e.clientX - r.left) * sx, (e.clientY - r.top) * sx];
+      try {
+        // In inspect mode a click shows that pixel's ray instead of adding water.
+        if (this.hasAttribute('inspect')) this.inspectRay(x, y);
+        else this.app.addDropletAt(x, y, 0.3);
+      } catch (err) { this._error(err); }
     };
     c.onkeydown = (e) => {
       if (e.key === ' ') { e.preventDefault(); this._paused ? this.play() : this.pause(); }
@@ -373,6 +382,24 @@ export class RainPaneElement extends HTMLElement {
 
   /** { backend, fps, frameMs, simMs, running, wetPoints, totalMass, fedMass, drainedMass, steps, frames, recoveries, … } */
   stats() { return this._need().stats(); }
+
+  /**
+   * The ray through canvas pixel (x, y), traced by the CPU reference (§3,
+   * Fig. 6): { hitPane, enteredWater, reflections, endedInRoom, face, texel,
+   * colour, events: [{ surface, point, n1, n2, incidenceDeg, refractionDeg,
+   * reflectance, transmittance, followed, tir }], cap, geometry }. Drawn as
+   * Fig. 6's side view in inspect mode; fires an "inspect" event with it.
+   */
+  inspectRay(x, y) {
+    const ray = this._need().inspectRay(num('x', x), num('y', y));
+    if (this.hasAttribute('inspect')) {
+      this._inspector.querySelector('.view').innerHTML = sideView(ray);
+      this._inspector.querySelector('.legend').innerHTML = legend(ray);
+      this._inspector.hidden = false;
+    }
+    this.dispatchEvent(new CustomEvent('inspect', { detail: ray }));
+    return ray;
+  }
 
   /** The simulation and its preset as bytes (a Uint8Array), for loadState here or on another page. */
   saveState() { return this._need().saveState(); }

@@ -465,3 +465,45 @@ test('on a phone: it renders, a tap puts a droplet, the controls open as a sheet
   assert.deepEqual(errors, []);
   await ctx.close();
 });
+
+for (const backend of ['webgl2', 'webgpu']) {
+  test(`${backend}: the ray inspector: a dry pixel refracts twice to the front face, a droplet's rim reflects totally`, async () => {
+    const { page, errors } = await open(`?backend=${backend}&preset=fig8`);
+    const r = await page.evaluate(() => {
+      const pane = window.rainpane;
+      pane.pause();
+      const c = pane.app.canvas();
+      pane.app.addDropletAt(c.width / 2, c.height / 2, 0.6);
+      const dry = pane.inspectRay(4, c.height - 4);
+      // Across the droplet through its middle row.
+      const row = [];
+      for (let x = 0; x < c.width; x += 1) {
+        const ray = pane.inspectRay(x, c.height / 2);
+        if (ray.enteredWater) row.push({ x, tir: ray.events.some((e) => e.surface === 'cap' && e.tir), room: ray.endedInRoom });
+      }
+      return { dry, row };
+    });
+    assert.deepEqual(r.dry.events.map((e) => [e.surface, e.followed]), [['S1', 'refracted'], ['S2', 'refracted']]);
+    assert.equal(r.dry.face, 'front');
+    assert.ok(r.row.length > 10, `the droplet spans ${r.row.length} pixels`);
+    const tir = r.row.filter((p) => p.tir);
+    assert.ok(tir.length > 0, 'rays near the rim are totally reflected');
+    const [first, last] = [r.row[0].x, r.row.at(-1).x];
+    assert.ok(tir.every((p) => p.x - first < (last - first) / 3 || last - p.x < (last - first) / 3), `TIR near the rim: ${JSON.stringify(tir.map((p) => p.x))} within ${first}..${last}`);
+    // In inspect mode a click shows the ray and fires the event; no water is added.
+    const before = (await stats(page)).fedMass;
+    await page.evaluate(() => {
+      window.rainpane.setAttribute('inspect', '');
+      window.rainpane.addEventListener('inspect', (e) => { window.lastRay = e.detail; });
+    });
+    const box = await page.locator('rain-pane canvas').boundingBox();
+    await page.mouse.click(box.x + box.width / 2 + 2, box.y + box.height / 2);
+    assert.equal((await stats(page)).fedMass, before, 'no water added in inspect mode');
+    const got = await page.evaluate(() => window.lastRay && window.lastRay.enteredWater);
+    assert.equal(got, true);
+    assert.ok(await page.locator('rain-pane .inspector svg').isVisible());
+    await page.screenshot({ path: `${out}/inspector-${backend}.png` });
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+}

@@ -19,9 +19,12 @@ impl RainApp {
     /// The ray through canvas pixel `(x, y)`: `{ x, y, hitPane,
     /// enteredWater, reflections, endedInRoom, face, texel: [x, y], colour:
     /// [r, g, b], events: [{ surface: "S1"|"S2"|"cap", point: [x, y, z] (cm),
+    /// outgoing: [x, y, z],
     /// pane: [a, b] (cm), n1, n2, incidenceDeg, refractionDeg (null for total
     /// internal reflection), reflectance, transmittance, followed:
-    /// "refracted"|"reflected", tir }] }`. The CPU reference's trace; over a
+    /// "refracted"|"reflected", tir }], cap: { centre, r, foot } (the droplet
+    /// entered, if any), geometry: { eye, normal, thickness, direction } }`.
+    /// The CPU reference's trace; over a
     /// live background the face is the cuboid's, the colour the faces'.
     #[wasm_bindgen(js_name = inspectRay)]
     pub fn inspect_ray(&self, x: f64, y: f64) -> Result<js_sys::Object, JsError> {
@@ -58,6 +61,7 @@ impl RainApp {
             let ev = js_sys::Object::new();
             set(&ev, "surface", &e.surface.name().into());
             set(&ev, "point", &array(&e.point.to_array().map(f64::from)));
+            set(&ev, "outgoing", &array(&e.outgoing.to_array().map(f64::from)));
             let (a, b) = pane.to_pane(e.point);
             set(&ev, "pane", &array(&[a as f64, b as f64]));
             set(&ev, "n1", &e.n1.into());
@@ -79,6 +83,27 @@ impl RainApp {
             list.push(&ev);
         }
         set(&o, "events", &list);
+        // The droplet the ray entered, for drawing its cross-section.
+        if let Some(p2) = events
+            .iter()
+            .find(|e| e.surface == crate::optics::Surface::S2 && e.n2 > 1.2 && !e.reflected)
+        {
+            let (a, b) = pane.to_pane(p2.point);
+            if let Some(cap) = grid.highest_at(a, b) {
+                let c = js_sys::Object::new();
+                let centre = pane.to_world(cap.a, cap.b, pane.thickness_cm + cap.z0);
+                set(&c, "centre", &array(&centre.to_array().map(f64::from)));
+                set(&c, "r", &cap.r.into());
+                set(&c, "foot", &cap.foot.into());
+                set(&o, "cap", &c);
+            }
+        }
+        let geometry = js_sys::Object::new();
+        set(&geometry, "eye", &array(&view.camera.eye.to_array().map(f64::from)));
+        set(&geometry, "normal", &array(&pane.n.to_array().map(f64::from)));
+        set(&geometry, "thickness", &pane.thickness_cm.into());
+        set(&geometry, "direction", &array(&d.to_array().map(f64::from)));
+        set(&o, "geometry", &geometry);
         Ok(o)
     }
 }
