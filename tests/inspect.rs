@@ -83,3 +83,30 @@ fn rays_near_a_droplets_rim_are_totally_reflected_at_its_surface() {
     );
     assert_eq!(centre_tir, Some(false), "through the middle the ray refracts out");
 }
+
+#[test]
+fn the_move_log_records_eq2s_weighing_and_the_choice_follows_it() {
+    use rainpane::sim::Preset;
+    let mut sim = Preset::Fig8.build(3);
+    sim.record_moves(true);
+    let mut dry_moves = 0;
+    for _ in 0..240 {
+        sim.step(1.0 / 60.0).unwrap();
+        for m in sim.take_moves() {
+            let Some((ti, _)) = m.to else { continue };
+            let cands: Vec<_> = m.candidates.iter().flatten().collect();
+            assert!(!cands.is_empty() && cands.iter().any(|c| c.i == ti), "{m:?}");
+            assert_eq!(m.water_ahead, cands.iter().any(|c| c.wet));
+            if !m.water_ahead {
+                dry_moves += 1;
+                let best = cands.iter().map(|c| c.d).fold(f32::MIN, f32::max);
+                let chosen = cands.iter().find(|c| c.i == ti).unwrap();
+                assert_eq!(chosen.d, best, "eq. 2 takes the largest w1·f: {m:?}");
+            }
+            assert!(m.affinity >= 0.0 && m.affinity <= 1.0);
+            let res = rainpane::sim::residual_mass(m.mass_before, m.affinity as f64, sim.params());
+            assert!((m.residual - res).abs() < 1e-12, "eq. 3 with the recorded f");
+        }
+    }
+    assert!(dry_moves > 50, "{dry_moves} moves onto dry glass");
+}

@@ -69,3 +69,18 @@ export function legend(ray) {
   const end = `${ray.endedInRoom ? 'back into the room' : 'out to the scene'}: the ${ray.face} face, texel (${ray.texel.join(', ')})`;
   return `<ol>${rows.join('')}</ol><p>${ray.hitPane ? '' : 'misses the pane; '}${end}</p>`;
 }
+
+/** The followed droplet (§2): its mass against the critical masses, and its last rows with eq. 2's weighing. */
+export function droplet(f) {
+  if (!f.following) return '';
+  const head = f.left
+    ? '<p>The droplet ran off the bottom of the pane.</p>'
+    : `<p>Droplet at (${f.i}, ${f.j}): m ${fmt(f.mass, 3)} g; m<sub>c</sub><sup>s</sup>(φ) ${fmt(f.mcs, 3)} g, m<sub>c</sub><sup>d</sup>(φ) ${fmt(f.mcd, 3)} g (eq. 1, 7);
+       ${f.running ? `running at ${fmt(f.velocity, 2)} cm/s` : 'resting'}; contact angle ${fmt(f.contactAngleDeg)}°</p>`;
+  const rows = f.moves.slice(-6).map((m) => {
+    const cands = m.candidates.map((c, k) => (c ? `${k === m.chosen ? '<b>' : ''}${['↙', '↓', '↘'][k]} ${fmt(c.d, 3)}${c.wet ? ' wet' : ''}${k === m.chosen ? '</b>' : ''}` : '—')).join(' · ');
+    return `<li>row ${m.from[1]}: ${m.waterAhead ? 'follows the water' : 'eq. 2: w₁·f'} ${cands}; leaves m′ ${fmt(m.residual, 4)} g (f ${fmt(m.affinity, 2)}); v ${fmt(m.vBefore, 2)} → ${fmt(m.vAfter, 2)} cm/s</li>`;
+  });
+  return `${head}<ol>${rows.join('')}</ol>`;
+}
+

@@ -28,7 +28,7 @@
 
 import { STYLE } from './pane-style.js';
 import { FACES, backgroundMethods, num } from './pane-backgrounds.js';
-import { legend, sideView } from './inspector.js';
+import { droplet, legend, sideView } from './inspector.js';
 
 const here = new URL('.', import.meta.url);
 const modules = {};
@@ -84,7 +84,7 @@ export class RainPaneElement extends HTMLElement {
     const root = this.attachShadow({ mode: 'open' });
     root.innerHTML = `<style>${STYLE}</style><div class="stage"><canvas tabindex="0" aria-label="Rain on a glass pane. Click to put a droplet."></canvas></div>
       <p class="msg" role="alert" hidden></p><div class="panel" hidden></div>
-      <div class="inspector" hidden role="dialog" aria-label="The ray of this pixel (Fig. 6)"><button type="button" data-a="close-inspector" aria-label="Close">×</button><div class="view"></div><div class="legend"></div></div>`;
+      <div class="inspector" hidden role="dialog" aria-label="The ray of this pixel (Fig. 6)"><button type="button" data-a="close-inspector" aria-label="Close">×</button><div class="view"></div><div class="legend"></div><div class="follow"></div></div>`;
     this._stage = root.querySelector('.stage');
     this._msg = root.querySelector('.msg');
     this._panel = root.querySelector('.panel');
@@ -279,8 +279,10 @@ export class RainPaneElement extends HTMLElement {
       const [x, y] = [(e.clientX - r.left) * sx, (e.clientY - r.top) * sx];
       try {
         // In inspect mode a click shows that pixel's ray instead of adding water.
-        if (this.hasAttribute('inspect')) this.inspectRay(x, y);
-        else this.app.addDropletAt(x, y, 0.3);
+        if (this.hasAttribute('inspect')) {
+          this.inspectRay(x, y);
+          try { this.followDroplet(x, y); } catch { /* no water there: the ray alone */ }
+        } else this.app.addDropletAt(x, y, 0.3);
       } catch (err) { this._error(err); }
     };
     c.onkeydown = (e) => {
@@ -326,6 +328,7 @@ export class RainPaneElement extends HTMLElement {
       return;
     }
     this._raf = requestAnimationFrame((tt) => this._animate(tt));
+    this._followed();
     if (((this._n = (this._n || 0) + 1) % 15) === 0) this._renderStats();
   }
 
@@ -368,6 +371,7 @@ export class RainPaneElement extends HTMLElement {
 
   step(n = 1) {
     this._need().step(num('n', n));
+    this._followed();
   }
 
   reset(seed) {
@@ -399,6 +403,33 @@ export class RainPaneElement extends HTMLElement {
     }
     this.dispatchEvent(new CustomEvent('inspect', { detail: ray }));
     return ray;
+  }
+
+  /**
+   * Follows the droplet at canvas pixel (x, y) (§2): { mass, mcs, mcd,
+   * running, velocity, contactAngleDeg, moves: [{ from, to, massBefore,
+   * residual, vBefore, vAfter, affinity, waterAhead, candidates: [{ i, d, wet }],
+   * chosen }] }, from the simulation's own move records; a "follow" event
+   * carries it again each time the droplet moves. unfollow() stops.
+   */
+  followDroplet(x, y) {
+    const f = this._need().followDroplet(num('x', x), num('y', y));
+    this._showFollow(f);
+    return f;
+  }
+
+  unfollow() { this._need().unfollow(); this._inspector.querySelector('.follow').innerHTML = ''; }
+
+  _showFollow(f) {
+    if (this.hasAttribute('inspect')) {
+      this._inspector.querySelector('.follow').innerHTML = droplet(f);
+      this._inspector.hidden = false;
+    }
+    this.dispatchEvent(new CustomEvent('follow', { detail: f }));
+  }
+
+  _followed() {
+    if (this.app?.followChanged()) this._showFollow(this.app.followed());
   }
 
   /** The simulation and its preset as bytes (a Uint8Array), for loadState here or on another page. */

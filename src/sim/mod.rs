@@ -21,6 +21,7 @@ pub use presets::Preset;
 pub use rng::Rng;
 pub use shape::{cap_height, cap_volume, contact_radius, droplet_radius};
 pub use simulation::{
-    residual_mass, Droplet, MoveEvent, Simulation, Source, MAX_POINTS, MAX_STEP_DT, MAX_SUBSTEP, SNAPSHOT_VERSION,
+    residual_mass, Candidate, Droplet, MoveEvent, Simulation, Source, MAX_POINTS, MAX_STEP_DT, MAX_SUBSTEP,
+    SNAPSHOT_VERSION,
 };
 pub use wiper::{WiperBlade, WiperMode};

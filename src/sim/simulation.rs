@@ -110,6 +110,24 @@ pub struct MoveEvent {
     pub target_v_before: f32,
     /// Speed of the merged droplet after the move (eq. 6).
     pub v_after: f32,
+    /// `f_ij` where it was (eq. 3's residual depends on it).
+    pub affinity: f32,
+    /// Whether any of the three points below held water (then eq. 2's
+    /// weights do not decide: the droplet follows the water).
+    pub water_ahead: bool,
+    /// The three points below, k = −1, 0, +1 (None off the lattice's sides):
+    /// each with `d = w1(φ, k)·f` of eq. 2 and whether it held water.
+    pub candidates: [Option<Candidate>; 3],
+}
+
+/// One of the three points a running droplet may move to (eq. 2).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Candidate {
+    pub i: usize,
+    /// `d_{i+k, j+1} = w1(φ, k) · f_{i+k, j+1}`.
+    pub d: f32,
+    /// Water there before the move.
+    pub wet: bool,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -369,6 +387,25 @@ impl Simulation {
     /// the water: `(i, j+1)` first, else the wetter of the other two. With no
     /// water ahead it takes the largest `d = w1(φ, k) · f_{i+k, j+1}`
     /// (ties: straight down, then left).
+    /// The three points eq. 2 chooses among below `(i, j)`, with their `d`.
+    pub fn candidates(&self, i: usize, j: usize) -> [Option<Candidate>; 3] {
+        if j + 1 >= self.height {
+            return [None; 3];
+        }
+        let row = (j + 1) * self.width;
+        [-1i64, 0, 1].map(|k| {
+            let c = i as i64 + k;
+            (c >= 0 && (c as usize) < self.width).then(|| {
+                let c = c as usize;
+                Candidate {
+                    i: c,
+                    d: self.params.w1_at(k as i32) * self.affinity[row + c],
+                    wet: self.mass[row + c] > 0.0,
+                }
+            })
+        })
+    }
+
     pub fn next_point(&self, i: usize, j: usize) -> Option<(usize, usize)> {
         if j + 1 >= self.height {
             return None;

@@ -51,6 +51,8 @@ pub struct RainApp {
     /// A live source's size and field of view (`setLiveSource`), kept so a
     /// new device can make its texture again.
     live: Option<(u32, u32, f32)>,
+    /// The droplet followed by the droplet inspector, if any.
+    follow: Option<inspect::Follow>,
     canvas: HtmlCanvasElement,
     gpu: Option<Gpu>,
     /// WebGPU is not tried again: the page asked for WebGL2, or WebGPU did
@@ -127,6 +129,7 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
         cuboid_dirty: true,
         source: None,
         live: None,
+        follow: None,
         view,
         scene,
         canvas,
@@ -388,6 +391,7 @@ impl RainApp {
             .and_then(Preset::from_name)
             .ok_or_else(|| refuse("the saved state names no known preset"))?;
         self.sim = Simulation::restore(&rest[n as usize..]).map_err(|e| refuse(&e.to_string()))?;
+        self.follow = None;
         if preset != self.preset {
             self.use_preset(preset);
         }
@@ -420,6 +424,7 @@ impl RainApp {
         if !self.paused {
             // A long gap (a hidden tab) is not simulated in one go.
             self.sim.step(dt.min(0.1) as f32).map_err(err)?;
+            self.track_follow();
         }
         let t1 = now_ms();
         self.sim_ms = self.sim_ms * 0.9 + (t1 - t0) * 0.1;
@@ -509,6 +514,7 @@ impl RainApp {
         }
         for _ in 0..n as usize {
             self.sim.step(1.0 / 60.0).map_err(err)?;
+            self.track_follow();
         }
         Ok(())
     }
@@ -520,6 +526,7 @@ impl RainApp {
         let mut sim = self.preset.build(seed);
         sim.set_params(params).map_err(err)?;
         self.sim = sim;
+        self.follow = None;
         Ok(())
     }
 
@@ -530,6 +537,7 @@ impl RainApp {
         let preset = Preset::from_name(name).ok_or_else(|| JsError::new(&format!("unknown preset {name:?}")))?;
         let seed = super::seed_of(seed)?;
         self.sim = preset.build(seed);
+        self.follow = None;
         self.use_preset(preset);
         Ok(())
     }

@@ -507,3 +507,39 @@ for (const backend of ['webgl2', 'webgpu']) {
     await page.close();
   });
 }
+
+for (const backend of ['webgl2', 'webgpu']) {
+  test(`${backend}: the droplet inspector follows a running droplet; eq. 2 takes the largest w1·f where no water is ahead`, async () => {
+    const { page, errors } = await open(`?backend=${backend}&preset=fig8`);
+    const f = await page.evaluate(() => {
+      const pane = window.rainpane;
+      pane.pause();
+      pane.setAttribute('inspect', '');
+      const c = pane.app.canvas();
+      const [x, y] = [c.width * 0.4, c.height * 0.35];
+      pane.app.addDropletAt(x, y, 0.5);
+      window.follows = 0;
+      pane.addEventListener('follow', () => { window.follows += 1; });
+      const start = pane.followDroplet(x, y);
+      pane.step(180);
+      return { start, now: pane.app.followed(), events: window.follows };
+    });
+    assert.equal(f.start.following, true);
+    assert.ok(f.start.mass > f.start.mcs, `heavier than m_c^s: ${f.start.mass} > ${f.start.mcs}`);
+    assert.ok(f.now.moves.length > 10, `${f.now.moves.length} rows followed`);
+    assert.ok(f.events >= 2, `follow events: ${f.events}`);
+    let dry = 0;
+    for (const m of f.now.moves) {
+      if (m.waterAhead || m.to === null) continue;
+      dry += 1;
+      const ds = m.candidates.filter(Boolean).map((c) => c.d);
+      assert.equal(m.candidates[m.chosen].d, Math.max(...ds), `row ${m.from[1]}: chose ${JSON.stringify(m.candidates[m.chosen])} of ${JSON.stringify(m.candidates)}`);
+    }
+    assert.ok(dry > 5, `${dry} moves onto dry glass`);
+    await page.waitForTimeout(100);
+    assert.ok(await page.locator('rain-pane .inspector .follow li').first().isVisible());
+    await page.screenshot({ path: `${out}/follow-${backend}.png` });
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+}

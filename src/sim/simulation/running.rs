@@ -65,6 +65,13 @@ impl Simulation {
             return false;
         }
         let target = self.next_point(i, j);
+        // What eq. 2 weighed, for the move log only (teaching, tests).
+        let (candidates, water_ahead) = if self.moves.is_some() {
+            (self.candidates(i, j), self.water_ahead(i, j))
+        } else {
+            ([None; 3], false)
+        };
+        let affinity = self.affinity[k];
         // Eq. 3: what stays behind is part of the stream.
         self.mass[k] = res;
         self.runner_at[k] = NONE;
@@ -88,6 +95,9 @@ impl Simulation {
             target_mass_before: 0.0,
             target_v_before: 0.0,
             v_after: v_before,
+            affinity,
+            water_ahead,
+            candidates,
         };
         let Some((ti, tj)) = target else {
             // Off the bottom edge: drained.

@@ -8,7 +8,20 @@ use super::RainApp;
 use crate::optics::caps::{caps_from_sim, CapGrid};
 use crate::optics::cuboid::linear_to_srgb;
 use crate::optics::{pane_of, Tracer};
+use crate::sim::MoveEvent;
 use crate::web::{finite, set};
+
+/// Rows of a followed droplet's moves kept.
+const FOLLOW_ROWS: usize = 400;
+
+/// A droplet followed row by row (§2, the droplet inspector).
+pub(crate) struct Follow {
+    /// Where it is now; None once it left the pane.
+    pub(crate) at: Option<(usize, usize)>,
+    pub(crate) moves: std::collections::VecDeque<MoveEvent>,
+    /// New moves since the page last asked.
+    pub(crate) changed: bool,
+}
 
 fn array(v: &[f64]) -> JsValue {
     v.iter().map(|&x| JsValue::from(x)).collect::<js_sys::Array>().into()
@@ -105,5 +118,139 @@ impl RainApp {
         set(&geometry, "direction", &array(&d.to_array().map(f64::from)));
         set(&o, "geometry", &geometry);
         Ok(o)
+    }
+
+    /// Follows the droplet at canvas pixel `(x, y)` (the wettest lattice
+    /// point within four of the one seen there): `followed()`'s object, or an
+    /// Error where no water is near. Its moves then come from the
+    /// simulation's own move records, row by row, through merges.
+    #[wasm_bindgen(js_name = followDroplet)]
+    pub fn follow_droplet(&mut self, x: f64, y: f64) -> Result<js_sys::Object, JsError> {
+        let (w, h) = self.size;
+        let x = finite("x", x, -1.0e6, 1.0e6)? as f32;
+        let y = finite("y", y, -1.0e6, 1.0e6)? as f32;
+        let seen = if self.mode == crate::render::ViewMode::Rendered {
+            crate::optics::pick(&self.sim, &self.view(), x, y, w, h)
+        } else {
+            crate::lattice_view::pick(&self.sim, x, y, w, h)
+        };
+        let (ci, cj) = seen.ok_or_else(|| JsError::new("followDroplet: that pixel does not see the pane"))?;
+        let mut best: Option<((usize, usize), f32)> = None;
+        for j in cj.saturating_sub(4)..(cj + 5).min(self.sim.height()) {
+            for i in ci.saturating_sub(4)..(ci + 5).min(self.sim.width()) {
+                let m = self.sim.mass(i, j);
+                if m > 0.0 && best.map_or(true, |(_, bm)| m > bm) {
+                    best = Some(((i, j), m));
+                }
+            }
+        }
+        let (at, _) = best.ok_or_else(|| JsError::new("followDroplet: no water there to follow"))?;
+        self.sim.record_moves(true);
+        self.follow = Some(Follow {
+            at: Some(at),
+            moves: Default::default(),
+            changed: true,
+        });
+        Ok(self.followed())
+    }
+
+    /// Stops following.
+    pub fn unfollow(&mut self) {
+        self.follow = None;
+        self.sim.record_moves(false);
+    }
+
+    /// Whether the followed droplet moved since `followed()` was last read.
+    #[wasm_bindgen(js_name = followChanged)]
+    pub fn follow_changed(&self) -> bool {
+        self.follow.as_ref().is_some_and(|f| f.changed)
+    }
+
+    /// The followed droplet: `{ following, i, j, mass, mcs, mcd, running,
+    /// velocity, contactAngleDeg, left, moves: [{ from: [i, j], to: [i, j] |
+    /// null, massBefore, residual, moved, vBefore, vAfter, affinity,
+    /// waterAhead, candidates: [{ i, d, wet } | null × 3] (k = −1, 0, +1),
+    /// chosen (0, 1, 2: which candidate) }] }`, masses in g, speeds in cm/s,
+    /// `mcs` and `mcd` the critical masses m_c^s(φ), m_c^d(φ) of eq. 1 and 7.
+    pub fn followed(&mut self) -> js_sys::Object {
+        let o = js_sys::Object::new();
+        let Some(f) = &mut self.follow else {
+            set(&o, "following", &false.into());
+            return o;
+        };
+        f.changed = false;
+        let p = self.sim.params();
+        set(&o, "following", &true.into());
+        set(&o, "mcs", &p.static_critical_mass_at().into());
+        set(&o, "mcd", &p.dynamic_critical_mass_at().into());
+        set(&o, "left", &f.at.is_none().into());
+        if let Some((i, j)) = f.at {
+            set(&o, "i", &(i as f64).into());
+            set(&o, "j", &(j as f64).into());
+            set(&o, "mass", &self.sim.mass(i, j).into());
+            set(&o, "running", &self.sim.is_running(i, j).into());
+            set(&o, "velocity", &self.sim.velocity(i, j).into());
+            if let Some(d) = self.sim.droplets().find(|d| (d.i, d.j) == (i, j)) {
+                set(&o, "contactAngleDeg", &d.contact_angle.to_degrees().into());
+            }
+        }
+        let moves = js_sys::Array::new();
+        for m in &f.moves {
+            let e = js_sys::Object::new();
+            set(&e, "from", &array(&[m.from.0 as f64, m.from.1 as f64]));
+            set(
+                &e,
+                "to",
+                &m.to.map_or(JsValue::NULL, |(i, j)| array(&[i as f64, j as f64])),
+            );
+            set(&e, "massBefore", &m.mass_before.into());
+            set(&e, "residual", &m.residual.into());
+            set(&e, "moved", &m.moved.into());
+            set(&e, "vBefore", &m.v_before.into());
+            set(&e, "vAfter", &m.v_after.into());
+            set(&e, "affinity", &m.affinity.into());
+            set(&e, "waterAhead", &m.water_ahead.into());
+            let cands = js_sys::Array::new();
+            let mut chosen = JsValue::NULL;
+            for (k, c) in m.candidates.iter().enumerate() {
+                match c {
+                    Some(c) => {
+                        let co = js_sys::Object::new();
+                        set(&co, "i", &(c.i as f64).into());
+                        set(&co, "d", &c.d.into());
+                        set(&co, "wet", &c.wet.into());
+                        cands.push(&co);
+                        if m.to.is_some_and(|(ti, _)| ti == c.i) {
+                            chosen = (k as f64).into();
+                        }
+                    }
+                    None => {
+                        cands.push(&JsValue::NULL);
+                    }
+                }
+            }
+            set(&e, "candidates", &cands);
+            set(&e, "chosen", &chosen);
+            moves.push(&e);
+        }
+        set(&o, "moves", &moves);
+        o
+    }
+}
+
+impl RainApp {
+    /// After the simulation stepped: the followed droplet's new moves.
+    pub(super) fn track_follow(&mut self) {
+        let Some(f) = &mut self.follow else { return };
+        for m in self.sim.take_moves() {
+            if f.at == Some(m.from) {
+                f.at = m.to;
+                if f.moves.len() == FOLLOW_ROWS {
+                    f.moves.pop_front();
+                }
+                f.moves.push_back(m);
+                f.changed = true;
+            }
+        }
     }
 }
