@@ -29,6 +29,7 @@
 import { STYLE } from './pane-style.js';
 import { FACES, backgroundMethods, num } from './pane-backgrounds.js';
 import { droplet, legend, sideView } from './inspector.js';
+import { Ledger, allPlots } from './plots.js';
 
 const here = new URL('.', import.meta.url);
 const modules = {};
@@ -432,6 +433,9 @@ export class RainPaneElement extends HTMLElement {
     if (this.app?.followChanged()) this._showFollow(this.app.followed());
   }
 
+  /** What the live plots draw (see www/plots.js): the ledger, the masses, eq. 1–3 at the current parameters. */
+  plotData() { return this._need().plotData(); }
+
   /** The simulation and its preset as bytes (a Uint8Array), for loadState here or on another page. */
   saveState() { return this._need().saveState(); }
 
@@ -481,6 +485,7 @@ export class RainPaneElement extends HTMLElement {
         <div style="display:grid;gap:4px">${ADVANCED.map(([k, l, mn, mx, st]) => `<label class="inline" style="justify-content:space-between"><span>${l}</span><input data-k="${k}" type="number" min="${mn}" max="${mx}" step="${st}"></label>`).join('')}
         <label class="inline">w<sub>1</sub>(90°, k) <input data-w1="0" type="number" min="0.01" max="1" step="0.05"><input data-w1="1" type="number" min="0.01" max="1" step="0.05"><input data-w1="2" type="number" min="0.01" max="1" step="0.05"></label></div>
       </details>
+      <details data-plots><summary>Live plots: the ledger, the masses, eq. 1–3</summary><div class="plots"></div></details>
       <dl class="stats"></dl>` : ''}`;
     panel.querySelectorAll('[data-k]').forEach((el) => {
       const k = el.dataset.k;
@@ -560,6 +565,11 @@ export class RainPaneElement extends HTMLElement {
   }
 
   _renderStats() {
+    const plots = this._panel.querySelector('[data-plots]');
+    if (plots?.open && this.app) {
+      this._ledger ||= new Ledger();
+      plots.querySelector('.plots').innerHTML = allPlots(this.app.plotData(), this._ledger).join('');
+    }
     const dl = this._panel.querySelector('.stats');
     if (!dl || !this.app) return;
     const s = this.app.stats();

@@ -254,3 +254,93 @@ impl RainApp {
         }
     }
 }
+
+#[wasm_bindgen]
+impl RainApp {
+    /// What the live plots draw, from the simulation and its current
+    /// parameters: `{ ledger: { fed, onPane, drained, evaporated, time },
+    /// histogram: { edges: [g…], counts: […] } (droplet masses, log-spaced
+    /// bins from 1 mg to 2 g), residual: { m: [g…], f: [0.25, 0.5, 0.75, 1],
+    /// mPrime: [[g…] per f] } (eq. 3), w1: { phi: [deg…], k: [[…] for k = −1,
+    /// 0, +1] } (eq. 2's weights against φ), mcs: { phi, m } (eq. 1's m_c^s(φ)),
+    /// angle }`.
+    #[wasm_bindgen(js_name = plotData)]
+    pub fn plot_data(&self) -> js_sys::Object {
+        let s = &self.sim;
+        let p = s.params().clone();
+        let o = js_sys::Object::new();
+        let ledger = js_sys::Object::new();
+        set(&ledger, "fed", &s.fed_mass().into());
+        set(&ledger, "onPane", &s.total_mass().into());
+        set(&ledger, "drained", &s.drained_mass().into());
+        set(&ledger, "evaporated", &s.evaporated_mass().into());
+        set(&ledger, "time", &s.time().into());
+        set(&o, "ledger", &ledger);
+        // Masses of the droplets (wet points), in log-spaced bins.
+        let bins = 24;
+        let (lo, hi) = (1.0e-3f64.ln(), 2.0f64.ln());
+        let edges: Vec<f64> = (0..=bins)
+            .map(|k| (lo + (hi - lo) * k as f64 / bins as f64).exp())
+            .collect();
+        let mut counts = vec![0.0f64; bins];
+        for d in s.droplets() {
+            let m = (d.mass as f64).max(1e-12).ln();
+            let k = (((m - lo) / (hi - lo)) * bins as f64)
+                .floor()
+                .clamp(0.0, bins as f64 - 1.0) as usize;
+            counts[k] += 1.0;
+        }
+        let hist = js_sys::Object::new();
+        set(&hist, "edges", &array(&edges));
+        set(&hist, "counts", &array(&counts));
+        set(&o, "histogram", &hist);
+        // Eq. 3: m'(m) for a few affinities.
+        let ms: Vec<f64> = (0..=60).map(|k| 1.2 * p.m_min as f64 + k as f64 / 60.0 * 1.5).collect();
+        let fs = [0.25, 0.5, 0.75, 1.0];
+        let residual = js_sys::Object::new();
+        set(&residual, "m", &array(&ms));
+        set(&residual, "f", &array(&fs));
+        let curves: js_sys::Array = fs
+            .iter()
+            .map(|&f| {
+                array(
+                    &ms.iter()
+                        .map(|&m| crate::sim::residual_mass(m, f, &p))
+                        .collect::<Vec<_>>(),
+                )
+            })
+            .collect();
+        set(&residual, "mPrime", &curves);
+        set(&o, "residual", &residual);
+        // Eq. 2's weights and eq. 1's critical mass against the angle.
+        let phis: Vec<f64> = (0..=18).map(|k| 5.0 * k as f64).collect();
+        let at = |phi: f64| crate::sim::Params {
+            angle_deg: phi as f32,
+            ..p.clone()
+        };
+        let w1 = js_sys::Object::new();
+        set(&w1, "phi", &array(&phis));
+        let ks: js_sys::Array = [-1, 0, 1]
+            .iter()
+            .map(|&k| array(&phis.iter().map(|&phi| at(phi).w1_at(k) as f64).collect::<Vec<_>>()))
+            .collect();
+        set(&w1, "k", &ks);
+        set(&o, "w1", &w1);
+        let mcs = js_sys::Object::new();
+        let phis_mcs: Vec<f64> = (1..=18).map(|k| 5.0 * k as f64).collect();
+        set(&mcs, "phi", &array(&phis_mcs));
+        set(
+            &mcs,
+            "m",
+            &array(
+                &phis_mcs
+                    .iter()
+                    .map(|&phi| at(phi).static_critical_mass_at() as f64)
+                    .collect::<Vec<_>>(),
+            ),
+        );
+        set(&o, "mcs", &mcs);
+        set(&o, "angle", &(p.angle_deg as f64).into());
+        o
+    }
+}
