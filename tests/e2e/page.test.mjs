@@ -421,8 +421,8 @@ test('a video file and the webcam as the background', async () => {
   await page.close();
 });
 
-test('a small pane with the basic controls keeps them below the picture, not over it', async () => {
-  const { page, errors } = await open('embed.html?backend=webgl2&controls=basic&preset=fig9', { width: 400, height: 300 });
+for (const backend of ['webgl2', 'webgpu']) test(`${backend}: a small pane with the basic controls keeps them below the picture, not over it`, async () => {
+  const { page, errors } = await open(`embed.html?backend=${backend}&controls=basic&preset=fig9`, { width: 400, height: 300 });
   await waitSteps(page, 2, null, 'frames');
   const boxes = await page.evaluate(() => {
     const pane = window.rainpane;
@@ -434,7 +434,7 @@ test('a small pane with the basic controls keeps them below the picture, not ove
   assert.ok(boxes.canvas.bottom <= boxes.panel.top + 0.5, `the controls do not cover the picture: ${JSON.stringify(boxes)}`);
   assert.ok(boxes.canvas.h > 200, `the picture keeps the rest: ${JSON.stringify(boxes.canvas)}`);
   assert.equal(boxes.backing[1], Math.round(boxes.canvas.h), 'the drawing buffer matches the canvas as shown');
-  await page.screenshot({ path: `${out}/basic-controls-400x300.png` });
+  await page.screenshot({ path: `${out}/basic-controls-400x300-${backend}.png` });
   assert.deepEqual(errors, []);
   await page.close();
 });
