@@ -72,3 +72,14 @@ export async function waitSteps(page, n, sel = null, key = 'steps', timeout = 60
   const start = (await stats(page, sel))[key];
   await page.waitForFunction(([s, k, target]) => (s ? document.querySelector(s) : window.rainpane).stats()[k] >= target, [sel, key, start + n], { timeout });
 }
+
+/** The RGBA of the canvas's centre: a frame drawn and read back in one task, before the page composites it. */
+export const centrePixel = (page) => page.evaluate(() => {
+  window.rainpane.app.frame(0);
+  const c = window.rainpane.app.canvas();
+  const g = document.createElement('canvas');
+  g.width = c.width; g.height = c.height;
+  const x = g.getContext('2d');
+  x.drawImage(c, 0, 0);
+  return Array.from(x.getImageData(c.width >> 1, c.height >> 1, 1, 1).data);
+});

@@ -7,7 +7,7 @@
 // so the viewport is kept small.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, open as openIn, out, stats, url, waitSteps } from './helpers.mjs';
+import { centrePixel, launch, open as openIn, out, stats, url, waitSteps } from './helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -248,16 +248,7 @@ for (const backend of ['webgl2', 'webgpu']) {
   test(`${backend}: a panorama and a photo as the background; a photo given as a panorama is refused`, async () => {
     const { page, errors } = await open(`?backend=${backend}&preset=fig11`);
     const [pano, photo] = await backgrounds(page);
-    // A frame drawn and read back in one task, before the page composites it.
-    const centre = () => page.evaluate(() => {
-      window.rainpane.app.frame(0);
-      const c = window.rainpane.app.canvas();
-      const g = document.createElement('canvas');
-      g.width = c.width; g.height = c.height;
-      const x = g.getContext('2d');
-      x.drawImage(c, 0, 0);
-      return Array.from(x.getImageData(c.width >> 1, c.height >> 1, 1, 1).data);
-    });
+    const centre = () => centrePixel(page);
     // Dropped as one file with no face in its name: 2:1, so a panorama.
     await page.locator('rain-pane input[data-a=files]').setInputFiles([pano]);
     await page.waitForFunction(() => window.rainpane.stats().scene === 'panorama', null, { timeout: 30000 });
@@ -322,16 +313,7 @@ for (const backend of ['webgl2', 'webgpu']) {
 for (const backend of ['webgl2', 'webgpu']) {
   test(`${backend}: a live background from a canvas and from its captureStream, frame by frame; a cross-origin image refused`, async () => {
     const { page, errors } = await open(`?backend=${backend}&preset=fig11`);
-    // A dry pane's centre, drawn and read back in one task.
-    const centre = () => page.evaluate(() => {
-      window.rainpane.app.frame(0);
-      const c = window.rainpane.app.canvas();
-      const g = document.createElement('canvas');
-      g.width = c.width; g.height = c.height;
-      const x = g.getContext('2d');
-      x.drawImage(c, 0, 0);
-      return Array.from(x.getImageData(c.width >> 1, c.height >> 1, 1, 1).data);
-    });
+    const centre = () => centrePixel(page);
     const r = await page.evaluate(async () => {
       const src = document.createElement('canvas');
       src.width = 320; src.height = 180;
