@@ -9,6 +9,8 @@ pub mod fresnel;
 pub mod photos;
 pub mod reference;
 pub mod scene;
+pub mod scene_builder;
+pub mod test_pattern;
 pub mod tiles;
 pub mod trace;
 pub mod view;

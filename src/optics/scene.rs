@@ -10,9 +10,12 @@
 //! from the cuboid's centre, so the faces hold exactly what the paper's
 //! projection would.
 
-use super::cuboid::{face_point, linear_to_srgb, srgb_to_linear, Cuboid, Face};
+use super::cuboid::{linear_to_srgb, srgb_to_linear, Cuboid};
 use glam::{Vec2, Vec3};
 use image::{Rgba, RgbaImage};
+
+pub use super::scene_builder::SceneBuilder;
+pub use super::test_pattern::TEST_COLOURS;
 
 /// Daylight or night.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -607,175 +610,5 @@ impl StreetScene {
     /// The six faces, projected from the cuboid's centre.
     pub fn cuboid(&self, half: Vec3, front_width: u32) -> Cuboid {
         SceneBuilder::new(*self, half, front_width).finish()
-    }
-}
-
-/// The order faces are built in: the front first, since a dry pane shows
-/// only it (the others are seen through droplets and off their rims), so a
-/// page can show it sharp from the first frame and sharpen the rest after.
-const BUILD_ORDER: [Face; 6] = [
-    Face::Front,
-    Face::Right,
-    Face::Left,
-    Face::Top,
-    Face::Bottom,
-    Face::Back,
-];
-
-/// The scene's faces built a slice at a time (so a page can keep animating
-/// while the full-resolution background is made), then `finish`ed.
-pub struct SceneBuilder {
-    scene: StreetScene,
-    half: Vec3,
-    sizes: [(u32, u32); 6],
-    faces: Vec<RgbaImage>,
-    face: usize,
-    row: u32,
-    lut: Vec<u8>,
-}
-
-impl SceneBuilder {
-    pub fn new(scene: StreetScene, half: Vec3, front_width: u32) -> SceneBuilder {
-        let sizes = face_sizes(front_width, half);
-        SceneBuilder {
-            scene,
-            half,
-            sizes,
-            faces: sizes.iter().map(|&(w, h)| RgbaImage::new(w, h)).collect(),
-            face: 0,
-            row: 0,
-            lut: (0..4096)
-                .map(|k| (linear_to_srgb(k as f32 / 4095.0) * 255.0 + 0.5) as u8)
-                .collect(),
-        }
-    }
-
-    /// Builds about `texels` more texels (whole rows); true when all are done.
-    pub fn step(&mut self, texels: usize) -> bool {
-        let mut budget = texels as i64;
-        while self.face < 6 && budget > 0 {
-            let f = BUILD_ORDER[self.face];
-            let (w, h) = self.sizes[f as usize];
-            let img = &mut self.faces[f as usize];
-            let y = self.row;
-            for x in 0..w {
-                let p = face_point(f, (x as f32 + 0.5) / w as f32, (y as f32 + 0.5) / h as f32, self.half);
-                let c = self.scene.radiance(p.normalize());
-                let e = |v: f32| self.lut[(v.clamp(0.0, 1.0) * 4095.0 + 0.5) as usize];
-                img.put_pixel(x, y, Rgba([e(c.x), e(c.y), e(c.z), 255]));
-            }
-            budget -= w as i64;
-            self.row += 1;
-            if self.row == h {
-                self.row = 0;
-                self.face += 1;
-            }
-        }
-        self.face >= 6
-    }
-
-    /// Share of texels built, 0..=1.
-    pub fn progress(&self) -> f32 {
-        let texels = |f: &Face| self.sizes[*f as usize].0 as u64 * self.sizes[*f as usize].1 as u64;
-        let total: u64 = BUILD_ORDER.iter().map(texels).sum();
-        let done: u64 = BUILD_ORDER[..self.face.min(6)].iter().map(texels).sum::<u64>()
-            + if self.face < 6 {
-                self.row as u64 * self.sizes[BUILD_ORDER[self.face] as usize].0 as u64
-            } else {
-                0
-            };
-        done as f32 / total as f32
-    }
-
-    /// Builds the front face now, whole (it is built first), and returns it.
-    pub fn front(&mut self) -> &RgbaImage {
-        if self.face == 0 {
-            let (w, h) = self.sizes[Face::Front as usize];
-            self.step(((h - self.row) * w) as usize);
-        }
-        &self.faces[Face::Front as usize]
-    }
-
-    /// The cuboid, building whatever is left first.
-    pub fn finish(mut self) -> Cuboid {
-        while !self.step(1 << 20) {}
-        let faces: [RgbaImage; 6] = self.faces.try_into().expect("six faces");
-        Cuboid::from_faces(faces).expect("sizes are within limits")
-    }
-}
-
-// ----- the test pattern ---------------------------------------------------------
-
-/// 5×7 bitmap glyphs for the face names.
-fn glyph(c: char) -> [u8; 7] {
-    match c {
-        'R' => [0b11110, 0b10001, 0b10001, 0b11110, 0b10100, 0b10010, 0b10001],
-        'I' => [0b01110, 0b00100, 0b00100, 0b00100, 0b00100, 0b00100, 0b01110],
-        'G' => [0b01110, 0b10001, 0b10000, 0b10111, 0b10001, 0b10001, 0b01111],
-        'H' => [0b10001, 0b10001, 0b10001, 0b11111, 0b10001, 0b10001, 0b10001],
-        'T' => [0b11111, 0b00100, 0b00100, 0b00100, 0b00100, 0b00100, 0b00100],
-        'L' => [0b10000, 0b10000, 0b10000, 0b10000, 0b10000, 0b10000, 0b11111],
-        'E' => [0b11111, 0b10000, 0b10000, 0b11110, 0b10000, 0b10000, 0b11111],
-        'F' => [0b11111, 0b10000, 0b10000, 0b11110, 0b10000, 0b10000, 0b10000],
-        'O' => [0b01110, 0b10001, 0b10001, 0b10001, 0b10001, 0b10001, 0b01110],
-        'P' => [0b11110, 0b10001, 0b10001, 0b11110, 0b10000, 0b10000, 0b10000],
-        'B' => [0b11110, 0b10001, 0b10001, 0b11110, 0b10001, 0b10001, 0b11110],
-        'M' => [0b10001, 0b11011, 0b10101, 0b10101, 0b10001, 0b10001, 0b10001],
-        'N' => [0b10001, 0b11001, 0b10101, 0b10011, 0b10001, 0b10001, 0b10001],
-        'A' => [0b01110, 0b10001, 0b10001, 0b11111, 0b10001, 0b10001, 0b10001],
-        'C' => [0b01110, 0b10001, 0b10000, 0b10000, 0b10000, 0b10001, 0b01110],
-        'K' => [0b10001, 0b10010, 0b10100, 0b11000, 0b10100, 0b10010, 0b10001],
-        _ => [0; 7],
-    }
-}
-
-/// The colour of each face in the test pattern.
-pub const TEST_COLOURS: [[u8; 3]; 6] = [
-    [220, 60, 50],   // right: red
-    [60, 170, 70],   // left: green
-    [70, 120, 230],  // top: blue
-    [200, 160, 50],  // bottom: ochre
-    [225, 225, 225], // front: light grey
-    [170, 70, 190],  // back: purple
-];
-
-impl Cuboid {
-    /// Each face its own colour, a grid of 8 × 8 cells (lines darker, every
-    /// second cell a little lighter) and its name in large letters, `size`
-    /// pixels a side.
-    pub fn test_pattern(size: u32) -> Cuboid {
-        let size = size.clamp(16, 8192);
-        let faces = Face::ALL.map(|f| {
-            let [r, g, b] = TEST_COLOURS[f as usize];
-            let name: Vec<char> = f.name().to_uppercase().chars().collect();
-            let scale = (size / (6 * name.len() as u32 + 2)).max(1);
-            let text_w = scale * 6 * name.len() as u32;
-            let (tx, ty) = ((size - text_w.min(size)) / 2, size / 2 - (7 * scale) / 2);
-            let mut img = RgbaImage::new(size, size);
-            for (x, y, px) in img.enumerate_pixels_mut() {
-                let cell = size / 8;
-                let line = x % cell < (size / 128).max(1) || y % cell < (size / 128).max(1);
-                let checker = ((x / cell) + (y / cell)) % 2 == 0;
-                let k = if line {
-                    0.45
-                } else if checker {
-                    1.0
-                } else {
-                    0.85
-                };
-                let mut c = [(r as f32 * k) as u8, (g as f32 * k) as u8, (b as f32 * k) as u8];
-                if x >= tx && y >= ty && y < ty + 7 * scale {
-                    let gi = ((x - tx) / scale / 6) as usize;
-                    let gx = ((x - tx) / scale % 6) as usize;
-                    let gy = ((y - ty) / scale) as usize;
-                    if gi < name.len() && gx < 5 && glyph(name[gi])[gy] & (1 << (4 - gx)) != 0 {
-                        c = [20, 20, 20];
-                    }
-                }
-                *px = Rgba([c[0], c[1], c[2], 255]);
-            }
-            img
-        });
-        Cuboid::from_faces(faces).expect("test pattern sizes are valid")
     }
 }

@@ -1,0 +1,102 @@
+//! The street scene's faces built a slice at a time, front first, so a page
+//! can show what a dry pane sees sharp from its first frame and keep
+//! animating while the rest is made.
+
+use super::cuboid::{face_point, linear_to_srgb, Cuboid, Face};
+use super::scene::{face_sizes, StreetScene};
+use glam::Vec3;
+use image::{Rgba, RgbaImage};
+
+/// The order faces are built in: the front first, since a dry pane shows
+/// only it (the others are seen through droplets and off their rims), so a
+/// page can show it sharp from the first frame and sharpen the rest after.
+const BUILD_ORDER: [Face; 6] = [
+    Face::Front,
+    Face::Right,
+    Face::Left,
+    Face::Top,
+    Face::Bottom,
+    Face::Back,
+];
+
+/// The scene's faces built a slice at a time (so a page can keep animating
+/// while the full-resolution background is made), then `finish`ed.
+pub struct SceneBuilder {
+    scene: StreetScene,
+    half: Vec3,
+    sizes: [(u32, u32); 6],
+    faces: Vec<RgbaImage>,
+    face: usize,
+    row: u32,
+    lut: Vec<u8>,
+}
+
+impl SceneBuilder {
+    pub fn new(scene: StreetScene, half: Vec3, front_width: u32) -> SceneBuilder {
+        let sizes = face_sizes(front_width, half);
+        SceneBuilder {
+            scene,
+            half,
+            sizes,
+            faces: sizes.iter().map(|&(w, h)| RgbaImage::new(w, h)).collect(),
+            face: 0,
+            row: 0,
+            lut: (0..4096)
+                .map(|k| (linear_to_srgb(k as f32 / 4095.0) * 255.0 + 0.5) as u8)
+                .collect(),
+        }
+    }
+
+    /// Builds about `texels` more texels (whole rows); true when all are done.
+    pub fn step(&mut self, texels: usize) -> bool {
+        let mut budget = texels as i64;
+        while self.face < 6 && budget > 0 {
+            let f = BUILD_ORDER[self.face];
+            let (w, h) = self.sizes[f as usize];
+            let img = &mut self.faces[f as usize];
+            let y = self.row;
+            for x in 0..w {
+                let p = face_point(f, (x as f32 + 0.5) / w as f32, (y as f32 + 0.5) / h as f32, self.half);
+                let c = self.scene.radiance(p.normalize());
+                let e = |v: f32| self.lut[(v.clamp(0.0, 1.0) * 4095.0 + 0.5) as usize];
+                img.put_pixel(x, y, Rgba([e(c.x), e(c.y), e(c.z), 255]));
+            }
+            budget -= w as i64;
+            self.row += 1;
+            if self.row == h {
+                self.row = 0;
+                self.face += 1;
+            }
+        }
+        self.face >= 6
+    }
+
+    /// Share of texels built, 0..=1.
+    pub fn progress(&self) -> f32 {
+        let texels = |f: &Face| self.sizes[*f as usize].0 as u64 * self.sizes[*f as usize].1 as u64;
+        let total: u64 = BUILD_ORDER.iter().map(texels).sum();
+        let done: u64 = BUILD_ORDER[..self.face.min(6)].iter().map(texels).sum::<u64>()
+            + if self.face < 6 {
+                self.row as u64 * self.sizes[BUILD_ORDER[self.face] as usize].0 as u64
+            } else {
+                0
+            };
+        done as f32 / total as f32
+    }
+
+    /// Builds the front face now, whole (it is built first), and returns it.
+    pub fn front(&mut self) -> &RgbaImage {
+        if self.face == 0 {
+            let (w, h) = self.sizes[Face::Front as usize];
+            self.step(((h - self.row) * w) as usize);
+        }
+        &self.faces[Face::Front as usize]
+    }
+
+    /// The cuboid, building whatever is left first.
+    pub fn finish(mut self) -> Cuboid {
+        while !self.step(1 << 20) {}
+        let faces: [RgbaImage; 6] = self.faces.try_into().expect("six faces");
+        Cuboid::from_faces(faces).expect("sizes are within limits")
+    }
+}
