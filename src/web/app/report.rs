@@ -1,0 +1,98 @@
+//! What the app reports to the page: its stats and its parameters, as plain
+//! objects under the names `setParams` takes.
+
+use std::sync::atomic::Ordering;
+
+use wasm_bindgen::prelude::*;
+
+use super::params_to_js;
+use super::RainApp;
+use crate::optics::RayRule;
+use crate::render::ViewMode;
+
+impl RainApp {
+    pub(super) fn stat_object(&self) -> js_sys::Object {
+        let s = &self.sim;
+        let o = js_sys::Object::new();
+        let put = |k: &str, v: JsValue| crate::web::set(&o, k, &v);
+        put("backend", self.gpu.as_ref().map_or("none", |g| g.backend).into());
+        put("fps", self.fps.into());
+        put("frameMs", self.frame_ms.into());
+        put("simMs", self.sim_ms.into());
+        put("running", (s.running_count() as f64).into());
+        put("wetPoints", (s.wet_count() as f64).into());
+        put("totalMass", s.total_mass().into());
+        put("fedMass", s.fed_mass().into());
+        put("drainedMass", s.drained_mass().into());
+        put("evaporatedMass", s.evaporated_mass().into());
+        put("steps", (s.steps() as f64).into());
+        put("time", s.time().into());
+        put("paused", self.paused.into());
+        put("preset", self.preset.name().into());
+        put("wiperPhase", s.wiper_phase().into());
+        put("wiperBead", s.wiper_bead_mass().into());
+        put("scene", self.scene.name().into());
+        put("sceneReady", self.builder.is_none().into());
+        put("width", self.size.0.into());
+        put("height", self.size.1.into());
+        put("seed", (s.seed() as f64).into());
+        put("lost", self.lost.load(Ordering::SeqCst).into());
+        let reason = self.lost_reason.lock().ok().and_then(|r| r.clone());
+        if let Some(r) = reason.or_else(|| self.last_loss.clone()) {
+            put("lostReason", r.into());
+        }
+        put("frames", (self.frames as f64).into());
+        put("recoveries", self.recoveries.into());
+        put("gpuReleased", self.gpu.is_none().into());
+        let (traced, tiles) = self.gpu.as_ref().map_or((0, 0), |g| g.renderer.traced_tiles());
+        put("tracedTiles", (traced as f64).into());
+        put("tiles", (tiles as f64).into());
+        put(
+            "dryDraws",
+            (self.gpu.as_ref().map_or(0, |g| g.renderer.dry_draws()) as f64).into(),
+        );
+        if let Some(e) = &self.last_error {
+            put("lastError", e.as_str().into());
+        }
+        if let Some(t) = self.first_frame_ms {
+            // performance.now() counts from the navigation's start.
+            put("firstFrameMs", t.into());
+        }
+        o
+    }
+}
+
+#[wasm_bindgen]
+impl RainApp {
+    /// `{ backend, fps, frameMs, simMs, running, wetPoints, totalMass,
+    /// fedMass, drainedMass, evaporatedMass, steps, time, paused, preset,
+    /// scene, sceneReady, width, height, seed, lost }`.
+    pub fn stats(&self) -> js_sys::Object {
+        self.stat_object()
+    }
+
+    /// All parameters, in `setParams`'s names.
+    pub fn params(&self) -> js_sys::Object {
+        let o = params_to_js(self.sim.params());
+        crate::web::set(
+            &o,
+            "rule",
+            &(if self.view.rule == RayRule::FresnelBlend {
+                "blend"
+            } else {
+                "paper"
+            })
+            .into(),
+        );
+        let mode = match self.mode {
+            ViewMode::Rendered => "rendered",
+            ViewMode::Mass => "mass",
+            ViewMode::Affinity => "affinity",
+        };
+        crate::web::set(&o, "view", &mode.into());
+        crate::web::set(&o, "scene", &self.scene.name().into());
+        crate::web::set(&o, "preset", &self.preset.name().into());
+        crate::web::set(&o, "transparent", &self.transparent.into());
+        o
+    }
+}
