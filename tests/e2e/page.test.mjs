@@ -131,6 +131,10 @@ test('WebP photos are taken on the WebGL2 page too; a GIF is named as not suppor
   const m = await page.evaluate(() => window.rainpane.shadowRoot.querySelector('[data-fs=front]').textContent);
   assert.match(m, /not supported: GIF/);
   assert.doesNotMatch(m, /damaged/);
+  // A cut WebP (decoded by the browser in the worker) says it is damaged.
+  await page.locator('rain-pane input[data-a=files]').setInputFiles([{ name: 'back.webp', mimeType: 'image/webp', buffer: files[0].buffer.subarray(0, 40) }]);
+  await page.waitForFunction(() => window.rainpane.shadowRoot.querySelector('[data-fs=back]').textContent.startsWith('✗'), null, { timeout: 30000 });
+  assert.match(await page.evaluate(() => window.rainpane.shadowRoot.querySelector('[data-fs=back]').textContent), /damaged/);
   await waitSteps(page, 2);
   await page.screenshot({ path: `${out}/page-webp-photos.png` });
   assert.deepEqual(errors, []);

@@ -227,9 +227,14 @@ fn build_web(release: bool) -> Result {
         if release {
             build.arg("--release");
         }
+        // Image codecs only where the page uses them: PNG and JPEG in pkg/,
+        // whose wasm the decoding worker runs for every photo; none in the
+        // WebGL2 build; WebP nowhere (the worker hands it to the browser's
+        // own decoder, which saves 57 KB gzip on the WebGPU path).
         if webgl {
-            // Without WebP: the page decodes every photo with pkg/ in its worker.
             build.args(["--no-default-features", "--features", "webgl"]);
+        } else {
+            build.args(["--no-default-features", "--features", "photos"]);
         }
         run(&mut build)?;
         let profile = if release { "release" } else { "debug" };
