@@ -5,8 +5,9 @@
 //! anything else. A failed face leaves the cuboid as it was.
 //!
 //! Formats: PNG and JPEG with the `photos` feature, WebP with `webp` (both
-//! on by default and in the WebGPU wasm build, which the page's decoding
-//! worker uses; the WebGL2 build has neither, for its download budget). A
+//! on by default, natively). The WebGPU wasm build, which the page's decoding
+//! worker runs, has `photos` only (the worker gives WebP to the browser's
+//! own decoder); the WebGL2 build has neither, for its download budget. A
 //! format we recognise but do not read is refused as "not supported: GIF".
 
 use super::cuboid::{Cuboid, Face, MAX_FACE};
