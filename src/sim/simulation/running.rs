@@ -4,6 +4,63 @@
 use super::*;
 
 impl Simulation {
+    /// The three points eq. 2 chooses among below `(i, j)`, with their `d`.
+    pub fn candidates(&self, i: usize, j: usize) -> [Option<Candidate>; 3] {
+        if j + 1 >= self.height {
+            return [None; 3];
+        }
+        let row = (j + 1) * self.width;
+        [-1i64, 0, 1].map(|k| {
+            let c = i as i64 + k;
+            (c >= 0 && (c as usize) < self.width).then(|| {
+                let c = c as usize;
+                Candidate {
+                    i: c,
+                    d: self.params.w1_at(k as i32) * self.affinity[row + c],
+                    wet: self.mass[row + c] > 0.0,
+                }
+            })
+        })
+    }
+
+    /// Eq. 2: the point a droplet at `(i, j)` would move to now, or `None` if
+    /// it would leave the pane through the bottom edge.
+    ///
+    /// With water at any of `(i−1, j+1)`, `(i, j+1)`, `(i+1, j+1)` it follows
+    /// the water: `(i, j+1)` first, else the wetter of the other two. With no
+    /// water ahead it takes the largest `d = w1(φ, k) · f_{i+k, j+1}`
+    /// (ties: straight down, then left).
+    pub fn next_point(&self, i: usize, j: usize) -> Option<(usize, usize)> {
+        if j + 1 >= self.height {
+            return None;
+        }
+        let row = (j + 1) * self.width;
+        let below = row + i;
+        if self.mass[below] > 0.0 {
+            return Some((i, j + 1));
+        }
+        let left = (i > 0).then(|| i - 1);
+        let right = (i + 1 < self.width).then_some(i + 1);
+        let ml = left.map_or(0.0, |c| self.mass[row + c]);
+        let mr = right.map_or(0.0, |c| self.mass[row + c]);
+        if ml > 0.0 || mr > 0.0 {
+            let c = if ml >= mr { left.unwrap() } else { right.unwrap() };
+            return Some((c, j + 1));
+        }
+        let mut best = i;
+        let mut best_d = self.params.w1_at(0) * self.affinity[below];
+        for (c, k) in [(left, -1), (right, 1)] {
+            if let Some(c) = c {
+                let d = self.params.w1_at(k) * self.affinity[row + c];
+                if d > best_d {
+                    best_d = d;
+                    best = c;
+                }
+            }
+        }
+        Some((best, j + 1))
+    }
+
     /// Whether any of the three points below `(i, j)` holds water.
     pub(super) fn water_ahead(&self, i: usize, j: usize) -> bool {
         if j + 1 >= self.height {
@@ -105,11 +162,7 @@ impl Simulation {
             if let Some(log) = &mut self.moves {
                 log.push(event);
             }
-            self.runners.swap_remove(r);
-            if r < self.runners.len() {
-                let mv = self.runners[r].idx as usize;
-                self.runner_at[mv] = r as u32;
-            }
+            self.remove_runner(r);
             return false;
         };
         let t = tj * self.width + ti;
@@ -134,12 +187,7 @@ impl Simulation {
             if let Some(log) = &mut self.moves {
                 log.push(event);
             }
-            // Remove r without touching runner_at[k], already cleared.
-            self.runners.swap_remove(r);
-            if r < self.runners.len() {
-                let mv = self.runners[r].idx as usize;
-                self.runner_at[mv] = r as u32;
-            }
+            self.remove_runner(r);
             return false;
         }
         // Eq. 6 with the water met at rest (v2 = 0).

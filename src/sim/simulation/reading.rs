@@ -1,0 +1,134 @@
+//! Reading the state: sizes, parameters, clocks, the mass ledger, the water
+//! per point and the droplets the renderer draws.
+
+use super::*;
+
+impl Simulation {
+    pub fn width(&self) -> usize {
+        self.width
+    }
+    pub fn height(&self) -> usize {
+        self.height
+    }
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+    /// Simulated seconds since `new`.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    /// Calls to `step` so far.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+    /// The pane's size in cm (width, height).
+    pub fn size_cm(&self) -> (f32, f32) {
+        (
+            self.width as f32 * self.params.pitch_cm,
+            self.height as f32 * self.params.pitch_cm,
+        )
+    }
+
+    /// `m_ij`, g; 0 outside the lattice.
+    pub fn mass(&self, i: usize, j: usize) -> f32 {
+        self.index(i, j).map_or(0.0, |k| self.mass[k] as f32)
+    }
+
+    /// `f_ij`; 0 outside the lattice.
+    pub fn affinity(&self, i: usize, j: usize) -> f32 {
+        self.index(i, j).map_or(0.0, |k| self.affinity[k])
+    }
+
+    /// The whole affinity field, row-major (`j * width + i`).
+    pub fn affinity_field(&self) -> &[f32] {
+        &self.affinity
+    }
+
+    /// Whether a running droplet is at `(i, j)`.
+    pub fn is_running(&self, i: usize, j: usize) -> bool {
+        self.index(i, j).is_some_and(|k| self.runner_at[k] != NONE)
+    }
+
+    /// Speed of the droplet at `(i, j)`, cm/s (0 if resting or dry).
+    pub fn velocity(&self, i: usize, j: usize) -> f32 {
+        match self.index(i, j) {
+            Some(k) if self.runner_at[k] != NONE => self.runners[self.runner_at[k] as usize].v,
+            _ => 0.0,
+        }
+    }
+
+    /// Water on the pane, g.
+    /// Water on the pane, g, including what the wiper blades carry.
+    pub fn total_mass(&self) -> f64 {
+        self.wet.iter().map(|&k| self.mass[k as usize]).sum::<f64>() + self.wipers.bead_mass()
+    }
+    /// Water fed so far (rain, sources, `add_water`, `scatter`), g.
+    pub fn fed_mass(&self) -> f64 {
+        self.fed
+    }
+    /// Water that ran off the bottom edge, g.
+    pub fn drained_mass(&self) -> f64 {
+        self.drained
+    }
+    /// Water that evaporated, g.
+    pub fn evaporated_mass(&self) -> f64 {
+        self.evaporated
+    }
+    /// Raindrops that have landed so far (from `rain_rate` and `drop_rain_at`).
+    pub fn raindrops(&self) -> u64 {
+        self.raindrops
+    }
+    /// Droplets running now.
+    pub fn running_count(&self) -> usize {
+        self.runners.len()
+    }
+    /// Wet lattice points now.
+    pub fn wet_count(&self) -> usize {
+        self.wet.len()
+    }
+    pub fn sources(&self) -> &[Source] {
+        &self.sources
+    }
+
+    /// Starts (or stops) recording every move in a log read by `take_moves`.
+    pub fn record_moves(&mut self, on: bool) {
+        self.moves = on.then(Vec::new);
+    }
+
+    /// The moves recorded since the last call (empty if not recording).
+    pub fn take_moves(&mut self) -> Vec<MoveEvent> {
+        self.moves.as_mut().map(std::mem::take).unwrap_or_default()
+    }
+
+    /// One `Droplet` per wet point, in no particular order.
+    pub fn droplets(&self) -> impl Iterator<Item = Droplet> + '_ {
+        let theta = self.params.contact_angle_deg.to_radians();
+        let theta_a = self.params.advancing_angle_deg.to_radians();
+        let theta_r = self.params.receding_angle_deg.to_radians();
+        self.wet.iter().map(move |&k| {
+            let k = k as usize;
+            let (i, j) = (k % self.width, k / self.width);
+            let r = self.runner_at[k];
+            let (velocity, angle) = if r != NONE {
+                let ahead = self.water_ahead(i, j);
+                (self.runners[r as usize].v, if ahead { theta_r } else { theta_a })
+            } else if self.flags[k] & TRAIL != 0 {
+                (0.0, theta_r)
+            } else {
+                (0.0, theta)
+            };
+            let mass = self.mass[k] as f32;
+            Droplet {
+                i,
+                j,
+                mass,
+                velocity,
+                radius: droplet_radius(mass, angle),
+                contact_angle: angle,
+            }
+        })
+    }
+}
