@@ -1,5 +1,6 @@
-//! What the paper says about its Figs. 8–11, checked on the default affinity
-//! field at several seeds (issue 10), and the field itself.
+//! The paper's figures: the presets that set them up (Table 1, the
+//! windshield), what the paper says about Figs. 8–11 checked on the default
+//! affinity field at several seeds (issue 10), and the field itself.
 #![cfg(not(target_arch = "wasm32"))]
 
 use rainpane::sim::*;
@@ -208,4 +209,48 @@ fn affinity_field_is_seeded_and_follows_its_parameters() {
         .affinity_field()
         .iter()
         .all(|&f| f == clean.params().affinity_mean));
+}
+
+#[test]
+fn preset_table1_is_exact() {
+    let p = Params::paper_table1();
+    assert_eq!(p.angle_deg, 90.0);
+    assert_eq!(p.static_critical_mass, 0.15);
+    assert_eq!(p.dynamic_critical_mass, 0.08);
+    assert_eq!(p.w1, [0.8, 1.0, 0.8]);
+    assert_eq!((p.m_min, p.m_max, p.w2), (0.001, 0.1, 0.1));
+    assert_eq!((p.accel_dry, p.decel_dry, p.accel_wet), (4.0, 4.0, 5.0));
+    assert_eq!(
+        (p.contact_angle_deg, p.advancing_angle_deg, p.receding_angle_deg),
+        (60.0, 70.0, 50.0)
+    );
+    // Strict paper mode: nothing beyond the paper.
+    assert!(!p.join_on_landing && !p.coalesce);
+    assert_eq!((p.rain_rate, p.evaporation_rate), (0.0, 0.0));
+    p.validate().unwrap();
+}
+
+#[test]
+fn preset_windshield_is_fig12() {
+    let p = Params::windshield();
+    assert_eq!(p.angle_deg, 35.0);
+    assert!(p.rain_rate > 0.0 && p.join_on_landing && p.coalesce && p.evaporation_rate > 0.0);
+    assert_eq!(p.static_critical_mass, 0.15, "Table 1 at 90°, scaled by the angle");
+    p.validate().unwrap();
+}
+
+#[test]
+fn figure_presets_build_and_run() {
+    for preset in Preset::ALL {
+        assert_eq!(Preset::from_name(preset.name()), Some(preset));
+        let mut sim = preset.build(5);
+        let seconds = preset.showcase_seconds().min(4.0);
+        run(&mut sim, seconds);
+        assert!(sim.wet_count() > 0, "{}", preset.name());
+        assert!(
+            sim.drained_mass() > 0.0 || sim.wet_count() > 20,
+            "{}: water moved",
+            preset.name()
+        );
+    }
 }
