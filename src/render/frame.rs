@@ -1,0 +1,127 @@
+//! Recording a frame: the live background's mip levels when a frame came,
+//! the caps pass, the pane without water when its key changed, then the
+//! copy and the trace over the tiles (or the teaching view).
+
+use super::*;
+
+impl Renderer {
+    /// Records and submits the frame into `target` (of the renderer's format
+    /// and size).
+    pub fn render(&mut self, target: &wgpu::TextureView) {
+        let mut enc = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+        if let Some(l) = self.live.as_mut().filter(|l| l.stale) {
+            l.make_levels(&mut enc);
+            self.dry_stale = true;
+        }
+        // The lattice views need their image, made in update().
+        let rendered = self.mode == ViewMode::Rendered || self.lattice_tex.is_none();
+        if rendered {
+            let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("caps"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &self.caps_view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &self.caps_depth,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Store,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            if self.cap_count > 0 {
+                pass.set_pipeline(&self.caps_pipeline);
+                pass.set_bind_group(0, &self.caps_bind, &[]);
+                pass.set_vertex_buffer(0, self.cap_vertices.slice(..));
+                pass.draw(0..self.cap_count * CAP_VERTICES as u32, 0..1);
+            }
+            drop(pass);
+            if self.dry_stale {
+                self.dry_stale = false;
+                self.dry_draws += 1;
+                let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("pane without water"),
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view: &self.dry_view,
+                        depth_slice: None,
+                        resolve_target: None,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                            store: wgpu::StoreOp::Store,
+                        },
+                    })],
+                    depth_stencil_attachment: None,
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                });
+                pass.set_pipeline(&self.dry_pipelines[self.blend as usize]);
+                pass.set_bind_group(0, &self.dry_bind, &[]);
+                pass.draw(0..3, 0..1);
+            }
+        }
+        let clear = wgpu::Operations {
+            load: wgpu::LoadOp::Clear(if self.transparent {
+                wgpu::Color::TRANSPARENT
+            } else {
+                wgpu::Color::BLACK
+            }),
+            store: wgpu::StoreOp::Store,
+        };
+        let colour = [Some(wgpu::RenderPassColorAttachment {
+            view: target,
+            depth_slice: None,
+            resolve_target: None,
+            ops: clear,
+        })];
+        match (rendered, &self.lattice_tex) {
+            (false, Some((_, bind, _))) => {
+                let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("lattice"),
+                    color_attachments: &colour,
+                    depth_stencil_attachment: None,
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                });
+                pass.set_pipeline(&self.lattice_pipeline);
+                pass.set_bind_group(0, bind, &[]);
+                pass.draw(0..3, 0..1);
+            }
+            _ => {
+                let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("view"),
+                    color_attachments: &colour,
+                    depth_stencil_attachment: None,
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                });
+                pass.set_bind_group(0, &self.pane_bind, &[]);
+                // The transparent layer shows only the water: no dry pane.
+                if !self.transparent {
+                    pass.set_pipeline(&self.copy_pipeline);
+                    pass.draw(0..3, 0..1);
+                }
+                if !self.tile_corners.is_empty() {
+                    pass.set_pipeline(&self.pane_pipelines[self.blend as usize]);
+                    pass.set_vertex_buffer(0, self.tiles.slice(..));
+                    pass.draw(0..self.tile_corners.len() as u32, 0..1);
+                }
+            }
+        }
+        self.queue.submit([enc.finish()]);
+    }
+}

@@ -1,0 +1,277 @@
+//! Making the renderer: its pipelines (caps, the pane without water, the
+//! view over the traced tiles, the copy, the teaching view), buffers and the
+//! first textures, from a device, a queue and a surface format.
+
+use super::*;
+
+impl Renderer {
+    /// A renderer drawing into targets of `format`, from a device created
+    /// with at least `Limits::downlevel_webgl2_defaults()`.
+    pub fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        format: wgpu::TextureFormat,
+        caps_float32: bool,
+    ) -> Renderer {
+        let device = device.clone();
+        let queue = queue.clone();
+        let module = |label: &str, src: &str| {
+            device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(label),
+                source: wgpu::ShaderSource::Wgsl(src.into()),
+            })
+        };
+        let caps_module = module("caps.wgsl", CAPS_WGSL);
+        let pane_module = module("pane.wgsl", PANE_WGSL);
+        let lattice_module = module("lattice.wgsl", LATTICE_WGSL);
+        // Rgba32Float is renderable on WebGPU and on WebGL2 with
+        // EXT_color_buffer_float; the caps are stored relative to their texel
+        // so Rgba16Float would do where it is not.
+        let caps_format = if caps_float32 {
+            wgpu::TextureFormat::Rgba32Float
+        } else {
+            wgpu::TextureFormat::Rgba16Float
+        };
+
+        // Pass 1: caps.
+        let caps_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("caps"),
+            entries: &[uniform_entry(0, wgpu::ShaderStages::VERTEX_FRAGMENT)],
+        });
+        let caps_uniforms = uniform_buffer(&device, "caps uniforms", 32);
+        let caps_bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("caps"),
+            layout: &caps_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: caps_uniforms.as_entire_binding(),
+            }],
+        });
+        let caps_pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("caps"),
+            bind_group_layouts: &[Some(&caps_layout)],
+            immediate_size: 0,
+        });
+        let caps_pipeline_for = |label: &str, vs: &str, fs: &str, format, depth| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(label),
+                layout: Some(&caps_pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module: &caps_module,
+                    entry_point: Some(vs),
+                    compilation_options: Default::default(),
+                    buffers: &[Some(wgpu::VertexBufferLayout {
+                        array_stride: CAP_VERTEX_BYTES,
+                        step_mode: wgpu::VertexStepMode::Vertex,
+                        attributes: &wgpu::vertex_attr_array![0 => Float32x4],
+                    })],
+                },
+                primitive: wgpu::PrimitiveState::default(),
+                depth_stencil: depth,
+                multisample: Default::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &caps_module,
+                    entry_point: Some(fs),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format,
+                        blend: None,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let caps_pipeline = caps_pipeline_for(
+            "caps",
+            "vs",
+            "fs",
+            caps_format,
+            Some(wgpu::DepthStencilState {
+                format: wgpu::TextureFormat::Depth32Float,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+        );
+
+        // Pass 2: the view through the pane.
+        let mut face_entry = texture_entry(2, true);
+        if let wgpu::BindingType::Texture { view_dimension, .. } = &mut face_entry.ty {
+            *view_dimension = wgpu::TextureViewDimension::D2Array;
+        }
+        let entries = [
+            uniform_entry(0, wgpu::ShaderStages::VERTEX_FRAGMENT),
+            texture_entry(1, false),
+            face_entry,
+            wgpu::BindGroupLayoutEntry {
+                binding: 3,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                count: None,
+            },
+            texture_entry(4, false),
+            texture_entry(5, true),
+        ];
+        let pane_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("pane"),
+            entries: &entries,
+        });
+        let target = [Some(wgpu::ColorTargetState {
+            format,
+            blend: None,
+            write_mask: wgpu::ColorWrites::ALL,
+        })];
+        let tile_buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: TILE_BYTES,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &wgpu::vertex_attr_array![0 => Uint16x2],
+        })];
+        let fullscreen_with = |label: &str,
+                               module: &wgpu::ShaderModule,
+                               vs: &str,
+                               fs: &str,
+                               layout: &wgpu::BindGroupLayout,
+                               buffers: &[Option<wgpu::VertexBufferLayout>],
+                               constants: &[(&str, f64)]| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(label),
+                layout: Some(&device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                    label: Some(label),
+                    bind_group_layouts: &[Some(layout)],
+                    immediate_size: 0,
+                })),
+                vertex: wgpu::VertexState {
+                    module,
+                    entry_point: Some(vs),
+                    compilation_options: Default::default(),
+                    buffers,
+                },
+                primitive: wgpu::PrimitiveState::default(),
+                depth_stencil: None,
+                multisample: Default::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module,
+                    entry_point: Some(fs),
+                    compilation_options: wgpu::PipelineCompilationOptions {
+                        constants,
+                        ..Default::default()
+                    },
+                    targets: &target,
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let fullscreen = |label: &str, module: &wgpu::ShaderModule, fs: &str, layout: &wgpu::BindGroupLayout| {
+            fullscreen_with(label, module, "vs", fs, layout, &[], &[])
+        };
+        // [the paper's rule, the Fresnel blend]
+        let blends = [[("FRESNEL_BLEND", 0.0)], [("FRESNEL_BLEND", 1.0)]];
+        let pane_pipelines =
+            blends.map(|c| fullscreen_with("pane", &pane_module, "vs_tile", "fs", &pane_layout, &tile_buffers, &c));
+        let dry_pipelines = blends.map(|c| {
+            fullscreen_with(
+                "pane without water",
+                &pane_module,
+                "vs",
+                "fs_dry",
+                &pane_layout,
+                &[],
+                &c,
+            )
+        });
+        let copy_pipeline = fullscreen("pane copy", &pane_module, "fs_copy", &pane_layout);
+        let pane_uniforms = uniform_buffer(&device, "pane uniforms", PANE_UNIFORM_FLOATS as u64 * 4);
+        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("faces"),
+            address_mode_u: wgpu::AddressMode::ClampToEdge,
+            address_mode_v: wgpu::AddressMode::ClampToEdge,
+            address_mode_w: wgpu::AddressMode::ClampToEdge,
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            // Between a live background's mip levels (the faces have one).
+            mipmap_filter: wgpu::MipmapFilterMode::Linear,
+            ..Default::default()
+        });
+
+        let lattice_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("lattice"),
+            entries: &[uniform_entry(0, wgpu::ShaderStages::FRAGMENT), texture_entry(1, false)],
+        });
+        let lattice_pipeline = fullscreen("lattice", &lattice_module, "fs", &lattice_layout);
+        let lattice_uniforms = uniform_buffer(&device, "lattice uniforms", 32);
+
+        let cap_vertices = vertex_buffer(&device, "cap vertices", CAP_VERTEX_BYTES * 1024);
+        let grey = Cuboid::from_faces(std::array::from_fn(|_| {
+            image::RgbaImage::from_pixel(1, 1, image::Rgba([128, 128, 128, 255]))
+        }))
+        .expect("1×1 faces are valid");
+        let faces = Self::upload_faces(&device, &queue, &grey);
+        let (caps_view, caps_depth) = Self::caps_targets(&device, caps_format, (1, 1));
+        let dry_view = plain_texture(&device, "pane without water", format, (1, 1));
+        let stand_in = plain_texture(&device, "stand-in", format, (1, 1));
+        let live_stand_in = plain_texture(&device, "live stand-in", LIVE_FORMAT, (1, 1));
+        let tiles = vertex_buffer(&device, "tiles", TILE_BYTES * 1024);
+        let bind = |dry| {
+            pane_bind_group(
+                &device,
+                &pane_layout,
+                &pane_uniforms,
+                [&caps_view, dry, &live_stand_in],
+                &faces,
+                &sampler,
+            )
+        };
+        let (pane_bind, dry_bind) = (bind(&dry_view), bind(&stand_in));
+        Renderer {
+            device,
+            queue,
+            format,
+            width: 1,
+            height: 1,
+            mode: ViewMode::Rendered,
+            transparent: false,
+            caps_pipeline,
+            caps_uniforms,
+            caps_bind,
+            caps_format,
+            caps_size: (1, 1),
+            caps_view,
+            caps_depth,
+            cap_vertices,
+            cap_count: 0,
+            pane_pipelines,
+            dry_pipelines,
+            copy_pipeline,
+            blend: false,
+            tile_map: None,
+            occupancy: None,
+            tile_list: Vec::new(),
+            tile_corners: Vec::new(),
+            tiles,
+            pane_layout,
+            pane_uniforms,
+            pane_bind,
+            dry_bind,
+            faces,
+            sampler,
+            dry_view,
+            dry_size: (1, 1),
+            dry_key: None,
+            dry_stale: true,
+            dry_draws: 0,
+            wiper_light: glam::Vec3::ZERO,
+            stand_in,
+            live_stand_in,
+            live: None,
+            lattice_pipeline,
+            lattice_layout,
+            lattice_uniforms,
+            lattice_tex: None,
+            lattice_pixels: Vec::new(),
+        }
+    }
+}

@@ -1,0 +1,213 @@
+//! Taking the simulation's state for the next frame: the caps, the view's
+//! uniforms (with the wipers and a live background), the screen tiles to
+//! trace, and the teaching views' image.
+
+use super::*;
+
+impl Renderer {
+    /// Takes the simulation's state for the next frame: the caps (and, in
+    /// the teaching views, the lattice image), and the view's geometry.
+    pub fn update(&mut self, sim: &Simulation, view: &View) {
+        let pane = pane_of(sim, view);
+        // Caps texture: four texels a lattice point, within WebGL2's 2048.
+        let max = self.device.limits().max_texture_dimension_2d.min(2048);
+        let size = (
+            (sim.width() as u32 * CAPS_TEXELS_PER_POINT).clamp(1, max),
+            (sim.height() as u32 * CAPS_TEXELS_PER_POINT).clamp(1, max),
+        );
+        let mut rebind = false;
+        if size != self.caps_size {
+            let (v, d) = Self::caps_targets(&self.device, self.caps_format, size);
+            self.caps_view = v;
+            self.caps_depth = d;
+            self.caps_size = size;
+            rebind = true;
+        }
+        if (self.width, self.height) != self.dry_size {
+            self.dry_size = (self.width, self.height);
+            self.dry_view = plain_texture(&self.device, "pane without water", self.format, self.dry_size);
+            self.dry_key = None;
+            rebind = true;
+        }
+        if rebind {
+            self.rebind();
+        }
+        let texel = (pane.width_cm / size.0 as f32, pane.height_cm / size.1 as f32);
+
+        let caps = caps_from_sim(sim);
+        let mut data = Vec::with_capacity(caps.len() * 16 * CAP_VERTICES);
+        for c in &caps {
+            let v = f32s(&[c.a, c.b, c.r, c.z0]);
+            for _ in 0..CAP_VERTICES {
+                data.extend_from_slice(&v);
+            }
+        }
+        upload_vertices(&self.device, &self.queue, &mut self.cap_vertices, "cap vertices", &data);
+        self.cap_count = caps.len() as u32;
+        self.queue.write_buffer(
+            &self.caps_uniforms,
+            0,
+            &f32s(&[
+                pane.width_cm,
+                pane.height_cm,
+                texel.0,
+                texel.1,
+                CAPS_MAX_HEIGHT,
+                0.0,
+                0.0,
+                0.0,
+            ]),
+        );
+
+        let (r, u, f) = view.basis();
+        let tan = (view.camera.fov_y_deg.to_radians() * 0.5).tan();
+        let e = view.camera.eye;
+        let h = view.cuboid_half_extents;
+        let encode = if self.format.is_srgb() { 0.0 } else { 1.0 };
+        self.blend = view.rule == RayRule::FresnelBlend;
+        let blend = if self.blend { 1.0 } else { 0.0 };
+        let mut uniforms = [
+            e.x,
+            e.y,
+            e.z,
+            tan,
+            r.x,
+            r.y,
+            r.z,
+            self.width as f32 / self.height as f32,
+            u.x,
+            u.y,
+            u.z,
+            blend,
+            f.x,
+            f.y,
+            f.z,
+            encode,
+            pane.u.x,
+            pane.u.y,
+            pane.u.z,
+            pane.width_cm,
+            pane.v.x,
+            pane.v.y,
+            pane.v.z,
+            pane.height_cm,
+            pane.n.x,
+            pane.n.y,
+            pane.n.z,
+            pane.thickness_cm,
+            view.glass.ior,
+            view.glass.water_ior,
+            texel.0,
+            texel.1,
+            h.x,
+            h.y,
+            h.z,
+            if self.transparent { 1.0 } else { 0.0 },
+            self.width as f32,
+            self.height as f32,
+            size.0 as f32,
+            size.1 as f32,
+            TILE_PX as f32,
+            0.0,
+            0.0,
+            0.0,
+            self.faces.sizes[0],
+            self.faces.sizes[1],
+            self.faces.sizes[2],
+            self.faces.sizes[3],
+            self.faces.sizes[4],
+            self.faces.sizes[5],
+            self.faces.sizes[6],
+            self.faces.sizes[7],
+            self.faces.sizes[8],
+            self.faces.sizes[9],
+            self.faces.sizes[10],
+            self.faces.sizes[11],
+            self.faces.layer.0 as f32,
+            self.faces.layer.1 as f32,
+            0.0,
+            0.0,
+        ]
+        .to_vec();
+        // The wipers (WIPER_UNIFORMS), filled below.
+        uniforms.resize(PANE_UNIFORM_FLOATS, 0.0);
+        if let Some(l) = &self.live {
+            let e = view.eye_in_cuboid();
+            let tan_y = l.tan_x * l.size.1 as f32 / l.size.0 as f32;
+            uniforms[LIVE_UNIFORMS..LIVE_UNIFORMS + 8].copy_from_slice(&[
+                l.tan_x,
+                tan_y,
+                (l.mips - 1) as f32,
+                1.0,
+                e.x,
+                e.y,
+                e.z,
+                0.0,
+            ]);
+        }
+        let blades = sim.wiper_blades();
+        for (k, b) in blades.iter().take(2).enumerate() {
+            let w = &mut uniforms[WIPER_UNIFORMS + 4 * k..WIPER_UNIFORMS + 4 * k + 4];
+            w.copy_from_slice(&[b.pivot_a, b.pivot_b, b.angle_rad.cos(), b.angle_rad.sin()]);
+        }
+        if let Some(b) = blades.first() {
+            uniforms[WIPER_UNIFORMS + 8] = b.length_cm;
+            uniforms[WIPER_UNIFORMS + 9] = b.blade_cm;
+            uniforms[WIPER_UNIFORMS + 10] = blades.len().min(2) as f32;
+            let sky = self.wiper_light;
+            uniforms[WIPER_UNIFORMS + 12..WIPER_UNIFORMS + 15].copy_from_slice(&[sky.x, sky.y, sky.z]);
+        }
+        self.queue.write_buffer(&self.pane_uniforms, 0, &f32s(&uniforms));
+        let mut key = uniforms.to_vec();
+        for k in DRY_KEY_SKIP {
+            key[k] = 0.0;
+        }
+        if self.dry_key.as_ref() != Some(&key) {
+            self.dry_key = Some(key);
+            self.dry_stale = true;
+            self.tile_map = Some(TileMap::new(view, &pane, self.width, self.height));
+            self.occupancy = None;
+        }
+        // The tiles to trace: those whose rays come near a cap's footprint.
+        let grid = (
+            sim.width() * crate::optics::tiles::CELLS_PER_POINT,
+            sim.height() * crate::optics::tiles::CELLS_PER_POINT,
+        );
+        if self.occupancy.as_ref().map(|o| o.grid()) != Some(grid) {
+            self.occupancy = Some(Occupancy::new(grid.0, grid.1, pane.width_cm, pane.height_cm));
+        }
+        let occupancy = self.occupancy.as_mut().expect("made above");
+        if blades.is_empty() {
+            occupancy.fill(&caps);
+        } else {
+            // The tiles whose rays may meet a blade, as discs on S2.
+            let mut marks = caps.clone();
+            marks.extend(
+                crate::optics::wipers::footprints(&pane, &blades, view.camera.eye)
+                    .into_iter()
+                    .map(|(a, b, r)| crate::optics::Cap {
+                        a,
+                        b,
+                        r,
+                        z0: 0.0,
+                        foot: r,
+                    }),
+            );
+            occupancy.fill(&marks);
+        }
+        let map = self.tile_map.as_ref().expect("made with the dry key");
+        map.select(occupancy, &mut self.tile_list);
+        crate::optics::tiles::runs_as_triangles(&self.tile_list, &mut self.tile_corners);
+        let bytes: Vec<u8> = self
+            .tile_corners
+            .iter()
+            .flat_map(|t| [t[0].to_le_bytes(), t[1].to_le_bytes()])
+            .flatten()
+            .collect();
+        upload_vertices(&self.device, &self.queue, &mut self.tiles, "tiles", &bytes);
+
+        if self.mode != ViewMode::Rendered {
+            self.update_lattice(sim, encode);
+        }
+    }
+}
