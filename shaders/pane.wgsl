@@ -33,7 +33,11 @@ struct Uniforms {
     wiper: vec4<f32>,                // x pivot to tip (cm), y rubber length (cm), z blades (0 = none)
     wiper_light: vec4<f32>,          // rgb the sky's light on the blades (linear)
     live: vec4<f32>,                 // a live background: x tan(fov_x / 2), y tan(fov_y / 2), z last mip level, w 1 = on
-    live_eye: vec4<f32>,             // xyz the eye in the cuboid's frame
+    live_eye: vec4<f32>,             // xyz the eye in the cuboid's frame; w the live texels per radian
+    lens: vec4<f32>,                 // x aperture (cm, 0 = pinhole), y focus (cm), z pixels per radian, w the water picture's last level
+    film: vec4<f32>,                 // x 1 = fog or mist on, y the fog's cone (rad), z the fog's backscatter share, w the mist's rim share
+    room: vec4<f32>,                 // rgb the room's light on the glass (linear)
+    face_last: array<vec4<f32>, 2>,  // per face its last mip level
 };
 
 @group(0) @binding(0) var<uniform> u: Uniforms;
@@ -47,6 +51,13 @@ struct Uniforms {
 // A live background (src/render/live.rs), with its mip levels; a stand-in
 // texel when there is none.
 @group(0) @binding(5) var live: texture_2d<f32>;
+// The picture of the water (premultiplied, linear, with mip levels) from
+// `fs_layer`, what the pane without water shows gathered over the fog's
+// cone from `fs_dry_wide`, and the fog (r, on S1) and the mist (g, on S2)
+// over the pane, a texel a lattice point (src/render/compose.rs).
+@group(0) @binding(6) var water_layer: texture_2d<f32>;
+@group(0) @binding(7) var wide: texture_2d<f32>;
+@group(0) @binding(8) var film: texture_2d<f32>;
 
 const MAX_EVENTS: i32 = 8;
 
@@ -126,10 +137,16 @@ fn exit_t(o: f32, d: f32, h: f32) -> f32 {
     return 3.0e38;
 }
 
+// The mip level whose bilinear look-up spreads light as a disc d texels
+// across does (src/optics/lens.rs).
+fn level_for_disc(d: f32) -> f32 {
+    return log2(max(0.5 * d, 1.0));
+}
+
 // A live background seen along unit direction d from the eye (cuboid
-// frame): optics::backgrounds::PhotoLook::colour, the mip levels for its
-// pyramid.
-fn live_photo(d: vec3<f32>) -> vec3<f32> {
+// frame), gathered over a disc `texels` across: optics::backgrounds::
+// PhotoLook::colour_gathered, the mip levels for its pyramid.
+fn live_photo(d: vec3<f32>, texels: f32) -> vec3<f32> {
     var xy: vec2<f32>;
     if (d.z > 1e-4) {
         xy = d.xy / d.z / u.live.xy;
@@ -138,14 +155,50 @@ fn live_photo(d: vec3<f32>) -> vec3<f32> {
     }
     let out = max(max(abs(xy.x) - 1.0, abs(xy.y) - 1.0), 0.0);
     let uv = vec2<f32>(0.5 + 0.5 * clamp(xy.x, -1.0, 1.0), 0.5 - 0.5 * clamp(xy.y, -1.0, 1.0));
-    let level = clamp(log2(1.0 + 16.0 * out), 0.0, u.live.z);
+    let level = clamp(max(log2(1.0 + 16.0 * out), level_for_disc(texels)), 0.0, u.live.z);
     let c = textureSampleLevel(live, face_sampler, uv, level).rgb;
     let behind = 0.5 * (1.0 - d.z);
     return c * (1.0 - 0.5 * behind * min(out, 1.0)) / (1.0 + 0.35 * min(out, 8.0));
 }
 
-// Linear RGB of the cuboid seen from world point p along d.
-fn lookup(p: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
+// Face k at (s, t), level l (an integer) at that level's own size, clamped
+// to the face's texels (each face sits in its layer's corner).
+fn face_texel(k: i32, size0: vec2<f32>, st: vec2<f32>, l: f32) -> vec3<f32> {
+    let s = exp2(-l);
+    let size = max(floor(size0 * s), vec2<f32>(1.0));
+    let layer = max(floor(u.face_layer.xy * s), vec2<f32>(1.0));
+    let texel = clamp(st * size, vec2<f32>(0.5), size - vec2<f32>(0.5));
+    return textureSampleLevel(faces, face_sampler, texel / layer, k, l).rgb;
+}
+
+// Face k between its mip levels: cuboid::LinearCuboid::sample_level.
+fn face_at_level(k: i32, size0: vec2<f32>, st: vec2<f32>, level: f32) -> vec3<f32> {
+    let lv = clamp(level, 0.0, u.face_last[k >> 2u][k & 3]);
+    let l0 = floor(lv);
+    var c = face_texel(k, size0, st, l0);
+    let f = lv - l0;
+    if (f > 0.0) {
+        c = mix(c, face_texel(k, size0, st, l0 + 1.0), f);
+    }
+    return c;
+}
+
+// The side of a texel of face k, cm: cuboid::texel_cm.
+fn face_texel_cm(k: i32, size0: vec2<f32>) -> f32 {
+    var hs = u.half.xy;
+    if (k < 2) {
+        hs = u.half.zy;
+    } else if (k < 4) {
+        hs = u.half.xz;
+    }
+    return max(2.0 * hs.x / size0.x, 2.0 * hs.y / size0.y);
+}
+
+// Linear RGB of the cuboid seen from world point p along d, gathered over
+// the disc the lens blurs it to (src/optics/lens.rs; none for rays through
+// water, `wet`: their image lies at the pane) or, with `cone` > 0, over a
+// cone of that angle from p (the fog's scattering).
+fn lookup(p: vec3<f32>, d: vec3<f32>, wet: bool, cone: f32) -> vec3<f32> {
     let o = vec3<f32>(dot(p, u.right.xyz), dot(p, u.up.xyz), dot(p, u.fwd.xyz));
     let dd = vec3<f32>(dot(d, u.right.xyz), dot(d, u.up.xyz), dot(d, u.fwd.xyz));
     let half = u.half.xyz;
@@ -153,9 +206,16 @@ fn lookup(p: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
     let ty = exit_t(o.y, dd.y, half.y);
     let tz = exit_t(o.z, dd.z, half.z);
     let t = max(min(tx, min(ty, tz)), 0.0);
+    // The disc gathered at the cuboid, cm.
+    var disc = cone * t;
+    if (cone <= 0.0 && !wet && u.lens.x > 0.0) {
+        let z = length(p - u.eye.xyz) + t;
+        disc = u.lens.x * abs(z / u.lens.y - 1.0);
+    }
     if (u.live.w > 0.5) {
         // What the eye sees at the point of the cuboid the ray reaches.
-        return live_photo(normalize(o + t * dd - u.live_eye.xyz));
+        let to = o + t * dd - u.live_eye.xyz;
+        return live_photo(normalize(to), disc / length(to) * u.live_eye.w);
     }
     let q = (o + t * dd) / half;
     // The face and its (s, t), as cuboid::intersect: the branches only
@@ -184,9 +244,11 @@ fn lookup(p: vec3<f32>, d: vec3<f32>) -> vec3<f32> {
     }
     let pair = u.face_sizes[k >> 1u];
     let size = select(pair.xy, pair.zw, (k & 1) == 1);
-    // Clamp to the face's own texels: clamp-to-edge within its corner.
-    let texel = clamp(st * size, vec2<f32>(0.5), size - vec2<f32>(0.5));
-    return textureSampleLevel(faces, face_sampler, texel / u.face_layer.xy, k, 0.0).rgb;
+    var level = 0.0;
+    if (disc > 0.0) {
+        level = level_for_disc(disc / face_texel_cm(k, size));
+    }
+    return face_at_level(k, size, st, level);
 }
 
 // ----- the wiper blades (src/optics/wipers.rs) --------------------------------
@@ -231,7 +293,7 @@ fn meets_strip(p: vec3<f32>, d: vec3<f32>, height: f32, r0: f32, r1: f32, half_w
 // What the ray from p along d sees: a blade where it meets one leaving the
 // glass (never in the pane without water: the blades move every frame),
 // else the cuboid; w is 1 on a blade (opaque in the transparent layer).
-fn see(p: vec3<f32>, d: vec3<f32>, water: bool) -> vec4<f32> {
+fn see(p: vec3<f32>, d: vec3<f32>, water: bool, wet: bool) -> vec4<f32> {
     if (water && u.wiper.z > 0.5 && dot(p, u.pane_n.xyz) >= 0.5 * u.pane_n.w) {
         if (meets_strip(p, d, RUBBER_HEIGHT, u.wiper.x - u.wiper.y, u.wiper.x, RUBBER_HALF_WIDTH)) {
             return vec4<f32>(RUBBER_ALBEDO * u.wiper_light.rgb, 1.0);
@@ -240,7 +302,7 @@ fn see(p: vec3<f32>, d: vec3<f32>, water: bool) -> vec4<f32> {
             return vec4<f32>(ARM_ALBEDO * u.wiper_light.rgb, 1.0);
         }
     }
-    return vec4<f32>(lookup(p, d), 0.0);
+    return vec4<f32>(lookup(p, d, wet, 0.0), 0.0);
 }
 
 // ----- the droplets (src/optics/caps.rs) --------------------------------------
@@ -302,9 +364,9 @@ fn to_world(ab: vec2<f32>, h: f32) -> vec3<f32> {
 
 // The Fresnel blend: the weaker branch's share as a direct look-up from the
 // interface; the followed branch keeps the rest.
-fn blend_minor(blend: bool, colour: ptr<function, vec3<f32>>, weight: ptr<function, f32>, p: vec3<f32>, c: Choice, water: bool) {
+fn blend_minor(blend: bool, colour: ptr<function, vec3<f32>>, weight: ptr<function, f32>, p: vec3<f32>, c: Choice, water: bool, wet: bool) {
     if (blend) {
-        *colour += *weight * c.minor * see(p, c.minor_dir, water).rgb;
+        *colour += *weight * c.minor * see(p, c.minor_dir, water, wet).rgb;
         *weight *= 1.0 - c.minor;
     }
 }
@@ -318,9 +380,19 @@ const WATER: i32 = 2;
 // Fresnel blend's and the final one) instead of one per branch: software
 // rasterisers run every site a SIMD lane needs, and real GPUs keep fewer
 // registers live.
-// Returns the colour, and in w whether the ray went through water or met a
-// wiper blade (the transparent layer's coverage).
+// The colour, and in w whether the ray went through water or met a wiper
+// blade (the transparent layer's coverage); where it left for the cuboid.
+struct Traced {
+    c: vec4<f32>,
+    pos: vec3<f32>,
+    dir: vec3<f32>,
+};
+
 fn trace(d0: vec3<f32>, water: bool) -> vec4<f32> {
+    return trace_to(d0, water).c;
+}
+
+fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
     let eye = u.eye.xyz;
     let n = u.pane_n.xyz;
     let thick = u.pane_n.w;
@@ -407,7 +479,7 @@ fn trace(d0: vec3<f32>, water: bool) -> vec4<f32> {
             }
         }
         let c = choose(dir, nrm, n1, n2);
-        blend_minor(blend, &colour, &weight, p, c, water);
+        blend_minor(blend, &colour, &weight, p, c, water, wet);
         pos = p;
         dir = c.dir;
         if (c.reflected) {
@@ -422,8 +494,12 @@ fn trace(d0: vec3<f32>, water: bool) -> vec4<f32> {
             medium = beyond;
         }
     }
-    let last = see(pos, dir, water);
-    return vec4<f32>(colour + weight * last.rgb, max(select(0.0, 1.0, wet), last.w));
+    let last = see(pos, dir, water, wet);
+    var out: Traced;
+    out.c = vec4<f32>(colour + weight * last.rgb, max(select(0.0, 1.0, wet), last.w));
+    out.pos = pos;
+    out.dir = dir;
+    return out;
 }
 
 // The sRGB curve, 1.055 c^(1/2.4) − 0.055 above the linear toe, fitted
@@ -459,6 +535,22 @@ fn fs_dry(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     return vec4<f32>(shade(trace(primary_ray(pos), false).rgb), 1.0);
 }
 
+struct DryOut {
+    @location(0) dry: vec4<f32>,
+    @location(1) wide: vec4<f32>,
+};
+
+// The pane without water, and what it shows gathered over the fog's cone
+// where the ray leaves the glass (optics::Tracer::trace_cone).
+@fragment
+fn fs_dry_wide(@builtin(position) pos: vec4<f32>) -> DryOut {
+    let t = trace_to(primary_ray(pos), false);
+    var out: DryOut;
+    out.dry = vec4<f32>(shade(t.c.rgb), 1.0);
+    out.wide = vec4<f32>(shade(lookup(t.pos, t.dir, false, u.film.y)), 1.0);
+    return out;
+}
+
 @fragment
 fn fs_copy(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     return textureLoad(dry, vec2<i32>(pos.xy), 0);
@@ -477,4 +569,86 @@ fn fs(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     // The transparent layer: premultiplied, clear where the ray met no water.
     let a = select(1.0, t.w, u.half.w > 0.5);
     return vec4<f32>(shade(t.rgb) * a, a);
+}
+
+// The picture of the water alone: premultiplied linear colour, coverage in
+// alpha, for the compose pass to blur (the pane out of focus) and lay over
+// the pane without water.
+@fragment
+fn fs_layer(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
+    let t = trace(primary_ray(pos), true);
+    return vec4<f32>(clamp(t.rgb, vec3<f32>(0.0), vec3<f32>(1.0)) * t.w, t.w);
+}
+
+// ----- the lens at the pane, the mist and the fog (src/optics/compose.rs) -----
+
+fn decode_srgb(c: vec3<f32>) -> vec3<f32> {
+    return select(pow((c + vec3<f32>(0.055)) / 1.055, vec3<f32>(2.4)), c / 12.92, c <= vec3<f32>(0.04045));
+}
+
+// A texel of a target-format texture in linear light.
+fn load_linear(t: texture_2d<f32>, px: vec2<i32>) -> vec3<f32> {
+    let c = textureLoad(t, px, 0).rgb;
+    if (u.fwd.w > 0.5) {
+        return decode_srgb(c);
+    }
+    return c;
+}
+
+// Eye to pane, in order: the fog on S1 scatters part of the light, a share
+// of it back from the room; behind it the water's picture, blurred by the
+// lens's disc at the glass; between the drops the mist, tiny lenses whose
+// rims show the room (Fig. 6 c, d) and whose middles a wide cone of what is
+// behind; behind all the pane without water (the lens's disc at the
+// cuboid already in it).
+@fragment
+fn fs_compose(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
+    let px = vec2<i32>(pos.xy);
+    let transparent = u.half.w > 0.5;
+    var base = load_linear(dry, px);
+    if (transparent) {
+        base = vec3<f32>(0.0);
+    }
+    let d = primary_ray(pos);
+    let n = u.pane_n.xyz;
+    let dn = dot(d, n);
+    let t1 = -dot(u.eye.xyz, n) / max(dn, 1e-6);
+    let p1 = u.eye.xyz + t1 * d;
+    let ab1 = to_pane(p1);
+    let on = dn > 1e-6 && t1 > 0.0 && on_pane(ab1);
+    // The lens's disc at the glass, in pixels.
+    var level = 0.0;
+    if (u.lens.x > 0.0 && dn > 1e-6 && t1 > 0.0) {
+        level = clamp(level_for_disc(u.lens.x * abs(1.0 / u.lens.y - 1.0 / t1) * u.lens.z), 0.0, u.lens.w);
+    }
+    let w = textureSampleLevel(water_layer, face_sampler, pos.xy / u.sizes.xy, level);
+    var c = base;
+    var a = w.a;
+    var fog = 0.0;
+    if (on) {
+        let wide_c = load_linear(wide, px);
+        let pane_size = vec2<f32>(u.pane_u.w, u.pane_v.w);
+        // The mist where the ray meets S2 after S1's refraction.
+        let c1 = choose(d, -n, 1.0, u.optics.x);
+        let p2 = p1 + (u.pane_n.w / max(dot(c1.dir, n), 1e-6)) * c1.dir;
+        let mist = textureSampleLevel(film, face_sampler, to_pane(p2) / pane_size, 0.0).g;
+        let mist_look = mix(wide_c, u.room.rgb, u.film.w);
+        c = mix(base, mist_look, mist);
+        a = a + (1.0 - a) * mist;
+        fog = textureSampleLevel(film, face_sampler, ab1 / pane_size, 0.0).r;
+        c = w.rgb + (1.0 - w.a) * c;
+        if (transparent) {
+            // Over a page only the room's light the fog sends back is drawn.
+            c = c * (1.0 - fog) + fog * u.film.z * u.room.rgb;
+            a = a * (1.0 - fog) + fog * u.film.z;
+        } else {
+            c = mix(c, mix(wide_c, u.room.rgb, u.film.z), fog);
+        }
+    } else {
+        c = w.rgb + (1.0 - w.a) * c;
+    }
+    if (transparent) {
+        return vec4<f32>(shade(c / max(a, 1e-4)) * a, a);
+    }
+    return vec4<f32>(shade(c), 1.0);
 }

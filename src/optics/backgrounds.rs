@@ -280,6 +280,19 @@ impl PhotoLook {
     /// pyramid level per doubling of the distance outside and darker away
     /// from it, most behind the viewer.
     pub fn colour(&self, d: Vec3) -> Vec4 {
+        self.colour_gathered(d, 0.0)
+    }
+
+    /// The photo's texels per unit of `tan` at its centre: turns an angle
+    /// (radians, small) seen from the eye into texels of level 0.
+    pub fn texels_per_radian(&self) -> f32 {
+        self.levels[0].w as f32 / (2.0 * self.tan_x)
+    }
+
+    /// As `colour`, gathered over a disc `disc_texels` of level 0 across
+    /// (the lens's circle of confusion, the fog's cone; `optics::lens`):
+    /// whichever of that and the blur beyond the edges is the wider.
+    pub fn colour_gathered(&self, d: Vec3, disc_texels: f32) -> Vec4 {
         let levels = &self.levels;
         // The photo plane z = 1: (x, y) in half-widths of the photo.
         let (x, y) = if d.z > 1e-4 {
@@ -291,7 +304,9 @@ impl PhotoLook {
         };
         let out = (x.abs() - 1.0).max(y.abs() - 1.0).max(0.0);
         let (u, v) = (0.5 + 0.5 * x.clamp(-1.0, 1.0), 0.5 - 0.5 * y.clamp(-1.0, 1.0));
-        let level = ((1.0 + 16.0 * out).log2()).clamp(0.0, (levels.len() - 1) as f32);
+        let level = ((1.0 + 16.0 * out).log2())
+            .max(super::lens::level_for_disc(disc_texels))
+            .clamp(0.0, (levels.len() - 1) as f32);
         let (l0, f) = (level.floor() as usize, level.fract());
         let c0 = levels[l0].sample(u, v, false);
         let c = if l0 + 1 < levels.len() {

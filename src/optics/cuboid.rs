@@ -170,8 +170,34 @@ impl Cuboid {
                     .collect();
                 LinearFace { w, h, data }
             }),
+            mips: Default::default(),
         }
+        .with_levels()
     }
+}
+
+/// The last mip level of a `w × h` face that was made from its own texels
+/// only: each level halves (rounding down), and a level whose side would
+/// fall below one texel would be made partly from beyond the face (the GPU
+/// keeps each face in the corner of a larger layer).
+pub fn last_level(w: u32, h: u32) -> u32 {
+    31 - w.min(h).max(1).leading_zeros()
+}
+
+/// Half the extents of `face` along its (s, t) axes, cm (cuboid frame).
+pub fn face_half_extents(face: Face, half: Vec3) -> (f32, f32) {
+    match face {
+        Face::Right | Face::Left => (half.z, half.y),
+        Face::Top | Face::Bottom => (half.x, half.z),
+        Face::Front | Face::Back => (half.x, half.y),
+    }
+}
+
+/// The side of one texel of a `w × h` face, cm: the larger of its two
+/// axes', so that a filter of so many texels covers at least its width.
+pub fn texel_cm(face: Face, w: u32, h: u32, half: Vec3) -> f32 {
+    let (hs, ht) = face_half_extents(face, half);
+    (2.0 * hs / w as f32).max(2.0 * ht / h as f32)
 }
 
 pub struct LinearFace {
@@ -202,9 +228,79 @@ impl LinearFace {
     }
 }
 
-/// The six faces in linear light.
+impl LinearFace {
+    /// The next mip level: each texel the mean of the 2 × 2 it covers (the
+    /// odd last row or column left out), in linear light and stored as
+    /// sRGB bytes are, which is what `shaders/mip.wgsl` makes on the GPU.
+    fn half(&self) -> LinearFace {
+        let (w, h) = ((self.w / 2).max(1), (self.h / 2).max(1));
+        let q = |v: f32| srgb_to_linear((linear_to_srgb(v) * 255.0 + 0.5) as u8);
+        let mut data = Vec::with_capacity((w * h) as usize);
+        for y in 0..h as i64 {
+            for x in 0..w as i64 {
+                let m = 0.25
+                    * (self.texel(2 * x, 2 * y)
+                        + self.texel(2 * x + 1, 2 * y)
+                        + self.texel(2 * x, 2 * y + 1)
+                        + self.texel(2 * x + 1, 2 * y + 1));
+                data.push(Vec4::new(q(m.x), q(m.y), q(m.z), (m.w * 255.0 + 0.5).floor() / 255.0));
+            }
+        }
+        LinearFace { w, h, data }
+    }
+}
+
+/// The six faces in linear light, with their mip levels (for the thin-lens
+/// camera's circles of confusion and the fog's scattering, `optics::lens`).
 pub struct LinearCuboid {
     pub faces: [LinearFace; 6],
+    /// Per face its levels from 1 to `last_level`.
+    mips: [Vec<LinearFace>; 6],
+}
+
+impl LinearCuboid {
+    fn with_levels(mut self) -> LinearCuboid {
+        for (k, f) in self.faces.iter().enumerate() {
+            let mut levels: Vec<LinearFace> = Vec::new();
+            for _ in 0..last_level(f.w, f.h) {
+                let next = levels.last().unwrap_or(f).half();
+                levels.push(next);
+            }
+            self.mips[k] = levels;
+        }
+        self
+    }
+
+    /// A face's level `l` (0 = the face), clamped to its last level.
+    pub fn level(&self, face: Face, l: usize) -> &LinearFace {
+        let k = face as usize;
+        if l == 0 || self.mips[k].is_empty() {
+            &self.faces[k]
+        } else {
+            &self.mips[k][(l - 1).min(self.mips[k].len() - 1)]
+        }
+    }
+
+    /// Linear RGBA of `face` at `(s, t)` between mip levels: `level` 0 is
+    /// the bilinear look-up of the face; a fractional level blends the two
+    /// levels around it, each sampled bilinearly at its own size, clamped
+    /// to the face's last level. The pane shader's `face_at_level` does the
+    /// same.
+    pub fn sample_level(&self, face: Face, s: f32, t: f32, level: f32) -> Vec4 {
+        let last = self.mips[face as usize].len() as f32;
+        let level = level.clamp(0.0, last);
+        if level <= 0.0 {
+            return self.faces[face as usize].sample(s, t);
+        }
+        let l0 = level.floor();
+        let f = level - l0;
+        let c0 = self.level(face, l0 as usize).sample(s, t);
+        if f > 0.0 {
+            c0.lerp(self.level(face, l0 as usize + 1).sample(s, t), f)
+        } else {
+            c0
+        }
+    }
 }
 
 /// Where a ray from `origin` (inside the cuboid) along `dir` leaves the

@@ -6,6 +6,7 @@ pub mod backgrounds;
 pub mod caps;
 pub mod cuboid;
 pub mod fresnel;
+pub mod lens;
 pub mod photos;
 pub mod reference;
 pub mod scene;

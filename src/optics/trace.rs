@@ -16,6 +16,7 @@
 use super::caps::Cap;
 use super::cuboid::{self, LinearCuboid};
 use super::fresnel::{reflect, reflectance, refract};
+use super::lens;
 use super::view::{Pane, RayRule, View};
 use crate::sim::WiperBlade;
 use glam::Vec3;
@@ -39,6 +40,21 @@ pub struct TraceInfo {
     /// Where and in which direction it left for the cuboid (world frame).
     pub end_pos: Vec3,
     pub end_dir: Vec3,
+    /// Whether its final look-up met a wiper blade.
+    pub wiper: bool,
+}
+
+/// How a look-up gathers the cuboid around the point a ray reaches.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Gather {
+    /// The camera's circle of confusion (`optics::lens`): a point for the
+    /// pinhole, for rays that went through water (their image lies at the
+    /// pane) and for the plane in focus.
+    Lens,
+    /// A cone of this angular diameter (radians) from the ray's last
+    /// interface: the light that fog on the glass scatters into the ray
+    /// (`optics::film`).
+    Cone(f32),
 }
 
 /// The surface a ray crossed or turned at (Fig. 6).
@@ -197,28 +213,54 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
     }
 
     /// Linear RGB seen from world point `p` along `d`: a wiper blade where
-    /// the ray meets one on its way out, else the cuboid (with its face).
+    /// the ray meets one on its way out, else the cuboid (with its face), as
+    /// a pinhole sees it.
     pub fn lookup(&self, p: Vec3, d: Vec3) -> (Vec3, cuboid::Face) {
+        let (c, face, _) = self.see(p, d, true, Gather::Cone(0.0));
+        (c, face)
+    }
+
+    /// As `lookup`, gathered as `how` says for a ray that went through
+    /// water (`wet`) or not; and whether it met a wiper blade.
+    fn see(&self, p: Vec3, d: Vec3, wet: bool, how: Gather) -> (Vec3, cuboid::Face, bool) {
         let (r, u, f) = self.basis;
+        let half = self.view.cuboid_half_extents;
         let o = Vec3::new(p.dot(r), p.dot(u), p.dot(f));
         let dd = Vec3::new(d.dot(r), d.dot(u), d.dot(f));
-        let (face, s, t) = cuboid::intersect(o, dd, self.view.cuboid_half_extents);
+        let (face, s, t) = cuboid::intersect(o, dd, half);
         if let Some(c) = super::wipers::wiper_hit(&self.pane, &self.wipers, self.wiper_light, p, d) {
-            return (c, face);
+            return (c, face, true);
         }
+        let q = cuboid::face_point(face, s, t, half);
+        // The disc gathered at the cuboid, cm: the lens's for rays whose
+        // object is the cuboid, the fog's cone from the ray's last interface.
+        let reach = (q - o).length();
+        let disc = match how {
+            Gather::Lens if wet => 0.0,
+            Gather::Lens => lens::disc_at_object(&self.view.camera, (p - self.view.camera.eye).length() + reach),
+            Gather::Cone(angle) => angle.max(0.0) * reach,
+        };
         if let Some((look, eye)) = self.live {
-            // What the eye sees at the point of the cuboid the ray reaches.
-            let q = cuboid::face_point(face, s, t, self.view.cuboid_half_extents);
-            return (look.colour((q - eye).normalize()).truncate(), face);
+            // What the eye sees at the point of the cuboid the ray reaches,
+            // the disc as the eye sees it there.
+            let to = q - eye;
+            let texels = disc / to.length() * look.texels_per_radian();
+            return (look.colour_gathered(to.normalize(), texels).truncate(), face, false);
         }
-        (self.cuboid.faces[face as usize].sample(s, t).truncate(), face)
+        let lf = &self.cuboid.faces[face as usize];
+        let level = if disc > 0.0 {
+            lens::face_level(face, lf.w, lf.h, half, disc)
+        } else {
+            0.0
+        };
+        (self.cuboid.sample_level(face, s, t, level).truncate(), face, false)
     }
 
     /// `RayRule::FresnelBlend`: the weaker branch's share `min(R, T)` as a
     /// direct look-up from the interface; the followed branch keeps the rest.
-    fn blend_minor(&self, blend: bool, colour: &mut Vec3, weight: &mut f32, p: Vec3, c: &Choice) {
+    fn blend_minor(&self, blend: bool, colour: &mut Vec3, weight: &mut f32, p: Vec3, c: &Choice, wet: bool) {
         if blend {
-            *colour += *weight * c.minor * self.lookup(p, c.minor_dir).0;
+            *colour += *weight * c.minor * self.see(p, c.minor_dir, wet, Gather::Lens).0;
             *weight *= 1.0 - c.minor;
         }
     }
@@ -226,6 +268,25 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
     /// Linear RGB seen along the primary ray `d` from the eye.
     pub fn trace(&self, d: Vec3) -> (Vec3, TraceInfo) {
         self.trace_logged(d, None)
+    }
+
+    /// What the pane without water shows along `d`, gathered over a cone of
+    /// `angle` radians where the ray leaves the glass: the light fog on S1
+    /// scatters forward (`optics::film`). The Fresnel blend's weaker
+    /// branches are left out (their share is small and the cone wide).
+    pub fn trace_cone(&self, d: Vec3, angle: f32) -> Vec3 {
+        let dry = Tracer {
+            view: self.view,
+            pane: self.pane,
+            cuboid: self.cuboid,
+            caps_at: |_: f32, _: f32| None,
+            wipers: Vec::new(),
+            wiper_light: self.wiper_light,
+            live: self.live,
+            basis: self.basis,
+        };
+        let (_, info) = dry.trace_logged(d, None);
+        dry.see(info.end_pos, info.end_dir, false, Gather::Cone(angle)).0
     }
 
     /// As `trace`, with every interface the ray met, in order (the ray
@@ -263,13 +324,15 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
             face: None,
             end_pos: eye,
             end_dir: d,
+            wiper: false,
         };
         let mut colour = Vec3::ZERO;
         let mut weight = 1.0f32;
 
         let finish = |colour: Vec3, weight: f32, p: Vec3, d: Vec3, mut info: TraceInfo, room: bool| {
-            let (c, face) = self.lookup(p, d);
+            let (c, face, wiper) = self.see(p, d, info.entered_water, Gather::Lens);
             info.face = Some(face);
+            info.wiper = wiper;
             info.ended_in_room = room;
             info.end_pos = p;
             info.end_dir = d;
@@ -292,7 +355,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
         // Air → glass at S1; its normal facing the ray is −n.
         let c = choose(d, -n, 1.0, glass.ior);
         note(Surface::S1, p1, -n, d, 1.0, glass.ior, &c);
-        self.blend_minor(blend, &mut colour, &mut weight, p1, &c);
+        self.blend_minor(blend, &mut colour, &mut weight, p1, &c, false);
         if c.reflected {
             info.reflections += 1;
             return finish(colour, weight, p1, c.dir, info, true);
@@ -317,7 +380,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
                         let n2 = if cap.is_some() { glass.water_ior } else { 1.0 };
                         let c = choose(dir, -n, glass.ior, n2);
                         note(Surface::S2, p, -n, dir, glass.ior, n2, &c);
-                        self.blend_minor(blend, &mut colour, &mut weight, p, &c);
+                        self.blend_minor(blend, &mut colour, &mut weight, p, &c, info.entered_water);
                         pos = p;
                         dir = c.dir;
                         if c.reflected {
@@ -333,7 +396,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
                         let p = pos + (-pos.dot(n) / dn) * dir;
                         let c = choose(dir, n, glass.ior, 1.0);
                         note(Surface::S1, p, n, dir, glass.ior, 1.0, &c);
-                        self.blend_minor(blend, &mut colour, &mut weight, p, &c);
+                        self.blend_minor(blend, &mut colour, &mut weight, p, &c, info.entered_water);
                         pos = p;
                         dir = c.dir;
                         if c.reflected {
@@ -364,7 +427,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
                         let p = pos + t_plane * dir;
                         let c = choose(dir, n, glass.water_ior, glass.ior);
                         note(Surface::S2, p, n, dir, glass.water_ior, glass.ior, &c);
-                        self.blend_minor(blend, &mut colour, &mut weight, p, &c);
+                        self.blend_minor(blend, &mut colour, &mut weight, p, &c, info.entered_water);
                         pos = p;
                         dir = c.dir;
                         if c.reflected {
@@ -378,7 +441,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
                         let normal = ((p - centre) / cap.r).normalize();
                         let c = choose(dir, -normal, glass.water_ior, 1.0);
                         note(Surface::Cap, p, -normal, dir, glass.water_ior, 1.0, &c);
-                        self.blend_minor(blend, &mut colour, &mut weight, p, &c);
+                        self.blend_minor(blend, &mut colour, &mut weight, p, &c, info.entered_water);
                         pos = p;
                         dir = c.dir;
                         if c.reflected {

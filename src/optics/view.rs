@@ -15,7 +15,7 @@
 
 use glam::Vec3;
 
-/// A pinhole camera.
+/// The camera: the paper's pinhole, or a thin lens (`optics::lens`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Camera {
     /// Eye position, cm.
@@ -26,6 +26,11 @@ pub struct Camera {
     pub up: Vec3,
     /// Vertical field of view, degrees.
     pub fov_y_deg: f32,
+    /// The lens's diameter, cm: 0 is the paper's pinhole, everything sharp;
+    /// a phone's lens is about 0.2, a portrait lens wide open 3 or more.
+    pub aperture_cm: f32,
+    /// Distance from the eye to the plane in focus, cm (with an aperture).
+    pub focus_cm: f32,
 }
 
 /// The glass plate and the water on it.
@@ -84,6 +89,8 @@ impl View {
                 forward: Vec3::Z,
                 up: Vec3::Y,
                 fov_y_deg: 2.0 * (half_h / distance).atan().to_degrees(),
+                aperture_cm: 0.0,
+                focus_cm: distance,
             },
             glass: Glass::default(),
             cuboid_half_extents: Vec3::new(800.0, 600.0, 1000.0),
@@ -100,6 +107,9 @@ impl View {
                 forward: Vec3::Z,
                 up: Vec3::Y,
                 fov_y_deg: 20.0,
+                aperture_cm: 0.0,
+                // The eye to the pane's centre.
+                focus_cm: 60.075,
             },
             glass: Glass::default(),
             cuboid_half_extents: Vec3::new(800.0, 600.0, 1000.0),
@@ -128,6 +138,24 @@ impl View {
         let half = (0.5 * h).min(0.5 * w / aspect);
         let fov = 2.0 * (half / d).atan().to_degrees();
         v.camera.fov_y_deg = v.camera.fov_y_deg.min(fov);
+        v
+    }
+
+    /// The distance from the eye to where the primary ray `d` meets the
+    /// pane's plane S1 (None if it never does): the depth of the glass and
+    /// the water for the lens.
+    pub fn pane_distance(&self, pane: &Pane, d: Vec3) -> Option<f32> {
+        let dn = d.dot(pane.n);
+        let t = -self.camera.eye.dot(pane.n) / dn;
+        (dn > 1e-6 && t > 0.0).then_some(t)
+    }
+
+    /// The same view focused on the glass's centre, with a lens of
+    /// `aperture_cm`.
+    pub fn focused_on_glass(&self, aperture_cm: f32) -> View {
+        let mut v = self.clone();
+        v.camera.aperture_cm = aperture_cm;
+        v.camera.focus_cm = self.camera.eye.length();
         v
     }
 

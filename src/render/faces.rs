@@ -1,5 +1,6 @@
 //! The cuboid's faces on the GPU: one texture array, a face a layer.
 
+use super::mips::{Chain, MipMaker};
 use super::Renderer;
 use crate::optics::Cuboid;
 
@@ -13,6 +14,9 @@ pub(super) struct Faces {
     pub(super) sizes: [f32; 12],
     /// The layers' size.
     pub(super) layer: (u32, u32),
+    /// Mip levels of the layers (`optics::cuboid::LinearCuboid` makes the
+    /// same on the CPU; each face is sampled down to its own last level).
+    pub(super) levels: u32,
 }
 
 /// Largest side of a face layer, and most bytes for the six: a face larger
@@ -21,7 +25,13 @@ const FACE_SIDE_MAX: u32 = 4096;
 const FACES_BYTES_MAX: u64 = 160 << 20;
 
 impl Renderer {
-    pub(super) fn upload_faces(device: &wgpu::Device, queue: &wgpu::Queue, cuboid: &Cuboid) -> Faces {
+    pub(super) fn upload_faces(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        cuboid: &Cuboid,
+        maker: &MipMaker,
+        sampler: &wgpu::Sampler,
+    ) -> Faces {
         let limit = device.limits().max_texture_dimension_2d.min(FACE_SIDE_MAX);
         let mut layer = cuboid.faces().iter().fold((1, 1), |(w, h), f| {
             (w.max(f.width().min(limit)), h.max(f.height().min(limit)))
@@ -38,6 +48,7 @@ impl Renderer {
         if layer.0 == layer.1 {
             layer.0 += 1;
         }
+        let levels = 32 - layer.0.max(layer.1).leading_zeros();
         let tex = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("cuboid faces"),
             size: wgpu::Extent3d {
@@ -45,11 +56,13 @@ impl Renderer {
                 height: layer.1,
                 depth_or_array_layers: 6,
             },
-            mip_level_count: 1,
+            mip_level_count: levels,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
             format: wgpu::TextureFormat::Rgba8UnormSrgb,
-            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING
+                | wgpu::TextureUsages::COPY_DST
+                | wgpu::TextureUsages::RENDER_ATTACHMENT,
             view_formats: &[],
         });
         let mut sizes = [0.0; 12];
@@ -91,10 +104,22 @@ impl Renderer {
                 },
             );
         }
+        let mut enc = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("face levels"),
+        });
+        for k in 0..6 {
+            Chain::new(device, maker, &tex, k, levels, sampler).record(maker, &mut enc);
+        }
+        queue.submit([enc.finish()]);
         let view = tex.create_view(&wgpu::TextureViewDescriptor {
             dimension: Some(wgpu::TextureViewDimension::D2Array),
             ..Default::default()
         });
-        Faces { view, sizes, layer }
+        Faces {
+            view,
+            sizes,
+            layer,
+            levels,
+        }
     }
 }

@@ -12,7 +12,7 @@ impl Renderer {
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
         if let Some(l) = self.live.as_mut().filter(|l| l.stale) {
-            l.make_levels(&mut enc);
+            l.make_levels(&mut enc, &self.srgb_mips);
             self.dry_stale = true;
         }
         // The lattice views need their image, made in update().

@@ -26,13 +26,15 @@ use crate::optics::{caps_from_sim, pane_of, Cuboid, RayRule, View};
 use crate::sim::Simulation;
 use faces::Faces;
 use live::Live;
-pub use live::{LIVE_FORMAT, MIP_WGSL};
+pub use live::LIVE_FORMAT;
+pub use mips::MIP_WGSL;
 use std::fmt;
 
 mod faces;
 mod frame;
 mod lattice;
 mod live;
+mod mips;
 #[cfg(not(target_arch = "wasm32"))]
 mod offscreen;
 mod setup;
@@ -160,6 +162,8 @@ pub struct Renderer {
     dry_bind: wgpu::BindGroup,
     faces: Faces,
     sampler: wgpu::Sampler,
+    /// Mip levels of sRGB textures (the faces, a live background).
+    srgb_mips: mips::MipMaker,
     /// The pane without water at the target's size, and the uniforms it was
     /// drawn with (None: draw it again).
     dry_view: wgpu::TextureView,
@@ -394,7 +398,7 @@ impl Renderer {
     /// across, as `optics::backgrounds::PhotoLook` shows a photo; its frames
     /// go into `live_texture` (level 0), then `live_frame` says one arrived.
     pub fn set_live(&mut self, width: u32, height: u32, fov_deg: f32) {
-        self.live = Some(Live::new(&self.device, width, height, fov_deg, &self.sampler));
+        self.live = Some(Live::new(&self.device, width, height, fov_deg, &self.sampler, &self.srgb_mips));
         self.dry_stale = true;
         self.rebind();
     }
@@ -441,7 +445,7 @@ impl Renderer {
 
     /// Uploads six new faces.
     pub fn set_cuboid(&mut self, cuboid: &Cuboid) {
-        self.faces = Self::upload_faces(&self.device, &self.queue, cuboid);
+        self.faces = Self::upload_faces(&self.device, &self.queue, cuboid, &self.srgb_mips, &self.sampler);
         self.wiper_light = crate::optics::wipers::sky_light(cuboid);
         self.dry_stale = true;
         self.rebind();

@@ -209,7 +209,8 @@ impl Renderer {
             image::RgbaImage::from_pixel(1, 1, image::Rgba([128, 128, 128, 255]))
         }))
         .expect("1×1 faces are valid");
-        let faces = Self::upload_faces(&device, &queue, &grey);
+        let srgb_mips = mips::MipMaker::new(&device, LIVE_FORMAT);
+        let faces = Self::upload_faces(&device, &queue, &grey, &srgb_mips, &sampler);
         let (caps_view, caps_depth) = Self::caps_targets(&device, caps_format, (1, 1));
         let dry_view = plain_texture(&device, "pane without water", format, (1, 1));
         let stand_in = plain_texture(&device, "stand-in", format, (1, 1));
@@ -258,6 +259,7 @@ impl Renderer {
             dry_bind,
             faces,
             sampler,
+            srgb_mips,
             dry_view,
             dry_size: (1, 1),
             dry_key: None,

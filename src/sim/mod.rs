@@ -7,6 +7,7 @@
 
 mod affinity;
 mod error;
+pub mod film;
 mod params;
 pub mod presets;
 mod rng;
@@ -16,6 +17,7 @@ mod simulation;
 pub mod wiper;
 
 pub use error::SimError;
+pub use film::Film;
 pub use params::{Params, DEFAULT_PITCH_CM};
 pub use presets::Preset;
 pub use rng::Rng;

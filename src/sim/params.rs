@@ -118,6 +118,15 @@ pub struct Params {
     /// The film a blade leaves: the most water a wiped point keeps, g. A worn
     /// blade leaves more.
     pub wiper_film_g: f32,
+
+    /// Beyond the paper: how far the room's dew point lies above the
+    /// glass's temperature, 0..=1. Above 0 fog condenses on the inside
+    /// surface S1 (fully fogged in about `film::FOG_GROWTH_S` at 1); at 0
+    /// it dries. See `sim::film`.
+    pub humidity: f32,
+    /// Beyond the paper: the rain's fine spray, 0..=1 (0 = none): droplets
+    /// too small for a lattice point, landing between the others as mist.
+    pub mist: f32,
 }
 
 /// Default lattice pitch: 0.2 cm.
@@ -176,6 +185,8 @@ impl Params {
             wiper_sweep_deg: 100.0,
             wiper_pivot_cm: 3.0,
             wiper_film_g: 1.0e-4,
+            humidity: 0.0,
+            mist: 0.0,
         }
     }
 
@@ -351,6 +362,8 @@ impl Params {
         )?;
         range("wiper_pivot_cm", self.wiper_pivot_cm, 0.0, 1.0e3, "cm in 0..=1000")?;
         range("wiper_film_g", self.wiper_film_g, 0.0, 0.1, "grams in 0..=0.1")?;
+        range("humidity", self.humidity, 0.0, 1.0, "a value in 0..=1")?;
+        range("mist", self.mist, 0.0, 1.0, "a value in 0..=1")?;
         if self.dynamic_critical_mass > self.static_critical_mass {
             return Err(SimError::Inconsistent(
                 "m_c^d must not exceed m_c^s (a droplet that may start must be able to keep running)",

@@ -15,6 +15,7 @@
 
 mod evaporating;
 mod feeding;
+mod filming;
 mod reading;
 mod running;
 mod settling;
@@ -185,6 +186,8 @@ pub struct Simulation {
     contact_k: [f64; 3],
     /// Where the wiper blades are in their sweep and the water they carry.
     wipers: WiperState,
+    /// Fog and mist (`sim::film`), made when first needed.
+    film: Option<Box<super::Film>>,
 }
 
 const RESTING: usize = 0;
@@ -248,6 +251,7 @@ impl Simulation {
             moves: None,
             contact_k,
             wipers,
+            film: None,
         })
     }
 
@@ -418,6 +422,7 @@ impl Simulation {
         self.settle();
         self.move_runners(h);
         self.evaporate(h);
+        self.run_film(h);
     }
 
     // ----- bookkeeping -------------------------------------------------------

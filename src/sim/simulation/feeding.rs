@@ -76,6 +76,7 @@ impl Simulation {
     pub(super) fn deposit(&mut self, k: usize, m: f64) {
         self.fed += m;
         self.place(k, m);
+        self.take_mist_at(k);
     }
 
     /// Puts `m` grams at point `k` as `deposit` does, without counting them

@@ -174,6 +174,7 @@ impl Simulation {
             self.mark_wet(t);
         }
         self.flags[t] &= !TRAIL;
+        self.take_mist_at(t);
         let q = self.runner_at[t];
         if q != NONE {
             // Eq. 6: two running droplets merge, momentum conserved.

@@ -13,6 +13,7 @@
 //! | … | lattice size, seed, every parameter, generator, clocks, ledger |
 //! | … | wet points (index, mass, flags), running droplets, points to settle, sources |
 //! | 1 (+4·n) | whether the affinity field was edited (then the field) |
+//! | 1 (+…) | version 2: whether there is fog or mist (then its clocks, ledger and wet points) |
 //! | 8 | FNV-1a 64 of everything before |
 //!
 //! `restore` refuses anything it cannot vouch for — another file, another
@@ -25,7 +26,9 @@ use crate::sim::{Params, SimError, WiperMode};
 
 const MAGIC: &[u8; 12] = b"RAINPANE.SIM";
 /// The snapshot format this build writes and reads.
-pub const SNAPSHOT_VERSION: u32 = 1;
+pub const SNAPSHOT_VERSION: u32 = 2;
+/// The oldest format this build still reads (version 1 had no fog or mist).
+const OLDEST_READ: u32 = 1;
 
 fn fnv1a(bytes: &[u8]) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
@@ -139,6 +142,8 @@ fn write_params(w: &mut Writer, p: &Params) {
         wiper_sweep_deg,
         wiper_pivot_cm,
         wiper_film_g,
+        humidity,
+        mist,
     } = p;
     for v in [angle_deg, pitch_cm, static_critical_mass, dynamic_critical_mass] {
         w.f32(*v);
@@ -176,12 +181,14 @@ fn write_params(w: &mut Writer, p: &Params) {
         wiper_sweep_deg,
         wiper_pivot_cm,
         wiper_film_g,
+        humidity,
+        mist,
     ] {
         w.f32(*v);
     }
 }
 
-fn read_params(r: &mut Reader) -> Result<Params, SimError> {
+fn read_params(r: &mut Reader, version: u32) -> Result<Params, SimError> {
     let mut f = |what: &str| r.f32(what);
     let (angle_deg, pitch_cm, static_critical_mass, dynamic_critical_mass) =
         (f("angle")?, f("pitch")?, f("m_c^s")?, f("m_c^d")?);
@@ -222,6 +229,10 @@ fn read_params(r: &mut Reader) -> Result<Params, SimError> {
     p.wiper_sweep_deg = r.f32("wiper sweep")?;
     p.wiper_pivot_cm = r.f32("wiper pivot")?;
     p.wiper_film_g = r.f32("wiper film")?;
+    if version >= 2 {
+        p.humidity = r.f32("humidity")?;
+        p.mist = r.f32("mist")?;
+    }
     Ok(p)
 }
 
@@ -265,6 +276,7 @@ impl Simulation {
             moves: _,
             contact_k: _,
             wipers,
+            film,
         } = self;
         let mut w = Writer(Vec::with_capacity(256 + wet.len() * 13 + runners.len() * 12));
         w.0.extend_from_slice(MAGIC);
@@ -324,6 +336,27 @@ impl Simulation {
                 w.f32(f);
             }
         }
+        w.u8(film.is_some() as u8);
+        if let Some(f) = film {
+            w.u64(f.cursor as u64);
+            for v in [
+                f.condensed,
+                f.fog_evaporated,
+                f.fingered,
+                f.mist_landed,
+                f.mist_evaporated,
+                f.mist_taken,
+            ] {
+                w.f64(v);
+            }
+            let points: Vec<usize> = (0..f.fog.len()).filter(|&k| f.fog[k] > 0.0 || f.mist[k] > 0.0).collect();
+            w.u32(points.len() as u32);
+            for k in points {
+                w.u32(k as u32);
+                w.f32(f.fog[k]);
+                w.f32(f.mist[k]);
+            }
+        }
         let sum = fnv1a(&w.0);
         w.u64(sum);
         w.0
@@ -336,9 +369,9 @@ impl Simulation {
             return Err(bad("these bytes are not a rainpane simulation snapshot"));
         }
         let version = u32::from_le_bytes(bytes[12..16].try_into().expect("4 bytes"));
-        if version != SNAPSHOT_VERSION {
+        if !(OLDEST_READ..=SNAPSHOT_VERSION).contains(&version) {
             return Err(bad(format!(
-                "format version {version}; this build reads version {SNAPSHOT_VERSION}"
+                "format version {version}; this build reads versions {OLDEST_READ} to {SNAPSHOT_VERSION}"
             )));
         }
         let (body, sum) = bytes.split_at(bytes.len() - 8);
@@ -349,7 +382,7 @@ impl Simulation {
         let width = r.u32("width")? as usize;
         let height = r.u32("height")? as usize;
         let seed = r.u64("seed")?;
-        let params = read_params(&mut r)?;
+        let params = read_params(&mut r, version)?;
         // Validates the lattice size and every parameter, and draws the field.
         let mut sim = Simulation::new(width, height, params, seed).map_err(|e| bad(e.to_string()))?;
         let n = width * height;
@@ -469,6 +502,35 @@ impl Simulation {
                 sim.affinity[k] = f;
             }
             sim.affinity_edited = true;
+        }
+        if version >= 2 && r.bool("fog or mist")? {
+            let mut f = crate::sim::Film::new(width, height, seed);
+            f.cursor = (r.u64("film cursor")? % height as u64) as usize;
+            let mut books = [0.0f64; 6];
+            for b in &mut books {
+                *b = finite_nonneg("film ledger", r.f64("film ledger")?)?;
+            }
+            [f.condensed, f.fog_evaporated, f.fingered, f.mist_landed, f.mist_evaporated, f.mist_taken] = books;
+            let points = r.count("fogged or misted points", 12, n)?;
+            for _ in 0..points {
+                let k = r.u32("film point")? as usize;
+                let (fog, mist) = (r.f32("fog")?, r.f32("mist")?);
+                let fine = |v: f32| v.is_finite() && (0.0..1.0e3).contains(&v);
+                if k >= n || !fine(fog) || !fine(mist) {
+                    return Err(bad(format!("film point {k}: fog {fog} g, mist {mist} g")));
+                }
+                f.fog[k] = fog;
+                f.mist[k] = mist;
+            }
+            let (fog_books, mist_books) = (
+                f.condensed - f.fog_evaporated - f.fingered,
+                f.mist_landed - f.mist_evaporated - f.mist_taken,
+            );
+            let off = |a: f64, b: f64, scale: f64| (a - b).abs() > 1e-9 + 1e-6 * scale;
+            if off(f.fog_mass(), fog_books, f.condensed) || off(f.mist_mass(), mist_books, f.mist_landed) {
+                return Err(bad("its fog and mist ledger does not hold"));
+            }
+            sim.film = Some(Box::new(f));
         }
         if r.at != body.len() {
             return Err(bad(format!("{} bytes left over", body.len() - r.at)));

@@ -1,0 +1,159 @@
+//! Mip levels made on the GPU by `shaders/mip.wgsl`, each from the level
+//! above it (the mean of the 2 × 2 it covers, in linear light for sRGB
+//! formats): for a live background, the cuboid's faces (the lens's circles
+//! of confusion and the fog's cone) and the picture of the water (the pane
+//! out of focus). `optics` makes the same levels on the CPU.
+
+pub const MIP_WGSL: &str = include_str!("../../shaders/mip.wgsl");
+
+/// The pipeline that makes a level of `format`.
+pub(super) struct MipMaker {
+    layout: wgpu::BindGroupLayout,
+    pipeline: wgpu::RenderPipeline,
+}
+
+impl MipMaker {
+    pub(super) fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> MipMaker {
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("mips"),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                    count: None,
+                },
+            ],
+        });
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("mip"),
+            source: wgpu::ShaderSource::Wgsl(MIP_WGSL.into()),
+        });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("mips"),
+            layout: Some(&device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("mips"),
+                bind_group_layouts: &[Some(&layout)],
+                immediate_size: 0,
+            })),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: None,
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        MipMaker { layout, pipeline }
+    }
+}
+
+/// One texture's (or one array layer's) levels, as targets and as the
+/// sources of the levels below them.
+pub(super) struct Chain {
+    levels: Vec<wgpu::TextureView>,
+    binds: Vec<wgpu::BindGroup>,
+}
+
+impl Chain {
+    /// The first `count` levels of `texture` (of array layer `layer`).
+    pub(super) fn new(
+        device: &wgpu::Device,
+        maker: &MipMaker,
+        texture: &wgpu::Texture,
+        layer: u32,
+        count: u32,
+        sampler: &wgpu::Sampler,
+    ) -> Chain {
+        let levels: Vec<wgpu::TextureView> = (0..count)
+            .map(|m| {
+                texture.create_view(&wgpu::TextureViewDescriptor {
+                    dimension: Some(wgpu::TextureViewDimension::D2),
+                    base_mip_level: m,
+                    mip_level_count: Some(1),
+                    base_array_layer: layer,
+                    array_layer_count: Some(1),
+                    ..Default::default()
+                })
+            })
+            .collect();
+        let binds = (1..count as usize)
+            .map(|m| {
+                device.create_bind_group(&wgpu::BindGroupDescriptor {
+                    label: Some("mip"),
+                    layout: &maker.layout,
+                    entries: &[
+                        wgpu::BindGroupEntry {
+                            binding: 0,
+                            resource: wgpu::BindingResource::TextureView(&levels[m - 1]),
+                        },
+                        wgpu::BindGroupEntry {
+                            binding: 1,
+                            resource: wgpu::BindingResource::Sampler(sampler),
+                        },
+                    ],
+                })
+            })
+            .collect();
+        Chain { levels, binds }
+    }
+
+    /// Records every level from the second, each from the one above it.
+    pub(super) fn record(&self, maker: &MipMaker, enc: &mut wgpu::CommandEncoder) {
+        self.record_to(maker, enc, self.levels.len());
+    }
+
+    /// As `record`, the levels before `count` only.
+    pub(super) fn record_to(&self, maker: &MipMaker, enc: &mut wgpu::CommandEncoder, count: usize) {
+        for m in 1..count.min(self.levels.len()) {
+            let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("mip"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &self.levels[m],
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_pipeline(&maker.pipeline);
+            pass.set_bind_group(0, &self.binds[m - 1], &[]);
+            pass.draw(0..3, 0..1);
+        }
+    }
+
+    /// Level 0, to draw into.
+    pub(super) fn base(&self) -> &wgpu::TextureView {
+        &self.levels[0]
+    }
+}
