@@ -4,7 +4,9 @@
 
 pub mod backgrounds;
 pub mod caps;
+pub mod compose;
 pub mod cuboid;
+pub mod film;
 pub mod fresnel;
 pub mod lens;
 pub mod photos;

@@ -2,10 +2,13 @@
 //! against; also what renders stills natively.
 
 use super::caps::{caps_from_sim, CapGrid};
+use super::compose::{self, Pyramid};
+use super::film::{room_light, FilmCover, FOG_CONE_RAD};
 use super::cuboid::{linear_to_srgb, Cuboid};
 use super::trace::Tracer;
 use super::view::{Pane, View};
 use crate::sim::Simulation;
+use glam::Vec3;
 use image::RgbaImage;
 
 /// The pane of `sim` (its angle and lattice size) with the view's glass.
@@ -36,11 +39,55 @@ pub fn render_reference_live(
     let mut tracer = Tracer::new(view, pane, &linear, |a, b| grid.highest_at(a, b).copied())
         .with_wipers(sim.wiper_blades(), super::wipers::sky_light(cuboid));
     tracer.live = live.map(|l| (l, view.eye_in_cuboid()));
-    let mut img = RgbaImage::new(width.max(1), height.max(1));
+    let (width, height) = (width.max(1), height.max(1));
+    let mut img = RgbaImage::new(width, height);
+    let enc = |v: f32| (linear_to_srgb(v) * 255.0 + 0.5) as u8;
+    let cover = FilmCover::new(sim);
+    let last = compose::pane_last_level(view, &pane, width, height);
+    if cover.is_none() && last == 0 {
+        for (x, y, px) in img.enumerate_pixels_mut() {
+            let d = view.primary_ray(x as f32, y as f32, width, height);
+            let (c, _) = tracer.trace(d);
+            *px = image::Rgba([enc(c.x), enc(c.y), enc(c.z), 255]);
+        }
+        return img;
+    }
+    // In layers (optics::compose): the water's picture alone, the pane
+    // without water, and with fog or mist that gathered over the fog's cone.
+    let mut dry_tracer = Tracer::new(view, pane, &linear, |_: f32, _: f32| None);
+    dry_tracer.live = tracer.live;
+    let n = (width * height) as usize;
+    let (mut water, mut dry, mut wide) = (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
+    for y in 0..height {
+        for x in 0..width {
+            let d = view.primary_ray(x as f32, y as f32, width, height);
+            let (c, info) = tracer.trace(d);
+            let a = if info.entered_water || info.wiper { 1.0 } else { 0.0 };
+            water.push((c.clamp(Vec3::ZERO, Vec3::ONE) * a).extend(a));
+            dry.push(dry_tracer.trace(d).0);
+            wide.push(if cover.is_some() {
+                dry_tracer.trace_cone(d, FOG_CONE_RAD)
+            } else {
+                Vec3::ZERO
+            });
+        }
+    }
+    let water = Pyramid::new(width, height, water, last);
+    let room = room_light(cuboid);
     for (x, y, px) in img.enumerate_pixels_mut() {
+        let k = (y * width + x) as usize;
         let d = view.primary_ray(x as f32, y as f32, width, height);
-        let (c, _) = tracer.trace(d);
-        let enc = |v: f32| (linear_to_srgb(v) * 255.0 + 0.5) as u8;
+        let level = compose::pane_level(view, &pane, d, height, last);
+        let (u, v) = ((x as f32 + 0.5) / width as f32, (y as f32 + 0.5) / height as f32);
+        let (fog, mist) = cover.as_ref().map_or((0.0, 0.0), |c| compose::film_along(view, &pane, c, d));
+        let layers = compose::Layers {
+            dry: dry[k],
+            wide: wide[k],
+            water: water.sample(u, v, level),
+            fog,
+            mist,
+        };
+        let c = compose::compose(&layers, room);
         *px = image::Rgba([enc(c.x), enc(c.y), enc(c.z), 255]);
     }
     img

@@ -162,6 +162,11 @@ struct Choice {
     minor_dir: Vec3,
 }
 
+/// The direction the paper's rule follows at an interface (`choose`).
+pub(crate) fn followed(d: Vec3, n: Vec3, n1: f32, n2: f32) -> Vec3 {
+    choose(d, n, n1, n2).dir
+}
+
 /// At an interface with unit normal `n` facing the incoming ray `d`, from
 /// index `n1` into `n2`.
 fn choose(d: Vec3, n: Vec3, n1: f32, n2: f32) -> Choice {

@@ -9,7 +9,7 @@
 //! the blades are dark grey by day and nearly black at night.
 //! `shaders/pane.wgsl` does the same.
 
-use super::cuboid::{srgb_to_linear, Cuboid, Face};
+use super::cuboid::{Cuboid, Face};
 use super::view::Pane;
 use crate::sim::WiperBlade;
 use glam::Vec3;
@@ -42,16 +42,7 @@ pub const ARM: Strip = Strip {
 /// The light falling on the blades: the mean linear colour of the cuboid's
 /// top face (the sky), from every eighth texel each way.
 pub fn sky_light(cuboid: &Cuboid) -> Vec3 {
-    let top = cuboid.face(Face::Top);
-    let (mut sum, mut n) = (Vec3::ZERO, 0u32);
-    for y in (0..top.height()).step_by(8) {
-        for x in (0..top.width()).step_by(8) {
-            let p = top.get_pixel(x, y);
-            sum += Vec3::new(srgb_to_linear(p[0]), srgb_to_linear(p[1]), srgb_to_linear(p[2]));
-            n += 1;
-        }
-    }
-    sum / n.max(1) as f32
+    super::film::face_mean(cuboid, Face::Top)
 }
 
 /// The radii (from the pivot, cm) a strip of `blade` covers.

@@ -51,23 +51,33 @@ impl Renderer {
             if self.dry_stale {
                 self.dry_stale = false;
                 self.dry_draws += 1;
-                let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("pane without water"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: &self.dry_view,
+                let attach = |view| {
+                    Some(wgpu::RenderPassColorAttachment {
+                        view,
                         depth_slice: None,
                         resolve_target: None,
                         ops: wgpu::Operations {
                             load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
                             store: wgpu::StoreOp::Store,
                         },
-                    })],
+                    })
+                };
+                // With fog or mist, what the pane shows through the fog's cone too.
+                let both = [attach(&self.dry_view), attach(&self.layers.wide)];
+                let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("pane without water"),
+                    color_attachments: if self.film_on { &both } else { &both[..1] },
                     depth_stencil_attachment: None,
                     timestamp_writes: None,
                     occlusion_query_set: None,
                     multiview_mask: None,
                 });
-                pass.set_pipeline(&self.dry_pipelines[self.blend as usize]);
+                let pipelines = if self.film_on {
+                    &self.dry_wide_pipelines
+                } else {
+                    &self.dry_pipelines
+                };
+                pass.set_pipeline(&pipelines[self.blend as usize]);
                 pass.set_bind_group(0, &self.dry_bind, &[]);
                 pass.draw(0..3, 0..1);
             }
@@ -100,6 +110,7 @@ impl Renderer {
                 pass.set_bind_group(0, bind, &[]);
                 pass.draw(0..3, 0..1);
             }
+            _ if self.layered => self.record_layers(&mut enc, target),
             _ => {
                 let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
                     label: Some("view"),

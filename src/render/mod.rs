@@ -30,6 +30,7 @@ pub use live::LIVE_FORMAT;
 pub use mips::MIP_WGSL;
 use std::fmt;
 
+mod compose;
 mod faces;
 mod frame;
 mod lattice;
@@ -164,6 +165,23 @@ pub struct Renderer {
     sampler: wgpu::Sampler,
     /// Mip levels of sRGB textures (the faces, a live background).
     srgb_mips: mips::MipMaker,
+    /// The picture in layers (`compose`): drawn when `layered`, with the
+    /// water's levels to `water_last`; the fog's cone drawn with the pane
+    /// without water when `film_on`.
+    layered: bool,
+    film_on: bool,
+    water_last: u32,
+    water_mips: mips::MipMaker,
+    layers: compose::Layers,
+    film: Option<compose::FilmTexture>,
+    film_stand_in: wgpu::TextureView,
+    water_stand_in: wgpu::TextureView,
+    layer_pipelines: [wgpu::RenderPipeline; 2],
+    dry_wide_pipelines: [wgpu::RenderPipeline; 2],
+    compose_pipeline: wgpu::RenderPipeline,
+    compose_bind: wgpu::BindGroup,
+    /// The room's light on the glass (the cuboid's back face), for the fog.
+    room_light: glam::Vec3,
     /// The pane without water at the target's size, and the uniforms it was
     /// drawn with (None: draw it again).
     dry_view: wgpu::TextureView,
@@ -247,12 +265,12 @@ fn plain_texture(
 }
 
 /// The view passes' bindings: uniforms, caps, faces, sampler, the dry image
-/// (`views`: caps, dry).
+/// (`views`: caps, dry, live, water, wide, film).
 fn pane_bind_group(
     device: &wgpu::Device,
     layout: &wgpu::BindGroupLayout,
     uniforms: &wgpu::Buffer,
-    views: [&wgpu::TextureView; 3],
+    views: [&wgpu::TextureView; 6],
     faces: &Faces,
     sampler: &wgpu::Sampler,
 ) -> wgpu::BindGroup {
@@ -273,6 +291,9 @@ fn pane_bind_group(
         },
         tex(4, views[1]),
         tex(5, views[2]),
+        tex(6, views[3]),
+        tex(7, views[4]),
+        tex(8, views[5]),
     ];
     device.create_bind_group(&wgpu::BindGroupDescriptor {
         label: Some("pane"),
@@ -282,7 +303,10 @@ fn pane_bind_group(
 }
 
 /// Floats in pane.wgsl's `Uniforms`.
-const PANE_UNIFORM_FLOATS: usize = 84;
+const PANE_UNIFORM_FLOATS: usize = 104;
+/// Where the lens, the film, the room's light and the faces' last levels
+/// start in them.
+const LENS_UNIFORMS: usize = 84;
 /// Where the live background's uniforms start.
 const LIVE_UNIFORMS: usize = 76;
 /// Where the wiper blades start in them (two vec4 per blade, one shared,
@@ -290,8 +314,9 @@ const LIVE_UNIFORMS: usize = 76;
 const WIPER_UNIFORMS: usize = 60;
 /// Those of them that the dry image does not depend on (the caps texture's
 /// sizes; the wipers, which it never shows), left out of its key.
-const DRY_KEY_SKIP: [usize; 20] = [
-    30, 31, 38, 39, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75,
+/// (The water picture's last level and the room's light neither.)
+const DRY_KEY_SKIP: [usize; 24] = [
+    30, 31, 38, 39, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 87, 92, 93, 94,
 ];
 /// Per-vertex data of the tile draw: a corner's (x, y) in tiles.
 const TILE_BYTES: u64 = 4;
@@ -359,9 +384,11 @@ impl Renderer {
         )
     }
 
-    /// Both view passes' bind groups, after any of their textures changed.
+    /// The view passes' bind groups, after any of their textures changed:
+    /// none samples a texture it draws into.
     fn rebind(&mut self) {
-        let bind = |dry| {
+        let film = self.film.as_ref().map_or(&self.film_stand_in, |f| &f.view);
+        let bind = |dry, water, wide| {
             pane_bind_group(
                 &self.device,
                 &self.pane_layout,
@@ -370,12 +397,17 @@ impl Renderer {
                     &self.caps_view,
                     dry,
                     self.live.as_ref().map_or(&self.live_stand_in, |l| &l.view),
+                    water,
+                    wide,
+                    film,
                 ],
                 &self.faces,
                 &self.sampler,
             )
         };
-        (self.pane_bind, self.dry_bind) = (bind(&self.dry_view), bind(&self.stand_in));
+        self.pane_bind = bind(&self.dry_view, &self.water_stand_in, &self.layers.wide);
+        self.dry_bind = bind(&self.stand_in, &self.water_stand_in, &self.stand_in);
+        self.compose_bind = bind(&self.dry_view, &self.layers.water, &self.layers.wide);
     }
 
     /// The target's size in pixels.
@@ -447,6 +479,7 @@ impl Renderer {
     pub fn set_cuboid(&mut self, cuboid: &Cuboid) {
         self.faces = Self::upload_faces(&self.device, &self.queue, cuboid, &self.srgb_mips, &self.sampler);
         self.wiper_light = crate::optics::wipers::sky_light(cuboid);
+        self.room_light = crate::optics::film::room_light(cuboid);
         self.dry_stale = true;
         self.rebind();
     }

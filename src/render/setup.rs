@@ -114,6 +114,9 @@ impl Renderer {
             },
             texture_entry(4, false),
             texture_entry(5, true),
+            texture_entry(6, true),
+            texture_entry(7, false),
+            texture_entry(8, true),
         ];
         let pane_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("pane"),
@@ -129,13 +132,20 @@ impl Renderer {
             step_mode: wgpu::VertexStepMode::Vertex,
             attributes: &wgpu::vertex_attr_array![0 => Uint16x2],
         })];
-        let fullscreen_with = |label: &str,
-                               module: &wgpu::ShaderModule,
-                               vs: &str,
-                               fs: &str,
-                               layout: &wgpu::BindGroupLayout,
-                               buffers: &[Option<wgpu::VertexBufferLayout>],
-                               constants: &[(&str, f64)]| {
+        let water_target = [Some(wgpu::ColorTargetState {
+            format: compose::WATER_FORMAT,
+            blend: None,
+            write_mask: wgpu::ColorWrites::ALL,
+        })];
+        let dry_wide_targets = [target[0].clone(), target[0].clone()];
+        let fullscreen_to = |label: &str,
+                             module: &wgpu::ShaderModule,
+                             vs: &str,
+                             fs: &str,
+                             layout: &wgpu::BindGroupLayout,
+                             buffers: &[Option<wgpu::VertexBufferLayout>],
+                             constants: &[(&str, f64)],
+                             targets: &[Option<wgpu::ColorTargetState>]| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(label),
                 layout: Some(&device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -159,11 +169,20 @@ impl Renderer {
                         constants,
                         ..Default::default()
                     },
-                    targets: &target,
+                    targets,
                 }),
                 multiview_mask: None,
                 cache: None,
             })
+        };
+        let fullscreen_with = |label: &str,
+                               module: &wgpu::ShaderModule,
+                               vs: &str,
+                               fs: &str,
+                               layout: &wgpu::BindGroupLayout,
+                               buffers: &[Option<wgpu::VertexBufferLayout>],
+                               constants: &[(&str, f64)]| {
+            fullscreen_to(label, module, vs, fs, layout, buffers, constants, &target)
         };
         let fullscreen = |label: &str, module: &wgpu::ShaderModule, fs: &str, layout: &wgpu::BindGroupLayout| {
             fullscreen_with(label, module, "vs", fs, layout, &[], &[])
@@ -184,6 +203,31 @@ impl Renderer {
             )
         });
         let copy_pipeline = fullscreen("pane copy", &pane_module, "fs_copy", &pane_layout);
+        let layer_pipelines = blends.map(|c| {
+            fullscreen_to(
+                "water picture",
+                &pane_module,
+                "vs_tile",
+                "fs_layer",
+                &pane_layout,
+                &tile_buffers,
+                &c,
+                &water_target,
+            )
+        });
+        let dry_wide_pipelines = blends.map(|c| {
+            fullscreen_to(
+                "pane without water, and through fog",
+                &pane_module,
+                "vs",
+                "fs_dry_wide",
+                &pane_layout,
+                &[],
+                &c,
+                &dry_wide_targets,
+            )
+        });
+        let compose_pipeline = fullscreen("layers", &pane_module, "fs_compose", &pane_layout);
         let pane_uniforms = uniform_buffer(&device, "pane uniforms", PANE_UNIFORM_FLOATS as u64 * 4);
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("faces"),
@@ -215,18 +259,24 @@ impl Renderer {
         let dry_view = plain_texture(&device, "pane without water", format, (1, 1));
         let stand_in = plain_texture(&device, "stand-in", format, (1, 1));
         let live_stand_in = plain_texture(&device, "live stand-in", LIVE_FORMAT, (1, 1));
+        let water_stand_in = plain_texture(&device, "water stand-in", compose::WATER_FORMAT, (1, 1));
+        let film_stand_in = plain_texture(&device, "film stand-in", compose::FILM_FORMAT, (1, 1));
+        let water_mips = mips::MipMaker::new(&device, compose::WATER_FORMAT);
+        let layers = compose::Layers::new(&device, &water_mips, &sampler, format, (1, 1));
         let tiles = vertex_buffer(&device, "tiles", TILE_BYTES * 1024);
-        let bind = |dry| {
+        let bind = |dry, water, wide| {
             pane_bind_group(
                 &device,
                 &pane_layout,
                 &pane_uniforms,
-                [&caps_view, dry, &live_stand_in],
+                [&caps_view, dry, &live_stand_in, water, wide, &film_stand_in],
                 &faces,
                 &sampler,
             )
         };
-        let (pane_bind, dry_bind) = (bind(&dry_view), bind(&stand_in));
+        let pane_bind = bind(&dry_view, &water_stand_in, &layers.wide);
+        let dry_bind = bind(&stand_in, &water_stand_in, &stand_in);
+        let compose_bind = bind(&dry_view, &layers.water, &layers.wide);
         Renderer {
             device,
             queue,
@@ -260,6 +310,19 @@ impl Renderer {
             faces,
             sampler,
             srgb_mips,
+            layered: false,
+            film_on: false,
+            water_last: 0,
+            water_mips,
+            layers,
+            film: None,
+            film_stand_in,
+            water_stand_in,
+            layer_pipelines,
+            dry_wide_pipelines,
+            compose_pipeline,
+            compose_bind,
+            room_light: glam::Vec3::ZERO,
             dry_view,
             dry_size: (1, 1),
             dry_key: None,

@@ -26,9 +26,17 @@ impl Renderer {
         if (self.width, self.height) != self.dry_size {
             self.dry_size = (self.width, self.height);
             self.dry_view = plain_texture(&self.device, "pane without water", self.format, self.dry_size);
+            self.layers = compose::Layers::new(
+                &self.device,
+                &self.water_mips,
+                &self.sampler,
+                self.format,
+                self.dry_size,
+            );
             self.dry_key = None;
             rebind = true;
         }
+        rebind |= self.update_film(sim);
         if rebind {
             self.rebind();
         }
@@ -142,9 +150,36 @@ impl Renderer {
                 e.x,
                 e.y,
                 e.z,
-                0.0,
+                l.size.0 as f32 / (2.0 * l.tan_x),
             ]);
         }
+        // The lens (optics::lens), the layers (optics::compose), the fog and
+        // the mist (optics::film), the faces' last levels.
+        self.water_last = crate::optics::compose::pane_last_level(view, &pane, self.width, self.height);
+        self.film_on = self.film.is_some();
+        self.layered = self.film_on || self.water_last > 0;
+        let cam = &view.camera;
+        let room = self.room_light;
+        let mut lens = [
+            cam.aperture_cm,
+            cam.focus_cm,
+            crate::optics::lens::pixels_per_radian(cam, self.height),
+            self.water_last as f32,
+            if self.film_on { 1.0 } else { 0.0 },
+            crate::optics::film::FOG_CONE_RAD,
+            crate::optics::film::FOG_BACKSCATTER,
+            crate::optics::film::MIST_RIM,
+            room.x,
+            room.y,
+            room.z,
+            0.0,
+        ]
+        .to_vec();
+        for k in 0..6 {
+            let (w, h) = (self.faces.sizes[2 * k] as u32, self.faces.sizes[2 * k + 1] as u32);
+            lens.push(crate::optics::cuboid::last_level(w, h).min(self.faces.levels - 1) as f32);
+        }
+        uniforms[LENS_UNIFORMS..LENS_UNIFORMS + lens.len()].copy_from_slice(&lens);
         let blades = sim.wiper_blades();
         for (k, b) in blades.iter().take(2).enumerate() {
             let w = &mut uniforms[WIPER_UNIFORMS + 4 * k..WIPER_UNIFORMS + 4 * k + 4];
