@@ -86,8 +86,20 @@ impl Film {
 
     /// One sub-step of `h` s: a slice of rows, each advanced by
     /// `h · FILM_SLICES`. `mist_rate` is the mist landing, g/s per point;
-    /// `evaporation_rate` the model's (`Params::evaporation_rate`).
-    pub(crate) fn step(&mut self, h: f64, humidity: f64, mist_rate: f64, evaporation_rate: f64, pitch_cm: f64) {
+    /// `evaporation_rate` the model's (`Params::evaporation_rate`). Mist
+    /// landing where the lattice holds water (`lattice`, g per point) joins
+    /// it: those points and grams go into `joined`.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn step(
+        &mut self,
+        h: f64,
+        humidity: f64,
+        mist_rate: f64,
+        evaporation_rate: f64,
+        pitch_cm: f64,
+        lattice: &[f64],
+        joined: &mut Vec<(usize, f64)>,
+    ) {
         let dt = h * FILM_SLICES as f64;
         let area = pitch_cm * pitch_cm;
         let full = FOG_FULL_G_PER_CM2 * area;
@@ -117,7 +129,15 @@ impl Film {
                     self.fog[k] = nf;
                 }
                 let m = self.mist[k];
-                if m > 0.0 || land > 0.0 {
+                if lattice[k] > 0.0 {
+                    if m > 0.0 || land > 0.0 {
+                        let all = m as f64 + land;
+                        self.mist_landed += land;
+                        self.mist_taken += all;
+                        self.mist[k] = 0.0;
+                        joined.push((k, all));
+                    }
+                } else if m > 0.0 || land > 0.0 {
                     let kept = (m as f64 * mist_keep) as f32;
                     self.mist_evaporated += delta(kept, m);
                     let nm = (kept as f64 + land) as f32;
@@ -164,6 +184,9 @@ impl Film {
         let stamps = (len / (0.25 * r)).ceil().max(1.0) as usize;
         let ring = r + 1.5;
         let ri = ring.ceil() as i64;
+        // The way the finger goes: it pushes the fog ahead and aside, never
+        // back into the trail behind it.
+        let way = if len > 0.0 { ((x1 - x0) / len, (y1 - y0) / len) } else { (0.0, 0.0) };
         let mut under = Vec::new();
         let mut edge = Vec::new();
         for s in 0..=stamps {
@@ -184,7 +207,7 @@ impl Film {
                     let k = y as usize * self.width + x as usize;
                     if d2 <= r * r {
                         under.push(k);
-                    } else if d2 <= ring * ring {
+                    } else if d2 <= ring * ring && (x as f64 - cx) * way.0 + (y as f64 - cy) * way.1 >= -0.25 * r {
                         edge.push(k);
                     }
                 }

@@ -21,9 +21,21 @@ impl Simulation {
         let mist_rate = p.rain_rate as f64 * mean * MIST_SHARE * p.mist as f64 * pitch * pitch * 1e-4;
         let (humidity, evaporation) = (p.humidity as f64, p.evaporation_rate as f64);
         let (w, hgt, seed) = (self.width, self.height, self.seed);
-        self.film
-            .get_or_insert_with(|| Box::new(Film::new(w, hgt, seed)))
-            .step(h as f64, humidity, mist_rate, evaporation, pitch);
+        let mut joined = Vec::new();
+        self.film.get_or_insert_with(|| Box::new(Film::new(w, hgt, seed))).step(
+            h as f64,
+            humidity,
+            mist_rate,
+            evaporation,
+            pitch,
+            &self.mass,
+            &mut joined,
+        );
+        // Mist landing on standing water joins it.
+        for (k, m) in joined {
+            self.fed += m;
+            self.mass[k] += m;
+        }
     }
 
     /// Water arriving at point `k` takes up the mist under its footprint:
