@@ -99,6 +99,9 @@ fn compare(name: &str, sim: &Simulation, view: &View, cuboid: &Cuboid) {
     let cpu = render_reference(sim, view, cuboid, w, h);
     let d = diff(&gpu, &cpu);
     eprintln!("{name}: mean {:.3}/255, p99 {}/255, max {}/255", d.mean, d.p99, d.max);
+    if std::env::var_os("RAINPANE_SAVE_RENDERS").is_some() {
+        save_failure(name, &gpu, &cpu);
+    }
     if d.mean > 2.0 || d.p99 > 16 {
         let dir = save_failure(name, &gpu, &cpu);
         panic!(
@@ -389,4 +392,42 @@ fn gpu_matches_reference_over_a_live_background() {
     // The bar is where the frame has it: a third of the way down the view.
     let bar = cpu.get_pixel(w / 2, (h as f32 * 70.0 / 180.0) as u32);
     assert!(bar[0] > 200 && bar[2] < 120, "the bar at the centre column: {bar:?}");
+}
+
+#[test]
+fn gpu_matches_reference_with_the_lens_focused_on_the_glass_and_on_the_street() {
+    let sim = sim_after(Preset::Fig11, 12.0);
+    let view = View::windowpane();
+    let cuboid = day(&view, 400.0);
+    compare("fig11-focus-glass", &sim, &view.focused_on_glass(1.5), &cuboid);
+    let mut street = view.focused_on_glass(1.5);
+    street.camera.focus_cm = 1000.0;
+    compare("fig11-focus-street", &sim, &street, &cuboid);
+}
+
+#[test]
+fn gpu_matches_reference_with_fog_wiped_by_a_finger_and_mist() {
+    let mut sim = sim_after(Preset::Fig11, 12.0);
+    let mut p = sim.params().clone();
+    p.humidity = 1.0;
+    p.mist = 1.0;
+    p.rain_rate = 400.0;
+    sim.set_params(p).unwrap();
+    for _ in 0..20 * 30 {
+        sim.step(1.0 / 30.0).unwrap();
+    }
+    sim.wipe_fog(8.0, 12.0, 42.0, 26.0, 1.5).unwrap();
+    let view = View::windowpane();
+    compare("fig11-fog", &sim, &view, &day(&view, 400.0));
+    // And through a windshield, the lens on the glass.
+    let mut sim = sim_after(Preset::Fig12, 6.0);
+    let mut p = sim.params().clone();
+    p.humidity = 0.6;
+    p.mist = 1.0;
+    sim.set_params(p).unwrap();
+    for _ in 0..10 * 30 {
+        sim.step(1.0 / 30.0).unwrap();
+    }
+    let view = View::windshield().focused_on_glass(0.8);
+    compare("fig12-fog", &sim, &view, &day(&view, 400.0));
 }

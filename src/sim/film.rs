@@ -30,10 +30,10 @@ pub const FOG_DRYING_S: f64 = 20.0;
 /// Share of the fog a finger takes with it; the rest is pushed aside.
 pub const FINGER_TAKES: f64 = 0.3;
 /// Mist at which the glass looks fully misted, g/cm².
-pub const MIST_FULL_G_PER_CM2: f64 = 4.0e-4;
+pub const MIST_FULL_G_PER_CM2: f64 = 2.0e-3;
 /// Share of the rain's mass that arrives as spray finer than a lattice
 /// point, at `Params::mist` = 1.
-pub const MIST_SHARE: f64 = 0.05;
+pub const MIST_SHARE: f64 = 0.02;
 /// Seconds mist lasts (to 1/e) at the weather preset's evaporation rate;
 /// shorter when evaporation is faster, for ever when it is off.
 pub const MIST_LIFE_S: f64 = 60.0;
