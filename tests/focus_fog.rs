@@ -185,9 +185,17 @@ fn fog_lowers_the_contrast_and_a_wipe_restores_it_along_its_path_only() {
     let off_path = |x: u32, yy: u32| (x as f32) > x0 && (x as f32) < x1 && (yy as f32 - y_off).abs() < band;
     let (c_clear_on, c_clear_off) = (contrast(&clear, on_path), contrast(&clear, off_path));
     let (c_on, c_off) = (contrast(&img, on_path), contrast(&img, off_path));
-    eprintln!("contrast clear {c_clear_on:.2} / {c_clear_off:.2}, fogged and wiped: on the path {c_on:.2}, off it {c_off:.2}");
-    assert!(c_off < 0.6 * c_clear_off, "fog left the contrast: {c_clear_off} → {c_off}");
-    assert!(c_on > 0.85 * c_clear_on, "the wipe did not clear: {c_clear_on} → {c_on}");
+    eprintln!(
+        "contrast clear {c_clear_on:.2} / {c_clear_off:.2}, fogged and wiped: on the path {c_on:.2}, off it {c_off:.2}"
+    );
+    assert!(
+        c_off < 0.6 * c_clear_off,
+        "fog left the contrast: {c_clear_off} → {c_off}"
+    );
+    assert!(
+        c_on > 0.85 * c_clear_on,
+        "the wipe did not clear: {c_clear_on} → {c_on}"
+    );
     // Fog is pale: the room's light it sends back.
     let mean = |img: &RgbaImage| (0..W).map(|x| luma(img, x, y_off as u32)).sum::<f32>() / W as f32;
     assert!((mean(&img) - mean(&clear)).abs() > 1.0);
@@ -202,9 +210,7 @@ fn fog_is_water_in_the_ledger_and_a_wipe_piles_it_at_the_trail_edges() {
     let books = film.condensed() - film.fog_evaporated() - film.fingered();
     assert!((books - before).abs() < 1e-9 + 1e-6 * before, "{books} vs {before}");
     let p = sim.params().pitch_cm;
-    let at = |sim: &Simulation, cm_x: f32, cm_y: f32| {
-        sim.film().unwrap().fog((cm_x / p) as usize, (cm_y / p) as usize)
-    };
+    let at = |sim: &Simulation, cm_x: f32, cm_y: f32| sim.film().unwrap().fog((cm_x / p) as usize, (cm_y / p) as usize);
     let (mid, edge, far) = (at(&sim, 25.0, 20.0), at(&sim, 25.0, 21.8), at(&sim, 25.0, 30.0));
     sim.wipe_fog(10.0, 20.0, 40.0, 20.0, 1.5).unwrap();
     let film = sim.film().unwrap();
@@ -212,7 +218,11 @@ fn fog_is_water_in_the_ledger_and_a_wipe_piles_it_at_the_trail_edges() {
     assert!((books - film.fog_mass()).abs() < 1e-9 + 1e-6 * before);
     assert!(film.fingered() > 0.0 && film.fog_mass() < before);
     assert_eq!(at(&sim, 25.0, 20.0), 0.0, "the trail's middle keeps fog");
-    assert!(at(&sim, 25.0, 21.8) > 1.5 * edge, "no pile at the edge: {edge} → {}", at(&sim, 25.0, 21.8));
+    assert!(
+        at(&sim, 25.0, 21.8) > 1.5 * edge,
+        "no pile at the edge: {edge} → {}",
+        at(&sim, 25.0, 21.8)
+    );
     assert_eq!(at(&sim, 25.0, 30.0), far, "fog away from the finger changed");
     assert!(mid > 0.0);
     // It fogs again: in 20 s at humidity 1 the trail's middle is back above half.
@@ -253,7 +263,10 @@ fn mist_lands_with_the_rain_and_running_droplets_leave_clean_trails() {
     let mist = film.mist_mass();
     assert!(mist > 0.0 && film.mist_taken() > 0.0);
     let books = film.mist_landed() - film.mist_evaporated() - film.mist_taken();
-    assert!((books - mist).abs() < 1e-9 + 1e-6 * film.mist_landed(), "{books} vs {mist}");
+    assert!(
+        (books - mist).abs() < 1e-9 + 1e-6 * film.mist_landed(),
+        "{books} vs {mist}"
+    );
     // The lattice's ledger holds with the mist it took up counted as fed.
     let lattice = sim.total_mass() + sim.drained_mass() + sim.evaporated_mass();
     assert!((sim.fed_mass() - lattice).abs() < 1e-9 + 1e-6 * sim.fed_mass());

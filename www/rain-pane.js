@@ -8,7 +8,9 @@
 // JavaScript API on the element: setParams({...}), loadFaces(files or URLs),
 // loadPanorama(file or URL), loadPhoto(file or URL, { fov }),
 // setBackground(element, selector, MediaStream, video File or 'webcam'),
-// pause(), play(), step(n), reset(seed), stats(), saveState(), loadState(bytes);
+// pause(), play(), step(n), reset(seed), stats(), saveState(), loadState(bytes),
+// wipe(x, y, radiusPx) (a drag on the pane does it too);
+// attributes aperture, focus (cm), humidity and mist (0..1) as setParams;
 // events "ready", "error", "facestatus". Values that are not finite, out of
 // range or of the wrong type are refused with a thrown Error and change nothing.
 //
@@ -66,8 +68,15 @@ const ADVANCED = [
 ];
 
 
-export class RainPaneElement extends HTMLElement {
-  static get observedAttributes() { return ['angle', 'rain-rate', 'preset', 'scene', 'controls', 'seed', 'view', 'rule', 'wiper', 'transparent']; }
+export // The lens and the film, set as numbers (attributes, setParams).
+const LENS_FILM = ['aperture', 'focus', 'humidity', 'mist'];
+// The focus control: 0 on the glass to 100 at 20 m, evenly in log distance.
+const FAR_FOCUS_CM = 2000;
+const focusFromSlider = (p, v) => p.glassDistance * (FAR_FOCUS_CM / p.glassDistance) ** (v / 100);
+const sliderFromFocus = (p) => Math.round(100 * Math.log(Math.max(p.focus, p.glassDistance) / p.glassDistance) / Math.log(FAR_FOCUS_CM / p.glassDistance));
+
+class RainPaneElement extends HTMLElement {
+  static get observedAttributes() { return ['angle', 'rain-rate', 'preset', 'scene', 'controls', 'seed', 'view', 'rule', 'wiper', 'transparent', 'aperture', 'focus', 'humidity', 'mist']; }
 
   constructor() {
     super();
@@ -197,6 +206,7 @@ export class RainPaneElement extends HTMLElement {
     try {
       if (name === 'angle') this.setParams({ angle: num('angle', value) });
       else if (name === 'rain-rate') this.setParams({ rainRate: num('rain-rate', value) });
+      else if (LENS_FILM.includes(name)) this.setParams({ [name]: num(name, value) });
       else if (name === 'scene' || name === 'view' || name === 'rule' || name === 'wiper') this.setParams({ [name]: value });
       else if (name === 'preset') { this.app.setPreset(value, this.app.stats().seed); this._syncControls(); }
       else if (name === 'controls') this._buildControls();
@@ -244,6 +254,7 @@ export class RainPaneElement extends HTMLElement {
     if (this.hasAttribute('rule')) p.rule = this.getAttribute('rule');
     if (this.hasAttribute('wiper')) p.wiper = this.getAttribute('wiper');
     if (this.hasAttribute('transparent')) p.transparent = true;
+    for (const k of LENS_FILM) if (this.hasAttribute(k)) p[k] = num(k, this.getAttribute(k));
     if (Object.keys(p).length) this.app.setParams(p);
     this._buildControls();
     if (this.hasAttribute('background')) this.setBackground(this.getAttribute('background'));
@@ -274,18 +285,40 @@ export class RainPaneElement extends HTMLElement {
     if (!c.isConnected) this._stage.replaceChildren(c);
     c.tabIndex = 0;
     c.setAttribute('aria-label', 'Rain on a glass pane. Click to put a droplet.');
-    c.onpointerdown = (e) => {
+    const at = (e) => {
       const r = c.getBoundingClientRect();
       const sx = c.width / r.width;
-      const [x, y] = [(e.clientX - r.left) * sx, (e.clientY - r.top) * sx];
+      return [(e.clientX - r.left) * sx, (e.clientY - r.top) * sx];
+    };
+    // A click puts a droplet (or, in inspect mode, shows that pixel's ray);
+    // a drag is a finger wiping the fog inside the glass.
+    let down = null;
+    c.onpointerdown = (e) => {
+      down = { at: at(e), last: at(e), dragged: false };
+      try { c.setPointerCapture(e.pointerId); } catch { /* synthetic events */ }
+    };
+    c.onpointermove = (e) => {
+      if (!down || !this.app) return;
+      const p = at(e);
+      const moved = Math.hypot(p[0] - down.at[0], p[1] - down.at[1]);
+      if (!down.dragged && moved < 4) return;
+      try { this.app.wipe(p[0], p[1], undefined, down.last[0], down.last[1]); } catch (err) { this._error(err); }
+      down.dragged = true;
+      down.last = p;
+    };
+    c.onpointerup = (e) => {
+      const d = down;
+      down = null;
+      if (!d || d.dragged || !this.app) return;
+      const [x, y] = at(e);
       try {
-        // In inspect mode a click shows that pixel's ray instead of adding water.
         if (this.hasAttribute('inspect')) {
           this.inspectRay(x, y);
           try { this.followDroplet(x, y); } catch { /* no water there: the ray alone */ }
         } else this.app.addDropletAt(x, y, 0.3);
       } catch (err) { this._error(err); }
     };
+    c.onpointercancel = () => { down = null; };
     c.onkeydown = (e) => {
       if (e.key === ' ') { e.preventDefault(); this._paused ? this.play() : this.pause(); }
     };
@@ -362,10 +395,23 @@ export class RainPaneElement extends HTMLElement {
     if (typeof p !== 'object' || p === null || Array.isArray(p)) throw new Error('setParams expects an object such as { angle: 35 }');
     this._need().setParams(p);
     if (p.scene && this.app.stats().scene !== 'video') this._stopLive?.();
+    // With fog on, a finger dragged on the pane wipes it instead of
+    // scrolling the page.
+    const c = this.app.canvas();
+    if (c) c.style.touchAction = this.app.params().humidity > 0 ? 'none' : '';
     this._syncControls();
   }
 
   params() { return this._need().params(); }
+
+  /**
+   * A finger wiping the fog inside the glass at canvas pixel (x, y),
+   * radiusPx wide each side (a finger's 1.5 cm trail when left out).
+   * Returns whether the point was on the pane.
+   */
+  wipe(x, y, radiusPx) {
+    return this._need().wipe(num('x', x), num('y', y), radiusPx === undefined ? undefined : num('radiusPx', radiusPx));
+  }
 
   pause() { this._need().pause(); this._paused = true; this._syncControls(); }
   play() { this._need().play(); this._paused = false; this._syncControls(); }
@@ -467,6 +513,11 @@ export class RainPaneElement extends HTMLElement {
       <label><span>Pane angle φ <output data-o="angle"></output></span><input data-k="angle" type="range" min="0" max="90" step="1"></label>
       <label><span>Rain <output data-o="rainRate"></output> drops/s/m²</span><input data-k="rainRate" type="range" min="0" max="5000" step="50"></label>
       ${full ? `
+      <label><span>Focus <output data-o="focusTo"></output></span><input data-f="focus" type="range" min="0" max="100" step="1" aria-label="Focus, from the glass to the street"></label>
+      <label><span>Aperture <output data-o="aperture"></output> cm</span><input data-k="aperture" type="range" min="0" max="3" step="0.05"></label>
+      <label><span>Humidity inside <output data-o="humidity"></output> (drag to wipe)</span><input data-k="humidity" type="range" min="0" max="1" step="0.05"></label>
+      <label><span>Mist <output data-o="mist"></output></span><input data-k="mist" type="range" min="0" max="1" step="0.05"></label>` : ''}
+      ${full ? `
       <label>Background<select data-k="scene"><option value="day">street, day</option><option value="night">street, night</option><option value="test">test pattern (faces)</option><option value="photos" disabled>your photos</option><option value="panorama" disabled>your panorama</option><option value="photo" disabled>your photo</option><option value="video" disabled>a video or live source</option></select></label>
       <label>View<select data-k="view"><option value="rendered">rendered (§3)</option><option value="mass">mass mᵢⱼ (Figs. 8–10)</option><option value="affinity">affinity fᵢⱼ</option></select></label>
       <label>Rays<select data-k="rule"><option value="paper">paper: one direction</option><option value="blend">Fresnel blend</option></select></label>
@@ -498,6 +549,9 @@ export class RainPaneElement extends HTMLElement {
           else this.setParams({ [k]: num(k, el.value) });
         } catch (e) { this._error(e); this._syncControls(); }
       });
+    });
+    panel.querySelector('[data-f=focus]')?.addEventListener('input', (e) => {
+      try { this.setParams({ focus: focusFromSlider(this.app.params(), num('focus', e.target.value)) }); } catch (err) { this._error(err); this._syncControls(); }
     });
     panel.querySelectorAll('[data-w1]').forEach((el) => el.addEventListener('change', () => {
       try {
@@ -551,6 +605,10 @@ export class RainPaneElement extends HTMLElement {
       if (el && document.activeElement !== this && el.type !== 'file') el.value = v;
     }
     p.w1?.forEach((v, n) => { const el = q(`[data-w1="${n}"]`); if (el) el.value = v; });
+    const focus = q('[data-f=focus]');
+    if (focus) focus.value = sliderFromFocus(p);
+    const focusTo = q('[data-o=focusTo]');
+    if (focusTo) focusTo.textContent = p.focus <= p.glassDistance * 1.05 ? 'on the glass' : `${(p.focus / 100).toFixed(1)} m`;
     const seed = q('[data-k=seed]');
     if (seed) seed.value = s.seed;
     const scene = q('[data-k=scene]');
@@ -560,6 +618,7 @@ export class RainPaneElement extends HTMLElement {
     if (wipers) wipers.hidden = p.preset !== 'fig12' && p.wiper === 'off';
     q('[data-o=angle]') && (q('[data-o=angle]').textContent = `${Math.round(p.angle)}°`);
     q('[data-o=rainRate]') && (q('[data-o=rainRate]').textContent = `${Math.round(p.rainRate)}`);
+    for (const k of ['aperture', 'humidity', 'mist']) { const o = q(`[data-o=${k}]`); if (o) o.textContent = p[k].toFixed(2); }
     const pause = q('[data-a=pause]');
     if (pause) pause.textContent = this._paused ? 'Play' : 'Pause';
   }

@@ -46,11 +46,8 @@ pub fn pane_last_level(view: &View, pane: &Pane, width: u32, height: u32) -> u32
     let (fa, fb) = pane.to_pane(e - e.dot(pane.n) * pane.n);
     let (fa, fb) = (fa.clamp(0.0, pane.width_cm), fb.clamp(0.0, pane.height_cm));
     zs.push((pane.to_world(fa, fb, 0.0) - e).length());
-    let widest = zs
-        .iter()
-        .map(|&z| lens::coc_angle(cam, z))
-        .fold(0.0f32, f32::max)
-        * lens::pixels_per_radian(cam, height);
+    let widest =
+        zs.iter().map(|&z| lens::coc_angle(cam, z)).fold(0.0f32, f32::max) * lens::pixels_per_radian(cam, height);
     let chain = 31 - width.max(height).max(1).leading_zeros();
     (lens::level_for_disc(widest).ceil() as u32).min(chain)
 }

@@ -22,7 +22,7 @@ pub mod wipers;
 pub use backgrounds::BackgroundError;
 pub use caps::{caps_from_sim, Cap, CapGrid};
 pub use cuboid::{Cuboid, CuboidError, Face, FACE_NAMES};
-pub use reference::{pane_of, pick, render_reference, render_reference_live};
+pub use reference::{pane_of, pane_point, pick, render_reference, render_reference_live};
 pub use scene::{StreetScene, TimeOfDay};
 pub use trace::{Interface, Surface, TraceInfo, Tracer};
 pub use view::{Camera, Glass, Pane, RayRule, View};

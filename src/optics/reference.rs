@@ -3,8 +3,8 @@
 
 use super::caps::{caps_from_sim, CapGrid};
 use super::compose::{self, Pyramid};
-use super::film::{room_light, FilmCover, FOG_CONE_RAD};
 use super::cuboid::{linear_to_srgb, Cuboid};
+use super::film::{room_light, FilmCover, FOG_CONE_RAD};
 use super::trace::Tracer;
 use super::view::{Pane, View};
 use crate::sim::Simulation;
@@ -79,7 +79,9 @@ pub fn render_reference_live(
         let d = view.primary_ray(x as f32, y as f32, width, height);
         let level = compose::pane_level(view, &pane, d, height, last);
         let (u, v) = ((x as f32 + 0.5) / width as f32, (y as f32 + 0.5) / height as f32);
-        let (fog, mist) = cover.as_ref().map_or((0.0, 0.0), |c| compose::film_along(view, &pane, c, d));
+        let (fog, mist) = cover
+            .as_ref()
+            .map_or((0.0, 0.0), |c| compose::film_along(view, &pane, c, d));
         let layers = compose::Layers {
             dry: dry[k],
             wide: wide[k],
@@ -97,6 +99,16 @@ pub fn render_reference_live(
 /// (where the primary ray meets the pane's inner surface), if the pane is
 /// there: for putting droplets where the user clicks.
 pub fn pick(sim: &Simulation, view: &View, x: f32, y: f32, width: u32, height: u32) -> Option<(usize, usize)> {
+    let (a, b) = pane_point(sim, view, x, y, width, height)?;
+    let pitch = sim.params().pitch_cm;
+    let i = ((a / pitch) as usize).min(sim.width() - 1);
+    let j = ((b / pitch) as usize).min(sim.height() - 1);
+    Some((i, j))
+}
+
+/// The pane point (cm from its top-left corner) seen at pixel `(x, y)`,
+/// where the primary ray meets S1, if the pane is there.
+pub fn pane_point(sim: &Simulation, view: &View, x: f32, y: f32, width: u32, height: u32) -> Option<(f32, f32)> {
     let pane = pane_of(sim, view);
     let d = view.primary_ray(x - 0.5, y - 0.5, width.max(1), height.max(1));
     let e = view.camera.eye;
@@ -109,8 +121,5 @@ pub fn pick(sim: &Simulation, view: &View, x: f32, y: f32, width: u32, height: u
     if t <= 0.0 || !pane.contains(a, b) {
         return None;
     }
-    let pitch = sim.params().pitch_cm;
-    let i = ((a / pitch) as usize).min(sim.width() - 1);
-    let j = ((b / pitch) as usize).min(sim.height() - 1);
-    Some((i, j))
+    Some((a, b))
 }

@@ -6,34 +6,53 @@
 
 pub const MIP_WGSL: &str = include_str!("../../shaders/mip.wgsl");
 
-/// The pipeline that makes a level of `format`.
+/// The pipeline that makes a level of `format`, of 2-D textures or (with
+/// `layers`) of one layer of a texture array.
 pub(super) struct MipMaker {
     layout: wgpu::BindGroupLayout,
     pipeline: wgpu::RenderPipeline,
+    layers: bool,
 }
 
 impl MipMaker {
     pub(super) fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> MipMaker {
+        Self::made(device, format, false)
+    }
+
+    /// For the layers of a texture array.
+    pub(super) fn for_layers(device: &wgpu::Device, format: wgpu::TextureFormat) -> MipMaker {
+        Self::made(device, format, true)
+    }
+
+    fn made(device: &wgpu::Device, format: wgpu::TextureFormat, layers: bool) -> MipMaker {
+        let texture = |binding, view_dimension| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Texture {
+                sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                view_dimension,
+                multisampled: false,
+            },
+            count: None,
+        };
+        let sampler = wgpu::BindGroupLayoutEntry {
+            binding: 1,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+            count: None,
+        };
+        let entries = if layers {
+            vec![
+                sampler,
+                texture(2, wgpu::TextureViewDimension::D2Array),
+                super::uniform_entry(3, wgpu::ShaderStages::FRAGMENT),
+            ]
+        } else {
+            vec![texture(0, wgpu::TextureViewDimension::D2), sampler]
+        };
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("mips"),
-            entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                    count: None,
-                },
-            ],
+            entries: &entries,
         });
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("mip"),
@@ -57,7 +76,7 @@ impl MipMaker {
             multisample: Default::default(),
             fragment: Some(wgpu::FragmentState {
                 module: &module,
-                entry_point: Some("fs"),
+                entry_point: Some(if layers { "fs_layer" } else { "fs" }),
                 compilation_options: Default::default(),
                 targets: &[Some(wgpu::ColorTargetState {
                     format,
@@ -68,7 +87,11 @@ impl MipMaker {
             multiview_mask: None,
             cache: None,
         });
-        MipMaker { layout, pipeline }
+        MipMaker {
+            layout,
+            pipeline,
+            layers,
+        }
     }
 }
 
@@ -101,24 +124,65 @@ impl Chain {
                 })
             })
             .collect();
+        // For a layer: the whole array at the level above, and which layer.
+        let layer_uniform = maker.layers.then(|| {
+            let mut bytes = [0u8; 16];
+            bytes[..4].copy_from_slice(&layer.to_le_bytes());
+            let b = wgpu::util::DeviceExt::create_buffer_init(
+                device,
+                &wgpu::util::BufferInitDescriptor {
+                    label: Some("mip layer"),
+                    contents: &bytes,
+                    usage: wgpu::BufferUsages::UNIFORM,
+                },
+            );
+            (b, ())
+        });
         let binds = (1..count as usize)
             .map(|m| {
-                device.create_bind_group(&wgpu::BindGroupDescriptor {
-                    label: Some("mip"),
-                    layout: &maker.layout,
-                    entries: &[
-                        wgpu::BindGroupEntry {
-                            binding: 0,
-                            resource: wgpu::BindingResource::TextureView(&levels[m - 1]),
-                        },
-                        wgpu::BindGroupEntry {
-                            binding: 1,
-                            resource: wgpu::BindingResource::Sampler(sampler),
-                        },
-                    ],
-                })
+                let sampler = wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::Sampler(sampler),
+                };
+                match &layer_uniform {
+                    None => device.create_bind_group(&wgpu::BindGroupDescriptor {
+                        label: Some("mip"),
+                        layout: &maker.layout,
+                        entries: &[
+                            wgpu::BindGroupEntry {
+                                binding: 0,
+                                resource: wgpu::BindingResource::TextureView(&levels[m - 1]),
+                            },
+                            sampler,
+                        ],
+                    }),
+                    Some((buffer, _)) => {
+                        let above = texture.create_view(&wgpu::TextureViewDescriptor {
+                            dimension: Some(wgpu::TextureViewDimension::D2Array),
+                            base_mip_level: m as u32 - 1,
+                            mip_level_count: Some(1),
+                            ..Default::default()
+                        });
+                        device.create_bind_group(&wgpu::BindGroupDescriptor {
+                            label: Some("mip of a layer"),
+                            layout: &maker.layout,
+                            entries: &[
+                                sampler,
+                                wgpu::BindGroupEntry {
+                                    binding: 2,
+                                    resource: wgpu::BindingResource::TextureView(&above),
+                                },
+                                wgpu::BindGroupEntry {
+                                    binding: 3,
+                                    resource: buffer.as_entire_binding(),
+                                },
+                            ],
+                        })
+                    }
+                }
             })
             .collect();
+
         Chain { levels, binds }
     }
 

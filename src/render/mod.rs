@@ -165,6 +165,8 @@ pub struct Renderer {
     sampler: wgpu::Sampler,
     /// Mip levels of sRGB textures (the faces, a live background).
     srgb_mips: mips::MipMaker,
+    /// The same for the faces' layers.
+    face_mips: mips::MipMaker,
     /// The picture in layers (`compose`): drawn when `layered`, with the
     /// water's levels to `water_last`; the fog's cone drawn with the pane
     /// without water when `film_on`.
@@ -430,7 +432,14 @@ impl Renderer {
     /// across, as `optics::backgrounds::PhotoLook` shows a photo; its frames
     /// go into `live_texture` (level 0), then `live_frame` says one arrived.
     pub fn set_live(&mut self, width: u32, height: u32, fov_deg: f32) {
-        self.live = Some(Live::new(&self.device, width, height, fov_deg, &self.sampler, &self.srgb_mips));
+        self.live = Some(Live::new(
+            &self.device,
+            width,
+            height,
+            fov_deg,
+            &self.sampler,
+            &self.srgb_mips,
+        ));
         self.dry_stale = true;
         self.rebind();
     }
@@ -477,7 +486,7 @@ impl Renderer {
 
     /// Uploads six new faces.
     pub fn set_cuboid(&mut self, cuboid: &Cuboid) {
-        self.faces = Self::upload_faces(&self.device, &self.queue, cuboid, &self.srgb_mips, &self.sampler);
+        self.faces = Self::upload_faces(&self.device, &self.queue, cuboid, &self.face_mips, &self.sampler);
         self.wiper_light = crate::optics::wipers::sky_light(cuboid);
         self.room_light = crate::optics::film::room_light(cuboid);
         self.dry_stale = true;

@@ -254,7 +254,8 @@ impl Renderer {
         }))
         .expect("1×1 faces are valid");
         let srgb_mips = mips::MipMaker::new(&device, LIVE_FORMAT);
-        let faces = Self::upload_faces(&device, &queue, &grey, &srgb_mips, &sampler);
+        let face_mips = mips::MipMaker::for_layers(&device, LIVE_FORMAT);
+        let faces = Self::upload_faces(&device, &queue, &grey, &face_mips, &sampler);
         let (caps_view, caps_depth) = Self::caps_targets(&device, caps_format, (1, 1));
         let dry_view = plain_texture(&device, "pane without water", format, (1, 1));
         let stand_in = plain_texture(&device, "stand-in", format, (1, 1));
@@ -310,6 +311,7 @@ impl Renderer {
             faces,
             sampler,
             srgb_mips,
+            face_mips,
             layered: false,
             film_on: false,
             water_last: 0,

@@ -124,7 +124,11 @@ impl Film {
                     self.condensed += delta(f, nf);
                     self.fog[k] = nf;
                 } else if f > 0.0 {
-                    let nf = if (f as f64) < 1e-4 * full { 0.0 } else { (f as f64 * dry) as f32 };
+                    let nf = if (f as f64) < 1e-4 * full {
+                        0.0
+                    } else {
+                        (f as f64 * dry) as f32
+                    };
                     self.fog_evaporated += delta(nf, f);
                     self.fog[k] = nf;
                 }
@@ -186,7 +190,11 @@ impl Film {
         let ri = ring.ceil() as i64;
         // The way the finger goes: it pushes the fog ahead and aside, never
         // back into the trail behind it.
-        let way = if len > 0.0 { ((x1 - x0) / len, (y1 - y0) / len) } else { (0.0, 0.0) };
+        let way = if len > 0.0 {
+            ((x1 - x0) / len, (y1 - y0) / len)
+        } else {
+            (0.0, 0.0)
+        };
         let mut under = Vec::new();
         let mut edge = Vec::new();
         for s in 0..=stamps {

@@ -17,6 +17,7 @@ use crate::sim::{Params, Preset, Simulation};
 mod backgrounds;
 mod inspect;
 mod report;
+mod touch;
 
 use super::gpu::{connect, Gpu, GpuConnection, LIVE_GPUS};
 use super::params::{apply_js_params, params_to_js};
@@ -83,13 +84,19 @@ pub struct RainApp {
     gpu_done: Arc<AtomicBool>,
 }
 
+/// The view of `preset`: the paper's pinhole for its figures; the rainy
+/// window as a camera sees it, focused on the glass with a modest lens
+/// (a phone's, wide open: the street soft, the drops sharp).
 fn view_for(preset: Preset) -> View {
-    if preset == Preset::Fig12 {
-        View::windshield()
-    } else {
-        View::windowpane()
+    match preset {
+        Preset::Fig12 => View::windshield(),
+        Preset::Rain => View::windowpane().focused_on_glass(RAIN_APERTURE_CM),
+        _ => View::windowpane(),
     }
 }
+
+/// The `rain` preset's lens, cm.
+const RAIN_APERTURE_CM: f32 = 0.4;
 
 /// Starts the app on `canvas`. `options`: `{ backend: "auto"|"webgpu"|"webgl2",
 /// preset, seed, scene: "day"|"night"|"test" }`.
@@ -529,6 +536,12 @@ impl RainApp {
         self.sim.set_params(params).map_err(err)?;
         if let Some(rule) = extra.rule {
             self.view.rule = rule;
+        }
+        if let Some(a) = extra.aperture {
+            self.view.camera.aperture_cm = a;
+        }
+        if let Some(f) = extra.focus {
+            self.view.camera.focus_cm = f;
         }
         if let Some(mode) = extra.mode {
             self.mode = mode;

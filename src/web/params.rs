@@ -4,7 +4,7 @@
 
 use wasm_bindgen::prelude::*;
 
-use crate::optics::RayRule;
+use crate::optics::{lens, RayRule};
 use crate::render::ViewMode;
 use crate::sim::{Params, WiperMode};
 
@@ -15,6 +15,9 @@ pub(crate) struct Extra {
     pub mode: Option<ViewMode>,
     pub scene: Option<String>,
     pub transparent: Option<bool>,
+    /// The lens (`optics::lens`): aperture and focus, cm.
+    pub aperture: Option<f32>,
+    pub focus: Option<f32>,
 }
 
 fn number(key: &str, v: &JsValue) -> Result<f32, JsError> {
@@ -133,6 +136,29 @@ pub(crate) fn apply_js_params(obj: &JsValue, p: &mut Params) -> Result<Extra, Js
             }
             "scene" => extra.scene = Some(string(k, &v)?),
             "transparent" => extra.transparent = Some(boolean(k, &v)?),
+            "humidity" => p.humidity = number(k, &v)?,
+            "mist" => p.mist = number(k, &v)?,
+            "aperture" => {
+                let a = number(k, &v)?;
+                if !(0.0..=lens::MAX_APERTURE_CM).contains(&a) {
+                    return Err(JsError::new(&format!(
+                        "aperture = {a} is invalid: expected cm in 0..={} (0 = the paper's pinhole)",
+                        lens::MAX_APERTURE_CM
+                    )));
+                }
+                extra.aperture = Some(a);
+            }
+            "focus" => {
+                let f = number(k, &v)?;
+                if !(lens::MIN_FOCUS_CM..=lens::MAX_FOCUS_CM).contains(&f) {
+                    return Err(JsError::new(&format!(
+                        "focus = {f} is invalid: expected cm from the eye in {}..={}",
+                        lens::MIN_FOCUS_CM,
+                        lens::MAX_FOCUS_CM
+                    )));
+                }
+                extra.focus = Some(f);
+            }
             other => return Err(JsError::new(&format!("unknown parameter {other:?}"))),
         }
     }
@@ -170,6 +196,8 @@ pub(crate) fn params_to_js(p: &Params) -> js_sys::Object {
     n("wiperSweep", p.wiper_sweep_deg);
     n("wiperPivot", p.wiper_pivot_cm);
     n("wiperFilm", p.wiper_film_g);
+    n("humidity", p.humidity);
+    n("mist", p.mist);
     let w1 = js_sys::Array::of3(
         &(p.w1[0] as f64).into(),
         &(p.w1[1] as f64).into(),

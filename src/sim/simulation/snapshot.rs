@@ -349,7 +349,9 @@ impl Simulation {
             ] {
                 w.f64(v);
             }
-            let points: Vec<usize> = (0..f.fog.len()).filter(|&k| f.fog[k] > 0.0 || f.mist[k] > 0.0).collect();
+            let points: Vec<usize> = (0..f.fog.len())
+                .filter(|&k| f.fog[k] > 0.0 || f.mist[k] > 0.0)
+                .collect();
             w.u32(points.len() as u32);
             for k in points {
                 w.u32(k as u32);
@@ -510,7 +512,14 @@ impl Simulation {
             for b in &mut books {
                 *b = finite_nonneg("film ledger", r.f64("film ledger")?)?;
             }
-            [f.condensed, f.fog_evaporated, f.fingered, f.mist_landed, f.mist_evaporated, f.mist_taken] = books;
+            [
+                f.condensed,
+                f.fog_evaporated,
+                f.fingered,
+                f.mist_landed,
+                f.mist_evaporated,
+                f.mist_taken,
+            ] = books;
             let points = r.count("fogged or misted points", 12, n)?;
             for _ in 0..points {
                 let k = r.u32("film point")? as usize;

@@ -25,6 +25,14 @@ impl RainApp {
         put("fedMass", s.fed_mass().into());
         put("drainedMass", s.drained_mass().into());
         put("evaporatedMass", s.evaporated_mass().into());
+        // The fog inside and the mist outside (sim::film), and their ledger.
+        let film = s.film();
+        let g = |f: fn(&crate::sim::Film) -> f64| film.map_or(0.0, f).into();
+        put("fogMass", g(crate::sim::Film::fog_mass));
+        put("fogCondensed", g(crate::sim::Film::condensed));
+        put("fogEvaporated", g(crate::sim::Film::fog_evaporated));
+        put("fogWiped", g(crate::sim::Film::fingered));
+        put("mistMass", g(crate::sim::Film::mist_mass));
         put("steps", (s.steps() as f64).into());
         put("time", s.time().into());
         put("paused", self.paused.into());
@@ -65,7 +73,8 @@ impl RainApp {
 #[wasm_bindgen]
 impl RainApp {
     /// `{ backend, fps, frameMs, simMs, running, wetPoints, totalMass,
-    /// fedMass, drainedMass, evaporatedMass, steps, time, paused, preset,
+    /// fedMass, drainedMass, evaporatedMass, fogMass, fogCondensed,
+    /// fogEvaporated, fogWiped, mistMass, steps, time, paused, preset,
     /// scene, sceneReady, width, height, seed, lost }`.
     pub fn stats(&self) -> js_sys::Object {
         self.stat_object()
@@ -93,6 +102,10 @@ impl RainApp {
         crate::web::set(&o, "scene", &self.scene.name().into());
         crate::web::set(&o, "preset", &self.preset.name().into());
         crate::web::set(&o, "transparent", &self.transparent.into());
+        crate::web::set(&o, "aperture", &(self.view.camera.aperture_cm as f64).into());
+        crate::web::set(&o, "focus", &(self.view.camera.focus_cm as f64).into());
+        // Where the glass is, for a focus control (glass ↔ street).
+        crate::web::set(&o, "glassDistance", &(self.view.camera.eye.length() as f64).into());
         o
     }
 }
