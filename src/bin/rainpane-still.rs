@@ -11,6 +11,11 @@
 //!   --fov F          a photo's horizontal field of view, °  (60)
 //!   --rule R         paper | blend                           (paper)
 //!   --wiper M        off | intermittent | low | high         (off)
+//!   --aperture A     the lens's diameter, cm; 0 = pinhole     (0)
+//!   --focus F        cm from the eye; default the glass
+//!   --humidity H     fog inside, 0..1                        (0)
+//!   --mist M         the rain's fine spray outside, 0..1     (0)
+//!   --wipe X0,Y0,X1,Y1   a finger's trail through the fog, cm on the pane, at the end
 //!   --size WxH                                               (512x395, the paper's)
 //!   --out FILE                                               (<preset>-<view>.png)
 #[cfg(target_arch = "wasm32")]
@@ -32,6 +37,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut out: Option<String> = None;
     let mut wiper = rainpane::sim::WiperMode::Off;
     let mut fov = rainpane::optics::backgrounds::DEFAULT_PHOTO_FOV_DEG;
+    let (mut aperture, mut focus, mut humidity, mut mist, mut wipe) = (0.0f32, None::<f32>, 0.0f32, 0.0f32, None);
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut val = || args.next().ok_or(format!("{a} needs a value"));
@@ -62,15 +68,28 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 let v = val()?;
                 wiper = rainpane::sim::WiperMode::from_name(&v).ok_or(format!("unknown wiper mode {v:?}"))?;
             }
+            "--aperture" => aperture = val()?.parse()?,
+            "--focus" => focus = Some(val()?.parse()?),
+            "--humidity" => humidity = val()?.parse()?,
+            "--mist" => mist = val()?.parse()?,
+            "--wipe" => {
+                let v: Vec<f32> = val()?.split(',').map(|x| x.parse()).collect::<Result<_, _>>()?;
+                if v.len() != 4 {
+                    return Err("--wipe wants X0,Y0,X1,Y1".into());
+                }
+                wipe = Some([v[0], v[1], v[2], v[3]]);
+            }
             other => return Err(format!("unknown argument {other:?}").into()),
         }
     }
     let seconds = seconds.unwrap_or(preset.showcase_seconds());
     let out = out.unwrap_or_else(|| format!("{}-{}.png", preset.name(), view_kind));
     let mut sim = preset.build(seed);
-    if wiper != rainpane::sim::WiperMode::Off {
+    if wiper != rainpane::sim::WiperMode::Off || humidity > 0.0 || mist > 0.0 {
         let p = rainpane::sim::Params {
             wiper,
+            humidity,
+            mist,
             ..sim.params().clone()
         };
         sim.set_params(p)?;
@@ -84,6 +103,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         View::windowpane()
     };
     view.rule = rule;
+    if aperture > 0.0 {
+        view = view.focused_on_glass(aperture);
+        if let Some(f) = focus {
+            view.camera.focus_cm = f;
+        }
+    }
+    if let Some([x0, y0, x1, y1]) = wipe {
+        sim.wipe_fog(x0, y0, x1, y1, 0.75)?;
+    }
     let eye_height = if sim.params().angle_deg < 60.0 { 120.0 } else { 400.0 };
     let t0 = Instant::now();
     let cuboid = match scene.as_str() {
