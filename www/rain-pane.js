@@ -72,8 +72,8 @@ export // The lens and the film, set as numbers (attributes, setParams).
 const LENS_FILM = ['aperture', 'focus', 'humidity', 'mist'];
 // The focus control: 0 on the glass to 100 at 20 m, evenly in log distance.
 const FAR_FOCUS_CM = 2000;
-const focusFromSlider = (p, v) => p.glassDistance * (FAR_FOCUS_CM / p.glassDistance) ** (v / 100);
-const sliderFromFocus = (p) => Math.round(100 * Math.log(Math.max(p.focus, p.glassDistance) / p.glassDistance) / Math.log(FAR_FOCUS_CM / p.glassDistance));
+const focusFromSlider = (_focus, glass, v) => glass * (FAR_FOCUS_CM / glass) ** (v / 100);
+const sliderFromFocus = (focus, glass) => Math.round(100 * Math.log(Math.max(focus, glass) / glass) / Math.log(FAR_FOCUS_CM / glass));
 
 class RainPaneElement extends HTMLElement {
   static get observedAttributes() { return ['angle', 'rain-rate', 'preset', 'scene', 'controls', 'seed', 'view', 'rule', 'wiper', 'transparent', 'aperture', 'focus', 'humidity', 'mist']; }
@@ -551,7 +551,7 @@ class RainPaneElement extends HTMLElement {
       });
     });
     panel.querySelector('[data-f=focus]')?.addEventListener('input', (e) => {
-      try { this.setParams({ focus: focusFromSlider(this.app.params(), num('focus', e.target.value)) }); } catch (err) { this._error(err); this._syncControls(); }
+      try { this.setParams({ focus: focusFromSlider(this.app.params().focus, this.app.stats().glassDistance, num('focus', e.target.value)) }); } catch (err) { this._error(err); this._syncControls(); }
     });
     panel.querySelectorAll('[data-w1]').forEach((el) => el.addEventListener('change', () => {
       try {
@@ -606,9 +606,9 @@ class RainPaneElement extends HTMLElement {
     }
     p.w1?.forEach((v, n) => { const el = q(`[data-w1="${n}"]`); if (el) el.value = v; });
     const focus = q('[data-f=focus]');
-    if (focus) focus.value = sliderFromFocus(p);
+    if (focus) focus.value = sliderFromFocus(p.focus, s.glassDistance);
     const focusTo = q('[data-o=focusTo]');
-    if (focusTo) focusTo.textContent = p.focus <= p.glassDistance * 1.05 ? 'on the glass' : `${(p.focus / 100).toFixed(1)} m`;
+    if (focusTo) focusTo.textContent = p.focus <= s.glassDistance * 1.05 ? 'on the glass' : `${(p.focus / 100).toFixed(1)} m`;
     const seed = q('[data-k=seed]');
     if (seed) seed.value = s.seed;
     const scene = q('[data-k=scene]');

@@ -39,7 +39,7 @@ for (const backend of ['webgl2', 'webgpu']) {
     let p = await page.evaluate(() => window.rainpane.params());
     const near = (a, b) => Math.abs(a - b) < 1e-5;
     assert.ok(near(p.humidity, 1) && near(p.mist, 0.6) && near(p.aperture, 0.4), JSON.stringify(p));
-    assert.ok(near(p.focus, p.glassDistance), 'the preset focuses on the glass');
+    assert.ok(near(p.focus, (await stats(page)).glassDistance), 'the preset focuses on the glass');
     const clear = await contrast(page, 0.45, 0.55);
     // 25 simulated seconds of fog, then paused.
     await page.evaluate(() => { const pane = window.rainpane; pane.pause(); pane.step(1500); });
@@ -67,6 +67,8 @@ for (const backend of ['webgl2', 'webgpu']) {
     await page.evaluate(() => window.rainpane.step(1800));
     const again = await contrast(page, 0.48, 0.52);
     assert.ok(again < 0.8 * wiped, `the trail stayed clear: ${wiped} → ${again}`);
+    // What params() gives, setParams takes back (a rebuild on the other wasm build does that).
+    await page.evaluate(() => { const { preset, scene, ...rest } = window.rainpane.params(); window.rainpane.setParams(rest); });
     // Bad values are refused and change nothing.
     for (const bad of [{ aperture: -1 }, { aperture: NaN }, { focus: 0 }, { humidity: 2 }, { mist: 'lots' }]) {
       await assert.rejects(page.evaluate((b) => window.rainpane.setParams(b), bad), undefined, JSON.stringify(bad));

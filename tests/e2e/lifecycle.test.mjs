@@ -87,7 +87,8 @@ test('a lost WebGPU device comes back on WebGPU with the water, and on WebGL2 on
   await frames(page, 3);
   const mid = await stats(page);
   await page.evaluate(() => { window.__gpu.failDevices = true; window.__gpu.devices.find((r) => !r.lost).device.destroy(); });
-  await page.waitForFunction(() => window.rainpane.stats().backend === 'webgl2', null, { timeout: 60000 });
+  await page.waitForFunction(() => window.rainpane.stats().backend === 'webgl2', null, { timeout: 60000 })
+    .catch((e) => { throw new Error(`${e.message}\n${page.logs.join('\n')}`); });
   await frames(page, 3);
   s = await stats(page);
   assert.ok(s.time >= mid.time && s.fedMass >= mid.fedMass, `water kept across builds: ${mid.time} s → ${s.time} s`);

@@ -33,6 +33,8 @@ impl RainApp {
         put("fogEvaporated", g(crate::sim::Film::fog_evaporated));
         put("fogWiped", g(crate::sim::Film::fingered));
         put("mistMass", g(crate::sim::Film::mist_mass));
+        // Where the glass is, for a focus control (glass ↔ street), cm.
+        put("glassDistance", (self.view.camera.eye.length() as f64).into());
         put("steps", (s.steps() as f64).into());
         put("time", s.time().into());
         put("paused", self.paused.into());
@@ -74,7 +76,7 @@ impl RainApp {
 impl RainApp {
     /// `{ backend, fps, frameMs, simMs, running, wetPoints, totalMass,
     /// fedMass, drainedMass, evaporatedMass, fogMass, fogCondensed,
-    /// fogEvaporated, fogWiped, mistMass, steps, time, paused, preset,
+    /// fogEvaporated, fogWiped, mistMass, glassDistance, steps, time, paused, preset,
     /// scene, sceneReady, width, height, seed, lost }`.
     pub fn stats(&self) -> js_sys::Object {
         self.stat_object()
@@ -104,8 +106,6 @@ impl RainApp {
         crate::web::set(&o, "transparent", &self.transparent.into());
         crate::web::set(&o, "aperture", &(self.view.camera.aperture_cm as f64).into());
         crate::web::set(&o, "focus", &(self.view.camera.focus_cm as f64).into());
-        // Where the glass is, for a focus control (glass ↔ street).
-        crate::web::set(&o, "glassDistance", &(self.view.camera.eye.length() as f64).into());
         o
     }
 }
