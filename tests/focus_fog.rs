@@ -320,3 +320,37 @@ fn bad_wipes_and_film_parameters_are_refused() {
         assert!(sim.set_params(p).is_err(), "humidity {humidity}, mist {mist} accepted");
     }
 }
+
+#[test]
+fn the_wipers_clear_the_mist_where_they_pass() {
+    use rainpane::sim::WiperMode;
+    let mut sim = Simulation::new(
+        256,
+        198,
+        Params {
+            mist: 1.0,
+            rain_rate: 2000.0,
+            ..Params::windshield()
+        },
+        9,
+    )
+    .unwrap();
+    for _ in 0..10 * 30 {
+        sim.step(1.0 / 30.0).unwrap();
+    }
+    let before = sim.film().unwrap().mist_mass();
+    let mut p = sim.params().clone();
+    p.wiper = WiperMode::High;
+    p.rain_rate = 0.0;
+    sim.set_params(p).unwrap();
+    for _ in 0..30 {
+        sim.step(1.0 / 30.0).unwrap();
+    }
+    let film = sim.film().unwrap();
+    eprintln!("mist before the sweep {before:e} g, after {:e} g", film.mist_mass());
+    assert!(film.mist_mass() < 0.6 * before, "{before} → {}", film.mist_mass());
+    let books = film.mist_landed() - film.mist_evaporated() - film.mist_taken();
+    assert!((books - film.mist_mass()).abs() < 1e-9 + 1e-6 * film.mist_landed());
+    let lattice = sim.total_mass() + sim.drained_mass() + sim.evaporated_mass();
+    assert!((sim.fed_mass() - lattice).abs() < 1e-9 + 1e-6 * sim.fed_mass());
+}

@@ -177,6 +177,14 @@ impl Film {
         taken
     }
 
+    /// The mist at point `k`, taken (by a wiper's rubber), g.
+    pub(crate) fn take_mist_point(&mut self, k: usize) -> f64 {
+        let m = self.mist[k] as f64;
+        self.mist[k] = 0.0;
+        self.mist_taken += m;
+        m
+    }
+
     /// A finger of `radius` (lattice points) wiping the fog from `(x0, y0)`
     /// to `(x1, y1)` (lattice units): at each stamp along the way, the fog
     /// under the finger is cleared, `FINGER_TAKES` of it to the finger and

@@ -176,7 +176,8 @@ impl Simulation {
                 for i in i0..=i1 {
                     let k = j * self.width + i;
                     let m = self.mass[k];
-                    if m <= film {
+                    let misted = self.film.as_ref().is_some_and(|f| f.mist[k] > 0.0);
+                    if m <= film && !misted {
                         continue;
                     }
                     let x = (i as f64 + 0.5) * pitch - pa;
@@ -190,6 +191,15 @@ impl Simulation {
                     }
                     let bins = self.wipers.beads[blade].len();
                     let bin = (((r2.sqrt() - r0) / pitch) as usize).min(bins - 1);
+                    // The rubber takes the mist too (into its bead, fed to the lattice).
+                    if let Some(f) = self.film.as_mut().filter(|_| misted) {
+                        let mist = f.take_mist_point(k);
+                        self.fed += mist;
+                        self.wipers.beads[blade][bin] += mist;
+                    }
+                    if m <= film {
+                        continue;
+                    }
                     self.wipers.beads[blade][bin] += m - film;
                     self.take_for_wiper(k, film);
                 }
