@@ -207,14 +207,14 @@ fn fog_is_water_in_the_ledger_and_a_wipe_piles_it_at_the_trail_edges() {
     let film = sim.film().unwrap();
     let before = film.fog_mass();
     assert!(before > 0.0);
-    let books = film.condensed() - film.fog_evaporated() - film.fingered();
+    let books = film.condensed() - film.fog_evaporated() - film.fingered() - film.beaded();
     assert!((books - before).abs() < 1e-9 + 1e-6 * before, "{books} vs {before}");
     let p = sim.params().pitch_cm;
     let at = |sim: &Simulation, cm_x: f32, cm_y: f32| sim.film().unwrap().fog((cm_x / p) as usize, (cm_y / p) as usize);
     let (mid, edge, far) = (at(&sim, 25.0, 20.0), at(&sim, 25.0, 21.8), at(&sim, 25.0, 30.0));
     sim.wipe_fog(10.0, 20.0, 40.0, 20.0, 1.5).unwrap();
     let film = sim.film().unwrap();
-    let books = film.condensed() - film.fog_evaporated() - film.fingered();
+    let books = film.condensed() - film.fog_evaporated() - film.fingered() - film.beaded();
     assert!((books - film.fog_mass()).abs() < 1e-9 + 1e-6 * before);
     assert!(film.fingered() > 0.0 && film.fog_mass() < before);
     assert_eq!(at(&sim, 25.0, 20.0), 0.0, "the trail's middle keeps fog");
@@ -240,7 +240,7 @@ fn fog_is_water_in_the_ledger_and_a_wipe_piles_it_at_the_trail_edges() {
     }
     let film = sim.film().unwrap();
     assert!(film.fog_mass() < 0.5 * was);
-    let books = film.condensed() - film.fog_evaporated() - film.fingered();
+    let books = film.condensed() - film.fog_evaporated() - film.fingered() - film.beaded();
     assert!((books - film.fog_mass()).abs() < 1e-9 + 1e-6 * film.condensed());
 }
 
@@ -353,4 +353,79 @@ fn the_wipers_clear_the_mist_where_they_pass() {
     assert!((books - film.mist_mass()).abs() < 1e-9 + 1e-6 * film.mist_landed());
     let lattice = sim.total_mass() + sim.drained_mass() + sim.evaporated_mass();
     assert!((sim.fed_mass() - lattice).abs() < 1e-9 + 1e-6 * sim.fed_mass());
+}
+
+#[test]
+fn fog_a_finger_gathers_past_the_critical_mass_beads_and_runs_down_inside() {
+    let mut sim = pane_sim(Params {
+        humidity: 1.0,
+        ..Params::paper_table1()
+    });
+    for _ in 0..120 * 30 {
+        sim.step(1.0 / 30.0).unwrap();
+    }
+    // Strokes fanning in to one point, 22 cm long each, three times round:
+    // the ridges they push up bead, and the next rounds gather the beads.
+    let (ex, ey) = (25.0f32, 15.0f32);
+    for k in 0..48 {
+        // Each round between the last one's strokes.
+        let a = std::f32::consts::PI * (0.1 + 0.8 * ((k % 16) as f32 + (k / 16) as f32 / 3.0) / 16.0);
+        let (sx, sy) = (ex + 22.0 * a.cos(), ey + 22.0 * a.sin());
+        // A drag, as the page sends it: short steps.
+        let steps = 40;
+        for s in 0..steps {
+            let t0 = s as f32 / steps as f32;
+            let t1 = (s + 1) as f32 / steps as f32;
+            let at = |t: f32| (sx + t * (ex - sx), sy + t * (ey - sy));
+            let (x0, y0) = at(t0);
+            let (x1, y1) = at(t1);
+            sim.wipe_fog(x0, y0, x1, y1, 0.75).unwrap();
+        }
+    }
+    {
+        let f = sim.film().unwrap().fog_field();
+        let most = f.iter().cloned().fold(0.0f32, f32::max);
+        let sum: f64 = f.iter().map(|&m| m as f64).sum();
+        eprintln!(
+            "after the strokes: the fullest point {most:e} g, fog {sum:.4} g, taken by the finger {:.4} g",
+            sim.film().unwrap().fingered()
+        );
+    }
+    // Where the finger stopped, the pile beads up.
+    for _ in 0..30 {
+        sim.step(1.0 / 30.0).unwrap();
+    }
+    let film = sim.film().unwrap();
+    let inside = sim.inside().expect("the piles beaded up");
+    eprintln!(
+        "beaded {:.4} g into {} wet points inside, the heaviest {:.3} g (m_c^s {} g)",
+        film.beaded(),
+        inside.wet_count(),
+        inside.droplets().map(|d| d.mass).fold(0.0, f32::max),
+        inside.params().static_critical_mass
+    );
+    assert!((inside.fed_mass() - film.beaded()).abs() < 1e-9 + 1e-6 * film.beaded());
+    let books = film.condensed() - film.fog_evaporated() - film.fingered() - film.beaded();
+    assert!((books - film.fog_mass()).abs() < 1e-9 + 1e-6 * film.condensed());
+    // It runs down by eq. 1–7, as the rain outside does.
+    let start: f32 = inside.droplets().map(|d| d.mass * d.j as f32).sum::<f32>() / inside.total_mass() as f32;
+    let mut ran = inside.running_count();
+    for _ in 0..90 {
+        sim.step(1.0 / 30.0).unwrap();
+        ran = ran.max(sim.inside().unwrap().running_count());
+    }
+    let inside = sim.inside().unwrap();
+    let end: f32 = inside.droplets().map(|d| d.mass * d.j as f32).sum::<f32>() / inside.total_mass().max(1e-12) as f32;
+    eprintln!(
+        "running at most {ran}; the water's mean row {start:.1} → {end:.1}, drained {:.4} g",
+        inside.drained_mass()
+    );
+    assert!(ran > 0, "nothing ran inside");
+    assert!(
+        end > start + 2.0 || inside.drained_mass() > 0.0,
+        "the water stayed: row {start} → {end}"
+    );
+    // And a snapshot carries it.
+    let back = Simulation::restore(&sim.snapshot()).unwrap();
+    assert_eq!(back.inside().unwrap().total_mass(), inside.total_mass());
 }

@@ -27,6 +27,11 @@ pub const FOG_GROWTH_S: f64 = 12.0;
 pub const FOG_MOST: f64 = 8.0;
 /// Seconds for dry air (humidity 0) to take the fog away (to 1/e).
 pub const FOG_DRYING_S: f64 = 20.0;
+/// Fog a point holds before it beads up into a droplet of its own (which
+/// then lives on the inner surface's lattice, `Simulation::inside`), in
+/// `FOG_FULL_G_PER_CM2`: twice what condensation alone leaves, so only the
+/// ridges a finger pushes up bead.
+pub const FOG_BEADS: f64 = 2.0 * FOG_MOST;
 /// Share of the fog a finger takes with it; the rest is pushed aside.
 pub const FINGER_TAKES: f64 = 0.3;
 /// Mist at which the glass looks fully misted, g/cm².
@@ -53,6 +58,7 @@ pub struct Film {
     pub(crate) condensed: f64,
     pub(crate) fog_evaporated: f64,
     pub(crate) fingered: f64,
+    pub(crate) beaded: f64,
     pub(crate) mist_landed: f64,
     pub(crate) mist_evaporated: f64,
     pub(crate) mist_taken: f64,
@@ -78,6 +84,7 @@ impl Film {
             condensed: 0.0,
             fog_evaporated: 0.0,
             fingered: 0.0,
+            beaded: 0.0,
             mist_landed: 0.0,
             mist_evaporated: 0.0,
             mist_taken: 0.0,
@@ -88,7 +95,8 @@ impl Film {
     /// `h · FILM_SLICES`. `mist_rate` is the mist landing, g/s per point;
     /// `evaporation_rate` the model's (`Params::evaporation_rate`). Mist
     /// landing where the lattice holds water (`lattice`, g per point) joins
-    /// it: those points and grams go into `joined`.
+    /// it: those points and grams go into `joined`; piles that bead up
+    /// (past `FOG_BEADS`) into `beads`.
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn step(
         &mut self,
@@ -99,6 +107,7 @@ impl Film {
         pitch_cm: f64,
         lattice: &[f64],
         joined: &mut Vec<(usize, f64)>,
+        beads: &mut Vec<(usize, f64)>,
     ) {
         let dt = h * FILM_SLICES as f64;
         let area = pitch_cm * pitch_cm;
@@ -117,7 +126,12 @@ impl Film {
             self.cursor = (self.cursor + 1) % self.height;
             for k in j * self.width..(j + 1) * self.width {
                 let f = self.fog[k];
-                if humidity > 0.0 {
+                if f as f64 > FOG_BEADS * full {
+                    // A pile left where a finger stopped beads up.
+                    self.fog[k] = 0.0;
+                    self.beaded += f as f64;
+                    beads.push((k, f as f64));
+                } else if humidity > 0.0 {
                     let room = (FOG_MOST * full - f as f64).max(0.0);
                     let g = (grow * self.nucleation[k] as f64).min(room);
                     let nf = (f as f64 + g) as f32;
@@ -190,21 +204,78 @@ impl Film {
     /// under the finger is cleared, `FINGER_TAKES` of it to the finger and
     /// the rest laid evenly on the ring just outside it, where it piles up
     /// as the edges of the trail.
-    pub(crate) fn wipe(&mut self, x0: f64, y0: f64, x1: f64, y1: f64, radius: f64) {
+    /// Returns where fog beaded up (past `FOG_BEADS`) and how many grams,
+    /// taken from the fog: droplets on S1 now.
+    pub(crate) fn wipe(&mut self, x0: f64, y0: f64, x1: f64, y1: f64, radius: f64, pitch_cm: f64) -> Vec<(usize, f64)> {
+        let full = FOG_FULL_G_PER_CM2 * pitch_cm * pitch_cm;
+        self.push(x0, y0, x1, y1, radius, FOG_MOST * full);
+        let bead = (FOG_BEADS * full) as f32;
+        let reach = radius.max(0.5) + 3.0;
+        // What the finger still carries ahead of it (the ring at the way's
+        // end) stays with it until it stops.
+        let carried = (radius.max(0.5) + 1.5).powi(2);
+        let (i0, i1) = (
+            (x0.min(x1) - reach).max(0.0) as usize,
+            (x0.max(x1) + reach).max(0.0) as usize,
+        );
+        let (j0, j1) = (
+            (y0.min(y1) - reach).max(0.0) as usize,
+            (y0.max(y1) + reach).max(0.0) as usize,
+        );
+        // Water a finger pushed together runs together: the beaded points
+        // within a finger's width of each other gather into one droplet at
+        // their centre of mass.
+        let cell = (2.0 * radius).max(1.0);
+        let mut gathered: Vec<((i64, i64), f64, f64, f64)> = Vec::new();
+        for j in j0..=j1.min(self.height - 1) {
+            for i in i0..=i1.min(self.width - 1) {
+                let k = j * self.width + i;
+                let at_end = (i as f64 - x1).powi(2) + (j as f64 - y1).powi(2) <= carried;
+                if self.fog[k] > bead && !at_end {
+                    let m = self.fog[k] as f64;
+                    self.fog[k] = 0.0;
+                    self.beaded += m;
+                    let key = ((i as f64 / cell) as i64, (j as f64 / cell) as i64);
+                    match gathered.iter_mut().find(|g| g.0 == key) {
+                        Some(g) => {
+                            g.1 += m;
+                            g.2 += m * i as f64;
+                            g.3 += m * j as f64;
+                        }
+                        None => gathered.push((key, m, m * i as f64, m * j as f64)),
+                    }
+                }
+            }
+        }
+        gathered
+            .into_iter()
+            .map(|(_, m, mi, mj)| {
+                let (i, j) = ((mi / m).round() as usize, (mj / m).round() as usize);
+                (j.min(self.height - 1) * self.width + i.min(self.width - 1), m)
+            })
+            .collect()
+    }
+
+    /// The finger's stamps along the way: under it the fog is cleared; of
+    /// the fresh fog (what the newly covered strip held, at most `FOG_MOST`
+    /// a point) it takes
+    /// `FINGER_TAKES`, and the rest, with any water it already carries, goes
+    /// to the ring just outside it, weighted to the front as a squeegee's
+    /// bead is (cos² of the angle from the way it goes, a little to the
+    /// sides, none behind).
+    fn push(&mut self, x0: f64, y0: f64, x1: f64, y1: f64, radius: f64, most: f64) {
         let r = radius.max(0.5);
         let len = ((x1 - x0).powi(2) + (y1 - y0).powi(2)).sqrt();
         let stamps = (len / (0.25 * r)).ceil().max(1.0) as usize;
         let ring = r + 1.5;
         let ri = ring.ceil() as i64;
-        // The way the finger goes: it pushes the fog ahead and aside, never
-        // back into the trail behind it.
         let way = if len > 0.0 {
             ((x1 - x0) / len, (y1 - y0) / len)
         } else {
             (0.0, 0.0)
         };
         let mut under = Vec::new();
-        let mut edge = Vec::new();
+        let mut edge: Vec<(usize, f64)> = Vec::new();
         for s in 0..=stamps {
             let t = s as f64 / stamps as f64;
             let (cx, cy) = (x0 + t * (x1 - x0), y0 + t * (y1 - y0));
@@ -219,12 +290,17 @@ impl Film {
                     if x < 0 || x >= self.width as i64 {
                         continue;
                     }
-                    let d2 = (x as f64 - cx).powi(2) + (y as f64 - cy).powi(2);
+                    let (dx, dy) = (x as f64 - cx, y as f64 - cy);
+                    let d2 = dx * dx + dy * dy;
                     let k = y as usize * self.width + x as usize;
                     if d2 <= r * r {
                         under.push(k);
-                    } else if d2 <= ring * ring && (x as f64 - cx) * way.0 + (y as f64 - cy) * way.1 >= -0.25 * r {
-                        edge.push(k);
+                    } else if d2 <= ring * ring {
+                        let c = (dx * way.0 + dy * way.1) / d2.sqrt();
+                        let w = if len > 0.0 { c.max(0.0).powi(2) + 0.15 } else { 1.0 };
+                        if c >= -0.25 || len == 0.0 {
+                            edge.push((k, w));
+                        }
                     }
                 }
             }
@@ -233,18 +309,27 @@ impl Film {
                 cleared += self.fog[k] as f64;
                 self.fog[k] = 0.0;
             }
+            // The fresh fog is what the newly covered strip held (the whole
+            // disc at the first stamp); the rest is water already carried.
+            let strip = if s == 0 {
+                std::f64::consts::PI * r * r
+            } else {
+                2.0 * r * len / stamps as f64
+            };
+            let fresh = cleared.min(most * strip);
             if cleared <= 0.0 {
                 continue;
             }
-            if edge.is_empty() {
+            let weights: f64 = edge.iter().map(|e| e.1).sum();
+            if weights <= 0.0 {
                 self.fingered += cleared;
                 continue;
             }
-            let share = cleared * (1.0 - FINGER_TAKES) / edge.len() as f64;
+            let push = cleared - FINGER_TAKES * fresh;
             let mut pushed = 0.0;
-            for &k in &edge {
+            for &(k, w) in &edge {
                 let old = self.fog[k];
-                let new = (old as f64 + share) as f32;
+                let new = (old as f64 + push * w / weights) as f32;
                 pushed += delta(old, new);
                 self.fog[k] = new;
             }
@@ -270,6 +355,11 @@ impl Film {
     /// Fog evaporated back into the room, g.
     pub fn fog_evaporated(&self) -> f64 {
         self.fog_evaporated
+    }
+
+    /// Fog that beaded up into droplets on S1 (`Simulation::inside`), g.
+    pub fn beaded(&self) -> f64 {
+        self.beaded
     }
 
     /// Fog a finger took with it, g.

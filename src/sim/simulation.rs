@@ -188,6 +188,9 @@ pub struct Simulation {
     wipers: WiperState,
     /// Fog and mist (`sim::film`), made when first needed.
     film: Option<Box<super::Film>>,
+    /// The inner surface S1's own lattice, once fog has beaded up there:
+    /// its droplets run by the same rules (eq. 1–7).
+    inside: Option<Box<Simulation>>,
 }
 
 const RESTING: usize = 0;
@@ -252,6 +255,7 @@ impl Simulation {
             contact_k,
             wipers,
             film: None,
+            inside: None,
         })
     }
 
@@ -305,6 +309,9 @@ impl Simulation {
             || params.affinity_contrast != self.params.affinity_contrast
             || params.affinity_scale_cm != self.params.affinity_scale_cm
             || params.pitch_cm != self.params.pitch_cm;
+        if let Some(inside) = self.inside.as_mut() {
+            inside.set_params(Self::inside_params(&params))?;
+        }
         self.params = params;
         self.contact_k = contact_constants(&self.params);
         if field_changed {

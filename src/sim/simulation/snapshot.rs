@@ -277,6 +277,7 @@ impl Simulation {
             contact_k: _,
             wipers,
             film,
+            inside,
         } = self;
         let mut w = Writer(Vec::with_capacity(256 + wet.len() * 13 + runners.len() * 12));
         w.0.extend_from_slice(MAGIC);
@@ -343,6 +344,7 @@ impl Simulation {
                 f.condensed,
                 f.fog_evaporated,
                 f.fingered,
+                f.beaded,
                 f.mist_landed,
                 f.mist_evaporated,
                 f.mist_taken,
@@ -358,6 +360,12 @@ impl Simulation {
                 w.f32(f.fog[k]);
                 w.f32(f.mist[k]);
             }
+        }
+        w.u8(inside.is_some() as u8);
+        if let Some(s) = inside {
+            let bytes = s.snapshot();
+            w.u32(bytes.len() as u32);
+            w.0.extend_from_slice(&bytes);
         }
         let sum = fnv1a(&w.0);
         w.u64(sum);
@@ -508,7 +516,7 @@ impl Simulation {
         if version >= 2 && r.bool("fog or mist")? {
             let mut f = crate::sim::Film::new(width, height, seed);
             f.cursor = (r.u64("film cursor")? % height as u64) as usize;
-            let mut books = [0.0f64; 6];
+            let mut books = [0.0f64; 7];
             for b in &mut books {
                 *b = finite_nonneg("film ledger", r.f64("film ledger")?)?;
             }
@@ -516,6 +524,7 @@ impl Simulation {
                 f.condensed,
                 f.fog_evaporated,
                 f.fingered,
+                f.beaded,
                 f.mist_landed,
                 f.mist_evaporated,
                 f.mist_taken,
@@ -532,7 +541,7 @@ impl Simulation {
                 f.mist[k] = mist;
             }
             let (fog_books, mist_books) = (
-                f.condensed - f.fog_evaporated - f.fingered,
+                f.condensed - f.fog_evaporated - f.fingered - f.beaded,
                 f.mist_landed - f.mist_evaporated - f.mist_taken,
             );
             let off = |a: f64, b: f64, scale: f64| (a - b).abs() > 1e-9 + 1e-6 * scale;
@@ -540,6 +549,18 @@ impl Simulation {
                 return Err(bad("its fog and mist ledger does not hold"));
             }
             sim.film = Some(Box::new(f));
+        }
+        if version >= 2 && r.bool("inner surface")? {
+            let n = r.count("inner surface bytes", 1, usize::MAX)?;
+            let inside = Simulation::restore(r.take(n, "the inner surface")?)?;
+            if (inside.width, inside.height) != (width, height) || inside.inside.is_some() {
+                return Err(bad("the inner surface's lattice does not fit the pane"));
+            }
+            let beaded = sim.film.as_ref().map_or(0.0, |f| f.beaded);
+            if (inside.fed - beaded).abs() > 1e-9 + 1e-6 * beaded {
+                return Err(bad("the inner surface holds water the fog did not give it"));
+            }
+            sim.inside = Some(Box::new(inside));
         }
         if r.at != body.len() {
             return Err(bad(format!("{} bytes left over", body.len() - r.at)));

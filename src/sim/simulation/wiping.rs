@@ -209,7 +209,7 @@ impl Simulation {
 
     /// Point `k` keeps `keep` grams (the film, or nothing); a droplet running
     /// there stops, since its water went into the bead.
-    fn take_for_wiper(&mut self, k: usize, keep: f64) {
+    pub(super) fn take_for_wiper(&mut self, k: usize, keep: f64) {
         let r = self.runner_at[k];
         if r != NONE {
             self.remove_runner(r as usize);
