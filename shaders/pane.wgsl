@@ -26,7 +26,7 @@ struct Uniforms {
     optics: vec4<f32>,   // x glass ior, y water ior, zw caps texel size (cm)
     half: vec4<f32>,     // xyz cuboid half extents (camera frame, cm); w 1 = transparent where dry
     sizes: vec4<f32>,    // xy target size (px), zw caps texture size (texels)
-    tile: vec4<f32>,     // x tile side (px)
+    tile: vec4<f32>,     // x tile side (px); y 1 = droplets on S1 (caps_in)
     face_sizes: array<vec4<f32>, 3>, // per face (w, h) in texels, two a vec4
     face_layer: vec4<f32>,           // xy the layers' size (texels)
     wipers: array<vec4<f32>, 2>,     // per blade: xy pivot (pane cm), zw cos and sin of its angle
@@ -58,6 +58,9 @@ struct Uniforms {
 @group(0) @binding(6) var water_layer: texture_2d<f32>;
 @group(0) @binding(7) var wide: texture_2d<f32>;
 @group(0) @binding(8) var film: texture_2d<f32>;
+// The droplets on the inner surface S1 (fog beaded up), as `caps` holds
+// those on S2; their spheres' centres lie −z0 beyond S1.
+@group(0) @binding(9) var caps_in: texture_2d<f32>;
 
 const MAX_EVENTS: i32 = 8;
 
@@ -315,8 +318,8 @@ struct CapHit {
 };
 
 // The cap whose surface is highest at pane point (a, b), among those kept by
-// the four texels around it.
-fn cap_at(ab: vec2<f32>) -> CapHit {
+// the four texels around it: on S2, or (`inner`) on S1.
+fn cap_at(ab: vec2<f32>, inner: bool) -> CapHit {
     var best: CapHit;
     best.found = false;
     var best_h = -1.0e30;
@@ -325,7 +328,10 @@ fn cap_at(ab: vec2<f32>) -> CapHit {
     let base = vec2<i32>(floor(ab / texel - vec2<f32>(0.5)));
     for (var k = 0; k < 4; k = k + 1) {
         let q = clamp(base + vec2<i32>(k & 1, k >> 1u), vec2<i32>(0), dims - vec2<i32>(1));
-        let c = textureLoad(caps, q, 0);
+        var c = textureLoad(caps, q, 0);
+        if (inner) {
+            c = textureLoad(caps_in, q, 0);
+        }
         let r = c.z;
         if (r <= 0.0) {
             continue;
@@ -371,10 +377,12 @@ fn blend_minor(blend: bool, colour: ptr<function, vec3<f32>>, weight: ptr<functi
     }
 }
 
-// The media a ray can be in: the air on the eye's side, the glass, a drop.
+// The media a ray can be in: the air on the eye's side, the glass, a drop
+// on S2, a drop on S1.
 const AIR: i32 = 0;
 const GLASS: i32 = 1;
 const WATER: i32 = 2;
+const WATER_IN: i32 = 3;
 
 // One interface per iteration, so the shader has two look-up sites (the
 // Fresnel blend's and the final one) instead of one per branch: software
@@ -427,9 +435,28 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
         var out = false;
         var hit: CapHit;
         hit.found = false;
+        let inner = water && u.tile.y > 0.5;
         if (medium == AIR) {
             p = eye + t1 * d0;
-            // Reflected off S1, the ray goes back to the eye's side.
+            // Reflected off S1, the ray goes back to the eye's side. A drop
+            // on S1 first, where the ray meets its sphere before the plane.
+            if (inner) {
+                let h = cap_at(to_pane(p), true);
+                if (h.found) {
+                    let centre = to_world(h.centre, -h.z0);
+                    let oc = eye - centre;
+                    let bq = dot(oc, d0);
+                    let disc = bq * bq - (dot(oc, oc) - h.r * h.r);
+                    let t = -bq - sqrt(max(disc, 0.0));
+                    if (disc >= 0.0 && t > 0.0 && t < t1) {
+                        p = eye + t * d0;
+                        nrm = normalize((p - centre) / h.r);
+                        n2 = water_ior;
+                        beyond = WATER_IN;
+                        hit = h;
+                    }
+                }
+            }
         } else if (medium == GLASS) {
             let dn = dot(dir, n);
             if (dn > 1e-7) {
@@ -437,21 +464,50 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
                 p = pos + ((thick - dot(pos, n)) / dn) * dir;
                 let ab = to_pane(p);
                 if (water && on_pane(ab)) {
-                    hit = cap_at(ab);
+                    hit = cap_at(ab, false);
                 }
                 n1 = glass_ior;
                 n2 = select(1.0, water_ior, hit.found);
                 beyond = WATER;
                 out = !hit.found;
             } else if (dn < -1e-7) {
-                // S1 from inside: back to the eye's side.
+                // S1 from inside: into a drop there, or back to the eye's side.
                 p = pos + (-dot(pos, n) / dn) * dir;
                 nrm = n;
                 n1 = glass_ior;
-                n2 = 1.0;
-                out = true;
+                let ab = to_pane(p);
+                if (inner && on_pane(ab)) {
+                    hit = cap_at(ab, true);
+                }
+                n2 = select(1.0, water_ior, hit.found);
+                beyond = WATER_IN;
+                out = !hit.found;
             } else {
                 break;
+            }
+        } else if (medium == WATER_IN) {
+            // In a drop on S1: back into the glass, or out into the room.
+            let centre = to_world(cap.centre, -cap.z0);
+            let oc = pos - centre;
+            let bq = dot(oc, dir);
+            let cq = dot(oc, oc) - cap.r * cap.r;
+            let t_sphere = -bq + sqrt(max(bq * bq - cq, 0.0));
+            let dn = dot(dir, n);
+            var t_plane = 3.0e38;
+            if (dn > 1e-7) {
+                t_plane = -dot(pos, n) / dn;
+            }
+            n1 = water_ior;
+            if (t_plane < t_sphere) {
+                p = pos + t_plane * dir;
+                nrm = -n;
+                n2 = glass_ior;
+                beyond = GLASS;
+            } else {
+                p = pos + max(t_sphere, 0.0) * dir;
+                nrm = -normalize((p - centre) / cap.r);
+                n2 = 1.0;
+                out = true;
             }
         } else {
             let centre = to_world(cap.centre, thick + cap.z0);
@@ -487,7 +543,7 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
         } else if (out) {
             done = true;
         } else {
-            if (beyond == WATER) {
+            if (beyond == WATER || beyond == WATER_IN) {
                 cap = hit;
                 wet = true;
             }

@@ -39,6 +39,14 @@ pub fn render_reference_live(
     let mut tracer = Tracer::new(view, pane, &linear, |a, b| grid.highest_at(a, b).copied())
         .with_wipers(sim.wiper_blades(), super::wipers::sky_light(cuboid));
     tracer.live = live.map(|l| (l, view.eye_in_cuboid()));
+    // Droplets on the inner surface S1 (fog beaded up), if any.
+    let inner_grid = sim
+        .inside()
+        .map(|inside| CapGrid::new(caps_from_sim(inside), pane.width_cm, pane.height_cm));
+    let inner_at = |a: f32, b: f32| inner_grid.as_ref().and_then(|g| g.highest_at(a, b).copied());
+    if inner_grid.is_some() {
+        tracer.inner_at = Some(&inner_at);
+    }
     let (width, height) = (width.max(1), height.max(1));
     let mut img = RgbaImage::new(width, height);
     let enc = |v: f32| (linear_to_srgb(v) * 255.0 + 0.5) as u8;

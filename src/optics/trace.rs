@@ -144,12 +144,18 @@ pub struct Tracer<'a, Q: Fn(f32, f32) -> Option<Cap>> {
     /// A live background (what `render::Renderer::set_live` shows) and the
     /// eye in the cuboid's frame, instead of the cuboid's faces.
     pub live: Option<(&'a super::backgrounds::PhotoLook, Vec3)>,
+    /// The cap on the inner surface S1 at pane point `(a, b)`, if any
+    /// (fog beaded up, `Simulation::inside`): it bulges into the room, its
+    /// sphere's centre `−z0` beyond S1.
+    pub inner_at: Option<&'a dyn Fn(f32, f32) -> Option<Cap>>,
     basis: (Vec3, Vec3, Vec3),
 }
 
 enum Medium {
     Glass,
     Water(Cap),
+    /// A droplet on S1, in the room.
+    WaterIn(Cap),
 }
 
 /// One interface's choice: the direction followed, the weaker branch's
@@ -205,6 +211,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
             wipers: Vec::new(),
             wiper_light: Vec3::ZERO,
             live: None,
+            inner_at: None,
             basis: view.basis(),
         }
     }
@@ -288,6 +295,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
             wipers: Vec::new(),
             wiper_light: self.wiper_light,
             live: self.live,
+            inner_at: None,
             basis: self.basis,
         };
         let (_, info) = dry.trace_logged(d, None);
@@ -356,18 +364,45 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
             return finish(colour, weight, eye, d, info, true);
         }
         info.hit_pane = true;
+        let inner = |a: f32, b: f32| self.inner_at.and_then(|f| f(a, b));
+        let inner_centre = |cap: &Cap| self.pane.to_world(cap.a, cap.b, -cap.z0);
 
-        // Air → glass at S1; its normal facing the ray is −n.
-        let c = choose(d, -n, 1.0, glass.ior);
-        note(Surface::S1, p1, -n, d, 1.0, glass.ior, &c);
-        self.blend_minor(blend, &mut colour, &mut weight, p1, &c, false);
-        if c.reflected {
-            info.reflections += 1;
-            return finish(colour, weight, p1, c.dir, info, true);
+        // A droplet on S1 first: the ray meets its sphere before the plane.
+        let mut start = None;
+        if let Some(cap) = inner(a1, b1) {
+            let centre = inner_centre(&cap);
+            let oc = eye - centre;
+            let bq = oc.dot(d);
+            let disc = bq * bq - (oc.dot(oc) - cap.r * cap.r);
+            let t = -bq - disc.max(0.0).sqrt();
+            if disc >= 0.0 && t > 0.0 && t < t1 {
+                let p = eye + t * d;
+                let normal = ((p - centre) / cap.r).normalize();
+                let c = choose(d, normal, 1.0, glass.water_ior);
+                note(Surface::Cap, p, normal, d, 1.0, glass.water_ior, &c);
+                self.blend_minor(blend, &mut colour, &mut weight, p, &c, false);
+                if c.reflected {
+                    info.reflections += 1;
+                    return finish(colour, weight, p, c.dir, info, true);
+                }
+                info.entered_water = true;
+                start = Some((p, c.dir, Medium::WaterIn(cap)));
+            }
         }
-        let mut pos = p1;
-        let mut dir = c.dir;
-        let mut medium = Medium::Glass;
+        let (mut pos, mut dir, mut medium) = match start {
+            Some(s) => s,
+            None => {
+                // Air → glass at S1; its normal facing the ray is −n.
+                let c = choose(d, -n, 1.0, glass.ior);
+                note(Surface::S1, p1, -n, d, 1.0, glass.ior, &c);
+                self.blend_minor(blend, &mut colour, &mut weight, p1, &c, false);
+                if c.reflected {
+                    info.reflections += 1;
+                    return finish(colour, weight, p1, c.dir, info, true);
+                }
+                (p1, c.dir, Medium::Glass)
+            }
+        };
 
         for _ in 0..MAX_EVENTS {
             match medium {
@@ -397,11 +432,57 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
                             return finish(colour, weight, pos, dir, info, false);
                         }
                     } else if dn < -1e-7 {
-                        // Back to S1 (n·x = 0), towards the room.
+                        // Back to S1 (n·x = 0), towards the room: into a
+                        // droplet there, or the room's air.
                         let p = pos + (-pos.dot(n) / dn) * dir;
-                        let c = choose(dir, n, glass.ior, 1.0);
-                        note(Surface::S1, p, n, dir, glass.ior, 1.0, &c);
+                        let (a, b) = self.pane.to_pane(p);
+                        let cap = if self.pane.contains(a, b) { inner(a, b) } else { None };
+                        let n2 = if cap.is_some() { glass.water_ior } else { 1.0 };
+                        let c = choose(dir, n, glass.ior, n2);
+                        note(Surface::S1, p, n, dir, glass.ior, n2, &c);
                         self.blend_minor(blend, &mut colour, &mut weight, p, &c, info.entered_water);
+                        pos = p;
+                        dir = c.dir;
+                        if c.reflected {
+                            info.reflections += 1;
+                        } else if let Some(cap) = cap {
+                            info.entered_water = true;
+                            medium = Medium::WaterIn(cap);
+                        } else {
+                            return finish(colour, weight, pos, dir, info, true);
+                        }
+                    } else {
+                        break;
+                    }
+                }
+                Medium::WaterIn(cap) => {
+                    // In a droplet on S1: back into the glass through S1, or
+                    // out through its sphere into the room.
+                    let centre = inner_centre(&cap);
+                    let oc = pos - centre;
+                    let bq = oc.dot(dir);
+                    let disc = (bq * bq - (oc.dot(oc) - cap.r * cap.r)).max(0.0);
+                    let t_sphere = -bq + disc.sqrt();
+                    let dn = dir.dot(n);
+                    let t_plane = if dn > 1e-7 { -pos.dot(n) / dn } else { f32::INFINITY };
+                    if t_plane < t_sphere {
+                        let p = pos + t_plane * dir;
+                        let c = choose(dir, -n, glass.water_ior, glass.ior);
+                        note(Surface::S1, p, -n, dir, glass.water_ior, glass.ior, &c);
+                        self.blend_minor(blend, &mut colour, &mut weight, p, &c, true);
+                        pos = p;
+                        dir = c.dir;
+                        if c.reflected {
+                            info.reflections += 1;
+                        } else {
+                            medium = Medium::Glass;
+                        }
+                    } else {
+                        let p = pos + t_sphere.max(0.0) * dir;
+                        let normal = ((p - centre) / cap.r).normalize();
+                        let c = choose(dir, -normal, glass.water_ior, 1.0);
+                        note(Surface::Cap, p, -normal, dir, glass.water_ior, 1.0, &c);
+                        self.blend_minor(blend, &mut colour, &mut weight, p, &c, true);
                         pos = p;
                         dir = c.dir;
                         if c.reflected {
@@ -409,8 +490,6 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
                         } else {
                             return finish(colour, weight, pos, dir, info, true);
                         }
-                    } else {
-                        break;
                     }
                 }
                 Medium::Water(cap) => {

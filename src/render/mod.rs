@@ -140,6 +140,13 @@ pub struct Renderer {
     caps_depth: wgpu::TextureView,
     cap_vertices: wgpu::Buffer,
     cap_count: u32,
+    /// The same for the droplets on the inner surface S1 (fog beaded up,
+    /// `Simulation::inside`), drawn when `inside_on`.
+    caps_in_view: wgpu::TextureView,
+    caps_in_depth: wgpu::TextureView,
+    cap_in_vertices: wgpu::Buffer,
+    cap_in_count: u32,
+    inside_on: bool,
 
     /// The trace over tiles and the dry pass, per ray rule: [paper, Fresnel
     /// blend]; and the copy of the dry image.
@@ -267,12 +274,12 @@ fn plain_texture(
 }
 
 /// The view passes' bindings: uniforms, caps, faces, sampler, the dry image
-/// (`views`: caps, dry, live, water, wide, film).
+/// (`views`: caps, dry, live, water, wide, film, the caps on S1).
 fn pane_bind_group(
     device: &wgpu::Device,
     layout: &wgpu::BindGroupLayout,
     uniforms: &wgpu::Buffer,
-    views: [&wgpu::TextureView; 6],
+    views: [&wgpu::TextureView; 7],
     faces: &Faces,
     sampler: &wgpu::Sampler,
 ) -> wgpu::BindGroup {
@@ -296,6 +303,7 @@ fn pane_bind_group(
         tex(6, views[3]),
         tex(7, views[4]),
         tex(8, views[5]),
+        tex(9, views[6]),
     ];
     device.create_bind_group(&wgpu::BindGroupDescriptor {
         label: Some("pane"),
@@ -317,8 +325,9 @@ const WIPER_UNIFORMS: usize = 60;
 /// Those of them that the dry image does not depend on (the caps texture's
 /// sizes; the wipers, which it never shows), left out of its key.
 /// (The water picture's last level and the room's light neither.)
-const DRY_KEY_SKIP: [usize; 24] = [
-    30, 31, 38, 39, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 87, 92, 93, 94,
+/// (Nor whether there are droplets on S1.)
+const DRY_KEY_SKIP: [usize; 25] = [
+    30, 31, 38, 39, 41, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 87, 92, 93, 94,
 ];
 /// Per-vertex data of the tile draw: a corner's (x, y) in tiles.
 const TILE_BYTES: u64 = 4;
@@ -402,6 +411,7 @@ impl Renderer {
                     water,
                     wide,
                     film,
+                    &self.caps_in_view,
                 ],
                 &self.faces,
                 &self.sampler,

@@ -117,6 +117,7 @@ impl Renderer {
             texture_entry(6, true),
             texture_entry(7, false),
             texture_entry(8, true),
+            texture_entry(9, false),
         ];
         let pane_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("pane"),
@@ -257,6 +258,8 @@ impl Renderer {
         let face_mips = mips::MipMaker::for_layers(&device, LIVE_FORMAT);
         let faces = Self::upload_faces(&device, &queue, &grey, &face_mips, &sampler);
         let (caps_view, caps_depth) = Self::caps_targets(&device, caps_format, (1, 1));
+        let (caps_in_view, caps_in_depth) = Self::caps_targets(&device, caps_format, (1, 1));
+        let cap_in_vertices = vertex_buffer(&device, "inner cap vertices", CAP_VERTEX_BYTES * 64);
         let dry_view = plain_texture(&device, "pane without water", format, (1, 1));
         let stand_in = plain_texture(&device, "stand-in", format, (1, 1));
         let live_stand_in = plain_texture(&device, "live stand-in", LIVE_FORMAT, (1, 1));
@@ -270,7 +273,15 @@ impl Renderer {
                 &device,
                 &pane_layout,
                 &pane_uniforms,
-                [&caps_view, dry, &live_stand_in, water, wide, &film_stand_in],
+                [
+                    &caps_view,
+                    dry,
+                    &live_stand_in,
+                    water,
+                    wide,
+                    &film_stand_in,
+                    &caps_in_view,
+                ],
                 &faces,
                 &sampler,
             )
@@ -295,6 +306,11 @@ impl Renderer {
             caps_depth,
             cap_vertices,
             cap_count: 0,
+            caps_in_view,
+            caps_in_depth,
+            cap_in_vertices,
+            cap_in_count: 0,
+            inside_on: false,
             pane_pipelines,
             dry_pipelines,
             copy_pipeline,

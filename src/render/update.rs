@@ -20,6 +20,9 @@ impl Renderer {
             let (v, d) = Self::caps_targets(&self.device, self.caps_format, size);
             self.caps_view = v;
             self.caps_depth = d;
+            let (v, d) = Self::caps_targets(&self.device, self.caps_format, size);
+            self.caps_in_view = v;
+            self.caps_in_depth = d;
             self.caps_size = size;
             rebind = true;
         }
@@ -52,6 +55,23 @@ impl Renderer {
         }
         upload_vertices(&self.device, &self.queue, &mut self.cap_vertices, "cap vertices", &data);
         self.cap_count = caps.len() as u32;
+        let inner_caps = sim.inside().map(caps_from_sim).unwrap_or_default();
+        self.inside_on = !inner_caps.is_empty();
+        let mut data = Vec::with_capacity(inner_caps.len() * 16 * CAP_VERTICES);
+        for c in &inner_caps {
+            let v = f32s(&[c.a, c.b, c.r, c.z0]);
+            for _ in 0..CAP_VERTICES {
+                data.extend_from_slice(&v);
+            }
+        }
+        upload_vertices(
+            &self.device,
+            &self.queue,
+            &mut self.cap_in_vertices,
+            "inner cap vertices",
+            &data,
+        );
+        self.cap_in_count = inner_caps.len() as u32;
         self.queue.write_buffer(
             &self.caps_uniforms,
             0,
@@ -116,7 +136,7 @@ impl Renderer {
             size.0 as f32,
             size.1 as f32,
             TILE_PX as f32,
-            0.0,
+            if self.inside_on { 1.0 } else { 0.0 },
             0.0,
             0.0,
             self.faces.sizes[0],
@@ -212,11 +232,18 @@ impl Renderer {
             self.occupancy = Some(Occupancy::new(grid.0, grid.1, pane.width_cm, pane.height_cm));
         }
         let occupancy = self.occupancy.as_mut().expect("made above");
-        if blades.is_empty() {
+        if blades.is_empty() && inner_caps.is_empty() {
             occupancy.fill(&caps);
         } else {
             // The tiles whose rays may meet a blade, as discs on S2.
             let mut marks = caps.clone();
+            // The droplets on S1 where the rays meet S2: near enough, with
+            // the slab's thickness to spare for the rays' slant.
+            marks.extend(inner_caps.iter().map(|c| crate::optics::Cap {
+                foot: c.foot + pane.thickness_cm,
+                r: c.r + pane.thickness_cm,
+                ..*c
+            }));
             marks.extend(
                 crate::optics::wipers::footprints(&pane, &blades, view.camera.eye)
                     .into_iter()

@@ -48,8 +48,17 @@ impl RainApp {
         let pane = pane_of(&self.sim, &view);
         let grid = CapGrid::new(caps_from_sim(&self.sim), pane.width_cm, pane.height_cm);
         let linear = self.cuboid.linear();
-        let tracer = Tracer::new(&view, pane, &linear, |a, b| grid.highest_at(a, b).copied())
+        let mut tracer = Tracer::new(&view, pane, &linear, |a, b| grid.highest_at(a, b).copied())
             .with_wipers(self.sim.wiper_blades(), crate::optics::wipers::sky_light(&self.cuboid));
+        // The droplets on S1 too (fog beaded up).
+        let inner = self
+            .sim
+            .inside()
+            .map(|s| CapGrid::new(caps_from_sim(s), pane.width_cm, pane.height_cm));
+        let inner_at = |a: f32, b: f32| inner.as_ref().and_then(|g| g.highest_at(a, b).copied());
+        if inner.is_some() {
+            tracer.inner_at = Some(&inner_at);
+        }
         let d = view.primary_ray(x.floor() as f32, y.floor() as f32, w, h);
         let (c, info, events) = tracer.trace_path(d);
         let (face, s, t) = tracer.face_at(info.end_pos, info.end_dir);
