@@ -68,6 +68,17 @@ for (const backend of ['webgpu', 'webgl2']) {
     }
   }
 }
+// 3b. The camera and the glass beyond the paper, 1280×720, 2,000 droplets.
+const looks = [['lens on the glass (0.4 cm)', 'aperture=0.4&focus=50'], ['lens on the street (0.8 cm, 15 m)', 'aperture=0.8&focus=1500'],
+  ['fog (20 s at humidity 1), lens on the glass', 'aperture=0.4&focus=50&humidity=1']];
+result.looks = [];
+for (const backend of ['webgpu', 'webgl2']) {
+  for (const [name, query] of looks) {
+    const r = await bench(`case=frame&backend=${backend}&w=1280&h=720&drops=2000&frames=${frames}&warm=10&${query}`);
+    result.looks.push({ name, ...r });
+    console.error(`frame ${backend} 1280x720 ${name}: median ${r.medianMs.toFixed(1)} ms`);
+  }
+}
 // 4. The peer, raindrop-fx (WebGL2), at the same size and comparable counts,
 // against ours on WebGL2 from the same run.
 const www = new URL('../../www/bench/', import.meta.url);
@@ -109,6 +120,12 @@ console.log(`budget: WebGL2 path ≤ 1.2 MB gzip: ${f(result.sizes.webgl2.gzip /
 console.log(`\n## frame time in the page (frame's work to GPU completion, ${frames} frames after 10 warm-up)\n`);
 console.log('| backend | size | droplets | median ms | p95 ms | simulation ms | rendering ms | tiles traced |\n|---|---|---|---|---|---|---|---|');
 for (const r of result.frame) console.log(`| ${r.backend} | ${r.w}×${r.h} | ${r.droplets} | ${f(r.medianMs, 1)} | ${f(r.p95Ms, 1)} | ${f(r.simMedianMs, 2)} | ${f(r.renderMedianMs, 1)} | ${f(100 * r.tracedShare, 0)}% |`);
+console.log(`\n## the lens, fog and mist, 1280×720, 2,000 droplets (pinhole rows above)\n`);
+console.log('| backend | case | median ms | p95 ms | rendering ms | ×pinhole |\n|---|---|---|---|---|---|');
+for (const r of result.looks) {
+  const pin = result.frame.find((f) => f.backend === r.backend && f.w === 1280 && Math.abs(f.droplets - r.droplets) < r.droplets * 0.2);
+  console.log(`| ${r.backend} | ${r.name} | ${f(r.medianMs, 1)} | ${f(r.p95Ms, 1)} | ${f(r.renderMedianMs, 1)} | ${pin ? f(r.medianMs / pin.medianMs) : '—'}× |`);
+}
 console.log(`\n## against the peer (raindrop-fx 1.0.8, WebGL2), 1280×720, same run\n`);
 console.log('| drops (peer / ours) | peer median ms | ours (WebGL2) median ms | ours / peer |\n|---|---|---|---|');
 for (const r of result.peer.filter((p) => !p.error)) console.log(`| ${r.droplets} / ${result.frame.find((f) => f.backend === 'webgl2' && f.w === 1280 && f.medianMs === r.oursMedianMs)?.droplets} | ${f(r.medianMs, 1)} | ${f(r.oursMedianMs, 1)} | ${f(r.ratio)}× |`);
