@@ -26,7 +26,7 @@ struct Uniforms {
     optics: vec4<f32>,   // x glass ior, y water ior, zw caps texel size (cm)
     half: vec4<f32>,     // xyz cuboid half extents (camera frame, cm); w 1 = transparent where dry
     sizes: vec4<f32>,    // xy target size (px), zw caps texture size (texels)
-    tile: vec4<f32>,     // x tile side (px); y 1 = droplets on S1 (caps_in)
+    tile: vec4<f32>,     // x tile side (px); y 1 = droplets on S1 (as INNER_CAPS)
     face_sizes: array<vec4<f32>, 3>, // per face (w, h) in texels, two a vec4
     face_layer: vec4<f32>,           // xy the layers' size (texels)
     wipers: array<vec4<f32>, 2>,     // per blade: xy pivot (pane cm), zw cos and sin of its angle
@@ -68,6 +68,10 @@ const MAX_EVENTS: i32 = 8;
 // uniform, so that the paper's rule carries no blend look-ups at all
 // (software rasterisers would run them for every masked-off lane).
 override FRESNEL_BLEND: bool = false;
+// Droplets on S1 (caps_in): a pipeline constant too, so that a pane with
+// none pays nothing for their code (software rasterisers slowed by half with
+// it as a uniform branch never taken).
+override INNER_CAPS: bool = false;
 
 // One triangle covering the target.
 @vertex
@@ -247,11 +251,13 @@ fn lookup(p: vec3<f32>, d: vec3<f32>, wet: bool, cone: f32) -> vec3<f32> {
     }
     let pair = u.face_sizes[k >> 1u];
     let size = select(pair.xy, pair.zw, (k & 1) == 1);
-    var level = 0.0;
     if (disc > 0.0) {
-        level = level_for_disc(disc / face_texel_cm(k, size));
+        return face_at_level(k, size, st, level_for_disc(disc / face_texel_cm(k, size)));
     }
-    return face_at_level(k, size, st, level);
+    // The pinhole's look-up: one sample of level 0 (software rasterisers
+    // pay for every instruction of the blurred path in every lane).
+    let texel = clamp(st * size, vec2<f32>(0.5), size - vec2<f32>(0.5));
+    return textureSampleLevel(faces, face_sampler, texel / u.face_layer.xy, k, 0.0).rgb;
 }
 
 // ----- the wiper blades (src/optics/wipers.rs) --------------------------------
@@ -435,7 +441,7 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
         var out = false;
         var hit: CapHit;
         hit.found = false;
-        let inner = water && u.tile.y > 0.5;
+        let inner = INNER_CAPS && water;
         if (medium == AIR) {
             p = eye + t1 * d0;
             // Reflected off S1, the ray goes back to the eye's side. A drop
@@ -485,7 +491,7 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
             } else {
                 break;
             }
-        } else if (medium == WATER_IN) {
+        } else if (INNER_CAPS && medium == WATER_IN) {
             // In a drop on S1: back into the glass, or out into the room.
             let centre = to_world(cap.centre, -cap.z0);
             let oc = pos - centre;

@@ -170,9 +170,8 @@ impl Cuboid {
                     .collect();
                 LinearFace { w, h, data }
             }),
-            mips: Default::default(),
+            mips: std::sync::OnceLock::new(),
         }
-        .with_levels()
     }
 }
 
@@ -254,30 +253,37 @@ impl LinearFace {
 /// camera's circles of confusion and the fog's scattering, `optics::lens`).
 pub struct LinearCuboid {
     pub faces: [LinearFace; 6],
-    /// Per face its levels from 1 to `last_level`.
-    mips: [Vec<LinearFace>; 6],
+    /// Per face its levels from 1 to `last_level`, made the first time one
+    /// is asked for (the pinhole never does).
+    mips: std::sync::OnceLock<[Vec<LinearFace>; 6]>,
 }
 
 impl LinearCuboid {
-    fn with_levels(mut self) -> LinearCuboid {
-        for (k, f) in self.faces.iter().enumerate() {
-            let mut levels: Vec<LinearFace> = Vec::new();
-            for _ in 0..last_level(f.w, f.h) {
-                let next = levels.last().unwrap_or(f).half();
-                levels.push(next);
-            }
-            self.mips[k] = levels;
-        }
-        self
+    fn levels(&self) -> &[Vec<LinearFace>; 6] {
+        self.mips.get_or_init(|| {
+            std::array::from_fn(|k| {
+                let f = &self.faces[k];
+                let mut levels: Vec<LinearFace> = Vec::new();
+                for _ in 0..last_level(f.w, f.h) {
+                    let next = levels.last().unwrap_or(f).half();
+                    levels.push(next);
+                }
+                levels
+            })
+        })
     }
 
     /// A face's level `l` (0 = the face), clamped to its last level.
     pub fn level(&self, face: Face, l: usize) -> &LinearFace {
         let k = face as usize;
-        if l == 0 || self.mips[k].is_empty() {
+        if l == 0 {
+            return &self.faces[k];
+        }
+        let mips = &self.levels()[k];
+        if mips.is_empty() {
             &self.faces[k]
         } else {
-            &self.mips[k][(l - 1).min(self.mips[k].len() - 1)]
+            &mips[(l - 1).min(mips.len() - 1)]
         }
     }
 
@@ -287,7 +293,8 @@ impl LinearCuboid {
     /// to the face's last level. The pane shader's `face_at_level` does the
     /// same.
     pub fn sample_level(&self, face: Face, s: f32, t: f32, level: f32) -> Vec4 {
-        let last = self.mips[face as usize].len() as f32;
+        let f0 = &self.faces[face as usize];
+        let last = last_level(f0.w, f0.h) as f32;
         let level = level.clamp(0.0, last);
         if level <= 0.0 {
             return self.faces[face as usize].sample(s, t);

@@ -148,7 +148,7 @@ impl Renderer {
                     pass.draw(0..3, 0..1);
                 }
                 if !self.tile_corners.is_empty() {
-                    pass.set_pipeline(&self.pane_pipelines[self.blend as usize]);
+                    pass.set_pipeline(&self.pane_pipelines[self.inside_on as usize][self.blend as usize]);
                     pass.set_vertex_buffer(0, self.tiles.slice(..));
                     pass.draw(0..self.tile_corners.len() as u32, 0..1);
                 }

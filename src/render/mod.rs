@@ -150,7 +150,7 @@ pub struct Renderer {
 
     /// The trace over tiles and the dry pass, per ray rule: [paper, Fresnel
     /// blend]; and the copy of the dry image.
-    pane_pipelines: [wgpu::RenderPipeline; 2],
+    pane_pipelines: [[wgpu::RenderPipeline; 2]; 2],
     dry_pipelines: [wgpu::RenderPipeline; 2],
     copy_pipeline: wgpu::RenderPipeline,
     blend: bool,
@@ -185,7 +185,7 @@ pub struct Renderer {
     film: Option<compose::FilmTexture>,
     film_stand_in: wgpu::TextureView,
     water_stand_in: wgpu::TextureView,
-    layer_pipelines: [wgpu::RenderPipeline; 2],
+    layer_pipelines: [[wgpu::RenderPipeline; 2]; 2],
     dry_wide_pipelines: [wgpu::RenderPipeline; 2],
     compose_pipeline: wgpu::RenderPipeline,
     compose_bind: wgpu::BindGroup,

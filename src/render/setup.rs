@@ -190,8 +190,11 @@ impl Renderer {
         };
         // [the paper's rule, the Fresnel blend]
         let blends = [[("FRESNEL_BLEND", 0.0)], [("FRESNEL_BLEND", 1.0)]];
-        let pane_pipelines =
-            blends.map(|c| fullscreen_with("pane", &pane_module, "vs_tile", "fs", &pane_layout, &tile_buffers, &c));
+        // [no droplets on S1, droplets on S1] × the rules.
+        let traced = [0.0, 1.0].map(|inner| [0.0, 1.0].map(|blend| [("FRESNEL_BLEND", blend), ("INNER_CAPS", inner)]));
+        let pane_pipelines = traced.map(|row| {
+            row.map(|c| fullscreen_with("pane", &pane_module, "vs_tile", "fs", &pane_layout, &tile_buffers, &c))
+        });
         let dry_pipelines = blends.map(|c| {
             fullscreen_with(
                 "pane without water",
@@ -204,17 +207,19 @@ impl Renderer {
             )
         });
         let copy_pipeline = fullscreen("pane copy", &pane_module, "fs_copy", &pane_layout);
-        let layer_pipelines = blends.map(|c| {
-            fullscreen_to(
-                "water picture",
-                &pane_module,
-                "vs_tile",
-                "fs_layer",
-                &pane_layout,
-                &tile_buffers,
-                &c,
-                &water_target,
-            )
+        let layer_pipelines = traced.map(|row| {
+            row.map(|c| {
+                fullscreen_to(
+                    "water picture",
+                    &pane_module,
+                    "vs_tile",
+                    "fs_layer",
+                    &pane_layout,
+                    &tile_buffers,
+                    &c,
+                    &water_target,
+                )
+            })
         });
         let dry_wide_pipelines = blends.map(|c| {
             fullscreen_to(
