@@ -1,4 +1,5 @@
-//! Every WGSL file in `shaders/` parsed and validated by naga, checked
+//! Every WGSL file in `shaders/` (pane.wgsl with its parts in
+//! `shaders/pane/`) parsed and validated by naga, checked
 //! against WebGL2's limits (no compute, no storage buffers, at most 16
 //! sampled textures and one uniform buffer per stage… of ours), and
 //! translated to GLSL ES 3.00 as wgpu's WebGL2 backend does.
@@ -21,6 +22,14 @@ fn shaders() -> Vec<(String, String)> {
         })
         .collect();
     out.sort();
+    // pane.wgsl is made whole with its parts, as the renderer makes it.
+    for (name, src) in &mut out {
+        if name == "pane.wgsl" {
+            for part in ["lookup", "trace", "compose"] {
+                src.push_str(&std::fs::read_to_string(dir.join(format!("pane/{part}.wgsl"))).unwrap());
+            }
+        }
+    }
     out
 }
 

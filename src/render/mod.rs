@@ -45,7 +45,13 @@ pub use offscreen::Offscreen;
 
 /// The WGSL sources, validated by naga in a native test.
 pub const CAPS_WGSL: &str = include_str!("../../shaders/caps.wgsl");
-pub const PANE_WGSL: &str = include_str!("../../shaders/pane.wgsl");
+/// The pane shader: its uniforms, bindings and entry points, then its parts.
+pub const PANE_WGSL: &str = concat!(
+    include_str!("../../shaders/pane.wgsl"),
+    include_str!("../../shaders/pane/lookup.wgsl"),
+    include_str!("../../shaders/pane/trace.wgsl"),
+    include_str!("../../shaders/pane/compose.wgsl"),
+);
 pub const LATTICE_WGSL: &str = include_str!("../../shaders/lattice.wgsl");
 
 /// Caps texels per lattice pitch: four, so a texel is 0.05 cm at the default
