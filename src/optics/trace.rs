@@ -168,6 +168,17 @@ struct Choice {
     minor_dir: Vec3,
 }
 
+/// Where the ray `o + t·d` (`d` unit) meets the sphere of `centre` and
+/// radius `r`: the near and the far root (a grazing miss taken as the
+/// touch), and the discriminant (negative: a miss).
+fn sphere_roots(o: Vec3, d: Vec3, centre: Vec3, r: f32) -> ((f32, f32), f32) {
+    let oc = o - centre;
+    let bq = oc.dot(d);
+    let disc = bq * bq - (oc.dot(oc) - r * r);
+    let s = disc.max(0.0).sqrt();
+    ((-bq - s, -bq + s), disc)
+}
+
 /// The direction the paper's rule follows at an interface (`choose`).
 pub(crate) fn followed(d: Vec3, n: Vec3, n1: f32, n2: f32) -> Vec3 {
     choose(d, n, n1, n2).dir
@@ -371,11 +382,9 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
         let mut start = None;
         if let Some(cap) = inner(a1, b1) {
             let centre = inner_centre(&cap);
-            let oc = eye - centre;
-            let bq = oc.dot(d);
-            let disc = bq * bq - (oc.dot(oc) - cap.r * cap.r);
-            let t = -bq - disc.max(0.0).sqrt();
-            if disc >= 0.0 && t > 0.0 && t < t1 {
+            let (t, disc) = sphere_roots(eye, d, centre, cap.r);
+            if disc >= 0.0 && t.0 > 0.0 && t.0 < t1 {
+                let t = t.0;
                 let p = eye + t * d;
                 let normal = ((p - centre) / cap.r).normalize();
                 let c = choose(d, normal, 1.0, glass.water_ior);
@@ -459,10 +468,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
                     // In a droplet on S1: back into the glass through S1, or
                     // out through its sphere into the room.
                     let centre = inner_centre(&cap);
-                    let oc = pos - centre;
-                    let bq = oc.dot(dir);
-                    let disc = (bq * bq - (oc.dot(oc) - cap.r * cap.r)).max(0.0);
-                    let t_sphere = -bq + disc.sqrt();
+                    let t_sphere = sphere_roots(pos, dir, centre, cap.r).0 .1;
                     let dn = dir.dot(n);
                     let t_plane = if dn > 1e-7 { -pos.dot(n) / dn } else { f32::INFINITY };
                     if t_plane < t_sphere {
@@ -495,11 +501,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
                 Medium::Water(cap) => {
                     let centre = self.pane.to_world(cap.a, cap.b, thick + cap.z0);
                     // Leaving the sphere: the far root of |pos + t·dir − centre| = r.
-                    let oc = pos - centre;
-                    let bq = oc.dot(dir);
-                    let cq = oc.dot(oc) - cap.r * cap.r;
-                    let disc = (bq * bq - cq).max(0.0);
-                    let t_sphere = -bq + disc.sqrt();
+                    let t_sphere = sphere_roots(pos, dir, centre, cap.r).0 .1;
                     let dn = dir.dot(n);
                     let t_plane = if dn < -1e-7 {
                         (thick - pos.dot(n)) / dn
