@@ -78,6 +78,11 @@ override FRESNEL_BLEND: bool = false;
 // none pays nothing for their code (software rasterisers slowed by half with
 // it as a uniform branch never taken).
 override INNER_CAPS: bool = false;
+// The same for a live background, the lens's blur of dry rays and the
+// wiper blades (src/render/variants.rs): true leaves them to the uniforms.
+override LIVE: bool = true;
+override LENS: bool = true;
+override WIPERS: bool = true;
 
 // One triangle covering the target.
 @vertex

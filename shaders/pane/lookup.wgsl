@@ -136,11 +136,11 @@ fn lookup(p: vec3<f32>, d: vec3<f32>, wet: bool, cone: f32) -> vec3<f32> {
     let t = max(min(tx, min(ty, tz)), 0.0);
     // The disc gathered at the cuboid, cm.
     var disc = cone * t;
-    if (cone <= 0.0 && !wet && u.lens.x > 0.0) {
+    if (LENS && cone <= 0.0 && !wet && u.lens.x > 0.0) {
         let z = length(p - u.eye.xyz) + t;
         disc = u.lens.x * abs(z / u.lens.y - 1.0);
     }
-    if (u.live.w > 0.5) {
+    if (LIVE && u.live.w > 0.5) {
         // What the eye sees at the point of the cuboid the ray reaches.
         let to = o + t * dd - u.live_eye.xyz;
         return live_photo(normalize(to), disc / length(to) * u.live_eye.w);
@@ -172,7 +172,7 @@ fn lookup(p: vec3<f32>, d: vec3<f32>, wet: bool, cone: f32) -> vec3<f32> {
     }
     let pair = u.face_sizes[k >> 1u];
     let size = select(pair.xy, pair.zw, (k & 1) == 1);
-    if (disc > 0.0) {
+    if ((LENS || cone > 0.0) && disc > 0.0) {
         return face_at_level(k, size, st, level_for_disc(disc / face_texel_cm(k, size)));
     }
     // The pinhole's look-up: one sample of level 0 (software rasterisers
@@ -224,7 +224,7 @@ fn meets_strip(p: vec3<f32>, d: vec3<f32>, height: f32, r0: f32, r1: f32, half_w
 // glass (never in the pane without water: the blades move every frame),
 // else the cuboid; w is 1 on a blade (opaque in the transparent layer).
 fn see(p: vec3<f32>, d: vec3<f32>, water: bool, wet: bool) -> vec4<f32> {
-    if (water && u.wiper.z > 0.5 && dot(p, u.pane_n.xyz) >= 0.5 * u.pane_n.w) {
+    if (WIPERS && water && u.wiper.z > 0.5 && dot(p, u.pane_n.xyz) >= 0.5 * u.pane_n.w) {
         if (meets_strip(p, d, RUBBER_HEIGHT, u.wiper.x - u.wiper.y, u.wiper.x, RUBBER_HALF_WIDTH)) {
             return vec4<f32>(RUBBER_ALBEDO * u.wiper_light.rgb, 1.0);
         }

@@ -144,7 +144,7 @@ impl Renderer {
                 multiview_mask: None,
             });
             if !self.tile_corners.is_empty() {
-                pass.set_pipeline(&self.layer_pipelines[self.inside_on as usize][self.blend as usize]);
+                pass.set_pipeline(self.traced.get(super::variants::Traced::Layer, self.parts));
                 pass.set_bind_group(0, &self.pane_bind, &[]);
                 pass.set_vertex_buffer(0, self.tiles.slice(..));
                 pass.draw(0..self.tile_corners.len() as u32, 0..1);

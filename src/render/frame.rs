@@ -17,6 +17,14 @@ impl Renderer {
         }
         // The lattice views need their image, made in update().
         let rendered = self.mode == ViewMode::Rendered || self.lattice_tex.is_none();
+        let traced = if self.layered {
+            variants::Traced::Layer
+        } else {
+            variants::Traced::View
+        };
+        if rendered && !self.tile_corners.is_empty() {
+            self.traced.make(&self.device, traced, self.parts);
+        }
         if rendered {
             // The caps on S2, and on S1 where there are any.
             let layers = [
@@ -148,7 +156,7 @@ impl Renderer {
                     pass.draw(0..3, 0..1);
                 }
                 if !self.tile_corners.is_empty() {
-                    pass.set_pipeline(&self.pane_pipelines[self.inside_on as usize][self.blend as usize]);
+                    pass.set_pipeline(self.traced.get(traced, self.parts));
                     pass.set_vertex_buffer(0, self.tiles.slice(..));
                     pass.draw(0..self.tile_corners.len() as u32, 0..1);
                 }

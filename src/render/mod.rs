@@ -40,6 +40,7 @@ mod mips;
 mod offscreen;
 mod setup;
 mod update;
+mod variants;
 #[cfg(not(target_arch = "wasm32"))]
 pub use offscreen::Offscreen;
 
@@ -154,9 +155,11 @@ pub struct Renderer {
     cap_in_count: u32,
     inside_on: bool,
 
-    /// The trace over tiles and the dry pass, per ray rule: [paper, Fresnel
-    /// blend]; and the copy of the dry image.
-    pane_pipelines: [[wgpu::RenderPipeline; 2]; 2],
+    /// The trace over tiles (and into the water's picture), one pipeline
+    /// per set of parts used (`variants`); the parts this frame uses; the
+    /// dry pass per ray rule, [paper, Fresnel blend]; the copy of the dry image.
+    traced: variants::TracedPipelines,
+    parts: variants::Parts,
     dry_pipelines: [wgpu::RenderPipeline; 2],
     copy_pipeline: wgpu::RenderPipeline,
     blend: bool,
@@ -191,7 +194,6 @@ pub struct Renderer {
     film: Option<compose::FilmTexture>,
     film_stand_in: wgpu::TextureView,
     water_stand_in: wgpu::TextureView,
-    layer_pipelines: [[wgpu::RenderPipeline; 2]; 2],
     dry_wide_pipelines: [wgpu::RenderPipeline; 2],
     compose_pipeline: wgpu::RenderPipeline,
     compose_bind: wgpu::BindGroup,

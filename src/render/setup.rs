@@ -128,16 +128,6 @@ impl Renderer {
             blend: None,
             write_mask: wgpu::ColorWrites::ALL,
         })];
-        let tile_buffers = [Some(wgpu::VertexBufferLayout {
-            array_stride: TILE_BYTES,
-            step_mode: wgpu::VertexStepMode::Vertex,
-            attributes: &wgpu::vertex_attr_array![0 => Uint16x2],
-        })];
-        let water_target = [Some(wgpu::ColorTargetState {
-            format: compose::WATER_FORMAT,
-            blend: None,
-            write_mask: wgpu::ColorWrites::ALL,
-        })];
         let dry_wide_targets = [target[0].clone(), target[0].clone()];
         let fullscreen_to = |label: &str,
                              module: &wgpu::ShaderModule,
@@ -190,11 +180,6 @@ impl Renderer {
         };
         // [the paper's rule, the Fresnel blend]
         let blends = [[("FRESNEL_BLEND", 0.0)], [("FRESNEL_BLEND", 1.0)]];
-        // [no droplets on S1, droplets on S1] × the rules.
-        let traced = [0.0, 1.0].map(|inner| [0.0, 1.0].map(|blend| [("FRESNEL_BLEND", blend), ("INNER_CAPS", inner)]));
-        let pane_pipelines = traced.map(|row| {
-            row.map(|c| fullscreen_with("pane", &pane_module, "vs_tile", "fs", &pane_layout, &tile_buffers, &c))
-        });
         let dry_pipelines = blends.map(|c| {
             fullscreen_with(
                 "pane without water",
@@ -207,20 +192,6 @@ impl Renderer {
             )
         });
         let copy_pipeline = fullscreen("pane copy", &pane_module, "fs_copy", &pane_layout);
-        let layer_pipelines = traced.map(|row| {
-            row.map(|c| {
-                fullscreen_to(
-                    "water picture",
-                    &pane_module,
-                    "vs_tile",
-                    "fs_layer",
-                    &pane_layout,
-                    &tile_buffers,
-                    &c,
-                    &water_target,
-                )
-            })
-        });
         let dry_wide_pipelines = blends.map(|c| {
             fullscreen_to(
                 "pane without water, and through fog",
@@ -294,6 +265,7 @@ impl Renderer {
         let pane_bind = bind(&dry_view, &water_stand_in, &layers.wide);
         let dry_bind = bind(&stand_in, &water_stand_in, &stand_in);
         let compose_bind = bind(&dry_view, &layers.water, &layers.wide);
+        let traced = variants::TracedPipelines::new(&device, pane_module.clone(), &pane_layout, format);
         Renderer {
             device,
             queue,
@@ -316,7 +288,8 @@ impl Renderer {
             cap_in_vertices,
             cap_in_count: 0,
             inside_on: false,
-            pane_pipelines,
+            traced,
+            parts: variants::Parts::default(),
             dry_pipelines,
             copy_pipeline,
             blend: false,
@@ -341,7 +314,6 @@ impl Renderer {
             film: None,
             film_stand_in,
             water_stand_in,
-            layer_pipelines,
             dry_wide_pipelines,
             compose_pipeline,
             compose_bind,

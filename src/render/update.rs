@@ -213,6 +213,13 @@ impl Renderer {
             uniforms[WIPER_UNIFORMS + 12..WIPER_UNIFORMS + 15].copy_from_slice(&[sky.x, sky.y, sky.z]);
         }
         self.queue.write_buffer(&self.pane_uniforms, 0, &f32s(&uniforms));
+        self.parts = variants::Parts {
+            blend: self.blend,
+            inner: self.inside_on,
+            live: self.live.is_some(),
+            lens: cam.aperture_cm > 0.0,
+            wipers: !blades.is_empty(),
+        };
         let mut key = uniforms.to_vec();
         for k in DRY_KEY_SKIP {
             key[k] = 0.0;
