@@ -221,9 +221,9 @@ fn gpu_follows_the_water_from_frame_to_frame_over_one_dry_image() {
             d.p99
         );
     }
-    // The traced tiles are a part of the frame, not all of it.
-    let (traced, all) = with_gpu(|g| g.renderer().traced_tiles());
-    assert!(traced > 0 && traced < all, "{traced} of {all} tiles traced");
+    // The traced spans are a part of the frame, not all of it.
+    let (traced, all) = with_gpu(|g| g.renderer().traced_pixels());
+    assert!(traced > 0 && traced < all, "{traced} of {all} pixels traced");
 }
 
 #[test]

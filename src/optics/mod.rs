@@ -7,6 +7,7 @@ pub mod caps;
 pub mod compose;
 pub mod cuboid;
 pub mod film;
+pub mod footprints;
 pub mod fresnel;
 pub mod lens;
 pub mod photos;

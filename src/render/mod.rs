@@ -21,7 +21,6 @@
 //! affinity instead. Everything stays within `Limits::downlevel_webgl2_defaults()`:
 //! no compute, no storage buffers, five sampled textures.
 
-use crate::optics::tiles::{Occupancy, TileMap, TILE_PX};
 use crate::optics::{caps_from_sim, pane_of, Cuboid, RayRule, View};
 use crate::sim::Simulation;
 use faces::Faces;
@@ -163,12 +162,11 @@ pub struct Renderer {
     dry_pipelines: [wgpu::RenderPipeline; 2],
     copy_pipeline: wgpu::RenderPipeline,
     blend: bool,
-    /// Where each screen tile's rays meet S2 (made with the dry image), the
-    /// caps' footprints on a lattice-sized grid, and the tiles to trace.
-    tile_map: Option<TileMap>,
-    occupancy: Option<Occupancy>,
-    tile_list: Vec<[u16; 2]>,
+    /// The footprints' screen quads (`optics::footprints`), the spans that
+    /// cover them as triangles (pixel corners), their pixels, and the buffer.
+    quads: Vec<glam::Vec2>,
     tile_corners: Vec<[u16; 2]>,
+    traced_pixels: u64,
     tiles: wgpu::Buffer,
     pane_layout: wgpu::BindGroupLayout,
     pane_uniforms: wgpu::Buffer,
@@ -511,14 +509,10 @@ impl Renderer {
         self.rebind();
     }
 
-    /// Tiles traced in the last frame, and all of them (the rest were
+    /// Pixels traced in the last frame, and all of them (the rest were
     /// copied from the pane without water).
-    pub fn traced_tiles(&self) -> (usize, usize) {
-        let all = self
-            .tile_map
-            .as_ref()
-            .map_or(0, |m| (m.tiles().0 * m.tiles().1) as usize);
-        (self.tile_list.len(), all)
+    pub fn traced_pixels(&self) -> (u64, u64) {
+        (self.traced_pixels, u64::from(self.width) * u64::from(self.height))
     }
 
     /// How many times the pane without water has been drawn: once, then

@@ -135,7 +135,8 @@ impl Renderer {
             self.height as f32,
             size.0 as f32,
             size.1 as f32,
-            TILE_PX as f32,
+            // The traced spans' corners are in pixels.
+            1.0,
             if self.inside_on { 1.0 } else { 0.0 },
             0.0,
             0.0,
@@ -227,23 +228,14 @@ impl Renderer {
         if self.dry_key.as_ref() != Some(&key) {
             self.dry_key = Some(key);
             self.dry_stale = true;
-            self.tile_map = Some(TileMap::new(view, &pane, self.width, self.height));
-            self.occupancy = None;
         }
-        // The tiles to trace: those whose rays come near a cap's footprint.
-        let grid = (
-            sim.width() * crate::optics::tiles::CELLS_PER_POINT,
-            sim.height() * crate::optics::tiles::CELLS_PER_POINT,
-        );
-        if self.occupancy.as_ref().map(|o| o.grid()) != Some(grid) {
-            self.occupancy = Some(Occupancy::new(grid.0, grid.1, pane.width_cm, pane.height_cm));
-        }
-        let occupancy = self.occupancy.as_mut().expect("made above");
-        if blades.is_empty() && inner_caps.is_empty() {
-            occupancy.fill(&caps);
+        // What to trace: the screen spans of the discs on S2 whose rays can
+        // meet water (the caps' footprints) or a blade.
+        let marks = if blades.is_empty() && inner_caps.is_empty() {
+            caps
         } else {
             // The tiles whose rays may meet a blade, as discs on S2.
-            let mut marks = caps.clone();
+            let mut marks = caps;
             // The droplets on S1 where the rays meet S2: near enough, with
             // the slab's thickness to spare for the rays' slant.
             marks.extend(inner_caps.iter().map(|c| crate::optics::Cap {
@@ -262,11 +254,11 @@ impl Renderer {
                         foot: r,
                     }),
             );
-            occupancy.fill(&marks);
-        }
-        let map = self.tile_map.as_ref().expect("made with the dry key");
-        map.select(occupancy, &mut self.tile_list);
-        crate::optics::tiles::runs_as_triangles(&self.tile_list, &mut self.tile_corners);
+            marks
+        };
+        crate::optics::footprints::quads(view, &pane, &marks, self.width, self.height, &mut self.quads);
+        self.traced_pixels =
+            crate::optics::footprints::spans(&self.quads, self.width, self.height, &mut self.tile_corners);
         let bytes: Vec<u8> = self
             .tile_corners
             .iter()

@@ -118,7 +118,7 @@ for (const b of ['webgpu', 'webgl2']) console.log(`budget: first frame within 1.
 console.log(`budget: WebGPU path ≤ 400 KB gzip: ${f(result.sizes.webgpu.gzip / 1024, 0)} KB — ${verdict(result.sizes.webgpu.gzip <= 400 * 1024)}`);
 console.log(`budget: WebGL2 path ≤ 1.2 MB gzip: ${f(result.sizes.webgl2.gzip / 1024, 0)} KB — ${verdict(result.sizes.webgl2.gzip <= 1.2 * 1024 * 1024)}`);
 console.log(`\n## frame time in the page (frame's work to GPU completion, ${frames} frames after 10 warm-up)\n`);
-console.log('| backend | size | droplets | median ms | p95 ms | simulation ms | rendering ms | tiles traced |\n|---|---|---|---|---|---|---|---|');
+console.log('| backend | size | droplets | median ms | p95 ms | simulation ms | rendering ms | pixels traced |\n|---|---|---|---|---|---|---|---|');
 for (const r of result.frame) console.log(`| ${r.backend} | ${r.w}×${r.h} | ${r.droplets} | ${f(r.medianMs, 1)} | ${f(r.p95Ms, 1)} | ${f(r.simMedianMs, 2)} | ${f(r.renderMedianMs, 1)} | ${f(100 * r.tracedShare, 0)}% |`);
 console.log(`\n## the lens, fog and mist, 1280×720, 2,000 droplets (pinhole rows above)\n`);
 console.log('| backend | case | median ms | p95 ms | rendering ms | ×pinhole |\n|---|---|---|---|---|---|');

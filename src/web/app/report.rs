@@ -54,9 +54,9 @@ impl RainApp {
         put("frames", (self.frames as f64).into());
         put("recoveries", self.recoveries.into());
         put("gpuReleased", self.gpu.is_none().into());
-        let (traced, tiles) = self.gpu.as_ref().map_or((0, 0), |g| g.renderer.traced_tiles());
-        put("tracedTiles", (traced as f64).into());
-        put("tiles", (tiles as f64).into());
+        let (traced, pixels) = self.gpu.as_ref().map_or((0, 0), |g| g.renderer.traced_pixels());
+        put("tracedPixels", (traced as f64).into());
+        put("pixels", (pixels as f64).into());
         put(
             "dryDraws",
             (self.gpu.as_ref().map_or(0, |g| g.renderer.dry_draws()) as f64).into(),

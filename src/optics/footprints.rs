@@ -1,0 +1,204 @@
+//! The caps' footprints on S2 seen on the screen: for each disc on S2 (a
+//! cap's footprint, or any mark `tiles::Occupancy` takes), the screen
+//! quadrilateral whose pixels' rays can meet S2 inside it. The GPU traces
+//! the ray of Fig. 6 only where these quads cover a traced tile (a depth
+//! mask: `render`), so a tile half covered by water pays for half its
+//! pixels. A pixel's colour depends on the water only through the point
+//! where its ray meets S2 (see `tiles`), so a pixel outside every quad
+//! shows the pane without water.
+//!
+//! The map from a pixel to its S2 point is projective up to the slab's
+//! lateral shift, which changes by parts of a percent across a droplet:
+//! the quad is the disc's bounding square on S2 (with `SLACK_CM`) mapped
+//! corner by corner, each corner solved exactly (the S1 point whose
+//! refracted ray reaches it), so its straight edges stay outside the disc.
+
+use super::caps::Cap;
+use super::fresnel::refract;
+use super::view::{Pane, View};
+use glam::{Vec2, Vec3};
+
+/// Slack (cm) around each disc: the edges' bend between the exact corners
+/// (well under a micron for a 1 cm square) and f32 rounding, many times over.
+pub const SLACK_CM: f32 = 0.005;
+
+/// The point where the ray `d` from the eye, refracted at S1, meets S2.
+fn s2_of(view: &View, pane: &Pane, p1: Vec3) -> Option<Vec3> {
+    let d = (p1 - view.camera.eye).normalize();
+    let t = refract(d, -pane.n, 1.0, view.glass.ior)?;
+    let tn = t.dot(pane.n);
+    if tn <= 1e-6 {
+        return None;
+    }
+    Some(p1 + ((pane.thickness_cm - p1.dot(pane.n)) / tn) * t)
+}
+
+/// The S1 point whose refracted ray meets S2 at `p2`, from a first guess:
+/// each step moves the S1 point by the miss at S2, which the slab shrinks
+/// a hundredfold (the shift's change across the miss is that small).
+fn s1_for(view: &View, pane: &Pane, p2: Vec3, guess: Vec3, steps: usize) -> Option<Vec3> {
+    let mut p1 = guess;
+    for _ in 0..steps {
+        let q2 = s2_of(view, pane, p1)?;
+        let miss = p2 - q2;
+        p1 += miss - miss.dot(pane.n) * pane.n;
+    }
+    Some(p1)
+}
+
+/// Normalised device coordinates (x right, y up, ±1 at the frame's edges)
+/// of world point `p`, or None behind the eye.
+fn ndc(view: &View, aspect: f32, p: Vec3) -> Option<Vec2> {
+    let (r, u, f) = view.basis();
+    let t = (view.camera.fov_y_deg.to_radians() * 0.5).tan();
+    let v = p - view.camera.eye;
+    let z = v.dot(f);
+    if z <= 1e-4 {
+        return None;
+    }
+    Some(Vec2::new(v.dot(r) / z / (t * aspect), v.dot(u) / z / t))
+}
+
+/// The screen quads (NDC, two triangles, six vertices a disc) of `discs`
+/// for a `width × height` frame, appended to `out`. A disc whose corners
+/// can't be solved (seen edge-on) covers the whole frame.
+pub fn quads(view: &View, pane: &Pane, discs: &[Cap], width: u32, height: u32, out: &mut Vec<Vec2>) {
+    out.clear();
+    let aspect = width.max(1) as f32 / height.max(1) as f32;
+    let eye = view.camera.eye;
+    let n = pane.n;
+    let whole = [
+        Vec2::new(-1.0, -1.0),
+        Vec2::new(1.0, -1.0),
+        Vec2::new(-1.0, 1.0),
+        Vec2::new(1.0, 1.0),
+    ];
+    for c in discs {
+        let h = c.foot + SLACK_CM;
+        let centre = pane.to_world(c.a, c.b, pane.thickness_cm);
+        // The S1 point for the centre: first on the straight line to it.
+        let dn = (centre - eye).dot(n);
+        let guess = eye + (-eye.dot(n) / dn) * (centre - eye);
+        let solved = if dn > 1e-6 {
+            s1_for(view, pane, centre, guess, 3).and_then(|p1c| {
+                let mut q = [Vec2::ZERO; 4];
+                for (k, (sa, sb)) in [(-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0), (1.0, 1.0)]
+                    .into_iter()
+                    .enumerate()
+                {
+                    let p2 = pane.to_world(c.a + sa * h, c.b + sb * h, pane.thickness_cm);
+                    let p1 = s1_for(view, pane, p2, p1c + (p2 - centre), 2)?;
+                    q[k] = ndc(view, aspect, p1)?;
+                }
+                Some(q)
+            })
+        } else {
+            None
+        };
+        let q = solved.unwrap_or(whole);
+        out.extend_from_slice(&[q[0], q[1], q[2], q[2], q[1], q[3]]);
+    }
+}
+
+/// Whether the pixel centre (x + ½, y + ½) lies in one of `quads` (as
+/// `quads` made them): the rasteriser's coverage, for tests.
+pub fn covers(quads: &[Vec2], x: u32, y: u32, width: u32, height: u32) -> bool {
+    let p = Vec2::new(
+        2.0 * (x as f32 + 0.5) / width as f32 - 1.0,
+        1.0 - 2.0 * (y as f32 + 0.5) / height as f32,
+    );
+    let inside = |a: Vec2, b: Vec2, c: Vec2| {
+        let e = |p0: Vec2, p1: Vec2| (p1 - p0).perp_dot(p - p0);
+        let (e0, e1, e2) = (e(a, b), e(b, c), e(c, a));
+        (e0 >= 0.0 && e1 >= 0.0 && e2 >= 0.0) || (e0 <= 0.0 && e1 <= 0.0 && e2 <= 0.0)
+    };
+    quads.chunks(3).any(|t| inside(t[0], t[1], t[2]))
+}
+
+/// Rows of pixels a span covers: SwiftShader shades 2 × 2 quads, so spans
+/// two rows high waste no half quads and fit the footprints closely.
+pub const SPAN_ROWS: u32 = 4;
+
+/// The screen rows' spans that cover `quads` (as `quads` made them), as
+/// two triangles each (corners in pixels from the top left) appended to
+/// `out`, without overlap (so no pixel is traced twice), each widened to
+/// even pixels. Returns the pixels they cover.
+pub fn spans(quads: &[Vec2], width: u32, height: u32, out: &mut Vec<[u16; 2]>) -> u64 {
+    out.clear();
+    let bands = height.div_ceil(SPAN_ROWS) as usize;
+    let mut per_band: Vec<Vec<(f32, f32)>> = vec![Vec::new(); bands];
+    let (w, h) = (width as f32, height as f32);
+    let rows = SPAN_ROWS as f32;
+    for q in quads.chunks(6) {
+        // The corners in order around the quad, in pixels.
+        let poly = [q[0], q[1], q[5], q[2]].map(|p| Vec2::new((p.x + 1.0) * 0.5 * w, (1.0 - p.y) * 0.5 * h));
+        if poly.iter().any(|p| !p.is_finite()) {
+            continue;
+        }
+        let (y_min, y_max) = poly
+            .iter()
+            .fold((f32::MAX, f32::MIN), |(a, b), p| (a.min(p.y), b.max(p.y)));
+        if y_max < 0.0 || y_min > h {
+            continue;
+        }
+        let b0 = (y_min.max(0.0) / rows).floor() as usize;
+        let b1 = ((y_max.min(h) / rows).floor() as usize).min(bands - 1);
+        for (b, band) in per_band.iter_mut().enumerate().take(b1 + 1).skip(b0) {
+            let (y0, y1) = (b as f32 * rows, (b as f32 + 1.0) * rows);
+            let (mut x_min, mut x_max) = (f32::MAX, f32::MIN);
+            for k in 0..4 {
+                let (p, r) = (poly[k], poly[(k + 1) % 4]);
+                // The edge's part within the band's rows.
+                let (lo, hi) = (p.y.min(r.y), p.y.max(r.y));
+                if hi < y0 || lo > y1 {
+                    continue;
+                }
+                let at = |y: f32| {
+                    if (r.y - p.y).abs() < 1e-12 {
+                        (p.x, r.x)
+                    } else {
+                        let x = p.x + (r.x - p.x) * ((y - p.y) / (r.y - p.y));
+                        (x, x)
+                    }
+                };
+                for (a, c) in [at(lo.max(y0)), at(hi.min(y1))] {
+                    x_min = x_min.min(a.min(c));
+                    x_max = x_max.max(a.max(c));
+                }
+            }
+            if x_max >= 0.0 && x_min <= w {
+                band.push((x_min, x_max));
+            }
+        }
+    }
+    let mut covered = 0u64;
+    for (b, band) in per_band.iter_mut().enumerate() {
+        if band.is_empty() {
+            continue;
+        }
+        band.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let y0 = b as u32 * SPAN_ROWS;
+        let y1 = (y0 + SPAN_ROWS).min(height);
+        let mut emit = |x0: f32, x1: f32| {
+            let x0 = ((x0.max(0.0) / 2.0).floor() * 2.0) as u32;
+            let x1 = (((x1.min(w) / 2.0).ceil() * 2.0) as u32).min(width);
+            if x1 > x0 {
+                covered += u64::from((x1 - x0) * (y1 - y0));
+                let (x0, x1, ya, yb) = (x0 as u16, x1 as u16, y0 as u16, y1 as u16);
+                out.extend_from_slice(&[[x0, ya], [x1, ya], [x0, yb], [x0, yb], [x1, ya], [x1, yb]]);
+            }
+        };
+        let (mut s0, mut s1) = band[0];
+        for &(a, c) in &band[1..] {
+            // Spans closer than two quads merge (their rounding could meet).
+            if a <= s1 + 4.0 {
+                s1 = s1.max(c);
+            } else {
+                emit(s0, s1);
+                (s0, s1) = (a, c);
+            }
+        }
+        emit(s0, s1);
+    }
+    covered
+}
