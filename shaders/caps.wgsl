@@ -31,7 +31,7 @@ fn vs(@builtin(vertex_index) vi: u32, @location(0) cap: vec4<f32>) -> VsOut {
     // Only the footprint on S2 is kept (the fragment discards the rest, and
     // rays meet a cap only through it), so the quad need not cover more.
     let foot = sqrt(max(r * r - z0 * z0, 0.0));
-    let extent = foot + max(u.pane_texel.z, u.pane_texel.w);
+    let extent = foot + length(u.pane_texel.zw);
     let p = cap.xy + corners[vi % 6u] * extent;
     var out: VsOut;
     out.pos = vec4<f32>(p.x / u.pane_texel.x * 2.0 - 1.0, 1.0 - p.y / u.pane_texel.y * 2.0, 0.0, 1.0);
@@ -51,7 +51,12 @@ fn fs(in: VsOut) -> FsOut {
     let d2 = dot(d, d);
     let r = in.cap.z;
     let z0 = in.cap.w;
-    if (d2 > r * r - z0 * z0) {
+    // Every texel nearest to a point of the footprint keeps the cap (the
+    // trace reads one texel, the nearest): the footprint widened by half a
+    // texel's diagonal. Beyond the footprint the height is below S2's
+    // (z0 + sqrt(r² − d²) < 0), so a cap standing on the texel wins it.
+    let reach = sqrt(max(r * r - z0 * z0, 0.0)) + 0.5 * length(u.pane_texel.zw);
+    if (d2 > reach * reach) {
         discard;
     }
     let h = z0 + sqrt(max(r * r - d2, 0.0));

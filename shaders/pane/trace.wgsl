@@ -11,41 +11,25 @@ struct CapHit {
     z0: f32,
 };
 
-// The cap whose surface is highest at pane point (a, b), among those kept by
-// the four texels around it: on S2, or (`inner`) on S1.
+// The cap at pane point (a, b): the one its nearest texel keeps (the
+// highest there, shaders/caps.wgsl), if the point is in its footprint; on
+// S2, or (`inner`) on S1. One texel: software rasterisers pay for every
+// texel fetch in every lane, and four cost a sixth of the frame.
 fn cap_at(ab: vec2<f32>, inner: bool) -> CapHit {
-    var best: CapHit;
-    best.found = false;
-    var best_h = -1.0e30;
     let texel = u.optics.zw;
     let dims = vec2<i32>(u.sizes.zw);
-    let base = vec2<i32>(floor(ab / texel - vec2<f32>(0.5)));
-    for (var k = 0; k < 4; k = k + 1) {
-        let q = clamp(base + vec2<i32>(k & 1, k >> 1u), vec2<i32>(0), dims - vec2<i32>(1));
-        var c = textureLoad(caps, q, 0);
-        if (inner) {
-            c = textureLoad(caps_in, q, 0);
-        }
-        let r = c.z;
-        if (r <= 0.0) {
-            continue;
-        }
-        let centre = (vec2<f32>(q) + vec2<f32>(0.5)) * texel + c.xy;
-        let dv = ab - centre;
-        let d2 = dot(dv, dv);
-        if (d2 > r * r - c.w * c.w) {
-            continue;
-        }
-        let h = c.w + sqrt(max(r * r - d2, 0.0));
-        if (h > best_h) {
-            best_h = h;
-            best.found = true;
-            best.centre = centre;
-            best.r = r;
-            best.z0 = c.w;
-        }
+    let q = clamp(vec2<i32>(floor(ab / texel)), vec2<i32>(0), dims - vec2<i32>(1));
+    var c = textureLoad(caps, q, 0);
+    if (inner) {
+        c = textureLoad(caps_in, q, 0);
     }
-    return best;
+    var hit: CapHit;
+    hit.centre = (vec2<f32>(q) + vec2<f32>(0.5)) * texel + c.xy;
+    hit.r = c.z;
+    hit.z0 = c.w;
+    let dv = ab - hit.centre;
+    hit.found = c.z > 0.0 && dot(dv, dv) <= c.z * c.z - c.w * c.w;
+    return hit;
 }
 
 fn to_pane(p: vec3<f32>) -> vec2<f32> {

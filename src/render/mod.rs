@@ -7,15 +7,18 @@
 //! than the number of droplets or the canvas's size:
 //! 1. `shaders/caps.wgsl`: every wet point's cap drawn as a quad (plain vertices)
 //!    into a pane-space texture; a depth test on the cap's height keeps the
-//!    highest surface per texel, which is the union of overlapping caps.
+//!    highest surface per texel, which is the union of overlapping caps
+//!    (each footprint widened by half a texel's diagonal, so that the
+//!    trace needs only the texel nearest its point).
 //! 2. `shaders/pane.wgsl`, `fs_dry`, only when the view, the scene or the
 //!    size change: the pane without water, traced in full, into a texture.
 //! 3. The view: that texture copied full screen, then the ray traced through
-//!    the slab and the droplet found in the caps texture (its four texels
-//!    around the ray's point), looked up in the cuboid, over the screen
-//!    tiles whose rays can meet water (`optics::tiles`, on the CPU from the
-//!    caps). Elsewhere the trace would give the copy's colour, so the frame
-//!    is the full trace's, pixel for pixel.
+//!    the slab and the droplet found in the caps texture, looked up in the
+//!    cuboid, over the screen spans whose rays can meet water
+//!    (`optics::footprints`, on the CPU from the caps' footprints). Elsewhere
+//!    the trace would give the copy's colour, so the frame is the full
+//!    trace's, pixel for pixel. The trace's pipeline carries only the parts
+//!    the frame uses (`variants`).
 //!
 //! The teaching view (`shaders/lattice.wgsl`) shows the lattice's mass or
 //! affinity instead. Everything stays within `Limits::downlevel_webgl2_defaults()`:
