@@ -102,7 +102,50 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
         done = t1 <= 0.0 || !on_pane(to_pane(eye + t1 * d0));
     }
 
-    for (var e = 0; e <= MAX_EVENTS && !done; e = e + 1) {
+    // S1 from the air, before the loop (the loop's body would carry its
+    // code at every iteration, and it happens once).
+    let inner = INNER_CAPS && water;
+    if (!done) {
+        var p = eye + t1 * d0;
+        var nrm = -n;
+        var n2 = glass_ior;
+        var beyond = GLASS;
+        var hit: CapHit;
+        hit.found = false;
+        // Reflected off S1, the ray goes back to the eye's side. A drop
+        // on S1 first, where the ray meets its sphere before the plane.
+        if (inner) {
+            let h = cap_at(to_pane(p), true);
+            if (h.found) {
+                let centre = to_world(h.centre, -h.z0);
+                let oc = eye - centre;
+                let bq = dot(oc, d0);
+                let disc = bq * bq - (dot(oc, oc) - h.r * h.r);
+                let t = -bq - sqrt(max(disc, 0.0));
+                if (disc >= 0.0 && t > 0.0 && t < t1) {
+                    p = eye + t * d0;
+                    nrm = normalize((p - centre) / h.r);
+                    n2 = water_ior;
+                    beyond = WATER_IN;
+                    hit = h;
+                }
+            }
+        }
+        let c = choose(d0, nrm, 1.0, n2);
+        blend_minor(blend, &colour, &weight, p, c, water, wet);
+        pos = p;
+        dir = c.dir;
+        if (c.reflected) {
+            done = true;
+        } else {
+            if (beyond == WATER_IN) {
+                cap = hit;
+                wet = true;
+            }
+            medium = beyond;
+        }
+    }
+    for (var e = 1; e <= MAX_EVENTS && !done; e = e + 1) {
         // The next interface: its point, the normal facing the ray, the two
         // indices, the medium beyond it, and whether beyond it is the air.
         var p = pos;
@@ -113,29 +156,7 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
         var out = false;
         var hit: CapHit;
         hit.found = false;
-        let inner = INNER_CAPS && water;
-        if (medium == AIR) {
-            p = eye + t1 * d0;
-            // Reflected off S1, the ray goes back to the eye's side. A drop
-            // on S1 first, where the ray meets its sphere before the plane.
-            if (inner) {
-                let h = cap_at(to_pane(p), true);
-                if (h.found) {
-                    let centre = to_world(h.centre, -h.z0);
-                    let oc = eye - centre;
-                    let bq = dot(oc, d0);
-                    let disc = bq * bq - (dot(oc, oc) - h.r * h.r);
-                    let t = -bq - sqrt(max(disc, 0.0));
-                    if (disc >= 0.0 && t > 0.0 && t < t1) {
-                        p = eye + t * d0;
-                        nrm = normalize((p - centre) / h.r);
-                        n2 = water_ior;
-                        beyond = WATER_IN;
-                        hit = h;
-                    }
-                }
-            }
-        } else if (medium == GLASS) {
+        if (medium == GLASS) {
             let dn = dot(dir, n);
             if (dn > 1e-7) {
                 // S2: water if a cap stands here, else the air beyond.
