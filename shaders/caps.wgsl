@@ -28,10 +28,12 @@ fn vs(@builtin(vertex_index) vi: u32, @location(0) cap: vec4<f32>) -> VsOut {
     );
     let r = cap.z;
     let z0 = cap.w;
-    // Only the footprint on S2 is kept (the fragment discards the rest, and
-    // rays meet a cap only through it), so the quad need not cover more.
+    // Only the footprint on S2 is kept, widened by half a texel's diagonal
+    // (the fragment discards the rest, and rays meet a cap only through
+    // it), so the quad need not cover more: every texel centre within that
+    // reach lies in it, and the texels it covers are the pass's cost.
     let foot = sqrt(max(r * r - z0 * z0, 0.0));
-    let extent = foot + length(u.pane_texel.zw);
+    let extent = foot + 0.5 * length(u.pane_texel.zw) * 1.001;
     let p = cap.xy + corners[vi % 6u] * extent;
     var out: VsOut;
     out.pos = vec4<f32>(p.x / u.pane_texel.x * 2.0 - 1.0, 1.0 - p.y / u.pane_texel.y * 2.0, 0.0, 1.0);
