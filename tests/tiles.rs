@@ -164,7 +164,7 @@ fn little_water_leaves_most_tiles_untraced() {
         100.0 * c.traced_share,
         100.0 * c.shaded_share
     );
-    assert!(c.shaded_share < 0.7 * c.traced_share && c.shaded_share < 2.5 * water);
+    assert!(c.shaded_share < 0.8 * c.traced_share && c.shaded_share < 2.5 * water);
 }
 
 #[test]

@@ -10,8 +10,10 @@
 //! The map from a pixel to its S2 point is projective up to the slab's
 //! lateral shift, which changes by parts of a percent across a droplet:
 //! the quad is the disc's bounding square on S2 (with `SLACK_CM`) mapped
-//! corner by corner, each corner solved exactly (the S1 point whose
-//! refracted ray reaches it), so its straight edges stay outside the disc.
+//! corner by corner, each corner solved for the S1 point whose refracted
+//! ray reaches it (two steps for the disc's centre, one more from there
+//! for each corner: a miss of microns, tested), so its straight edges stay
+//! outside the disc.
 
 use super::caps::Cap;
 use super::fresnel::refract;
@@ -80,14 +82,14 @@ pub fn quads(view: &View, pane: &Pane, discs: &[Cap], width: u32, height: u32, o
         let dn = (centre - eye).dot(n);
         let guess = eye + (-eye.dot(n) / dn) * (centre - eye);
         let solved = if dn > 1e-6 {
-            s1_for(view, pane, centre, guess, 3).and_then(|p1c| {
+            s1_for(view, pane, centre, guess, 2).and_then(|p1c| {
                 let mut q = [Vec2::ZERO; 4];
                 for (k, (sa, sb)) in [(-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0), (1.0, 1.0)]
                     .into_iter()
                     .enumerate()
                 {
                     let p2 = pane.to_world(c.a + sa * h, c.b + sb * h, pane.thickness_cm);
-                    let p1 = s1_for(view, pane, p2, p1c + (p2 - centre), 2)?;
+                    let p1 = s1_for(view, pane, p2, p1c + (p2 - centre), 1)?;
                     q[k] = ndc(view, aspect, p1)?;
                 }
                 Some(q)
@@ -201,4 +203,36 @@ pub fn spans(quads: &[Vec2], width: u32, height: u32, out: &mut Vec<[u16; 2]>) -
         emit(s0, s1);
     }
     covered
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::optics::View;
+    use crate::sim::Preset;
+
+    /// The corners' S1 points send their rays within a tenth of the slack
+    /// of the corners asked for, through a pane seen square on and a
+    /// windshield seen at a slant.
+    #[test]
+    fn corners_are_solved_to_well_within_the_slack() {
+        let sim = Preset::Fig12.build(1);
+        for view in [View::windowpane(), View::windshield()] {
+            let pane = crate::optics::pane_of(&sim, &view);
+            let mut worst: f32 = 0.0;
+            for (a, b) in [(0.1, 0.1), (0.5, 0.5), (0.9, 0.2), (0.3, 0.95)] {
+                let (a, b) = (a * pane.width_cm, b * pane.height_cm);
+                let centre = pane.to_world(a, b, pane.thickness_cm);
+                let eye = view.camera.eye;
+                let guess = eye + (-eye.dot(pane.n) / (centre - eye).dot(pane.n)) * (centre - eye);
+                let p1c = s1_for(&view, &pane, centre, guess, 2).unwrap();
+                for (da, db) in [(-0.6, -0.6), (0.6, 0.6), (-0.6, 0.6)] {
+                    let p2 = pane.to_world(a + da, b + db, pane.thickness_cm);
+                    let p1 = s1_for(&view, &pane, p2, p1c + (p2 - centre), 1).unwrap();
+                    worst = worst.max((s2_of(&view, &pane, p1).unwrap() - p2).length());
+                }
+            }
+            assert!(worst < 0.1 * SLACK_CM, "a corner missed by {worst} cm");
+        }
+    }
 }
