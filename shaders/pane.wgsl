@@ -11,10 +11,10 @@
 // shaders/pane/compose.wgsl (the picture in layers). The draws:
 // - `fs_dry` (or `fs_dry_wide`, with the fog's cone too), only when the
 //   view, the scene or the size change: the pane without water;
-// - `fs_copy`, every frame: that texture, full screen;
-// - `vs_tile` + `fs`, every frame: the full trace over the screen tiles
-//   whose rays can meet water (src/optics/tiles.rs chooses them), so a
-//   frame's cost follows the water on the pane, not the canvas's size;
+// - `vs_tile` + `fs`, every frame: the full trace over the screen spans
+//   whose rays can meet water (src/optics/footprints.rs chooses them), so
+//   a frame's cost follows the water on the pane, not the canvas's size;
+// - `vs_tile` + `fs_copy`, every frame: that texture over the rest;
 // - with the lens out of focus at the glass, or fog or mist: `fs_layer`
 //   over the tiles into the water's picture, then `fs_compose` full screen.
 // Within WebGL2's limits: no storage buffers, ten sampled textures, one
@@ -146,7 +146,8 @@ fn fs_copy(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     return textureLoad(dry, vec2<i32>(pos.xy), 0);
 }
 
-// The traced tiles' corners, in tiles from the top left.
+// The corners of the traced spans and of the gaps between them, in pixels
+// from the top left (u.tile.x is 1).
 @vertex
 fn vs_tile(@location(0) corner: vec2<u32>) -> @builtin(position) vec4<f32> {
     let px = vec2<f32>(corner) * u.tile.x;

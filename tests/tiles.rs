@@ -44,6 +44,15 @@ fn coverage(sim: &Simulation, view: &View, w: u32, h: u32) -> Coverage {
     let mut spans = Vec::new();
     let covered = footprints::spans(&quads, w, h, &mut spans);
     let in_spans = span_pixels(&spans, w, h);
+    assert!(spans.chunks(6).all(|s| s[0][0] % 2 == 0), "spans start on even pixels");
+    // The gaps and the spans together: every pixel once.
+    let mut gaps = Vec::new();
+    footprints::gaps(&spans, w, h, &mut gaps);
+    let in_gaps = span_pixels(&gaps, w, h);
+    assert!(
+        in_spans.iter().zip(&in_gaps).all(|(s, g)| s != g),
+        "spans and gaps tile the frame"
+    );
     let (mut missed, mut missed_by_quads, mut water_pixels, mut shaded) = (0, 0, 0, 0);
     for y in 0..h {
         for x in 0..w {
@@ -77,7 +86,7 @@ fn span_pixels(spans: &[[u16; 2]], w: u32, h: u32) -> Vec<bool> {
     let mut on = vec![false; (w * h) as usize];
     for s in spans.chunks(6) {
         let (x0, y0, x1, y1) = (s[0][0] as u32, s[0][1] as u32, s[5][0] as u32, s[5][1] as u32);
-        assert!(x0 < x1 && x1 <= w && y0 < y1 && y1 <= h && x0 % 2 == 0);
+        assert!(x0 < x1 && x1 <= w && y0 < y1 && y1 <= h);
         for y in y0..y1 {
             for x in x0..x1 {
                 assert!(!on[(y * w + x) as usize], "({x}, {y}) in two spans");

@@ -205,6 +205,46 @@ pub fn spans(quads: &[Vec2], width: u32, height: u32, out: &mut Vec<[u16; 2]>) -
     covered
 }
 
+/// The rest of the frame, as `spans` left it (`spans` as it made them):
+/// the gaps between each band's spans, and runs of bands with none as one
+/// quad; two triangles each, appended to `out`. The pane without water is
+/// copied there, so with `spans` every pixel is drawn once.
+pub fn gaps(spans: &[[u16; 2]], width: u32, height: u32, out: &mut Vec<[u16; 2]>) {
+    out.clear();
+    let mut quad = |x0: u32, y0: u32, x1: u32, y1: u32| {
+        if x1 > x0 && y1 > y0 {
+            let (x0, x1, y0, y1) = (x0 as u16, x1 as u16, y0 as u16, y1 as u16);
+            out.extend_from_slice(&[[x0, y0], [x1, y0], [x0, y1], [x0, y1], [x1, y0], [x1, y1]]);
+        }
+    };
+    let spans: Vec<&[[u16; 2]]> = spans.chunks(6).collect();
+    let (mut k, mut y, mut empty_from) = (0, 0, None);
+    while y < height {
+        let y1 = (y + SPAN_ROWS).min(height);
+        let first = k;
+        while k < spans.len() && u32::from(spans[k][0][1]) == y {
+            k += 1;
+        }
+        if first == k {
+            empty_from.get_or_insert(y);
+        } else {
+            if let Some(e) = empty_from.take() {
+                quad(0, e, width, y);
+            }
+            let mut x = 0;
+            for s in &spans[first..k] {
+                quad(x, y, u32::from(s[0][0]), y1);
+                x = u32::from(s[5][0]);
+            }
+            quad(x, y, width, y1);
+        }
+        y = y1;
+    }
+    if let Some(e) = empty_from {
+        quad(0, e, width, height);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -151,9 +151,10 @@ impl Renderer {
                 });
                 pass.set_bind_group(0, &self.pane_bind, &[]);
                 // The transparent layer shows only the water: no dry pane.
-                if !self.transparent {
+                if !self.transparent && !self.gap_corners.is_empty() {
                     pass.set_pipeline(&self.copy_pipeline);
-                    pass.draw(0..3, 0..1);
+                    pass.set_vertex_buffer(0, self.gaps.slice(..));
+                    pass.draw(0..self.gap_corners.len() as u32, 0..1);
                 }
                 if !self.tile_corners.is_empty() {
                     pass.set_pipeline(self.traced.get(traced, self.parts));

@@ -171,6 +171,9 @@ pub struct Renderer {
     tile_corners: Vec<[u16; 2]>,
     traced_pixels: u64,
     tiles: wgpu::Buffer,
+    /// The rest of the frame, where the pane without water is copied.
+    gap_corners: Vec<[u16; 2]>,
+    gaps: wgpu::Buffer,
     pane_layout: wgpu::BindGroupLayout,
     pane_uniforms: wgpu::Buffer,
     /// The frame pass's bindings (the dry image included) and the dry

@@ -191,7 +191,21 @@ impl Renderer {
                 &c,
             )
         });
-        let copy_pipeline = fullscreen("pane copy", &pane_module, "fs_copy", &pane_layout);
+        // Over the gaps between the traced spans (optics::footprints::gaps).
+        let span_buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: TILE_BYTES,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &wgpu::vertex_attr_array![0 => Uint16x2],
+        })];
+        let copy_pipeline = fullscreen_with(
+            "pane copy",
+            &pane_module,
+            "vs_tile",
+            "fs_copy",
+            &pane_layout,
+            &span_buffers,
+            &[],
+        );
         let dry_wide_pipelines = blends.map(|c| {
             fullscreen_to(
                 "pane without water, and through fog",
@@ -244,6 +258,7 @@ impl Renderer {
         let water_mips = mips::MipMaker::new(&device, compose::WATER_FORMAT);
         let layers = compose::Layers::new(&device, &water_mips, &sampler, format, (1, 1));
         let tiles = vertex_buffer(&device, "tiles", TILE_BYTES * 1024);
+        let gaps = vertex_buffer(&device, "gaps", TILE_BYTES * 1024);
         let bind = |dry, water, wide| {
             pane_bind_group(
                 &device,
@@ -295,6 +310,8 @@ impl Renderer {
             blend: false,
             quads: Vec::new(),
             traced_pixels: 0,
+            gap_corners: Vec::new(),
+            gaps,
             tile_corners: Vec::new(),
             tiles,
             pane_layout,

@@ -259,6 +259,14 @@ impl Renderer {
         crate::optics::footprints::quads(view, &pane, &marks, self.width, self.height, &mut self.quads);
         self.traced_pixels =
             crate::optics::footprints::spans(&self.quads, self.width, self.height, &mut self.tile_corners);
+        crate::optics::footprints::gaps(&self.tile_corners, self.width, self.height, &mut self.gap_corners);
+        let bytes: Vec<u8> = self
+            .gap_corners
+            .iter()
+            .flat_map(|t| [t[0].to_le_bytes(), t[1].to_le_bytes()])
+            .flatten()
+            .collect();
+        upload_vertices(&self.device, &self.queue, &mut self.gaps, "gaps", &bytes);
         let bytes: Vec<u8> = self
             .tile_corners
             .iter()
