@@ -58,9 +58,27 @@ for (const backend of ['webgpu', 'webgl2']) {
   result.sizes[backend] = { files: list, raw: list.reduce((s, f) => s + f.raw, 0), gzip: list.reduce((s, f) => s + f.gzip, 0) };
 }
 
-// 3. Frame time per backend, size and droplet count.
-for (const backend of ['webgpu', 'webgl2']) {
-  for (const [w, h] of [[1280, 720], [1920, 1080]]) {
+// 3. Frame time per size: the peer, raindrop-fx (WebGL2, its only backend),
+// then ours on each backend and droplet count, each size's runs minutes
+// apart (this VM's speed drifts by tens of percent over half an hour, so a
+// ratio compares runs made close together).
+const www = new URL('../../www/bench/', import.meta.url);
+copyFileSync(new URL('node_modules/raindrop-fx/bundle/index.js', import.meta.url), new URL('raindrop-fx.js', www));
+result.peer = [];
+async function peer(w, h, drops) {
+  try {
+    const r = await bench(`w=${w}&h=${h}&drops=${drops}&frames=${frames}&warm=10`, 900000, 'peer.html');
+    result.peer.push({ ...r, asked: drops });
+    console.error(`peer ${w}x${h} ${r.droplets} drops: median ${r.medianMs.toFixed(1)} ms`);
+  } catch (e) {
+    result.peer.push({ peer: 'raindrop-fx 1.0.8', w, h, asked: drops, error: String(e.message || e).split('\n')[0] });
+    console.error(`peer ${w}x${h} ${drops} drops: failed: ${e.message || e}`);
+  }
+}
+for (const [w, h] of [[1280, 720], [1920, 1080]]) {
+  await peer(w, h, 2000);
+  if (w === 1280) await peer(w, h, 200);
+  for (const backend of ['webgpu', 'webgl2']) {
     for (const drops of [200, 2000, 10000]) {
       const r = await bench(`case=frame&backend=${backend}&w=${w}&h=${h}&drops=${drops}&frames=${frames}&warm=10`);
       result.frame.push(r);
@@ -78,24 +96,6 @@ for (const backend of ['webgpu', 'webgl2']) {
     result.looks.push({ name, ...r });
     console.error(`frame ${backend} 1280x720 ${name}: median ${r.medianMs.toFixed(1)} ms`);
   }
-}
-// 4. The peer, raindrop-fx (WebGL2), at the same size and comparable counts,
-// against ours on WebGL2 from the same run.
-const www = new URL('../../www/bench/', import.meta.url);
-copyFileSync(new URL('node_modules/raindrop-fx/bundle/index.js', import.meta.url), new URL('raindrop-fx.js', www));
-result.peer = [];
-for (const drops of [200, 2000]) {
-  let r;
-  try {
-    r = await bench(`w=1280&h=720&drops=${drops}&frames=${frames}&warm=10`, 900000, 'peer.html');
-  } catch (e) {
-    result.peer.push({ peer: 'raindrop-fx 1.0.8', drops, error: String(e.message || e).split('\n')[0] });
-    console.error(`peer 1280x720 ${drops} drops: failed: ${e.message || e}`);
-    continue;
-  }
-  const ours = result.frame.find((f) => f.backend === 'webgl2' && f.w === 1280 && Math.abs(f.droplets - drops) < drops * 0.2);
-  result.peer.push({ ...r, oursMedianMs: ours?.medianMs, ratio: ours ? ours.medianMs / r.medianMs : null });
-  console.error(`peer 1280x720 ${r.droplets} drops: median ${r.medianMs.toFixed(1)} ms`);
 }
 await browser.close();
 
@@ -126,9 +126,29 @@ for (const r of result.looks) {
   const pin = result.frame.find((f) => f.backend === r.backend && f.w === 1280 && Math.abs(f.droplets - r.droplets) < r.droplets * 0.2);
   console.log(`| ${r.backend} | ${r.name} | ${f(r.medianMs, 1)} | ${f(r.p95Ms, 1)} | ${f(r.renderMedianMs, 1)} | ${pin ? f(r.medianMs / pin.medianMs) : '—'}× |`);
 }
-console.log(`\n## against the peer (raindrop-fx 1.0.8, WebGL2), 1280×720, same run\n`);
-console.log('| drops (peer / ours) | peer median ms | ours (WebGL2) median ms | ours / peer |\n|---|---|---|---|');
-for (const r of result.peer.filter((p) => !p.error)) console.log(`| ${r.droplets} / ${result.frame.find((f) => f.backend === 'webgl2' && f.w === 1280 && f.medianMs === r.oursMedianMs)?.droplets} | ${f(r.medianMs, 1)} | ${f(r.oursMedianMs, 1)} | ${f(r.ratio)}× |`);
-for (const r of result.peer.filter((p) => p.error)) console.log(`| ${r.drops} / — | failed: ${r.error} | | |`);
-const p2000 = result.peer.find((r) => r.droplets > 1000);
-if (p2000) console.log(`budget: at 1280×720 with 2,000 droplets ours at most the peer's frame time: ${f(p2000.ratio)}× — ${verdict(p2000.ratio <= 1)}`);
+console.log(`\n## against the peer (raindrop-fx 1.0.8, WebGL2), same run, each size's runs together\n`);
+console.log('| size | peer droplets | peer median ms | ours: backend, droplets | ours median ms | ours / peer |\n|---|---|---|---|---|---|');
+const peerAt = (w, asked) => result.peer.find((p) => !p.error && p.w === w && p.asked === asked);
+const oursAt = (backend, w, drops) => result.frame.find((r) => r.backend === backend && r.w === w && Math.abs(r.droplets - drops) < drops * 0.2);
+for (const p of result.peer) {
+  if (p.error) { console.log(`| ${p.w}×${p.h} | ${p.asked} asked | failed: ${p.error} | | | |`); continue; }
+  for (const backend of ['webgl2', 'webgpu']) {
+    for (const drops of p.asked === 2000 ? [2000, 10000] : [200]) {
+      const o = oursAt(backend, p.w, drops);
+      if (o) console.log(`| ${p.w}×${p.h} | ${p.droplets} | ${f(p.medianMs, 1)} | ${backend}, ${o.droplets} | ${f(o.medianMs, 1)} | ${f(o.medianMs / p.medianMs)}× |`);
+    }
+  }
+}
+// Issue 13's budgets: the peer asked for 2,000 droplets (it keeps what its
+// own merging leaves).
+const budget = (what, backend, w, drops, peerW, limit) => {
+  const p = peerAt(peerW, 2000), o = oursAt(backend, w, drops);
+  if (!p || !o) { console.log(`budget: ${what} (${backend}): not measured`); return; }
+  const ratio = o.medianMs / p.medianMs;
+  console.log(`budget: ${what} (${backend}): ${f(o.medianMs, 1)} / ${f(p.medianMs, 1)} ms = ${f(ratio)}× (≤ ${limit}×) — ${verdict(ratio <= limit)}`);
+};
+for (const backend of ['webgl2', 'webgpu']) {
+  budget('1280×720, 2,000 droplets, at most 0.7× the peer with 2,000', backend, 1280, 2000, 1280, 0.7);
+  budget('1280×720, 10,000 droplets, at most 1.0× the peer with 2,000', backend, 1280, 10000, 1280, 1.0);
+  budget('1920×1080, 2,000 droplets, at most 1.0× the peer at 1920×1080', backend, 1920, 2000, 1920, 1.0);
+}
