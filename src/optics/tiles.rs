@@ -1,6 +1,7 @@
-//! Which screen tiles can see water: the GPU traces the ray of Fig. 6 only
-//! in those, and copies the pane without water (drawn once per view) in the
-//! rest. A pixel's colour depends on the water only through the point where
+//! Which screen tiles can see water: the coarse selection the GPU traced
+//! before `footprints` (whose spans take 0.6–0.8 of these tiles' pixels),
+//! kept as the baseline `tests/tiles.rs` holds the spans to. A pixel's
+//! colour depends on the water only through the point where
 //! its ray meets S2 (a slab with parallel faces never reflects a ray back to
 //! S2 that it let in at S1: by Fresnel's reciprocity R at S2 equals R at S1),
 //! so a tile needs tracing only when the S2 points of its pixels come near a
