@@ -11,12 +11,12 @@
 // shaders/pane/compose.wgsl (the picture in layers). The draws:
 // - `fs_dry` (or `fs_dry_wide`, with the fog's cone too), only when the
 //   view, the scene or the size change: the pane without water;
-// - `vs_tile` + `fs`, every frame: the full trace over the screen spans
+// - `vs_span` + `fs`, every frame: the full trace over the screen spans
 //   whose rays can meet water (src/optics/footprints.rs chooses them), so
 //   a frame's cost follows the water on the pane, not the canvas's size;
-// - `vs_tile` + `fs_copy`, every frame: that texture over the rest;
+// - `vs_span` + `fs_copy`, every frame: that texture over the rest;
 // - with the lens out of focus at the glass, or fog or mist: `fs_layer`
-//   over the tiles into the water's picture, then `fs_compose` full screen.
+//   over the spans into the water's picture, then `fs_compose` full screen.
 // Within WebGL2's limits: no storage buffers, ten sampled textures, one
 // uniform buffer, textureSampleLevel only (the faces are sampled in
 // non-uniform control flow).
@@ -32,7 +32,7 @@ struct Uniforms {
     optics: vec4<f32>,   // x glass ior, y water ior, zw caps texel size (cm)
     half: vec4<f32>,     // xyz cuboid half extents (camera frame, cm); w 1 = transparent where dry
     sizes: vec4<f32>,    // xy target size (px), zw caps texture size (texels)
-    tile: vec4<f32>,     // x tile side (px); y 1 = droplets on S1 (as INNER_CAPS)
+    tile: vec4<f32>,     // x unused; y 1 = droplets on S1 (as INNER_CAPS)
     face_sizes: array<vec4<f32>, 3>, // per face (w, h) in texels, two a vec4
     face_layer: vec4<f32>,           // xy the layers' size (texels)
     wipers: array<vec4<f32>, 2>,     // per blade: xy pivot (pane cm), zw cos and sin of its angle
@@ -147,10 +147,10 @@ fn fs_copy(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
 }
 
 // The corners of the traced spans and of the gaps between them, in pixels
-// from the top left (u.tile.x is 1).
+// from the top left.
 @vertex
-fn vs_tile(@location(0) corner: vec2<u32>) -> @builtin(position) vec4<f32> {
-    let px = vec2<f32>(corner) * u.tile.x;
+fn vs_span(@location(0) corner: vec2<u32>) -> @builtin(position) vec4<f32> {
+    let px = vec2<f32>(corner);
     return vec4<f32>(2.0 * px.x / u.sizes.x - 1.0, 1.0 - 2.0 * px.y / u.sizes.y, 0.0, 1.0);
 }
 

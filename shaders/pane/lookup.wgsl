@@ -172,6 +172,8 @@ fn lookup(p: vec3<f32>, d: vec3<f32>, wet: bool, cone: f32) -> vec3<f32> {
     }
     let pair = u.face_sizes[k >> 1u];
     let size = select(pair.xy, pair.zw, (k & 1) == 1);
+    // LENS spelt out: without it disc is 0 · t, which a compiler may not fold
+    // (t could be infinite), so the blurred path would stay in the pinhole's.
     if ((LENS || cone > 0.0) && disc > 0.0) {
         return face_at_level(k, size, st, level_for_disc(disc / face_texel_cm(k, size)));
     }

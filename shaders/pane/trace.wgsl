@@ -184,46 +184,26 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
             } else {
                 break;
             }
-        } else if (INNER_CAPS && medium == WATER_IN) {
-            // In a drop on S1: back into the glass, or out into the room.
-            let centre = to_world(cap.centre, -cap.z0);
-            let oc = pos - centre;
-            let bq = dot(oc, dir);
-            let cq = dot(oc, oc) - cap.r * cap.r;
-            let t_sphere = -bq + sqrt(max(bq * bq - cq, 0.0));
-            let dn = dot(dir, n);
-            var t_plane = 3.0e38;
-            if (dn > 1e-7) {
-                t_plane = -dot(pos, n) / dn;
-            }
-            n1 = water_ior;
-            if (t_plane < t_sphere) {
-                p = pos + t_plane * dir;
-                nrm = -n;
-                n2 = glass_ior;
-                beyond = GLASS;
-            } else {
-                p = pos + max(t_sphere, 0.0) * dir;
-                nrm = -normalize((p - centre) / cap.r);
-                n2 = 1.0;
-                out = true;
-            }
         } else {
-            let centre = to_world(cap.centre, thick + cap.z0);
+            // In a drop on S2 (or on S1, in the room): back into the glass
+            // through the plane it stands on, or out through its sphere.
+            // Without droplets on S1, `outer` is a constant and the selects
+            // fold away.
+            let outer = !INNER_CAPS || medium == WATER;
+            let centre = to_world(cap.centre, select(-cap.z0, thick + cap.z0, outer));
             let oc = pos - centre;
             let bq = dot(oc, dir);
             let cq = dot(oc, oc) - cap.r * cap.r;
             let t_sphere = -bq + sqrt(max(bq * bq - cq, 0.0));
             let dn = dot(dir, n);
             var t_plane = 3.0e38;
-            if (dn < -1e-7) {
-                t_plane = (thick - dot(pos, n)) / dn;
+            if (select(dn > 1e-7, dn < -1e-7, outer)) {
+                t_plane = select(-dot(pos, n), thick - dot(pos, n), outer) / dn;
             }
             n1 = water_ior;
             if (t_plane < t_sphere) {
-                // S2 from the water side: back into the glass.
                 p = pos + t_plane * dir;
-                nrm = n;
+                nrm = select(-n, n, outer);
                 n2 = glass_ior;
             } else {
                 // The cap's surface: out into the air.
@@ -237,16 +217,18 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
         blend_minor(blend, &colour, &weight, p, c, water, wet);
         pos = p;
         dir = c.dir;
-        if (c.reflected) {
-            done = medium == AIR;
-        } else if (out) {
-            done = true;
-        } else {
-            if (beyond == WATER || beyond == WATER_IN) {
-                cap = hit;
-                wet = true;
+        // Reflected, the ray stays where it is (S1 from the air, the only
+        // reflection that ends a ray, comes before the loop).
+        if (!c.reflected) {
+            if (out) {
+                done = true;
+            } else {
+                if (beyond == WATER || beyond == WATER_IN) {
+                    cap = hit;
+                    wet = true;
+                }
+                medium = beyond;
             }
-            medium = beyond;
         }
     }
     let last = see(pos, dir, water, wet);

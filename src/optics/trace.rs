@@ -464,55 +464,35 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
                         break;
                     }
                 }
-                Medium::WaterIn(cap) => {
-                    // In a droplet on S1: back into the glass through S1, or
-                    // out through its sphere into the room.
-                    let centre = inner_centre(&cap);
-                    let t_sphere = sphere_roots(pos, dir, centre, cap.r).0 .1;
-                    let dn = dir.dot(n);
-                    let t_plane = if dn > 1e-7 { -pos.dot(n) / dn } else { f32::INFINITY };
-                    if t_plane < t_sphere {
-                        let p = pos + t_plane * dir;
-                        let c = choose(dir, -n, glass.water_ior, glass.ior);
-                        note(Surface::S1, p, -n, dir, glass.water_ior, glass.ior, &c);
-                        self.blend_minor(blend, &mut colour, &mut weight, p, &c, true);
-                        pos = p;
-                        dir = c.dir;
-                        if c.reflected {
-                            info.reflections += 1;
-                        } else {
-                            medium = Medium::Glass;
-                        }
+                Medium::Water(cap) | Medium::WaterIn(cap) => {
+                    // In a droplet on S2 (or on S1, in the room): back into
+                    // the glass through the plane it stands on, or out
+                    // through its sphere.
+                    let outer = matches!(medium, Medium::Water(_));
+                    let centre = if outer {
+                        self.pane.to_world(cap.a, cap.b, thick + cap.z0)
                     } else {
-                        let p = pos + t_sphere.max(0.0) * dir;
-                        let normal = ((p - centre) / cap.r).normalize();
-                        let c = choose(dir, -normal, glass.water_ior, 1.0);
-                        note(Surface::Cap, p, -normal, dir, glass.water_ior, 1.0, &c);
-                        self.blend_minor(blend, &mut colour, &mut weight, p, &c, true);
-                        pos = p;
-                        dir = c.dir;
-                        if c.reflected {
-                            info.reflections += 1;
-                        } else {
-                            return finish(colour, weight, pos, dir, info, true);
-                        }
-                    }
-                }
-                Medium::Water(cap) => {
-                    let centre = self.pane.to_world(cap.a, cap.b, thick + cap.z0);
+                        inner_centre(&cap)
+                    };
                     // Leaving the sphere: the far root of |pos + t·dir − centre| = r.
                     let t_sphere = sphere_roots(pos, dir, centre, cap.r).0 .1;
                     let dn = dir.dot(n);
-                    let t_plane = if dn < -1e-7 {
-                        (thick - pos.dot(n)) / dn
+                    // The plane, its normal facing the ray, and which surface it is.
+                    let (t_plane, plane_n, plane) = if outer {
+                        let t = if dn < -1e-7 {
+                            (thick - pos.dot(n)) / dn
+                        } else {
+                            f32::INFINITY
+                        };
+                        (t, n, Surface::S2)
                     } else {
-                        f32::INFINITY
+                        let t = if dn > 1e-7 { -pos.dot(n) / dn } else { f32::INFINITY };
+                        (t, -n, Surface::S1)
                     };
                     if t_plane < t_sphere {
-                        // Back into the glass through S2 (normal facing the ray: +n).
                         let p = pos + t_plane * dir;
-                        let c = choose(dir, n, glass.water_ior, glass.ior);
-                        note(Surface::S2, p, n, dir, glass.water_ior, glass.ior, &c);
+                        let c = choose(dir, plane_n, glass.water_ior, glass.ior);
+                        note(plane, p, plane_n, dir, glass.water_ior, glass.ior, &c);
                         self.blend_minor(blend, &mut colour, &mut weight, p, &c, info.entered_water);
                         pos = p;
                         dir = c.dir;
@@ -533,7 +513,8 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
                         if c.reflected {
                             info.reflections += 1;
                         } else {
-                            return finish(colour, weight, pos, dir, info, false);
+                            // Out of a drop on S1, the ray is in the room.
+                            return finish(colour, weight, pos, dir, info, !outer);
                         }
                     }
                 }

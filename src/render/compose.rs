@@ -143,11 +143,11 @@ impl Renderer {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            if !self.tile_corners.is_empty() {
+            if !self.span_corners.is_empty() {
                 pass.set_pipeline(self.traced.get(super::variants::Traced::Layer, self.parts));
                 pass.set_bind_group(0, &self.pane_bind, &[]);
-                pass.set_vertex_buffer(0, self.tiles.slice(..));
-                pass.draw(0..self.tile_corners.len() as u32, 0..1);
+                pass.set_vertex_buffer(0, self.spans.slice(..));
+                pass.draw(0..self.span_corners.len() as u32, 0..1);
             }
         }
         self.layers

@@ -22,7 +22,7 @@ impl Renderer {
         } else {
             variants::Traced::View
         };
-        if rendered && !self.tile_corners.is_empty() {
+        if rendered && !self.span_corners.is_empty() {
             self.traced.make(&self.device, traced, self.parts);
         }
         if rendered {
@@ -156,10 +156,10 @@ impl Renderer {
                     pass.set_vertex_buffer(0, self.gaps.slice(..));
                     pass.draw(0..self.gap_corners.len() as u32, 0..1);
                 }
-                if !self.tile_corners.is_empty() {
+                if !self.span_corners.is_empty() {
                     pass.set_pipeline(self.traced.get(traced, self.parts));
-                    pass.set_vertex_buffer(0, self.tiles.slice(..));
-                    pass.draw(0..self.tile_corners.len() as u32, 0..1);
+                    pass.set_vertex_buffer(0, self.spans.slice(..));
+                    pass.draw(0..self.span_corners.len() as u32, 0..1);
                 }
             }
         }

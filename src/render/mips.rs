@@ -58,35 +58,20 @@ impl MipMaker {
             label: Some("mip"),
             source: wgpu::ShaderSource::Wgsl(MIP_WGSL.into()),
         });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("mips"),
-            layout: Some(&device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some("mips"),
-                bind_group_layouts: &[Some(&layout)],
-                immediate_size: 0,
-            })),
-            vertex: wgpu::VertexState {
+        let pipeline = super::render_pipeline(
+            device,
+            &layout,
+            super::PipelineSpec {
+                label: "mips",
                 module: &module,
-                entry_point: Some("vs"),
-                compilation_options: Default::default(),
+                vs: "vs",
+                fs: if layers { "fs_layer" } else { "fs" },
                 buffers: &[],
+                constants: &[],
+                targets: &[format],
+                depth: None,
             },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: Default::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some(if layers { "fs_layer" } else { "fs" }),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        );
         MipMaker {
             layout,
             pipeline,

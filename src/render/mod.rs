@@ -168,9 +168,8 @@ pub struct Renderer {
     /// The footprints' screen quads (`optics::footprints`), the spans that
     /// cover them as triangles (pixel corners), their pixels, and the buffer.
     quads: Vec<glam::Vec2>,
-    tile_corners: Vec<[u16; 2]>,
-    traced_pixels: u64,
-    tiles: wgpu::Buffer,
+    span_corners: Vec<[u16; 2]>,
+    spans: wgpu::Buffer,
     /// The rest of the frame, where the pane without water is copied.
     gap_corners: Vec<[u16; 2]>,
     gaps: wgpu::Buffer,
@@ -341,8 +340,75 @@ const WIPER_UNIFORMS: usize = 60;
 const DRY_KEY_SKIP: [usize; 25] = [
     30, 31, 38, 39, 41, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 87, 92, 93, 94,
 ];
-/// Per-vertex data of the tile draw: a corner's (x, y) in tiles.
-const TILE_BYTES: u64 = 4;
+/// The vertices of the traced spans and of the gaps between them: a
+/// corner's (x, y) in pixels (`optics::footprints`).
+const SPAN_BUFFER: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout {
+    array_stride: 4,
+    step_mode: wgpu::VertexStepMode::Vertex,
+    attributes: &wgpu::vertex_attr_array![0 => Uint16x2],
+};
+
+/// What differs between the renderer's pipelines; the rest is the same in
+/// all of them: triangle lists, one shader module and one bind group, no
+/// blending, no multisampling, every channel written.
+struct PipelineSpec<'a> {
+    label: &'a str,
+    module: &'a wgpu::ShaderModule,
+    vs: &'a str,
+    fs: &'a str,
+    buffers: &'a [Option<wgpu::VertexBufferLayout<'a>>],
+    /// The fragment stage's pipeline constants.
+    constants: &'a [(&'a str, f64)],
+    targets: &'a [wgpu::TextureFormat],
+    depth: Option<wgpu::DepthStencilState>,
+}
+
+fn render_pipeline(
+    device: &wgpu::Device,
+    bind_layout: &wgpu::BindGroupLayout,
+    s: PipelineSpec,
+) -> wgpu::RenderPipeline {
+    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some(s.label),
+        bind_group_layouts: &[Some(bind_layout)],
+        immediate_size: 0,
+    });
+    let targets: Vec<_> = s
+        .targets
+        .iter()
+        .map(|&format| {
+            Some(wgpu::ColorTargetState {
+                format,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            })
+        })
+        .collect();
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(s.label),
+        layout: Some(&layout),
+        vertex: wgpu::VertexState {
+            module: s.module,
+            entry_point: Some(s.vs),
+            compilation_options: Default::default(),
+            buffers: s.buffers,
+        },
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: s.depth,
+        multisample: Default::default(),
+        fragment: Some(wgpu::FragmentState {
+            module: s.module,
+            entry_point: Some(s.fs),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants: s.constants,
+                ..Default::default()
+            },
+            targets: &targets,
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
 
 /// Writes `bytes` to a vertex buffer, first growing it (to a power of two)
 /// when they do not fit.
@@ -518,7 +584,12 @@ impl Renderer {
     /// Pixels traced in the last frame, and all of them (the rest were
     /// copied from the pane without water).
     pub fn traced_pixels(&self) -> (u64, u64) {
-        (self.traced_pixels, u64::from(self.width) * u64::from(self.height))
+        let traced = self
+            .span_corners
+            .chunks(6)
+            .map(|s| u64::from(s[5][0] - s[0][0]) * u64::from(s[5][1] - s[0][1]))
+            .sum();
+        (traced, u64::from(self.width) * u64::from(self.height))
     }
 
     /// How many times the pane without water has been drawn: once, then

@@ -47,54 +47,29 @@ impl Renderer {
                 resource: caps_uniforms.as_entire_binding(),
             }],
         });
-        let caps_pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("caps"),
-            bind_group_layouts: &[Some(&caps_layout)],
-            immediate_size: 0,
-        });
-        let caps_pipeline_for = |label: &str, vs: &str, fs: &str, format, depth| {
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(label),
-                layout: Some(&caps_pipeline_layout),
-                vertex: wgpu::VertexState {
-                    module: &caps_module,
-                    entry_point: Some(vs),
-                    compilation_options: Default::default(),
-                    buffers: &[Some(wgpu::VertexBufferLayout {
-                        array_stride: CAP_VERTEX_BYTES,
-                        step_mode: wgpu::VertexStepMode::Vertex,
-                        attributes: &wgpu::vertex_attr_array![0 => Float32x4],
-                    })],
-                },
-                primitive: wgpu::PrimitiveState::default(),
-                depth_stencil: depth,
-                multisample: Default::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module: &caps_module,
-                    entry_point: Some(fs),
-                    compilation_options: Default::default(),
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format,
-                        blend: None,
-                        write_mask: wgpu::ColorWrites::ALL,
-                    })],
+        let caps_pipeline = render_pipeline(
+            &device,
+            &caps_layout,
+            PipelineSpec {
+                label: "caps",
+                module: &caps_module,
+                vs: "vs",
+                fs: "fs",
+                buffers: &[Some(wgpu::VertexBufferLayout {
+                    array_stride: CAP_VERTEX_BYTES,
+                    step_mode: wgpu::VertexStepMode::Vertex,
+                    attributes: &wgpu::vertex_attr_array![0 => Float32x4],
+                })],
+                constants: &[],
+                targets: &[caps_format],
+                depth: Some(wgpu::DepthStencilState {
+                    format: wgpu::TextureFormat::Depth32Float,
+                    depth_write_enabled: Some(true),
+                    depth_compare: Some(wgpu::CompareFunction::Less),
+                    stencil: Default::default(),
+                    bias: Default::default(),
                 }),
-                multiview_mask: None,
-                cache: None,
-            })
-        };
-        let caps_pipeline = caps_pipeline_for(
-            "caps",
-            "vs",
-            "fs",
-            caps_format,
-            Some(wgpu::DepthStencilState {
-                format: wgpu::TextureFormat::Depth32Float,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
+            },
         );
 
         // Pass 2: the view through the pane.
@@ -123,12 +98,8 @@ impl Renderer {
             label: Some("pane"),
             entries: &entries,
         });
-        let target = [Some(wgpu::ColorTargetState {
-            format,
-            blend: None,
-            write_mask: wgpu::ColorWrites::ALL,
-        })];
-        let dry_wide_targets = [target[0].clone(), target[0].clone()];
+        let target = [format];
+        let dry_wide_targets = [format, format];
         let fullscreen_to = |label: &str,
                              module: &wgpu::ShaderModule,
                              vs: &str,
@@ -136,35 +107,21 @@ impl Renderer {
                              layout: &wgpu::BindGroupLayout,
                              buffers: &[Option<wgpu::VertexBufferLayout>],
                              constants: &[(&str, f64)],
-                             targets: &[Option<wgpu::ColorTargetState>]| {
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(label),
-                layout: Some(&device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                    label: Some(label),
-                    bind_group_layouts: &[Some(layout)],
-                    immediate_size: 0,
-                })),
-                vertex: wgpu::VertexState {
+                             targets: &[wgpu::TextureFormat]| {
+            render_pipeline(
+                &device,
+                layout,
+                PipelineSpec {
+                    label,
                     module,
-                    entry_point: Some(vs),
-                    compilation_options: Default::default(),
+                    vs,
+                    fs,
                     buffers,
-                },
-                primitive: wgpu::PrimitiveState::default(),
-                depth_stencil: None,
-                multisample: Default::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module,
-                    entry_point: Some(fs),
-                    compilation_options: wgpu::PipelineCompilationOptions {
-                        constants,
-                        ..Default::default()
-                    },
+                    constants,
                     targets,
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
+                    depth: None,
+                },
+            )
         };
         let fullscreen_with = |label: &str,
                                module: &wgpu::ShaderModule,
@@ -192,18 +149,13 @@ impl Renderer {
             )
         });
         // Over the gaps between the traced spans (optics::footprints::gaps).
-        let span_buffers = [Some(wgpu::VertexBufferLayout {
-            array_stride: TILE_BYTES,
-            step_mode: wgpu::VertexStepMode::Vertex,
-            attributes: &wgpu::vertex_attr_array![0 => Uint16x2],
-        })];
         let copy_pipeline = fullscreen_with(
             "pane copy",
             &pane_module,
-            "vs_tile",
+            "vs_span",
             "fs_copy",
             &pane_layout,
-            &span_buffers,
+            &[Some(SPAN_BUFFER)],
             &[],
         );
         let dry_wide_pipelines = blends.map(|c| {
@@ -257,8 +209,8 @@ impl Renderer {
         let film_stand_in = plain_texture(&device, "film stand-in", compose::FILM_FORMAT, (1, 1));
         let water_mips = mips::MipMaker::new(&device, compose::WATER_FORMAT);
         let layers = compose::Layers::new(&device, &water_mips, &sampler, format, (1, 1));
-        let tiles = vertex_buffer(&device, "tiles", TILE_BYTES * 1024);
-        let gaps = vertex_buffer(&device, "gaps", TILE_BYTES * 1024);
+        let spans = vertex_buffer(&device, "spans", 4 * 1024);
+        let gaps = vertex_buffer(&device, "gaps", 4 * 1024);
         let bind = |dry, water, wide| {
             pane_bind_group(
                 &device,
@@ -280,7 +232,7 @@ impl Renderer {
         let pane_bind = bind(&dry_view, &water_stand_in, &layers.wide);
         let dry_bind = bind(&stand_in, &water_stand_in, &stand_in);
         let compose_bind = bind(&dry_view, &layers.water, &layers.wide);
-        let traced = variants::TracedPipelines::new(&device, pane_module.clone(), &pane_layout, format);
+        let traced = variants::TracedPipelines::new(pane_module.clone(), pane_layout.clone(), format);
         Renderer {
             device,
             queue,
@@ -309,11 +261,10 @@ impl Renderer {
             copy_pipeline,
             blend: false,
             quads: Vec::new(),
-            traced_pixels: 0,
             gap_corners: Vec::new(),
             gaps,
-            tile_corners: Vec::new(),
-            tiles,
+            span_corners: Vec::new(),
+            spans,
             pane_layout,
             pane_uniforms,
             pane_bind,

@@ -1,5 +1,5 @@
 //! Taking the simulation's state for the next frame: the caps, the view's
-//! uniforms (with the wipers and a live background), the screen tiles to
+//! uniforms (with the wipers and a live background), the screen spans to
 //! trace, and the teaching views' image.
 
 use super::*;
@@ -135,8 +135,8 @@ impl Renderer {
             self.height as f32,
             size.0 as f32,
             size.1 as f32,
-            // The traced spans' corners are in pixels.
-            1.0,
+            // Unused (the tiles' side, before the spans).
+            0.0,
             if self.inside_on { 1.0 } else { 0.0 },
             0.0,
             0.0,
@@ -234,7 +234,7 @@ impl Renderer {
         let marks = if blades.is_empty() && inner_caps.is_empty() {
             caps
         } else {
-            // The tiles whose rays may meet a blade, as discs on S2.
+            // Where the rays may meet a blade, as discs on S2.
             let mut marks = caps;
             // The droplets on S1 where the rays meet S2: near enough, with
             // the slab's thickness to spare for the rays' slant.
@@ -257,23 +257,23 @@ impl Renderer {
             marks
         };
         crate::optics::footprints::quads(view, &pane, &marks, self.width, self.height, &mut self.quads);
-        self.traced_pixels =
-            crate::optics::footprints::spans(&self.quads, self.width, self.height, &mut self.tile_corners);
-        crate::optics::footprints::gaps(&self.tile_corners, self.width, self.height, &mut self.gap_corners);
-        let bytes: Vec<u8> = self
-            .gap_corners
-            .iter()
-            .flat_map(|t| [t[0].to_le_bytes(), t[1].to_le_bytes()])
-            .flatten()
-            .collect();
-        upload_vertices(&self.device, &self.queue, &mut self.gaps, "gaps", &bytes);
-        let bytes: Vec<u8> = self
-            .tile_corners
-            .iter()
-            .flat_map(|t| [t[0].to_le_bytes(), t[1].to_le_bytes()])
-            .flatten()
-            .collect();
-        upload_vertices(&self.device, &self.queue, &mut self.tiles, "tiles", &bytes);
+        crate::optics::footprints::spans(&self.quads, self.width, self.height, &mut self.span_corners);
+        crate::optics::footprints::gaps(&self.span_corners, self.width, self.height, &mut self.gap_corners);
+        let corner_bytes = |c: &[[u16; 2]]| -> Vec<u8> { c.iter().flatten().flat_map(|v| v.to_le_bytes()).collect() };
+        upload_vertices(
+            &self.device,
+            &self.queue,
+            &mut self.spans,
+            "spans",
+            &corner_bytes(&self.span_corners),
+        );
+        upload_vertices(
+            &self.device,
+            &self.queue,
+            &mut self.gaps,
+            "gaps",
+            &corner_bytes(&self.gap_corners),
+        );
 
         if self.mode != ViewMode::Rendered {
             self.update_lattice(sim, encode);

@@ -13,7 +13,7 @@
 //! 384 ms. The passes drawn only when the view changes keep every part,
 //! chosen by the uniforms.
 
-use super::{compose, TILE_BYTES};
+use super::{compose, render_pipeline, PipelineSpec, SPAN_BUFFER};
 use std::collections::HashMap;
 
 /// The trace's optional parts, as pipeline constants of shaders/pane.wgsl.
@@ -55,23 +55,13 @@ pub(super) enum Traced {
 
 pub(super) struct TracedPipelines {
     module: wgpu::ShaderModule,
-    layout: wgpu::PipelineLayout,
+    layout: wgpu::BindGroupLayout,
     format: wgpu::TextureFormat,
     made: HashMap<(Traced, Parts), wgpu::RenderPipeline>,
 }
 
 impl TracedPipelines {
-    pub fn new(
-        device: &wgpu::Device,
-        module: wgpu::ShaderModule,
-        bind_layout: &wgpu::BindGroupLayout,
-        format: wgpu::TextureFormat,
-    ) -> Self {
-        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("traced"),
-            bind_group_layouts: &[Some(bind_layout)],
-            immediate_size: 0,
-        });
+    pub fn new(module: wgpu::ShaderModule, layout: wgpu::BindGroupLayout, format: wgpu::TextureFormat) -> Self {
         TracedPipelines {
             module,
             layout,
@@ -89,39 +79,20 @@ impl TracedPipelines {
             Traced::View => ("fs", self.format),
             Traced::Layer => ("fs_layer", compose::WATER_FORMAT),
         };
-        let constants = parts.constants();
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some(fs),
-            layout: Some(&self.layout),
-            vertex: wgpu::VertexState {
+        let pipeline = render_pipeline(
+            device,
+            &self.layout,
+            PipelineSpec {
+                label: fs,
                 module: &self.module,
-                entry_point: Some("vs_tile"),
-                compilation_options: Default::default(),
-                buffers: &[Some(wgpu::VertexBufferLayout {
-                    array_stride: TILE_BYTES,
-                    step_mode: wgpu::VertexStepMode::Vertex,
-                    attributes: &wgpu::vertex_attr_array![0 => Uint16x2],
-                })],
+                vs: "vs_span",
+                fs,
+                buffers: &[Some(SPAN_BUFFER)],
+                constants: &parts.constants(),
+                targets: &[format],
+                depth: None,
             },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: Default::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &self.module,
-                entry_point: Some(fs),
-                compilation_options: wgpu::PipelineCompilationOptions {
-                    constants: &constants,
-                    ..Default::default()
-                },
-                targets: &[Some(wgpu::ColorTargetState {
-                    format,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        );
         self.made.insert((which, parts), pipeline);
     }
 
