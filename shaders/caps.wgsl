@@ -67,3 +67,19 @@ fn fs(in: VsOut) -> FsOut {
     out.depth = clamp(1.0 - h / u.misc.x, 0.0, 1.0);
     return out;
 }
+
+// The tiles to draw again (src/render/caps.rs): cleared to no cap at the
+// far depth, as the pass's clear leaves the whole texture. Corners in texels.
+@vertex
+fn vs_clear(@location(0) corner: vec2<f32>) -> @builtin(position) vec4<f32> {
+    let p = corner * u.pane_texel.zw;
+    return vec4<f32>(p.x / u.pane_texel.x * 2.0 - 1.0, 1.0 - p.y / u.pane_texel.y * 2.0, 0.0, 1.0);
+}
+
+@fragment
+fn fs_clear() -> FsOut {
+    var out: FsOut;
+    out.cap = vec4<f32>(0.0);
+    out.depth = 1.0;
+    return out;
+}

@@ -227,6 +227,44 @@ fn gpu_follows_the_water_from_frame_to_frame_over_one_dry_image() {
 }
 
 #[test]
+fn gpu_draws_again_only_the_caps_that_changed_and_ends_as_a_full_draw() {
+    // The caps textures are drawn again only over the tiles where caps
+    // changed; the frame must be the one a fresh renderer draws in full.
+    let view = View::windowpane();
+    let cuboid = Cuboid::test_pattern(128);
+    let (w, h) = (320, 247);
+    let mut sim = sim_after(Preset::Fig11, 4.0);
+    let (first, moved, still, inc, again) = with_gpu(|g| {
+        g.render(&sim, &view, &cuboid, w, h).unwrap();
+        let first = g.renderer().caps_drawn();
+        for _ in 0..30 {
+            sim.step(1.0 / 60.0).unwrap();
+        }
+        let inc = g.render(&sim, &view, &cuboid, w, h).unwrap();
+        let moved = g.renderer().caps_drawn();
+        let again = g.render(&sim, &view, &cuboid, w, h).unwrap();
+        (first, moved, g.renderer().caps_drawn(), inc, again)
+    });
+    let all = rainpane::optics::caps_from_sim(&sim).len() as u32;
+    assert!(all >= 200, "{all} caps");
+    assert!(first > 0, "the first frame draws caps");
+    assert!(
+        moved > 0 && moved < all,
+        "half a second later {moved} of {all} caps drawn again, not all"
+    );
+    assert_eq!(still, 0, "nothing changed, nothing drawn");
+    assert!(again == inc, "a frame with nothing drawn is the frame before");
+    let full = Offscreen::new().unwrap().render(&sim, &view, &cuboid, w, h).unwrap();
+    let d = diff(&inc, &full);
+    assert!(
+        d.max == 0,
+        "drawn again where caps changed against a full draw: mean {:.4}, max {}",
+        d.mean,
+        d.max
+    );
+}
+
+#[test]
 fn gpu_faces_of_unequal_sizes_match_the_reference() {
     // One texture array holds the six faces, each at its own size in its
     // layer's corner; clamping to it must match each face's own edges.

@@ -26,56 +26,14 @@ impl Renderer {
             self.traced.make(&self.device, traced, self.parts);
         }
         if rendered {
-            // The caps on S2, and on S1 where there are any.
-            let layers = [
-                (
-                    &self.caps_view,
-                    &self.caps_depth,
-                    &self.cap_vertices,
-                    self.cap_count,
-                    true,
-                ),
-                (
-                    &self.caps_in_view,
-                    &self.caps_in_depth,
-                    &self.cap_in_vertices,
-                    self.cap_in_count,
-                    self.inside_on,
-                ),
-            ];
-            for (view, depth, vertices, count, on) in layers {
-                if !on {
-                    continue;
-                }
-                let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("caps"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view,
-                        depth_slice: None,
-                        resolve_target: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
-                            store: wgpu::StoreOp::Store,
-                        },
-                    })],
-                    depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                        view: depth,
-                        depth_ops: Some(wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(1.0),
-                            store: wgpu::StoreOp::Store,
-                        }),
-                        stencil_ops: None,
-                    }),
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                });
-                if count > 0 {
-                    pass.set_pipeline(&self.caps_pipeline);
-                    pass.set_bind_group(0, &self.caps_bind, &[]);
-                    pass.set_vertex_buffer(0, vertices.slice(..));
-                    pass.draw(0..count * CAP_VERTICES as u32, 0..1);
-                }
+            // The caps on S2 and on S1, where they changed.
+            for layer in [&mut self.caps, &mut self.caps_in] {
+                layer.draw(
+                    &mut enc,
+                    &self.caps_pipeline,
+                    &self.caps_clear_pipeline,
+                    &self.caps_bind,
+                );
             }
             if self.dry_stale {
                 self.dry_stale = false;

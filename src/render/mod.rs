@@ -9,7 +9,8 @@
 //!    into a pane-space texture; a depth test on the cap's height keeps the
 //!    highest surface per texel, which is the union of overlapping caps
 //!    (each footprint widened by half a texel's diagonal, so that the
-//!    trace needs only the texel nearest its point).
+//!    trace needs only the texel nearest its point). Only the tiles where
+//!    caps changed are drawn again (`caps`): most droplets stand still.
 //! 2. `shaders/pane.wgsl`, `fs_dry`, only when the view, the scene or the
 //!    size change: the pane without water, traced in full, into a texture.
 //! 3. The view: that texture copied full screen, then the ray traced through
@@ -32,6 +33,7 @@ pub use live::LIVE_FORMAT;
 pub use mips::MIP_WGSL;
 use std::fmt;
 
+mod caps;
 mod compose;
 mod faces;
 mod frame;
@@ -140,21 +142,16 @@ pub struct Renderer {
     /// drops over whatever lies under the canvas.
     transparent: bool,
 
+    /// The caps pass (and its clear of the tiles drawn again), and its
+    /// textures: the droplets on S2, and those on the inner surface S1
+    /// (fog beaded up, `Simulation::inside`), read when `inside_on`.
     caps_pipeline: wgpu::RenderPipeline,
+    caps_clear_pipeline: wgpu::RenderPipeline,
     caps_uniforms: wgpu::Buffer,
     caps_bind: wgpu::BindGroup,
     caps_format: wgpu::TextureFormat,
-    caps_size: (u32, u32),
-    caps_view: wgpu::TextureView,
-    caps_depth: wgpu::TextureView,
-    cap_vertices: wgpu::Buffer,
-    cap_count: u32,
-    /// The same for the droplets on the inner surface S1 (fog beaded up,
-    /// `Simulation::inside`), drawn when `inside_on`.
-    caps_in_view: wgpu::TextureView,
-    caps_in_depth: wgpu::TextureView,
-    cap_in_vertices: wgpu::Buffer,
-    cap_in_count: u32,
+    caps: caps::CapsLayer,
+    caps_in: caps::CapsLayer,
     inside_on: bool,
 
     /// The trace over tiles (and into the water's picture), one pipeline
@@ -435,44 +432,6 @@ fn f32s(v: &[f32]) -> Vec<u8> {
 }
 
 impl Renderer {
-    fn caps_targets(
-        device: &wgpu::Device,
-        format: wgpu::TextureFormat,
-        size: (u32, u32),
-    ) -> (wgpu::TextureView, wgpu::TextureView) {
-        let extent = wgpu::Extent3d {
-            width: size.0,
-            height: size.1,
-            depth_or_array_layers: 1,
-        };
-        let tex = |label, format, usage| {
-            device
-                .create_texture(&wgpu::TextureDescriptor {
-                    label: Some(label),
-                    size: extent,
-                    mip_level_count: 1,
-                    sample_count: 1,
-                    dimension: wgpu::TextureDimension::D2,
-                    format,
-                    usage,
-                    view_formats: &[],
-                })
-                .create_view(&Default::default())
-        };
-        (
-            tex(
-                "caps",
-                format,
-                wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
-            ),
-            tex(
-                "caps depth",
-                wgpu::TextureFormat::Depth32Float,
-                wgpu::TextureUsages::RENDER_ATTACHMENT,
-            ),
-        )
-    }
-
     /// The view passes' bind groups, after any of their textures changed:
     /// none samples a texture it draws into.
     fn rebind(&mut self) {
@@ -483,13 +442,13 @@ impl Renderer {
                 &self.pane_layout,
                 &self.pane_uniforms,
                 [
-                    &self.caps_view,
+                    &self.caps.view,
                     dry,
                     self.live.as_ref().map_or(&self.live_stand_in, |l| &l.view),
                     water,
                     wide,
                     film,
-                    &self.caps_in_view,
+                    &self.caps_in.view,
                 ],
                 &self.faces,
                 &self.sampler,
@@ -590,6 +549,13 @@ impl Renderer {
             .map(|s| u64::from(s[5][0] - s[0][0]) * u64::from(s[5][1] - s[0][1]))
             .sum();
         (traced, u64::from(self.width) * u64::from(self.height))
+    }
+
+    /// Caps drawn in the last frame's caps pass (on S2 and S1): all of them
+    /// when their textures were drawn afresh, those over the tiles where
+    /// caps changed otherwise, none when nothing changed.
+    pub fn caps_drawn(&self) -> u32 {
+        self.caps.drawn + self.caps_in.drawn
     }
 
     /// How many times the pane without water has been drawn: once, then

@@ -47,6 +47,13 @@ impl Renderer {
                 resource: caps_uniforms.as_entire_binding(),
             }],
         });
+        let caps_depth = |compare| wgpu::DepthStencilState {
+            format: wgpu::TextureFormat::Depth32Float,
+            depth_write_enabled: Some(true),
+            depth_compare: Some(compare),
+            stencil: Default::default(),
+            bias: Default::default(),
+        };
         let caps_pipeline = render_pipeline(
             &device,
             &caps_layout,
@@ -62,13 +69,25 @@ impl Renderer {
                 })],
                 constants: &[],
                 targets: &[caps_format],
-                depth: Some(wgpu::DepthStencilState {
-                    format: wgpu::TextureFormat::Depth32Float,
-                    depth_write_enabled: Some(true),
-                    depth_compare: Some(wgpu::CompareFunction::Less),
-                    stencil: Default::default(),
-                    bias: Default::default(),
-                }),
+                depth: Some(caps_depth(wgpu::CompareFunction::Less)),
+            },
+        );
+        let caps_clear_pipeline = render_pipeline(
+            &device,
+            &caps_layout,
+            PipelineSpec {
+                label: "caps clear",
+                module: &caps_module,
+                vs: "vs_clear",
+                fs: "fs_clear",
+                buffers: &[Some(wgpu::VertexBufferLayout {
+                    array_stride: caps::CLEAR_VERTEX_BYTES,
+                    step_mode: wgpu::VertexStepMode::Vertex,
+                    attributes: &wgpu::vertex_attr_array![0 => Float32x2],
+                })],
+                constants: &[],
+                targets: &[caps_format],
+                depth: Some(caps_depth(wgpu::CompareFunction::Always)),
             },
         );
 
@@ -191,7 +210,6 @@ impl Renderer {
         let lattice_pipeline = fullscreen("lattice", &lattice_module, "fs", &lattice_layout);
         let lattice_uniforms = uniform_buffer(&device, "lattice uniforms", 32);
 
-        let cap_vertices = vertex_buffer(&device, "cap vertices", CAP_VERTEX_BYTES * 1024);
         let grey = Cuboid::from_faces(std::array::from_fn(|_| {
             image::RgbaImage::from_pixel(1, 1, image::Rgba([128, 128, 128, 255]))
         }))
@@ -199,9 +217,8 @@ impl Renderer {
         let srgb_mips = mips::MipMaker::new(&device, LIVE_FORMAT);
         let face_mips = mips::MipMaker::for_layers(&device, LIVE_FORMAT);
         let faces = Self::upload_faces(&device, &queue, &grey, &face_mips, &sampler);
-        let (caps_view, caps_depth) = Self::caps_targets(&device, caps_format, (1, 1));
-        let (caps_in_view, caps_in_depth) = Self::caps_targets(&device, caps_format, (1, 1));
-        let cap_in_vertices = vertex_buffer(&device, "inner cap vertices", CAP_VERTEX_BYTES * 64);
+        let caps = caps::CapsLayer::new(&device, caps_format, "cap vertices");
+        let caps_in = caps::CapsLayer::new(&device, caps_format, "inner cap vertices");
         let dry_view = plain_texture(&device, "pane without water", format, (1, 1));
         let stand_in = plain_texture(&device, "stand-in", format, (1, 1));
         let live_stand_in = plain_texture(&device, "live stand-in", LIVE_FORMAT, (1, 1));
@@ -217,13 +234,13 @@ impl Renderer {
                 &pane_layout,
                 &pane_uniforms,
                 [
-                    &caps_view,
+                    &caps.view,
                     dry,
                     &live_stand_in,
                     water,
                     wide,
                     &film_stand_in,
-                    &caps_in_view,
+                    &caps_in.view,
                 ],
                 &faces,
                 &sampler,
@@ -242,18 +259,12 @@ impl Renderer {
             mode: ViewMode::Rendered,
             transparent: false,
             caps_pipeline,
+            caps_clear_pipeline,
             caps_uniforms,
             caps_bind,
             caps_format,
-            caps_size: (1, 1),
-            caps_view,
-            caps_depth,
-            cap_vertices,
-            cap_count: 0,
-            caps_in_view,
-            caps_in_depth,
-            cap_in_vertices,
-            cap_in_count: 0,
+            caps,
+            caps_in,
             inside_on: false,
             traced,
             parts: variants::Parts::default(),

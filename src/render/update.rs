@@ -15,17 +15,8 @@ impl Renderer {
             (sim.width() as u32 * CAPS_TEXELS_PER_POINT).clamp(1, max),
             (sim.height() as u32 * CAPS_TEXELS_PER_POINT).clamp(1, max),
         );
-        let mut rebind = false;
-        if size != self.caps_size {
-            let (v, d) = Self::caps_targets(&self.device, self.caps_format, size);
-            self.caps_view = v;
-            self.caps_depth = d;
-            let (v, d) = Self::caps_targets(&self.device, self.caps_format, size);
-            self.caps_in_view = v;
-            self.caps_in_depth = d;
-            self.caps_size = size;
-            rebind = true;
-        }
+        let mut rebind = self.caps.resize(&self.device, self.caps_format, size);
+        rebind |= self.caps_in.resize(&self.device, self.caps_format, size);
         if (self.width, self.height) != self.dry_size {
             self.dry_size = (self.width, self.height);
             self.dry_view = plain_texture(&self.device, "pane without water", self.format, self.dry_size);
@@ -46,32 +37,11 @@ impl Renderer {
         let texel = (pane.width_cm / size.0 as f32, pane.height_cm / size.1 as f32);
 
         let caps = caps_from_sim(sim);
-        let mut data = Vec::with_capacity(caps.len() * 16 * CAP_VERTICES);
-        for c in &caps {
-            let v = f32s(&[c.a, c.b, c.r, c.z0]);
-            for _ in 0..CAP_VERTICES {
-                data.extend_from_slice(&v);
-            }
-        }
-        upload_vertices(&self.device, &self.queue, &mut self.cap_vertices, "cap vertices", &data);
-        self.cap_count = caps.len() as u32;
         let inner_caps = sim.inside().map(caps_from_sim).unwrap_or_default();
         self.inside_on = !inner_caps.is_empty();
-        let mut data = Vec::with_capacity(inner_caps.len() * 16 * CAP_VERTICES);
-        for c in &inner_caps {
-            let v = f32s(&[c.a, c.b, c.r, c.z0]);
-            for _ in 0..CAP_VERTICES {
-                data.extend_from_slice(&v);
-            }
-        }
-        upload_vertices(
-            &self.device,
-            &self.queue,
-            &mut self.cap_in_vertices,
-            "inner cap vertices",
-            &data,
-        );
-        self.cap_in_count = inner_caps.len() as u32;
+        let pane_cm = (pane.width_cm, pane.height_cm);
+        self.caps.plan(&self.device, &self.queue, &caps, pane_cm);
+        self.caps_in.plan(&self.device, &self.queue, &inner_caps, pane_cm);
         self.queue.write_buffer(
             &self.caps_uniforms,
             0,

@@ -58,6 +58,10 @@ impl RainApp {
         put("tracedPixels", (traced as f64).into());
         put("pixels", (pixels as f64).into());
         put(
+            "capsDrawn",
+            (self.gpu.as_ref().map_or(0, |g| g.renderer.caps_drawn()) as f64).into(),
+        );
+        put(
             "dryDraws",
             (self.gpu.as_ref().map_or(0, |g| g.renderer.dry_draws()) as f64).into(),
         );

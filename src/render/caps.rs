@@ -1,0 +1,312 @@
+//! Pass 1: the droplets' caps in a pane-space texture (`shaders/caps.wgsl`),
+//! drawn again only where they changed since the texture was last drawn.
+//!
+//! Most droplets on a pane stand still (below the static critical mass,
+//! §2.2) while a few run or arrive, so a frame redraws only the tiles that
+//! the changed caps touch (a cap gone, new, or moved): each such tile is
+//! cleared (no cap, depth 1) and every cap over it drawn again, with the
+//! depth test that keeps the highest surface. A cap drawn again where its
+//! tile was not cleared writes what is there already (an equal depth fails
+//! the test), so the texture ends as a full redraw would leave it.
+
+use super::*;
+use crate::optics::Cap;
+
+/// Side of a tile, caps texels.
+const TILE: u32 = 32;
+/// Beyond this share of the tiles, the whole texture is drawn again (fewer
+/// triangles than clearing most of it tile by tile).
+const FULL_SHARE: f32 = 0.5;
+/// Per-vertex data of the tiles' clears: texel corners.
+pub(super) const CLEAR_VERTEX_BYTES: u64 = 8;
+
+/// What a caps texture holds: its caps (bits of a, b, r, z0) and what maps
+/// them to texels (the texture's size, the pane's size).
+#[derive(Clone, PartialEq)]
+struct Held {
+    key: [u32; 4],
+    caps: Vec<[u32; 4]>,
+}
+
+/// The next draw: clear `clears` tile runs (or all, `full`), then draw `caps`.
+struct Plan {
+    full: bool,
+    clears: u32,
+    caps: u32,
+    target: Held,
+}
+
+/// One caps texture (the droplets on S2, or those on S1) and its depth.
+pub(super) struct CapsLayer {
+    pub view: wgpu::TextureView,
+    depth: wgpu::TextureView,
+    size: (u32, u32),
+    vertices: wgpu::Buffer,
+    clear_corners: wgpu::Buffer,
+    held: Option<Held>,
+    next: Option<Plan>,
+    /// Caps drawn in the last frame.
+    pub drawn: u32,
+}
+
+/// A cap's texels, with one to spare each way: the quad the caps pass draws
+/// for it (its footprint widened by half a texel's diagonal), or None when
+/// it lies off the texture.
+fn texel_box(c: &[u32; 4], texel: (f32, f32), size: (u32, u32)) -> Option<[u32; 4]> {
+    let [a, b, r, z0] = c.map(f32::from_bits);
+    let reach = (r * r - z0 * z0).max(0.0).sqrt() + 0.5 * (texel.0.hypot(texel.1)) * 1.001;
+    let lo = |p: f32, t: f32| (p / t).floor() - 1.0;
+    let hi = |p: f32, t: f32| (p / t).floor() + 1.0;
+    let (x0, x1) = (lo(a - reach, texel.0), hi(a + reach, texel.0));
+    let (y0, y1) = (lo(b - reach, texel.1), hi(b + reach, texel.1));
+    let (w, h) = (size.0 as f32, size.1 as f32);
+    // (NaN compares false: such a cap is drawn in full redraws only.)
+    if !(x1 >= 0.0 && y1 >= 0.0 && x0 < w && y0 < h) {
+        return None;
+    }
+    Some([
+        x0.max(0.0) as u32,
+        y0.max(0.0) as u32,
+        x1.min(w - 1.0) as u32,
+        y1.min(h - 1.0) as u32,
+    ])
+}
+
+impl CapsLayer {
+    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, label: &str) -> CapsLayer {
+        let (view, depth) = Self::targets(device, format, (1, 1));
+        CapsLayer {
+            view,
+            depth,
+            size: (1, 1),
+            vertices: vertex_buffer(device, label, CAP_VERTEX_BYTES * CAP_VERTICES as u64 * 64),
+            clear_corners: vertex_buffer(device, "caps clears", CLEAR_VERTEX_BYTES * 6 * 16),
+            held: None,
+            next: None,
+            drawn: 0,
+        }
+    }
+
+    fn targets(
+        device: &wgpu::Device,
+        format: wgpu::TextureFormat,
+        size: (u32, u32),
+    ) -> (wgpu::TextureView, wgpu::TextureView) {
+        let tex = |label, format, usage| {
+            device
+                .create_texture(&wgpu::TextureDescriptor {
+                    label: Some(label),
+                    size: wgpu::Extent3d {
+                        width: size.0,
+                        height: size.1,
+                        depth_or_array_layers: 1,
+                    },
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format,
+                    usage,
+                    view_formats: &[],
+                })
+                .create_view(&Default::default())
+        };
+        (
+            tex(
+                "caps",
+                format,
+                wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+            ),
+            tex(
+                "caps depth",
+                wgpu::TextureFormat::Depth32Float,
+                wgpu::TextureUsages::RENDER_ATTACHMENT,
+            ),
+        )
+    }
+
+    /// A texture of `size` texels; true when it is a new one (to bind).
+    pub fn resize(&mut self, device: &wgpu::Device, format: wgpu::TextureFormat, size: (u32, u32)) -> bool {
+        if size == self.size {
+            return false;
+        }
+        (self.view, self.depth) = Self::targets(device, format, size);
+        self.size = size;
+        self.held = None;
+        true
+    }
+
+    /// Plans the next draw of `caps` over a pane of `pane_cm`: nothing when
+    /// the texture holds them already, else the tiles where they changed.
+    pub fn plan(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, caps: &[Cap], pane_cm: (f32, f32)) {
+        let size = self.size;
+        let key = [size.0, size.1, pane_cm.0.to_bits(), pane_cm.1.to_bits()];
+        let target = Held {
+            key,
+            caps: caps.iter().map(|c| [c.a, c.b, c.r, c.z0].map(f32::to_bits)).collect(),
+        };
+        let held = match &self.held {
+            Some(h) if h.key == key => h,
+            _ => {
+                self.next = Some(self.upload(device, queue, true, &[], target, |_| true));
+                return;
+            }
+        };
+        if held.caps == target.caps {
+            self.next = None;
+            return;
+        }
+        let texel = (pane_cm.0 / size.0 as f32, pane_cm.1 / size.1 as f32);
+        let tiles = (size.0.div_ceil(TILE) as usize, size.1.div_ceil(TILE) as usize);
+        let mut dirty = vec![false; tiles.0 * tiles.1];
+        // The caps in one list and not the other (sorted, then merged).
+        let (mut old, mut new) = (held.caps.clone(), target.caps.clone());
+        old.sort_unstable();
+        new.sort_unstable();
+        let (mut i, mut j) = (0, 0);
+        let mut mark = |c: &[u32; 4]| {
+            if let Some([x0, y0, x1, y1]) = texel_box(c, texel, size) {
+                for ty in (y0 / TILE)..=(y1 / TILE) {
+                    for tx in (x0 / TILE)..=(x1 / TILE) {
+                        dirty[ty as usize * tiles.0 + tx as usize] = true;
+                    }
+                }
+            }
+        };
+        while i < old.len() || j < new.len() {
+            match (old.get(i), new.get(j)) {
+                (Some(o), Some(n)) if o == n => {
+                    i += 1;
+                    j += 1;
+                }
+                (Some(o), Some(n)) if o < n => {
+                    mark(o);
+                    i += 1;
+                }
+                (Some(o), None) => {
+                    mark(o);
+                    i += 1;
+                }
+                (_, Some(n)) => {
+                    mark(n);
+                    j += 1;
+                }
+                (None, None) => unreachable!(),
+            }
+        }
+        let count = dirty.iter().filter(|&&d| d).count();
+        if count as f32 > FULL_SHARE * dirty.len() as f32 {
+            self.next = Some(self.upload(device, queue, true, &[], target, |_| true));
+            return;
+        }
+        // The dirty tiles as runs along their rows, in texel corners.
+        let mut runs = Vec::new();
+        for ty in 0..tiles.1 {
+            let mut tx = 0;
+            while tx < tiles.0 {
+                if !dirty[ty * tiles.0 + tx] {
+                    tx += 1;
+                    continue;
+                }
+                let start = tx;
+                while tx < tiles.0 && dirty[ty * tiles.0 + tx] {
+                    tx += 1;
+                }
+                let x0 = (start as u32 * TILE) as f32;
+                let x1 = ((tx as u32 * TILE).min(size.0)) as f32;
+                let y0 = (ty as u32 * TILE) as f32;
+                let y1 = (((ty + 1) as u32 * TILE).min(size.1)) as f32;
+                runs.extend_from_slice(&[x0, y0, x1, y0, x0, y1, x0, y1, x1, y0, x1, y1]);
+            }
+        }
+        let touches = |c: &[u32; 4]| {
+            texel_box(c, texel, size).is_some_and(|[x0, y0, x1, y1]| {
+                ((y0 / TILE)..=(y1 / TILE))
+                    .any(|ty| ((x0 / TILE)..=(x1 / TILE)).any(|tx| dirty[ty as usize * tiles.0 + tx as usize]))
+            })
+        };
+        self.next = Some(self.upload(device, queue, false, &runs, target, touches));
+    }
+
+    fn upload(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        full: bool,
+        runs: &[f32],
+        target: Held,
+        keep: impl Fn(&[u32; 4]) -> bool,
+    ) -> Plan {
+        let mut data = Vec::new();
+        let mut caps = 0;
+        for c in target.caps.iter().filter(|c| keep(c)) {
+            let v: Vec<u8> = c.iter().flat_map(|x| x.to_le_bytes()).collect();
+            for _ in 0..CAP_VERTICES {
+                data.extend_from_slice(&v);
+            }
+            caps += 1;
+        }
+        upload_vertices(device, queue, &mut self.vertices, "cap vertices", &data);
+        upload_vertices(device, queue, &mut self.clear_corners, "caps clears", &f32s(runs));
+        Plan {
+            full,
+            clears: (runs.len() / 12) as u32,
+            caps,
+            target,
+        }
+    }
+
+    /// Records the planned draw, if any: the texture then holds the caps.
+    pub fn draw(
+        &mut self,
+        enc: &mut wgpu::CommandEncoder,
+        pipeline: &wgpu::RenderPipeline,
+        clear_pipeline: &wgpu::RenderPipeline,
+        bind: &wgpu::BindGroup,
+    ) {
+        self.drawn = 0;
+        let Some(plan) = self.next.take() else {
+            return;
+        };
+        let (colour, depth) = if plan.full {
+            (wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT), wgpu::LoadOp::Clear(1.0))
+        } else {
+            (wgpu::LoadOp::Load, wgpu::LoadOp::Load)
+        };
+        let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("caps"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &self.view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: colour,
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &self.depth,
+                depth_ops: Some(wgpu::Operations {
+                    load: depth,
+                    store: wgpu::StoreOp::Store,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_bind_group(0, bind, &[]);
+        if plan.clears > 0 {
+            pass.set_pipeline(clear_pipeline);
+            pass.set_vertex_buffer(0, self.clear_corners.slice(..));
+            pass.draw(0..plan.clears * 6, 0..1);
+        }
+        if plan.caps > 0 {
+            pass.set_pipeline(pipeline);
+            pass.set_vertex_buffer(0, self.vertices.slice(..));
+            pass.draw(0..plan.caps * CAP_VERTICES as u32, 0..1);
+        }
+        self.drawn = plan.caps;
+        self.held = Some(plan.target);
+    }
+}
