@@ -36,10 +36,10 @@ fn fs_compose(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     let t1 = -dot(u.eye.xyz, n) / max(dn, 1e-6);
     let p1 = u.eye.xyz + t1 * d;
     let ab1 = to_pane(p1);
-    let on = dn > 1e-6 && t1 > 0.0 && on_pane(ab1);
+    let on = (dn > 1e-6) & (t1 > 0.0) & on_pane(ab1);
     // The lens's disc at the glass, in pixels.
     var level = 0.0;
-    if (u.lens.x > 0.0 && dn > 1e-6 && t1 > 0.0) {
+    if ((u.lens.x > 0.0) & (dn > 1e-6) & (t1 > 0.0)) {
         level = clamp(level_for_disc(u.lens.x * abs(1.0 / u.lens.y - 1.0 / t1) * u.lens.z), 0.0, u.lens.w);
     }
     let w = textureSampleLevel(water_layer, face_sampler, pos.xy / u.sizes.xy, level);

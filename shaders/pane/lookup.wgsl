@@ -136,7 +136,7 @@ fn lookup(p: vec3<f32>, d: vec3<f32>, wet: bool, cone: f32) -> vec3<f32> {
     let t = max(min(tx, min(ty, tz)), 0.0);
     // The disc gathered at the cuboid, cm.
     var disc = cone * t;
-    if (LENS && cone <= 0.0 && !wet && u.lens.x > 0.0) {
+    if (LENS && ((cone <= 0.0) & !wet & (u.lens.x > 0.0))) {
         let z = length(p - u.eye.xyz) + t;
         disc = u.lens.x * abs(z / u.lens.y - 1.0);
     }
@@ -150,7 +150,7 @@ fn lookup(p: vec3<f32>, d: vec3<f32>, wet: bool, cone: f32) -> vec3<f32> {
     // choose, so there is one sampling site.
     var k = 5;
     var st = vec2<f32>((1.0 - q.x) * 0.5, (1.0 - q.y) * 0.5);
-    if (tz <= tx && tz <= ty) {
+    if ((tz <= tx) & (tz <= ty)) {
         if (dd.z > 0.0) {
             k = 4;
             st = vec2<f32>((q.x + 1.0) * 0.5, (1.0 - q.y) * 0.5);
@@ -174,7 +174,7 @@ fn lookup(p: vec3<f32>, d: vec3<f32>, wet: bool, cone: f32) -> vec3<f32> {
     let size = select(pair.xy, pair.zw, (k & 1) == 1);
     // LENS spelt out: without it disc is 0 · t, which a compiler may not fold
     // (t could be infinite), so the blurred path would stay in the pinhole's.
-    if ((LENS || cone > 0.0) && disc > 0.0) {
+    if ((LENS | (cone > 0.0)) & (disc > 0.0)) {
         return face_at_level(k, size, st, level_for_disc(disc / face_texel_cm(k, size)));
     }
     // The pinhole's look-up: one sample of level 0 (software rasterisers
@@ -201,7 +201,7 @@ fn on_strip(k: i32, ab: vec2<f32>, r0: f32, r1: f32, half_width: f32) -> bool {
     let rel = ab - w.xy;
     let along = dot(rel, dir);
     let across = -rel.x * dir.y + rel.y * dir.x;
-    return along >= r0 && along <= r1 && abs(across) <= half_width;
+    return (along >= r0) & (along <= r1) & (abs(across) <= half_width);
 }
 
 // Whether the ray from p along d, on its way out of the glass, crosses the
@@ -211,13 +211,13 @@ fn meets_strip(p: vec3<f32>, d: vec3<f32>, height: f32, r0: f32, r1: f32, half_w
     let dn = dot(d, n);
     let plane = u.pane_n.w + height;
     let pn = dot(p, n);
-    if (dn <= 1e-6 || pn > plane) {
+    if ((dn <= 1e-6) | (pn > plane)) {
         return false;
     }
     let ab = to_pane(p + ((plane - pn) / dn) * d);
     var hit = false;
     for (var k = 0; k < i32(u.wiper.z); k = k + 1) {
-        hit = hit || on_strip(k, ab, r0, r1, half_width);
+        hit = hit | on_strip(k, ab, r0, r1, half_width);
     }
     return hit;
 }
@@ -226,7 +226,7 @@ fn meets_strip(p: vec3<f32>, d: vec3<f32>, height: f32, r0: f32, r1: f32, half_w
 // glass (never in the pane without water: the blades move every frame),
 // else the cuboid; w is 1 on a blade (opaque in the transparent layer).
 fn see(p: vec3<f32>, d: vec3<f32>, water: bool, wet: bool) -> vec4<f32> {
-    if (WIPERS && water && u.wiper.z > 0.5 && dot(p, u.pane_n.xyz) >= 0.5 * u.pane_n.w) {
+    if (WIPERS && (water & (u.wiper.z > 0.5) & (dot(p, u.pane_n.xyz) >= 0.5 * u.pane_n.w))) {
         if (meets_strip(p, d, RUBBER_HEIGHT, u.wiper.x - u.wiper.y, u.wiper.x, RUBBER_HALF_WIDTH)) {
             return vec4<f32>(RUBBER_ALBEDO * u.wiper_light.rgb, 1.0);
         }
