@@ -152,71 +152,41 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
     for (var e = 1; (e <= MAX_EVENTS) & !done; e = e + 1) {
         // The next interface: its point, the normal facing the ray, the two
         // indices, the medium beyond it, and whether beyond it is the air.
-        var p = pos;
-        var nrm = -n;
-        var n1 = 1.0;
-        var n2 = glass_ior;
-        var beyond = GLASS;
-        var out = false;
-        var hit: CapHit;
-        hit.found = false;
-        if (medium == GLASS) {
-            let dn = dot(dir, n);
-            if (dn > 1e-7) {
-                // S2: water if a cap stands here, else the air beyond.
-                p = pos + ((thick - dot(pos, n)) / dn) * dir;
-                let ab = to_pane(p);
-                if (water & on_pane(ab)) {
-                    hit = cap_at(ab, false);
-                }
-                n1 = glass_ior;
-                n2 = select(1.0, water_ior, hit.found);
-                beyond = WATER;
-                out = !hit.found;
-            } else if (dn < -1e-7) {
-                // S1 from inside: into a drop there, or back to the eye's side.
-                p = pos + (-dot(pos, n) / dn) * dir;
-                nrm = n;
-                n1 = glass_ior;
-                let ab = to_pane(p);
-                if (inner & on_pane(ab)) {
-                    hit = cap_at(ab, true);
-                }
-                n2 = select(1.0, water_ior, hit.found);
-                beyond = WATER_IN;
-                out = !hit.found;
-            } else {
-                break;
-            }
-        } else {
-            // In a drop on S2 (or on S1, in the room): back into the glass
-            // through the plane it stands on, or out through its sphere.
-            // Without droplets on S1, `outer` is a constant and the selects
-            // fold away.
-            let outer = !INNER_CAPS || medium == WATER;
-            let centre = to_world(cap.centre, select(-cap.z0, thick + cap.z0, outer));
-            let oc = pos - centre;
-            let bq = dot(oc, dir);
-            let cq = dot(oc, oc) - cap.r * cap.r;
-            let t_sphere = -bq + sqrt(max(bq * bq - cq, 0.0));
-            let dn = dot(dir, n);
-            var t_plane = 3.0e38;
-            if (select(dn > 1e-7, dn < -1e-7, outer)) {
-                t_plane = select(-dot(pos, n), thick - dot(pos, n), outer) / dn;
-            }
-            n1 = water_ior;
-            if (t_plane < t_sphere) {
-                p = pos + t_plane * dir;
-                nrm = select(-n, n, outer);
-                n2 = glass_ior;
-            } else {
-                // The cap's surface: out into the air.
-                p = pos + max(t_sphere, 0.0) * dir;
-                nrm = -normalize((p - centre) / cap.r);
-                n2 = 1.0;
-                out = true;
-            }
+        // In the glass, S2 (water there if a cap stands on it, else the
+        // air) or S1 (into a drop there, or back to the eye's side); in a
+        // drop on S2 (or on S1, in the room), the plane it stands on (into
+        // the glass) or its sphere (out into the air). One plane, one
+        // sphere and one caps look-up chosen between, not a branch for each
+        // medium: software rasterisers run every branch for every lane.
+        // Without droplets on S1, `outer` is a constant and its selects fold.
+        let wet_now = medium != GLASS;
+        let outer = !INNER_CAPS || (medium != WATER_IN);
+        let dn = dot(dir, n);
+        if (!wet_now & (abs(dn) <= 1e-7)) {
+            break;
         }
+        // The plane: S2 for the glass going out and for a drop on S2.
+        let to_s2 = select(dn > 0.0, outer, wet_now);
+        let towards = select(dn > 1e-7, dn < -1e-7, to_s2) | !wet_now;
+        let t_plane = select(3.0e38, (select(0.0, thick, to_s2) - dot(pos, n)) / dn, towards);
+        // The sphere, from inside: its far root (a drop only).
+        let centre = to_world(cap.centre, select(-cap.z0, thick + cap.z0, outer));
+        let oc = pos - centre;
+        let bq = dot(oc, dir);
+        let cq = dot(oc, oc) - cap.r * cap.r;
+        let t_sphere = select(3.0e38, -bq + sqrt(max(bq * bq - cq, 0.0)), wet_now);
+        let at_plane = t_plane < t_sphere;
+        let p = pos + select(max(t_sphere, 0.0), t_plane, at_plane) * dir;
+        let nrm = select(-normalize((p - centre) / cap.r), select(n, -n, dn > 0.0), at_plane);
+        // A drop beyond the plane, from the glass (the texel is read
+        // whatever the ray meets: a branch around it would cost more).
+        let ab = to_pane(p);
+        var hit = cap_at(ab, INNER_CAPS && !to_s2);
+        hit.found = hit.found & !wet_now & water & (to_s2 | inner) & on_pane(ab);
+        let n1 = select(glass_ior, water_ior, wet_now);
+        let n2 = select(select(1.0, water_ior, hit.found), select(1.0, glass_ior, at_plane), wet_now);
+        let beyond = select(select(WATER_IN, WATER, to_s2), GLASS, wet_now);
+        let out = select(!hit.found, !at_plane, wet_now);
         let c = choose(dir, nrm, n1, n2);
         blend_minor(blend, &colour, &weight, p, c, water, wet);
         pos = p;
