@@ -87,12 +87,15 @@ for (const [w, h] of [[1280, 720], [1920, 1080]]) {
   }
 }
 // 3b. The camera and the glass beyond the paper, 1280×720, 2,000 droplets.
-const looks = [['lens on the glass (0.4 cm)', 'aperture=0.4&focus=50'], ['lens on the street (0.8 cm, 15 m)', 'aperture=0.8&focus=1500'],
-  ['fog (20 s at humidity 1), lens on the glass', 'aperture=0.4&focus=50&humidity=1']];
+// Rain falling over 10,000 droplets: caps change every frame, so the caps
+// pass draws again where they did (the rows above have still droplets).
+const looks = [['lens on the glass (0.4 cm)', 'aperture=0.4&focus=50', 2000], ['lens on the street (0.8 cm, 15 m)', 'aperture=0.8&focus=1500', 2000],
+  ['fog (20 s at humidity 1), lens on the glass', 'aperture=0.4&focus=50&humidity=1', 2000],
+  ['rain falling (1,500 drops/s/m²)', 'rainRate=1500', 10000]];
 result.looks = [];
 for (const backend of ['webgpu', 'webgl2']) {
-  for (const [name, query] of looks) {
-    const r = await bench(`case=frame&backend=${backend}&w=1280&h=720&drops=2000&frames=${frames}&warm=10&${query}`);
+  for (const [name, query, drops] of looks) {
+    const r = await bench(`case=frame&backend=${backend}&w=1280&h=720&drops=${drops}&frames=${frames}&warm=10&${query}`);
     result.looks.push({ name, ...r });
     console.error(`frame ${backend} 1280x720 ${name}: median ${r.medianMs.toFixed(1)} ms`);
   }
@@ -120,11 +123,11 @@ console.log(`budget: WebGL2 path ≤ 1.2 MB gzip: ${f(result.sizes.webgl2.gzip /
 console.log(`\n## frame time in the page (frame's work to GPU completion, ${frames} frames after 10 warm-up)\n`);
 console.log('| backend | size | droplets | median ms | p95 ms | simulation ms | rendering ms | pixels traced |\n|---|---|---|---|---|---|---|---|');
 for (const r of result.frame) console.log(`| ${r.backend} | ${r.w}×${r.h} | ${r.droplets} | ${f(r.medianMs, 1)} | ${f(r.p95Ms, 1)} | ${f(r.simMedianMs, 2)} | ${f(r.renderMedianMs, 1)} | ${f(100 * r.tracedShare, 0)}% |`);
-console.log(`\n## the lens, fog and mist, 1280×720, 2,000 droplets (pinhole rows above)\n`);
-console.log('| backend | case | median ms | p95 ms | rendering ms | ×pinhole |\n|---|---|---|---|---|---|');
+console.log(`\n## the lens, fog and mist (1280×720, 2,000 droplets), rain falling (10,000): against the rows above\n`);
+console.log('| backend | case | droplets | median ms | p95 ms | rendering ms | caps drawn (last frame) | ×still pinhole |\n|---|---|---|---|---|---|---|---|');
 for (const r of result.looks) {
   const pin = result.frame.find((f) => f.backend === r.backend && f.w === 1280 && Math.abs(f.droplets - r.droplets) < r.droplets * 0.2);
-  console.log(`| ${r.backend} | ${r.name} | ${f(r.medianMs, 1)} | ${f(r.p95Ms, 1)} | ${f(r.renderMedianMs, 1)} | ${pin ? f(r.medianMs / pin.medianMs) : '—'}× |`);
+  console.log(`| ${r.backend} | ${r.name} | ${r.droplets} | ${f(r.medianMs, 1)} | ${f(r.p95Ms, 1)} | ${f(r.renderMedianMs, 1)} | ${r.capsDrawn} | ${pin ? f(r.medianMs / pin.medianMs) : '—'}× |`);
 }
 console.log(`\n## against the peer (raindrop-fx 1.0.8, WebGL2), same run, each size's runs together\n`);
 console.log('| size | peer droplets | peer median ms | ours: backend, droplets | ours median ms | ours / peer |\n|---|---|---|---|---|---|');
