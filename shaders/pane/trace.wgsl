@@ -16,9 +16,12 @@ struct CapHit {
 // S2, or (`inner`) on S1. One texel: software rasterisers pay for every
 // texel fetch in every lane, and four cost a sixth of the frame.
 fn cap_at(ab: vec2<f32>, inner: bool) -> CapHit {
-    let texel = u.optics.zw;
-    let dims = vec2<i32>(u.sizes.zw);
-    let q = clamp(vec2<i32>(floor(ab / texel)), vec2<i32>(0), dims - vec2<i32>(1));
+    return cap_in(ab, inner, u.optics.zw, vec2<i32>(u.sizes.zw) - vec2<i32>(1));
+}
+
+// The same with the caps' texel size (cm) and last texel given.
+fn cap_in(ab: vec2<f32>, inner: bool, texel: vec2<f32>, last: vec2<i32>) -> CapHit {
+    let q = clamp(vec2<i32>(floor(ab / texel)), vec2<i32>(0), last);
     var c = textureLoad(caps, q, 0);
     if (inner) {
         c = textureLoad(caps_in, q, 0);
@@ -149,6 +152,14 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
             medium = beyond;
         }
     }
+    // The pane's frame and the caps texels, read from the uniforms once
+    // and not at every iteration (software rasterisers load and bounds-check
+    // a uniform at every use).
+    let pu = u.pane_u;
+    let pv = u.pane_v;
+    let texel = u.optics.zw;
+    let dims = vec2<i32>(u.sizes.zw) - vec2<i32>(1);
+    let half_ab = 0.5 * vec2<f32>(pu.w, pv.w);
     for (var e = 1; (e <= MAX_EVENTS) & !done; e = e + 1) {
         // The next interface: its point, the normal facing the ray, the two
         // indices, the medium beyond it, and whether beyond it is the air.
@@ -170,7 +181,8 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
         let towards = select(dn > 1e-7, dn < -1e-7, to_s2) | !wet_now;
         let t_plane = select(3.0e38, (select(0.0, thick, to_s2) - dot(pos, n)) / dn, towards);
         // The sphere, from inside: its far root (a drop only).
-        let centre = to_world(cap.centre, select(-cap.z0, thick + cap.z0, outer));
+        let cab = cap.centre - half_ab;
+        let centre = cab.x * pu.xyz + cab.y * pv.xyz + select(-cap.z0, thick + cap.z0, outer) * n;
         let oc = pos - centre;
         let bq = dot(oc, dir);
         let cq = dot(oc, oc) - cap.r * cap.r;
@@ -180,9 +192,9 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
         let nrm = select(-normalize((p - centre) / cap.r), select(n, -n, dn > 0.0), at_plane);
         // A drop beyond the plane, from the glass (the texel is read
         // whatever the ray meets: a branch around it would cost more).
-        let ab = to_pane(p);
-        var hit = cap_at(ab, INNER_CAPS && !to_s2);
-        hit.found = hit.found & !wet_now & water & (to_s2 | inner) & on_pane(ab);
+        let ab = vec2<f32>(dot(p, pu.xyz), dot(p, pv.xyz)) + half_ab;
+        var hit = cap_in(ab, INNER_CAPS && !to_s2, texel, dims);
+        hit.found = hit.found & !wet_now & water & (to_s2 | inner) & all(ab >= vec2<f32>(0.0)) & all(ab <= 2.0 * half_ab);
         let n1 = select(glass_ior, water_ior, wet_now);
         let n2 = select(select(1.0, water_ior, hit.found), select(1.0, glass_ior, at_plane), wet_now);
         let beyond = select(select(WATER_IN, WATER, to_s2), GLASS, wet_now);
