@@ -53,18 +53,29 @@ fn fs(in: VsOut) -> FsOut {
     let d2 = dot(d, d);
     let r = in.cap.z;
     let z0 = in.cap.w;
-    // Every texel nearest to a point of the footprint keeps the cap (the
+    // Every texel nearest to a point of the footprint keeps a cap (the
     // trace reads one texel, the nearest): the footprint widened by half a
-    // texel's diagonal. Beyond the footprint the height is below S2's
-    // (z0 + sqrt(r² − d²) < 0), so a cap standing on the texel wins it.
-    let reach = sqrt(max(r * r - z0 * z0, 0.0)) + 0.5 * length(u.pane_texel.zw);
+    // texel's diagonal. Depths [0, ½] are the caps' surfaces over their
+    // footprints, the highest winning (the union); (½, 1) the widening,
+    // which only a texel no footprint covers keeps, for the footprint
+    // whose edge is nearest. So a texel on a footprint's edge finds that
+    // cap, not one whose surface merely overhangs it (θ > 90°), and two
+    // caps tie only where their surfaces or edges meet exactly.
+    let foot2 = max(r * r - z0 * z0, 0.0);
+    let foot = sqrt(foot2);
+    let widen = 0.5 * length(u.pane_texel.zw);
+    let reach = foot + widen;
     if (d2 > reach * reach) {
         discard;
     }
-    let h = z0 + sqrt(max(r * r - d2, 0.0));
+    var depth = 0.5 + 0.49 * clamp((sqrt(d2) - foot) / widen, 0.0, 1.0);
+    if (d2 <= foot2) {
+        let h = z0 + sqrt(max(r * r - d2, 0.0));
+        depth = clamp(0.5 - 0.5 * h / u.misc.x, 0.0, 0.5);
+    }
     var out: FsOut;
     out.cap = vec4<f32>(in.cap.xy - p, r, z0);
-    out.depth = clamp(1.0 - h / u.misc.x, 0.0, 1.0);
+    out.depth = depth;
     return out;
 }
 
