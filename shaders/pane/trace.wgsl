@@ -173,7 +173,8 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
         let wet_now = medium != GLASS;
         let outer = !INNER_CAPS || (medium != WATER_IN);
         let dn = dot(dir, n);
-        if (!wet_now & (abs(dn) <= 1e-7)) {
+        // (Written so that a NaN direction stops here too, as in trace.rs.)
+        if (!wet_now & !(abs(dn) > 1e-7)) {
             break;
         }
         // The plane: S2 for the glass going out and for a drop on S2.

@@ -25,6 +25,11 @@ impl Renderer {
         if rendered && !self.span_corners.is_empty() {
             self.traced.make(&self.device, traced, self.parts);
         }
+        if !rendered {
+            // The teaching views draw no caps.
+            self.caps.drawn = 0;
+            self.caps_in.drawn = 0;
+        }
         if rendered {
             // The caps on S2 and on S1, where they changed.
             for layer in [&mut self.caps, &mut self.caps_in] {
