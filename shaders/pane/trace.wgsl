@@ -13,14 +13,10 @@ struct CapHit {
 
 // The cap at pane point (a, b): the one its nearest texel keeps (the
 // highest there, shaders/caps.wgsl), if the point is in its footprint; on
-// S2, or (`inner`) on S1. One texel: software rasterisers pay for every
-// texel fetch in every lane, and four cost a sixth of the frame.
-fn cap_at(ab: vec2<f32>, inner: bool) -> CapHit {
-    return cap_in(ab, inner, u.optics.zw, vec2<i32>(u.sizes.zw) - vec2<i32>(1));
-}
-
-// The same with the caps' texel size (cm) and last texel given.
-fn cap_in(ab: vec2<f32>, inner: bool, texel: vec2<f32>, last: vec2<i32>) -> CapHit {
+// S2, or (`inner`) on S1; `texel` the caps' texel size (cm), `last` their
+// last texel. One texel: software rasterisers pay for every texel fetch in
+// every lane, and four cost a sixth of the frame.
+fn cap_at(ab: vec2<f32>, inner: bool, texel: vec2<f32>, last: vec2<i32>) -> CapHit {
     let q = clamp(vec2<i32>(floor(ab / texel)), vec2<i32>(0), last);
     var c = textureLoad(caps, q, 0);
     if (inner) {
@@ -35,8 +31,24 @@ fn cap_in(ab: vec2<f32>, inner: bool, texel: vec2<f32>, last: vec2<i32>) -> CapH
     return hit;
 }
 
+// The pane's frame (`pu`, `pv`: across and down, w their lengths), given
+// so that the trace's loop reads its uniforms once (software rasterisers
+// load and bounds-check a uniform at every use); `to_pane`, `on_pane`,
+// `to_world` read them.
+fn pane_at(p: vec3<f32>, pu: vec4<f32>, pv: vec4<f32>) -> vec2<f32> {
+    return vec2<f32>(dot(p, pu.xyz), dot(p, pv.xyz)) + 0.5 * vec2<f32>(pu.w, pv.w);
+}
+
+fn in_pane(ab: vec2<f32>, pu: vec4<f32>, pv: vec4<f32>) -> bool {
+    return all(ab >= vec2<f32>(0.0)) & all(ab <= vec2<f32>(pu.w, pv.w));
+}
+
+fn world_at(ab: vec2<f32>, h: f32, pu: vec4<f32>, pv: vec4<f32>, n: vec3<f32>) -> vec3<f32> {
+    return (ab.x - 0.5 * pu.w) * pu.xyz + (ab.y - 0.5 * pv.w) * pv.xyz + h * n;
+}
+
 fn to_pane(p: vec3<f32>) -> vec2<f32> {
-    return vec2<f32>(dot(p, u.pane_u.xyz) + 0.5 * u.pane_u.w, dot(p, u.pane_v.xyz) + 0.5 * u.pane_v.w);
+    return pane_at(p, u.pane_u, u.pane_v);
 }
 
 // `&` and `|` on bools, not `&&` and `||`, wherever both sides are cheap
@@ -44,11 +56,11 @@ fn to_pane(p: vec3<f32>) -> vec2<f32> {
 // blocks of their own, which software rasterisers pay for in every lane
 // (a frame of 10,000 droplets 8 % faster on WebGPU).
 fn on_pane(ab: vec2<f32>) -> bool {
-    return all(ab >= vec2<f32>(0.0)) & all(ab <= vec2<f32>(u.pane_u.w, u.pane_v.w));
+    return in_pane(ab, u.pane_u, u.pane_v);
 }
 
 fn to_world(ab: vec2<f32>, h: f32) -> vec3<f32> {
-    return (ab.x - 0.5 * u.pane_u.w) * u.pane_u.xyz + (ab.y - 0.5 * u.pane_v.w) * u.pane_v.xyz + h * u.pane_n.xyz;
+    return world_at(ab, h, u.pane_u, u.pane_v, u.pane_n.xyz);
 }
 
 // ----- the ray of Fig. 6 (src/optics/trace.rs) --------------------------------
@@ -109,6 +121,12 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
         done = (t1 <= 0.0) | !on_pane(to_pane(eye + t1 * d0));
     }
 
+    // The pane's frame and the caps texels, read from the uniforms once.
+    let pu = u.pane_u;
+    let pv = u.pane_v;
+    let texel = u.optics.zw;
+    let last_texel = vec2<i32>(u.sizes.zw) - vec2<i32>(1);
+
     // S1 from the air, before the loop (the loop's body would carry its
     // code at every iteration, and it happens once).
     let inner = INNER_CAPS && water;
@@ -122,9 +140,9 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
         // Reflected off S1, the ray goes back to the eye's side. A drop
         // on S1 first, where the ray meets its sphere before the plane.
         if (inner) {
-            let h = cap_at(to_pane(p), true);
+            let h = cap_at(pane_at(p, pu, pv), true, texel, last_texel);
             if (h.found) {
-                let centre = to_world(h.centre, -h.z0);
+                let centre = world_at(h.centre, -h.z0, pu, pv, n);
                 let oc = eye - centre;
                 let bq = dot(oc, d0);
                 let disc = bq * bq - (dot(oc, oc) - h.r * h.r);
@@ -152,14 +170,6 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
             medium = beyond;
         }
     }
-    // The pane's frame and the caps texels, read from the uniforms once
-    // and not at every iteration (software rasterisers load and bounds-check
-    // a uniform at every use).
-    let pu = u.pane_u;
-    let pv = u.pane_v;
-    let texel = u.optics.zw;
-    let dims = vec2<i32>(u.sizes.zw) - vec2<i32>(1);
-    let half_ab = 0.5 * vec2<f32>(pu.w, pv.w);
     for (var e = 1; (e <= MAX_EVENTS) & !done; e = e + 1) {
         // The next interface: its point, the normal facing the ray, the two
         // indices, the medium beyond it, and whether beyond it is the air.
@@ -182,8 +192,7 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
         let towards = select(dn > 1e-7, dn < -1e-7, to_s2) | !wet_now;
         let t_plane = select(3.0e38, (select(0.0, thick, to_s2) - dot(pos, n)) / dn, towards);
         // The sphere, from inside: its far root (a drop only).
-        let cab = cap.centre - half_ab;
-        let centre = cab.x * pu.xyz + cab.y * pv.xyz + select(-cap.z0, thick + cap.z0, outer) * n;
+        let centre = world_at(cap.centre, select(-cap.z0, thick + cap.z0, outer), pu, pv, n);
         let oc = pos - centre;
         let bq = dot(oc, dir);
         let cq = dot(oc, oc) - cap.r * cap.r;
@@ -193,9 +202,9 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
         let nrm = select(-normalize((p - centre) / cap.r), select(n, -n, dn > 0.0), at_plane);
         // A drop beyond the plane, from the glass (the texel is read
         // whatever the ray meets: a branch around it would cost more).
-        let ab = vec2<f32>(dot(p, pu.xyz), dot(p, pv.xyz)) + half_ab;
-        var hit = cap_in(ab, INNER_CAPS && !to_s2, texel, dims);
-        hit.found = hit.found & !wet_now & water & (to_s2 | inner) & all(ab >= vec2<f32>(0.0)) & all(ab <= 2.0 * half_ab);
+        let ab = pane_at(p, pu, pv);
+        var hit = cap_at(ab, INNER_CAPS && !to_s2, texel, last_texel);
+        hit.found = hit.found & !wet_now & water & (to_s2 | inner) & in_pane(ab, pu, pv);
         let n1 = select(glass_ior, water_ior, wet_now);
         let n2 = select(select(1.0, water_ior, hit.found), select(1.0, glass_ior, at_plane), wet_now);
         let beyond = select(select(WATER_IN, WATER, to_s2), GLASS, wet_now);

@@ -20,11 +20,11 @@ const FULL_SHARE: f32 = 0.5;
 /// Per-vertex data of the tiles' clears: texel corners.
 pub(super) const CLEAR_VERTEX_BYTES: u64 = 8;
 
-/// What a caps texture holds: its caps (bits of a, b, r, z0) and what maps
-/// them to texels (the texture's size, the pane's size).
+/// What a caps texture holds: its caps (bits of a, b, r, z0) over a pane of
+/// that size (bits of its width and height, cm). A new texture holds none.
 #[derive(Clone, PartialEq)]
 struct Held {
-    key: [u32; 4],
+    pane: [u32; 2],
     caps: Vec<[u32; 4]>,
 }
 
@@ -49,10 +49,11 @@ pub(super) struct CapsLayer {
     pub drawn: u32,
 }
 
-/// A cap's texels, with one to spare each way: the quad the caps pass draws
-/// for it (its footprint widened by half a texel's diagonal), or None when
-/// it lies off the texture.
-fn texel_box(c: &[u32; 4], texel: (f32, f32), size: (u32, u32)) -> Option<[u32; 4]> {
+/// The tiles (first and last across, first and last down) of a cap's
+/// texels with one to spare each way: the quad the caps pass draws for it
+/// (its footprint widened by half a texel's diagonal), or None when it lies
+/// off the texture (or has a NaN edge: then only full redraws draw it).
+fn tile_box(c: &[u32; 4], texel: (f32, f32), size: (u32, u32)) -> Option<[usize; 4]> {
     let [a, b, r, z0] = c.map(f32::from_bits);
     let reach = (r * r - z0 * z0).max(0.0).sqrt() + 0.5 * (texel.0.hypot(texel.1)) * 1.001;
     let lo = |p: f32, t: f32| (p / t).floor() - 1.0;
@@ -60,15 +61,15 @@ fn texel_box(c: &[u32; 4], texel: (f32, f32), size: (u32, u32)) -> Option<[u32; 
     let (x0, x1) = (lo(a - reach, texel.0), hi(a + reach, texel.0));
     let (y0, y1) = (lo(b - reach, texel.1), hi(b + reach, texel.1));
     let (w, h) = (size.0 as f32, size.1 as f32);
-    // (NaN compares false: such a cap is drawn in full redraws only.)
     if !(x1 >= 0.0 && y1 >= 0.0 && x0 < w && y0 < h) {
         return None;
     }
+    let tile = |t: f32| t as usize / TILE as usize;
     Some([
-        x0.max(0.0) as u32,
-        y0.max(0.0) as u32,
-        x1.min(w - 1.0) as u32,
-        y1.min(h - 1.0) as u32,
+        tile(x0.max(0.0)),
+        tile(x1.min(w - 1.0)),
+        tile(y0.max(0.0)),
+        tile(y1.min(h - 1.0)),
     ])
 }
 
@@ -92,35 +93,18 @@ impl CapsLayer {
         format: wgpu::TextureFormat,
         size: (u32, u32),
     ) -> (wgpu::TextureView, wgpu::TextureView) {
-        let tex = |label, format, usage| {
-            device
-                .create_texture(&wgpu::TextureDescriptor {
-                    label: Some(label),
-                    size: wgpu::Extent3d {
-                        width: size.0,
-                        height: size.1,
-                        depth_or_array_layers: 1,
-                    },
-                    mip_level_count: 1,
-                    sample_count: 1,
-                    dimension: wgpu::TextureDimension::D2,
-                    format,
-                    usage,
-                    view_formats: &[],
-                })
-                .create_view(&Default::default())
-        };
+        use wgpu::TextureUsages as U;
+        let caps = texture_2d(device, "caps", format, size, U::RENDER_ATTACHMENT | U::TEXTURE_BINDING);
+        let depth = texture_2d(
+            device,
+            "caps depth",
+            wgpu::TextureFormat::Depth32Float,
+            size,
+            U::RENDER_ATTACHMENT,
+        );
         (
-            tex(
-                "caps",
-                format,
-                wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
-            ),
-            tex(
-                "caps depth",
-                wgpu::TextureFormat::Depth32Float,
-                wgpu::TextureUsages::RENDER_ATTACHMENT,
-            ),
+            caps.create_view(&Default::default()),
+            depth.create_view(&Default::default()),
         )
     }
 
@@ -139,17 +123,13 @@ impl CapsLayer {
     /// the texture holds them already, else the tiles where they changed.
     pub fn plan(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, caps: &[Cap], pane_cm: (f32, f32)) {
         let size = self.size;
-        let key = [size.0, size.1, pane_cm.0.to_bits(), pane_cm.1.to_bits()];
         let target = Held {
-            key,
+            pane: [pane_cm.0.to_bits(), pane_cm.1.to_bits()],
             caps: caps.iter().map(|c| [c.a, c.b, c.r, c.z0].map(f32::to_bits)).collect(),
         };
         let held = match &self.held {
-            Some(h) if h.key == key => h,
-            _ => {
-                self.next = Some(self.upload(device, queue, true, &[], target, |_| true));
-                return;
-            }
+            Some(h) if h.pane == target.pane => h,
+            _ => return self.plan_full(device, queue, target),
         };
         if held.caps == target.caps {
             self.next = None;
@@ -164,11 +144,9 @@ impl CapsLayer {
         new.sort_unstable();
         let (mut i, mut j) = (0, 0);
         let mut mark = |c: &[u32; 4]| {
-            if let Some([x0, y0, x1, y1]) = texel_box(c, texel, size) {
-                for ty in (y0 / TILE)..=(y1 / TILE) {
-                    for tx in (x0 / TILE)..=(x1 / TILE) {
-                        dirty[ty as usize * tiles.0 + tx as usize] = true;
-                    }
+            if let Some([x0, x1, y0, y1]) = tile_box(c, texel, size) {
+                for row in dirty[y0 * tiles.0..=y1 * tiles.0 + x1].chunks_mut(tiles.0) {
+                    row[x0..=x1].fill(true);
                 }
             }
         };
@@ -195,8 +173,7 @@ impl CapsLayer {
         }
         let count = dirty.iter().filter(|&&d| d).count();
         if count as f32 > FULL_SHARE * dirty.len() as f32 {
-            self.next = Some(self.upload(device, queue, true, &[], target, |_| true));
-            return;
+            return self.plan_full(device, queue, target);
         }
         // The dirty tiles as runs along their rows, in texel corners.
         let mut runs = Vec::new();
@@ -219,12 +196,16 @@ impl CapsLayer {
             }
         }
         let touches = |c: &[u32; 4]| {
-            texel_box(c, texel, size).is_some_and(|[x0, y0, x1, y1]| {
-                ((y0 / TILE)..=(y1 / TILE))
-                    .any(|ty| ((x0 / TILE)..=(x1 / TILE)).any(|tx| dirty[ty as usize * tiles.0 + tx as usize]))
+            tile_box(c, texel, size).is_some_and(|[x0, x1, y0, y1]| {
+                (y0..=y1).any(|ty| dirty[ty * tiles.0 + x0..=ty * tiles.0 + x1].contains(&true))
             })
         };
         self.next = Some(self.upload(device, queue, false, &runs, target, touches));
+    }
+
+    /// The whole texture drawn again.
+    fn plan_full(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, target: Held) {
+        self.next = Some(self.upload(device, queue, true, &[], target, |_| true));
     }
 
     fn upload(
@@ -239,9 +220,10 @@ impl CapsLayer {
         let mut data = Vec::new();
         let mut caps = 0;
         for c in target.caps.iter().filter(|c| keep(c)) {
-            let v: Vec<u8> = c.iter().flat_map(|x| x.to_le_bytes()).collect();
             for _ in 0..CAP_VERTICES {
-                data.extend_from_slice(&v);
+                for x in c {
+                    data.extend_from_slice(&x.to_le_bytes());
+                }
             }
             caps += 1;
         }

@@ -78,20 +78,8 @@ impl Renderer {
         }
         let mut rebind = false;
         if self.film.as_ref().map(|f| f.size) != Some(size) {
-            let texture = self.device.create_texture(&wgpu::TextureDescriptor {
-                label: Some("fog and mist"),
-                size: wgpu::Extent3d {
-                    width: size.0,
-                    height: size.1,
-                    depth_or_array_layers: 1,
-                },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: FILM_FORMAT,
-                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-                view_formats: &[],
-            });
+            let usage = wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST;
+            let texture = texture_2d(&self.device, "fog and mist", FILM_FORMAT, size, usage);
             let view = texture.create_view(&Default::default());
             self.film = Some(FilmTexture { texture, view, size });
             rebind = true;

@@ -25,11 +25,6 @@ impl Renderer {
         if rendered && !self.span_corners.is_empty() {
             self.traced.make(&self.device, traced, self.parts);
         }
-        if !rendered {
-            // The teaching views draw no caps.
-            self.caps.drawn = 0;
-            self.caps_in.drawn = 0;
-        }
         if rendered {
             // The caps on S2 and on S1, where they changed.
             for layer in [&mut self.caps, &mut self.caps_in] {
@@ -73,6 +68,10 @@ impl Renderer {
                 pass.set_bind_group(0, &self.dry_bind, &[]);
                 pass.draw(0..3, 0..1);
             }
+        } else {
+            // The teaching views draw no caps.
+            self.caps.drawn = 0;
+            self.caps_in.drawn = 0;
         }
         let clear = wgpu::Operations {
             load: wgpu::LoadOp::Clear(if self.transparent {

@@ -1,7 +1,7 @@
 //! The teaching views (Figs. 8–10): the lattice's mass or affinity as an
 //! image, drawn point for point.
 
-use super::{f32s, Renderer, ViewMode};
+use super::{f32s, texture_2d, Renderer, ViewMode};
 use crate::lattice_view;
 use crate::sim::Simulation;
 
@@ -14,20 +14,14 @@ impl Renderer {
         }
         let lsize = (sim.width() as u32, sim.height() as u32);
         if self.lattice_tex.as_ref().map(|t| t.2) != Some(lsize) {
-            let tex = self.device.create_texture(&wgpu::TextureDescriptor {
-                label: Some("lattice"),
-                size: wgpu::Extent3d {
-                    width: lsize.0,
-                    height: lsize.1,
-                    depth_or_array_layers: 1,
-                },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: wgpu::TextureFormat::Rgba8UnormSrgb,
-                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-                view_formats: &[],
-            });
+            let usage = wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST;
+            let tex = texture_2d(
+                &self.device,
+                "lattice",
+                wgpu::TextureFormat::Rgba8UnormSrgb,
+                lsize,
+                usage,
+            );
             let view = tex.create_view(&Default::default());
             let bind = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("lattice"),
