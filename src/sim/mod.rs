@@ -8,6 +8,7 @@
 mod affinity;
 mod error;
 pub mod film;
+pub mod force;
 mod params;
 pub mod presets;
 mod rng;

@@ -127,6 +127,18 @@ pub struct Params {
     /// Beyond the paper: the rain's fine spray, 0..=1 (0 = none): droplets
     /// too small for a lattice point, landing between the others as mist.
     pub mist: f32,
+
+    /// Beyond the paper: the pane turned in its own plane, degrees: the
+    /// direction of gravity's share on the pane, measured from the
+    /// lattice's `+j` (down) towards `+i` (right). 0 = the paper's pane,
+    /// 90 = gravity along `+i`, 180 = up the lattice. See `sim::force`.
+    pub roll_deg: f32,
+    /// Beyond the paper: the air flowing over the outside of the glass
+    /// (S2), km/h, 0..=500; a car's speed on a windshield. 0 = still air.
+    pub wind_kmh: f32,
+    /// The wind's direction on the pane, degrees, in `roll_deg`'s
+    /// convention: 180 = up the pane, as over a windshield.
+    pub wind_dir_deg: f32,
 }
 
 /// Default lattice pitch: 0.2 cm.
@@ -187,6 +199,9 @@ impl Params {
             wiper_film_g: 1.0e-4,
             humidity: 0.0,
             mist: 0.0,
+            roll_deg: 0.0,
+            wind_kmh: 0.0,
+            wind_dir_deg: 180.0,
         }
     }
 
@@ -220,7 +235,14 @@ impl Params {
         }
     }
 
-    fn sin_phi(&self) -> f32 {
+    /// Whether the only force on a droplet is the paper's: gravity down the
+    /// lattice, no wind. Then the simulation runs the paper's arithmetic
+    /// exactly (`sim::force` covers the rest).
+    pub fn paper_force(&self) -> bool {
+        self.roll_deg == 0.0 && self.wind_kmh == 0.0
+    }
+
+    pub(crate) fn sin_phi(&self) -> f32 {
         self.angle_deg.to_radians().sin().max(0.0)
     }
 
@@ -364,6 +386,21 @@ impl Params {
         range("wiper_film_g", self.wiper_film_g, 0.0, 0.1, "grams in 0..=0.1")?;
         range("humidity", self.humidity, 0.0, 1.0, "a value in 0..=1")?;
         range("mist", self.mist, 0.0, 1.0, "a value in 0..=1")?;
+        range(
+            "roll_deg",
+            self.roll_deg,
+            -3600.0,
+            3600.0,
+            "finite degrees in -3600..=3600",
+        )?;
+        range("wind_kmh", self.wind_kmh, 0.0, 500.0, "km/h in 0..=500")?;
+        range(
+            "wind_dir_deg",
+            self.wind_dir_deg,
+            -3600.0,
+            3600.0,
+            "finite degrees in -3600..=3600",
+        )?;
         if self.dynamic_critical_mass > self.static_critical_mass {
             return Err(SimError::Inconsistent(
                 "m_c^d must not exceed m_c^s (a droplet that may start must be able to keep running)",

@@ -11,7 +11,9 @@
 //! a droplet at `(i, j)` moves to `(i + k, j + 1)` with `k ∈ {−1, 0, 1}`.
 //! Water reaching below the bottom row leaves the pane and is counted as
 //! drained; droplets never leave through the sides (at the side columns only
-//! the moves that stay on the lattice are candidates).
+//! the moves that stay on the lattice are candidates). With the pane turned
+//! in its plane or wind over it, the moves follow the force instead
+//! (`sim::force`), and water drains through whichever edge it points out of.
 
 mod evaporating;
 mod feeding;
@@ -20,12 +22,14 @@ mod reading;
 mod running;
 mod settling;
 mod snapshot;
+mod steering;
 mod wiping;
 
 pub use snapshot::SNAPSHOT_VERSION;
 use wiping::WiperState;
 
 use super::affinity;
+use super::force::Force;
 use super::rng::Rng;
 use super::shape::{contact_radius, droplet_radius};
 use super::{Params, SimError};
@@ -96,7 +100,8 @@ pub struct Source {
 pub struct MoveEvent {
     /// Where the droplet was.
     pub from: (usize, usize),
-    /// Where it went; `None` when it left through the bottom edge.
+    /// Where it went; `None` when it left through the bottom edge (or,
+    /// under another force, whichever edge the force points out of).
     pub to: Option<(usize, usize)>,
     /// `m_ij` before the move, g.
     pub mass_before: f64,
@@ -126,6 +131,9 @@ pub struct MoveEvent {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Candidate {
     pub i: usize,
+    /// The row: `j + 1` with the paper's force; with another force
+    /// (`sim::force`) the neighbour's own.
+    pub j: usize,
     /// `d_{i+k, j+1} = w1(φ, k) · f_{i+k, j+1}`.
     pub d: f32,
     /// Water there before the move.
@@ -184,6 +192,8 @@ pub struct Simulation {
     /// Contact radius of 1 g of water at θ, θ_A, θ_R (cm): `r_c(m) = k·m^(1/3)`
     /// by eq. 11, so the hot loops take one cube root and no trigonometry.
     contact_k: [f64; 3],
+    /// The force in the pane's plane (`sim::force`) of these parameters.
+    force: Force,
     /// Where the wiper blades are in their sweep and the water they carry.
     wipers: WiperState,
     /// Fog and mist (`sim::film`), made when first needed.
@@ -227,6 +237,7 @@ impl Simulation {
         let affinity = affinity::generate(width, height, &params, seed);
         let wipers = WiperState::new(&params);
         let contact_k = contact_constants(&params);
+        let force = Force::new(&params);
         Ok(Simulation {
             width,
             height,
@@ -253,6 +264,7 @@ impl Simulation {
             raindrops: 0,
             moves: None,
             contact_k,
+            force,
             wipers,
             film: None,
             inside: None,
@@ -314,6 +326,7 @@ impl Simulation {
         }
         self.params = params;
         self.contact_k = contact_constants(&self.params);
+        self.force = Force::new(&self.params);
         if field_changed {
             self.affinity = affinity::generate(self.width, self.height, &self.params, self.seed);
             self.affinity_edited = false;

@@ -52,6 +52,8 @@ impl Simulation {
             mist: 0.0,
             humidity: 0.0,
             wiper: crate::sim::WiperMode::Off,
+            // No wind inside the car or the room; the pane's roll is S1's too.
+            wind_kmh: 0.0,
             evaporation_rate: if p.humidity > 0.0 { 0.0 } else { p.evaporation_rate },
             coalesce: true,
             join_on_landing: true,

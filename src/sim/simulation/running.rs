@@ -5,7 +5,12 @@ use super::*;
 
 impl Simulation {
     /// The three points eq. 2 chooses among below `(i, j)`, with their `d`.
+    /// Under another force (`sim::force`): the three around it, left of it
+    /// first.
     pub fn candidates(&self, i: usize, j: usize) -> [Option<Candidate>; 3] {
+        if !self.force.is_paper() {
+            return self.candidates_steered(i, j);
+        }
         if j + 1 >= self.height {
             return [None; 3];
         }
@@ -16,6 +21,7 @@ impl Simulation {
                 let c = c as usize;
                 Candidate {
                     i: c,
+                    j: j + 1,
                     d: self.params.w1_at(k as i32) * self.affinity[row + c],
                     wet: self.mass[row + c] > 0.0,
                 }
@@ -29,8 +35,12 @@ impl Simulation {
     /// With water at any of `(i−1, j+1)`, `(i, j+1)`, `(i+1, j+1)` it follows
     /// the water: `(i, j+1)` first, else the wetter of the other two. With no
     /// water ahead it takes the largest `d = w1(φ, k) · f_{i+k, j+1}`
-    /// (ties: straight down, then left).
+    /// (ties: straight down, then left). Under another force, the same
+    /// around it (`steering.rs`).
     pub fn next_point(&self, i: usize, j: usize) -> Option<(usize, usize)> {
+        if !self.force.is_paper() {
+            return self.steer(i, j).to.map(|t| (t % self.width, t / self.width));
+        }
         if j + 1 >= self.height {
             return None;
         }
@@ -63,6 +73,9 @@ impl Simulation {
 
     /// Whether any of the three points below `(i, j)` holds water.
     pub(super) fn water_ahead(&self, i: usize, j: usize) -> bool {
+        if !self.force.is_paper() {
+            return self.water_ahead_steered(i, j);
+        }
         if j + 1 >= self.height {
             return false;
         }
@@ -73,6 +86,9 @@ impl Simulation {
     }
 
     pub(super) fn move_runners(&mut self, h: f32) {
+        if !self.force.is_paper() {
+            return self.move_runners_steered(h);
+        }
         let p = &self.params;
         let (a_d, a_w, a_dec) = (p.accel_dry_at(), p.accel_wet_at(), p.decel_dry_at());
         let mcd = p.dynamic_critical_mass_at() as f64;
@@ -107,7 +123,8 @@ impl Simulation {
         }
     }
 
-    /// Moves runner `r` one row down (eq. 2–4, 6). Returns false if the
+    /// Moves runner `r` one row down (eq. 2–4, 6), or one step along the
+    /// force under another force. Returns false if the
     /// runner is gone from index `r` (merged, drained or stopped).
     pub(super) fn move_one_row(&mut self, r: usize) -> bool {
         let k = self.runners[r].idx as usize;
@@ -134,7 +151,7 @@ impl Simulation {
         self.runner_at[k] = NONE;
         if res > 0.0 {
             self.flags[k] |= TRAIL;
-            if res > self.params.static_critical_mass_at() as f64 {
+            if self.force.starts(res) {
                 self.dirty.push(k as u32);
             }
         } else {

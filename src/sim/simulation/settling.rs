@@ -9,7 +9,6 @@ impl Simulation {
             return;
         }
         let mut dirty = std::mem::take(&mut self.dirty);
-        let mcs = self.params.static_critical_mass_at() as f64;
         for &k in &dirty {
             let k = k as usize;
             if self.mass[k] <= 0.0 || self.runner_at[k] != NONE {
@@ -17,7 +16,7 @@ impl Simulation {
             }
             let k = if self.params.coalesce { self.coalesce_at(k) } else { k };
             // Eq. 1: runs only above the static critical mass.
-            if self.mass[k] > mcs && self.runner_at[k] == NONE {
+            if self.runner_at[k] == NONE && self.force.starts(self.mass[k]) {
                 self.start_runner(k);
             }
         }
@@ -79,7 +78,12 @@ impl Simulation {
     /// How many lattice points away a footprint touching one of contact radius
     /// `rc` may sit, bounded by the largest droplet that can rest here.
     pub(super) fn reach_points(&self, rc: f64) -> i64 {
-        let biggest = self.params.static_critical_mass_at().min(2.0);
+        // Wind against gravity may hold up heavier droplets.
+        let biggest = if self.force.is_windy() {
+            2.0
+        } else {
+            self.params.static_critical_mass_at().min(2.0)
+        };
         let rc_max = self.contact_k[RESTING] * fast_cbrt(biggest as f64);
         (((rc + rc_max) / self.params.pitch_cm as f64).ceil() as i64).clamp(1, MAX_REACH)
     }

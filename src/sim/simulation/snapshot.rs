@@ -14,6 +14,9 @@
 //! | … | wet points (index, mass, flags), running droplets, points to settle, sources |
 //! | 1 (+4·n) | whether the affinity field was edited (then the field) |
 //! | 1 (+…) | version 2: whether there is fog or mist (then its clocks, ledger and wet points) |
+//!
+//! Version 3 adds the force in the plane (roll, wind speed and direction)
+//! after the other parameters.
 //! | 8 | FNV-1a 64 of everything before |
 //!
 //! `restore` refuses anything it cannot vouch for — another file, another
@@ -26,7 +29,7 @@ use crate::sim::{Params, SimError, WiperMode};
 
 const MAGIC: &[u8; 12] = b"RAINPANE.SIM";
 /// The snapshot format this build writes and reads.
-pub const SNAPSHOT_VERSION: u32 = 2;
+pub const SNAPSHOT_VERSION: u32 = 3;
 /// The oldest format this build still reads (version 1 had no fog or mist).
 const OLDEST_READ: u32 = 1;
 
@@ -144,6 +147,9 @@ fn write_params(w: &mut Writer, p: &Params) {
         wiper_film_g,
         humidity,
         mist,
+        roll_deg,
+        wind_kmh,
+        wind_dir_deg,
     } = p;
     for v in [angle_deg, pitch_cm, static_critical_mass, dynamic_critical_mass] {
         w.f32(*v);
@@ -183,6 +189,9 @@ fn write_params(w: &mut Writer, p: &Params) {
         wiper_film_g,
         humidity,
         mist,
+        roll_deg,
+        wind_kmh,
+        wind_dir_deg,
     ] {
         w.f32(*v);
     }
@@ -233,6 +242,11 @@ fn read_params(r: &mut Reader, version: u32) -> Result<Params, SimError> {
         p.humidity = r.f32("humidity")?;
         p.mist = r.f32("mist")?;
     }
+    if version >= 3 {
+        p.roll_deg = r.f32("roll")?;
+        p.wind_kmh = r.f32("wind speed")?;
+        p.wind_dir_deg = r.f32("wind direction")?;
+    }
     Ok(p)
 }
 
@@ -275,6 +289,7 @@ impl Simulation {
             raindrops,
             moves: _,
             contact_k: _,
+            force: _,
             wipers,
             film,
             inside,
