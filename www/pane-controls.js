@@ -47,6 +47,8 @@ export const controlMethods = {
       ${full ? `<label>Preset (the paper's figures)<select data-k="preset">${PRESETS.map(([v, t]) => `<option value="${v}">${t}</option>`).join('')}</select></label>` : ''}
       <label><span>Pane angle φ <output data-o="angle"></output></span><input data-k="angle" type="range" min="0" max="90" step="1"></label>
       <label><span>Rain <output data-o="rainRate"></output> drops/s/m²</span><input data-k="rainRate" type="range" min="0" max="5000" step="50"></label>
+      <label data-wind><span>Speed <output data-o="windSpeed"></output> km/h (air up the glass)</span><input data-k="windSpeed" type="range" min="0" max="130" step="5"></label>
+      ${full ? `<label><span>Pane turned in its plane <output data-o="roll"></output></span><input data-k="roll" type="range" min="-180" max="180" step="5"></label>` : ''}
       ${full ? `
       <label><span>Focus <output data-o="focusTo"></output></span><input data-f="focus" type="range" min="0" max="100" step="1" aria-label="Focus, from the glass to the street"></label>
       <label><span>Aperture <output data-o="aperture"></output> cm</span><input data-k="aperture" type="range" min="0" max="3" step="0.05"></label>
@@ -151,6 +153,11 @@ export const controlMethods = {
     // Wipers belong to the windshield (Fig. 12), or wherever they were set.
     const wipers = q('[data-windshield]');
     if (wipers) wipers.hidden = p.preset !== 'fig12' && p.wiper === 'off';
+    // The car's speed, likewise: on the windshield, or wherever wind was set.
+    const wind = q('[data-wind]');
+    if (wind) wind.hidden = p.preset !== 'fig12' && p.windSpeed === 0;
+    q('[data-o=windSpeed]') && (q('[data-o=windSpeed]').textContent = `${Math.round(p.windSpeed)}`);
+    q('[data-o=roll]') && (q('[data-o=roll]').textContent = `${Math.round(p.roll)}°`);
     q('[data-o=angle]') && (q('[data-o=angle]').textContent = `${Math.round(p.angle)}°`);
     q('[data-o=rainRate]') && (q('[data-o=rainRate]').textContent = `${Math.round(p.rainRate)}`);
     for (const k of ['aperture', 'humidity', 'mist']) { const o = q(`[data-o=${k}]`); if (o) o.textContent = p[k].toFixed(2); }

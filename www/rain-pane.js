@@ -11,6 +11,9 @@
 // pause(), play(), step(n), reset(seed), stats(), saveState(), loadState(bytes),
 // wipe(x, y, radiusPx) (a drag on the pane does it too);
 // attributes aperture, focus (cm), humidity and mist (0..1) as setParams;
+// roll (degrees), wind-speed (km/h) and wind-direction (degrees, 180 = up the
+// pane) as setParams' roll, windSpeed and windDirection; tilt="device" takes
+// the pane's angle and roll from how the phone is held (tilt.js);
 // events "ready", "error", "facestatus". Values that are not finite, out of
 // range or of the wrong type are refused with a thrown Error and change nothing.
 //
@@ -32,6 +35,7 @@ import { STYLE } from './pane-style.js';
 import { backgroundMethods, num } from './pane-backgrounds.js';
 import { controlMethods } from './pane-controls.js';
 import { droplet, legend, sideView } from './inspector.js';
+import { tiltMethods } from './tilt.js';
 
 const here = new URL('.', import.meta.url);
 const modules = {};
@@ -43,11 +47,11 @@ function loadModule(kind) {
   return modules[kind];
 }
 
-// The lens and the film, set as numbers (attributes, setParams).
-const LENS_FILM = ['aperture', 'focus', 'humidity', 'mist'];
+// Numbers set as attributes, by attribute: the lens, the film, the force.
+const NUMBERS = { aperture: 'aperture', focus: 'focus', humidity: 'humidity', mist: 'mist', roll: 'roll', 'wind-speed': 'windSpeed', 'wind-direction': 'windDirection' };
 
 export class RainPaneElement extends HTMLElement {
-  static get observedAttributes() { return ['angle', 'rain-rate', 'preset', 'scene', 'controls', 'seed', 'view', 'rule', 'wiper', 'transparent', 'aperture', 'focus', 'humidity', 'mist']; }
+  static get observedAttributes() { return ['angle', 'rain-rate', 'preset', 'scene', 'controls', 'seed', 'view', 'rule', 'wiper', 'transparent', 'aperture', 'focus', 'humidity', 'mist', 'roll', 'wind-speed', 'wind-direction', 'tilt']; }
 
   constructor() {
     super();
@@ -81,6 +85,7 @@ export class RainPaneElement extends HTMLElement {
     }
     // Moved (a framework reordering, a new parent) or back after a while.
     clearTimeout(this._releaseTimer);
+    if (this._tiltMode === 'device') this._tiltListen(true);
     this._queue(async () => {
       if (!this.isConnected || !this.app) return;
       if (this._released) await this._rebuildGpu();
@@ -90,6 +95,7 @@ export class RainPaneElement extends HTMLElement {
 
   disconnectedCallback() {
     this._stop();
+    this._tiltListen(false);
     clearTimeout(this._releaseTimer);
     this._releaseTimer = setTimeout(() => this._queue(async () => {
       if (!this.isConnected && this.app && !this._released) this._releaseGpu();
@@ -173,11 +179,13 @@ export class RainPaneElement extends HTMLElement {
       try { this.setParams({ transparent: value !== null }); } catch (e) { this._error(e); }
       return;
     }
+    if (name === 'tilt' && value === null) { this._setTilt('off'); return; }
     if (value === null) return;
     try {
       if (name === 'angle') this.setParams({ angle: num('angle', value) });
       else if (name === 'rain-rate') this.setParams({ rainRate: num('rain-rate', value) });
-      else if (LENS_FILM.includes(name)) this.setParams({ [name]: num(name, value) });
+      else if (name in NUMBERS) this.setParams({ [NUMBERS[name]]: num(name, value) });
+      else if (name === 'tilt') this._setTilt(value);
       else if (name === 'scene' || name === 'view' || name === 'rule' || name === 'wiper') this.setParams({ [name]: value });
       else if (name === 'preset') { this.app.setPreset(value, this.app.stats().seed); this._syncControls(); }
       else if (name === 'controls') this._buildControls();
@@ -225,8 +233,9 @@ export class RainPaneElement extends HTMLElement {
     if (this.hasAttribute('rule')) p.rule = this.getAttribute('rule');
     if (this.hasAttribute('wiper')) p.wiper = this.getAttribute('wiper');
     if (this.hasAttribute('transparent')) p.transparent = true;
-    for (const k of LENS_FILM) if (this.hasAttribute(k)) p[k] = num(k, this.getAttribute(k));
+    for (const [a, k] of Object.entries(NUMBERS)) if (this.hasAttribute(a)) p[k] = num(a, this.getAttribute(a));
     if (Object.keys(p).length) this.app.setParams(p);
+    if (this.hasAttribute('tilt')) this._setTilt(this.getAttribute('tilt'));
     this._buildControls();
     if (this.hasAttribute('background')) this.setBackground(this.getAttribute('background'));
     this._ro = new ResizeObserver(() => this._resize());
@@ -265,6 +274,7 @@ export class RainPaneElement extends HTMLElement {
     // a drag is a finger wiping the fog inside the glass.
     let down = null;
     c.onpointerdown = (e) => {
+      this._askTiltPermission();
       down = { at: at(e), last: at(e), dragged: false };
       try { c.setPointerCapture(e.pointerId); } catch { /* synthetic events */ }
     };
@@ -314,6 +324,7 @@ export class RainPaneElement extends HTMLElement {
     if (!this.isConnected || !this.app) return;
     const dt = Math.max(0, (t - this._last) / 1000);
     this._last = t;
+    this._applyTilt();
     let alive = !this._contextLost;
     if (alive) {
       try {
@@ -470,6 +481,6 @@ export class RainPaneElement extends HTMLElement {
   }
 }
 
-Object.assign(RainPaneElement.prototype, backgroundMethods, controlMethods);
+Object.assign(RainPaneElement.prototype, backgroundMethods, controlMethods, tiltMethods);
 
 if (!customElements.get('rain-pane')) customElements.define('rain-pane', RainPaneElement);

@@ -16,6 +16,9 @@
 //!   --humidity H     fog inside, 0..1                        (0)
 //!   --mist M         the rain's fine spray outside, 0..1     (0)
 //!   --wipe X0,Y0,X1,Y1   a finger's trail through the fog, cm on the pane, at the end
+//!   --wind KMH       air over the glass, km/h                (0)
+//!   --wind-dir D     its direction on the pane, °; 180 = up  (180)
+//!   --roll D         the pane turned in its plane, °         (0)
 //!   --size WxH                                               (512x395, the paper's)
 //!   --out FILE                                               (<preset>-<view>.png)
 #[cfg(target_arch = "wasm32")]
@@ -38,6 +41,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut wiper = rainpane::sim::WiperMode::Off;
     let mut fov = rainpane::optics::backgrounds::DEFAULT_PHOTO_FOV_DEG;
     let (mut aperture, mut focus, mut humidity, mut mist, mut wipe) = (0.0f32, None::<f32>, 0.0f32, 0.0f32, None);
+    let (mut wind, mut wind_dir, mut roll) = (0.0f32, 180.0f32, 0.0f32);
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut val = || args.next().ok_or(format!("{a} needs a value"));
@@ -79,17 +83,24 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 }
                 wipe = Some([v[0], v[1], v[2], v[3]]);
             }
+            "--wind" => wind = val()?.parse()?,
+            "--wind-dir" => wind_dir = val()?.parse()?,
+            "--roll" => roll = val()?.parse()?,
             other => return Err(format!("unknown argument {other:?}").into()),
         }
     }
     let seconds = seconds.unwrap_or(preset.showcase_seconds());
     let out = out.unwrap_or_else(|| format!("{}-{}.png", preset.name(), view_kind));
-    let mut sim = preset.build(seed);
-    if wiper != rainpane::sim::WiperMode::Off || humidity > 0.0 || mist > 0.0 {
+    // The `rain` preset as the page shows it: a window that has been raining.
+    let mut sim = preset.build_weathered(seed);
+    if wiper != rainpane::sim::WiperMode::Off || humidity > 0.0 || mist > 0.0 || wind > 0.0 || roll != 0.0 {
         let p = rainpane::sim::Params {
             wiper,
             humidity,
             mist,
+            wind_kmh: wind,
+            wind_dir_deg: wind_dir,
+            roll_deg: roll,
             ..sim.params().clone()
         };
         sim.set_params(p)?;

@@ -152,3 +152,80 @@ impl Preset {
         Ok(sim)
     }
 }
+
+/// A window that has been raining: the `rain` preset run for
+/// `Preset::weathering_seconds` at its own rules and a fixed `dt`, a slice at
+/// a time, so the page can show the fresh preset at once and swap this in
+/// when it is done. The same seed gives the same weathered pane, natively
+/// and in the browser.
+#[derive(Clone, Debug)]
+pub struct Weathering {
+    sim: Simulation,
+    steps_left: usize,
+    steps: usize,
+}
+
+impl Preset {
+    /// Seconds the preset has already been raining when it is first shown:
+    /// minutes for `rain` (streams and trails, not beads on dry glass); 0 for
+    /// the figure presets, which start as the paper says.
+    pub fn weathering_seconds(self) -> f32 {
+        match self {
+            Preset::Rain => WEATHERING_S,
+            _ => 0.0,
+        }
+    }
+
+    /// The preset after its weathering, all at once (the still renderer's,
+    /// and the page's once its `Weathering` is done).
+    pub fn build_weathered(self, seed: u64) -> Simulation {
+        match Weathering::new(self, seed) {
+            Some(mut w) => {
+                while !w.advance(usize::MAX) {}
+                w.into_simulation()
+            }
+            None => self.build(seed),
+        }
+    }
+}
+
+/// The `rain` preset's weathering: 150 s, long enough for streams to cross
+/// the pane and leave trails (its streams first reach the bottom after about
+/// a minute).
+const WEATHERING_S: f32 = 150.0;
+
+impl Weathering {
+    /// `None` where the preset has no weathering.
+    pub fn new(preset: Preset, seed: u64) -> Option<Weathering> {
+        let s = preset.weathering_seconds();
+        (s > 0.0).then(|| {
+            let steps = (s / super::MAX_SUBSTEP).round() as usize;
+            Weathering {
+                sim: preset.build(seed),
+                steps_left: steps,
+                steps,
+            }
+        })
+    }
+
+    /// Runs up to `steps` more steps of `MAX_SUBSTEP`; true once done.
+    pub fn advance(&mut self, steps: usize) -> bool {
+        let n = steps.min(self.steps_left);
+        for _ in 0..n {
+            self.sim
+                .step(super::MAX_SUBSTEP)
+                .expect("a fixed, finite dt is always accepted");
+        }
+        self.steps_left -= n;
+        self.steps_left == 0
+    }
+
+    /// 0 at the start, 1 when done.
+    pub fn progress(&self) -> f32 {
+        1.0 - self.steps_left as f32 / self.steps.max(1) as f32
+    }
+
+    pub fn into_simulation(self) -> Simulation {
+        self.sim
+    }
+}

@@ -18,6 +18,7 @@ mod backgrounds;
 mod inspect;
 mod report;
 mod touch;
+mod weathering;
 
 use super::gpu::{connect, Gpu, GpuConnection, LIVE_GPUS};
 use super::params::{apply_js_params, params_to_js};
@@ -82,6 +83,11 @@ pub struct RainApp {
     last_error: Option<String>,
     first_frame_ms: Option<f64>,
     gpu_done: Arc<AtomicBool>,
+    /// A window that has been raining, made a slice a frame (`weathering.rs`).
+    weathering: Option<Box<crate::sim::Weathering>>,
+    weathering_ms: f64,
+    /// The main thread's time the last weathering took, once swapped in.
+    weathered_ms: Option<f64>,
 }
 
 /// The view of `preset`: the paper's pinhole for its figures; the rainy
@@ -160,7 +166,11 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
         last_error: None,
         first_frame_ms: None,
         gpu_done: Arc::new(AtomicBool::new(true)),
+        weathering: None,
+        weathering_ms: 0.0,
+        weathered_ms: None,
     };
+    app.start_weathering(seed);
     app.start_scene();
     let conn = connect(app.canvas.clone(), app.webgpu_failed, backend == "webgpu")
         .await
@@ -350,6 +360,7 @@ impl RainApp {
             .ok_or_else(|| refuse("the saved state names no known preset"))?;
         self.sim = Simulation::restore(&rest[n as usize..]).map_err(|e| refuse(&e.to_string()))?;
         self.follow = None;
+        self.cancel_weathering();
         if preset != self.preset {
             self.use_preset(preset);
         }
@@ -386,6 +397,10 @@ impl RainApp {
         }
         let t1 = now_ms();
         self.sim_ms = self.sim_ms * 0.9 + (t1 - t0) * 0.1;
+        // After the first frame: that one shows the fresh preset at once.
+        if self.frames > 0 {
+            self.weather(dt);
+        }
         if self.lost.load(Ordering::SeqCst) {
             return Ok(false);
         }
@@ -455,6 +470,7 @@ impl RainApp {
         let count = super::finite("count", count, 0.0, 1.0e6)? as usize;
         let min = super::finite("min", min, 1e-6, 1000.0)? as f32;
         let max = super::finite("max", max, 1e-6, 1000.0)? as f32;
+        self.cancel_weathering();
         self.sim.scatter(count, min, max).map_err(err)
     }
 
@@ -470,6 +486,7 @@ impl RainApp {
                 "n = {n} is invalid: expected a whole number of steps"
             )));
         }
+        self.cancel_weathering();
         for _ in 0..n as usize {
             self.sim.step(1.0 / 60.0).map_err(err)?;
             self.track_follow();
@@ -485,6 +502,7 @@ impl RainApp {
         sim.set_params(params).map_err(err)?;
         self.sim = sim;
         self.follow = None;
+        self.start_weathering(seed);
         Ok(())
     }
 
@@ -497,6 +515,7 @@ impl RainApp {
         self.sim = preset.build(seed);
         self.follow = None;
         self.use_preset(preset);
+        self.start_weathering(seed);
         Ok(())
     }
 
@@ -582,6 +601,7 @@ impl RainApp {
         match point {
             Some((i, j)) => {
                 self.sim.add_water(i, j, mass).map_err(err)?;
+                self.cancel_weathering();
                 Ok(true)
             }
             None => Ok(false),

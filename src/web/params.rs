@@ -32,6 +32,16 @@ fn number(key: &str, v: &JsValue) -> Result<f32, JsError> {
     Ok(x as f32)
 }
 
+/// A number within `lo..=hi`, refused under its JavaScript name.
+fn ranged(key: &str, v: &JsValue, lo: f32, hi: f32, expected: &str) -> Result<f32, JsError> {
+    let x = number(key, v)?;
+    if (lo..=hi).contains(&x) {
+        Ok(x)
+    } else {
+        Err(JsError::new(&format!("{key} = {x} is invalid: expected {expected}")))
+    }
+}
+
 fn boolean(key: &str, v: &JsValue) -> Result<bool, JsError> {
     v.as_bool()
         .ok_or_else(|| JsError::new(&format!("{key} must be true or false, not {}", describe(v))))
@@ -136,6 +146,19 @@ pub(crate) fn apply_js_params(obj: &JsValue, p: &mut Params) -> Result<Extra, Js
             }
             "scene" => extra.scene = Some(string(k, &v)?),
             "transparent" => extra.transparent = Some(boolean(k, &v)?),
+            "roll" => {
+                p.roll_deg = ranged(
+                    k,
+                    &v,
+                    -3600.0,
+                    3600.0,
+                    "degrees in -3600..=3600 (0 = gravity down the pane)",
+                )?
+            }
+            "windSpeed" => p.wind_kmh = ranged(k, &v, 0.0, 500.0, "km/h in 0..=500")?,
+            "windDirection" => {
+                p.wind_dir_deg = ranged(k, &v, -3600.0, 3600.0, "degrees in -3600..=3600 (180 = up the pane)")?
+            }
             "humidity" => p.humidity = number(k, &v)?,
             "mist" => p.mist = number(k, &v)?,
             "aperture" => {
@@ -198,6 +221,9 @@ pub(crate) fn params_to_js(p: &Params) -> js_sys::Object {
     n("wiperFilm", p.wiper_film_g);
     n("humidity", p.humidity);
     n("mist", p.mist);
+    n("roll", p.roll_deg);
+    n("windSpeed", p.wind_kmh);
+    n("windDirection", p.wind_dir_deg);
     let w1 = js_sys::Array::of3(
         &(p.w1[0] as f64).into(),
         &(p.w1[1] as f64).into(),

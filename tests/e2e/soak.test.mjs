@@ -17,7 +17,10 @@ for (const backend of ['webgl2', 'webgpu']) {
   test(`${backend}: an hour of heavy rain, memory bounded and frames steady`, async () => {
     const { page, errors } = await open(browser, `embed.html?backend=${backend}&preset=rain`, { width: 480, height: 300 },
       () => window.rainpane && window.rainpane.app && window.rainpane.stats().frames > 2);
+    // From the rained-on window (minutes of rain made in its first frames).
+    await page.waitForFunction(() => window.rainpane.stats().weathering === 1, null, { timeout: 60000 });
     await page.evaluate(() => window.rainpane.setParams({ rainRate: 1500 }));
+    const t0 = (await stats(page)).time;
     const samples = [];
     for (let batch = 0; batch < 36; batch++) {
       await page.evaluate(() => window.rainpane.step(6000));
@@ -33,7 +36,7 @@ for (const backend of ['webgl2', 'webgpu']) {
     }
     writeFileSync(`${out}/soak-${backend}.json`, JSON.stringify(samples, null, 1));
     const last = samples.at(-1);
-    assert.equal(last.time >= 3600 && last.time < 3700, true, `${last.time} s simulated`);
+    assert.equal(last.time - t0 >= 3600 && last.time - t0 < 3700, true, `${last.time - t0} s simulated`);
     assert.equal((await stats(page)).backend, backend);
     assert.ok(Math.abs(last.fed - last.books) <= 1e-6 * last.fed, `ledger: fed ${last.fed} g, accounted ${last.books} g`);
     // After the first ten minutes (the pane fills to its steady state) the

@@ -178,7 +178,8 @@ impl RainApp {
     /// The followed droplet: `{ following, i, j, mass, mcs, mcd, running,
     /// velocity, contactAngleDeg, left, moves: [{ from: [i, j], to: [i, j] |
     /// null, massBefore, residual, moved, vBefore, vAfter, affinity,
-    /// waterAhead, candidates: [{ i, d, wet } | null × 3] (k = −1, 0, +1),
+    /// waterAhead, candidates: [{ i, j, d, wet } | null × 3] (k = −1, 0, +1;
+    /// under a roll or wind: left of the force, along it, right of it),
     /// chosen (0, 1, 2: which candidate) }] }`, masses in g, speeds in cm/s,
     /// `mcs` and `mcd` the critical masses m_c^s(φ), m_c^d(φ) of eq. 1 and 7.
     pub fn followed(&mut self) -> js_sys::Object {
@@ -226,10 +227,11 @@ impl RainApp {
                     Some(c) => {
                         let co = js_sys::Object::new();
                         set(&co, "i", &(c.i as f64).into());
+                        set(&co, "j", &(c.j as f64).into());
                         set(&co, "d", &c.d.into());
                         set(&co, "wet", &c.wet.into());
                         cands.push(&co);
-                        if m.to.is_some_and(|(ti, _)| ti == c.i) {
+                        if m.to == Some((c.i, c.j)) {
                             chosen = (k as f64).into();
                         }
                     }

@@ -46,6 +46,7 @@ impl RainApp {
             (Some(fx), Some(fy)) => at(fx as f32, fy as f32).unwrap_or((a, b)),
             _ => (a, b),
         };
+        self.cancel_weathering();
         self.sim
             .wipe_fog(a0, b0, a, b, radius_cm.min(50.0))
             .map_err(|e| JsError::new(&e.to_string()))?;
