@@ -86,8 +86,12 @@ pub struct RainApp {
     /// A window that has been raining, made a slice a frame (`weathering.rs`).
     weathering: Option<Box<crate::sim::Weathering>>,
     weathering_ms: f64,
-    /// The main thread's time the last weathering took, once swapped in.
+    /// The preset's weathering, to be made from this seed at the next frame.
+    weather_seed: Option<u64>,
+    /// The main thread's time the last weathering took, and when it was
+    /// swapped in (ms on the page's clock), once done.
     weathered_ms: Option<f64>,
+    weathered_at_ms: Option<f64>,
 }
 
 /// The view of `preset`: the paper's pinhole for its figures; the rainy
@@ -168,7 +172,9 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
         gpu_done: Arc::new(AtomicBool::new(true)),
         weathering: None,
         weathering_ms: 0.0,
+        weather_seed: None,
         weathered_ms: None,
+        weathered_at_ms: None,
     };
     app.start_weathering(seed);
     app.start_scene();

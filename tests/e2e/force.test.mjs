@@ -128,6 +128,8 @@ for (const backend of ['webgl2', 'webgpu']) {
     assert.ok(s.time >= 150, `it has been raining for ${s.time} s`);
     assert.ok(typeof s.weatheredMs === 'number' && s.weatheredMs > 0, `made in ${s.weatheredMs} ms of the main thread`);
     assert.ok(s.drainedMass > 0, 'streams have reached the bottom edge');
+    assert.ok(s.firstFrameMs < s.weatheredAtMs, 'the first frame came before the swap');
+    console.log(`rained-on ${backend}: first frame at ${s.firstFrameMs.toFixed(0)} ms, swapped in at ${s.weatheredAtMs.toFixed(0)} ms, ${s.weatheredMs.toFixed(0)} ms of main-thread work`);
     await waitSteps(page, 3, null, 'frames');
     await page.screenshot({ path: `${out}/force-rained-on-${backend}.png` });
     // Reset with the same seed: the same rained-on pane again.

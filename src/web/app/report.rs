@@ -22,6 +22,10 @@ impl RainApp {
         // weatheredMs: the main thread's time that took, once done.
         put("weathering", self.weathering_progress().into());
         put("weatheredMs", self.weathered_ms.map_or(JsValue::NULL, JsValue::from));
+        put(
+            "weatheredAtMs",
+            self.weathered_at_ms.map_or(JsValue::NULL, JsValue::from),
+        );
         put("frameMs", self.frame_ms.into());
         put("simMs", self.sim_ms.into());
         put("running", (s.running_count() as f64).into());
