@@ -60,17 +60,17 @@ export const tiltMethods = {
     }
   },
 
-  /** Once a frame: the latest reading, if it moved enough to matter. */
+  /** Once a frame: the latest reading, where it moved enough to matter. */
   _applyTilt() {
     const t = this._tiltReading;
     if (this._tiltMode !== 'device' || !t || !this.app) return;
     this._tiltReading = null;
     const p = this.app.params();
-    const next = { angle: Math.round(t.angle * 10) / 10 };
-    if (t.angle >= FLAT_DEG) next.roll = Math.round(t.roll * 10) / 10;
-    const turned = next.roll !== undefined && Math.abs(((next.roll - p.roll + 540) % 360) - 180) >= STEADY_DEG;
-    if (Math.abs(next.angle - p.angle) < STEADY_DEG && !turned) return;
-    if (!turned) delete next.roll;
+    const next = {};
+    if (Math.abs(t.angle - p.angle) >= STEADY_DEG) next.angle = Math.round(t.angle * 10) / 10;
+    const turn = Math.abs(((t.roll - p.roll + 540) % 360) - 180);
+    if (t.angle >= FLAT_DEG && turn >= STEADY_DEG) next.roll = Math.round(t.roll * 10) / 10;
+    if (Object.keys(next).length === 0) return;
     try { this.setParams(next); } catch (e) { this._error(e); }
   },
 

@@ -52,7 +52,7 @@
 //! Langmuir 25 (2009) 14155; White & Schmucker, 2008) find critical air
 //! speeds of roughly 10–25 m/s for drops of tens of microlitres. With the
 //! retention constant, the model's critical speed falls as `m^(−1/3)`
-//! (25.6 m/s at 10 µL, 11.9 m/s at 100 µL); measured ones fall more slowly,
+//! (25.7 m/s at 10 µL, 11.9 m/s at 100 µL); measured ones fall more slowly,
 //! since a bigger drop's longer contact line also holds it more strongly.
 
 use super::shape::droplet_radius;
@@ -101,11 +101,11 @@ pub fn direction(deg: f32) -> [f64; 2] {
 /// The force field of one set of parameters (see the module docs).
 #[derive(Clone, Debug)]
 pub struct Force {
-    /// `m_c^s(φ)` and `m_c^d(φ)` as the paper's eq. 1 and 7 compare them:
-    /// without wind `|F| = m g sin φ`, so comparing the mass is the same
-    /// rule, in the paper's arithmetic.
-    paper_mcs: f64,
-    paper_mcd: f64,
+    /// `m_c^s(φ)` and `m_c^d(φ)`, compared with the mass where there is no
+    /// wind: then `|F| = m g sin φ`, so that is the same rule, in the
+    /// paper's arithmetic.
+    mcs_phi: f64,
+    mcd_phi: f64,
     /// `sin φ`, as the paper's f32.
     sin_phi: f32,
     paper: bool,
@@ -130,6 +130,8 @@ pub struct Heading {
     pub magnitude: f64,
     /// `|F| / (m g)`: the paper's `sin φ` for this droplet.
     pub s: f64,
+    /// `F̂`'s direction, degrees from `+j` towards `+i`.
+    pub angle_deg: f64,
     /// The neighbour nearest `F̂` (index into `NEIGHBOURS`).
     pub nearest: usize,
 }
@@ -142,8 +144,8 @@ impl Force {
         let per = 0.5 * AIR_DENSITY * drag_coefficient() * cross_section_per_mass_2_3(p.contact_angle_deg) * u * u;
         let w = direction(p.wind_dir_deg);
         Force {
-            paper_mcs: p.static_critical_mass_at() as f64,
-            paper_mcd: p.dynamic_critical_mass_at() as f64,
+            mcs_phi: p.static_critical_mass_at() as f64,
+            mcd_phi: p.dynamic_critical_mass_at() as f64,
             sin_phi: p.sin_phi(),
             paper: p.paper_force(),
             gravity: [g * down[0], g * down[1]],
@@ -191,12 +193,13 @@ impl Force {
             let s = self.sin_phi as f64;
             (self.down, m * GRAVITY * s, s)
         };
-        let angle = dir[0].atan2(dir[1]).to_degrees();
-        let nearest = ((angle / 45.0).round() as i64).rem_euclid(8) as usize;
+        let angle_deg = dir[0].atan2(dir[1]).to_degrees();
+        let nearest = ((angle_deg / 45.0).round() as i64).rem_euclid(8) as usize;
         Heading {
             dir,
             magnitude,
             s,
+            angle_deg,
             nearest,
         }
     }
@@ -206,7 +209,7 @@ impl Force {
         if self.windy {
             self.heading(m).magnitude > self.hold_static
         } else {
-            m > self.paper_mcs
+            m > self.mcs_phi
         }
     }
 
@@ -216,7 +219,7 @@ impl Force {
         if self.windy {
             h.magnitude < self.hold_dynamic
         } else {
-            m < self.paper_mcd
+            m < self.mcd_phi
         }
     }
 
@@ -245,10 +248,7 @@ pub fn weight(p: &Params, h: &Heading, delta_deg: f64) -> f32 {
 
 /// The angle of neighbour `n` from `F̂`, degrees, in (−180, 180].
 pub fn delta_deg(h: &Heading, n: usize) -> f64 {
-    let (di, dj) = NEIGHBOURS[n];
-    let a = (di as f64).atan2(dj as f64).to_degrees();
-    let f = h.dir[0].atan2(h.dir[1]).to_degrees();
-    let mut d = a - f;
+    let mut d = n as f64 * 45.0 - h.angle_deg;
     while d > 180.0 {
         d -= 360.0;
     }

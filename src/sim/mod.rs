@@ -19,7 +19,7 @@ pub mod wiper;
 
 pub use error::SimError;
 pub use film::Film;
-pub use params::{Params, DEFAULT_PITCH_CM};
+pub use params::{Params, DEFAULT_PITCH_CM, MAX_TURN_DEG, MAX_WIND_KMH};
 pub use presets::{Preset, Weathering};
 pub use rng::Rng;
 pub use shape::{cap_height, cap_volume, contact_radius, droplet_radius};

@@ -141,6 +141,11 @@ pub struct Params {
     pub wind_dir_deg: f32,
 }
 
+/// The fastest air over the glass `wind_kmh` takes, km/h.
+pub const MAX_WIND_KMH: f32 = 500.0;
+/// `roll_deg` and `wind_dir_deg` lie within ± this, degrees (ten turns).
+pub const MAX_TURN_DEG: f32 = 3600.0;
+
 /// Default lattice pitch: 0.2 cm.
 ///
 /// Why: a droplet's residual water (eq. 3, about `w2·f·m ≈ 0.01 g` for a

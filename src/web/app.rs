@@ -17,12 +17,14 @@ use crate::sim::{Params, Preset, Simulation};
 mod backgrounds;
 mod inspect;
 mod report;
+mod run;
 mod touch;
 mod weathering;
 
 use super::gpu::{connect, Gpu, GpuConnection, LIVE_GPUS};
 use super::params::{apply_js_params, params_to_js};
-use backgrounds::{eye_height, SceneKind, Source, SCENE_TEXELS_PER_FRAME};
+use backgrounds::{SceneKind, Source, SCENE_TEXELS_PER_FRAME};
+use run::view_for;
 
 fn err(e: impl std::fmt::Display) -> JsError {
     JsError::new(&e.to_string())
@@ -35,10 +37,6 @@ fn now_ms() -> f64 {
 /// A lost device needs this many frames drawn after it started for WebGPU
 /// to be tried again; a device lost sooner sends the next try to WebGL2.
 const FRAMES_TO_TRUST_WEBGPU: u64 = 3;
-
-/// The start of `saveState`'s bytes (then the preset's name, then the
-/// simulation's snapshot).
-const STATE_MAGIC: &[u8] = b"RAINPANE.STATE1";
 
 #[wasm_bindgen]
 pub struct RainApp {
@@ -84,29 +82,8 @@ pub struct RainApp {
     first_frame_ms: Option<f64>,
     gpu_done: Arc<AtomicBool>,
     /// A window that has been raining, made a slice a frame (`weathering.rs`).
-    weathering: Option<Box<crate::sim::Weathering>>,
-    weathering_ms: f64,
-    /// The preset's weathering, to be made from this seed at the next frame.
-    weather_seed: Option<u64>,
-    /// The main thread's time the last weathering took, and when it was
-    /// swapped in (ms on the page's clock), once done.
-    weathered_ms: Option<f64>,
-    weathered_at_ms: Option<f64>,
+    rained_on: weathering::RainedOn,
 }
-
-/// The view of `preset`: the paper's pinhole for its figures; the rainy
-/// window as a camera sees it, focused on the glass with a modest lens
-/// (a phone's, wide open: the street soft, the drops sharp).
-fn view_for(preset: Preset) -> View {
-    match preset {
-        Preset::Fig12 => View::windshield(),
-        Preset::Rain => View::windowpane().focused_on_glass(RAIN_APERTURE_CM),
-        _ => View::windowpane(),
-    }
-}
-
-/// The `rain` preset's lens, cm.
-const RAIN_APERTURE_CM: f32 = 0.4;
 
 /// Starts the app on `canvas`. `options`: `{ backend: "auto"|"webgpu"|"webgl2",
 /// preset, seed, scene: "day"|"night"|"test" }`.
@@ -170,11 +147,7 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
         last_error: None,
         first_frame_ms: None,
         gpu_done: Arc::new(AtomicBool::new(true)),
-        weathering: None,
-        weathering_ms: 0.0,
-        weather_seed: None,
-        weathered_ms: None,
-        weathered_at_ms: None,
+        rained_on: Default::default(),
     };
     app.start_weathering(seed);
     app.start_scene();
@@ -246,28 +219,6 @@ impl RainApp {
         self.configure(w, h);
     }
 
-    /// The view of `preset` (keeping the ray rule), and the built-in street
-    /// made again where its eye height changes.
-    fn use_preset(&mut self, preset: Preset) {
-        let rule = self.view.rule;
-        let view = View {
-            rule,
-            ..view_for(preset)
-        };
-        let eye_moved = view.camera.eye != self.view.camera.eye;
-        self.view = view;
-        let eye_changed = eye_height(preset) != eye_height(self.preset);
-        self.preset = preset;
-        let again = match self.scene {
-            SceneKind::Day | SceneKind::Night => eye_changed,
-            SceneKind::Photo => eye_moved,
-            _ => false,
-        };
-        if again {
-            self.start_scene();
-        }
-    }
-
     fn configure(&mut self, w: u32, h: u32) {
         if let Some(gpu) = &mut self.gpu {
             let max = gpu.device.limits().max_texture_dimension_2d;
@@ -331,46 +282,6 @@ impl RainApp {
     #[wasm_bindgen(js_name = releaseGpu)]
     pub fn release_gpu(&mut self) {
         self.gpu = None;
-    }
-
-    /// The simulation and the preset as bytes, for `loadState` in this or
-    /// the other wasm build (see `sim::Simulation::snapshot`).
-    #[wasm_bindgen(js_name = saveState)]
-    pub fn save_state(&self) -> Vec<u8> {
-        let mut out = STATE_MAGIC.to_vec();
-        let name = self.preset.name().as_bytes();
-        out.push(name.len() as u8);
-        out.extend_from_slice(name);
-        out.extend(self.sim.snapshot());
-        out
-    }
-
-    /// Puts back what `saveState` returned. Anything else — other bytes, a
-    /// damaged or cut copy, a newer format — throws an Error saying why, and
-    /// nothing changes.
-    #[wasm_bindgen(js_name = loadState)]
-    pub fn load_state(&mut self, bytes: &[u8]) -> Result<(), JsError> {
-        let refuse = |why: &str| JsError::new(&format!("loadState: {why}"));
-        let rest = bytes
-            .strip_prefix(STATE_MAGIC)
-            .ok_or_else(|| refuse("these bytes are not a saved rainpane state"))?;
-        let (&n, rest) = rest
-            .split_first()
-            .ok_or_else(|| refuse("the saved state is cut short"))?;
-        let name = rest
-            .get(..n as usize)
-            .ok_or_else(|| refuse("the saved state is cut short"))?;
-        let preset = std::str::from_utf8(name)
-            .ok()
-            .and_then(Preset::from_name)
-            .ok_or_else(|| refuse("the saved state names no known preset"))?;
-        self.sim = Simulation::restore(&rest[n as usize..]).map_err(|e| refuse(&e.to_string()))?;
-        self.follow = None;
-        self.cancel_weathering();
-        if preset != self.preset {
-            self.use_preset(preset);
-        }
-        Ok(())
     }
 
     /// The drawing buffer's size in pixels; clamped to the device's largest
@@ -500,37 +411,13 @@ impl RainApp {
         Ok(())
     }
 
-    /// The same preset again from `seed`, keeping the parameters set live.
-    pub fn reset(&mut self, seed: f64) -> Result<(), JsError> {
-        let seed = super::seed_of(seed)?;
-        let params = self.sim.params().clone();
-        let mut sim = self.preset.build(seed);
-        sim.set_params(params).map_err(err)?;
-        self.sim = sim;
-        self.follow = None;
-        self.start_weathering(seed);
-        Ok(())
-    }
-
-    /// Another of the paper's figures (`fig8` … `fig12`, `rain`), its own
-    /// parameters and view.
-    #[wasm_bindgen(js_name = setPreset)]
-    pub fn set_preset(&mut self, name: &str, seed: f64) -> Result<(), JsError> {
-        let preset = Preset::from_name(name).ok_or_else(|| JsError::new(&format!("unknown preset {name:?}")))?;
-        let seed = super::seed_of(seed)?;
-        self.sim = preset.build(seed);
-        self.follow = None;
-        self.use_preset(preset);
-        self.start_weathering(seed);
-        Ok(())
-    }
-
     /// Sets any of `{ angle, rainRate, pitch, mcs, mcd, w1: [l, c, r], mMin,
     /// mMax, w2, ad, adPrime, aw, theta, thetaA, thetaR, affinityMean,
     /// affinityContrast, affinityScale, rainMassMin, rainMassMax, join,
     /// coalesce, evaporation, wiper: "off"|"intermittent"|"low"|"high",
     /// wiperBlades, wiperLength, wiperBlade, wiperSweep, wiperPivot,
-    /// wiperFilm, transparent: bool, rule: "paper"|"blend", view:
+    /// wiperFilm, roll, windSpeed, windDirection, transparent: bool, rule:
+    /// "paper"|"blend", view:
     /// "rendered"|"mass"|"affinity", scene: "day"|"night"|"test" }`. All or
     /// nothing: a value of the wrong type, not finite or out of range throws
     /// an Error naming it and changes nothing.

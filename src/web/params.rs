@@ -6,7 +6,7 @@ use wasm_bindgen::prelude::*;
 
 use crate::optics::{lens, RayRule};
 use crate::render::ViewMode;
-use crate::sim::{Params, WiperMode};
+use crate::sim::{Params, WiperMode, MAX_TURN_DEG, MAX_WIND_KMH};
 
 /// What `setParams` carries besides the simulation's parameters.
 #[derive(Default)]
@@ -150,14 +150,20 @@ pub(crate) fn apply_js_params(obj: &JsValue, p: &mut Params) -> Result<Extra, Js
                 p.roll_deg = ranged(
                     k,
                     &v,
-                    -3600.0,
-                    3600.0,
+                    -MAX_TURN_DEG,
+                    MAX_TURN_DEG,
                     "degrees in -3600..=3600 (0 = gravity down the pane)",
                 )?
             }
-            "windSpeed" => p.wind_kmh = ranged(k, &v, 0.0, 500.0, "km/h in 0..=500")?,
+            "windSpeed" => p.wind_kmh = ranged(k, &v, 0.0, MAX_WIND_KMH, "km/h in 0..=500")?,
             "windDirection" => {
-                p.wind_dir_deg = ranged(k, &v, -3600.0, 3600.0, "degrees in -3600..=3600 (180 = up the pane)")?
+                p.wind_dir_deg = ranged(
+                    k,
+                    &v,
+                    -MAX_TURN_DEG,
+                    MAX_TURN_DEG,
+                    "degrees in -3600..=3600 (180 = up the pane)",
+                )?
             }
             "humidity" => p.humidity = number(k, &v)?,
             "mist" => p.mist = number(k, &v)?,

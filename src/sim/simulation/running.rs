@@ -98,19 +98,15 @@ impl Simulation {
             let k = self.runners[r].idx as usize;
             let (i, j) = (k % self.width, k / self.width);
             let ahead = self.water_ahead(i, j);
-            let run = &mut self.runners[r];
             if self.mass[k] < mcd && !ahead {
-                // Eq. 7: v' = v0 − a'_d t, and it stops at v = 0.
-                run.v -= a_dec * h;
-                if run.v <= 0.0 {
-                    run.v = 0.0;
-                    self.remove_runner(r);
+                if !self.slow_down(r, a_dec, h) {
                     continue;
                 }
             } else {
                 // Eq. 5: v = v0 + a t, a_w onto wet points, a_d onto dry.
-                run.v += if ahead { a_w } else { a_d } * h;
+                self.runners[r].v += if ahead { a_w } else { a_d } * h;
             }
+            let run = &mut self.runners[r];
             run.progress += run.v * h * inv_pitch;
             let mut alive = true;
             while alive && self.runners[r].progress >= 1.0 {
@@ -123,10 +119,30 @@ impl Simulation {
         }
     }
 
-    /// Moves runner `r` one row down (eq. 2–4, 6), or one step along the
-    /// force under another force. Returns false if the
+    /// Eq. 7: `v' = v0 − a'_d t`. Returns false once it stops at `v = 0`
+    /// (the runner is gone from index `r`).
+    pub(super) fn slow_down(&mut self, r: usize, a_dec: f32, h: f32) -> bool {
+        let run = &mut self.runners[r];
+        run.v -= a_dec * h;
+        if run.v <= 0.0 {
+            run.v = 0.0;
+            self.remove_runner(r);
+            return false;
+        }
+        true
+    }
+
+    /// Moves runner `r` one row down (eq. 2–4, 6). Returns false if the
     /// runner is gone from index `r` (merged, drained or stopped).
     pub(super) fn move_one_row(&mut self, r: usize) -> bool {
+        let k = self.runners[r].idx as usize;
+        let target = self.next_point(k % self.width, k / self.width);
+        self.move_to(r, target)
+    }
+
+    /// Moves runner `r` to `target` as eq. 2 chose it (`None`: off the pane),
+    /// leaving eq. 3's residual water behind.
+    pub(super) fn move_to(&mut self, r: usize, target: Option<(usize, usize)>) -> bool {
         let k = self.runners[r].idx as usize;
         let (i, j) = (k % self.width, k / self.width);
         let m = self.mass[k];
@@ -138,7 +154,6 @@ impl Simulation {
             self.remove_runner(r);
             return false;
         }
-        let target = self.next_point(i, j);
         // What eq. 2 weighed, for the move log only (teaching, tests).
         let (candidates, water_ahead) = if self.moves.is_some() {
             (self.candidates(i, j), self.water_ahead(i, j))

@@ -121,9 +121,11 @@ impl Simulation {
     /// Whether any of the three candidates around `F` holds water.
     pub(super) fn water_ahead_steered(&self, i: usize, j: usize) -> bool {
         let h = self.heading_at(j * self.width + i);
-        self.moves_around(i, j, &h)
-            .iter()
-            .any(|(_, m)| matches!(m, Move::Onto { wet: true, .. }))
+        Self::wet_ahead(&self.moves_around(i, j, &h))
+    }
+
+    fn wet_ahead(moves: &[(usize, Move); 3]) -> bool {
+        moves.iter().any(|(_, m)| matches!(m, Move::Onto { wet: true, .. }))
     }
 
     /// The candidates as the move log shows them: left of `F`, nearest it,
@@ -151,30 +153,26 @@ impl Simulation {
             let k = self.runners[r].idx as usize;
             let (i, j) = (k % self.width, k / self.width);
             let heading = self.heading_at(k);
-            let ahead = self.water_ahead_steered(i, j);
-            let slows = self.force.slows(self.mass[k], &heading);
-            let run = &mut self.runners[r];
-            if slows && !ahead {
-                run.v -= a_dec * h;
-                if run.v <= 0.0 {
-                    run.v = 0.0;
-                    self.remove_runner(r);
+            let ahead = Self::wet_ahead(&self.moves_around(i, j, &heading));
+            if self.force.slows(self.mass[k], &heading) && !ahead {
+                if !self.slow_down(r, a_dec, h) {
                     continue;
                 }
             } else {
                 // a(φ) = a(90°)·sin φ, with |F|/(m g) for sin φ.
-                run.v += if ahead { a_w } else { a_d } * heading.s as f32 * h;
+                self.runners[r].v += if ahead { a_w } else { a_d } * heading.s as f32 * h;
             }
+            let run = &mut self.runners[r];
             run.progress += run.v * h * inv_pitch;
             let mut alive = true;
             while alive {
                 let k = self.runners[r].idx as usize;
-                let cost = self.steer(k % self.width, k / self.width).advance;
-                if self.runners[r].progress < cost {
+                let choice = self.steer(k % self.width, k / self.width);
+                if self.runners[r].progress < choice.advance {
                     break;
                 }
-                self.runners[r].progress -= cost;
-                alive = self.move_one_row(r);
+                self.runners[r].progress -= choice.advance;
+                alive = self.move_to(r, choice.to.map(|t| (t % self.width, t / self.width)));
             }
             if alive {
                 r += 1;

@@ -17,15 +17,10 @@ impl RainApp {
         let put = |k: &str, v: JsValue| crate::web::set(&o, k, &v);
         put("backend", self.gpu.as_ref().map_or("none", |g| g.backend).into());
         put("fps", self.fps.into());
-        // A window that has been raining (the `rain` preset): 0..1 while its
-        // minutes of rain are made, 1 once swapped in (or for other presets);
-        // weatheredMs: the main thread's time that took, once done.
-        put("weathering", self.weathering_progress().into());
-        put("weatheredMs", self.weathered_ms.map_or(JsValue::NULL, JsValue::from));
-        put(
-            "weatheredAtMs",
-            self.weathered_at_ms.map_or(JsValue::NULL, JsValue::from),
-        );
+        // A window that has been raining (the `rain` preset).
+        for (k, v) in self.weathering_stats() {
+            put(k, v);
+        }
         put("frameMs", self.frame_ms.into());
         put("simMs", self.sim_ms.into());
         put("running", (s.running_count() as f64).into());
