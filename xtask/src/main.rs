@@ -10,6 +10,7 @@ use serve::serve_forever;
 use std::net::TcpListener;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
+use std::sync::OnceLock;
 
 const WASM_BINDGEN_VERSION: &str = "0.2.130";
 const WASM_TARGET: &str = "wasm32-unknown-unknown";
@@ -17,23 +18,43 @@ const WASM_TARGET: &str = "wasm32-unknown-unknown";
 const USAGE: &str = "\
 cargo xtask <command>
 
-  serve [--port N] [--debug]  install what is missing, build the wasm demo and
-                              serve www/ on http://127.0.0.1:8080
-  build [--debug]             build the wasm demo into www/pkg
-  test                        install what is missing and run every test:
-                              native, then wasm-bindgen-test in headless Chromium
-  bench                       run the benchmarks (release builds)
-  still <preset> [s] [out]    render a preset's mass lattice after s seconds to PNG
+  serve [--port N] [--debug] [--no-build]
+                  install what is missing, build the wasm demo (release, or
+                  --debug) and serve www/ on http://127.0.0.1:N (8080);
+                  --no-build serves www/ as it was last built
+  build [--debug] install what is missing and build the wasm demo into
+                  www/pkg (WebGPU) and www/pkg-webgl (with the WebGL2 fallback)
+  test            install what is missing and run every test: native, then
+                  wasm-bindgen-test in headless Chromium, then the end-to-end
+                  tests (tests/e2e/*.test.mjs) against the built page
+  bench           run the benchmarks (release builds); the browser half
+                  writes <target>/bench/browser.json
+  still [options] render a still to PNG with the rainpane-still binary
+                  (release): --preset NAME --seconds S --seed N --view V
+                  --scene S --fov F --rule R --wiper M --aperture A --focus F
+                  --humidity H --mist M --wipe X0,Y0,X1,Y1 --wind KMH
+                  --wind-dir D --roll D --size WxH --out FILE
+                  (src/bin/rainpane-still.rs says what each takes)
+  help            this text
+
+Environment: RAINPANE_WASM_OPT=0 skips wasm-opt in release builds;
+BENCH_FRAMES=N frames per backend in the browser bench (300);
+<target> is cargo's target directory (CARGO_TARGET_DIR, build.target-dir),
+as `cargo metadata` reports it.
 ";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
         Some("serve") => serve(&args[1..]),
-        Some("build") => build_web(!args.iter().any(|a| a == "--debug")),
-        Some("test") => test(),
-        Some("bench") => bench(),
+        Some("build") => build(&args[1..]),
+        Some("test") => no_args(&args[1..]).and_then(|()| test()),
+        Some("bench") => no_args(&args[1..]).and_then(|()| bench()),
         Some("still") => still(&args[1..]),
+        Some("help" | "--help" | "-h") => {
+            print!("{USAGE}");
+            return ExitCode::SUCCESS;
+        }
         _ => {
             eprint!("{USAGE}");
             return ExitCode::from(2);
@@ -56,6 +77,82 @@ fn root() -> PathBuf {
 
 fn cargo() -> String {
     std::env::var("CARGO").unwrap_or_else(|_| "cargo".into())
+}
+
+fn no_args(args: &[String]) -> Result {
+    match args.first() {
+        None => Ok(()),
+        Some(a) => Err(format!("unknown argument {a:?}\n{USAGE}")),
+    }
+}
+
+/// Cargo's target directory, where every build output is read from: what
+/// `cargo metadata` reports (so CARGO_TARGET_DIR, `build.target-dir` in a
+/// config file and the rest count as they do for cargo itself), asked once.
+fn target_dir() -> &'static Path {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let mut cmd = Command::new(cargo());
+        cmd.current_dir(root());
+        target_dir_of(&mut cmd).unwrap_or_else(|e| {
+            let guess = std::env::var_os("CARGO_TARGET_DIR")
+                .map(|d| std::env::current_dir().unwrap_or_else(|_| root()).join(d))
+                .unwrap_or_else(|| root().join("target"));
+            eprintln!("xtask: {e}; taking {} as the target directory", guess.display());
+            guess
+        })
+    })
+}
+
+/// The target directory `cmd` (a cargo, set up as wanted) reports.
+fn target_dir_of(cmd: &mut Command) -> Result<PathBuf> {
+    cmd.args(["metadata", "--format-version", "1", "--no-deps"])
+        .stderr(std::process::Stdio::inherit());
+    let json = output(cmd).ok_or("`cargo metadata` failed")?;
+    json_string_field(&json, "target_directory")
+        .map(PathBuf::from)
+        .ok_or_else(|| "`cargo metadata` reported no target_directory".into())
+}
+
+/// The string value of the first `"key":` in `json`. Only a key matches: a
+/// quote inside a string value is escaped, so `"key"` then `:` is not found
+/// there.
+fn json_string_field(json: &str, key: &str) -> Option<String> {
+    let quoted = format!("\"{key}\"");
+    let value = json
+        .match_indices(&quoted)
+        .find_map(|(at, _)| json[at + quoted.len()..].trim_start().strip_prefix(':'))?;
+    let mut chars = value.trim_start().strip_prefix('"')?.chars();
+    let mut s = String::new();
+    loop {
+        match chars.next()? {
+            '"' => return Some(s),
+            '\\' => match chars.next()? {
+                'n' => s.push('\n'),
+                't' => s.push('\t'),
+                'r' => s.push('\r'),
+                'b' => s.push('\u{8}'),
+                'f' => s.push('\u{c}'),
+                'u' => {
+                    let hex = |chars: &mut std::str::Chars| -> Option<u32> {
+                        u32::from_str_radix(&chars.by_ref().take(4).collect::<String>(), 16).ok()
+                    };
+                    let mut c = hex(&mut chars)?;
+                    if (0xD800..0xDC00).contains(&c) {
+                        // A surrogate pair: \uD83D\uDE00.
+                        if chars.next()? != '\\' || chars.next()? != 'u' {
+                            return None;
+                        }
+                        let low = hex(&mut chars)?;
+                        c = 0x10000 + ((c - 0xD800) << 10) + (low.checked_sub(0xDC00)?);
+                    }
+                    s.push(char::from_u32(c)?);
+                }
+                other => s.push(other), // \" \\ \/
+            },
+            c => s.push(c),
+        }
+    }
 }
 
 /// Runs a command in the repository root, failing on a non-zero exit.
@@ -173,11 +270,9 @@ fn ensure_e2e_node() -> Result {
 fn ensure_e2e_deps() -> Result {
     ensure_e2e_node()?;
     let e2e = root().join("tests").join("e2e");
-    if e2e
-        .join("node_modules")
-        .join("playwright-core")
-        .join("package.json")
-        .exists()
+    if ["playwright-core"]
+        .iter()
+        .all(|p| e2e.join("node_modules").join(p).join("package.json").exists())
     {
         return Ok(());
     }
@@ -238,11 +333,7 @@ fn build_web(release: bool) -> Result {
         }
         run(&mut build)?;
         let profile = if release { "release" } else { "debug" };
-        let wasm = root()
-            .join("target")
-            .join(WASM_TARGET)
-            .join(profile)
-            .join("rainpane.wasm");
+        let wasm = target_dir().join(WASM_TARGET).join(profile).join("rainpane.wasm");
         let out = root().join("www").join(dir);
         run(Command::new(cargo_bin("wasm-bindgen"))
             .args(["--target", "web", "--no-typescript", "--out-dir"])
@@ -276,9 +367,21 @@ fn build_web(release: bool) -> Result {
     Ok(())
 }
 
+fn build(args: &[String]) -> Result {
+    let mut release = true;
+    for a in args {
+        match a.as_str() {
+            "--debug" => release = false,
+            other => return Err(format!("unknown argument {other:?}\n{USAGE}")),
+        }
+    }
+    build_web(release)
+}
+
 fn serve(args: &[String]) -> Result {
     let mut port = 8080u16;
     let mut release = true;
+    let mut build = true;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
@@ -286,10 +389,17 @@ fn serve(args: &[String]) -> Result {
                 port = it.next().and_then(|p| p.parse().ok()).ok_or("--port needs a number")?;
             }
             "--debug" => release = false,
+            "--no-build" => build = false,
             other => return Err(format!("unknown argument {other:?}\n{USAGE}")),
         }
     }
-    build_web(release)?;
+    if build {
+        build_web(release)?;
+    } else if !root().join("www/pkg/rainpane_bg.wasm").exists()
+        || !root().join("www/pkg-webgl/rainpane_bg.wasm").exists()
+    {
+        return Err("--no-build: www/pkg and www/pkg-webgl are not built yet (cargo xtask build)".into());
+    }
     let listener =
         TcpListener::bind(("127.0.0.1", port)).map_err(|e| format!("cannot listen on 127.0.0.1:{port}: {e}"))?;
     println!("rainpane demo: http://127.0.0.1:{port}/  (Ctrl-C to stop)");
@@ -364,7 +474,7 @@ fn bench() -> Result {
         .arg("tests/bench/browser.mjs")
         .env("RAINPANE_URL", format!("http://127.0.0.1:{port}/"))
         .env("BENCH_FRAMES", frames)
-        .env("BENCH_OUT", root().join("target/bench/browser.json")))
+        .env("BENCH_OUT", target_dir().join("bench").join("browser.json")))
 }
 
 fn still(args: &[String]) -> Result {
@@ -377,4 +487,39 @@ fn still(args: &[String]) -> Result {
 fn path_with_cargo_bin() -> String {
     let bin = cargo_bin("");
     format!("{}:{}", bin.display(), std::env::var("PATH").unwrap_or_default())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn json_string_fields() {
+        let json = r#"{"packages":[{"name":"a","description":"says \"target_directory\": \"/no\""}],
+            "target_directory" : "/w/t\u00e9st \ud83d\ude00 \"q\" \\ \/x","version":1}"#;
+        assert_eq!(
+            json_string_field(json, "target_directory").as_deref(),
+            Some("/w/t\u{e9}st \u{1f600} \"q\" \\ /x")
+        );
+        assert_eq!(json_string_field(json, "version"), None, "not a string");
+        assert_eq!(json_string_field(json, "missing"), None);
+    }
+
+    /// The target directory as cargo itself takes it: CARGO_TARGET_DIR wins
+    /// over the workspace's target/.
+    #[test]
+    fn target_dir_follows_cargo() {
+        let ask = |dir: Option<&str>| {
+            let mut cmd = Command::new(cargo());
+            cmd.current_dir(root()).env_remove("CARGO_TARGET_DIR");
+            if let Some(d) = dir {
+                cmd.env("CARGO_TARGET_DIR", d);
+            }
+            target_dir_of(&mut cmd).unwrap()
+        };
+        let elsewhere = std::env::temp_dir().join("rainpane-xtask-target");
+        assert_eq!(ask(Some(elsewhere.to_str().unwrap())), elsewhere);
+        let plain = ask(None);
+        assert!(plain.is_absolute() && plain.ends_with("target"), "{}", plain.display());
+    }
 }
