@@ -8,7 +8,8 @@
 // entry points; the renderer appends its parts (WGSL has no includes):
 // shaders/pane/lookup.wgsl (what a ray sees: Fresnel, the cuboid, the
 // wipers), shaders/pane/trace.wgsl (the droplets and the ray of Fig. 6),
-// shaders/pane/compose.wgsl (the picture in layers). The draws:
+// shaders/pane/compose.wgsl (the picture in layers), after
+// shaders/common.wgsl (the full-screen `vs`, `encode_srgb`). The draws:
 // - `fs_dry` (or `fs_dry_wide`, with the fog's cone too), only when the
 //   view, the scene or the size change: the pane without water;
 // - `vs_span` + `fs`, every frame: the full trace over the screen spans
@@ -21,10 +22,10 @@
 // uniform buffer, textureSampleLevel only (the faces are sampled in
 // non-uniform control flow).
 
-struct Uniforms {
+struct PaneUniforms {
     eye: vec4<f32>,      // xyz eye (cm); w tan(fov_y / 2)
     right: vec4<f32>,    // xyz camera right; w aspect
-    up: vec4<f32>,       // xyz camera up; w 1 = Fresnel blend, 0 = the paper's rule (as FRESNEL_BLEND)
+    up: vec4<f32>,       // xyz camera up; w unused (the ray rule is FRESNEL_BLEND)
     fwd: vec4<f32>,      // xyz camera forward; w 1 = encode sRGB in the shader
     pane_u: vec4<f32>,   // xyz across the pane; w pane width (cm)
     pane_v: vec4<f32>,   // xyz down the slope; w pane height (cm)
@@ -32,21 +33,20 @@ struct Uniforms {
     optics: vec4<f32>,   // x glass ior, y water ior, zw caps texel size (cm)
     half: vec4<f32>,     // xyz cuboid half extents (camera frame, cm); w 1 = transparent where dry
     sizes: vec4<f32>,    // xy target size (px), zw caps texture size (texels)
-    tile: vec4<f32>,     // x unused; y 1 = droplets on S1 (as INNER_CAPS)
     face_sizes: array<vec4<f32>, 3>, // per face (w, h) in texels, two a vec4
     face_layer: vec4<f32>,           // xy the layers' size (texels)
     wipers: array<vec4<f32>, 2>,     // per blade: xy pivot (pane cm), zw cos and sin of its angle
     wiper: vec4<f32>,                // x pivot to tip (cm), y rubber length (cm), z blades (0 = none)
     wiper_light: vec4<f32>,          // rgb the sky's light on the blades (linear)
-    live: vec4<f32>,                 // a live background: x tan(fov_x / 2), y tan(fov_y / 2), z last mip level, w 1 = on
-    live_eye: vec4<f32>,             // xyz the eye in the cuboid's frame; w the live texels per radian
+    video: vec4<f32>,                // a video background: x tan(fov_x / 2), y tan(fov_y / 2), z last mip level, w 1 = on
+    video_eye: vec4<f32>,            // xyz the eye in the cuboid's frame; w the video texels per radian
     lens: vec4<f32>,                 // x aperture (cm, 0 = pinhole), y focus (cm), z pixels per radian, w the water picture's last level
     film: vec4<f32>,                 // x 1 = fog or mist on, y the fog's cone (rad), z the fog's backscatter share, w the mist's rim share
     room: vec4<f32>,                 // rgb the room's light on the glass (linear)
     face_last: array<vec4<f32>, 2>,  // per face its last mip level
 };
 
-@group(0) @binding(0) var<uniform> u: Uniforms;
+@group(0) @binding(0) var<uniform> u: PaneUniforms;
 @group(0) @binding(1) var caps: texture_2d<f32>;
 // The six faces, one a layer in `Face` order (right, left, top, bottom,
 // front, back), each in its layer's corner at its own size.
@@ -54,9 +54,9 @@ struct Uniforms {
 @group(0) @binding(3) var face_sampler: sampler;
 // The pane without water, from `fs_dry`.
 @group(0) @binding(4) var dry: texture_2d<f32>;
-// A live background (src/render/live.rs), with its mip levels; a stand-in
+// A video background (src/render/video.rs), with its mip levels; a stand-in
 // texel when there is none.
-@group(0) @binding(5) var live: texture_2d<f32>;
+@group(0) @binding(5) var video: texture_2d<f32>;
 // The picture of the water (premultiplied, linear, with mip levels) from
 // `fs_layer`, what the pane without water shows gathered over the fog's
 // cone from `fs_dry_wide`, and the fog (r, on S1) and the mist (g, on S2)
@@ -78,32 +78,11 @@ override FRESNEL_BLEND: bool = false;
 // none pays nothing for their code (software rasterisers slowed by half with
 // it as a uniform branch never taken).
 override INNER_CAPS: bool = false;
-// The same for a live background, the lens's blur of dry rays and the
-// wiper blades (src/render/variants.rs): true leaves them to the uniforms.
-override LIVE: bool = true;
+// The same for a video background, the lens's blur of dry rays and the
+// wiper blades (src/render/trace_pipelines.rs): true leaves them to the uniforms.
+override VIDEO: bool = true;
 override LENS: bool = true;
 override WIPERS: bool = true;
-
-// One triangle covering the target.
-@vertex
-fn vs(@builtin(vertex_index) vi: u32) -> @builtin(position) vec4<f32> {
-    let x = f32((vi << 1u) & 2u) * 2.0 - 1.0;
-    let y = f32(vi & 2u) * 2.0 - 1.0;
-    return vec4<f32>(x, y, 0.0, 1.0);
-}
-
-// The sRGB curve, 1.055 c^(1/2.4) − 0.055 above the linear toe, fitted
-// (minimax) in c and its square, fourth and eighth roots: within 0.012/255
-// of the exact curve, and sqrt is cheap where pow is not (software
-// rasterisers evaluate pow from exp2 and log2 for every lane).
-fn encode_srgb(c: vec3<f32>) -> vec3<f32> {
-    let lo = c * 12.92;
-    let s1 = sqrt(max(c, vec3<f32>(0.0)));
-    let s2 = sqrt(s1);
-    let s3 = sqrt(s2);
-    let hi = -0.017558932 * c + 0.64235139 * s1 + 0.71212825 * s2 - 0.33687768 * s3;
-    return select(hi, lo, c <= vec3<f32>(0.0031308));
-}
 
 fn primary_ray(pos: vec4<f32>) -> vec3<f32> {
     let size = u.sizes.xy;

@@ -171,7 +171,7 @@ fn gpu_mass_view_shows_the_lattice() {
     .unwrap();
     // At the lattice's own size, pixel (i, j) is point (i, j): as lattice_view draws it.
     let mut want = Vec::new();
-    rainpane::lattice_view::mass_rgba(&sim, &mut want);
+    rainpane::app::lattice_view::mass_rgba(&sim, &mut want);
     let want = RgbaImage::from_raw(sim.width() as u32, sim.height() as u32, want).unwrap();
     let d = diff(&img, &want);
     assert!(d.max <= 1, "mass view differs by up to {}/255", d.max);
@@ -408,15 +408,15 @@ fn gpu_matches_reference_over_a_live_background() {
     let grey = Cuboid::test_pattern(16);
     let (w, h) = (512, 395);
     let (gpu, dry_draws) = with_gpu(|g| {
-        g.renderer().set_live(320, 180, 60.0);
-        g.renderer().upload_live(frame.as_raw());
+        g.renderer().set_video(320, 180, 60.0);
+        g.renderer().upload_video_frame(frame.as_raw());
         let img = g.render(&sim, &view, &grey, w, h).unwrap();
         // The next frame of the source: the dry pane is drawn again.
         let before = g.renderer().dry_draws();
-        g.renderer().live_frame();
+        g.renderer().video_frame();
         g.render(&sim, &view, &grey, w, h).unwrap();
         let again = g.renderer().dry_draws() - before;
-        g.renderer().clear_live();
+        g.renderer().clear_video();
         (img, again)
     });
     assert_eq!(dry_draws, 1, "a new frame redraws the pane without water once");

@@ -1,5 +1,5 @@
-//! Every WGSL file in `shaders/` (pane.wgsl with its parts in
-//! `shaders/pane/`) parsed and validated by naga, checked
+//! Every WGSL file in `shaders/` (as the renderer compiles it: common.wgsl
+//! first, pane.wgsl with its parts in `shaders/pane/`) parsed and validated by naga, checked
 //! against WebGL2's limits (no compute, no storage buffers, at most 16
 //! sampled textures and one uniform buffer per stage… of ours), and
 //! translated to GLSL ES 3.00 as wgpu's WebGL2 backend does.
@@ -8,29 +8,36 @@
 use naga::back::glsl;
 use naga::valid::{Capabilities, ValidationFlags, Validator};
 
+/// Each shader as the renderer compiles it: common.wgsl before the
+/// full-screen shaders, pane.wgsl's parts after it.
 fn shaders() -> Vec<(String, String)> {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
-    let mut out: Vec<_> = std::fs::read_dir(&dir)
+    let read = |name: &str| std::fs::read_to_string(dir.join(name)).unwrap();
+    let mut names: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|e| e == "wgsl"))
-        .map(|p| {
-            (
-                p.file_name().unwrap().to_string_lossy().into_owned(),
-                std::fs::read_to_string(&p).unwrap(),
-            )
-        })
+        .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+        .filter(|n| n != "common.wgsl")
         .collect();
-    out.sort();
-    // pane.wgsl is made whole with its parts, as the renderer makes it.
-    for (name, src) in &mut out {
-        if name == "pane.wgsl" {
-            for part in ["lookup", "trace", "compose"] {
-                src.push_str(&std::fs::read_to_string(dir.join(format!("pane/{part}.wgsl"))).unwrap());
+    names.sort();
+    names
+        .into_iter()
+        .map(|name| {
+            let mut src = if name == "caps.wgsl" {
+                String::new()
+            } else {
+                read("common.wgsl")
+            };
+            src.push_str(&read(&name));
+            if name == "pane.wgsl" {
+                for part in ["lookup", "trace", "compose"] {
+                    src.push_str(&read(&format!("pane/{part}.wgsl")));
+                }
             }
-        }
-    }
-    out
+            (name, src)
+        })
+        .collect()
 }
 
 #[test]
@@ -46,6 +53,52 @@ fn every_shader_is_embedded_by_the_renderer() {
         };
         assert_eq!(embedded, src, "{name}");
     }
+}
+
+/// naga's layout of the WGSL struct `T::WGSL_NAME` in `src`: its size and
+/// its members' names and offsets.
+fn wgsl_layout(src: &str, name: &str) -> (u32, Vec<(String, u32)>) {
+    let module = naga::front::wgsl::parse_str(src).unwrap();
+    let ty = module
+        .types
+        .iter()
+        .find(|(_, t)| t.name.as_deref() == Some(name))
+        .unwrap_or_else(|| panic!("no struct {name}"))
+        .1;
+    match &ty.inner {
+        naga::TypeInner::Struct { members, span } => (
+            *span,
+            members.iter().map(|m| (m.name.clone().unwrap(), m.offset)).collect(),
+        ),
+        other => panic!("{name} is not a struct: {other:?}"),
+    }
+}
+
+fn same_layout<T: rainpane::render::uniforms::Layout>(src: &str) {
+    let (size, members) = wgsl_layout(src, T::WGSL_NAME);
+    let rust: Vec<(String, u32)> = T::members()
+        .into_iter()
+        .map(|(n, o)| (n.to_string(), o as u32))
+        .collect();
+    assert_eq!(rust, members, "{}: members and offsets", T::WGSL_NAME);
+    assert_eq!(std::mem::size_of::<T>() as u32, size, "{}: size", T::WGSL_NAME);
+}
+
+#[test]
+fn the_uniform_structs_match_the_shaders_layouts() {
+    use rainpane::render::uniforms::{CapsUniforms, LatticeUniforms, PaneUniforms};
+    same_layout::<PaneUniforms>(rainpane::render::PANE_WGSL);
+    same_layout::<CapsUniforms>(rainpane::render::CAPS_WGSL);
+    same_layout::<LatticeUniforms>(rainpane::render::LATTICE_WGSL);
+}
+
+#[test]
+fn a_field_added_on_one_side_is_caught() {
+    // One float more in the WGSL struct shifts the next member: the check fails.
+    let src = rainpane::render::CAPS_WGSL.replace("pane_texel: vec4<f32>,", "pane_texel: vec4<f32>,\n    extra: f32,");
+    assert_ne!(src, rainpane::render::CAPS_WGSL);
+    let caught = std::panic::catch_unwind(|| same_layout::<rainpane::render::uniforms::CapsUniforms>(&src));
+    assert!(caught.is_err());
 }
 
 #[test]

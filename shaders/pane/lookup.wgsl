@@ -1,6 +1,6 @@
 // Part of shaders/pane.wgsl (its uniforms and bindings are there): what a
 // ray sees where it leaves, Snell and Fresnel at the interfaces, the
-// cuboid and its mip levels, a live background, the wiper blades.
+// cuboid and its mip levels, a video background, the wiper blades.
 
 // ----- Fresnel and Snell (src/optics/fresnel.rs) ------------------------------
 
@@ -71,20 +71,20 @@ fn level_for_disc(d: f32) -> f32 {
     return log2(max(0.5 * d, 1.0));
 }
 
-// A live background seen along unit direction d from the eye (cuboid
+// A video background seen along unit direction d from the eye (cuboid
 // frame), gathered over a disc `texels` across: optics::backgrounds::
 // PhotoLook::colour_gathered, the mip levels for its pyramid.
-fn live_photo(d: vec3<f32>, texels: f32) -> vec3<f32> {
+fn video_photo(d: vec3<f32>, texels: f32) -> vec3<f32> {
     var xy: vec2<f32>;
     if (d.z > 1e-4) {
-        xy = d.xy / d.z / u.live.xy;
+        xy = d.xy / d.z / u.video.xy;
     } else {
         xy = d.xy / max(length(d.xy), 1e-6) * 1e4;
     }
     let out = max(max(abs(xy.x) - 1.0, abs(xy.y) - 1.0), 0.0);
     let uv = vec2<f32>(0.5 + 0.5 * clamp(xy.x, -1.0, 1.0), 0.5 - 0.5 * clamp(xy.y, -1.0, 1.0));
-    let level = clamp(max(log2(1.0 + 16.0 * out), level_for_disc(texels)), 0.0, u.live.z);
-    let c = textureSampleLevel(live, face_sampler, uv, level).rgb;
+    let level = clamp(max(log2(1.0 + 16.0 * out), level_for_disc(texels)), 0.0, u.video.z);
+    let c = textureSampleLevel(video, face_sampler, uv, level).rgb;
     let behind = 0.5 * (1.0 - d.z);
     return c * (1.0 - 0.5 * behind * min(out, 1.0)) / (1.0 + 0.35 * min(out, 8.0));
 }
@@ -140,10 +140,10 @@ fn lookup(p: vec3<f32>, d: vec3<f32>, wet: bool, cone: f32) -> vec3<f32> {
         let z = length(p - u.eye.xyz) + t;
         disc = u.lens.x * abs(z / u.lens.y - 1.0);
     }
-    if (LIVE && u.live.w > 0.5) {
+    if (VIDEO && u.video.w > 0.5) {
         // What the eye sees at the point of the cuboid the ray reaches.
-        let to = o + t * dd - u.live_eye.xyz;
-        return live_photo(normalize(to), disc / length(to) * u.live_eye.w);
+        let to = o + t * dd - u.video_eye.xyz;
+        return video_photo(normalize(to), disc / length(to) * u.video_eye.w);
     }
     let q = (o + t * dd) / half;
     // The face and its (s, t), as cuboid::intersect: the branches only

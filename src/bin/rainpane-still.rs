@@ -27,7 +27,7 @@ fn main() {}
 #[cfg(not(target_arch = "wasm32"))]
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     use rainpane::optics::{Cuboid, RayRule, StreetScene, TimeOfDay, View};
-    use rainpane::{lattice_view, sim::Preset};
+    use rainpane::{app::lattice_view, sim::Preset};
     use std::time::Instant;
 
     let mut preset = Preset::Fig11;

@@ -18,11 +18,37 @@
 use super::caps::Cap;
 use super::fresnel::refract;
 use super::view::{Pane, View};
+use crate::sim::WiperBlade;
 use glam::{Vec2, Vec3};
 
 /// Slack (cm) around each disc: the edges' bend between the exact corners
 /// (well under a micron for a 1 cm square) and f32 rounding, many times over.
 pub const SLACK_CM: f32 = 0.005;
+
+/// The discs on S2 whose rays can meet water or a blade, seen from `eye`:
+/// the caps on S2 (`outer`), those on S1 where the rays meet S2 (near
+/// enough, with the slab's thickness to spare for the rays' slant), and the
+/// blades' footprints (`wipers::footprints`). What the renderer traces.
+pub fn marks(pane: &Pane, outer: Vec<Cap>, inner: &[Cap], blades: &[WiperBlade], eye: Vec3) -> Vec<Cap> {
+    let mut marks = outer;
+    marks.extend(inner.iter().map(|c| Cap {
+        foot: c.foot + pane.thickness_cm,
+        r: c.r + pane.thickness_cm,
+        ..*c
+    }));
+    marks.extend(
+        super::wipers::footprints(pane, blades, eye)
+            .into_iter()
+            .map(|(a, b, r)| Cap {
+                a,
+                b,
+                r,
+                z0: 0.0,
+                foot: r,
+            }),
+    );
+    marks
+}
 
 /// The point where the ray `d` from the eye, refracted at S1, meets S2.
 fn s2_of(view: &View, pane: &Pane, p1: Vec3) -> Option<Vec3> {

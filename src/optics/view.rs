@@ -65,6 +65,22 @@ pub enum RayRule {
     FresnelBlend,
 }
 
+impl RayRule {
+    pub const ALL: [RayRule; 2] = [RayRule::OneDirection, RayRule::FresnelBlend];
+
+    /// The name the page and the still renderer use: "paper" or "blend".
+    pub fn name(self) -> &'static str {
+        match self {
+            RayRule::OneDirection => "paper",
+            RayRule::FresnelBlend => "blend",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<RayRule> {
+        Self::ALL.into_iter().find(|r| r.name() == name)
+    }
+}
+
 /// Everything the renderers need besides the droplets and the textures.
 #[derive(Clone, Debug, PartialEq)]
 pub struct View {

@@ -1,5 +1,5 @@
-//! Pass 1: the droplets' caps in a pane-space texture (`shaders/caps.wgsl`),
-//! drawn again only where they changed since the texture was last drawn.
+//! One caps texture (the droplets on S2, or those on S1) of the caps pass,
+//! drawn again only where its caps changed since it was last drawn.
 //!
 //! Most droplets on a pane stand still (below the static critical mass,
 //! §2.2) while a few run or arrive, so a frame redraws only the tiles that
@@ -9,7 +9,8 @@
 //! tile was not cleared writes what is there already (an equal depth fails
 //! the test), so the texture ends as a full redraw would leave it.
 
-use super::*;
+use super::caps_pass::{CAP_VERTEX_BYTES, CAP_VERTICES};
+use super::resources::{texture_2d, upload_vertices, vertex_buffer};
 use crate::optics::Cap;
 
 /// Side of a tile, caps texels.
@@ -38,7 +39,7 @@ struct Plan {
 
 /// One caps texture (the droplets on S2, or those on S1) and its depth.
 pub(super) struct CapsLayer {
-    pub view: wgpu::TextureView,
+    pub(super) view: wgpu::TextureView,
     depth: wgpu::TextureView,
     size: (u32, u32),
     vertices: wgpu::Buffer,
@@ -46,7 +47,7 @@ pub(super) struct CapsLayer {
     held: Option<Held>,
     next: Option<Plan>,
     /// Caps drawn in the last frame.
-    pub drawn: u32,
+    pub(super) drawn: u32,
 }
 
 /// The tiles (first and last across, first and last down) of a cap's
@@ -74,7 +75,7 @@ fn tile_box(c: &[u32; 4], texel: (f32, f32), size: (u32, u32)) -> Option<[usize;
 }
 
 impl CapsLayer {
-    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, label: &str) -> CapsLayer {
+    pub(super) fn new(device: &wgpu::Device, format: wgpu::TextureFormat, label: &str) -> CapsLayer {
         let (view, depth) = Self::targets(device, format, (1, 1));
         CapsLayer {
             view,
@@ -109,7 +110,7 @@ impl CapsLayer {
     }
 
     /// A texture of `size` texels; true when it is a new one (to bind).
-    pub fn resize(&mut self, device: &wgpu::Device, format: wgpu::TextureFormat, size: (u32, u32)) -> bool {
+    pub(super) fn resize(&mut self, device: &wgpu::Device, format: wgpu::TextureFormat, size: (u32, u32)) -> bool {
         if size == self.size {
             return false;
         }
@@ -121,7 +122,7 @@ impl CapsLayer {
 
     /// Plans the next draw of `caps` over a pane of `pane_cm`: nothing when
     /// the texture holds them already, else the tiles where they changed.
-    pub fn plan(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, caps: &[Cap], pane_cm: (f32, f32)) {
+    pub(super) fn plan(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, caps: &[Cap], pane_cm: (f32, f32)) {
         let size = self.size;
         let target = Held {
             pane: [pane_cm.0.to_bits(), pane_cm.1.to_bits()],
@@ -228,7 +229,13 @@ impl CapsLayer {
             caps += 1;
         }
         upload_vertices(device, queue, &mut self.vertices, "cap vertices", &data);
-        upload_vertices(device, queue, &mut self.clear_corners, "caps clears", &f32s(runs));
+        upload_vertices(
+            device,
+            queue,
+            &mut self.clear_corners,
+            "caps clears",
+            bytemuck::cast_slice(runs),
+        );
         Plan {
             full,
             clears: (runs.len() / 12) as u32,
@@ -238,7 +245,7 @@ impl CapsLayer {
     }
 
     /// Records the planned draw, if any: the texture then holds the caps.
-    pub fn draw(
+    pub(super) fn draw(
         &mut self,
         enc: &mut wgpu::CommandEncoder,
         pipeline: &wgpu::RenderPipeline,

@@ -1,7 +1,6 @@
 //! The cuboid's faces on the GPU: one texture array, a face a layer.
 
 use super::mips::{Chain, MipMaker};
-use super::Renderer;
 use crate::optics::Cuboid;
 
 /// The cuboid's six faces as the layers of one texture array, so that a
@@ -24,8 +23,9 @@ pub(super) struct Faces {
 const FACE_SIDE_MAX: u32 = 4096;
 const FACES_BYTES_MAX: u64 = 160 << 20;
 
-impl Renderer {
-    pub(super) fn upload_faces(
+impl Faces {
+    /// The six faces uploaded, with their mip levels.
+    pub(super) fn upload(
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         cuboid: &Cuboid,

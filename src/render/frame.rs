@@ -1,130 +1,157 @@
-//! Recording a frame: the live background's mip levels when a frame came,
-//! the caps pass, the pane without water when its key changed, then the
-//! copy and the trace over the tiles (or the teaching view).
+//! A frame: `prepare` takes the simulation's state (the caps, the pane's
+//! uniforms, the spans to trace, the teaching views' image), `render`
+//! records the passes into the caller's encoder.
 
-use super::*;
+use super::resources::{cleared, colour_pass};
+use super::trace_pipelines::{TraceFeatures, TraceTarget};
+use super::uniforms::PaneUniforms;
+use super::{Renderer, ViewMode};
+use crate::optics::{caps_from_sim, footprints, pane_of, Pane, RayRule, View};
+use crate::sim::{Simulation, WiperBlade};
 
 impl Renderer {
-    /// Records and submits the frame into `target` (of the renderer's format
-    /// and size).
-    pub fn render(&mut self, target: &wgpu::TextureView) {
-        let mut enc = self
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
-        if let Some(l) = self.live.as_mut().filter(|l| l.stale) {
-            l.make_levels(&mut enc, &self.srgb_mips);
-            self.dry_stale = true;
+    /// Takes the simulation's state for the next frame, seen through `view`.
+    pub fn prepare(&mut self, sim: &Simulation, view: &View) {
+        let pane = pane_of(sim, view);
+        let outer = caps_from_sim(sim);
+        let inner = sim.inside().map(caps_from_sim).unwrap_or_default();
+        let (device, queue) = (&self.device, &self.queue);
+        let mut rebind = self
+            .caps
+            .prepare(device, queue, (sim.width(), sim.height()), &pane, &outer, &inner);
+        let size = (self.width, self.height);
+        if self.dry.resize(device, self.format, size) {
+            self.compose.resize(device, &self.sampler, self.format, size);
+            rebind = true;
         }
-        // The lattice views need their image, made in update().
-        let rendered = self.mode == ViewMode::Rendered || self.lattice_tex.is_none();
-        let traced = if self.layered {
-            variants::Traced::Layer
-        } else {
-            variants::Traced::View
+        rebind |= self.compose.prepare_film(device, queue, sim);
+        if rebind {
+            self.rebind();
+        }
+        let blades = sim.wiper_blades();
+        self.blend = view.rule == RayRule::FresnelBlend;
+        self.compose.water_last = crate::optics::compose::pane_last_level(view, &pane, self.width, self.height);
+        self.layered = self.compose.film_on() || self.compose.water_last > 0;
+        let uniforms = self.pane_uniforms(view, &pane, &blades);
+        self.bindings.write(&self.queue, &uniforms);
+        self.dry.prepare(&uniforms, self.blend);
+        let features = TraceFeatures {
+            blend: self.blend,
+            inner: !inner.is_empty(),
+            video: self.background.video.is_some(),
+            lens: view.camera.aperture_cm > 0.0,
+            wipers: !blades.is_empty(),
         };
-        if rendered && !self.span_corners.is_empty() {
-            self.traced.make(&self.device, traced, self.parts);
+        let marks = footprints::marks(&pane, outer, &inner, &blades, view.camera.eye);
+        self.trace
+            .prepare(&self.device, &self.queue, view, &pane, &marks, size, features);
+        if self.mode != ViewMode::Rendered {
+            let encode = !self.format.is_srgb();
+            self.lattice
+                .prepare(&self.device, &self.queue, sim, self.mode, size, encode);
         }
-        if rendered {
-            // The caps on S2 and on S1, where they changed.
-            for layer in [&mut self.caps, &mut self.caps_in] {
-                layer.draw(
-                    &mut enc,
-                    &self.caps_pipeline,
-                    &self.caps_clear_pipeline,
-                    &self.caps_bind,
-                );
-            }
-            if self.dry_stale {
-                self.dry_stale = false;
-                self.dry_draws += 1;
-                let attach = |view| {
-                    Some(wgpu::RenderPassColorAttachment {
-                        view,
-                        depth_slice: None,
-                        resolve_target: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                            store: wgpu::StoreOp::Store,
-                        },
-                    })
-                };
-                // With fog or mist, what the pane shows through the fog's cone too.
-                let both = [attach(&self.dry_view), attach(&self.layers.wide)];
-                let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("pane without water"),
-                    color_attachments: if self.film_on { &both } else { &both[..1] },
-                    depth_stencil_attachment: None,
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                });
-                let pipelines = if self.film_on {
-                    &self.dry_wide_pipelines
-                } else {
-                    &self.dry_pipelines
-                };
-                pass.set_pipeline(&pipelines[self.blend as usize]);
-                pass.set_bind_group(0, &self.dry_bind, &[]);
-                pass.draw(0..3, 0..1);
-            }
+    }
+
+    /// Records the frame `prepare` took into `target` (of the renderer's
+    /// format and size); the caller submits `enc`.
+    pub fn render(&mut self, enc: &mut wgpu::CommandEncoder, target: &wgpu::TextureView) {
+        if self.background.record(enc) {
+            self.dry.invalidate();
+        }
+        let clear = if self.transparent {
+            wgpu::Color::TRANSPARENT
         } else {
-            // The teaching views draw no caps.
-            self.caps.drawn = 0;
-            self.caps_in.drawn = 0;
-        }
-        let clear = wgpu::Operations {
-            load: wgpu::LoadOp::Clear(if self.transparent {
-                wgpu::Color::TRANSPARENT
-            } else {
-                wgpu::Color::BLACK
-            }),
-            store: wgpu::StoreOp::Store,
+            wgpu::Color::BLACK
         };
-        let colour = [Some(wgpu::RenderPassColorAttachment {
-            view: target,
-            depth_slice: None,
-            resolve_target: None,
-            ops: clear,
-        })];
-        match (rendered, &self.lattice_tex) {
-            (false, Some((_, bind, _))) => {
-                let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("lattice"),
-                    color_attachments: &colour,
-                    depth_stencil_attachment: None,
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                });
-                pass.set_pipeline(&self.lattice_pipeline);
-                pass.set_bind_group(0, bind, &[]);
-                pass.draw(0..3, 0..1);
-            }
-            _ if self.layered => self.record_layers(&mut enc, target),
-            _ => {
-                let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("view"),
-                    color_attachments: &colour,
-                    depth_stencil_attachment: None,
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                });
-                pass.set_bind_group(0, &self.pane_bind, &[]);
-                // The transparent layer shows only the water: no dry pane.
-                if !self.transparent && !self.gap_corners.is_empty() {
-                    pass.set_pipeline(&self.copy_pipeline);
-                    pass.set_vertex_buffer(0, self.gaps.slice(..));
-                    pass.draw(0..self.gap_corners.len() as u32, 0..1);
-                }
-                if !self.span_corners.is_empty() {
-                    pass.set_pipeline(self.traced.get(traced, self.parts));
-                    pass.set_vertex_buffer(0, self.spans.slice(..));
-                    pass.draw(0..self.span_corners.len() as u32, 0..1);
-                }
-            }
+        // The teaching views need their image, made in prepare().
+        if self.mode != ViewMode::Rendered && self.lattice.ready() {
+            self.caps.skip();
+            self.lattice.record(enc, target, clear);
+            return;
         }
-        self.queue.submit([enc.finish()]);
+        let trace_target = if self.layered {
+            TraceTarget::WaterPicture
+        } else {
+            TraceTarget::Screen
+        };
+        self.trace.make_pipeline(&self.device, trace_target);
+        self.caps.record(enc);
+        // With fog or mist, what the pane shows through the fog's cone too.
+        let wide = self.compose.film_on().then_some(&self.compose.layers.wide);
+        self.dry.record(enc, &self.groups.dry, wide, self.blend);
+        if self.layered {
+            self.compose.record(
+                enc,
+                &self.trace,
+                &self.groups.trace,
+                &self.groups.compose,
+                target,
+                clear,
+            );
+        } else {
+            let colour = [cleared(target, clear)];
+            let mut pass = colour_pass(enc, "view", &colour);
+            self.trace
+                .record_screen(&mut pass, &self.groups.trace, self.transparent);
+        }
+    }
+
+    /// The pane shader's uniforms for this frame.
+    fn pane_uniforms(&self, view: &View, pane: &Pane, blades: &[WiperBlade]) -> PaneUniforms {
+        let (r, u, f) = view.basis();
+        let tan = (view.camera.fov_y_deg.to_radians() * 0.5).tan();
+        let (e, h) = (view.camera.eye, view.cuboid_half_extents);
+        let flag = |b: bool| if b { 1.0 } else { 0.0 };
+        let faces = &self.background.faces;
+        let (caps, texel) = (self.caps.size, self.caps.texel);
+        let cam = &view.camera;
+        let mut face_last = [0.0; 8];
+        for (k, last) in face_last.iter_mut().take(6).enumerate() {
+            let (w, h) = (faces.sizes[2 * k] as u32, faces.sizes[2 * k + 1] as u32);
+            *last = crate::optics::cuboid::last_level(w, h).min(faces.levels - 1) as f32;
+        }
+        let mut uniforms = PaneUniforms {
+            eye: [e.x, e.y, e.z, tan],
+            right: [r.x, r.y, r.z, self.width as f32 / self.height as f32],
+            up: [u.x, u.y, u.z, 0.0],
+            fwd: [f.x, f.y, f.z, flag(!self.format.is_srgb())],
+            pane_u: [pane.u.x, pane.u.y, pane.u.z, pane.width_cm],
+            pane_v: [pane.v.x, pane.v.y, pane.v.z, pane.height_cm],
+            pane_n: [pane.n.x, pane.n.y, pane.n.z, pane.thickness_cm],
+            optics: [view.glass.ior, view.glass.water_ior, texel.0, texel.1],
+            half: [h.x, h.y, h.z, flag(self.transparent)],
+            sizes: [self.width as f32, self.height as f32, caps.0 as f32, caps.1 as f32],
+            face_sizes: bytemuck::cast(faces.sizes),
+            face_layer: [faces.layer.0 as f32, faces.layer.1 as f32, 0.0, 0.0],
+            lens: [
+                cam.aperture_cm,
+                cam.focus_cm,
+                crate::optics::lens::pixels_per_radian(cam, self.height),
+                self.compose.water_last as f32,
+            ],
+            film: [
+                flag(self.compose.film_on()),
+                crate::optics::film::FOG_CONE_RAD,
+                crate::optics::film::FOG_BACKSCATTER,
+                crate::optics::film::MIST_RIM,
+            ],
+            room: self.background.room_light.extend(0.0).to_array(),
+            face_last: bytemuck::cast(face_last),
+            ..Default::default()
+        };
+        if let Some(v) = &self.background.video {
+            let e = view.eye_in_cuboid();
+            let tan_y = v.tan_x * v.size.1 as f32 / v.size.0 as f32;
+            uniforms.video = [v.tan_x, tan_y, (v.mips - 1) as f32, 1.0];
+            uniforms.video_eye = [e.x, e.y, e.z, v.size.0 as f32 / (2.0 * v.tan_x)];
+        }
+        for (w, b) in uniforms.wipers.iter_mut().zip(blades) {
+            *w = [b.pivot_a, b.pivot_b, b.angle_rad.cos(), b.angle_rad.sin()];
+        }
+        if let Some(b) = blades.first() {
+            uniforms.wiper = [b.length_cm, b.blade_cm, blades.len().min(2) as f32, 0.0];
+            uniforms.wiper_light = self.background.wiper_light.extend(0.0).to_array();
+        }
+        uniforms
     }
 }

@@ -4,7 +4,8 @@
 //! of confusion and the fog's cone) and the picture of the water (the pane
 //! out of focus). `optics` makes the same levels on the CPU.
 
-pub const MIP_WGSL: &str = include_str!("../../shaders/mip.wgsl");
+use super::resources::{render_pipeline, uniform_entry, PipelineSpec};
+use super::MIP_WGSL;
 
 /// The pipeline that makes a level of `format`, of 2-D textures or (with
 /// `layers`) of one layer of a texture array.
@@ -45,7 +46,7 @@ impl MipMaker {
             vec![
                 sampler,
                 texture(2, wgpu::TextureViewDimension::D2Array),
-                super::uniform_entry(3, wgpu::ShaderStages::FRAGMENT),
+                uniform_entry(3, wgpu::ShaderStages::FRAGMENT),
             ]
         } else {
             vec![texture(0, wgpu::TextureViewDimension::D2), sampler]
@@ -58,10 +59,10 @@ impl MipMaker {
             label: Some("mip"),
             source: wgpu::ShaderSource::Wgsl(MIP_WGSL.into()),
         });
-        let pipeline = super::render_pipeline(
+        let pipeline = render_pipeline(
             device,
             &layout,
-            super::PipelineSpec {
+            PipelineSpec {
                 label: "mips",
                 module: &module,
                 vs: "vs",

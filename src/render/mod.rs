@@ -1,69 +1,85 @@
 //! The GPU path of §3 on wgpu: built from a device, a queue and a target
-//! format, with `resize` and `render(target_view)`; it knows no window, canvas
-//! or DOM, so native tests render offscreen with it and the page draws on a
-//! canvas with it.
+//! format; `resize`, then each frame `prepare` (the simulation's state) and
+//! `render` (recorded into the caller's encoder, as egui-wgpu does). It
+//! knows no window, canvas or DOM, so native tests render offscreen with it
+//! and the page draws on a canvas with it.
 //!
-//! A frame's passes, so that its cost follows the water on the pane rather
-//! than the number of droplets or the canvas's size:
-//! 1. `shaders/caps.wgsl`: every wet point's cap drawn as a quad (plain vertices)
-//!    into a pane-space texture; a depth test on the cap's height keeps the
-//!    highest surface per texel, which is the union of overlapping caps
-//!    (each footprint widened by half a texel's diagonal, so that the
-//!    trace needs only the texel nearest its point). Only the tiles where
-//!    caps changed are drawn again (`caps`): most droplets stand still.
-//! 2. `shaders/pane.wgsl`, `fs_dry`, only when the view, the scene or the
-//!    size change: the pane without water, traced in full, into a texture.
-//! 3. The view: that texture copied full screen, then the ray traced through
-//!    the slab and the droplet found in the caps texture, looked up in the
-//!    cuboid, over the screen spans whose rays can meet water
-//!    (`optics::footprints`, on the CPU from the caps' footprints). Elsewhere
-//!    the trace would give the copy's colour, so the frame is the full
-//!    trace's, pixel for pixel. The trace's pipeline carries only the parts
-//!    the frame uses (`variants`).
+//! A frame is these passes, each a file that owns its resources, so that
+//! its cost follows the water on the pane rather than the number of
+//! droplets or the canvas's size:
+//! 1. `caps_pass`: every wet point's cap as a quad into a pane-space
+//!    texture (the union of §2.3), drawn again only where caps changed.
+//! 2. `dry_pass`: the pane without water, traced in full, only when the
+//!    view, the scene or the size change.
+//! 3. `trace_pass`: the ray of Fig. 6 traced over the screen spans whose
+//!    rays can meet water, the pane without water copied elsewhere.
+//! 4. `compose_pass`: with the lens out of focus at the glass, fog or mist,
+//!    the water's picture blurred and laid over the pane without water.
 //!
-//! The teaching view (`shaders/lattice.wgsl`) shows the lattice's mass or
-//! affinity instead. Everything stays within `Limits::downlevel_webgl2_defaults()`:
-//! no compute, no storage buffers, five sampled textures.
+//! The teaching views (`lattice_pass`) show the lattice's mass or affinity
+//! instead. `background` holds the cuboid's faces or a video background;
+//! `pane_bindings` the pane shader's bindings the passes share; `uniforms`
+//! the shaders' uniform blocks as Rust structs. Everything stays within
+//! `Limits::downlevel_webgl2_defaults()`: no compute, no storage buffers.
 
-use crate::optics::{caps_from_sim, pane_of, Cuboid, RayRule, View};
-use crate::sim::Simulation;
-use faces::Faces;
-use live::Live;
-pub use live::LIVE_FORMAT;
-pub use mips::MIP_WGSL;
+use crate::optics::Cuboid;
+use background::Background;
+use caps_pass::CapsPass;
+use compose_pass::ComposePass;
+use dry_pass::DryPass;
+use lattice_pass::LatticePass;
+use pane_bindings::{PaneBindings, PaneTextures};
+use resources::{plain_texture, shader_module};
 use std::fmt;
+use trace_pass::TracePass;
 
-mod caps;
-mod compose;
+pub use crate::app::ViewMode;
+pub use video::VIDEO_FORMAT;
+
+mod background;
+mod caps_layer;
+mod caps_pass;
+mod compose_pass;
+mod dry_pass;
 mod faces;
 mod frame;
-mod lattice;
-mod live;
+mod lattice_pass;
 mod mips;
 #[cfg(not(target_arch = "wasm32"))]
 mod offscreen;
-mod setup;
-mod update;
-mod variants;
+mod pane_bindings;
+mod resources;
+mod trace_pass;
+mod trace_pipelines;
+pub mod uniforms;
+mod video;
 #[cfg(not(target_arch = "wasm32"))]
 pub use offscreen::Offscreen;
 
-/// The WGSL sources, validated by naga in a native test.
+/// The WGSL sources as the renderer compiles them (WGSL has no includes:
+/// `common.wgsl` goes before the full-screen shaders, pane.wgsl's parts
+/// after it), validated by naga in a native test.
+pub const COMMON_WGSL: &str = include_str!("../../shaders/common.wgsl");
 pub const CAPS_WGSL: &str = include_str!("../../shaders/caps.wgsl");
-/// The pane shader: its uniforms, bindings and entry points, then its parts.
 pub const PANE_WGSL: &str = concat!(
+    include_str!("../../shaders/common.wgsl"),
     include_str!("../../shaders/pane.wgsl"),
     include_str!("../../shaders/pane/lookup.wgsl"),
     include_str!("../../shaders/pane/trace.wgsl"),
     include_str!("../../shaders/pane/compose.wgsl"),
 );
-pub const LATTICE_WGSL: &str = include_str!("../../shaders/lattice.wgsl");
+pub const LATTICE_WGSL: &str = concat!(
+    include_str!("../../shaders/common.wgsl"),
+    include_str!("../../shaders/lattice.wgsl")
+);
+pub const MIP_WGSL: &str = concat!(
+    include_str!("../../shaders/common.wgsl"),
+    include_str!("../../shaders/mip.wgsl")
+);
 
 /// Caps texels per lattice pitch: four, so a texel is 0.05 cm at the default
 /// pitch, finer than a pixel of the paper's 512 × 395 frame.
 pub const CAPS_TEXELS_PER_POINT: u32 = 4;
-/// Height (cm) that maps to depth 0 in the caps pass; caps are well under it.
-const CAPS_MAX_HEIGHT: f32 = 8.0;
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum RenderError {
@@ -114,23 +130,6 @@ pub fn caps_float32_supported(adapter: &wgpu::Adapter) -> bool {
         .contains(wgpu::TextureUsages::RENDER_ATTACHMENT)
 }
 
-/// Which picture to draw.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ViewMode {
-    /// The view through the pane (§3).
-    Rendered,
-    /// The lattice's mass as grey levels (Figs. 8–10).
-    Mass,
-    /// The affinity field, water drawn over it.
-    Affinity,
-}
-
-/// Per-vertex data of the caps pass, six vertices a cap: pane cm (a, b), r,
-/// z0. Not instanced: software rasterisers (SwiftShader) pay a draw's setup
-/// for every instance, which thousands of caps made the frame's largest cost.
-const CAP_VERTEX_BYTES: u64 = 16;
-const CAP_VERTICES: usize = 6;
-
 pub struct Renderer {
     device: wgpu::Device,
     queue: wgpu::Queue,
@@ -141,332 +140,146 @@ pub struct Renderer {
     /// Transparent where the glass is dry (premultiplied alpha): a layer of
     /// drops over whatever lies under the canvas.
     transparent: bool,
-
-    /// The caps pass (and its clear of the tiles drawn again), and its
-    /// textures: the droplets on S2, and those on the inner surface S1
-    /// (fog beaded up, `Simulation::inside`), read when `inside_on`.
-    caps_pipeline: wgpu::RenderPipeline,
-    caps_clear_pipeline: wgpu::RenderPipeline,
-    caps_uniforms: wgpu::Buffer,
-    caps_bind: wgpu::BindGroup,
-    caps_format: wgpu::TextureFormat,
-    caps: caps::CapsLayer,
-    caps_in: caps::CapsLayer,
-    inside_on: bool,
-
-    /// The trace over tiles (and into the water's picture), one pipeline
-    /// per set of parts used (`variants`); the parts this frame uses; the
-    /// dry pass per ray rule, [paper, Fresnel blend]; the copy of the dry image.
-    traced: variants::TracedPipelines,
-    parts: variants::Parts,
-    dry_pipelines: [wgpu::RenderPipeline; 2],
-    copy_pipeline: wgpu::RenderPipeline,
-    blend: bool,
-    /// The footprints' screen quads (`optics::footprints`), the spans that
-    /// cover them as triangles (pixel corners), their pixels, and the buffer.
-    quads: Vec<glam::Vec2>,
-    span_corners: Vec<[u16; 2]>,
-    spans: wgpu::Buffer,
-    /// The rest of the frame, where the pane without water is copied.
-    gap_corners: Vec<[u16; 2]>,
-    gaps: wgpu::Buffer,
-    pane_layout: wgpu::BindGroupLayout,
-    pane_uniforms: wgpu::Buffer,
-    /// The frame pass's bindings (the dry image included) and the dry
-    /// pass's (a 1×1 stand-in where the dry image would be: a texture can't
-    /// be sampled and drawn to in one pass).
-    pane_bind: wgpu::BindGroup,
-    dry_bind: wgpu::BindGroup,
-    faces: Faces,
     sampler: wgpu::Sampler,
-    /// Mip levels of sRGB textures (the faces, a live background).
-    srgb_mips: mips::MipMaker,
-    /// The same for the faces' layers.
-    face_mips: mips::MipMaker,
-    /// The picture in layers (`compose`): drawn when `layered`, with the
-    /// water's levels to `water_last`; the fog's cone drawn with the pane
-    /// without water when `film_on`.
-    layered: bool,
-    film_on: bool,
-    water_last: u32,
-    water_mips: mips::MipMaker,
-    layers: compose::Layers,
-    film: Option<compose::FilmTexture>,
-    film_stand_in: wgpu::TextureView,
-    water_stand_in: wgpu::TextureView,
-    dry_wide_pipelines: [wgpu::RenderPipeline; 2],
-    compose_pipeline: wgpu::RenderPipeline,
-    compose_bind: wgpu::BindGroup,
-    /// The room's light on the glass (the cuboid's back face), for the fog.
-    room_light: glam::Vec3,
-    /// The pane without water at the target's size, and the uniforms it was
-    /// drawn with (None: draw it again).
-    dry_view: wgpu::TextureView,
-    dry_size: (u32, u32),
-    dry_key: Option<Vec<f32>>,
-    dry_stale: bool,
-    dry_draws: u64,
-    /// The sky's light on the wiper blades (from the cuboid's top face).
-    wiper_light: glam::Vec3,
+    /// Bound in the dry pass where the textures it draws into would be (a
+    /// texture can't be sampled and drawn to in one pass).
     stand_in: wgpu::TextureView,
-    /// Bound where no live background is.
-    live_stand_in: wgpu::TextureView,
-    /// A live background (a video, the webcam, a page element), if any.
-    live: Option<Live>,
-
-    lattice_pipeline: wgpu::RenderPipeline,
-    lattice_layout: wgpu::BindGroupLayout,
-    lattice_uniforms: wgpu::Buffer,
-    lattice_tex: Option<(wgpu::Texture, wgpu::BindGroup, (u32, u32))>,
-    lattice_pixels: Vec<u8>,
+    background: Background,
+    bindings: PaneBindings,
+    groups: PaneGroups,
+    caps: CapsPass,
+    dry: DryPass,
+    trace: TracePass,
+    compose: ComposePass,
+    lattice: LatticePass,
+    /// This frame's: the Fresnel blend (else the paper's rule); drawn in
+    /// layers (`compose_pass`).
+    blend: bool,
+    layered: bool,
 }
 
-fn uniform_entry(binding: u32, vis: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility: vis,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Uniform,
-            has_dynamic_offset: false,
-            min_binding_size: None,
-        },
-        count: None,
-    }
-}
-
-fn texture_entry(binding: u32, filterable: bool) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility: wgpu::ShaderStages::FRAGMENT,
-        ty: wgpu::BindingType::Texture {
-            sample_type: wgpu::TextureSampleType::Float { filterable },
-            view_dimension: wgpu::TextureViewDimension::D2,
-            multisampled: false,
-        },
-        count: None,
-    }
-}
-
-fn uniform_buffer(device: &wgpu::Device, label: &str, size: u64) -> wgpu::Buffer {
-    device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some(label),
-        size,
-        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    })
-}
-
-/// A 2-D texture of one level.
-fn texture_2d(
-    device: &wgpu::Device,
-    label: &str,
-    format: wgpu::TextureFormat,
-    size: (u32, u32),
-    usage: wgpu::TextureUsages,
-) -> wgpu::Texture {
-    device.create_texture(&wgpu::TextureDescriptor {
-        label: Some(label),
-        size: wgpu::Extent3d {
-            width: size.0,
-            height: size.1,
-            depth_or_array_layers: 1,
-        },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format,
-        usage,
-        view_formats: &[],
-    })
-}
-
-/// A 2-D texture to draw into and sample, and its view.
-fn plain_texture(
-    device: &wgpu::Device,
-    label: &str,
-    format: wgpu::TextureFormat,
-    size: (u32, u32),
-) -> wgpu::TextureView {
-    let usage = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING;
-    texture_2d(device, label, format, size, usage).create_view(&Default::default())
-}
-
-/// The view passes' bindings: uniforms, caps, faces, sampler, the dry image
-/// (`views`: caps, dry, live, water, wide, film, the caps on S1).
-fn pane_bind_group(
-    device: &wgpu::Device,
-    layout: &wgpu::BindGroupLayout,
-    uniforms: &wgpu::Buffer,
-    views: [&wgpu::TextureView; 7],
-    faces: &Faces,
-    sampler: &wgpu::Sampler,
-) -> wgpu::BindGroup {
-    let tex = |binding, view| wgpu::BindGroupEntry {
-        binding,
-        resource: wgpu::BindingResource::TextureView(view),
-    };
-    let entries = [
-        wgpu::BindGroupEntry {
-            binding: 0,
-            resource: uniforms.as_entire_binding(),
-        },
-        tex(1, views[0]),
-        tex(2, &faces.view),
-        wgpu::BindGroupEntry {
-            binding: 3,
-            resource: wgpu::BindingResource::Sampler(sampler),
-        },
-        tex(4, views[1]),
-        tex(5, views[2]),
-        tex(6, views[3]),
-        tex(7, views[4]),
-        tex(8, views[5]),
-        tex(9, views[6]),
-    ];
-    device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some("pane"),
-        layout,
-        entries: &entries,
-    })
-}
-
-/// Floats in pane.wgsl's `Uniforms`.
-const PANE_UNIFORM_FLOATS: usize = 104;
-/// Where the lens, the film, the room's light and the faces' last levels
-/// start in them.
-const LENS_UNIFORMS: usize = 84;
-/// Where the live background's uniforms start.
-const LIVE_UNIFORMS: usize = 76;
-/// Where the wiper blades start in them (two vec4 per blade, one shared,
-/// one for the sky's light on them).
-const WIPER_UNIFORMS: usize = 60;
-/// Those of them that the dry image does not depend on (the caps texture's
-/// sizes; the wipers, which it never shows), left out of its key.
-/// (The water picture's last level and the room's light neither.)
-/// (Nor whether there are droplets on S1.)
-const DRY_KEY_SKIP: [usize; 25] = [
-    30, 31, 38, 39, 41, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 87, 92, 93, 94,
-];
-/// The vertices of the traced spans and of the gaps between them: a
-/// corner's (x, y) in pixels (`optics::footprints`).
-const SPAN_BUFFER: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout {
-    array_stride: 4,
-    step_mode: wgpu::VertexStepMode::Vertex,
-    attributes: &wgpu::vertex_attr_array![0 => Uint16x2],
-};
-
-/// What differs between the renderer's pipelines; the rest is the same in
-/// all of them: triangle lists, one shader module and one bind group, no
-/// blending, no multisampling, every channel written.
-struct PipelineSpec<'a> {
-    label: &'a str,
-    module: &'a wgpu::ShaderModule,
-    vs: &'a str,
-    fs: &'a str,
-    buffers: &'a [Option<wgpu::VertexBufferLayout<'a>>],
-    /// The fragment stage's pipeline constants.
-    constants: &'a [(&'a str, f64)],
-    targets: &'a [wgpu::TextureFormat],
-    depth: Option<wgpu::DepthStencilState>,
-}
-
-fn render_pipeline(
-    device: &wgpu::Device,
-    bind_layout: &wgpu::BindGroupLayout,
-    s: PipelineSpec,
-) -> wgpu::RenderPipeline {
-    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-        label: Some(s.label),
-        bind_group_layouts: &[Some(bind_layout)],
-        immediate_size: 0,
-    });
-    let targets: Vec<_> = s
-        .targets
-        .iter()
-        .map(|&format| {
-            Some(wgpu::ColorTargetState {
-                format,
-                blend: None,
-                write_mask: wgpu::ColorWrites::ALL,
-            })
-        })
-        .collect();
-    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some(s.label),
-        layout: Some(&layout),
-        vertex: wgpu::VertexState {
-            module: s.module,
-            entry_point: Some(s.vs),
-            compilation_options: Default::default(),
-            buffers: s.buffers,
-        },
-        primitive: wgpu::PrimitiveState::default(),
-        depth_stencil: s.depth,
-        multisample: Default::default(),
-        fragment: Some(wgpu::FragmentState {
-            module: s.module,
-            entry_point: Some(s.fs),
-            compilation_options: wgpu::PipelineCompilationOptions {
-                constants: s.constants,
-                ..Default::default()
-            },
-            targets: &targets,
-        }),
-        multiview_mask: None,
-        cache: None,
-    })
-}
-
-/// Writes `bytes` to a vertex buffer, first growing it (to a power of two)
-/// when they do not fit.
-fn upload_vertices(device: &wgpu::Device, queue: &wgpu::Queue, buf: &mut wgpu::Buffer, label: &str, bytes: &[u8]) {
-    if bytes.len() as u64 > buf.size() {
-        *buf = vertex_buffer(device, label, (bytes.len() as u64).next_power_of_two());
-    }
-    if !bytes.is_empty() {
-        queue.write_buffer(buf, 0, bytes);
-    }
-}
-
-fn vertex_buffer(device: &wgpu::Device, label: &str, size: u64) -> wgpu::Buffer {
-    device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some(label),
-        size,
-        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    })
-}
-
-fn f32s(v: &[f32]) -> Vec<u8> {
-    v.iter().flat_map(|x| x.to_le_bytes()).collect()
+/// The pane shader's bind groups, one a pass (none samples a texture it
+/// draws into).
+struct PaneGroups {
+    trace: wgpu::BindGroup,
+    dry: wgpu::BindGroup,
+    compose: wgpu::BindGroup,
 }
 
 impl Renderer {
-    /// The view passes' bind groups, after any of their textures changed:
-    /// none samples a texture it draws into.
-    fn rebind(&mut self) {
-        let film = self.film.as_ref().map_or(&self.film_stand_in, |f| &f.view);
-        let bind = |dry, water, wide| {
-            pane_bind_group(
-                &self.device,
-                &self.pane_layout,
-                &self.pane_uniforms,
-                [
-                    &self.caps.view,
-                    dry,
-                    self.live.as_ref().map_or(&self.live_stand_in, |l| &l.view),
-                    water,
-                    wide,
-                    film,
-                    &self.caps_in.view,
-                ],
-                &self.faces,
-                &self.sampler,
-            )
+    /// A renderer drawing into targets of `format`, from a device created
+    /// with at least `Limits::downlevel_webgl2_defaults()` (`device_descriptor`);
+    /// `caps_float32` from `caps_float32_supported`.
+    pub fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        format: wgpu::TextureFormat,
+        caps_float32: bool,
+    ) -> Renderer {
+        let (device, queue) = (device.clone(), queue.clone());
+        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("faces"),
+            address_mode_u: wgpu::AddressMode::ClampToEdge,
+            address_mode_v: wgpu::AddressMode::ClampToEdge,
+            address_mode_w: wgpu::AddressMode::ClampToEdge,
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            // Between mip levels (a video background's, the faces', the water's).
+            mipmap_filter: wgpu::MipmapFilterMode::Linear,
+            ..Default::default()
+        });
+        let pane = shader_module(&device, "pane.wgsl", PANE_WGSL);
+        let bindings = PaneBindings::new(&device);
+        let background = Background::new(&device, &queue, &sampler);
+        let caps = CapsPass::new(&device, caps_float32);
+        let dry = DryPass::new(&device, &pane, &bindings.layout, format);
+        let trace = TracePass::new(&device, &pane, &bindings.layout, format);
+        let compose = ComposePass::new(&device, &pane, &bindings.layout, &sampler, format);
+        let lattice = LatticePass::new(&device, format);
+        let stand_in = plain_texture(&device, "stand-in", format, (1, 1));
+        let groups = Self::groups(
+            &device,
+            &bindings,
+            &sampler,
+            &stand_in,
+            &background,
+            &caps,
+            &dry,
+            &compose,
+        );
+        Renderer {
+            device,
+            queue,
+            format,
+            width: 1,
+            height: 1,
+            mode: ViewMode::Rendered,
+            transparent: false,
+            sampler,
+            stand_in,
+            background,
+            bindings,
+            groups,
+            caps,
+            dry,
+            trace,
+            compose,
+            lattice,
+            blend: false,
+            layered: false,
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn groups(
+        device: &wgpu::Device,
+        bindings: &PaneBindings,
+        sampler: &wgpu::Sampler,
+        stand_in: &wgpu::TextureView,
+        background: &Background,
+        caps: &CapsPass,
+        dry: &DryPass,
+        compose: &ComposePass,
+    ) -> PaneGroups {
+        let textures = |dry, water, wide| PaneTextures {
+            caps: &caps.outer.view,
+            faces: &background.faces.view,
+            sampler,
+            dry,
+            video: background.video_view(),
+            water,
+            wide,
+            film: compose.film_view(),
+            caps_in: &caps.inner.view,
         };
-        self.pane_bind = bind(&self.dry_view, &self.water_stand_in, &self.layers.wide);
-        self.dry_bind = bind(&self.stand_in, &self.water_stand_in, &self.stand_in);
-        self.compose_bind = bind(&self.dry_view, &self.layers.water, &self.layers.wide);
+        let layers = &compose.layers;
+        PaneGroups {
+            trace: bindings.group(
+                device,
+                "trace",
+                &textures(&dry.view, &compose.water_stand_in, &layers.wide),
+            ),
+            dry: bindings.group(
+                device,
+                "pane without water",
+                &textures(stand_in, &compose.water_stand_in, stand_in),
+            ),
+            compose: bindings.group(device, "layers", &textures(&dry.view, &layers.water, &layers.wide)),
+        }
+    }
+
+    /// The bind groups again, after any of their textures changed.
+    fn rebind(&mut self) {
+        self.groups = Self::groups(
+            &self.device,
+            &self.bindings,
+            &self.sampler,
+            &self.stand_in,
+            &self.background,
+            &self.caps,
+            &self.dry,
+            &self.compose,
+        );
     }
 
     /// The target's size in pixels.
@@ -483,52 +296,47 @@ impl Renderer {
         self.mode = mode;
     }
 
-    /// Frames transparent where the glass is dry, premultiplied: the canvas
-    /// must then be composited with premultiplied alpha.
-    /// A live background of `width × height` texels spanning `fov_deg`
-    /// across, as `optics::backgrounds::PhotoLook` shows a photo; its frames
-    /// go into `live_texture` (level 0), then `live_frame` says one arrived.
-    pub fn set_live(&mut self, width: u32, height: u32, fov_deg: f32) {
-        self.live = Some(Live::new(
-            &self.device,
-            width,
-            height,
-            fov_deg,
-            &self.sampler,
-            &self.srgb_mips,
-        ));
-        self.dry_stale = true;
+    /// A video background (a video, the webcam, a page element) of `width ×
+    /// height` texels spanning `fov_deg` across, as
+    /// `optics::backgrounds::PhotoLook` shows a photo; its frames go into
+    /// `video_texture` (level 0), then `video_frame` says one arrived.
+    pub fn set_video(&mut self, width: u32, height: u32, fov_deg: f32) {
+        self.background
+            .set_video(&self.device, &self.sampler, width, height, fov_deg);
+        self.dry.invalidate();
         self.rebind();
     }
 
     /// Back to the cuboid's faces.
-    pub fn clear_live(&mut self) {
-        if self.live.take().is_some() {
-            self.dry_stale = true;
+    pub fn clear_video(&mut self) {
+        if self.background.video.take().is_some() {
+            self.dry.invalidate();
             self.rebind();
         }
     }
 
-    /// The texture a live source's frames are copied into (level 0).
-    pub fn live_texture(&self) -> Option<&wgpu::Texture> {
-        self.live.as_ref().map(|l| &l.texture)
+    /// The texture a video's frames are copied into (level 0).
+    pub fn video_texture(&self) -> Option<&wgpu::Texture> {
+        self.background.video.as_ref().map(|v| &v.texture)
     }
 
-    /// A new frame is in `live_texture`: its levels and the pane without
+    /// A new frame is in `video_texture`: its levels and the pane without
     /// water are made again before the next frame is drawn.
-    pub fn live_frame(&mut self) {
-        if let Some(l) = &mut self.live {
-            l.stale = true;
+    pub fn video_frame(&mut self) {
+        if let Some(v) = &mut self.background.video {
+            v.stale = true;
         }
     }
 
-    /// A frame from RGBA bytes (`width × height × 4`, as `set_live` said).
-    pub fn upload_live(&mut self, rgba: &[u8]) {
-        if let Some(l) = &mut self.live {
-            l.upload(&self.queue, rgba);
+    /// A frame from RGBA bytes (`width × height × 4`, as `set_video` said).
+    pub fn upload_video_frame(&mut self, rgba: &[u8]) {
+        if let Some(v) = &mut self.background.video {
+            v.upload(&self.queue, rgba);
         }
     }
 
+    /// Frames transparent where the glass is dry, premultiplied: the canvas
+    /// must then be composited with premultiplied alpha.
     pub fn set_transparent(&mut self, on: bool) {
         self.transparent = on;
     }
@@ -543,35 +351,32 @@ impl Renderer {
 
     /// Uploads six new faces.
     pub fn set_cuboid(&mut self, cuboid: &Cuboid) {
-        self.faces = Self::upload_faces(&self.device, &self.queue, cuboid, &self.face_mips, &self.sampler);
-        self.wiper_light = crate::optics::wipers::sky_light(cuboid);
-        self.room_light = crate::optics::film::room_light(cuboid);
-        self.dry_stale = true;
+        self.background
+            .set_cuboid(&self.device, &self.queue, &self.sampler, cuboid);
+        self.dry.invalidate();
         self.rebind();
     }
 
     /// Pixels traced in the last frame, and all of them (the rest were
     /// copied from the pane without water).
     pub fn traced_pixels(&self) -> (u64, u64) {
-        let traced = self
-            .span_corners
-            .chunks(6)
-            .map(|s| u64::from(s[5][0] - s[0][0]) * u64::from(s[5][1] - s[0][1]))
-            .sum();
-        (traced, u64::from(self.width) * u64::from(self.height))
+        (
+            self.trace.traced_pixels(),
+            u64::from(self.width) * u64::from(self.height),
+        )
     }
 
     /// Caps drawn in the last frame's caps pass (on S2 and S1): all of them
     /// when their textures were drawn afresh, those over the tiles where
     /// caps changed otherwise, none when nothing changed.
     pub fn caps_drawn(&self) -> u32 {
-        self.caps.drawn + self.caps_in.drawn
+        self.caps.drawn()
     }
 
     /// How many times the pane without water has been drawn: once, then
     /// again only when the view, the scene or the size change.
     pub fn dry_draws(&self) -> u64 {
-        self.dry_draws
+        self.dry.draws
     }
 
     pub fn format(&self) -> wgpu::TextureFormat {

@@ -109,9 +109,14 @@ impl Offscreen {
             self.cuboid_version = Some(cuboid.version());
         }
         self.renderer.resize(width, height);
-        self.renderer.update(sim, view);
+        self.renderer.prepare(sim, view);
         let (_, target, _, _) = self.target.as_ref().expect("made above");
-        self.renderer.render(target);
+        let mut enc = self
+            .renderer
+            .device()
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+        self.renderer.render(&mut enc, target);
+        self.renderer.queue().submit([enc.finish()]);
         Ok(())
     }
 

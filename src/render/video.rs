@@ -1,4 +1,4 @@
-//! A live background on the GPU: a video frame, the webcam or a page
+//! A moving background on the GPU: a video's frames, the webcam or a page
 //! element copied straight into a texture (`copyExternalImageToTexture` on
 //! WebGPU, `texSubImage2D` from the element on WebGL2, both through wgpu),
 //! then its mip levels made by `shaders/mip.wgsl`. The pane shader looks it
@@ -6,9 +6,12 @@
 //! a still photo, the levels standing in for its pyramid.
 
 use super::mips::{Chain, MipMaker};
+use super::resources::write_texels;
 use crate::optics::backgrounds::photo_levels;
 
-pub(super) struct Live {
+/// A video, the webcam or a page element behind the pane, its frames
+/// copied in as they come.
+pub(super) struct VideoBackground {
     pub(super) texture: wgpu::Texture,
     /// Every level, for the pane shader.
     pub(super) view: wgpu::TextureView,
@@ -21,10 +24,10 @@ pub(super) struct Live {
     pub(super) stale: bool,
 }
 
-/// The live texture's format: sRGB, so sampling and mip making are in linear light.
-pub const LIVE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+/// The video texture's format: sRGB, so sampling and mip making are in linear light.
+pub const VIDEO_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 
-impl Live {
+impl VideoBackground {
     pub(super) fn new(
         device: &wgpu::Device,
         width: u32,
@@ -32,12 +35,12 @@ impl Live {
         fov_deg: f32,
         sampler: &wgpu::Sampler,
         maker: &MipMaker,
-    ) -> Live {
+    ) -> VideoBackground {
         let limit = device.limits().max_texture_dimension_2d;
         let size = (width.clamp(1, limit), height.clamp(1, limit));
         let mips = photo_levels(size.0, size.1);
         let texture = device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("live background"),
+            label: Some("video background"),
             size: wgpu::Extent3d {
                 width: size.0,
                 height: size.1,
@@ -46,7 +49,7 @@ impl Live {
             mip_level_count: mips,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
-            format: LIVE_FORMAT,
+            format: VIDEO_FORMAT,
             usage: wgpu::TextureUsages::TEXTURE_BINDING
                 | wgpu::TextureUsages::COPY_DST
                 | wgpu::TextureUsages::RENDER_ATTACHMENT,
@@ -54,7 +57,7 @@ impl Live {
         });
         let view = texture.create_view(&Default::default());
         let chain = Chain::new(device, maker, &texture, 0, mips, sampler);
-        Live {
+        VideoBackground {
             texture,
             view,
             chain,
@@ -71,25 +74,7 @@ impl Live {
         if rgba.len() != (w * h * 4) as usize {
             return;
         }
-        queue.write_texture(
-            wgpu::TexelCopyTextureInfo {
-                texture: &self.texture,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            rgba,
-            wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(4 * w),
-                rows_per_image: Some(h),
-            },
-            wgpu::Extent3d {
-                width: w,
-                height: h,
-                depth_or_array_layers: 1,
-            },
-        );
+        write_texels(queue, &self.texture, rgba, 4, self.size);
         self.stale = true;
     }
 

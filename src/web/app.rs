@@ -211,7 +211,7 @@ impl RainApp {
         gpu.renderer.set_mode(self.mode);
         gpu.set_transparent(self.transparent);
         if let Some((w, h, fov)) = self.live {
-            gpu.renderer.set_live(w, h, fov);
+            gpu.renderer.set_video(w, h, fov);
         }
         self.gpu = Some(gpu);
         self.cuboid_dirty = true;
@@ -336,7 +336,7 @@ impl RainApp {
         let view = self
             .view
             .fitted(&self.sim, self.size.0 as f32 / self.size.1.max(1) as f32);
-        gpu.renderer.update(&self.sim, &view);
+        gpu.renderer.prepare(&self.sim, &view);
         let frame = match gpu.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(t) | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
             wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
@@ -346,7 +346,11 @@ impl RainApp {
             _ => return Ok(true),
         };
         let target = frame.texture.create_view(&Default::default());
-        gpu.renderer.render(&target);
+        let mut enc = gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+        gpu.renderer.render(&mut enc, &target);
+        gpu.queue.submit([enc.finish()]);
         gpu.queue.present(frame);
         self.frames += 1;
         self.device_frames += 1;
@@ -489,7 +493,7 @@ impl RainApp {
         let point = if self.mode == ViewMode::Rendered {
             crate::optics::pick(&self.sim, &self.view(), x, y, w, h)
         } else {
-            crate::lattice_view::pick(&self.sim, x, y, w, h)
+            crate::app::lattice_view::pick(&self.sim, x, y, w, h)
         };
         match point {
             Some((i, j)) => {

@@ -31,7 +31,7 @@ pub async fn create_app_for_tests(
         .map_err(|e| format!("{:?}", JsValue::from(e)))
 }
 
-use crate::lattice_view;
+use crate::app::lattice_view;
 use crate::sim::{Params, Preset, Simulation};
 
 #[wasm_bindgen(start)]

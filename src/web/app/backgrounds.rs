@@ -284,7 +284,7 @@ impl RainApp {
         }
         self.live = Some((width, height, fov));
         if let Some(g) = &mut self.gpu {
-            g.renderer.set_live(width, height, fov);
+            g.renderer.set_video(width, height, fov);
         }
         self.scene = SceneKind::Video;
         self.builder = None;
@@ -322,7 +322,7 @@ impl RainApp {
             )));
         }
         let Some(g) = &mut self.gpu else { return Ok(()) };
-        let Some(texture) = g.renderer.live_texture() else {
+        let Some(texture) = g.renderer.video_texture() else {
             return Ok(());
         };
         g.queue.copy_external_image_to_texture(
@@ -345,7 +345,7 @@ impl RainApp {
                 depth_or_array_layers: 1,
             },
         );
-        g.renderer.live_frame();
+        g.renderer.video_frame();
         Ok(())
     }
 }
@@ -355,7 +355,7 @@ impl RainApp {
     pub(super) fn stop_live(&mut self) {
         self.live = None;
         if let Some(g) = &mut self.gpu {
-            g.renderer.clear_live();
+            g.renderer.clear_video();
         }
     }
 }

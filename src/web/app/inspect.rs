@@ -141,7 +141,7 @@ impl RainApp {
         let seen = if self.mode == crate::render::ViewMode::Rendered {
             crate::optics::pick(&self.sim, &self.view(), x, y, w, h)
         } else {
-            crate::lattice_view::pick(&self.sim, x, y, w, h)
+            crate::app::lattice_view::pick(&self.sim, x, y, w, h)
         };
         let (ci, cj) = seen.ok_or_else(|| JsError::new("followDroplet: that pixel does not see the pane"))?;
         let mut best: Option<((usize, usize), f32)> = None;
