@@ -4,7 +4,8 @@
 
 use rainpane::sim::*;
 
-const H: f32 = 1.0 / 60.0;
+mod common;
+use common::{run, H};
 
 /// Table 1 on clean glass: f = 0.5 everywhere, so the path is predictable.
 fn uniform(width: usize, height: usize) -> Simulation {
@@ -14,13 +15,6 @@ fn uniform(width: usize, height: usize) -> Simulation {
         ..Params::paper_table1()
     };
     Simulation::new(width, height, p, 7).unwrap()
-}
-
-fn run(sim: &mut Simulation, seconds: f32) {
-    let n = (seconds / H).round() as usize;
-    for _ in 0..n {
-        sim.step(H).unwrap();
-    }
 }
 
 /// The (i, j) of every running droplet.

@@ -5,7 +5,8 @@
 
 use rainpane::sim::*;
 
-const H: f32 = 1.0 / 60.0;
+mod common;
+use common::{run, H};
 
 /// Table 1 on clean glass: f = 0.5 everywhere, so the path is predictable.
 fn uniform(width: usize, height: usize) -> Simulation {
@@ -15,13 +16,6 @@ fn uniform(width: usize, height: usize) -> Simulation {
         ..Params::paper_table1()
     };
     Simulation::new(width, height, p, 7).unwrap()
-}
-
-fn run(sim: &mut Simulation, seconds: f32) {
-    let n = (seconds / H).round() as usize;
-    for _ in 0..n {
-        sim.step(H).unwrap();
-    }
 }
 
 // ----- edges and feeding ---------------------------------------------------
@@ -159,7 +153,7 @@ fn resting_water_evaporates_and_the_ledger_counts_it() {
     assert!(sim.mass(5, 5) < 0.01 && sim.mass(15, 15) < 0.1);
     // Small water goes first: relative loss is larger for the small droplet.
     assert!(sim.mass(5, 5) / 0.01 < sim.mass(15, 15) / 0.1);
-    let err = sim.fed_mass() - sim.total_mass() - sim.evaporated_mass() - sim.drained_mass();
+    let err = sim.ledger_imbalance();
     assert!(err.abs() < 1e-12);
     run(&mut sim, 200.0);
     assert_eq!(sim.mass(5, 5), 0.0, "residual water is gone after minutes");

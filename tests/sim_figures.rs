@@ -5,14 +5,10 @@
 
 use rainpane::sim::*;
 
-const H: f32 = 1.0 / 60.0;
-const SEEDS: std::ops::RangeInclusive<u64> = 1..=6;
+mod common;
+use common::run;
 
-fn run(sim: &mut Simulation, seconds: f32) {
-    for _ in 0..(seconds / H).round() as usize {
-        sim.step(H).unwrap();
-    }
-}
+const SEEDS: std::ops::RangeInclusive<u64> = 1..=6;
 
 /// Spearman's rank correlation (ties take their mean rank).
 fn spearman(a: &[f64], b: &[f64]) -> f64 {

@@ -5,17 +5,8 @@
 use rainpane::sim::force::{Force, GRAVITY};
 use rainpane::sim::*;
 
-const H: f32 = 1.0 / 60.0;
-
-fn run(sim: &mut Simulation, seconds: f32) {
-    for _ in 0..(seconds / H).round() as usize {
-        sim.step(H).unwrap();
-    }
-}
-
-fn ledger_gap(sim: &Simulation) -> f64 {
-    (sim.fed_mass() - (sim.total_mass() + sim.drained_mass() + sim.evaporated_mass())).abs()
-}
+mod common;
+use common::{ledger_gap, run, H};
 
 fn fnv(h: &mut u64, v: u64) {
     for b in v.to_le_bytes() {

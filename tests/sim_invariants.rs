@@ -5,17 +5,8 @@
 use proptest::prelude::*;
 use rainpane::sim::*;
 
-const H: f32 = 1.0 / 60.0;
-
-fn ledger_error(sim: &Simulation) -> f64 {
-    let fed = sim.fed_mass();
-    let err = fed - (sim.total_mass() + sim.drained_mass() + sim.evaporated_mass());
-    if fed > 0.0 {
-        err.abs() / fed
-    } else {
-        err.abs()
-    }
-}
+mod common;
+use common::{ledger_error, H};
 
 #[test]
 fn mass_ledger_holds_after_100000_steps_of_heavy_rain() {

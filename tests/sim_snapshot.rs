@@ -5,13 +5,8 @@
 
 use rainpane::sim::*;
 
-const H: f32 = 1.0 / 60.0;
-
-fn run(sim: &mut Simulation, seconds: f32) {
-    for _ in 0..(seconds / H).round() as usize {
-        sim.step(H).unwrap();
-    }
-}
+mod common;
+use common::run;
 
 /// FNV-1a 64, as the format's trailer, to forge snapshots whose checksum
 /// holds but whose contents do not.

@@ -4,7 +4,8 @@
 
 use rainpane::sim::*;
 
-const H: f32 = 1.0 / 60.0;
+mod common;
+use common::{ledger_gap, H};
 
 /// Fig. 12's windshield without rain, evaporation or coalescence, every
 /// point holding `m` grams (too little to run), wipers as given.
@@ -35,10 +36,6 @@ fn polar(sim: &Simulation, b: &WiperBlade, i: usize, j: usize) -> (f32, f32) {
     let x = (i as f32 + 0.5) * pitch - b.pivot_a;
     let y = b.pivot_b - (j as f32 + 0.5) * pitch;
     ((x * x + y * y).sqrt(), y.atan2(x))
-}
-
-fn ledger_gap(sim: &Simulation) -> f64 {
-    (sim.fed_mass() - (sim.total_mass() + sim.drained_mass() + sim.evaporated_mass())).abs()
 }
 
 /// Steps until the wipers reach the top of their first sweep.

@@ -3,7 +3,6 @@
 #![cfg(target_arch = "wasm32")]
 
 use rainpane::sim::{Params, Preset, Simulation};
-use rainpane::web::RainSim;
 use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
@@ -22,7 +21,7 @@ fn simulation_runs_in_wasm_with_the_ledger_intact() {
     }
     assert!(sim.wet_count() > 50, "streams formed: {} wet", sim.wet_count());
     assert!(sim.fed_mass() > 5.0);
-    let err = sim.fed_mass() - sim.total_mass() - sim.drained_mass() - sim.evaporated_mass();
+    let err = sim.ledger_imbalance();
     assert!(err.abs() < 1e-9 * sim.fed_mass());
 }
 
@@ -40,32 +39,6 @@ fn wasm_and_native_rules_agree_on_a_simple_case() {
     }
     let d = sim.droplets().find(|d| d.velocity > 0.0).unwrap();
     assert!((d.velocity - 4.0).abs() < 1e-3);
-}
-
-#[wasm_bindgen_test]
-fn exported_handle_steps_and_refuses_bad_values() {
-    let mut h = RainSim::new("rain", 3.0).map_err(|_| "new").unwrap();
-    for _ in 0..30 {
-        h.step(1.0 / 60.0).map_err(|_| "step").unwrap();
-    }
-    let before = h.simulation().total_mass();
-    assert!(h.set_angle(f64::NAN).is_err());
-    assert!(h.set_angle(120.0).is_err());
-    assert!(h.set_rain_rate(-1.0).is_err());
-    assert!(h.set_rain_rate(f64::INFINITY).is_err());
-    assert!(h.step(f64::NAN).is_err());
-    assert!(h.step(-1.0).is_err());
-    assert!(h.add_droplet(1e9, 2.0, 0.1).is_err());
-    assert!(h.add_droplet(2.0, 2.0, f64::NAN).is_err());
-    assert!(RainSim::new("no-such-figure", 1.0).is_err());
-    assert!(RainSim::new("fig8", 1.5).is_err());
-    assert_eq!(h.simulation().total_mass(), before, "refusals changed nothing");
-    assert_eq!(h.angle(), 90.0);
-    h.set_angle(35.0).map_err(|_| "angle").unwrap();
-    assert_eq!(h.angle(), 35.0);
-    let px = h.pixels(false);
-    assert_eq!(px.len(), h.width() * h.height() * 4);
-    assert!(px.chunks(4).any(|p| p[0] > 0), "wet points drawn");
 }
 
 // ----- the app on a canvas, per backend ------------------------------------------

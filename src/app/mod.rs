@@ -6,7 +6,13 @@
 //! (`bin/rainpane-still.rs`) and native tests share it: a still and the
 //! page show the same picture for the same preset.
 
+pub mod finger;
 pub mod lattice_view;
+pub mod pane;
+pub mod params;
+pub mod state;
+
+pub use pane::{view_for, Background};
 
 /// Which picture a pane draws.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

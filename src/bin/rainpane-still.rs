@@ -1,5 +1,7 @@
 //! Renders a still of a preset to PNG: the mass lattice (Figs. 8–10), or the
 //! view through the pane by the CPU reference renderer or the GPU renderer.
+//! The preset's view, eye, lens and street are the page's (`app::pane`), so
+//! a still shows what the page shows.
 //!
 //! cargo run --release --bin rainpane-still -- [options]   (or `cargo xtask still …`)
 //!   --preset NAME    fig8 fig9 fig10 fig11 fig12 rain        (fig11)
@@ -11,7 +13,7 @@
 //!   --fov F          a photo's horizontal field of view, °  (60)
 //!   --rule R         paper | blend                           (paper)
 //!   --wiper M        off | intermittent | low | high         (off)
-//!   --aperture A     the lens's diameter, cm; 0 = pinhole     (0)
+//!   --aperture A     the lens's diameter, cm; 0 = pinhole     (the preset's, as the page)
 //!   --focus F        cm from the eye; default the glass
 //!   --humidity H     fog inside, 0..1                        (0)
 //!   --mist M         the rain's fine spray outside, 0..1     (0)
@@ -26,8 +28,9 @@ fn main() {}
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    use rainpane::optics::{Cuboid, RayRule, StreetScene, TimeOfDay, View};
-    use rainpane::{app::lattice_view, sim::Preset};
+    use rainpane::app::{lattice_view, pane, Background};
+    use rainpane::optics::{Cuboid, RayRule};
+    use rainpane::sim::Preset;
     use std::time::Instant;
 
     let mut preset = Preset::Fig11;
@@ -40,7 +43,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut out: Option<String> = None;
     let mut wiper = rainpane::sim::WiperMode::Off;
     let mut fov = rainpane::optics::backgrounds::DEFAULT_PHOTO_FOV_DEG;
-    let (mut aperture, mut focus, mut humidity, mut mist, mut wipe) = (0.0f32, None::<f32>, 0.0f32, 0.0f32, None);
+    let (mut aperture, mut focus, mut humidity, mut mist, mut wipe) = (None::<f32>, None::<f32>, 0.0f32, 0.0f32, None);
     let (mut wind, mut wind_dir, mut roll) = (0.0f32, 180.0f32, 0.0f32);
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
@@ -55,11 +58,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "--view" => view_kind = val()?,
             "--scene" => scene = val()?,
             "--rule" => {
-                rule = match val()?.as_str() {
-                    "paper" => RayRule::OneDirection,
-                    "blend" => RayRule::FresnelBlend,
-                    other => return Err(format!("unknown rule {other:?}").into()),
-                }
+                let v = val()?;
+                rule = RayRule::from_name(&v).ok_or(format!("unknown rule {v:?}"))?;
             }
             "--size" => {
                 let v = val()?;
@@ -72,7 +72,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 let v = val()?;
                 wiper = rainpane::sim::WiperMode::from_name(&v).ok_or(format!("unknown wiper mode {v:?}"))?;
             }
-            "--aperture" => aperture = val()?.parse()?,
+            "--aperture" => aperture = Some(val()?.parse()?),
             "--focus" => focus = Some(val()?.parse()?),
             "--humidity" => humidity = val()?.parse()?,
             "--mist" => mist = val()?.parse()?,
@@ -108,51 +108,47 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for _ in 0..(seconds * 60.0).round() as usize {
         sim.step(1.0 / 60.0)?;
     }
-    let mut view = if sim.params().angle_deg < 60.0 {
-        View::windshield()
-    } else {
-        View::windowpane()
-    };
+    let mut view = pane::view_for(preset);
     view.rule = rule;
-    if aperture > 0.0 {
-        view = view.focused_on_glass(aperture);
-        if let Some(f) = focus {
-            view.camera.focus_cm = f;
-        }
+    if let Some(a) = aperture {
+        view = view.focused_on_glass(a);
+    }
+    if let Some(f) = focus {
+        view.camera.focus_cm = f;
     }
     if let Some([x0, y0, x1, y1]) = wipe {
-        sim.wipe_fog(x0, y0, x1, y1, 0.75)?;
+        sim.wipe_fog(x0, y0, x1, y1, rainpane::app::finger::FINGER_RADIUS_CM)?;
     }
-    let eye_height = if sim.params().angle_deg < 60.0 { 120.0 } else { 400.0 };
+    let half = view.cuboid_half_extents;
+    let street = |b: Background| b.street(preset).expect("a street");
+    let front = pane::STREET_FRONT;
     let t0 = Instant::now();
     let cuboid = match scene.as_str() {
-        "day" => StreetScene::new(TimeOfDay::Day, eye_height).cuboid(view.cuboid_half_extents, 1024),
-        "night" => StreetScene::new(TimeOfDay::Night, eye_height).cuboid(view.cuboid_half_extents, 1024),
+        "day" => street(Background::Day).cuboid(half, front),
+        "night" => street(Background::Night).cuboid(half, front),
         "test" => Cuboid::test_pattern(512),
         // The built-in street as a panorama or a photo would bring it: through
         // the projections of optics::backgrounds.
-        "street-panorama" => {
-            let pano = StreetScene::new(TimeOfDay::Night, eye_height).equirect(2048);
-            Cuboid::from_equirect(&pano, view.cuboid_half_extents, 1024)?
-        }
+        "street-panorama" => Cuboid::from_equirect(&street(Background::Night).equirect(2048), half, front)?,
         "street-photo" => {
-            let street = StreetScene::new(TimeOfDay::Day, eye_height).cuboid(view.cuboid_half_extents, 1024);
+            let street = street(Background::Day).cuboid(half, front);
             // A 3:2 picture of the street at that field of view, with no glass
             // between (a pane of one lattice point, 2 mm across).
             let speck = rainpane::sim::Simulation::new(1, 1, rainpane::sim::Params::paper_table1(), 1)?;
             let mut camera = view.clone();
             camera.camera.fov_y_deg = 2.0 * ((fov.to_radians() * 0.5).tan() * 2.0 / 3.0).atan().to_degrees();
+            camera.camera.aperture_cm = 0.0;
             let photo = rainpane::optics::render_reference(&speck, &camera, &street, 900, 600);
-            Cuboid::from_photo(&photo, fov, view.cuboid_half_extents, view.eye_in_cuboid(), 1024)?
+            Cuboid::from_photo(&photo, fov, half, view.eye_in_cuboid(), front)?
         }
         other => match other.split_once(':') {
             Some(("panorama", path)) => {
                 let img = rainpane::optics::photos::decode_photo(&std::fs::read(path)?)?;
-                Cuboid::from_equirect(&img, view.cuboid_half_extents, 1024)?
+                Cuboid::from_equirect(&img, half, front)?
             }
             Some(("photo", path)) => {
                 let img = rainpane::optics::photos::decode_photo(&std::fs::read(path)?)?;
-                Cuboid::from_photo(&img, fov, view.cuboid_half_extents, view.eye_in_cuboid(), 1024)?
+                Cuboid::from_photo(&img, fov, half, view.eye_in_cuboid(), front)?
             }
             _ => return Err(format!("unknown scene {other:?}").into()),
         },

@@ -9,9 +9,9 @@ use std::sync::{Arc, Mutex};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
+use crate::app::ViewMode;
 use crate::optics::scene::SceneBuilder;
 use crate::optics::{Cuboid, View};
-use crate::render::ViewMode;
 use crate::sim::{Params, Preset, Simulation};
 
 mod backgrounds;
@@ -23,8 +23,8 @@ mod weathering;
 
 use super::gpu::{connect, Gpu, GpuConnection, LIVE_GPUS};
 use super::params::{apply_js_params, params_to_js};
+use crate::app::view_for;
 use backgrounds::{SceneKind, Source, SCENE_TEXELS_PER_FRAME};
-use run::view_for;
 
 fn err(e: impl std::fmt::Display) -> JsError {
     JsError::new(&e.to_string())
@@ -112,7 +112,8 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
         None => 1,
     };
     let scene_name = get("scene").and_then(|v| v.as_string()).unwrap_or_else(|| "day".into());
-    let scene = SceneKind::parse(&scene_name)
+    let scene = SceneKind::from_name(&scene_name)
+        .filter(|k| !matches!(k, SceneKind::Panorama | SceneKind::Photo))
         .ok_or_else(|| JsError::new(&format!("scene {scene_name:?}: expected day, night or test")))?;
 
     let view = view_for(preset);
@@ -432,7 +433,7 @@ impl RainApp {
         params.validate().map_err(err)?;
         let scene = match &extra.scene {
             Some(s) => Some(
-                SceneKind::parse(s)
+                SceneKind::from_name(s)
                     .filter(|k| {
                         !matches!(k, SceneKind::Panorama | SceneKind::Photo)
                             || matches!(

@@ -31,16 +31,9 @@ pub async fn create_app_for_tests(
         .map_err(|e| format!("{:?}", JsValue::from(e)))
 }
 
-use crate::app::lattice_view;
-use crate::sim::{Params, Preset, Simulation};
-
 #[wasm_bindgen(start)]
 fn start() {
     console_error_panic_hook::set_once();
-}
-
-fn js_err(e: impl std::fmt::Display) -> JsError {
-    JsError::new(&e.to_string())
 }
 
 pub(crate) fn finite(name: &str, v: f64, lo: f64, hi: f64) -> Result<f64, JsError> {
@@ -60,148 +53,6 @@ pub(crate) fn seed_of(seed: f64) -> Result<u64, JsError> {
         Err(JsError::new(&format!(
             "seed = {seed} is invalid: expected a whole number >= 0"
         )))
-    }
-}
-
-/// The lattice simulation of §2 as seen from JavaScript.
-#[wasm_bindgen]
-pub struct RainSim {
-    sim: Simulation,
-    preset: Preset,
-    pixels: Vec<u8>,
-}
-
-#[wasm_bindgen]
-impl RainSim {
-    /// A simulation set up as one of the paper's figures (`fig8` … `fig12`,
-    /// `rain`), from a whole-number seed.
-    #[wasm_bindgen(constructor)]
-    pub fn new(preset: &str, seed: f64) -> Result<RainSim, JsError> {
-        let p = Preset::from_name(preset).ok_or_else(|| {
-            let names: Vec<_> = Preset::ALL.iter().map(|p| p.name()).collect();
-            JsError::new(&format!(
-                "unknown preset {preset:?}: expected one of {}",
-                names.join(", ")
-            ))
-        })?;
-        Ok(RainSim {
-            sim: p.build(seed_of(seed)?),
-            preset: p,
-            pixels: Vec::new(),
-        })
-    }
-
-    /// The presets as `[{name, title, seconds}]`.
-    pub fn presets() -> js_sys::Array {
-        Preset::ALL
-            .iter()
-            .map(|p| {
-                let o = js_sys::Object::new();
-                set(&o, "name", &p.name().into());
-                set(&o, "title", &p.title().into());
-                set(&o, "seconds", &p.showcase_seconds().into());
-                JsValue::from(o)
-            })
-            .collect()
-    }
-
-    /// Starts the same preset again with another seed.
-    pub fn reset(&mut self, seed: f64) -> Result<(), JsError> {
-        let params = self.sim.params().clone();
-        let mut sim = self.preset.build(seed_of(seed)?);
-        // Keep what the user set live (angle, rain) across a reset.
-        sim.set_params(params).map_err(js_err)?;
-        self.sim = sim;
-        Ok(())
-    }
-
-    /// Advances by `dt` seconds (clamped to one second, split in sub-steps).
-    pub fn step(&mut self, dt: f64) -> Result<(), JsError> {
-        finite("dt", dt, 0.0, f64::MAX)?;
-        self.sim.step(dt as f32).map_err(js_err)
-    }
-
-    pub fn width(&self) -> usize {
-        self.sim.width()
-    }
-
-    pub fn height(&self) -> usize {
-        self.sim.height()
-    }
-
-    /// φ, degrees, 0..=90.
-    #[wasm_bindgen(js_name = setAngle)]
-    pub fn set_angle(&mut self, deg: f64) -> Result<(), JsError> {
-        let deg = finite("angle", deg, 0.0, 90.0)?;
-        self.update(|p| p.angle_deg = deg as f32)
-    }
-
-    #[wasm_bindgen(js_name = angle)]
-    pub fn angle(&self) -> f64 {
-        self.sim.params().angle_deg as f64
-    }
-
-    /// Rain, drops per second per square metre, 0..=100000.
-    #[wasm_bindgen(js_name = setRainRate)]
-    pub fn set_rain_rate(&mut self, rate: f64) -> Result<(), JsError> {
-        let rate = finite("rain rate", rate, 0.0, 100_000.0)?;
-        self.update(|p| p.rain_rate = rate as f32)
-    }
-
-    #[wasm_bindgen(js_name = rainRate)]
-    pub fn rain_rate(&self) -> f64 {
-        self.sim.params().rain_rate as f64
-    }
-
-    /// Puts a droplet of `mass` grams at lattice point `(i, j)` (a click).
-    #[wasm_bindgen(js_name = addDroplet)]
-    pub fn add_droplet(&mut self, i: f64, j: f64, mass: f64) -> Result<(), JsError> {
-        let i = finite("i", i, 0.0, (self.sim.width() - 1) as f64)?;
-        let j = finite("j", j, 0.0, (self.sim.height() - 1) as f64)?;
-        let mass = finite("mass", mass, 1e-6, 1000.0)?;
-        self.sim.add_water(i as usize, j as usize, mass as f32).map_err(js_err)
-    }
-
-    /// Renders the mass view (Figs. 8–10) or, with `affinity`, the affinity
-    /// field, and returns RGBA bytes, width × height × 4.
-    pub fn pixels(&mut self, affinity: bool) -> Vec<u8> {
-        if affinity {
-            lattice_view::affinity_rgba(&self.sim, &mut self.pixels);
-        } else {
-            lattice_view::mass_rgba(&self.sim, &mut self.pixels);
-        }
-        self.pixels.clone()
-    }
-
-    /// `{ running, wetPoints, totalMass, fedMass, drainedMass,
-    /// evaporatedMass, steps, time, angle, rainRate }`.
-    pub fn stats(&self) -> js_sys::Object {
-        let s = &self.sim;
-        let o = js_sys::Object::new();
-        set(&o, "running", &(s.running_count() as f64).into());
-        set(&o, "wetPoints", &(s.wet_count() as f64).into());
-        set(&o, "totalMass", &s.total_mass().into());
-        set(&o, "fedMass", &s.fed_mass().into());
-        set(&o, "drainedMass", &s.drained_mass().into());
-        set(&o, "evaporatedMass", &s.evaporated_mass().into());
-        set(&o, "steps", &(s.steps() as f64).into());
-        set(&o, "time", &s.time().into());
-        set(&o, "angle", &(s.params().angle_deg as f64).into());
-        set(&o, "rainRate", &(s.params().rain_rate as f64).into());
-        o
-    }
-}
-
-impl RainSim {
-    fn update(&mut self, f: impl FnOnce(&mut Params)) -> Result<(), JsError> {
-        let mut p = self.sim.params().clone();
-        f(&mut p);
-        self.sim.set_params(p).map_err(js_err)
-    }
-
-    /// The simulation, for Rust-side tests.
-    pub fn simulation(&self) -> &Simulation {
-        &self.sim
     }
 }
 

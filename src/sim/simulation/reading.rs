@@ -60,7 +60,6 @@ impl Simulation {
         }
     }
 
-    /// Water on the pane, g.
     /// Water on the pane, g, including what the wiper blades carry.
     pub fn total_mass(&self) -> f64 {
         self.wet.iter().map(|&k| self.mass[k as usize]).sum::<f64>() + self.wipers.bead_mass()
@@ -76,6 +75,11 @@ impl Simulation {
     /// Water that evaporated, g.
     pub fn evaporated_mass(&self) -> f64 {
         self.evaporated
+    }
+    /// The mass ledger's gap, g: fed less (on the pane + drained +
+    /// evaporated). Zero but for rounding: water is never made or lost.
+    pub fn ledger_imbalance(&self) -> f64 {
+        self.fed - (self.total_mass() + self.drained + self.evaporated)
     }
     /// Raindrops that have landed so far (from `rain_rate` and `drop_rain_at`).
     pub fn raindrops(&self) -> u64 {

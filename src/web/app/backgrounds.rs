@@ -7,49 +7,9 @@ use wasm_bindgen::prelude::*;
 use super::{err, RainApp};
 use crate::optics::photos::decode_photo;
 use crate::optics::scene::SceneBuilder;
-use crate::optics::{Cuboid, Face, StreetScene, TimeOfDay};
-use crate::sim::Preset;
+use crate::optics::{Cuboid, Face};
 
-/// Which background the cuboid holds.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum SceneKind {
-    Day,
-    Night,
-    Test,
-    Photos,
-    /// A 360° panorama (`setPanorama`).
-    Panorama,
-    /// One photo (`setPhoto`).
-    Photo,
-    /// A live source: a video, the webcam, a page element (`setLiveSource`).
-    Video,
-}
-
-impl SceneKind {
-    /// The kinds a page may ask for by name (`panorama` and `photo` once one
-    /// was loaded).
-    pub(crate) fn parse(s: &str) -> Option<SceneKind> {
-        match s {
-            "day" => Some(SceneKind::Day),
-            "night" => Some(SceneKind::Night),
-            "test" => Some(SceneKind::Test),
-            "panorama" => Some(SceneKind::Panorama),
-            "photo" => Some(SceneKind::Photo),
-            _ => None,
-        }
-    }
-    pub(super) fn name(self) -> &'static str {
-        match self {
-            SceneKind::Day => "day",
-            SceneKind::Night => "night",
-            SceneKind::Test => "test",
-            SceneKind::Photos => "photos",
-            SceneKind::Panorama => "panorama",
-            SceneKind::Photo => "photo",
-            SceneKind::Video => "video",
-        }
-    }
-}
+pub(crate) use crate::app::Background as SceneKind;
 
 /// A visitor's own background as it came, kept so that it can be projected
 /// again for another view (a photo's place depends on the eye).
@@ -64,18 +24,10 @@ pub(crate) enum Source {
 /// frame so the animation never stalls.
 pub(super) const QUICK_FRONT: u32 = 320;
 
-pub(super) const FULL_FRONT: u32 = 1024;
+pub(super) const FULL_FRONT: u32 = crate::app::pane::STREET_FRONT;
 
 /// Texels of the full scene built per frame (about 5–10 ms in wasm).
 pub(super) const SCENE_TEXELS_PER_FRAME: usize = 24_000;
-
-pub(super) fn eye_height(preset: Preset) -> f32 {
-    if preset == Preset::Fig12 {
-        120.0
-    } else {
-        400.0
-    }
-}
 
 /// Decodes a photo with the `image` crate (limits, EXIF orientation,
 /// conversions): `{ width, height, rgba: Uint8Array }`, or a thrown Error
@@ -120,12 +72,7 @@ impl RainApp {
         let half = self.view.cuboid_half_extents;
         match self.scene {
             SceneKind::Day | SceneKind::Night => {
-                let time = if self.scene == SceneKind::Day {
-                    TimeOfDay::Day
-                } else {
-                    TimeOfDay::Night
-                };
-                let scene = StreetScene::new(time, eye_height(self.preset));
+                let scene = self.scene.street(self.preset).expect("a street");
                 let mut builder = SceneBuilder::new(scene, half, FULL_FRONT);
                 let mut quick = scene.cuboid(half, QUICK_FRONT);
                 quick
