@@ -2,6 +2,7 @@
 // WebGPU canvas here (SwiftShader Vulkan; WebGL2 works with them too), pages
 // of the served www/, and the pane's stats.
 import { mkdirSync } from 'node:fs';
+import { after, before } from 'node:test';
 import { chromium } from 'playwright-core';
 
 export const url = process.env.RAINPANE_URL || 'http://127.0.0.1:8080/';
@@ -51,6 +52,18 @@ export const gpuProbe = () => {
     contexts: window.__gpu.contexts.filter((r) => !r.ctx.isContextLost()).length,
   });
 };
+
+/**
+ * One Chromium for a test file: launched before its tests, closed after.
+ * `const chromium = useBrowser()`; `chromium.open(path, …)` is `open` in it,
+ * `chromium.browser` the browser itself once launched.
+ */
+export function useBrowser() {
+  const it = { browser: null, open: (...args) => open(it.browser, ...args) };
+  before(async () => { it.browser = await launch(); });
+  after(async () => { await it.browser?.close(); });
+  return it;
+}
 
 export async function open(browser, path = '', size = { width: 720, height: 450 }, ready = () => window.rainpane && window.rainpane.app, probe = false) {
   const page = await browser.newPage({ viewport: size });
