@@ -1,6 +1,7 @@
 // Shared by the e2e suites: Chromium with the flags that give a working
 // WebGPU canvas here (SwiftShader Vulkan; WebGL2 works with them too), pages
-// of the served www/, and the pane's stats.
+// of the served www/, the pane's stats, and waits on what the page does
+// rather than on the clock (the machine may be busy).
 import { mkdirSync } from 'node:fs';
 import { after, before } from 'node:test';
 import { chromium } from 'playwright-core';
@@ -96,3 +97,67 @@ export const centrePixel = (page) => page.evaluate(() => {
   x.drawImage(c, 0, 0);
   return Array.from(x.getImageData(c.width >> 1, c.height >> 1, 1, 1).data);
 });
+
+/**
+ * Waits until `cond(arg)` holds in the page, however slow the machine: it
+ * fails only when `progress(arg)` (a number the page makes grow while it
+ * works: panes started, frames drawn, steps taken) has not grown for
+ * `stallMs`, or after `limitMs` in all. The message says what was awaited,
+ * the progress seen, and the page's console.
+ */
+export async function waitFor(page, cond, { arg = null, progress, stallMs = 60000, limitMs = 600000, what = String(cond) } = {}) {
+  const start = Date.now();
+  const measure = () => page.evaluate(progress, arg).catch(() => NaN);
+  let last = await measure();
+  for (;;) {
+    const left = limitMs - (Date.now() - start);
+    try {
+      await page.waitForFunction(cond, arg, { timeout: Math.max(1, Math.min(stallMs, left)), polling: 100 });
+      return;
+    } catch (e) {
+      if (e.name !== 'TimeoutError') throw e;
+      const now = await measure();
+      const why = !(now > last) ? `no progress for ${stallMs / 1000} s (${now})` : Date.now() - start >= limitMs ? `past ${limitMs / 1000} s (progress ${last} → ${now})` : null;
+      if (why) throw new Error(`${what}: not after ${((Date.now() - start) / 1000).toFixed(0)} s: ${why}\n${(page.logs || []).join('\n')}`);
+      last = now;
+    }
+  }
+}
+
+/**
+ * Calls `check()` (in Node; it may evaluate in the page) once an animation
+ * frame of the page until it gives something truthy, and returns that; fails
+ * as `waitFor` does, when `progress` has not grown for `stallMs`. `what`
+ * may be a function, for a message that says what was seen.
+ */
+export async function pollUntil(page, check, { progress = panesProgress, stallMs = 60000, limitMs = 600000, what = String(check) } = {}) {
+  const start = Date.now();
+  const say = () => (typeof what === 'function' ? what() : what);
+  const measure = () => page.evaluate(progress).catch(() => NaN);
+  let last = await measure();
+  let since = Date.now();
+  for (;;) {
+    const got = await check();
+    if (got) return got;
+    if (Date.now() - since >= stallMs) {
+      const now = await measure();
+      if (!(now > last)) throw new Error(`${say()}: not after ${((Date.now() - start) / 1000).toFixed(0)} s: no progress for ${stallMs / 1000} s (${now})\n${(page.logs || []).join('\n')}`);
+      [last, since] = [now, Date.now()];
+    }
+    if (Date.now() - start >= limitMs) throw new Error(`${say()}: not within ${limitMs / 1000} s\n${(page.logs || []).join('\n')}`);
+    await animationFrames(page, 1);
+  }
+}
+
+/** Waits for `n` animation frames of the page: time as the page lives it, however slow the machine. */
+export const animationFrames = (page, n) => page.evaluate((n) => new Promise((resolve) => {
+  let k = 0;
+  const tick = () => (++k >= n ? resolve() : requestAnimationFrame(tick));
+  requestAnimationFrame(tick);
+}), n);
+
+/** Progress for `waitFor`: how many of the page's panes have started, and the frames they have drawn. */
+export const panesProgress = () => [...document.querySelectorAll('rain-pane')].reduce((n, p) => {
+  if (!p.app) return n;
+  try { return n + 1e6 + p.app.stats().frames; } catch { return n + 1e6; }
+}, 0);

@@ -1,8 +1,10 @@
 // End-to-end: live backgrounds: a canvas of the page and its captureStream,
-// frame by frame; a video file and the webcam (Chromium's stand-in camera).
+// frame by frame; a video file (a fixture clip, see fixtures/make-clip.mjs)
+// and the webcam (Chromium's stand-in camera).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { centrePixel, out, stats, url, useBrowser, waitSteps } from './helpers.mjs';
+import { ensureClip } from './fixtures/make-clip.mjs';
+import { centrePixel, out, pollUntil, stats, url, useBrowser, waitSteps } from './helpers.mjs';
 
 const { open } = useBrowser();
 
@@ -37,8 +39,8 @@ for (const backend of ['webgl2', 'webgpu']) {
     });
     assert.ok(s.ok, JSON.stringify(s));
     await page.evaluate(() => window.paint('#3050e0'));
-    await waitSteps(page, 6, null, 'frames');
-    const blue = await centre();
+    // The stream's frames come as the browser captures them: waited for, not timed.
+    const blue = await pollUntil(page, async () => { const c = await centre(); return c[2] > c[0] + 60 && c; }, { what: "the stream's blue at the centre" });
     assert.ok(blue[2] > blue[0] + 60, `the stream's blue: ${blue}`);
     // Another origin's image without CORS: a clear message, the background kept.
     const other = url.replace('127.0.0.1', 'localhost');
@@ -63,29 +65,34 @@ for (const backend of ['webgl2', 'webgpu']) {
   });
 }
 
+/** How far apart two RGBA pixels are: the largest difference of a colour channel. */
+const apart = (p, q) => Math.max(...[0, 1, 2].map((k) => Math.abs(p[k] - q[k])));
+
 test('a video file and the webcam as the background', async () => {
+  // A WebM clip made frame by frame, not recorded in real time (fixtures/make-clip.mjs;
+  // `cargo xtask test` makes it before the tests and names it in RAINPANE_CLIP).
+  const clip = await ensureClip();
   const { page, errors } = await open('?backend=webgl2&preset=fig11');
-  // A real WebM file, recorded in the page from an animated canvas.
+  await page.route('**/__fixtures/clip.webm', (r) => r.fulfill({ path: clip, contentType: 'video/webm' }));
   const file = await page.evaluate(async () => {
-    const c = document.createElement('canvas');
-    c.width = 320; c.height = 180;
-    const g = c.getContext('2d');
-    let k = 0;
-    const t = setInterval(() => { g.fillStyle = `hsl(${(k += 20) % 360}, 70%, 50%)`; g.fillRect(0, 0, 320, 180); }, 40);
-    const rec = new MediaRecorder(c.captureStream(25), { mimeType: 'video/webm' });
-    const parts = [];
-    rec.ondataavailable = (e) => parts.push(e.data);
-    rec.start();
-    await new Promise((r) => setTimeout(r, 1200));
-    await new Promise((r) => { rec.onstop = r; rec.stop(); });
-    clearInterval(t);
-    window.recorded = new File(parts, 'clip.webm', { type: 'video/webm' });
-    return { size: window.recorded.size, type: window.recorded.type };
+    const bytes = await (await fetch('/__fixtures/clip.webm')).blob();
+    window.clip = new File([bytes], 'clip.webm', { type: 'video/webm' });
+    return { size: window.clip.size, type: window.clip.type };
   });
   assert.ok(file.size > 1000, JSON.stringify(file));
-  const v = await page.evaluate(() => window.rainpane.setBackground(window.recorded));
+  const v = await page.evaluate(() => window.rainpane.setBackground(window.clip));
   assert.deepEqual([v.ok, v.kind, v.width, v.height], [true, 'video', 320, 180], JSON.stringify(v));
   await waitSteps(page, 3, null, 'frames');
+  // It plays: the clip's colour turns once a second, so the centre of the view
+  // shows three colours in turn (however many of the clip's frames this machine drops).
+  const seen = [await centrePixel(page)];
+  await pollUntil(page, async () => {
+    const c = await centrePixel(page);
+    if (seen.every((s) => apart(s, c) > 40)) seen.push(c);
+    return seen.length >= 3;
+  }, { what: () => `the clip playing behind the glass: ${JSON.stringify(seen)} seen` });
+  assert.equal((await stats(page)).scene, 'video');
+  await page.screenshot({ path: `${out}/background-video.png` });
   // Not a video: refused, the video stays.
   const bad = await page.evaluate(() => window.rainpane.setBackground(new File(['text'], 'notes.txt', { type: 'text/plain' })));
   assert.match(bad.error, /not a video/);

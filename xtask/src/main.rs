@@ -26,7 +26,8 @@ cargo xtask <command>
                   www/pkg (WebGPU) and www/pkg-webgl (with the WebGL2 fallback)
   test            install what is missing and run every test: native, then
                   wasm-bindgen-test in headless Chromium, then the end-to-end
-                  tests (tests/e2e/*.test.mjs) against the built page
+                  tests (tests/e2e/*.test.mjs) against the built page; makes
+                  the e2e fixtures first where missing (<target>/fixtures/)
   bench           run the benchmarks (release builds); the browser half
                   writes <target>/bench/browser.json
   still [options] render a still to PNG with the rainpane-still binary
@@ -266,11 +267,11 @@ fn ensure_e2e_node() -> Result {
 
 /// Node.js and npm for the end-to-end tests, and playwright-core from npm
 /// (driving Debian's Chromium: Playwright's own browser download does not
-/// work on these machines).
+/// work on these machines) with mediabunny (the fixtures' WebM muxer).
 fn ensure_e2e_deps() -> Result {
     ensure_e2e_node()?;
     let e2e = root().join("tests").join("e2e");
-    if ["playwright-core"]
+    if ["playwright-core", "mediabunny"]
         .iter()
         .all(|p| e2e.join("node_modules").join(p).join("package.json").exists())
     {
@@ -443,14 +444,27 @@ fn test() -> Result {
     // End-to-end: the built page in Chromium, driven by playwright-core.
     ensure_e2e_deps()?;
     build_web(true)?;
+    let clip = ensure_e2e_fixtures()?;
     let port = spawn_server()?;
     let artifacts = root().join("artifacts").join("e2e");
     run(Command::new("node")
         .args(["--test", "--test-concurrency=1", "tests/e2e/"])
         .env("RAINPANE_URL", format!("http://127.0.0.1:{port}/"))
-        .env("RAINPANE_ARTIFACTS", &artifacts))?;
+        .env("RAINPANE_ARTIFACTS", &artifacts)
+        .env("RAINPANE_CLIP", &clip))?;
     eprintln!("xtask: all tests passed; screenshots in {}", artifacts.display());
     Ok(())
+}
+
+/// The e2e tests' fixtures, made where missing: a WebM clip of a moving
+/// picture, encoded frame by frame in headless Chromium (so it does not
+/// depend on how fast this machine is). Returns the clip's path.
+fn ensure_e2e_fixtures() -> Result<PathBuf> {
+    let clip = target_dir().join("fixtures").join("clip.webm");
+    if !clip.exists() {
+        run(Command::new("node").arg("tests/e2e/fixtures/make-clip.mjs").arg(&clip))?;
+    }
+    Ok(clip)
 }
 
 fn bench() -> Result {
