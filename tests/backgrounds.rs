@@ -282,7 +282,7 @@ fn bad_backgrounds_are_refused_with_their_reason() {
 
 #[test]
 fn the_built_in_street_builds_its_front_face_first_and_whole() {
-    use rainpane::optics::scene::SceneBuilder;
+    use rainpane::optics::scene_builder::SceneBuilder;
     use rainpane::optics::{StreetScene, TimeOfDay};
     let scene = StreetScene::new(TimeOfDay::Day, 400.0);
     let mut builder = SceneBuilder::new(scene, half(), 256);

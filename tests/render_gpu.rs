@@ -420,7 +420,7 @@ fn gpu_matches_reference_over_a_live_background() {
         (img, again)
     });
     assert_eq!(dry_draws, 1, "a new frame redraws the pane without water once");
-    let cpu = rainpane::optics::render_reference_live(&sim, &view, &grey, Some(&look), w, h);
+    let cpu = rainpane::optics::render_reference_video(&sim, &view, &grey, Some(&look), w, h);
     let d = diff(&gpu, &cpu);
     eprintln!("live: mean {:.3}/255, p99 {}/255, max {}/255", d.mean, d.p99, d.max);
     if d.mean > 2.0 || d.p99 > 16 {

@@ -14,7 +14,8 @@
 // roll (degrees), wind-speed (km/h) and wind-direction (degrees, 180 = up the
 // pane) as setParams' roll, windSpeed and windDirection; tilt="device" takes
 // the pane's angle and roll from how the phone is held (tilt.js);
-// events "ready", "error", "facestatus". Values that are not finite, out of
+// events "ready", "error", "facestatus", "inspect" and "follow" (the
+// inspector: a ray, a followed droplet). Values that are not finite, out of
 // range or of the wrong type are refused with a thrown Error and change nothing.
 //
 // Its life in a page: taken out of the document it stops; back within

@@ -7,7 +7,7 @@
 //! 0 straight ahead through the pane and growing to the right; latitude
 //! `φ = asin(y)`, +90° straight up.
 
-use super::cuboid::{face_point, linear_to_srgb, srgb_to_linear, Cuboid, CuboidError, Face, MAX_FACE};
+use super::cuboid::{face_point, linear_to_srgb, srgb_table, Cuboid, CuboidError, Face, MAX_FACE};
 use glam::{Vec3, Vec4};
 use image::RgbaImage;
 use std::f32::consts::{PI, TAU};
@@ -72,7 +72,7 @@ struct Linear {
 
 impl Linear {
     fn new(img: &RgbaImage) -> Linear {
-        let lut: Vec<f32> = (0..=255u8).map(srgb_to_linear).collect();
+        let lut = srgb_table();
         Linear {
             w: img.width(),
             h: img.height(),
@@ -156,7 +156,7 @@ fn project_from(
             limit: (MAX_FACE, MAX_FACE),
         });
     }
-    let sizes = super::scene::face_sizes(face_px, half);
+    let sizes = super::cuboid::face_sizes(face_px, half);
     let faces = Face::ALL.map(|face| {
         let (w, h) = sizes[face as usize];
         RgbaImage::from_fn(w, h, |x, y| {

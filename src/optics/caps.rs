@@ -52,14 +52,7 @@ impl Cap {
 }
 
 fn hash01(seed: u64, i: u64, j: u64, k: u64) -> f32 {
-    let mut z = seed
-        ^ i.wrapping_mul(0x9E37_79B9_7F4A_7C15)
-        ^ j.wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
-        ^ k.wrapping_mul(0x1656_67B1_9E37_79F9);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^= z >> 31;
-    (z >> 40) as f32 / (1u64 << 24) as f32
+    crate::sim::hash01(seed, &[i, j, k])
 }
 
 /// Largest offset of a droplet from its lattice point, in pitches.

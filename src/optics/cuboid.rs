@@ -83,6 +83,34 @@ fn next_version() -> u64 {
     NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
+/// Texture sizes of the faces `[right, left, top, bottom, front, back]` for
+/// a front face `front_width` pixels wide and the cuboid's half extents: the
+/// front at full resolution, the others at half (§3.1: fewer rays reach them).
+pub fn face_sizes(front_width: u32, half: Vec3) -> [(u32, u32); 6] {
+    let px_per_cm = front_width as f32 / (2.0 * half.x);
+    let size = |a: f32, b: f32, scale: f32| {
+        (
+            ((2.0 * a * px_per_cm * scale).round() as u32).clamp(8, 8192),
+            ((2.0 * b * px_per_cm * scale).round() as u32).clamp(8, 8192),
+        )
+    };
+    [
+        size(half.z, half.y, 0.5),
+        size(half.z, half.y, 0.5),
+        size(half.x, half.z, 0.5),
+        size(half.x, half.z, 0.5),
+        size(half.x, half.y, 1.0),
+        size(half.x, half.y, 0.5),
+    ]
+}
+
+/// sRGB (0..=255) to linear light for every value, made once: what the
+/// CPU renderer's faces and photos are converted through.
+pub fn srgb_table() -> &'static [f32; 256] {
+    static TABLE: std::sync::OnceLock<[f32; 256]> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| std::array::from_fn(|c| srgb_to_linear(c as u8)))
+}
+
 /// sRGB (0..=255) to linear light.
 pub fn srgb_to_linear(c: u8) -> f32 {
     let c = c as f32 / 255.0;
@@ -153,7 +181,7 @@ impl Cuboid {
 
     /// The faces converted to linear light once, for the CPU renderer.
     pub fn linear(&self) -> LinearCuboid {
-        let lut: Vec<f32> = (0..=255u8).map(srgb_to_linear).collect();
+        let lut = srgb_table();
         LinearCuboid {
             faces: self.faces.clone().map(|img| {
                 let (w, h) = img.dimensions();

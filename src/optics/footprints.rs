@@ -1,11 +1,12 @@
 //! The caps' footprints on S2 seen on the screen: for each disc on S2 (a
-//! cap's footprint, or any mark `tiles::Occupancy` takes), the screen
-//! quadrilateral whose pixels' rays can meet S2 inside it. The GPU traces
-//! the ray of Fig. 6 only where these quads cover a traced tile (a depth
-//! mask: `render`), so a tile half covered by water pays for half its
-//! pixels. A pixel's colour depends on the water only through the point
-//! where its ray meets S2 (see `tiles`), so a pixel outside every quad
-//! shows the pane without water.
+//! cap's footprint, or any of `marks`), the screen quadrilateral whose
+//! pixels' rays can meet S2 inside it; the spans that cover the quads are
+//! what the GPU traces, the gaps between them where it copies the pane
+//! without water. A pixel's colour depends on the water only through the
+//! point where its ray meets S2 (a slab with parallel faces never reflects
+//! a ray back to S2 that it let in at S1: by Fresnel's reciprocity R at S2
+//! equals R at S1), so a pixel outside every quad shows the pane without
+//! water.
 //!
 //! The map from a pixel to its S2 point is projective up to the slab's
 //! lateral shift, which changes by parts of a percent across a droplet:

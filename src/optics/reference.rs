@@ -1,9 +1,9 @@
 //! The CPU reference renderer: slow, exact, and what the GPU path is tested
 //! against; also what renders stills natively.
 
-use super::caps::{caps_from_sim, CapGrid};
+use super::caps::{caps_from_sim, Cap, CapGrid};
 use super::compose::{self, Pyramid};
-use super::cuboid::{linear_to_srgb, Cuboid};
+use super::cuboid::{linear_to_srgb, Cuboid, LinearCuboid};
 use super::film::{room_light, FilmCover, FOG_CONE_RAD};
 use super::trace::Tracer;
 use super::view::{Pane, View};
@@ -20,33 +20,59 @@ pub fn pane_of(sim: &Simulation, view: &View) -> Pane {
 /// Renders the view through the pane with `sim`'s droplets, by the paper's
 /// extended environment mapping, as an sRGB image.
 pub fn render_reference(sim: &Simulation, view: &View, cuboid: &Cuboid, width: u32, height: u32) -> RgbaImage {
-    render_reference_live(sim, view, cuboid, None, width, height)
+    render_reference_video(sim, view, cuboid, None, width, height)
 }
 
-/// As `render_reference`, over a live background (`backgrounds::PhotoLook`)
-/// where one is given, as the GPU shows one set with `Renderer::set_live`.
-pub fn render_reference_live(
+/// The caps on both surfaces of a simulation's pane as the tracer looks
+/// them up: on S2, and on S1 where fog beaded up (`Simulation::inside`).
+pub struct SurfaceGrids {
+    pub pane: Pane,
+    pub outer: CapGrid,
+    pub inner: Option<CapGrid>,
+}
+
+impl SurfaceGrids {
+    pub fn of(sim: &Simulation, view: &View) -> SurfaceGrids {
+        let pane = pane_of(sim, view);
+        let grid = |s: &Simulation| CapGrid::new(caps_from_sim(s), pane.width_cm, pane.height_cm);
+        SurfaceGrids {
+            pane,
+            outer: grid(sim),
+            inner: sim.inside().map(grid),
+        }
+    }
+
+    /// The ray tracer through them, with `sim`'s wiper blades lit by the
+    /// sky of `cuboid` (whose faces in linear light are `linear`).
+    pub fn tracer<'a>(
+        &'a self,
+        view: &'a View,
+        linear: &'a LinearCuboid,
+        sim: &Simulation,
+        cuboid: &Cuboid,
+    ) -> Tracer<'a, impl Fn(f32, f32) -> Option<Cap> + 'a> {
+        let mut tracer = Tracer::new(view, self.pane, linear, |a, b| self.outer.highest_at(a, b).copied())
+            .with_wipers(sim.wiper_blades(), super::wipers::sky_light(cuboid));
+        tracer.inner = self.inner.as_ref();
+        tracer
+    }
+}
+
+/// As `render_reference`, over a video background (`backgrounds::PhotoLook`)
+/// where one is given, as the GPU shows one set with `Renderer::set_video`.
+pub fn render_reference_video(
     sim: &Simulation,
     view: &View,
     cuboid: &Cuboid,
-    live: Option<&super::backgrounds::PhotoLook>,
+    video: Option<&super::backgrounds::PhotoLook>,
     width: u32,
     height: u32,
 ) -> RgbaImage {
-    let pane = pane_of(sim, view);
-    let grid = CapGrid::new(caps_from_sim(sim), pane.width_cm, pane.height_cm);
+    let grids = SurfaceGrids::of(sim, view);
+    let pane = grids.pane;
     let linear = cuboid.linear();
-    let mut tracer = Tracer::new(view, pane, &linear, |a, b| grid.highest_at(a, b).copied())
-        .with_wipers(sim.wiper_blades(), super::wipers::sky_light(cuboid));
-    tracer.live = live.map(|l| (l, view.eye_in_cuboid()));
-    // Droplets on the inner surface S1 (fog beaded up), if any.
-    let inner_grid = sim
-        .inside()
-        .map(|inside| CapGrid::new(caps_from_sim(inside), pane.width_cm, pane.height_cm));
-    let inner_at = |a: f32, b: f32| inner_grid.as_ref().and_then(|g| g.highest_at(a, b).copied());
-    if inner_grid.is_some() {
-        tracer.inner_at = Some(&inner_at);
-    }
+    let mut tracer = grids.tracer(view, &linear, sim, cuboid);
+    tracer.video = video.map(|l| (l, view.eye_in_cuboid()));
     let (width, height) = (width.max(1), height.max(1));
     let mut img = RgbaImage::new(width, height);
     let enc = |v: f32| (linear_to_srgb(v) * 255.0 + 0.5) as u8;
@@ -63,7 +89,7 @@ pub fn render_reference_live(
     // In layers (optics::compose): the water's picture alone, the pane
     // without water, and with fog or mist that gathered over the fog's cone.
     let mut dry_tracer = Tracer::new(view, pane, &linear, |_: f32, _: f32| None);
-    dry_tracer.live = tracer.live;
+    dry_tracer.video = tracer.video;
     let n = (width * height) as usize;
     let (mut water, mut dry, mut wide) = (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
     for y in 0..height {

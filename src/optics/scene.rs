@@ -10,11 +10,10 @@
 //! from the cuboid's centre, so the faces hold exactly what the paper's
 //! projection would.
 
-use super::cuboid::{linear_to_srgb, srgb_to_linear, Cuboid};
+use super::cuboid::{linear_to_srgb, srgb_to_linear};
 use glam::{Vec2, Vec3};
 use image::{Rgba, RgbaImage};
 
-pub use super::scene_builder::SceneBuilder;
 pub use super::test_pattern::TEST_COLOURS;
 
 /// Daylight or night.
@@ -34,33 +33,8 @@ pub struct StreetScene {
     pub seed: u64,
 }
 
-/// Texture sizes of the faces `[right, left, top, bottom, front, back]` for
-/// a front face `front_width` pixels wide and the cuboid's half extents: the
-/// front at full resolution, the others at half (§3.1: fewer rays reach them).
-pub fn face_sizes(front_width: u32, half: Vec3) -> [(u32, u32); 6] {
-    let px_per_cm = front_width as f32 / (2.0 * half.x);
-    let size = |a: f32, b: f32, scale: f32| {
-        (
-            ((2.0 * a * px_per_cm * scale).round() as u32).clamp(8, 8192),
-            ((2.0 * b * px_per_cm * scale).round() as u32).clamp(8, 8192),
-        )
-    };
-    [
-        size(half.z, half.y, 0.5),
-        size(half.z, half.y, 0.5),
-        size(half.x, half.z, 0.5),
-        size(half.x, half.z, 0.5),
-        size(half.x, half.y, 1.0),
-        size(half.x, half.y, 0.5),
-    ]
-}
-
 fn hash(seed: u64, a: i64, b: i64) -> f32 {
-    let mut z = seed ^ (a as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ (b as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^= z >> 31;
-    (z >> 40) as f32 / (1u64 << 24) as f32
+    crate::sim::hash01(seed, &[a as u64, b as u64])
 }
 
 fn noise(seed: u64, p: Vec2) -> f32 {
@@ -605,10 +579,5 @@ impl StreetScene {
                 .map(|v| (linear_to_srgb(v) * 255.0 + 0.5) as u8);
             Rgba([c[0], c[1], c[2], 255])
         })
-    }
-
-    /// The six faces, projected from the cuboid's centre.
-    pub fn cuboid(&self, half: Vec3, front_width: u32) -> Cuboid {
-        SceneBuilder::new(*self, half, front_width).finish()
     }
 }

@@ -2,8 +2,8 @@
 //! can show what a dry pane sees sharp from its first frame and keep
 //! animating while the rest is made.
 
-use super::cuboid::{face_point, linear_to_srgb, Cuboid, Face};
-use super::scene::{face_sizes, StreetScene};
+use super::cuboid::{face_point, face_sizes, linear_to_srgb, Cuboid, Face};
+use super::scene::StreetScene;
 use glam::Vec3;
 use image::{Rgba, RgbaImage};
 
@@ -98,5 +98,12 @@ impl SceneBuilder {
         while !self.step(1 << 20) {}
         let faces: [RgbaImage; 6] = self.faces.try_into().expect("six faces");
         Cuboid::from_faces(faces).expect("sizes are within limits")
+    }
+}
+
+impl StreetScene {
+    /// The six faces, projected from the cuboid's centre (all at once).
+    pub fn cuboid(&self, half: Vec3, front_width: u32) -> Cuboid {
+        SceneBuilder::new(*self, half, front_width).finish()
     }
 }

@@ -13,7 +13,7 @@
 //! where they meet the cuboid's back face: the dark rims of the paper's
 //! droplets (Fig. 6 c, d).
 
-use super::caps::Cap;
+use super::caps::{Cap, CapGrid};
 use super::cuboid::{self, LinearCuboid};
 use super::fresnel::{reflect, reflectance, refract};
 use super::lens;
@@ -141,13 +141,13 @@ pub struct Tracer<'a, Q: Fn(f32, f32) -> Option<Cap>> {
     /// sky light on them.
     pub wipers: Vec<WiperBlade>,
     pub wiper_light: Vec3,
-    /// A live background (what `render::Renderer::set_live` shows) and the
-    /// eye in the cuboid's frame, instead of the cuboid's faces.
-    pub live: Option<(&'a super::backgrounds::PhotoLook, Vec3)>,
-    /// The cap on the inner surface S1 at pane point `(a, b)`, if any
-    /// (fog beaded up, `Simulation::inside`): it bulges into the room, its
-    /// sphere's centre `−z0` beyond S1.
-    pub inner_at: Option<&'a dyn Fn(f32, f32) -> Option<Cap>>,
+    /// A video background (what `render::Renderer::set_video` shows) and
+    /// the eye in the cuboid's frame, instead of the cuboid's faces.
+    pub video: Option<(&'a super::backgrounds::PhotoLook, Vec3)>,
+    /// The caps on the inner surface S1, if any (fog beaded up,
+    /// `Simulation::inside`): each bulges into the room, its sphere's centre
+    /// `−z0` beyond S1.
+    pub inner: Option<&'a CapGrid>,
     basis: (Vec3, Vec3, Vec3),
 }
 
@@ -221,8 +221,8 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
             caps_at,
             wipers: Vec::new(),
             wiper_light: Vec3::ZERO,
-            live: None,
-            inner_at: None,
+            video: None,
+            inner: None,
             basis: view.basis(),
         }
     }
@@ -263,7 +263,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
             Gather::Lens => lens::disc_at_object(&self.view.camera, (p - self.view.camera.eye).length() + reach),
             Gather::Cone(angle) => angle.max(0.0) * reach,
         };
-        if let Some((look, eye)) = self.live {
+        if let Some((look, eye)) = self.video {
             // What the eye sees at the point of the cuboid the ray reaches,
             // the disc as the eye sees it there.
             let to = q - eye;
@@ -305,8 +305,8 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
             caps_at: |_: f32, _: f32| None,
             wipers: Vec::new(),
             wiper_light: self.wiper_light,
-            live: self.live,
-            inner_at: None,
+            video: self.video,
+            inner: None,
             basis: self.basis,
         };
         let (_, info) = dry.trace_logged(d, None);
@@ -375,7 +375,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
             return finish(colour, weight, eye, d, info, true);
         }
         info.hit_pane = true;
-        let inner = |a: f32, b: f32| self.inner_at.and_then(|f| f(a, b));
+        let inner = |a: f32, b: f32| self.inner.and_then(|g| g.highest_at(a, b).copied());
         let inner_centre = |cap: &Cap| self.pane.to_world(cap.a, cap.b, -cap.z0);
 
         // A droplet on S1 first: the ray meets its sphere before the plane.

@@ -21,7 +21,7 @@ pub use error::SimError;
 pub use film::Film;
 pub use params::{Params, DEFAULT_PITCH_CM, MAX_TURN_DEG, MAX_WIND_KMH};
 pub use presets::{Preset, Weathering};
-pub use rng::Rng;
+pub use rng::{hash01, mix64, Rng};
 pub use shape::{cap_height, cap_volume, contact_radius, droplet_radius};
 pub use simulation::{
     residual_mass, Candidate, Droplet, MoveEvent, Simulation, Source, MAX_POINTS, MAX_STEP_DT, MAX_SUBSTEP,

@@ -9,12 +9,28 @@ pub struct Rng {
     s: [u64; 4],
 }
 
-/// One SplitMix64 step; also used as a stateless hash for the noise field.
-pub(crate) fn splitmix64(x: u64) -> u64 {
-    let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+/// SplitMix64's increment (the golden ratio in 64 bits).
+const GOLDEN: u64 = 0x9E37_79B9_7F4A_7C15;
+
+/// SplitMix64's output function: a 64-bit state mixed into its output.
+pub fn mix64(mut z: u64) -> u64 {
     z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
     z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
     z ^ (z >> 31)
+}
+
+/// One SplitMix64 step; also used as a stateless hash for the noise field.
+pub(crate) fn splitmix64(x: u64) -> u64 {
+    mix64(x.wrapping_add(GOLDEN))
+}
+
+/// A stateless hash of up to three integer coordinates to [0, 1) (24
+/// bits): each coordinate times its own odd constant, xored into the seed,
+/// mixed by `mix64`. For the jitter of the caps and the street's texture.
+pub fn hash01(seed: u64, coords: &[u64]) -> f32 {
+    const SPREAD: [u64; 3] = [GOLDEN, 0xC2B2_AE3D_27D4_EB4F, 0x1656_67B1_9E37_79F9];
+    let z = coords.iter().zip(SPREAD).fold(seed, |z, (&c, k)| z ^ c.wrapping_mul(k));
+    (mix64(z) >> 40) as f32 / (1u64 << 24) as f32
 }
 
 impl Rng {
@@ -22,7 +38,7 @@ impl Rng {
         let mut x = seed;
         let mut s = [0u64; 4];
         for v in &mut s {
-            x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            x = x.wrapping_add(GOLDEN);
             *v = splitmix64(x);
         }
         Rng { s }

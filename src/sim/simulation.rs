@@ -17,7 +17,7 @@
 
 mod evaporating;
 mod feeding;
-mod filming;
+mod fog_and_mist;
 mod reading;
 mod running;
 mod settling;

@@ -10,7 +10,7 @@ use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
 use crate::app::ViewMode;
-use crate::optics::scene::SceneBuilder;
+use crate::optics::scene_builder::SceneBuilder;
 use crate::optics::{Cuboid, View};
 use crate::sim::{Params, Preset, Simulation};
 
@@ -21,7 +21,7 @@ mod run;
 mod touch;
 mod weathering;
 
-use super::gpu::{connect, Gpu, GpuConnection, LIVE_GPUS};
+use super::gpu::{connect, Gpu, GpuConnection, DEVICES_HELD};
 use super::params::{apply_js_params, params_to_js};
 use crate::app::view_for;
 use backgrounds::{SceneKind, Source, SCENE_TEXELS_PER_FRAME};
@@ -49,9 +49,9 @@ pub struct RainApp {
     cuboid_dirty: bool,
     /// The visitor's panorama or photo, if one was given.
     source: Option<Source>,
-    /// A live source's size and field of view (`setLiveSource`), kept so a
+    /// A video source's size and field of view (`setLiveSource`), kept so a
     /// new device can make its texture again.
-    live: Option<(u32, u32, f32)>,
+    video_source: Option<(u32, u32, f32)>,
     /// The droplet followed by the droplet inspector, if any.
     follow: Option<inspect::Follow>,
     canvas: HtmlCanvasElement,
@@ -124,7 +124,7 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
         builder: None,
         cuboid_dirty: true,
         source: None,
-        live: None,
+        video_source: None,
         follow: None,
         view,
         scene,
@@ -183,7 +183,7 @@ impl RainApp {
     }
 
     fn install(&mut self, mut gpu: Gpu) {
-        LIVE_GPUS.fetch_add(1, Ordering::SeqCst);
+        DEVICES_HELD.fetch_add(1, Ordering::SeqCst);
         self.lost = Arc::new(AtomicBool::new(false));
         self.lost_reason = Arc::new(Mutex::new(None));
         self.device_frames = 0;
@@ -211,7 +211,7 @@ impl RainApp {
         }));
         gpu.renderer.set_mode(self.mode);
         gpu.set_transparent(self.transparent);
-        if let Some((w, h, fov)) = self.live {
+        if let Some((w, h, fov)) = self.video_source {
             gpu.renderer.set_video(w, h, fov);
         }
         self.gpu = Some(gpu);
@@ -474,7 +474,7 @@ impl RainApp {
         }
         if let Some(scene) = scene {
             if scene != self.scene {
-                self.stop_live();
+                self.stop_video();
                 self.scene = scene;
                 self.start_scene();
             }

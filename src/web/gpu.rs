@@ -64,22 +64,22 @@ impl Gpu {
 }
 
 /// Devices this wasm instance holds now (all panes of the page that use it).
-pub(crate) static LIVE_GPUS: AtomicUsize = AtomicUsize::new(0);
+pub(crate) static DEVICES_HELD: AtomicUsize = AtomicUsize::new(0);
 
 impl Drop for Gpu {
     fn drop(&mut self) {
         // Give the GPU memory back now rather than when the garbage collector
         // gets to the JavaScript objects.
         self.device.destroy();
-        LIVE_GPUS.fetch_sub(1, Ordering::SeqCst);
+        DEVICES_HELD.fetch_sub(1, Ordering::SeqCst);
     }
 }
 
 /// How many GPU devices this wasm instance holds (for tests of the element's
 /// life in a page).
-#[wasm_bindgen(js_name = liveGpus)]
-pub fn live_gpus() -> usize {
-    LIVE_GPUS.load(Ordering::SeqCst)
+#[wasm_bindgen(js_name = devicesHeld)]
+pub fn devices_held() -> usize {
+    DEVICES_HELD.load(Ordering::SeqCst)
 }
 
 /// Bytes of this wasm instance's linear memory (it grows, never shrinks).

@@ -6,7 +6,7 @@ use wasm_bindgen::prelude::*;
 
 use super::{err, RainApp};
 use crate::optics::photos::decode_photo;
-use crate::optics::scene::SceneBuilder;
+use crate::optics::scene_builder::SceneBuilder;
 use crate::optics::{Cuboid, Face};
 
 pub(crate) use crate::app::Background as SceneKind;
@@ -98,7 +98,7 @@ impl RainApp {
     }
 
     pub(super) fn use_background(&mut self, cuboid: Cuboid, source: Source, kind: SceneKind) {
-        self.stop_live();
+        self.stop_video();
         self.cuboid = cuboid;
         self.source = Some(source);
         self.scene = kind;
@@ -144,7 +144,7 @@ impl RainApp {
             }
         }
         self.cuboid.set_face(f, img).map_err(err)?;
-        self.stop_live();
+        self.stop_video();
         self.scene = SceneKind::Photos;
         self.builder = None;
         self.cuboid_dirty = true;
@@ -229,7 +229,7 @@ impl RainApp {
                 "a live source of {width}×{height} pixels: expected 1×1 up to 8192×8192"
             )));
         }
-        self.live = Some((width, height, fov));
+        self.video_source = Some((width, height, fov));
         if let Some(g) = &mut self.gpu {
             g.renderer.set_video(width, height, fov);
         }
@@ -245,7 +245,7 @@ impl RainApp {
     #[wasm_bindgen(js_name = liveFrame)]
     pub fn live_frame(&mut self, source: JsValue) -> Result<(), JsError> {
         use wasm_bindgen::JsCast;
-        let Some((w, h, _)) = self.live else {
+        let Some((w, h, _)) = self.video_source else {
             return Err(JsError::new("no live source: call setLiveSource first"));
         };
         let source = if let Some(v) = source.dyn_ref::<web_sys::HtmlVideoElement>() {
@@ -299,8 +299,8 @@ impl RainApp {
 
 impl RainApp {
     /// Back from a live source to the cuboid's faces.
-    pub(super) fn stop_live(&mut self) {
-        self.live = None;
+    pub(super) fn stop_video(&mut self) {
+        self.video_source = None;
         if let Some(g) = &mut self.gpu {
             g.renderer.clear_video();
         }

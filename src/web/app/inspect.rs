@@ -5,9 +5,8 @@
 use wasm_bindgen::prelude::*;
 
 use super::RainApp;
-use crate::optics::caps::{caps_from_sim, CapGrid};
 use crate::optics::cuboid::linear_to_srgb;
-use crate::optics::{pane_of, Tracer};
+use crate::optics::SurfaceGrids;
 use crate::sim::MoveEvent;
 use crate::web::{finite, set};
 
@@ -45,20 +44,10 @@ impl RainApp {
         let x = finite("x", x, 0.0, w as f64 - 1e-6)?;
         let y = finite("y", y, 0.0, h as f64 - 1e-6)?;
         let view = self.view();
-        let pane = pane_of(&self.sim, &view);
-        let grid = CapGrid::new(caps_from_sim(&self.sim), pane.width_cm, pane.height_cm);
+        let grids = SurfaceGrids::of(&self.sim, &view);
+        let (pane, grid) = (grids.pane, &grids.outer);
         let linear = self.cuboid.linear();
-        let mut tracer = Tracer::new(&view, pane, &linear, |a, b| grid.highest_at(a, b).copied())
-            .with_wipers(self.sim.wiper_blades(), crate::optics::wipers::sky_light(&self.cuboid));
-        // The droplets on S1 too (fog beaded up).
-        let inner = self
-            .sim
-            .inside()
-            .map(|s| CapGrid::new(caps_from_sim(s), pane.width_cm, pane.height_cm));
-        let inner_at = |a: f32, b: f32| inner.as_ref().and_then(|g| g.highest_at(a, b).copied());
-        if inner.is_some() {
-            tracer.inner_at = Some(&inner_at);
-        }
+        let tracer = grids.tracer(&view, &linear, &self.sim, &self.cuboid);
         let d = view.primary_ray(x.floor() as f32, y.floor() as f32, w, h);
         let (c, info, events) = tracer.trace_path(d);
         let (face, s, t) = tracer.face_at(info.end_pos, info.end_dir);

@@ -7,8 +7,6 @@ use wasm_bindgen::prelude::*;
 
 use super::params_to_js;
 use super::RainApp;
-use crate::optics::RayRule;
-use crate::render::ViewMode;
 
 impl RainApp {
     pub(super) fn stat_object(&self) -> js_sys::Object {
@@ -82,10 +80,13 @@ impl RainApp {
 
 #[wasm_bindgen]
 impl RainApp {
-    /// `{ backend, fps, frameMs, simMs, running, wetPoints, totalMass,
-    /// fedMass, drainedMass, evaporatedMass, fogMass, fogCondensed,
-    /// fogEvaporated, fogWiped, mistMass, glassDistance, steps, time, paused, preset,
-    /// scene, sceneReady, width, height, seed, lost }`.
+    /// `{ backend, fps, weathering, weatheredMs, weatheredAtMs, frameMs,
+    /// simMs, running, wetPoints, totalMass, fedMass, drainedMass,
+    /// evaporatedMass, fogMass, fogCondensed, fogEvaporated, fogWiped,
+    /// mistMass, glassDistance, steps, time, paused, preset, wiperPhase,
+    /// wiperBead, scene, sceneReady, width, height, seed, lost, lostReason?,
+    /// frames, recoveries, gpuReleased, tracedPixels, pixels, capsDrawn,
+    /// dryDraws, lastError?, firstFrameMs? }` (? only where there is one).
     pub fn stats(&self) -> js_sys::Object {
         self.stat_object()
     }
@@ -93,22 +94,8 @@ impl RainApp {
     /// All parameters, in `setParams`'s names.
     pub fn params(&self) -> js_sys::Object {
         let o = params_to_js(self.sim.params());
-        crate::web::set(
-            &o,
-            "rule",
-            &(if self.view.rule == RayRule::FresnelBlend {
-                "blend"
-            } else {
-                "paper"
-            })
-            .into(),
-        );
-        let mode = match self.mode {
-            ViewMode::Rendered => "rendered",
-            ViewMode::Mass => "mass",
-            ViewMode::Affinity => "affinity",
-        };
-        crate::web::set(&o, "view", &mode.into());
+        crate::web::set(&o, "rule", &self.view.rule.name().into());
+        crate::web::set(&o, "view", &self.mode.name().into());
         crate::web::set(&o, "scene", &self.scene.name().into());
         crate::web::set(&o, "preset", &self.preset.name().into());
         crate::web::set(&o, "transparent", &self.transparent.into());
