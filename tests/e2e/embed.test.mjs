@@ -3,7 +3,7 @@
 // with the basic controls below the picture, and a phone's touch screen.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { out, stats, url, useBrowser, waitSteps } from './helpers.mjs';
+import { out, panesProgress, stats, url, useBrowser, waitFor, waitSteps } from './helpers.mjs';
 
 const chromium = useBrowser();
 const { open } = chromium;
@@ -74,8 +74,10 @@ test('on a phone: it renders, a tap puts a droplet, the controls open as a sheet
   const page = await ctx.newPage();
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
+  page.logs = [];
+  page.on('console', (m) => page.logs.push(`${m.type()}: ${m.text()}`));
   await page.goto(`${url}?backend=webgl2&preset=fig8`);
-  await page.waitForFunction(() => window.rainpane?.app && window.rainpane.stats().frames > 1, null, { timeout: 120000 });
+  await waitFor(page, () => window.rainpane?.app && window.rainpane.stats().frames > 1, { progress: panesProgress, stallMs: 120000, what: 'the phone page' });
   const s0 = await stats(page);
   assert.ok(s0.width >= 390 * 2 && s0.height >= 700, `drawn at the device's pixels (dpr capped at 2): ${s0.width}×${s0.height}`);
   await page.evaluate(() => window.rainpane.pause());

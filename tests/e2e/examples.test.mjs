@@ -1,8 +1,8 @@
 // End-to-end: the example pages: two elements on one page (teaching.html)
-// and the lesson (lesson.html).
+// and the lesson (lesson.html), whose four panes start one after another.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { out, useBrowser, waitSteps } from './helpers.mjs';
+import { out, panesProgress, useBrowser, waitFor, waitSteps } from './helpers.mjs';
 
 const { open } = useBrowser();
 
@@ -21,22 +21,47 @@ test('two elements embed on one page, each independent', async () => {
   await page.close();
 });
 
+// The lesson's four panes start on the page's one thread: the wasm build is
+// compiled, then each pane makes its GPU pipelines (WGSL translated and
+// compiled by SwiftShader), while the panes already started draw their
+// frames in software. On a busy machine that takes minutes, not seconds; so
+// each pane's start and first frame are awaited on their own, failing only
+// when the page stops making progress, and simulated time is driven with
+// step(), never waited for.
+const PANES = 4;
+const started = (k) => Boolean(document.querySelectorAll('rain-pane')[k]?.app);
+const drawn = (k) => document.querySelectorAll('rain-pane')[k].stats().frames >= 1;
+
 for (const backend of ['webgl2', 'webgpu']) {
   test(`${backend}: the lesson page: its three steps through the public API, with live plots`, async () => {
-    const { page, errors } = await open(`examples/lesson.html?backend=${backend}`, { width: 1000, height: 1600 }, () => window.lesson && window.lesson.ready);
+    const { page, errors } = await open(`examples/lesson.html?backend=${backend}`, { width: 1000, height: 1600 },
+      () => document.querySelectorAll('rain-pane').length === 4);
+    // Clicks wait for the buttons to hold still over two animation frames, and
+    // a frame draws four panes in software.
+    page.setDefaultTimeout(120000);
+    for (let k = 0; k < PANES; k++) {
+      // The first one waits for the wasm build too.
+      await waitFor(page, started, { arg: k, progress: panesProgress, stallMs: 180000, what: `the lesson's pane ${k} started` });
+    }
+    for (let k = 0; k < PANES; k++) await waitFor(page, drawn, { arg: k, progress: panesProgress, what: `the lesson's pane ${k} drew a frame` });
+    await waitFor(page, () => window.lesson?.ready === true, { progress: panesProgress, what: 'window.lesson.ready' });
     assert.ok(await page.locator('#mcs-plot svg polyline').count() >= 1, 'the m_c^s(φ) plot');
     assert.ok(await page.locator('#w1-plot svg polyline').count() === 3, 'w1(φ, k) for k = −1, 0, +1');
     const fed = await page.evaluate(() => window.lesson.panes[0].stats().fedMass);
     await page.click('#drop');
     assert.ok(await page.evaluate((f) => window.lesson.panes[0].stats().fedMass > f + 0.19, fed));
+    // 600 steps of 1/60 s on both fig9 panes, at once.
+    const t0 = await page.evaluate(() => window.lesson.panes[1].stats().time);
     await page.click('#run');
-    assert.ok(await page.evaluate(() => window.lesson.panes[1].stats().time >= 10));
+    const t1 = await page.evaluate(() => window.lesson.panes[1].stats().time);
+    assert.ok(t1 >= t0 + 10 - 1e-3, `10 simulated seconds: ${t0} → ${t1} s`);
     await page.click('#rim');
     const rim = await page.evaluate(() => window.lesson.rim);
     assert.ok(rim && rim.events.some((e) => e.tir), 'a ray near the rim, totally reflected');
     assert.match(await page.locator('#rim-out').textContent(), /total internal reflection/);
     assert.ok(await page.locator('#rims').evaluate((p) => !p.shadowRoot.querySelector('.inspector').hidden));
-    await page.waitForFunction(() => document.querySelector('#ledger-plot svg'), null, { timeout: 10000 });
+    // Drawn by a timer once a second, however late the timer runs.
+    await waitFor(page, () => document.querySelector('#ledger-plot svg') !== null, { progress: panesProgress, what: 'the ledger plot' });
     await page.screenshot({ path: `${out}/lesson-${backend}.png`, fullPage: true });
     assert.deepEqual(errors, []);
     await page.close();

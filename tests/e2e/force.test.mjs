@@ -4,7 +4,7 @@
 // window that opens on minutes of rain. On both backends.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, open as openIn, out, stats, waitSteps } from './helpers.mjs';
+import { launch, open as openIn, out, panesProgress, stats, waitFor, waitSteps } from './helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -12,6 +12,10 @@ after(async () => { await browser?.close(); });
 
 const open = (...args) => openIn(browser, ...args);
 const params = (page) => page.evaluate(() => window.rainpane.params());
+// Progress for waits on what the running simulation does: its time, and how
+// far the rained-on window has been made.
+const simTime = () => window.rainpane.stats().time;
+const weathered = () => window.rainpane.stats().weathering;
 
 /** Puts a droplet at the canvas's centre and follows it until it has made `n` moves. */
 async function followMoves(page, mass, n) {
@@ -22,7 +26,7 @@ async function followMoves(page, mass, n) {
     if (!pane.app.addDropletAt(x, y, mass)) throw new Error('the centre does not see the pane');
     pane.followDroplet(x, y);
   }, mass);
-  await page.waitForFunction((n) => window.rainpane.app.followed().moves.length >= n, n, { timeout: 60000, polling: 200 });
+  await waitFor(page, (n) => window.rainpane.app.followed().moves.length >= n, { arg: n, progress: simTime, what: `${n} moves followed` });
   return page.evaluate(() => window.rainpane.app.followed().moves);
 }
 
@@ -39,7 +43,7 @@ for (const backend of ['webgl2', 'webgpu']) {
     const up = moves.filter((m) => m.to && m.to[1] < m.from[1]).length;
     assert.ok(up >= moves.length - 1, `up the pane: ${JSON.stringify(moves.map((m) => [m.from, m.to]))}`);
     // The wipers work against the wind.
-    await page.waitForFunction(() => window.rainpane.stats().wiperPhase > 0.1, null, { timeout: 60000, polling: 200 });
+    await waitFor(page, () => window.rainpane.stats().wiperPhase > 0.1, { progress: simTime, what: 'the wipers sweeping' });
     assert.equal((await stats(page)).backend, backend);
     await page.screenshot({ path: `${out}/force-windshield-100kmh-${backend}.png` });
     // The panel's speed control steers it; the URL follows.
@@ -55,10 +59,11 @@ for (const backend of ['webgl2', 'webgpu']) {
     const tilt = (beta, gamma) => page.evaluate(([beta, gamma]) => {
       window.dispatchEvent(new DeviceOrientationEvent('deviceorientation', { alpha: 0, beta, gamma }));
     }, [beta, gamma]);
-    const settled = (angle, roll) => page.waitForFunction(([a, r]) => {
+    // The pane eases towards the sensor's angles, a little each frame.
+    const settled = (angle, roll) => waitFor(page, ([a, r]) => {
       const p = window.rainpane.params();
       return Math.abs(p.angle - a) < 0.6 && (r === null || Math.abs(p.roll - r) < 0.6);
-    }, [angle, roll], { timeout: 30000, polling: 100 });
+    }, { arg: [angle, roll], progress: panesProgress, what: `the pane at ${angle}°, roll ${roll}°` });
     // Held upright, then on its side (the screen's right edge down).
     await tilt(90, 0);
     await settled(90, 0);
@@ -122,7 +127,7 @@ test('roll, windSpeed and windDirection: set, read back, and refused by name whe
 for (const backend of ['webgl2', 'webgpu']) {
   test(`${backend}: the rainy window opens on minutes of rain; reset goes back to it; the figures start fresh`, async () => {
     const { page, errors } = await open(`?backend=${backend}`);
-    await page.waitForFunction(() => window.rainpane.stats().weathering === 1, null, { timeout: 60000, polling: 100 });
+    await waitFor(page, () => window.rainpane.stats().weathering === 1, { progress: weathered, what: 'the rained-on window' });
     const s = await stats(page);
     assert.equal(s.preset, 'rain');
     assert.ok(s.time >= 150, `it has been raining for ${s.time} s`);
@@ -135,7 +140,7 @@ for (const backend of ['webgl2', 'webgpu']) {
     // Reset with the same seed: the same rained-on pane again.
     await page.evaluate(() => window.rainpane.setParams({ rainRate: 0 }));
     await page.evaluate(() => window.rainpane.reset(1));
-    await page.waitForFunction(() => window.rainpane.stats().weathering === 1, null, { timeout: 60000, polling: 100 });
+    await waitFor(page, () => window.rainpane.stats().weathering === 1, { progress: weathered, what: 'the rained-on window' });
     const again = await stats(page);
     assert.ok(again.time >= 150 && again.time < s.time + 30, `${again.time} s`);
     assert.equal((await params(page)).rainRate, 0, 'the parameters set live are kept');

@@ -75,7 +75,10 @@ export async function open(browser, path = '', size = { width: 720, height: 450 
   page.on('console', (m) => page.logs.push(`${m.type()}: ${m.text()}`));
   if (probe) await page.addInitScript(gpuProbe);
   await page.goto(url + path);
-  await page.waitForFunction(ready, null, { timeout: 60000 });
+  // Starting compiles the wasm build and the GPU pipelines, which takes long
+  // on a busy machine: two minutes before a pane starts, then as long as the
+  // panes go on drawing.
+  await waitFor(page, ready, { progress: panesProgress, stallMs: 120000, what: `${path || 'the page'}: ${ready}` });
   return { page, errors };
 }
 

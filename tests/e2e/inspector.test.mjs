@@ -76,8 +76,8 @@ for (const backend of ['webgl2', 'webgpu']) {
       assert.equal(m.candidates[m.chosen].d, Math.max(...ds), `row ${m.from[1]}: chose ${JSON.stringify(m.candidates[m.chosen])} of ${JSON.stringify(m.candidates)}`);
     }
     assert.ok(dry > 5, `${dry} moves onto dry glass`);
-    await page.waitForTimeout(100);
-    assert.ok(await page.locator('rain-pane .inspector .follow li').first().isVisible());
+    // The inspector lists the moves followed (drawn with each follow event).
+    await page.locator('rain-pane .inspector .follow li').first().waitFor({ state: 'visible' });
     await page.screenshot({ path: `${out}/follow-${backend}.png` });
     assert.deepEqual(errors, []);
     await page.close();

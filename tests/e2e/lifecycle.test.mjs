@@ -5,7 +5,7 @@
 // stay bounded (counted from outside the app by helpers.gpuProbe).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, open as openIn, out, stats, waitSteps } from './helpers.mjs';
+import { animationFrames, launch, open as openIn, out, stats, waitSteps } from './helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -44,12 +44,13 @@ for (const backend of ['webgl2', 'webgpu']) {
     for (let round = 0; round < 4; round++) {
       const before = await stats(page);
       await page.evaluate(() => window.rainpane.remove());
-      await page.waitForFunction(() => window.rainpane.stats().backend === 'none', null, { timeout: 10000 });
+      await page.waitForFunction(() => window.rainpane.stats().backend === 'none', null, { timeout: 60000 });
       // Given back: no device and no context left alive (counted from outside).
-      await page.waitForFunction(() => { const l = window.__gpu.live(); return l.devices + l.contexts === 0; }, null, { timeout: 5000 });
+      await page.waitForFunction(() => { const l = window.__gpu.live(); return l.devices + l.contexts === 0; }, null, { timeout: 60000 });
       const gone = { stats: await stats(page) };
-      // Away, it does not simulate.
-      await page.waitForTimeout(300);
+      // Away, it does not simulate: no step while the page draws ten frames
+      // (in the document it steps once a frame).
+      await animationFrames(page, 10);
       assert.equal((await stats(page)).steps, gone.stats.steps, 'no steps while removed');
       await page.evaluate((r) => document.getElementById(r % 2 ? 'a' : 'b').appendChild(window.rainpane), round);
       await frames(page, 3);
@@ -74,7 +75,7 @@ test('a lost WebGPU device comes back on WebGPU with the water, and on WebGL2 on
   const before = s;
   // Destroyed from outside the app (as a driver reset or a tab in the background would lose it).
   await page.evaluate(() => window.__gpu.devices.find((r) => !r.lost).device.destroy());
-  await page.waitForFunction((n) => window.rainpane.stats().recoveries > n, before.recoveries, { timeout: 30000 })
+  await page.waitForFunction((n) => window.rainpane.stats().recoveries > n, before.recoveries, { timeout: 60000 })
     .catch((e) => { throw new Error(`${e.message}\n${page.logs.join('\n')}`); });
   await frames(page, 3);
   s = await stats(page);
@@ -103,7 +104,7 @@ test('a lost WebGL2 context comes back with the water', async () => {
   const { page, errors } = await open('embed.html?backend=webgl2&preset=fig9');
   const before = await stats(page);
   await page.evaluate(() => window.__gpu.contexts.find((r) => !r.ctx.isContextLost()).ctx.getExtension('WEBGL_lose_context').loseContext());
-  await page.waitForFunction((n) => window.rainpane.stats().recoveries > n, before.recoveries, { timeout: 30000 });
+  await page.waitForFunction((n) => window.rainpane.stats().recoveries > n, before.recoveries, { timeout: 60000 });
   await frames(page, 3);
   const s = await stats(page);
   assert.equal(s.backend, 'webgl2');

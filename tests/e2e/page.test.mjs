@@ -93,9 +93,20 @@ for (const backend of ['webgl2', 'webgpu']) {
     const select = page.locator('rain-pane select[data-k=wiper]');
     assert.ok(await select.isVisible(), 'the panel offers wipers on the windshield');
     assert.equal(await select.inputValue(), 'high');
-    // Mid-sweep: the blades carry water and the phase moves.
-    await page.waitForFunction(() => { const s = window.rainpane.stats(); return s.wiperPhase > 0.2 && s.wiperPhase < 0.45; }, null, { timeout: 60000, polling: 'raf' });
-    await page.evaluate(() => window.rainpane.pause());
+    // Mid-sweep, reached by steps of 1/60 s rather than by waiting for frames:
+    // the blades carry water and the phase moves.
+    const sweep = await page.evaluate(() => {
+      const pane = window.rainpane;
+      pane.pause();
+      const from = pane.stats().wiperPhase;
+      for (let k = 0; k < 600; k++) {
+        const { wiperPhase } = pane.stats();
+        if (wiperPhase > 0.2 && wiperPhase < 0.45) return { from, to: wiperPhase, steps: k };
+        pane.step(1);
+      }
+      return { from, to: pane.stats().wiperPhase, steps: null };
+    });
+    assert.ok(sweep.steps !== null, `mid-sweep within 10 simulated seconds: ${JSON.stringify(sweep)}`);
     const s = await stats(page);
     assert.equal(s.backend, backend);
     assert.ok(s.wiperBead > 0, 'the blades carry water mid-sweep');

@@ -3,9 +3,14 @@
 // a photo, on both backends.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { centrePixel, out, stats, useBrowser, waitSteps } from './helpers.mjs';
+import { centrePixel, out, stats, useBrowser, waitFor, waitSteps } from './helpers.mjs';
 
 const { open } = useBrowser();
+
+// Pictures are decoded in a worker: waited for as long as they keep coming
+// (a face's ✓ or ✗ is progress), a minute for each.
+const settled = () => [...window.rainpane.shadowRoot.querySelectorAll('[data-fs]')].filter((e) => /^[✓✗]/.test(e.textContent)).length;
+const decoding = { progress: settled, stallMs: 60000 };
 
 /** Six small images made in the page (one colour each; PNG, or the type given), as Playwright file payloads. */
 async function photos(page, names, type = 'image/png') {
@@ -29,8 +34,8 @@ test('six photos change the picture; broken files get a message while it goes on
   const before = await page.locator('rain-pane').screenshot();
   const files = await photos(page, ['px.png', 'nx.png', 'py.png', 'ny.png', 'pz.png', 'nz.png']);
   await page.locator('rain-pane input[data-a=files]').setInputFiles(files);
-  await page.waitForFunction(() => window.rainpane.stats().scene === 'photos' &&
-    [...window.rainpane.shadowRoot.querySelectorAll('[data-fs]')].filter((e) => e.textContent.startsWith('✓')).length === 6, null, { timeout: 30000 });
+  await waitFor(page, () => window.rainpane.stats().scene === 'photos' &&
+    [...window.rainpane.shadowRoot.querySelectorAll('[data-fs]')].filter((e) => e.textContent.startsWith('✓')).length === 6, decoding);
   await waitSteps(page, 3);
   const after = await page.locator('rain-pane').screenshot();
   assert.notDeepEqual(before, after, 'the picture changed');
@@ -43,7 +48,7 @@ test('six photos change the picture; broken files get a message while it goes on
     { name: 'back.png', mimeType: 'image/png', buffer: good.subarray(0, 40) },
     { name: 'holiday.png', mimeType: 'image/png', buffer: good },
   ]);
-  await page.waitForFunction(() => [...window.rainpane.shadowRoot.querySelectorAll('[data-fs]')].filter((e) => e.textContent.startsWith('✗')).length === 3, null, { timeout: 30000 });
+  await waitFor(page, () => [...window.rainpane.shadowRoot.querySelectorAll('[data-fs]')].filter((e) => e.textContent.startsWith('✗')).length === 3, decoding);
   const messages = await page.evaluate(() => [...window.rainpane.shadowRoot.querySelectorAll('[data-fs]')].map((e) => e.textContent).filter((t) => t.startsWith('✗')));
   assert.ok(messages.some((m) => m.includes('front.png') && /PNG, JPEG|damaged/.test(m)), messages.join(' | '));
   assert.ok(messages.some((m) => m.includes('back.png') && /damaged/.test(m)), messages.join(' | '));
@@ -62,17 +67,17 @@ test('WebP photos are taken on the WebGL2 page too; a GIF is named as not suppor
   const files = await photos(page, ['px.webp', 'nx.webp', 'py.webp', 'ny.webp', 'pz.webp', 'nz.webp'], 'image/webp');
   assert.equal(files[0].buffer.subarray(8, 12).toString(), 'WEBP', 'Chromium made WebP files');
   await page.locator('rain-pane input[data-a=files]').setInputFiles(files);
-  await page.waitForFunction(() => window.rainpane.stats().scene === 'photos' &&
-    [...window.rainpane.shadowRoot.querySelectorAll('[data-fs]')].filter((e) => e.textContent.startsWith('✓')).length === 6, null, { timeout: 30000 });
+  await waitFor(page, () => window.rainpane.stats().scene === 'photos' &&
+    [...window.rainpane.shadowRoot.querySelectorAll('[data-fs]')].filter((e) => e.textContent.startsWith('✓')).length === 6, decoding);
   const gif = Buffer.from('R0lGODlhAQABAIAAAP///wAAACH5BAAAAAAALAAAAAABAAEAAAICRAEAOw==', 'base64');
   await page.locator('rain-pane input[data-a=files]').setInputFiles([{ name: 'front.gif', mimeType: 'image/gif', buffer: gif }]);
-  await page.waitForFunction(() => window.rainpane.shadowRoot.querySelector('[data-fs=front]').textContent.startsWith('✗'), null, { timeout: 30000 });
+  await waitFor(page, () => window.rainpane.shadowRoot.querySelector('[data-fs=front]').textContent.startsWith('✗'), decoding);
   const m = await page.evaluate(() => window.rainpane.shadowRoot.querySelector('[data-fs=front]').textContent);
   assert.match(m, /not supported: GIF/);
   assert.doesNotMatch(m, /damaged/);
   // A cut WebP (decoded by the browser in the worker) says it is damaged.
   await page.locator('rain-pane input[data-a=files]').setInputFiles([{ name: 'back.webp', mimeType: 'image/webp', buffer: files[0].buffer.subarray(0, 40) }]);
-  await page.waitForFunction(() => window.rainpane.shadowRoot.querySelector('[data-fs=back]').textContent.startsWith('✗'), null, { timeout: 30000 });
+  await waitFor(page, () => window.rainpane.shadowRoot.querySelector('[data-fs=back]').textContent.startsWith('✗'), decoding);
   assert.match(await page.evaluate(() => window.rainpane.shadowRoot.querySelector('[data-fs=back]').textContent), /damaged/);
   await waitSteps(page, 2);
   await page.screenshot({ path: `${out}/page-webp-photos.png` });
@@ -108,7 +113,7 @@ for (const backend of ['webgl2', 'webgpu']) {
     const centre = () => centrePixel(page);
     // Dropped as one file with no face in its name: 2:1, so a panorama.
     await page.locator('rain-pane input[data-a=files]').setInputFiles([pano]);
-    await page.waitForFunction(() => window.rainpane.stats().scene === 'panorama', null, { timeout: 30000 });
+    await waitFor(page, () => window.rainpane.stats().scene === 'panorama', decoding);
     await waitSteps(page, 3, null, 'frames');
     const green = await centre();
     assert.ok(green[1] > green[0] + 40 && green[1] > green[2] + 40, `ahead is the panorama's green: ${green}`);

@@ -5,7 +5,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { writeFileSync } from 'node:fs';
-import { launch, open, out, stats, waitSteps } from './helpers.mjs';
+import { launch, open, out, stats, waitFor, waitSteps } from './helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -18,7 +18,7 @@ for (const backend of ['webgl2', 'webgpu']) {
     const { page, errors } = await open(browser, `embed.html?backend=${backend}&preset=rain`, { width: 480, height: 300 },
       () => window.rainpane && window.rainpane.app && window.rainpane.stats().frames > 2);
     // From the rained-on window (minutes of rain made in its first frames).
-    await page.waitForFunction(() => window.rainpane.stats().weathering === 1, null, { timeout: 60000 });
+    await waitFor(page, () => window.rainpane.stats().weathering === 1, { progress: () => window.rainpane.stats().weathering, what: 'the rained-on window' });
     await page.evaluate(() => window.rainpane.setParams({ rainRate: 1500 }));
     const t0 = (await stats(page)).time;
     const samples = [];
