@@ -1,7 +1,8 @@
 //! The app layer (`rainpane::app`), natively: what the page and the still
 //! renderer share.
 
-use rainpane::app::params::{apply, values, PaneSettings, ParamError, Value};
+use rainpane::app::param_table::{Kind, Scope, TABLE};
+use rainpane::app::params::{apply, nearest, values, PaneSettings, PaneState, ParamError, Value};
 use rainpane::app::state::{self, StateError, STATE_MAGIC};
 use rainpane::app::{finger, pane, view_for, Background, ViewMode};
 use rainpane::optics::{RayRule, View};
@@ -114,8 +115,13 @@ fn parameters_are_checked_by_their_page_names() {
     let e = |k: &str, v: Value| set(k, v).unwrap_err().to_string();
     assert_eq!(
         e("angle", Value::Text("35".into())),
-        "angle must be a number, not string"
+        "angle must be a number (degrees in 0..=90), not string"
     );
+    assert_eq!(
+        e("angle", n(120.0)),
+        "angle = 120 is invalid: expected degrees in 0..=90"
+    );
+    assert_eq!(e("mcs", n(0.0)), "mcs = 0 is invalid: expected g above 0, up to 1000");
     assert_eq!(
         e("rainRate", n(f64::NAN)),
         "rainRate = NaN is invalid: expected a finite number"
@@ -123,14 +129,38 @@ fn parameters_are_checked_by_their_page_names() {
     assert_eq!(e("join", n(1.0)), "join must be true or false, not number");
     assert_eq!(e("colour", n(1.0)), "unknown parameter \"colour\"");
     assert_eq!(
+        e("angel", n(1.0)),
+        "unknown parameter \"angel\" (did you mean \"angle\"?)"
+    );
+    assert_eq!(
+        e("rainrate", n(1.0)),
+        "unknown parameter \"rainrate\" (did you mean \"rainRate\"?)"
+    );
+    assert_eq!(nearest("windspeeed"), Some("windSpeed"));
+    assert_eq!(
+        e("seed", n(1.0)),
+        "unknown parameter \"seed\"",
+        "the element's, not setParams'"
+    );
+    assert_eq!(
         e("windSpeed", n(501.0)),
         "windSpeed = 501 is invalid: expected km/h in 0..=500"
     );
-    assert_eq!(e("wiperBlades", n(3.0)), "wiperBlades = 3 is invalid: expected 1 or 2");
+    assert_eq!(
+        e("wiperBlades", n(3.0)),
+        "wiperBlades = 3 is invalid: expected a whole number in 1..=2"
+    );
+    assert_eq!(
+        e("wiper", n(3.0)),
+        "wiper must be a string (one of \"off\", \"intermittent\", \"low\", \"high\"), not number"
+    );
     assert!(e("w1", Value::List(vec![n(1.0)])).contains("three numbers"));
     assert!(e("w1", Value::Other("undefined".into())).contains("array"));
     assert!(e("aperture", n(-1.0)).starts_with("aperture = -1 is invalid"));
-    assert!(e("rule", Value::Text("fast".into())).contains("\"paper\" or \"blend\""));
+    assert_eq!(
+        e("rule", Value::Text("fast".into())),
+        "rule \"fast\": expected one of \"paper\", \"blend\""
+    );
     let (_, s) = set("rule", Value::Text("blend".into())).unwrap();
     assert_eq!(s.rule, Some(RayRule::FresnelBlend));
     let (_, s) = set("view", Value::Text("mass".into())).unwrap();
@@ -143,6 +173,18 @@ fn parameters_are_checked_by_their_page_names() {
     }
 }
 
+fn pane_state() -> PaneState<'static> {
+    PaneState {
+        preset: Preset::Fig12,
+        rule: RayRule::FresnelBlend,
+        mode: ViewMode::Affinity,
+        scene: "night",
+        transparent: true,
+        aperture: 0.4,
+        focus: 80.0,
+    }
+}
+
 #[test]
 fn every_value_read_goes_back_as_it_came() {
     let mut p = Preset::Fig12.build(1).params().clone();
@@ -150,11 +192,68 @@ fn every_value_read_goes_back_as_it_came() {
     p.roll_deg = -20.0;
     let mut back = Params::paper_table1();
     let mut s = PaneSettings::default();
-    for (k, v) in values(&p) {
-        apply(k, &v, &mut back, &mut s).unwrap_or_else(|e| panic!("{k}: {e}"));
+    let read = values(&p, &pane_state());
+    for (k, v) in &read {
+        apply(k, v, &mut back, &mut s).unwrap_or_else(|e| panic!("{k}: {e}"));
     }
     assert_eq!(back, p);
-    assert_eq!(s, PaneSettings::default(), "values() holds only the simulation's");
+    assert_eq!(s.preset, Some(Preset::Fig12));
+    assert_eq!(s.rule, Some(RayRule::FresnelBlend));
+    assert_eq!(s.mode, Some(ViewMode::Affinity));
+    assert_eq!(s.scene.as_deref(), Some("night"));
+    assert_eq!(
+        (s.transparent, s.aperture, s.focus),
+        (Some(true), Some(0.4), Some(80.0))
+    );
+    // Every parameter of the table is read, once, in its order.
+    let names: Vec<_> = read.iter().map(|(k, _)| *k).collect();
+    let table: Vec<_> = TABLE
+        .iter()
+        .filter(|s| s.scope == Scope::Params)
+        .map(|s| s.name)
+        .collect();
+    assert_eq!(names, table);
+}
+
+#[test]
+fn the_tables_ranges_are_the_simulations() {
+    // Each number's range, end to end, passes the simulation's own checks
+    // (where no other parameter constrains it), and a step beyond is refused.
+    let lens_and_pane = ["aperture", "focus"];
+    for s in TABLE.iter().filter(|s| s.scope == Scope::Params) {
+        let Kind::Number {
+            min, max, above_min, ..
+        } = s.kind
+        else {
+            continue;
+        };
+        let lo = if above_min { min + 1e-6 * max.max(1.0) } else { min };
+        for x in [lo, max] {
+            let mut p = Params::paper_table1();
+            let mut settings = PaneSettings::default();
+            apply(s.name, &Value::Number(x), &mut p, &mut settings).unwrap_or_else(|e| panic!("{}: {e}", s.name));
+            if let Err(e) = p.validate() {
+                let msg = e.to_string();
+                assert!(
+                    msg.contains("must") || msg.contains("up to the wiper"),
+                    "{} = {x}: {msg}",
+                    s.name
+                );
+            }
+        }
+        for x in [min - 1.0, max * 1.5 + 1.0] {
+            let mut p = Params::paper_table1();
+            let r = apply(s.name, &Value::Number(x), &mut p, &mut PaneSettings::default());
+            assert!(r.is_err(), "{} = {x} let through", s.name);
+        }
+        if !lens_and_pane.contains(&s.name) {
+            assert!(
+                s.control.map_or(true, |c| c.min >= min && c.max <= max),
+                "{}: the control's range",
+                s.name
+            );
+        }
+    }
 }
 
 #[test]

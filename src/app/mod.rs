@@ -9,6 +9,7 @@
 pub mod finger;
 pub mod lattice_view;
 pub mod pane;
+pub mod param_table;
 pub mod params;
 pub mod state;
 

@@ -1,14 +1,16 @@
 //! The public parameters by the names the page uses (`setParams`,
-//! `params()`), each checked on its own: a value of the wrong type, not
-//! finite, out of its range or an unknown name is refused with an error
-//! that names it, before anything changes. The page turns JavaScript values
-//! into `Value`s and back; the checks live here so native tests cover them.
+//! `params()`), each checked against its entry in `param_table`: a value of
+//! the wrong type, not finite, out of its range or an unknown name is
+//! refused with an error that names it (and the type or range expected, or
+//! the nearest known name), before anything changes. The page turns
+//! JavaScript values into `Value`s and back; the checks live here so native
+//! tests cover them.
 
-use crate::optics::{lens, RayRule};
-use crate::sim::{Params, WiperMode, MAX_TURN_DEG, MAX_WIND_KMH};
-use std::fmt;
-
+use super::param_table::{spec, Kind, Scope, Spec, TABLE};
 use super::ViewMode;
+use crate::optics::RayRule;
+use crate::sim::{Params, Preset, WiperMode};
+use std::fmt;
 
 /// A value as the page gives it.
 #[derive(Clone, Debug, PartialEq)]
@@ -53,6 +55,7 @@ fn refuse<T>(why: String) -> Result<T, ParamError> {
 /// What a pane's parameters set besides the simulation's.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct PaneSettings {
+    pub preset: Option<Preset>,
     pub rule: Option<RayRule>,
     pub mode: Option<ViewMode>,
     pub scene: Option<String>,
@@ -62,188 +65,286 @@ pub struct PaneSettings {
     pub focus: Option<f32>,
 }
 
-fn number(key: &str, v: &Value) -> Result<f32, ParamError> {
-    let Value::Number(x) = v else {
-        return refuse(format!("{key} must be a number, not {}", v.type_name()));
+/// A value the table's check let through.
+enum Checked<'v> {
+    Number(f32),
+    Whole(u64),
+    Bool(bool),
+    Name(&'v str),
+    Triple([f32; 3]),
+}
+
+/// What a value of `kind` should be, for the errors: "degrees in 0..=90".
+pub fn expected(kind: &Kind) -> String {
+    let range = |unit: &str, min: f64, max: f64, above: bool| {
+        let unit = match unit {
+            "°" => "degrees ".to_string(),
+            "" => "a value ".to_string(),
+            u => format!("{u} "),
+        };
+        if above {
+            format!("{unit}above {min}, up to {max}")
+        } else {
+            format!("{unit}in {min}..={max}")
+        }
     };
-    if !x.is_finite() {
-        return refuse(format!("{key} = {x} is invalid: expected a finite number"));
-    }
-    Ok(*x as f32)
-}
-
-/// A number within `lo..=hi`.
-fn ranged(key: &str, v: &Value, lo: f32, hi: f32, expected: &str) -> Result<f32, ParamError> {
-    let x = number(key, v)?;
-    if (lo..=hi).contains(&x) {
-        Ok(x)
-    } else {
-        refuse(format!("{key} = {x} is invalid: expected {expected}"))
-    }
-}
-
-fn boolean(key: &str, v: &Value) -> Result<bool, ParamError> {
-    match v {
-        Value::Bool(b) => Ok(*b),
-        _ => refuse(format!("{key} must be true or false, not {}", v.type_name())),
+    match *kind {
+        Kind::Number {
+            unit,
+            min,
+            max,
+            above_min,
+        } => range(unit, min, max, above_min),
+        Kind::Integer { min, max } => format!("a whole number in {min}..={max}"),
+        Kind::Triple { min, max, above_min } => format!("three numbers, each {}", range("", min, max, above_min)),
+        Kind::Boolean => "true or false".into(),
+        Kind::Mode(names) => {
+            let names: Vec<_> = names.iter().map(|(n, _)| format!("{n:?}")).collect();
+            format!("one of {}", names.join(", "))
+        }
+        Kind::Text => "a string".into(),
     }
 }
 
-fn text<'v>(key: &str, v: &'v Value) -> Result<&'v str, ParamError> {
-    match v {
-        Value::Text(s) => Ok(s),
-        _ => refuse(format!("{key} must be a string, not {}", v.type_name())),
+/// The type a value of `kind` is, for the errors.
+fn type_of(kind: &Kind) -> &'static str {
+    match kind {
+        Kind::Number { .. } | Kind::Integer { .. } => "a number",
+        Kind::Triple { .. } => "an array of three numbers",
+        Kind::Boolean => "true or false",
+        Kind::Mode(_) | Kind::Text => "a string",
     }
 }
 
-/// Applies `key = v` to copies the caller validates and commits.
-pub fn apply(key: &str, v: &Value, p: &mut Params, settings: &mut PaneSettings) -> Result<(), ParamError> {
-    let k = key;
-    match k {
-        "angle" => p.angle_deg = number(k, v)?,
-        "rainRate" => p.rain_rate = number(k, v)?,
-        "pitch" => p.pitch_cm = number(k, v)?,
-        "mcs" => p.static_critical_mass = number(k, v)?,
-        "mcd" => p.dynamic_critical_mass = number(k, v)?,
-        "w1" => {
-            let Value::List(items) = v else {
-                return refuse("w1 must be an array of three numbers".into());
-            };
+/// The known name nearest `key` (fewest edits, case aside), if any is near.
+pub fn nearest(key: &str) -> Option<&'static str> {
+    let lower = key.to_ascii_lowercase();
+    TABLE
+        .iter()
+        .filter(|s| s.scope == Scope::Params)
+        .map(|s| (edits(&lower, &s.name.to_ascii_lowercase()), s.name))
+        .filter(|&(d, name)| d <= 2.max(name.len() / 3))
+        .min_by_key(|&(d, _)| d)
+        .map(|(_, name)| name)
+}
+
+/// Levenshtein distance.
+fn edits(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let cur = row[j + 1];
+            row[j + 1] = (prev + (ca != cb) as usize).min(row[j] + 1).min(cur + 1);
+            prev = cur;
+        }
+    }
+    row[b.len()]
+}
+
+/// `v` checked against the table's entry `spec`.
+fn check<'v>(spec: &Spec, v: &'v Value) -> Result<Checked<'v>, ParamError> {
+    let key = spec.name;
+    let wrong = || {
+        let (ty, exp) = (type_of(&spec.kind), expected(&spec.kind));
+        match ty == exp || matches!(spec.kind, Kind::Text) {
+            true => refuse(format!("{key} must be {ty}, not {}", v.type_name())),
+            false => refuse(format!("{key} must be {ty} ({exp}), not {}", v.type_name())),
+        }
+    };
+    let in_range = |x: f64, min: f64, max: f64, above: bool| x <= max && (x > min || (!above && x == min));
+    let invalid = |x: f64| refuse(format!("{key} = {x} is invalid: expected {}", expected(&spec.kind)));
+    match spec.kind {
+        Kind::Number {
+            min, max, above_min, ..
+        } => {
+            let Value::Number(x) = *v else { return wrong() };
+            if !x.is_finite() {
+                return refuse(format!("{key} = {x} is invalid: expected a finite number"));
+            }
+            if !in_range(x, min, max, above_min) {
+                return invalid(x);
+            }
+            Ok(Checked::Number(x as f32))
+        }
+        Kind::Integer { min, max } => {
+            let Value::Number(x) = *v else { return wrong() };
+            if !(x.is_finite() && x.fract() == 0.0 && (min..=max).contains(&x)) {
+                return invalid(x);
+            }
+            Ok(Checked::Whole(x as u64))
+        }
+        Kind::Triple { min, max, above_min } => {
+            let Value::List(items) = v else { return wrong() };
             if items.len() != 3 {
-                return refuse("w1 must be an array of three numbers [k=-1, k=0, k=+1]".into());
+                return refuse(format!(
+                    "{key} must be an array of three numbers [k=-1, k=0, k=+1], not {}",
+                    items.len()
+                ));
             }
-            for (w, item) in p.w1.iter_mut().zip(items) {
-                *w = number("w1[]", item)?;
+            let mut out = [0.0; 3];
+            for (o, item) in out.iter_mut().zip(items) {
+                let Value::Number(x) = *item else {
+                    return refuse(format!("{key}[] must be a number, not {}", item.type_name()));
+                };
+                if !(x.is_finite() && in_range(x, min, max, above_min)) {
+                    return refuse(format!("{key}[] = {x} is invalid: expected {}", expected(&spec.kind)));
+                }
+                *o = x as f32;
             }
+            Ok(Checked::Triple(out))
         }
-        "mMin" => p.m_min = number(k, v)?,
-        "mMax" => p.m_max = number(k, v)?,
-        "w2" => p.w2 = number(k, v)?,
-        "ad" => p.accel_dry = number(k, v)?,
-        "adPrime" => p.decel_dry = number(k, v)?,
-        "aw" => p.accel_wet = number(k, v)?,
-        "theta" => p.contact_angle_deg = number(k, v)?,
-        "thetaA" => p.advancing_angle_deg = number(k, v)?,
-        "thetaR" => p.receding_angle_deg = number(k, v)?,
-        "affinityMean" => p.affinity_mean = number(k, v)?,
-        "affinityContrast" => p.affinity_contrast = number(k, v)?,
-        "affinityScale" => p.affinity_scale_cm = number(k, v)?,
-        "rainMassMin" => p.rain_mass_min = number(k, v)?,
-        "rainMassMax" => p.rain_mass_max = number(k, v)?,
-        "join" => p.join_on_landing = boolean(k, v)?,
-        "coalesce" => p.coalesce = boolean(k, v)?,
-        "evaporation" => p.evaporation_rate = number(k, v)?,
-        "wiper" => {
-            let name = text(k, v)?;
-            p.wiper = WiperMode::from_name(name).ok_or_else(|| {
-                ParamError(format!(
-                    "wiper {name:?}: expected \"off\", \"intermittent\", \"low\" or \"high\""
-                ))
-            })?
-        }
-        "wiperBlades" => {
-            let n = number(k, v)?;
-            if n != 1.0 && n != 2.0 {
-                return refuse(format!("wiperBlades = {n} is invalid: expected 1 or 2"));
+        Kind::Boolean => match v {
+            Value::Bool(b) => Ok(Checked::Bool(*b)),
+            _ => wrong(),
+        },
+        Kind::Mode(names) => {
+            let Value::Text(name) = v else { return wrong() };
+            if !names.iter().any(|(n, _)| n == name) {
+                return refuse(format!("{key} {name:?}: expected {}", expected(&spec.kind)));
             }
-            p.wiper_blades = n as u8;
+            Ok(Checked::Name(name))
         }
-        "wiperLength" => p.wiper_length_cm = number(k, v)?,
-        "wiperBlade" => p.wiper_blade_cm = number(k, v)?,
-        "wiperSweep" => p.wiper_sweep_deg = number(k, v)?,
-        "wiperPivot" => p.wiper_pivot_cm = number(k, v)?,
-        "wiperFilm" => p.wiper_film_g = number(k, v)?,
-        "rule" => {
-            let name = text(k, v)?;
-            settings.rule = Some(
-                RayRule::from_name(name)
-                    .ok_or_else(|| ParamError(format!("rule {name:?}: expected \"paper\" or \"blend\"")))?,
-            )
-        }
-        "view" => {
-            let name = text(k, v)?;
-            settings.mode = Some(
-                ViewMode::from_name(name)
-                    .ok_or_else(|| ParamError(format!("view {name:?}: expected rendered, mass or affinity")))?,
-            )
-        }
-        "scene" => settings.scene = Some(text(k, v)?.to_string()),
-        "transparent" => settings.transparent = Some(boolean(k, v)?),
-        "roll" => {
-            p.roll_deg = ranged(
-                k,
-                v,
-                -MAX_TURN_DEG,
-                MAX_TURN_DEG,
-                "degrees in -3600..=3600 (0 = gravity down the pane)",
-            )?
-        }
-        "windSpeed" => p.wind_kmh = ranged(k, v, 0.0, MAX_WIND_KMH, "km/h in 0..=500")?,
-        "windDirection" => {
-            p.wind_dir_deg = ranged(
-                k,
-                v,
-                -MAX_TURN_DEG,
-                MAX_TURN_DEG,
-                "degrees in -3600..=3600 (180 = up the pane)",
-            )?
-        }
-        "humidity" => p.humidity = number(k, v)?,
-        "mist" => p.mist = number(k, v)?,
-        "aperture" => {
-            let expected = format!("cm in 0..={} (0 = the paper's pinhole)", lens::MAX_APERTURE_CM);
-            settings.aperture = Some(ranged(k, v, 0.0, lens::MAX_APERTURE_CM, &expected)?);
-        }
-        "focus" => {
-            let expected = format!("cm from the eye in {}..={}", lens::MIN_FOCUS_CM, lens::MAX_FOCUS_CM);
-            settings.focus = Some(ranged(k, v, lens::MIN_FOCUS_CM, lens::MAX_FOCUS_CM, &expected)?);
-        }
-        other => return refuse(format!("unknown parameter {other:?}")),
+        Kind::Text => match v {
+            Value::Text(t) => Ok(Checked::Name(t)),
+            _ => wrong(),
+        },
+    }
+}
+
+/// Applies `key = v` to copies the caller validates and commits: the
+/// table's check (type, range, names), then the field.
+pub fn apply(key: &str, v: &Value, p: &mut Params, settings: &mut PaneSettings) -> Result<(), ParamError> {
+    let spec = spec(key).filter(|s| s.scope == Scope::Params).ok_or_else(|| {
+        ParamError(match nearest(key) {
+            Some(near) => format!("unknown parameter {key:?} (did you mean {near:?}?)"),
+            None => format!("unknown parameter {key:?}"),
+        })
+    })?;
+    let (num, flag, name, triple, whole) = match check(spec, v)? {
+        Checked::Number(x) => (x, false, "", [0.0; 3], 0),
+        Checked::Bool(b) => (0.0, b, "", [0.0; 3], 0),
+        Checked::Name(n) => (0.0, false, n, [0.0; 3], 0),
+        Checked::Triple(t) => (0.0, false, "", t, 0),
+        Checked::Whole(n) => (0.0, false, "", [0.0; 3], n),
+    };
+    match key {
+        "preset" => settings.preset = Preset::from_name(name),
+        "angle" => p.angle_deg = num,
+        "rainRate" => p.rain_rate = num,
+        "pitch" => p.pitch_cm = num,
+        "mcs" => p.static_critical_mass = num,
+        "mcd" => p.dynamic_critical_mass = num,
+        "w1" => p.w1 = triple,
+        "mMin" => p.m_min = num,
+        "mMax" => p.m_max = num,
+        "w2" => p.w2 = num,
+        "ad" => p.accel_dry = num,
+        "adPrime" => p.decel_dry = num,
+        "aw" => p.accel_wet = num,
+        "theta" => p.contact_angle_deg = num,
+        "thetaA" => p.advancing_angle_deg = num,
+        "thetaR" => p.receding_angle_deg = num,
+        "affinityMean" => p.affinity_mean = num,
+        "affinityContrast" => p.affinity_contrast = num,
+        "affinityScale" => p.affinity_scale_cm = num,
+        "rainMassMin" => p.rain_mass_min = num,
+        "rainMassMax" => p.rain_mass_max = num,
+        "join" => p.join_on_landing = flag,
+        "coalesce" => p.coalesce = flag,
+        "evaporation" => p.evaporation_rate = num,
+        "wiper" => p.wiper = WiperMode::from_name(name).expect("a wiper mode of the table"),
+        "wiperBlades" => p.wiper_blades = whole as u8,
+        "wiperLength" => p.wiper_length_cm = num,
+        "wiperBlade" => p.wiper_blade_cm = num,
+        "wiperSweep" => p.wiper_sweep_deg = num,
+        "wiperPivot" => p.wiper_pivot_cm = num,
+        "wiperFilm" => p.wiper_film_g = num,
+        "humidity" => p.humidity = num,
+        "mist" => p.mist = num,
+        "roll" => p.roll_deg = num,
+        "windSpeed" => p.wind_kmh = num,
+        "windDirection" => p.wind_dir_deg = num,
+        "rule" => settings.rule = RayRule::from_name(name),
+        "view" => settings.mode = ViewMode::from_name(name),
+        "scene" => settings.scene = Some(name.to_string()),
+        "transparent" => settings.transparent = Some(flag),
+        "aperture" => settings.aperture = Some(num),
+        "focus" => settings.focus = Some(num),
+        other => unreachable!("{other} is in the table but not set here"),
     }
     Ok(())
 }
 
-/// The simulation's parameters under the page's names.
-pub fn values(p: &Params) -> Vec<(&'static str, Value)> {
-    let n = |k, v: f32| (k, Value::Number(v as f64));
-    vec![
-        n("angle", p.angle_deg),
-        n("rainRate", p.rain_rate),
-        n("pitch", p.pitch_cm),
-        n("mcs", p.static_critical_mass),
-        n("mcd", p.dynamic_critical_mass),
-        n("mMin", p.m_min),
-        n("mMax", p.m_max),
-        n("w2", p.w2),
-        n("ad", p.accel_dry),
-        n("adPrime", p.decel_dry),
-        n("aw", p.accel_wet),
-        n("theta", p.contact_angle_deg),
-        n("thetaA", p.advancing_angle_deg),
-        n("thetaR", p.receding_angle_deg),
-        n("affinityMean", p.affinity_mean),
-        n("affinityContrast", p.affinity_contrast),
-        n("affinityScale", p.affinity_scale_cm),
-        n("rainMassMin", p.rain_mass_min),
-        n("rainMassMax", p.rain_mass_max),
-        n("evaporation", p.evaporation_rate),
-        ("wiper", Value::Text(p.wiper.name().into())),
-        n("wiperBlades", p.wiper_blades as f32),
-        n("wiperLength", p.wiper_length_cm),
-        n("wiperBlade", p.wiper_blade_cm),
-        n("wiperSweep", p.wiper_sweep_deg),
-        n("wiperPivot", p.wiper_pivot_cm),
-        n("wiperFilm", p.wiper_film_g),
-        n("humidity", p.humidity),
-        n("mist", p.mist),
-        n("roll", p.roll_deg),
-        n("windSpeed", p.wind_kmh),
-        n("windDirection", p.wind_dir_deg),
-        (
-            "w1",
-            Value::List(p.w1.iter().map(|&w| Value::Number(w as f64)).collect()),
-        ),
-        ("join", Value::Bool(p.join_on_landing)),
-        ("coalesce", Value::Bool(p.coalesce)),
-    ]
+/// What a pane holds besides the simulation's parameters, as `values` reads it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PaneState<'a> {
+    pub preset: Preset,
+    pub rule: RayRule,
+    pub mode: ViewMode,
+    pub scene: &'a str,
+    pub transparent: bool,
+    pub aperture: f32,
+    pub focus: f32,
+}
+
+/// Every parameter `apply` takes, under the page's names, in the table's
+/// order: what `params()` returns, and `setParams` takes back unchanged.
+pub fn values(p: &Params, pane: &PaneState) -> Vec<(&'static str, Value)> {
+    let n = |v: f32| Value::Number(v as f64);
+    let t = |s: &str| Value::Text(s.to_string());
+    TABLE
+        .iter()
+        .filter(|s| s.scope == Scope::Params)
+        .map(|s| {
+            let v = match s.name {
+                "preset" => t(pane.preset.name()),
+                "angle" => n(p.angle_deg),
+                "rainRate" => n(p.rain_rate),
+                "pitch" => n(p.pitch_cm),
+                "mcs" => n(p.static_critical_mass),
+                "mcd" => n(p.dynamic_critical_mass),
+                "w1" => Value::List(p.w1.iter().map(|&w| n(w)).collect()),
+                "mMin" => n(p.m_min),
+                "mMax" => n(p.m_max),
+                "w2" => n(p.w2),
+                "ad" => n(p.accel_dry),
+                "adPrime" => n(p.decel_dry),
+                "aw" => n(p.accel_wet),
+                "theta" => n(p.contact_angle_deg),
+                "thetaA" => n(p.advancing_angle_deg),
+                "thetaR" => n(p.receding_angle_deg),
+                "affinityMean" => n(p.affinity_mean),
+                "affinityContrast" => n(p.affinity_contrast),
+                "affinityScale" => n(p.affinity_scale_cm),
+                "rainMassMin" => n(p.rain_mass_min),
+                "rainMassMax" => n(p.rain_mass_max),
+                "join" => Value::Bool(p.join_on_landing),
+                "coalesce" => Value::Bool(p.coalesce),
+                "evaporation" => n(p.evaporation_rate),
+                "wiper" => t(p.wiper.name()),
+                "wiperBlades" => Value::Number(p.wiper_blades as f64),
+                "wiperLength" => n(p.wiper_length_cm),
+                "wiperBlade" => n(p.wiper_blade_cm),
+                "wiperSweep" => n(p.wiper_sweep_deg),
+                "wiperPivot" => n(p.wiper_pivot_cm),
+                "wiperFilm" => n(p.wiper_film_g),
+                "humidity" => n(p.humidity),
+                "mist" => n(p.mist),
+                "roll" => n(p.roll_deg),
+                "windSpeed" => n(p.wind_kmh),
+                "windDirection" => n(p.wind_dir_deg),
+                "rule" => t(pane.rule.name()),
+                "view" => t(pane.mode.name()),
+                "scene" => t(pane.scene),
+                "transparent" => Value::Bool(pane.transparent),
+                "aperture" => n(pane.aperture),
+                "focus" => n(pane.focus),
+                other => unreachable!("{other} is in the table but not read here"),
+            };
+            (s.name, v)
+        })
+        .collect()
 }

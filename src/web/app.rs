@@ -416,22 +416,30 @@ impl RainApp {
         Ok(())
     }
 
-    /// Sets any of `{ angle, rainRate, pitch, mcs, mcd, w1: [l, c, r], mMin,
-    /// mMax, w2, ad, adPrime, aw, theta, thetaA, thetaR, affinityMean,
-    /// affinityContrast, affinityScale, rainMassMin, rainMassMax, join,
-    /// coalesce, evaporation, wiper: "off"|"intermittent"|"low"|"high",
-    /// wiperBlades, wiperLength, wiperBlade, wiperSweep, wiperPivot,
-    /// wiperFilm, roll, windSpeed, windDirection, transparent: bool, rule:
-    /// "paper"|"blend", view:
-    /// "rendered"|"mass"|"affinity", scene: "day"|"night"|"test" }`. All or
-    /// nothing: a value of the wrong type, not finite or out of range throws
+    /// Sets any of the parameters `params()` returns (`app::param_table`;
+    /// the README's table, `RainPaneElement.paramSpec`). `setParams(params())`
+    /// changes nothing: the same preset keeps its water, the same scene its
+    /// background (the visitor's photos, panorama, photo or video
+    /// included). A new preset starts its own water and parameters, and the
+    /// call's other keys apply on top of those. All or nothing: a value of
+    /// the wrong type, not finite, out of range or an unknown name throws
     /// an Error naming it and changes nothing.
     #[wasm_bindgen(js_name = setParams)]
     pub fn set_params(&mut self, obj: JsValue) -> Result<(), JsError> {
         let mut params: Params = self.sim.params().clone();
-        let extra = apply_js_params(&obj, &mut params)?;
+        let mut extra = apply_js_params(&obj, &mut params)?;
+        let fresh = match extra.preset.filter(|&p| p != self.preset) {
+            Some(preset) => {
+                let sim = preset.build(self.sim.seed());
+                params = sim.params().clone();
+                extra = apply_js_params(&obj, &mut params)?;
+                Some((preset, sim))
+            }
+            None => None,
+        };
         params.validate().map_err(err)?;
         let scene = match &extra.scene {
+            Some(s) if s == self.scene.name() => None,
             Some(s) => Some(
                 SceneKind::from_name(s)
                     .filter(|k| {
@@ -450,6 +458,13 @@ impl RainApp {
             ),
             None => None,
         };
+        if let Some((preset, sim)) = fresh {
+            let seed = sim.seed();
+            self.sim = sim;
+            self.follow = None;
+            self.use_preset(preset);
+            self.start_weathering(seed);
+        }
         self.sim.set_params(params).map_err(err)?;
         if let Some(rule) = extra.rule {
             self.view.rule = rule;

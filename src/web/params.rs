@@ -3,7 +3,7 @@
 
 use wasm_bindgen::prelude::*;
 
-use crate::app::params::{apply, values, PaneSettings, Value};
+use crate::app::params::{apply, values, PaneSettings, PaneState, Value};
 use crate::sim::Params;
 
 fn value_of(v: &JsValue) -> Value {
@@ -45,10 +45,10 @@ pub(crate) fn apply_js_params(obj: &JsValue, p: &mut Params) -> Result<PaneSetti
     Ok(settings)
 }
 
-/// The parameters under `setParams`'s names.
-pub(crate) fn params_to_js(p: &Params) -> js_sys::Object {
+/// Every parameter under `setParams`'s names (what it takes back unchanged).
+pub(crate) fn params_to_js(p: &Params, pane: &PaneState) -> js_sys::Object {
     let o = js_sys::Object::new();
-    for (k, v) in values(p) {
+    for (k, v) in values(p, pane) {
         super::set(&o, k, &js_of(&v));
     }
     o

@@ -93,14 +93,16 @@ impl RainApp {
 
     /// All parameters, in `setParams`'s names.
     pub fn params(&self) -> js_sys::Object {
-        let o = params_to_js(self.sim.params());
-        crate::web::set(&o, "rule", &self.view.rule.name().into());
-        crate::web::set(&o, "view", &self.mode.name().into());
-        crate::web::set(&o, "scene", &self.scene.name().into());
-        crate::web::set(&o, "preset", &self.preset.name().into());
-        crate::web::set(&o, "transparent", &self.transparent.into());
-        crate::web::set(&o, "aperture", &(self.view.camera.aperture_cm as f64).into());
-        crate::web::set(&o, "focus", &(self.view.camera.focus_cm as f64).into());
-        o
+        let scene = self.scene.name();
+        let pane = crate::app::params::PaneState {
+            preset: self.preset,
+            rule: self.view.rule,
+            mode: self.mode,
+            scene,
+            transparent: self.transparent,
+            aperture: self.view.camera.aperture_cm,
+            focus: self.view.camera.focus_cm,
+        };
+        params_to_js(self.sim.params(), &pane)
     }
 }

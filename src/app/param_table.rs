@@ -1,0 +1,444 @@
+//! Every public parameter of a pane, once: its page name, type (a number
+//! with its unit, range and step; a boolean; one of named modes), one-line
+//! doc, attribute, URL key and panel control. `setParams`' checks, the
+//! element's attributes, the URL state, the controls panel, the types
+//! (`rain-pane.d.ts`), the custom-elements manifest, `paramSpec` and the
+//! README's table are all made from it (`app::spec`).
+
+use crate::optics::lens::{MAX_APERTURE_CM, MAX_FOCUS_CM, MIN_FOCUS_CM};
+use crate::sim::{MAX_TURN_DEG, MAX_WIND_KMH};
+
+/// A parameter's type.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Kind {
+    /// A number in `min..=max` (`min` itself excluded where `above_min`).
+    Number {
+        unit: &'static str,
+        min: f64,
+        max: f64,
+        above_min: bool,
+    },
+    /// A whole number in `min..=max`.
+    Integer {
+        min: f64,
+        max: f64,
+    },
+    /// Three numbers, each as `Number` (eq. 2's w1 for k = −1, 0, +1).
+    Triple {
+        min: f64,
+        max: f64,
+        above_min: bool,
+    },
+    Boolean,
+    /// One of these names (value, what it shows).
+    Mode(&'static [(&'static str, &'static str)]),
+    /// Free text (a URL or a CSS selector).
+    Text,
+}
+
+/// Where a parameter is set.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scope {
+    /// `setParams`, `params()`, and wherever else the spec says.
+    Params,
+    /// The element only (an attribute, a URL key): how it starts.
+    Element,
+}
+
+/// Which panel shows a control for it (`controls="basic"` or `"full"`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Panel {
+    Basic,
+    Full,
+    /// The full panel's "Advanced: Table 1 parameters".
+    Advanced,
+}
+
+/// The panel's control: its label (HTML), and for numbers the range and
+/// step the control offers (within the parameter's own range).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Control {
+    pub panel: Panel,
+    pub label: &'static str,
+    pub min: f64,
+    pub max: f64,
+    pub step: f64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Spec {
+    pub name: &'static str,
+    pub kind: Kind,
+    pub scope: Scope,
+    pub doc: &'static str,
+    pub attribute: Option<&'static str>,
+    pub url: Option<&'static str>,
+    pub control: Option<Control>,
+}
+
+const fn number(unit: &'static str, min: f64, max: f64) -> Kind {
+    Kind::Number {
+        unit,
+        min,
+        max,
+        above_min: false,
+    }
+}
+
+/// Above 0 (excluded), up to `max`.
+const fn positive(unit: &'static str, max: f64) -> Kind {
+    Kind::Number {
+        unit,
+        min: 0.0,
+        max,
+        above_min: true,
+    }
+}
+
+const fn p(name: &'static str, kind: Kind, doc: &'static str) -> Spec {
+    Spec {
+        name,
+        kind,
+        scope: Scope::Params,
+        doc,
+        attribute: None,
+        url: None,
+        control: None,
+    }
+}
+
+impl Spec {
+    const fn attr(self, attribute: &'static str, url: &'static str) -> Spec {
+        Spec {
+            attribute: Some(attribute),
+            url: Some(url),
+            ..self
+        }
+    }
+    const fn element(self) -> Spec {
+        Spec {
+            scope: Scope::Element,
+            ..self
+        }
+    }
+    const fn control(self, panel: Panel, label: &'static str, min: f64, max: f64, step: f64) -> Spec {
+        Spec {
+            control: Some(Control {
+                panel,
+                label,
+                min,
+                max,
+                step,
+            }),
+            ..self
+        }
+    }
+    const fn select(self, panel: Panel, label: &'static str) -> Spec {
+        self.control(panel, label, 0.0, 0.0, 0.0)
+    }
+}
+
+pub const PRESETS: &[(&str, &str)] = &[
+    ("rain", "Rainy window (Table 1 with rain)"),
+    ("fig8", "Fig. 8 — droplets of increasing mass"),
+    ("fig9", "Fig. 9 — ten sources fed every second"),
+    ("fig10", "Fig. 10 — random water in advance"),
+    ("fig11", "Fig. 11 — windowpane, 90°, Table 1"),
+    ("fig12", "Fig. 12 — windshield, 35°, rain"),
+];
+pub const WIPERS: &[(&str, &str)] = &[
+    ("off", "off"),
+    ("intermittent", "intermittent"),
+    ("low", "low (45 a minute)"),
+    ("high", "high (65 a minute)"),
+];
+pub const VIEWS: &[(&str, &str)] = &[
+    ("rendered", "rendered (§3)"),
+    ("mass", "mass mᵢⱼ (Figs. 8–10)"),
+    ("affinity", "affinity fᵢⱼ"),
+];
+pub const RULES: &[(&str, &str)] = &[("paper", "paper: one direction"), ("blend", "Fresnel blend")];
+/// The backgrounds: the first three by name; the others once the visitor's
+/// own is loaded (`photos`, `video` are read back, not set).
+pub const SCENES: &[(&str, &str)] = &[
+    ("day", "street, day"),
+    ("night", "street, night"),
+    ("test", "test pattern (faces)"),
+    ("photos", "your photos"),
+    ("panorama", "your panorama"),
+    ("photo", "your photo"),
+    ("video", "a video or live source"),
+];
+pub const BACKENDS: &[(&str, &str)] = &[
+    ("auto", "WebGPU where it works, else WebGL2"),
+    ("webgpu", "WebGPU only"),
+    ("webgl2", "WebGL2 only"),
+];
+pub const PANELS: &[(&str, &str)] = &[("none", "none"), ("basic", "angle and rain"), ("full", "everything")];
+pub const TILTS: &[(&str, &str)] = &[("off", "off"), ("device", "from how the phone is held")];
+
+const DEG: &str = "°";
+const TURN: f64 = MAX_TURN_DEG as f64;
+
+/// The table, in the order the README lists it.
+pub const TABLE: &[Spec] = &[
+    // The run.
+    p(
+        "preset",
+        Kind::Mode(PRESETS),
+        "One of the paper's figures, or the rainy window; a new one starts its own water",
+    )
+    .attr("preset", "preset")
+    .select(Panel::Full, "Preset (the paper's figures)"),
+    p(
+        "seed",
+        Kind::Integer {
+            min: 0.0,
+            max: 9_007_199_254_740_991.0,
+        },
+        "The random seed the water starts from (reset(seed) later)",
+    )
+    .attr("seed", "seed")
+    .element(),
+    p("backend", Kind::Mode(BACKENDS), "Which GPU path draws it")
+        .attr("backend", "backend")
+        .element(),
+    p("controls", Kind::Mode(PANELS), "The controls panel")
+        .attr("controls", "controls")
+        .element(),
+    p(
+        "background",
+        Kind::Text,
+        "A photo, panorama or video URL, or a CSS selector of a page element, behind the pane",
+    )
+    .attr("background", "background")
+    .element(),
+    p(
+        "tilt",
+        Kind::Mode(TILTS),
+        "The pane's angle and roll from how the phone is held",
+    )
+    .attr("tilt", "tilt")
+    .element(),
+    // §2: the pane and the rain.
+    p(
+        "angle",
+        number(DEG, 0.0, 90.0),
+        "The pane's inclination φ from the horizontal",
+    )
+    .attr("angle", "angle")
+    .control(Panel::Basic, "Pane angle φ", 0.0, 90.0, 1.0),
+    p(
+        "rainRate",
+        number("drops/s/m²", 0.0, 1.0e6),
+        "Raindrops landing a second per square metre",
+    )
+    .attr("rain-rate", "rain")
+    .control(Panel::Basic, "Rain", 0.0, 5000.0, 50.0),
+    p("pitch", number("cm", 0.01, 10.0), "The lattice's pitch"),
+    p(
+        "mcs",
+        positive("g", 1.0e3),
+        "Eq. 1: the static critical mass m_c^s(90°)",
+    )
+    .control(Panel::Advanced, "m<sub>c</sub><sup>s</sup>(90°) g", 0.01, 2.0, 0.01),
+    p(
+        "mcd",
+        positive("g", 1.0e3),
+        "Eq. 7: the dynamic critical mass m_c^d(90°)",
+    )
+    .control(Panel::Advanced, "m<sub>c</sub><sup>d</sup>(90°) g", 0.01, 2.0, 0.01),
+    p(
+        "w1",
+        Kind::Triple {
+            min: 0.0,
+            max: 1.0,
+            above_min: true,
+        },
+        "Eq. 2: w1(90°, k) for the three points below, k = −1, 0, +1",
+    )
+    .control(Panel::Advanced, "w<sub>1</sub>(90°, k)", 0.01, 1.0, 0.05),
+    p("mMin", positive("g", 1.0e3), "Eq. 3: the mass left behind, m_min").control(
+        Panel::Advanced,
+        "m<sub>min</sub> g",
+        0.0001,
+        0.05,
+        0.0001,
+    ),
+    p("mMax", positive("g", 1.0e3), "Eq. 3: m_max").control(Panel::Advanced, "m<sub>max</sub> g", 0.01, 1.0, 0.01),
+    p("w2", positive("", 1.0), "Eq. 2: the weight of water already on the way").control(
+        Panel::Advanced,
+        "w<sub>2</sub>",
+        0.01,
+        1.0,
+        0.01,
+    ),
+    p(
+        "ad",
+        number("cm/s²", 0.0, 1.0e4),
+        "Eq. 5: the acceleration on dry glass, a_d(90°)",
+    )
+    .control(Panel::Advanced, "a<sub>d</sub>(90°) cm/s²", 0.0, 50.0, 0.5),
+    p(
+        "adPrime",
+        number("cm/s²", 0.0, 1.0e4),
+        "Eq. 7: the deceleration below m_c^d, a'_d",
+    )
+    .control(Panel::Advanced, "a'<sub>d</sub> cm/s²", 0.0, 50.0, 0.5),
+    p(
+        "aw",
+        number("cm/s²", 0.0, 1.0e4),
+        "Eq. 6: the acceleration on wet glass, a_w(90°)",
+    )
+    .control(Panel::Advanced, "a<sub>w</sub>(90°) cm/s²", 0.0, 50.0, 0.5),
+    p("theta", number(DEG, 1.0, 179.0), "The contact angle θ (eq. 9–11)").control(
+        Panel::Advanced,
+        "θ °",
+        5.0,
+        120.0,
+        1.0,
+    ),
+    p("thetaA", number(DEG, 1.0, 179.0), "The advancing contact angle θ_A").control(
+        Panel::Advanced,
+        "θ<sub>A</sub> °",
+        5.0,
+        120.0,
+        1.0,
+    ),
+    p("thetaR", number(DEG, 1.0, 179.0), "The receding contact angle θ_R").control(
+        Panel::Advanced,
+        "θ<sub>R</sub> °",
+        5.0,
+        120.0,
+        1.0,
+    ),
+    p(
+        "affinityMean",
+        number("", 0.0, 1.0),
+        "The glass's mean affinity for water",
+    ),
+    p(
+        "affinityContrast",
+        number("", 0.0, 1.0),
+        "How much the affinity varies over the glass",
+    )
+    .control(Panel::Advanced, "affinity contrast", 0.0, 1.0, 0.05),
+    p(
+        "affinityScale",
+        number("cm", 0.01, 1.0e4),
+        "The size of the affinity's patches",
+    ),
+    p("rainMassMin", positive("g", 1.0e3), "The lightest raindrop"),
+    p("rainMassMax", positive("g", 1.0e3), "The heaviest raindrop"),
+    p("join", Kind::Boolean, "A raindrop landing on water joins it"),
+    p("coalesce", Kind::Boolean, "Droplets that touch merge (§2.3)"),
+    p(
+        "evaporation",
+        number("g/s/cm", 0.0, 1.0),
+        "Water lost to the air along a wet path",
+    ),
+    // Wipers (Fig. 12).
+    p("wiper", Kind::Mode(WIPERS), "The windshield's wipers")
+        .attr("wiper", "wiper")
+        .select(Panel::Full, "Wipers"),
+    p("wiperBlades", Kind::Integer { min: 1.0, max: 2.0 }, "Blades: 1 or 2"),
+    p(
+        "wiperLength",
+        number("cm", 1.0, 1.0e3),
+        "A wiper from its pivot to its tip",
+    ),
+    p(
+        "wiperBlade",
+        number("cm", 0.5, 1.0e3),
+        "The rubber's length, up to the wiper's",
+    ),
+    p("wiperSweep", number(DEG, 1.0, 180.0), "The angle a wiper sweeps"),
+    p(
+        "wiperPivot",
+        number("cm", 0.0, 1.0e3),
+        "The pivots below the pane's lower edge",
+    ),
+    p(
+        "wiperFilm",
+        number("g", 0.0, 0.1),
+        "Water a blade leaves behind a centimetre",
+    ),
+    // The fog inside and the mist outside.
+    p(
+        "humidity",
+        number("", 0.0, 1.0),
+        "Fog inside the pane, 0..1 (a finger wipes it)",
+    )
+    .attr("humidity", "humidity")
+    .control(Panel::Full, "Humidity inside", 0.0, 1.0, 0.05),
+    p(
+        "mist",
+        number("", 0.0, 1.0),
+        "The rain's fine spray on the outside, 0..1",
+    )
+    .attr("mist", "mist")
+    .control(Panel::Full, "Mist", 0.0, 1.0, 0.05),
+    // The force in the pane's plane.
+    p(
+        "roll",
+        number(DEG, -TURN, TURN),
+        "The pane turned in its plane: gravity's way down it (0 = straight down)",
+    )
+    .attr("roll", "roll")
+    .control(Panel::Full, "Pane turned in its plane", -180.0, 180.0, 5.0),
+    p(
+        "windSpeed",
+        number("km/h", 0.0, MAX_WIND_KMH as f64),
+        "Air over the glass (a car's head wind)",
+    )
+    .attr("wind-speed", "wind")
+    .control(Panel::Basic, "Speed (air up the glass) km/h", 0.0, 130.0, 5.0),
+    p(
+        "windDirection",
+        number(DEG, -TURN, TURN),
+        "The wind's way on the pane (180 = up it)",
+    )
+    .attr("wind-direction", "wind-dir"),
+    // §3: how it is drawn.
+    p("scene", Kind::Mode(SCENES), "What lies behind the pane")
+        .attr("scene", "scene")
+        .select(Panel::Full, "Background"),
+    p(
+        "view",
+        Kind::Mode(VIEWS),
+        "The view through the pane, or the lattice's mass or affinity",
+    )
+    .attr("view", "view")
+    .select(Panel::Full, "View"),
+    p(
+        "rule",
+        Kind::Mode(RULES),
+        "The paper's one-direction rule at each interface, or the Fresnel blend",
+    )
+    .attr("rule", "rule")
+    .select(Panel::Full, "Rays"),
+    p(
+        "transparent",
+        Kind::Boolean,
+        "Clear where the glass is dry: drops over the page",
+    )
+    .attr("transparent", "transparent"),
+    p(
+        "aperture",
+        number("cm", 0.0, MAX_APERTURE_CM as f64),
+        "The lens's diameter (0 = the paper's pinhole)",
+    )
+    .attr("aperture", "aperture")
+    .control(Panel::Full, "Aperture cm", 0.0, 3.0, 0.05),
+    p(
+        "focus",
+        number("cm", MIN_FOCUS_CM as f64, MAX_FOCUS_CM as f64),
+        "Where the lens is focused, from the eye",
+    )
+    .attr("focus", "focus"),
+];
+
+/// The entry for `name`.
+pub fn spec(name: &str) -> Option<&'static Spec> {
+    TABLE.iter().find(|s| s.name == name)
+}
