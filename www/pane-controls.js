@@ -3,31 +3,24 @@
 // params() and stats(). Mixed into RainPaneElement's prototype; `this` is
 // the element.
 import { FACES, num } from './pane-backgrounds.js';
+import { PARAMS } from './param-spec.js';
 import { Ledger, allPlots } from './plots.js';
 
-const PRESETS = [
-  ['rain', 'Rainy window (Table 1 with rain)'],
-  ['fig8', 'Fig. 8 — droplets of increasing mass'],
-  ['fig9', 'Fig. 9 — ten sources fed every second'],
-  ['fig10', 'Fig. 10 — random water in advance'],
-  ['fig11', 'Fig. 11 — windowpane, 90°, Table 1'],
-  ['fig12', 'Fig. 12 — windshield, 35°, rain'],
-];
-// The advanced panel: every Table 1 parameter, [key, label, min, max, step].
-const ADVANCED = [
-  ['mcs', 'm<sub>c</sub><sup>s</sup>(90°) g', 0.01, 2, 0.01],
-  ['mcd', 'm<sub>c</sub><sup>d</sup>(90°) g', 0.01, 2, 0.01],
-  ['mMin', 'm<sub>min</sub> g', 0.0001, 0.05, 0.0001],
-  ['mMax', 'm<sub>max</sub> g', 0.01, 1, 0.01],
-  ['w2', 'w<sub>2</sub>', 0.01, 1, 0.01],
-  ['ad', 'a<sub>d</sub>(90°) cm/s²', 0, 50, 0.5],
-  ['adPrime', "a'<sub>d</sub> cm/s²", 0, 50, 0.5],
-  ['aw', 'a<sub>w</sub>(90°) cm/s²', 0, 50, 0.5],
-  ['theta', 'θ °', 5, 120, 1],
-  ['thetaA', 'θ<sub>A</sub> °', 5, 120, 1],
-  ['thetaR', 'θ<sub>R</sub> °', 5, 120, 1],
-  ['affinityContrast', 'affinity contrast', 0, 1, 0.05],
-];
+const P = Object.fromEntries(PARAMS.map((p) => [p.name, p]));
+// The panel's controls, from the parameter table (src/app/param_table.rs).
+const inPanel = (panel, type) => PARAMS.filter((p) => p.control?.panel === panel && (!type || type.includes(p.type)));
+const unitOf = (p) => (p.unit === '°' || !p.unit ? '' : ` ${p.unit}`);
+const decimals = (p) => (p.control.step < 1 ? Math.min(4, String(p.control.step).split('.')[1]?.length ?? 0) : 0);
+// Controls shown only where they belong: the wind and the wipers on the
+// windshield (or wherever they were set).
+const WRAP = { windSpeed: 'data-wind', wiper: 'data-windshield' };
+const slider = (p) => `<label ${WRAP[p.name] ?? ''}><span>${p.control.label} <output data-o="${p.name}"></output>${unitOf(p)}</span><input data-k="${p.name}" type="range" min="${p.control.min}" max="${p.control.max}" step="${p.control.step}"></label>`;
+// Backgrounds the visitor brings are chosen by bringing them, not here.
+const OWN = ['photos', 'panorama', 'photo', 'video'];
+const select = (p) => `<label ${WRAP[p.name] ?? ''}>${p.control.label}<select data-k="${p.name}">${p.values.map(({ value, label }) => `<option value="${value}"${p.name === 'scene' && OWN.includes(value) ? ' disabled' : ''}>${label}</option>`).join('')}</select></label>`;
+const advanced = (p) => (p.type === 'numbers'
+  ? `<label class="inline">${p.control.label} ${[0, 1, 2].map((n) => `<input data-w1="${n}" type="number" min="${p.control.min}" max="${p.control.max}" step="${p.control.step}">`).join('')}</label>`
+  : `<label class="inline" style="justify-content:space-between"><span>${p.control.label}</span><input data-k="${p.name}" type="number" min="${p.control.min}" max="${p.control.max}" step="${p.control.step}"></label>`);
 
 // The focus control: 0 on the glass to 100 at 20 m, evenly in log distance.
 const FAR_FOCUS_CM = 2000;
@@ -44,21 +37,11 @@ export const controlMethods = {
     const full = mode === 'full';
     panel.innerHTML = `
       ${full ? `<button data-a="collapse" type="button" aria-expanded="true" style="justify-self:end">Hide controls</button>` : ''}
-      ${full ? `<label>Preset (the paper's figures)<select data-k="preset">${PRESETS.map(([v, t]) => `<option value="${v}">${t}</option>`).join('')}</select></label>` : ''}
-      <label><span>Pane angle φ <output data-o="angle"></output></span><input data-k="angle" type="range" min="0" max="90" step="1"></label>
-      <label><span>Rain <output data-o="rainRate"></output> drops/s/m²</span><input data-k="rainRate" type="range" min="0" max="5000" step="50"></label>
-      <label data-wind><span>Speed <output data-o="windSpeed"></output> km/h (air up the glass)</span><input data-k="windSpeed" type="range" min="0" max="130" step="5"></label>
-      ${full ? `<label><span>Pane turned in its plane <output data-o="roll"></output></span><input data-k="roll" type="range" min="-180" max="180" step="5"></label>` : ''}
-      ${full ? `
-      <label><span>Focus <output data-o="focusTo"></output></span><input data-f="focus" type="range" min="0" max="100" step="1" aria-label="Focus, from the glass to the street"></label>
-      <label><span>Aperture <output data-o="aperture"></output> cm</span><input data-k="aperture" type="range" min="0" max="3" step="0.05"></label>
-      <label><span>Humidity inside <output data-o="humidity"></output> (drag to wipe)</span><input data-k="humidity" type="range" min="0" max="1" step="0.05"></label>
-      <label><span>Mist <output data-o="mist"></output></span><input data-k="mist" type="range" min="0" max="1" step="0.05"></label>` : ''}
-      ${full ? `
-      <label>Background<select data-k="scene"><option value="day">street, day</option><option value="night">street, night</option><option value="test">test pattern (faces)</option><option value="photos" disabled>your photos</option><option value="panorama" disabled>your panorama</option><option value="photo" disabled>your photo</option><option value="video" disabled>a video or live source</option></select></label>
-      <label>View<select data-k="view"><option value="rendered">rendered (§3)</option><option value="mass">mass mᵢⱼ (Figs. 8–10)</option><option value="affinity">affinity fᵢⱼ</option></select></label>
-      <label>Rays<select data-k="rule"><option value="paper">paper: one direction</option><option value="blend">Fresnel blend</option></select></label>
-      <label data-windshield>Wipers<select data-k="wiper"><option value="off">off</option><option value="intermittent">intermittent</option><option value="low">low (45 a minute)</option><option value="high">high (65 a minute)</option></select></label>` : ''}
+      ${full ? select(P.preset) : ''}
+      ${inPanel('basic', ['number']).map(slider).join('')}
+      ${full ? inPanel('full', ['number']).map(slider).join('') : ''}
+      ${full ? `<label><span>Focus <output data-o="focusTo"></output></span><input data-f="focus" type="range" min="0" max="100" step="1" aria-label="Focus, from the glass to the street"></label>` : ''}
+      ${full ? inPanel('full', ['mode']).filter((p) => p.name !== 'preset').map(select).join('') : ''}
       <div class="row"><button data-a="pause" type="button"></button>${full ? `<button data-a="step" type="button">Step</button>
         <label class="inline">seed <input data-k="seed" type="number" min="0" step="1" value="1"></label><button data-a="reset" type="button">Reset</button>` : ''}</div>
       ${full ? `
@@ -70,8 +53,7 @@ export const controlMethods = {
         <div class="row" style="font-size:12px">A video behind the glass: <input data-a="video" type="file" accept="video/*" aria-label="A video file"><button data-a="webcam" type="button">Webcam</button></div>
       </details>
       <details><summary>Advanced: Table 1 parameters</summary>
-        <div style="display:grid;gap:4px">${ADVANCED.map(([k, l, mn, mx, st]) => `<label class="inline" style="justify-content:space-between"><span>${l}</span><input data-k="${k}" type="number" min="${mn}" max="${mx}" step="${st}"></label>`).join('')}
-        <label class="inline">w<sub>1</sub>(90°, k) <input data-w1="0" type="number" min="0.01" max="1" step="0.05"><input data-w1="1" type="number" min="0.01" max="1" step="0.05"><input data-w1="2" type="number" min="0.01" max="1" step="0.05"></label></div>
+        <div style="display:grid;gap:4px">${inPanel('advanced').map(advanced).join('')}</div>
       </details>
       <details data-plots><summary>Live plots: the ledger, the masses, eq. 1–3</summary><div class="plots"></div></details>
       <dl class="stats"></dl>` : ''}`;
@@ -80,20 +62,19 @@ export const controlMethods = {
       const ev = el.tagName === 'SELECT' || el.type === 'number' ? 'change' : 'input';
       el.addEventListener(ev, () => {
         try {
-          if (k === 'preset') this.setPreset(el.value, this.app.stats().seed);
-          else if (k === 'seed') {}
-          else if (['scene', 'view', 'rule', 'wiper'].includes(k)) this.setParams({ [k]: el.value });
-          else this.setParams({ [k]: num(k, el.value) });
+          if (k === 'seed') return;
+          const v = P[k]?.type === 'mode' ? el.value : num(k, el.value);
+          this._setParams({ [k]: v }, 'panel');
         } catch (e) { this._error(e); this._syncControls(); }
       });
     });
     panel.querySelector('[data-f=focus]')?.addEventListener('input', (e) => {
-      try { this.setParams({ focus: focusFromSlider(this.app.stats().glassDistance, num('focus', e.target.value)) }); } catch (err) { this._error(err); this._syncControls(); }
+      try { this._setParams({ focus: focusFromSlider(this.app.stats().glassDistance, num('focus', e.target.value)) }, 'panel'); } catch (err) { this._error(err); this._syncControls(); }
     });
     panel.querySelectorAll('[data-w1]').forEach((el) => el.addEventListener('change', () => {
       try {
         const w1 = [...panel.querySelectorAll('[data-w1]')].map((x) => num('w1', x.value));
-        this.setParams({ w1 });
+        this._setParams({ w1 }, 'panel');
       } catch (e) { this._error(e); this._syncControls(); }
     }));
     panel.querySelector('[data-a=pause]')?.addEventListener('click', () => (this._paused ? this.play() : this.pause()));
@@ -139,7 +120,8 @@ export const controlMethods = {
     const q = (sel) => this._panel.querySelector(sel);
     for (const [k, v] of Object.entries(p)) {
       const el = q(`[data-k="${k}"]`);
-      if (el && document.activeElement !== this && el.type !== 'file') el.value = v;
+      // The input the visitor is using is left as it is.
+      if (el && this.shadowRoot.activeElement !== el && el.type !== 'file') el.value = v;
     }
     p.w1?.forEach((v, n) => { const el = q(`[data-w1="${n}"]`); if (el) el.value = v; });
     const focus = q('[data-f=focus]');
@@ -156,11 +138,10 @@ export const controlMethods = {
     // The car's speed, likewise: on the windshield, or wherever wind was set.
     const wind = q('[data-wind]');
     if (wind) wind.hidden = p.preset !== 'fig12' && p.windSpeed === 0;
-    q('[data-o=windSpeed]') && (q('[data-o=windSpeed]').textContent = `${Math.round(p.windSpeed)}`);
-    q('[data-o=roll]') && (q('[data-o=roll]').textContent = `${Math.round(p.roll)}°`);
-    q('[data-o=angle]') && (q('[data-o=angle]').textContent = `${Math.round(p.angle)}°`);
-    q('[data-o=rainRate]') && (q('[data-o=rainRate]').textContent = `${Math.round(p.rainRate)}`);
-    for (const k of ['aperture', 'humidity', 'mist']) { const o = q(`[data-o=${k}]`); if (o) o.textContent = p[k].toFixed(2); }
+    for (const o of this._panel.querySelectorAll('output[data-o]')) {
+      const spec = P[o.dataset.o];
+      if (spec?.control && typeof p[spec.name] === 'number') o.textContent = `${p[spec.name].toFixed(decimals(spec))}${spec.unit === '°' ? '°' : ''}`;
+    }
     const pause = q('[data-a=pause]');
     if (pause) pause.textContent = this._paused ? 'Play' : 'Pause';
   },

@@ -5,16 +5,17 @@
 //   <rain-pane preset="fig12" angle="35" rain-rate="600" scene="night"
 //              controls="none|basic|full" backend="auto|webgpu|webgl2" seed="1">
 //
-// JavaScript API on the element: setParams({...}), loadFaces(files or URLs),
-// loadPanorama(file or URL), loadPhoto(file or URL, { fov }),
+// JavaScript API on the element: setParams({...}), params(), loadFaces(files or
+// URLs), loadPanorama(file or URL), loadPhoto(file or URL, { fov }),
 // setBackground(element, selector, MediaStream, video File or 'webcam'),
-// pause(), play(), step(n), reset(seed), stats(), saveState(), loadState(bytes),
-// wipe(x, y, radiusPx) (a drag on the pane does it too);
-// attributes aperture, focus (cm), humidity and mist (0..1) as setParams;
-// roll (degrees), wind-speed (km/h) and wind-direction (degrees, 180 = up the
-// pane) as setParams' roll, windSpeed and windDirection; tilt="device" takes
-// the pane's angle and roll from how the phone is held (tilt.js);
-// events "ready", "error", "facestatus", "inspect" and "follow" (the
+// pause(), play(), step(n), reset(seed), setPreset(name, seed), stats(),
+// saveState(), loadState(bytes), wipe(x, y, radiusPx) (a drag on the pane
+// does it too), inspectRay(x, y), followDroplet(x, y), unfollow(), plotData().
+// Every parameter, its attribute and URL key: RainPaneElement.paramSpec
+// (param-spec.js, made from src/app/param_table.rs); the types:
+// rain-pane.d.ts. tilt="device" takes the pane's angle and roll from how the
+// phone is held (tilt.js). Events "ready", "error", "change" (parameters
+// changed: { changed, source }), "facestatus", "inspect" and "follow" (the
 // inspector: a ray, a followed droplet). Values that are not finite, out of
 // range or of the wrong type are refused with a thrown Error and change nothing.
 //
@@ -37,6 +38,7 @@ import { backgroundMethods, num } from './pane-backgrounds.js';
 import { controlMethods } from './pane-controls.js';
 import { droplet, legend, sideView } from './inspector.js';
 import { tiltMethods } from './tilt.js';
+import { PARAMS } from './param-spec.js';
 
 const here = new URL('.', import.meta.url);
 const modules = {};
@@ -48,11 +50,28 @@ function loadModule(kind) {
   return modules[kind];
 }
 
-// Numbers set as attributes, by attribute: the lens, the film, the force.
-const NUMBERS = { aperture: 'aperture', focus: 'focus', humidity: 'humidity', mist: 'mist', roll: 'roll', 'wind-speed': 'windSpeed', 'wind-direction': 'windDirection' };
+// The parameters by attribute (src/app/param_table.rs, through param-spec.js).
+const BY_ATTRIBUTE = Object.fromEntries(PARAMS.filter((p) => p.attribute).map((p) => [p.attribute, p]));
+
+/** A parameter's value from its attribute's text (null: the attribute is absent). */
+function fromAttribute(p, text) {
+  if (p.type === 'boolean') return text !== null && text !== 'false';
+  if (p.type === 'number' || p.type === 'integer') return num(p.attribute, text);
+  return text;
+}
+
+/** The keys of `after` whose values differ from `before`'s. */
+function changes(before, after) {
+  const out = {};
+  for (const [k, v] of Object.entries(after)) if (JSON.stringify(v) !== JSON.stringify(before[k])) out[k] = v;
+  return out;
+}
 
 export class RainPaneElement extends HTMLElement {
-  static get observedAttributes() { return ['angle', 'rain-rate', 'preset', 'scene', 'controls', 'seed', 'view', 'rule', 'wiper', 'transparent', 'aperture', 'focus', 'humidity', 'mist', 'roll', 'wind-speed', 'wind-direction', 'tilt']; }
+  static get observedAttributes() { return Object.keys(BY_ATTRIBUTE); }
+
+  /** Every public parameter (name, type, range, default, doc, attribute, URL key, control), for building controls. */
+  static get paramSpec() { return PARAMS; }
 
   constructor() {
     super();
@@ -176,20 +195,12 @@ export class RainPaneElement extends HTMLElement {
 
   attributeChangedCallback(name, _old, value) {
     if (!this.app) return;
-    if (name === 'transparent') {
-      try { this.setParams({ transparent: value !== null }); } catch (e) { this._error(e); }
-      return;
-    }
-    if (name === 'tilt' && value === null) { this._setTilt('off'); return; }
-    if (value === null) return;
+    const p = BY_ATTRIBUTE[name];
     try {
-      if (name === 'angle') this.setParams({ angle: num('angle', value) });
-      else if (name === 'rain-rate') this.setParams({ rainRate: num('rain-rate', value) });
-      else if (name in NUMBERS) this.setParams({ [NUMBERS[name]]: num(name, value) });
-      else if (name === 'tilt') this._setTilt(value);
-      else if (name === 'scene' || name === 'view' || name === 'rule' || name === 'wiper') this.setParams({ [name]: value });
-      else if (name === 'preset') { this.app.setPreset(value, this.app.stats().seed); this._syncControls(); }
+      if (name === 'tilt') this._setTilt(value ?? 'off');
       else if (name === 'controls') this._buildControls();
+      else if (name === 'background') { if (value) this.setBackground(value); }
+      else if (p.setParams && (value !== null || p.type === 'boolean')) this._setParams({ [p.name]: fromAttribute(p, value) }, 'attribute');
     } catch (e) { this._error(e); }
   }
 
@@ -228,13 +239,9 @@ export class RainPaneElement extends HTMLElement {
     this._adoptCanvas();
     // Attributes override the preset's own values where given.
     const p = {};
-    if (this.hasAttribute('angle')) p.angle = num('angle', this.getAttribute('angle'));
-    if (this.hasAttribute('rain-rate')) p.rainRate = num('rain-rate', this.getAttribute('rain-rate'));
-    if (this.hasAttribute('view')) p.view = this.getAttribute('view');
-    if (this.hasAttribute('rule')) p.rule = this.getAttribute('rule');
-    if (this.hasAttribute('wiper')) p.wiper = this.getAttribute('wiper');
-    if (this.hasAttribute('transparent')) p.transparent = true;
-    for (const [a, k] of Object.entries(NUMBERS)) if (this.hasAttribute(a)) p[k] = num(a, this.getAttribute(a));
+    for (const [a, spec] of Object.entries(BY_ATTRIBUTE)) {
+      if (spec.setParams && spec.name !== 'preset' && this.hasAttribute(a)) p[spec.name] = fromAttribute(spec, this.getAttribute(a));
+    }
     if (Object.keys(p).length) this.app.setParams(p);
     if (this.hasAttribute('tilt')) this._setTilt(this.getAttribute('tilt'));
     this._buildControls();
@@ -373,16 +380,33 @@ export class RainPaneElement extends HTMLElement {
     return this.app;
   }
 
-  /** Any of angle, rainRate, the Table 1 parameters, rule, view, scene. */
-  setParams(p) {
+  /**
+   * Any of the parameters params() returns (paramSpec lists them), all or
+   * nothing; a "change" event names what changed and where from
+   * (`options.source`: 'api', or 'url' for a page reading its address).
+   */
+  setParams(p, { source = 'api' } = {}) {
+    if (!['api', 'url'].includes(source)) throw new Error(`source ${JSON.stringify(source)}: expected "api" or "url"`);
+    this._setParams(p, source);
+  }
+
+  _setParams(p, source) {
     if (typeof p !== 'object' || p === null || Array.isArray(p)) throw new Error('setParams expects an object such as { angle: 35 }');
-    this._need().setParams(p);
+    this._changing(source, () => this._need().setParams(p));
     if (p.scene && this.app.stats().scene !== 'video') this._stopLive?.();
     // With fog on, a finger dragged on the pane wipes it instead of
     // scrolling the page.
     const c = this.app.canvas();
     if (c) c.style.touchAction = this.app.params().humidity > 0 ? 'none' : '';
+  }
+
+  /** Runs `f`, then fires "change" with the parameters it changed. */
+  _changing(source, f) {
+    const before = this._need().params();
+    f();
+    const changed = changes(before, this.app.params());
     this._syncControls();
+    if (Object.keys(changed).length) this.dispatchEvent(new CustomEvent('change', { detail: { changed, source } }));
   }
 
   params() { return this._need().params(); }
@@ -405,16 +429,16 @@ export class RainPaneElement extends HTMLElement {
   }
 
   reset(seed) {
-    this._need().reset(num('seed', seed ?? this.app.stats().seed));
-    this._syncControls();
+    const s = num('seed', seed ?? this._need().stats().seed);
+    this._changing('api', () => this.app.reset(s));
   }
 
   setPreset(name, seed) {
-    this._need().setPreset(String(name), num('seed', seed ?? 1));
-    this._syncControls();
+    const s = num('seed', seed ?? 1);
+    this._changing('api', () => this._need().setPreset(String(name), s));
   }
 
-  /** { backend, fps, frameMs, simMs, running, wetPoints, totalMass, fedMass, drainedMass, steps, frames, recoveries, … } */
+  /** What the pane is doing now (rain-pane.d.ts's RainPaneStats lists every field). */
   stats() { return this._need().stats(); }
 
   /**
@@ -471,8 +495,7 @@ export class RainPaneElement extends HTMLElement {
   /** Puts back what saveState returned; anything else throws an Error and changes nothing. */
   loadState(bytes) {
     if (!(bytes instanceof Uint8Array || bytes instanceof ArrayBuffer)) throw new Error('loadState expects the bytes saveState returned (a Uint8Array or ArrayBuffer)');
-    this._need().loadState(bytes instanceof ArrayBuffer ? new Uint8Array(bytes) : bytes);
-    this._syncControls();
+    this._changing('api', () => this._need().loadState(bytes instanceof ArrayBuffer ? new Uint8Array(bytes) : bytes));
   }
 
   _setFaceStatus(key, status) {

@@ -11,6 +11,7 @@ pub mod lattice_view;
 pub mod pane;
 pub mod param_table;
 pub mod params;
+pub mod spec;
 pub mod state;
 
 pub use pane::{view_for, Background};

@@ -370,7 +370,7 @@ pub const TABLE: &[Spec] = &[
         "Fog inside the pane, 0..1 (a finger wipes it)",
     )
     .attr("humidity", "humidity")
-    .control(Panel::Full, "Humidity inside", 0.0, 1.0, 0.05),
+    .control(Panel::Full, "Humidity inside (drag to wipe)", 0.0, 1.0, 0.05),
     p(
         "mist",
         number("", 0.0, 1.0),
@@ -392,7 +392,7 @@ pub const TABLE: &[Spec] = &[
         "Air over the glass (a car's head wind)",
     )
     .attr("wind-speed", "wind")
-    .control(Panel::Basic, "Speed (air up the glass) km/h", 0.0, 130.0, 5.0),
+    .control(Panel::Basic, "Speed (air up the glass)", 0.0, 130.0, 5.0),
     p(
         "windDirection",
         number(DEG, -TURN, TURN),
@@ -429,7 +429,7 @@ pub const TABLE: &[Spec] = &[
         "The lens's diameter (0 = the paper's pinhole)",
     )
     .attr("aperture", "aperture")
-    .control(Panel::Full, "Aperture cm", 0.0, 3.0, 0.05),
+    .control(Panel::Full, "Aperture", 0.0, 3.0, 0.05),
     p(
         "focus",
         number("cm", MIN_FOCUS_CM as f64, MAX_FOCUS_CM as f64),

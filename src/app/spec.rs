@@ -1,0 +1,587 @@
+//! What the page's files say about the element, made from the parameter
+//! table and the lists below: `www/param-spec.js` (the table for the
+//! element, the panel, the URL and `RainPaneElement.paramSpec`),
+//! `www/rain-pane.d.ts` and `www/react.d.ts` (the types),
+//! `www/custom-elements.json` (the Custom Elements Manifest) and the
+//! README's parameter table. `tests/spec.rs` checks the committed files
+//! are these (`RAINPANE_BLESS=1` writes them).
+
+use super::param_table::{Control, Kind, Panel, Scope, Spec, TABLE};
+use super::params::{expected, values, PaneState, Value};
+use super::{view_for, ViewMode};
+use crate::optics::RayRule;
+use crate::sim::Preset;
+use std::fmt::Write;
+
+/// A method, field, event or stat: its name, its TypeScript type (a
+/// method's return type; an event's detail), its doc.
+pub struct Member {
+    pub name: &'static str,
+    pub ts: &'static str,
+    pub doc: &'static str,
+    /// A method's parameters: (name, TypeScript type).
+    pub args: &'static [(&'static str, &'static str)],
+}
+
+const fn m(name: &'static str, args: &'static [(&'static str, &'static str)], ts: &'static str, doc: &'static str) -> Member {
+    Member { name, ts, doc, args }
+}
+
+const fn f(name: &'static str, ts: &'static str, doc: &'static str) -> Member {
+    Member { name, ts, doc, args: &[] }
+}
+
+const BACKGROUND_RESULT: &str = "Promise<RainPaneBackgroundResult>";
+
+/// The element's public methods.
+pub const METHODS: &[Member] = &[
+    m("setParams", &[("params", "Partial<RainPaneParams>")], "void", "Sets any of the parameters, all or nothing: a bad value throws an Error naming it and changes nothing."),
+    m("params", &[], "RainPaneParams", "Every parameter; setParams(params()) changes nothing."),
+    m("stats", &[], "RainPaneStats", "What the pane is doing now."),
+    m("pause", &[], "void", "Stops the water (the picture stays)."),
+    m("play", &[], "void", "Goes on after pause()."),
+    m("step", &[("n", "number")], "void", "n steps of 1/60 s (1..=6000), paused or not."),
+    m("reset", &[("seed", "number")], "void", "The same preset again from a seed, keeping the parameters."),
+    m("setPreset", &[("name", "RainPanePreset"), ("seed", "number")], "void", "Another preset, its own water and parameters."),
+    m("wipe", &[("x", "number"), ("y", "number"), ("radiusPx", "number")], "boolean", "A finger wiping the fog at canvas pixel (x, y); whether it was on the pane."),
+    m("inspectRay", &[("x", "number"), ("y", "number")], "RainPaneRay", "The ray through canvas pixel (x, y), traced by the CPU reference (Fig. 6)."),
+    m("followDroplet", &[("x", "number"), ("y", "number")], "RainPaneFollow", "Follows the droplet at canvas pixel (x, y); \"follow\" events as it moves."),
+    m("unfollow", &[], "void", "Stops following."),
+    m("plotData", &[], "Record<string, unknown>", "What the live plots draw: the ledger, the masses, eq. 1–3."),
+    m("saveState", &[], "Uint8Array", "The simulation and its preset as bytes, for loadState here or on another page."),
+    m("loadState", &[("bytes", "Uint8Array | ArrayBuffer")], "void", "Puts back what saveState returned; anything else throws and changes nothing."),
+    m("loadFaces", &[("input", "FileList | File[] | string[] | Partial<Record<RainPaneFace, File | string>>")], "Promise<RainPaneFaceStatus[]>", "Six cube-face photos, by their file names or by hand."),
+    m("loadPanorama", &[("src", "File | Blob | string")], BACKGROUND_RESULT, "A 360° panorama (2:1) behind the pane."),
+    m("loadPhoto", &[("src", "File | Blob | string"), ("options", "{ fov?: number }")], BACKGROUND_RESULT, "One photo as the view ahead, spanning fov degrees across (60)."),
+    m("setBackground", &[("source", "HTMLImageElement | HTMLVideoElement | HTMLCanvasElement | MediaStream | File | string"), ("options", "{ fov?: number }")], BACKGROUND_RESULT, "A moving background: a page element (or its selector), a stream, a video file, or 'webcam'."),
+];
+
+/// The element's public fields.
+pub const FIELDS: &[Member] = &[
+    f("releaseDelayMs", "number", "Milliseconds out of the document before the GPU device is given back (3000)."),
+];
+
+/// Its events and their details.
+pub const EVENTS: &[Member] = &[
+    f("ready", "{ backend: 'webgpu' | 'webgl2' }", "The pane is drawing; the API may be called."),
+    f("error", "{ message: string; fatal: boolean }", "Something went wrong (fatal: the pane stopped); the message says what."),
+    f("change", "{ changed: Partial<RainPaneParams>; source: 'api' | 'panel' | 'attribute' | 'url' }", "Parameters changed, with their new values and where the change came from."),
+    f("facestatus", "RainPaneFaceStatus", "A background file was read, or refused and why."),
+    f("inspect", "RainPaneRay", "inspectRay traced a ray."),
+    f("follow", "RainPaneFollow", "The followed droplet moved."),
+];
+
+/// `stats()`'s fields (`web/app/report.rs` writes them; a browser test
+/// holds the two together).
+pub const STATS: &[Member] = &[
+    f("backend", "'webgpu' | 'webgl2' | 'none'", "The GPU path drawing it"),
+    f("fps", "number", "Frames a second"),
+    f("weathering", "number", "The rained-on window made so far, 0..1 (1 when done or not asked)"),
+    f("weatheredMs", "number", "Main-thread milliseconds spent making it"),
+    f("weatheredAtMs", "number | null", "When it was swapped in (performance.now())"),
+    f("frameMs", "number", "Milliseconds a frame's call takes"),
+    f("simMs", "number", "Milliseconds a step takes"),
+    f("running", "number", "Droplets running"),
+    f("wetPoints", "number", "Lattice points with water"),
+    f("totalMass", "number", "Water on the pane, g"),
+    f("fedMass", "number", "Water fed so far, g"),
+    f("drainedMass", "number", "Water that ran off, g"),
+    f("evaporatedMass", "number", "Water that evaporated, g"),
+    f("fogMass", "number", "Fog inside, g"),
+    f("fogCondensed", "number", "Fog condensed so far, g"),
+    f("fogEvaporated", "number", "Fog evaporated so far, g"),
+    f("fogWiped", "number", "Fog a finger moved, g"),
+    f("mistMass", "number", "Mist outside, g"),
+    f("glassDistance", "number", "The eye to the glass, cm"),
+    f("steps", "number", "Steps simulated"),
+    f("time", "number", "Seconds simulated"),
+    f("paused", "boolean", "Paused"),
+    f("preset", "RainPanePreset", "The preset"),
+    f("wiperPhase", "number", "Where the wipers are in their cycle"),
+    f("wiperBead", "number", "Water the blades carry, g"),
+    f("scene", "RainPaneScene", "The background"),
+    f("sceneReady", "boolean", "The built-in street is made at full resolution"),
+    f("width", "number", "The drawing buffer's width, px"),
+    f("height", "number", "The drawing buffer's height, px"),
+    f("seed", "number", "The seed the water started from"),
+    f("lost", "boolean", "The GPU device is lost (being replaced)"),
+    f("lostReason", "string", "Why the last device was lost, if one was"),
+    f("frames", "number", "Frames drawn"),
+    f("recoveries", "number", "Devices replaced"),
+    f("gpuReleased", "boolean", "The GPU was given back (out of the page)"),
+    f("tracedPixels", "number", "Pixels traced in the last frame"),
+    f("pixels", "number", "Pixels in the frame"),
+    f("capsDrawn", "number", "Caps drawn in the last frame"),
+    f("dryDraws", "number", "Times the pane without water was drawn"),
+    f("lastError", "string", "The last GPU error, if any"),
+    f("firstFrameMs", "number", "When the first frame was drawn (performance.now())"),
+];
+
+/// Stats that are there only sometimes.
+const OPTIONAL_STATS: &[&str] = &["lostReason", "lastError", "firstFrameMs"];
+
+/// The defaults: the `rain` preset's parameters and view, the element's own.
+pub fn defaults() -> Vec<(&'static str, Value)> {
+    let preset = Preset::Rain;
+    let view = view_for(preset);
+    let pane = PaneState {
+        preset,
+        rule: RayRule::OneDirection,
+        mode: ViewMode::Rendered,
+        scene: "day",
+        transparent: false,
+        aperture: view.camera.aperture_cm,
+        focus: view.camera.focus_cm,
+    };
+    let mut out = values(preset.build(1).params(), &pane);
+    for s in TABLE.iter().filter(|s| s.scope == Scope::Element) {
+        let v = match s.name {
+            "seed" => Value::Number(1.0),
+            "backend" => Value::Text("auto".into()),
+            "controls" => Value::Text("none".into()),
+            "tilt" => Value::Text("off".into()),
+            "inspect" => Value::Bool(false),
+            _ => continue,
+        };
+        out.push((s.name, v));
+    }
+    out
+}
+
+fn default_of<'a>(defaults: &'a [(&str, Value)], name: &str) -> Option<&'a Value> {
+    defaults.iter().find(|(k, _)| *k == name).map(|(_, v)| v)
+}
+
+/// A JSON string.
+fn js(s: &str) -> String {
+    let mut out = String::from("\"");
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            '\n' => out.push_str("\\n"),
+            c if (c as u32) < 0x20 => {
+                let _ = write!(out, "\\u{:04x}", c as u32);
+            }
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+fn num(x: f64) -> String {
+    if x.fract() == 0.0 && x.abs() <= 9_007_199_254_740_991.0 {
+        format!("{}", x as i64)
+    } else {
+        format!("{}", x as f32)
+    }
+}
+
+fn value_json(v: &Value) -> String {
+    match v {
+        Value::Number(x) => num(*x),
+        Value::Bool(b) => b.to_string(),
+        Value::Text(t) => js(t),
+        Value::List(items) => format!("[{}]", items.iter().map(value_json).collect::<Vec<_>>().join(", ")),
+        Value::Other(_) => "null".into(),
+    }
+}
+
+/// The TypeScript type of a value of `kind`.
+pub fn ts_type(kind: &Kind) -> String {
+    match kind {
+        Kind::Number { .. } | Kind::Integer { .. } => "number".into(),
+        Kind::Triple { .. } => "[number, number, number]".into(),
+        Kind::Boolean => "boolean".into(),
+        Kind::Mode(names) => names.iter().map(|(n, _)| format!("'{n}'")).collect::<Vec<_>>().join(" | "),
+        Kind::Text => "string".into(),
+    }
+}
+
+fn type_name(kind: &Kind) -> &'static str {
+    match kind {
+        Kind::Number { .. } => "number",
+        Kind::Integer { .. } => "integer",
+        Kind::Triple { .. } => "numbers",
+        Kind::Boolean => "boolean",
+        Kind::Mode(_) => "mode",
+        Kind::Text => "text",
+    }
+}
+
+fn control_json(c: &Control) -> String {
+    let panel = match c.panel {
+        Panel::Basic => "basic",
+        Panel::Full => "full",
+        Panel::Advanced => "advanced",
+    };
+    format!(
+        "{{ \"panel\": {}, \"label\": {}, \"min\": {}, \"max\": {}, \"step\": {} }}",
+        js(panel),
+        js(c.label),
+        num(c.min),
+        num(c.max),
+        num(c.step)
+    )
+}
+
+fn spec_json(s: &Spec, defaults: &[(&str, Value)]) -> String {
+    let mut o = vec![
+        format!("\"name\": {}", js(s.name)),
+        format!("\"type\": {}", js(type_name(&s.kind))),
+        format!("\"setParams\": {}", s.scope == Scope::Params),
+    ];
+    match s.kind {
+        Kind::Number {
+            unit,
+            min,
+            max,
+            above_min,
+        } => {
+            o.push(format!("\"unit\": {}", js(unit)));
+            o.push(format!("\"min\": {}, \"max\": {}, \"aboveMin\": {above_min}", num(min), num(max)));
+        }
+        Kind::Integer { min, max } => o.push(format!("\"min\": {}, \"max\": {}", num(min), num(max))),
+        Kind::Triple { min, max, above_min } => {
+            o.push(format!("\"min\": {}, \"max\": {}, \"aboveMin\": {above_min}", num(min), num(max)))
+        }
+        Kind::Mode(names) => {
+            let list: Vec<_> = names
+                .iter()
+                .map(|(v, l)| format!("{{ \"value\": {}, \"label\": {} }}", js(v), js(l)))
+                .collect();
+            o.push(format!("\"values\": [{}]", list.join(", ")));
+        }
+        Kind::Boolean | Kind::Text => {}
+    }
+    o.push(format!("\"expected\": {}", js(&expected(&s.kind))));
+    o.push(format!(
+        "\"default\": {}",
+        default_of(defaults, s.name).map_or("null".into(), value_json)
+    ));
+    o.push(format!("\"doc\": {}", js(s.doc)));
+    o.push(format!("\"attribute\": {}", s.attribute.map_or("null".into(), js)));
+    o.push(format!("\"url\": {}", s.url.map_or("null".into(), js)));
+    o.push(format!("\"control\": {}", s.control.as_ref().map_or("null".into(), control_json)));
+    format!("  {{ {} }}", o.join(", "))
+}
+
+const GENERATED: &str = "Made from src/app/param_table.rs and src/app/spec.rs by `RAINPANE_BLESS=1 cargo test --test spec`: edit those, not this.";
+
+/// `www/param-spec.js`: the table as the element, the panel and the URL read it.
+pub fn param_spec_js() -> String {
+    let defaults = defaults();
+    let rows: Vec<_> = TABLE.iter().map(|s| spec_json(s, &defaults)).collect();
+    let stats: Vec<_> = STATS.iter().map(|s| js(s.name)).collect();
+    format!(
+        "// {GENERATED}\n\
+         // Every public parameter of <rain-pane>: name, type (number with unit and\n\
+         // range, integer, numbers, boolean, mode with its values, text), whether\n\
+         // setParams takes it, default, doc, attribute, URL key, panel control.\n\
+         export const PARAMS = Object.freeze([\n{}\n].map(Object.freeze));\n\n\
+         /** The fields of stats(). */\n\
+         export const STATS = Object.freeze([{}]);\n",
+        rows.join(",\n"),
+        stats.join(", ")
+    )
+}
+
+fn doc_comment(out: &mut String, indent: &str, doc: &str) {
+    let _ = writeln!(out, "{indent}/** {doc} */");
+}
+
+fn param_doc(s: &Spec, defaults: &[(&str, Value)]) -> String {
+    let mut doc = s.doc.to_string();
+    if let Kind::Number { .. } | Kind::Integer { .. } | Kind::Triple { .. } = s.kind {
+        let _ = write!(doc, ": {}", expected(&s.kind));
+    }
+    if let Some(d) = default_of(defaults, s.name) {
+        let _ = write!(doc, ". @default {}", value_json(d));
+    }
+    doc
+}
+
+/// `www/rain-pane.d.ts`.
+pub fn dts() -> String {
+    let defaults = defaults();
+    let mut o = String::new();
+    let _ = writeln!(o, "// {GENERATED}\n");
+    let modes = [
+        ("RainPanePreset", "preset"),
+        ("RainPaneScene", "scene"),
+        ("RainPaneView", "view"),
+        ("RainPaneRule", "rule"),
+        ("RainPaneWiper", "wiper"),
+        ("RainPaneBackend", "backend"),
+        ("RainPaneControls", "controls"),
+        ("RainPaneTilt", "tilt"),
+    ];
+    for (ty, name) in modes {
+        let s = TABLE.iter().find(|s| s.name == name).expect("in the table");
+        let _ = writeln!(o, "export type {ty} = {};", ts_type(&s.kind));
+    }
+    o.push_str("export type RainPaneFace = 'right' | 'left' | 'top' | 'bottom' | 'front' | 'back';\n\n");
+    o.push_str("/** Every parameter setParams takes and params() returns. */\nexport interface RainPaneParams {\n");
+    for s in TABLE.iter().filter(|s| s.scope == Scope::Params) {
+        doc_comment(&mut o, "  ", &param_doc(s, &defaults));
+        let ty = match s.name {
+            "preset" => "RainPanePreset".to_string(),
+            "scene" => "RainPaneScene".into(),
+            "view" => "RainPaneView".into(),
+            "rule" => "RainPaneRule".into(),
+            "wiper" => "RainPaneWiper".into(),
+            _ => ts_type(&s.kind),
+        };
+        let _ = writeln!(o, "  {}: {ty};", s.name);
+    }
+    o.push_str("}\n\n/** What stats() returns. */\nexport interface RainPaneStats {\n");
+    for s in STATS {
+        doc_comment(&mut o, "  ", s.doc);
+        let opt = if OPTIONAL_STATS.contains(&s.name) { "?" } else { "" };
+        let _ = writeln!(o, "  {}{opt}: {};", s.name, s.ts);
+    }
+    o.push_str("}\n\n");
+    o.push_str(TYPES);
+    o.push_str("\n/** One entry of RainPaneElement.paramSpec: a page can build its own controls from them. */\n");
+    o.push_str(PARAM_SPEC_TYPE);
+    o.push_str("\n/** The details of <rain-pane>'s events. */\nexport interface RainPaneEventMap {\n");
+    for e in EVENTS {
+        doc_comment(&mut o, "  ", e.doc);
+        let _ = writeln!(o, "  {}: CustomEvent<{}>;", e.name, e.ts);
+    }
+    o.push_str("}\n\n/** Its attributes, as HTML gives them (strings; a boolean by its presence). */\nexport interface RainPaneAttributes {\n");
+    for s in TABLE.iter().filter(|s| s.attribute.is_some()) {
+        doc_comment(&mut o, "  ", &param_doc(s, &defaults));
+        let ty = match s.kind {
+            Kind::Number { .. } | Kind::Integer { .. } => "number | string".to_string(),
+            Kind::Boolean => "boolean | ''".into(),
+            _ => ts_type(&s.kind),
+        };
+        let _ = writeln!(o, "  '{}'?: {ty};", s.attribute.expect("filtered"));
+    }
+    o.push_str(
+        "}\n\n/**\n * <rain-pane>: water droplets running down a glass pane (Kaneda, Kagawa and\n * Yamashita), simulated and drawn with WebGPU or WebGL2.\n */\nexport declare class RainPaneElement extends HTMLElement {\n",
+    );
+    o.push_str("  /** Every public parameter, for building controls. */\n  static readonly paramSpec: readonly RainPaneParamSpec[];\n");
+    o.push_str("  static readonly observedAttributes: readonly string[];\n");
+    for fd in FIELDS {
+        doc_comment(&mut o, "  ", fd.doc);
+        let _ = writeln!(o, "  {}: {};", fd.name, fd.ts);
+    }
+    for me in METHODS {
+        doc_comment(&mut o, "  ", me.doc);
+        let optional = ["seed", "radiusPx", "options", "n"];
+        let args: Vec<_> = me
+            .args
+            .iter()
+            .map(|(n, t)| format!("{n}{}: {t}", if optional.contains(n) { "?" } else { "" }))
+            .collect();
+        let _ = writeln!(o, "  {}({}): {};", me.name, args.join(", "), me.ts);
+    }
+    o.push_str(
+        "  addEventListener<K extends keyof RainPaneEventMap>(type: K, listener: (this: RainPaneElement, ev: RainPaneEventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;\n\
+         \x20 addEventListener<K extends keyof HTMLElementEventMap>(type: K, listener: (this: RainPaneElement, ev: HTMLElementEventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;\n\
+         \x20 addEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | AddEventListenerOptions): void;\n\
+         \x20 removeEventListener<K extends keyof RainPaneEventMap>(type: K, listener: (this: RainPaneElement, ev: RainPaneEventMap[K]) => unknown, options?: boolean | EventListenerOptions): void;\n\
+         \x20 removeEventListener<K extends keyof HTMLElementEventMap>(type: K, listener: (this: RainPaneElement, ev: HTMLElementEventMap[K]) => unknown, options?: boolean | EventListenerOptions): void;\n\
+         \x20 removeEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | EventListenerOptions): void;\n}\n\n\
+         declare global {\n  interface HTMLElementTagNameMap {\n    'rain-pane': RainPaneElement;\n  }\n}\n",
+    );
+    o
+}
+
+const PARAM_SPEC_TYPE: &str = "export interface RainPaneParamSpec {
+  readonly name: string;
+  readonly type: 'number' | 'integer' | 'numbers' | 'boolean' | 'mode' | 'text';
+  /** Whether setParams takes it (else the element's attribute or URL key only). */
+  readonly setParams: boolean;
+  readonly unit?: string;
+  readonly min?: number;
+  readonly max?: number;
+  /** min itself is not allowed. */
+  readonly aboveMin?: boolean;
+  readonly values?: readonly { readonly value: string; readonly label: string }[];
+  /** What a value should be, in words. */
+  readonly expected: string;
+  readonly default: number | boolean | string | readonly number[] | null;
+  readonly doc: string;
+  readonly attribute: string | null;
+  readonly url: string | null;
+  readonly control: { readonly panel: 'basic' | 'full' | 'advanced'; readonly label: string; readonly min: number; readonly max: number; readonly step: number } | null;
+}
+";
+
+const TYPES: &str = "/** A background file read, or refused and why. */
+export interface RainPaneFaceStatus {
+  ok: boolean;
+  face: RainPaneFace | null;
+  file?: string;
+  kind?: string;
+  width?: number;
+  height?: number;
+  error?: string;
+}
+
+/** What loadPanorama, loadPhoto and setBackground resolve to. */
+export interface RainPaneBackgroundResult {
+  ok: boolean;
+  kind: 'panorama' | 'photo' | 'video';
+  width?: number;
+  height?: number;
+  error?: string;
+}
+
+/** One interface the ray met (Fig. 6). */
+export interface RainPaneRayEvent {
+  surface: string;
+  point: [number, number, number];
+  pane: [number, number];
+  n1: number;
+  n2: number;
+  incidenceDeg: number;
+  refractionDeg: number | null;
+  reflectance: number;
+  transmittance: number;
+  followed: string;
+  tir: boolean;
+}
+
+/** The ray through one pixel, as the CPU reference traces it. */
+export interface RainPaneRay {
+  x: number;
+  y: number;
+  hitPane: boolean;
+  enteredWater: boolean;
+  reflections: number;
+  endedInRoom: boolean;
+  face: RainPaneFace;
+  texel: [number, number];
+  colour: [number, number, number];
+  events: RainPaneRayEvent[];
+  [more: string]: unknown;
+}
+
+/** A followed droplet and its moves (§2). */
+export interface RainPaneFollow {
+  mass: number;
+  mcs: number;
+  mcd: number;
+  running: boolean;
+  velocity: number;
+  contactAngleDeg: number;
+  moves: Record<string, unknown>[];
+  [more: string]: unknown;
+}
+";
+
+/// `www/react.d.ts`: React 19's JSX for `<rain-pane>`.
+pub fn react_dts() -> String {
+    format!(
+        "// {GENERATED}\n\
+         // `import 'rainpane/react'` (types only) makes <rain-pane> a JSX element in React 19.\n\
+         import type {{ DetailedHTMLProps, HTMLAttributes }} from 'react';\n\
+         import type {{ RainPaneAttributes, RainPaneElement }} from './rain-pane.js';\n\n\
+         export type RainPaneProps = DetailedHTMLProps<HTMLAttributes<RainPaneElement>, RainPaneElement> & RainPaneAttributes;\n\n\
+         declare module 'react' {{\n  namespace JSX {{\n    interface IntrinsicElements {{\n      'rain-pane': RainPaneProps;\n    }}\n  }}\n}}\n"
+    )
+}
+
+/// `www/custom-elements.json` (schema 2.1.0).
+pub fn manifest() -> String {
+    let defaults = defaults();
+    let attrs: Vec<_> = TABLE
+        .iter()
+        .filter_map(|s| {
+            let a = s.attribute?;
+            let default = default_of(&defaults, s.name).map_or("".into(), |d| {
+                format!(", \"default\": {}", js(&value_json(d)))
+            });
+            let field = if s.scope == Scope::Params {
+                format!(", \"fieldName\": {}", js(s.name))
+            } else {
+                String::new()
+            };
+            Some(format!(
+                "            {{ \"name\": {}, \"type\": {{ \"text\": {} }}, \"description\": {}{default}{field} }}",
+                js(a),
+                js(&ts_type(&s.kind)),
+                js(&param_doc(s, &defaults))
+            ))
+        })
+        .collect();
+    let mut members: Vec<_> = FIELDS
+        .iter()
+        .map(|fd| {
+            format!(
+                "            {{ \"kind\": \"field\", \"name\": {}, \"type\": {{ \"text\": {} }}, \"description\": {} }}",
+                js(fd.name),
+                js(fd.ts),
+                js(fd.doc)
+            )
+        })
+        .collect();
+    members.push("            { \"kind\": \"field\", \"name\": \"paramSpec\", \"static\": true, \"readonly\": true, \"type\": { \"text\": \"readonly RainPaneParamSpec[]\" }, \"description\": \"Every public parameter, for building controls.\" }".into());
+    for me in METHODS {
+        let params: Vec<_> = me
+            .args
+            .iter()
+            .map(|(n, t)| format!("{{ \"name\": {}, \"type\": {{ \"text\": {} }} }}", js(n), js(t)))
+            .collect();
+        members.push(format!(
+            "            {{ \"kind\": \"method\", \"name\": {}, \"parameters\": [{}], \"return\": {{ \"type\": {{ \"text\": {} }} }}, \"description\": {} }}",
+            js(me.name),
+            params.join(", "),
+            js(me.ts),
+            js(me.doc)
+        ));
+    }
+    let events: Vec<_> = EVENTS
+        .iter()
+        .map(|e| {
+            format!(
+                "            {{ \"name\": {}, \"type\": {{ \"text\": {} }}, \"description\": {} }}",
+                js(e.name),
+                js(&format!("CustomEvent<{}>", e.ts)),
+                js(e.doc)
+            )
+        })
+        .collect();
+    format!(
+        "{{\n  \"schemaVersion\": \"2.1.0\",\n  \"readme\": \"README.md\",\n  \"modules\": [\n    {{\n      \"kind\": \"javascript-module\",\n      \"path\": \"rain-pane.js\",\n      \"declarations\": [\n        {{\n          \"kind\": \"class\",\n          \"name\": \"RainPaneElement\",\n          \"tagName\": \"rain-pane\",\n          \"customElement\": true,\n          \"superclass\": {{ \"name\": \"HTMLElement\" }},\n          \"description\": \"Water droplets running down a glass pane (Kaneda, Kagawa and Yamashita), simulated and drawn with WebGPU or WebGL2.\",\n          \"attributes\": [\n{}\n          ],\n          \"members\": [\n{}\n          ],\n          \"events\": [\n{}\n          ]\n        }}\n      ],\n      \"exports\": [\n        {{ \"kind\": \"js\", \"name\": \"RainPaneElement\", \"declaration\": {{ \"name\": \"RainPaneElement\", \"module\": \"rain-pane.js\" }} }},\n        {{ \"kind\": \"custom-element-definition\", \"name\": \"rain-pane\", \"declaration\": {{ \"name\": \"RainPaneElement\", \"module\": \"rain-pane.js\" }} }}\n      ]\n    }}\n  ]\n}}\n",
+        attrs.join(",\n"),
+        members.join(",\n"),
+        events.join(",\n")
+    )
+}
+
+/// The README's parameter table (between its markers).
+pub fn readme_table() -> String {
+    let defaults = defaults();
+    let mut o = String::from(
+        "| Parameter | Type | Default | Attribute | URL | What it is |\n|---|---|---|---|---|---|\n",
+    );
+    for s in TABLE {
+        let ty = match s.kind {
+            Kind::Mode(names) => names.iter().map(|(n, _)| format!("`{n}`")).collect::<Vec<_>>().join(" "),
+            Kind::Boolean => "boolean".into(),
+            Kind::Text => "text".into(),
+            _ => expected(&s.kind),
+        };
+        let name = if s.scope == Scope::Params {
+            format!("`{}`", s.name)
+        } else {
+            format!("`{}` (element)", s.name)
+        };
+        let code = |x: Option<&str>| x.map_or("".into(), |x| format!("`{x}`"));
+        let _ = writeln!(
+            o,
+            "| {name} | {ty} | {} | {} | {} | {} |",
+            default_of(&defaults, s.name).map_or("".into(), |d| format!("`{}`", value_json(d))),
+            code(s.attribute),
+            code(s.url),
+            s.doc
+        );
+    }
+    o
+}

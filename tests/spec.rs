@@ -1,0 +1,86 @@
+//! The files made from the parameter table (`app::spec`) are the ones in
+//! the repository: `www/param-spec.js`, the types, the manifest and the
+//! README's table. `RAINPANE_BLESS=1 cargo test --test spec` writes them.
+
+use rainpane::app::param_table::{Scope, TABLE};
+use rainpane::app::spec;
+use std::path::Path;
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn bless() -> bool {
+    std::env::var_os("RAINPANE_BLESS").is_some_and(|v| v != "0")
+}
+
+fn same(path: &str, want: &str) {
+    let file = root().join(path);
+    if bless() {
+        std::fs::write(&file, want).unwrap();
+        return;
+    }
+    let have = std::fs::read_to_string(&file).unwrap_or_default();
+    assert!(
+        have == want,
+        "{path} is not what src/app/param_table.rs and src/app/spec.rs make: RAINPANE_BLESS=1 cargo test --test spec"
+    );
+}
+
+const BEGIN: &str = "<!-- params:begin (made by tests/spec.rs from src/app/param_table.rs) -->\n";
+const END: &str = "<!-- params:end -->";
+
+#[test]
+fn the_made_files_are_up_to_date() {
+    same("www/param-spec.js", &spec::param_spec_js());
+    same("www/rain-pane.d.ts", &spec::dts());
+    same("www/react.d.ts", &spec::react_dts());
+    same("www/custom-elements.json", &spec::manifest());
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let (a, rest) = readme.split_once(BEGIN).expect("the README's params:begin marker");
+    let (_, b) = rest.split_once(END).expect("the README's params:end marker");
+    same("README.md", &format!("{a}{BEGIN}{}{END}{b}", spec::readme_table()));
+}
+
+#[test]
+fn every_parameter_has_a_doc_and_unique_names() {
+    let mut seen = std::collections::HashSet::new();
+    for s in TABLE {
+        assert!(s.doc.len() > 10, "{}: doc", s.name);
+        assert!(seen.insert(s.name), "{} twice", s.name);
+        if let Some(a) = s.attribute {
+            assert!(seen.insert(a) || a == s.name, "attribute {a} twice");
+            assert_eq!(a, a.to_ascii_lowercase(), "attributes are lower case");
+        }
+        if let Some(u) = s.url {
+            assert!(!u.is_empty());
+        }
+    }
+    // The element's own are never setParams' (the table says which).
+    assert!(TABLE.iter().any(|s| s.scope == Scope::Element));
+}
+
+#[test]
+fn the_manifest_is_json_and_names_every_attribute() {
+    let m = spec::manifest();
+    // A light check of the JSON's shape: balanced brackets outside strings.
+    let (mut depth, mut in_str, mut esc) = (0i32, false, false);
+    for c in m.chars() {
+        match (in_str, esc, c) {
+            (true, true, _) => esc = false,
+            (true, false, '\\') => esc = true,
+            (true, false, '"') => in_str = false,
+            (false, _, '"') => in_str = true,
+            (false, _, '{' | '[') => depth += 1,
+            (false, _, '}' | ']') => {
+                depth -= 1;
+                assert!(depth >= 0);
+            }
+            _ => {}
+        }
+    }
+    assert_eq!((depth, in_str), (0, false));
+    for s in TABLE.iter().filter_map(|s| s.attribute) {
+        assert!(m.contains(&format!("\"name\": \"{s}\"")), "{s}");
+    }
+}
