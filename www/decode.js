@@ -1,7 +1,6 @@
 // Photos and panoramas decoded off the main thread, in a worker running the
 // WebGPU build's decodePhoto (the image crate under its limits), so large
 // images never stall the animation; and the bytes of a File, a Blob or a URL.
-const here = new URL('.', import.meta.url);
 
 /** The bytes of a File, a Blob or a URL. */
 export async function bytesOf(src) {
@@ -19,7 +18,8 @@ let jobs = 0;
 const pending = new Map();
 export function decodeInWorker(bytes) {
   if (!worker) {
-    worker = new Worker(new URL('decode-worker.js', here), { type: 'module' });
+    // Literal, so that bundlers see the worker and bundle it too.
+    worker = new Worker(new URL('./decode-worker.js', import.meta.url), { type: 'module' });
     worker.onmessage = (e) => {
       const { id, error, width, height, rgba } = e.data;
       const p = pending.get(id);

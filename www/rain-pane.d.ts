@@ -337,8 +337,8 @@ export declare class RainPaneElement extends HTMLElement {
   static readonly observedAttributes: readonly string[];
   /** Milliseconds out of the document before the GPU device is given back (3000). */
   releaseDelayMs: number;
-  /** Sets any of the parameters, all or nothing: a bad value throws an Error naming it and changes nothing. */
-  setParams(params: Partial<RainPaneParams>): void;
+  /** Sets any of the parameters, all or nothing: a bad value throws an Error naming it and changes nothing. The change event names options.source (api). */
+  setParams(params: Partial<RainPaneParams>, options?: { source?: 'api' | 'url' }): void;
   /** Every parameter; setParams(params()) changes nothing. */
   params(): RainPaneParams;
   /** What the pane is doing now. */

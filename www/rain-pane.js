@@ -40,13 +40,16 @@ import { droplet, legend, sideView } from './inspector.js';
 import { tiltMethods } from './tilt.js';
 import { PARAMS } from './param-spec.js';
 
-const here = new URL('.', import.meta.url);
+// Written out literally, so that bundlers (Vite, webpack, Rollup) see both
+// builds and their wasm (wasm-bindgen's `new URL('…_bg.wasm', import.meta.url)`)
+// and only the one a visitor needs is downloaded.
+const BUILDS = {
+  webgpu: () => import('./pkg/rainpane.js'),
+  webgl: () => import('./pkg-webgl/rainpane.js'),
+};
 const modules = {};
 function loadModule(kind) {
-  if (!modules[kind]) {
-    const url = new URL(kind === 'webgl' ? 'pkg-webgl/rainpane.js' : 'pkg/rainpane.js', here);
-    modules[kind] = import(url.href).then(async (m) => { await m.default(); return m; });
-  }
+  modules[kind] ||= BUILDS[kind]().then(async (m) => { await m.default(); return m; });
   return modules[kind];
 }
 

@@ -23,19 +23,29 @@ pub struct Member {
     pub args: &'static [(&'static str, &'static str)],
 }
 
-const fn m(name: &'static str, args: &'static [(&'static str, &'static str)], ts: &'static str, doc: &'static str) -> Member {
+const fn m(
+    name: &'static str,
+    args: &'static [(&'static str, &'static str)],
+    ts: &'static str,
+    doc: &'static str,
+) -> Member {
     Member { name, ts, doc, args }
 }
 
 const fn f(name: &'static str, ts: &'static str, doc: &'static str) -> Member {
-    Member { name, ts, doc, args: &[] }
+    Member {
+        name,
+        ts,
+        doc,
+        args: &[],
+    }
 }
 
 const BACKGROUND_RESULT: &str = "Promise<RainPaneBackgroundResult>";
 
 /// The element's public methods.
 pub const METHODS: &[Member] = &[
-    m("setParams", &[("params", "Partial<RainPaneParams>")], "void", "Sets any of the parameters, all or nothing: a bad value throws an Error naming it and changes nothing."),
+    m("setParams", &[("params", "Partial<RainPaneParams>"), ("options", "{ source?: 'api' | 'url' }")], "void", "Sets any of the parameters, all or nothing: a bad value throws an Error naming it and changes nothing. The change event names options.source (api)."),
     m("params", &[], "RainPaneParams", "Every parameter; setParams(params()) changes nothing."),
     m("stats", &[], "RainPaneStats", "What the pane is doing now."),
     m("pause", &[], "void", "Stops the water (the picture stays)."),
@@ -57,16 +67,34 @@ pub const METHODS: &[Member] = &[
 ];
 
 /// The element's public fields.
-pub const FIELDS: &[Member] = &[
-    f("releaseDelayMs", "number", "Milliseconds out of the document before the GPU device is given back (3000)."),
-];
+pub const FIELDS: &[Member] = &[f(
+    "releaseDelayMs",
+    "number",
+    "Milliseconds out of the document before the GPU device is given back (3000).",
+)];
 
 /// Its events and their details.
 pub const EVENTS: &[Member] = &[
-    f("ready", "{ backend: 'webgpu' | 'webgl2' }", "The pane is drawing; the API may be called."),
-    f("error", "{ message: string; fatal: boolean }", "Something went wrong (fatal: the pane stopped); the message says what."),
-    f("change", "{ changed: Partial<RainPaneParams>; source: 'api' | 'panel' | 'attribute' | 'url' }", "Parameters changed, with their new values and where the change came from."),
-    f("facestatus", "RainPaneFaceStatus", "A background file was read, or refused and why."),
+    f(
+        "ready",
+        "{ backend: 'webgpu' | 'webgl2' }",
+        "The pane is drawing; the API may be called.",
+    ),
+    f(
+        "error",
+        "{ message: string; fatal: boolean }",
+        "Something went wrong (fatal: the pane stopped); the message says what.",
+    ),
+    f(
+        "change",
+        "{ changed: Partial<RainPaneParams>; source: 'api' | 'panel' | 'attribute' | 'url' }",
+        "Parameters changed, with their new values and where the change came from.",
+    ),
+    f(
+        "facestatus",
+        "RainPaneFaceStatus",
+        "A background file was read, or refused and why.",
+    ),
     f("inspect", "RainPaneRay", "inspectRay traced a ray."),
     f("follow", "RainPaneFollow", "The followed droplet moved."),
 ];
@@ -76,9 +104,17 @@ pub const EVENTS: &[Member] = &[
 pub const STATS: &[Member] = &[
     f("backend", "'webgpu' | 'webgl2' | 'none'", "The GPU path drawing it"),
     f("fps", "number", "Frames a second"),
-    f("weathering", "number", "The rained-on window made so far, 0..1 (1 when done or not asked)"),
+    f(
+        "weathering",
+        "number",
+        "The rained-on window made so far, 0..1 (1 when done or not asked)",
+    ),
     f("weatheredMs", "number", "Main-thread milliseconds spent making it"),
-    f("weatheredAtMs", "number | null", "When it was swapped in (performance.now())"),
+    f(
+        "weatheredAtMs",
+        "number | null",
+        "When it was swapped in (performance.now())",
+    ),
     f("frameMs", "number", "Milliseconds a frame's call takes"),
     f("simMs", "number", "Milliseconds a step takes"),
     f("running", "number", "Droplets running"),
@@ -100,7 +136,11 @@ pub const STATS: &[Member] = &[
     f("wiperPhase", "number", "Where the wipers are in their cycle"),
     f("wiperBead", "number", "Water the blades carry, g"),
     f("scene", "RainPaneScene", "The background"),
-    f("sceneReady", "boolean", "The built-in street is made at full resolution"),
+    f(
+        "sceneReady",
+        "boolean",
+        "The built-in street is made at full resolution",
+    ),
     f("width", "number", "The drawing buffer's width, px"),
     f("height", "number", "The drawing buffer's height, px"),
     f("seed", "number", "The seed the water started from"),
@@ -114,7 +154,11 @@ pub const STATS: &[Member] = &[
     f("capsDrawn", "number", "Caps drawn in the last frame"),
     f("dryDraws", "number", "Times the pane without water was drawn"),
     f("lastError", "string", "The last GPU error, if any"),
-    f("firstFrameMs", "number", "When the first frame was drawn (performance.now())"),
+    f(
+        "firstFrameMs",
+        "number",
+        "When the first frame was drawn (performance.now())",
+    ),
 ];
 
 /// Stats that are there only sometimes.
@@ -194,7 +238,11 @@ pub fn ts_type(kind: &Kind) -> String {
         Kind::Number { .. } | Kind::Integer { .. } => "number".into(),
         Kind::Triple { .. } => "[number, number, number]".into(),
         Kind::Boolean => "boolean".into(),
-        Kind::Mode(names) => names.iter().map(|(n, _)| format!("'{n}'")).collect::<Vec<_>>().join(" | "),
+        Kind::Mode(names) => names
+            .iter()
+            .map(|(n, _)| format!("'{n}'"))
+            .collect::<Vec<_>>()
+            .join(" | "),
         Kind::Text => "string".into(),
     }
 }
@@ -240,12 +288,18 @@ fn spec_json(s: &Spec, defaults: &[(&str, Value)]) -> String {
             above_min,
         } => {
             o.push(format!("\"unit\": {}", js(unit)));
-            o.push(format!("\"min\": {}, \"max\": {}, \"aboveMin\": {above_min}", num(min), num(max)));
+            o.push(format!(
+                "\"min\": {}, \"max\": {}, \"aboveMin\": {above_min}",
+                num(min),
+                num(max)
+            ));
         }
         Kind::Integer { min, max } => o.push(format!("\"min\": {}, \"max\": {}", num(min), num(max))),
-        Kind::Triple { min, max, above_min } => {
-            o.push(format!("\"min\": {}, \"max\": {}, \"aboveMin\": {above_min}", num(min), num(max)))
-        }
+        Kind::Triple { min, max, above_min } => o.push(format!(
+            "\"min\": {}, \"max\": {}, \"aboveMin\": {above_min}",
+            num(min),
+            num(max)
+        )),
         Kind::Mode(names) => {
             let list: Vec<_> = names
                 .iter()
@@ -263,7 +317,10 @@ fn spec_json(s: &Spec, defaults: &[(&str, Value)]) -> String {
     o.push(format!("\"doc\": {}", js(s.doc)));
     o.push(format!("\"attribute\": {}", s.attribute.map_or("null".into(), js)));
     o.push(format!("\"url\": {}", s.url.map_or("null".into(), js)));
-    o.push(format!("\"control\": {}", s.control.as_ref().map_or("null".into(), control_json)));
+    o.push(format!(
+        "\"control\": {}",
+        s.control.as_ref().map_or("null".into(), control_json)
+    ));
     format!("  {{ {} }}", o.join(", "))
 }
 
@@ -494,9 +551,8 @@ pub fn manifest() -> String {
         .iter()
         .filter_map(|s| {
             let a = s.attribute?;
-            let default = default_of(&defaults, s.name).map_or("".into(), |d| {
-                format!(", \"default\": {}", js(&value_json(d)))
-            });
+            let default =
+                default_of(&defaults, s.name).map_or("".into(), |d| format!(", \"default\": {}", js(&value_json(d))));
             let field = if s.scope == Scope::Params {
                 format!(", \"fieldName\": {}", js(s.name))
             } else {
@@ -558,12 +614,15 @@ pub fn manifest() -> String {
 /// The README's parameter table (between its markers).
 pub fn readme_table() -> String {
     let defaults = defaults();
-    let mut o = String::from(
-        "| Parameter | Type | Default | Attribute | URL | What it is |\n|---|---|---|---|---|---|\n",
-    );
+    let mut o =
+        String::from("| Parameter | Type | Default | Attribute | URL | What it is |\n|---|---|---|---|---|---|\n");
     for s in TABLE {
         let ty = match s.kind {
-            Kind::Mode(names) => names.iter().map(|(n, _)| format!("`{n}`")).collect::<Vec<_>>().join(" "),
+            Kind::Mode(names) => names
+                .iter()
+                .map(|(n, _)| format!("`{n}`"))
+                .collect::<Vec<_>>()
+                .join(" "),
             Kind::Boolean => "boolean".into(),
             Kind::Text => "text".into(),
             _ => expected(&s.kind),

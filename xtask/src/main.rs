@@ -4,6 +4,7 @@
 //! Every command first installs what it needs and is missing, and skips what
 //! is already there, so it works on a bare machine and on a warm one alike.
 
+mod package;
 mod serve;
 
 use serve::serve_forever;
@@ -26,8 +27,10 @@ cargo xtask <command>
                   www/pkg (WebGPU) and www/pkg-webgl (with the WebGL2 fallback)
   test            install what is missing and run every test: native, then
                   wasm-bindgen-test in headless Chromium, then the end-to-end
-                  tests (tests/e2e/*.test.mjs) against the built page; makes
-                  the e2e fixtures first where missing (<target>/fixtures/)
+                  tests (tests/e2e/*.test.mjs) against the built page (making
+                  the e2e fixtures first where missing, <target>/fixtures/),
+                  then the npm package in a Vite + TypeScript app and a plain
+                  page (tests/consumer/check.mjs)
   bench           run the benchmarks (release builds); the browser half
                   writes <target>/bench/browser.json
   still [options] render a still to PNG with the rainpane-still binary
@@ -36,6 +39,9 @@ cargo xtask <command>
                   --humidity H --mist M --wipe X0,Y0,X1,Y1 --wind KMH
                   --wind-dir D --roll D --size WxH --out FILE
                   (src/bin/rainpane-still.rs says what each takes)
+  package         install what is missing, build the npm package `rainpane`
+                  into <target>/package/rainpane/ and pack it to
+                  <target>/package/rainpane-<version>.tgz (needs npm)
   help            this text
 
 Environment: RAINPANE_WASM_OPT=0 skips wasm-opt in release builds;
@@ -52,6 +58,7 @@ fn main() -> ExitCode {
         Some("test") => no_args(&args[1..]).and_then(|()| test()),
         Some("bench") => no_args(&args[1..]).and_then(|()| bench()),
         Some("still") => still(&args[1..]),
+        Some("package") => no_args(&args[1..]).and_then(|()| package::package(false).map(|_| ())),
         Some("help" | "--help" | "-h") => {
             print!("{USAGE}");
             return ExitCode::SUCCESS;
@@ -70,9 +77,9 @@ fn main() -> ExitCode {
     }
 }
 
-type Result<T = ()> = std::result::Result<T, String>;
+pub(crate) type Result<T = ()> = std::result::Result<T, String>;
 
-fn root() -> PathBuf {
+pub(crate) fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
 }
 
@@ -90,7 +97,7 @@ fn no_args(args: &[String]) -> Result {
 /// Cargo's target directory, where every build output is read from: what
 /// `cargo metadata` reports (so CARGO_TARGET_DIR, `build.target-dir` in a
 /// config file and the rest count as they do for cargo itself), asked once.
-fn target_dir() -> &'static Path {
+pub(crate) fn target_dir() -> &'static Path {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
     DIR.get_or_init(|| {
         let mut cmd = Command::new(cargo());
@@ -157,7 +164,7 @@ fn json_string_field(json: &str, key: &str) -> Option<String> {
 }
 
 /// Runs a command in the repository root, failing on a non-zero exit.
-fn run(cmd: &mut Command) -> Result {
+pub(crate) fn run(cmd: &mut Command) -> Result {
     let shown = format!("{cmd:?}");
     eprintln!("xtask: $ {shown}");
     if cmd.get_current_dir().is_none() {
@@ -171,7 +178,7 @@ fn run(cmd: &mut Command) -> Result {
     }
 }
 
-fn output(cmd: &mut Command) -> Option<String> {
+pub(crate) fn output(cmd: &mut Command) -> Option<String> {
     let out = cmd.output().ok()?;
     out.status
         .success()
@@ -257,7 +264,7 @@ fn ensure_browser() -> Result {
     ])
 }
 
-fn ensure_e2e_node() -> Result {
+pub(crate) fn ensure_e2e_node() -> Result {
     if output(Command::new("node").arg("--version")).is_none() || output(Command::new("npm").arg("--version")).is_none()
     {
         ensure_debian(&[("nodejs", "/usr/bin/node"), ("npm", "/usr/bin/npm")])?;
@@ -309,7 +316,7 @@ fn ensure_wasm_opt() -> Option<PathBuf> {
 /// before compression). Release builds then go through wasm-opt: `-O3` for
 /// the WebGPU build, `-Oz` for the WebGL2 one, whose download budget needs
 /// it (RAINPANE_WASM_OPT=0 skips it, for quick rebuilds).
-fn build_web(release: bool) -> Result {
+pub(crate) fn build_web(release: bool) -> Result {
     ensure_wasm_target()?;
     ensure_wasm_bindgen()?;
     let wasm_opt = if release && std::env::var("RAINPANE_WASM_OPT").as_deref() != Ok("0") {
@@ -452,6 +459,10 @@ fn test() -> Result {
         .env("RAINPANE_URL", format!("http://127.0.0.1:{port}/"))
         .env("RAINPANE_ARTIFACTS", &artifacts)
         .env("RAINPANE_CLIP", &clip))?;
+    // The npm package as a user installs it: a Vite + TypeScript app outside
+    // the repository type-checks, builds and shows it; a plain page loads it.
+    let tarball = package::package(true)?;
+    run(Command::new("node").arg("tests/consumer/check.mjs").arg(&tarball))?;
     eprintln!("xtask: all tests passed; screenshots in {}", artifacts.display());
     Ok(())
 }

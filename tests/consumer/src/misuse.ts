@@ -1,0 +1,11 @@
+// Each line marked `misuse: TSnnnn` must fail to type-check with that error
+// (tests/consumer/check.mjs checks the compiler says so, line by line).
+import type { RainPaneElement } from 'rainpane';
+
+export function misuse(pane: RainPaneElement): void {
+  pane.setParams({ angle: '35' }); // misuse: TS2322
+  pane.setParams({ angel: 35 }); // misuse: TS2561
+  pane.setParams({ wiper: 'fast' }); // misuse: TS2322
+  pane.addEventListener('ready', (e) => e.detail.bakcend); // misuse: TS2551
+  pane.step('5'); // misuse: TS2345
+}

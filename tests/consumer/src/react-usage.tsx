@@ -1,0 +1,4 @@
+// React 19's JSX for <rain-pane>, typed by 'rainpane/react'.
+import type {} from 'rainpane/react';
+
+export const Rain = () => <rain-pane preset="fig12" angle={35} rain-rate="600" controls="basic" transparent style={{ height: 400 }} />;

@@ -1,0 +1,62 @@
+// Every method, property and event of <rain-pane>, typed: `tsc` checks this
+// file against the package's declarations; `exercise` runs the harmless half.
+import { RainPaneElement } from 'rainpane';
+import type { RainPaneParams, RainPaneStats, RainPaneParamSpec, RainPaneEventMap } from 'rainpane';
+
+export function exercise(pane: RainPaneElement): void {
+  const p: RainPaneParams = pane.params();
+  pane.setParams(p); // a round trip: changes nothing
+  pane.setParams({ angle: 80, rainRate: 900, wiper: 'off', w1: [0.8, 1, 0.8], view: 'rendered', rule: 'paper' });
+  pane.setParams({ humidity: 0.2 }, { source: 'url' });
+  const s: RainPaneStats = pane.stats();
+  const frames: number = s.frames;
+  const backend: 'webgpu' | 'webgl2' | 'none' = s.backend;
+  void frames;
+  void backend;
+  pane.pause();
+  pane.step(5);
+  pane.play();
+  const bytes: Uint8Array = pane.saveState();
+  pane.loadState(bytes);
+  pane.reset(3);
+  pane.releaseDelayMs = 5000;
+  const spec: readonly RainPaneParamSpec[] = RainPaneElement.paramSpec;
+  if (!spec.some((e) => e.name === 'angle' && e.type === 'number')) throw new Error('paramSpec');
+}
+
+export function everything(pane: RainPaneElement, file: File): void {
+  pane.setPreset('fig12', 1);
+  pane.setPreset('rain');
+  const onPane: boolean = pane.wipe(10, 20, 8);
+  void onPane;
+  const ray = pane.inspectRay(1, 2);
+  const entered: boolean = ray.enteredWater;
+  void entered;
+  const f = pane.followDroplet(3, 4);
+  const mass: number = f.mass;
+  void mass;
+  pane.unfollow();
+  void pane.plotData();
+  void pane.loadFaces([file]);
+  void pane.loadPanorama('pano.jpg').then((r) => r.ok);
+  void pane.loadPhoto(file, { fov: 50 });
+  void pane.setBackground('webcam');
+  pane.addEventListener('ready', (e) => e.detail.backend);
+  pane.addEventListener('error', (e) => e.detail.fatal && e.detail.message);
+  pane.addEventListener('change', (e) => {
+    const angle: number | undefined = e.detail.changed.angle;
+    const source: 'api' | 'panel' | 'attribute' | 'url' = e.detail.source;
+    void angle;
+    void source;
+  });
+  pane.addEventListener('facestatus', (e) => e.detail.ok);
+  pane.addEventListener('inspect', (e) => e.detail.reflections);
+  pane.addEventListener('follow', (e) => e.detail.velocity);
+  pane.addEventListener('click', (e: MouseEvent) => e.clientX);
+  const made: RainPaneElement = document.createElement('rain-pane');
+  const found: RainPaneElement | null = document.querySelector('rain-pane');
+  void made;
+  void found;
+  const detail: RainPaneEventMap['change']['detail'] = { changed: { wiper: 'high' }, source: 'api' };
+  void detail;
+}

@@ -1,0 +1,180 @@
+//! `cargo xtask package`: the npm package `rainpane` in
+//! `<target>/package/rainpane/` and its tarball
+//! `<target>/package/rainpane-<version>.tgz` (`npm pack`): both wasm builds
+//! (release, wasm-opt), the element and its modules, the decoding worker,
+//! the types and the custom-elements manifest (made from the parameter
+//! table, `src/app/spec.rs`), a package.json and a README for npm users.
+
+use super::{build_web, ensure_e2e_node, output, root, run, target_dir, Result};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The page's files the element needs, beside `pkg/` and `pkg-webgl/`.
+const MODULES: &[&str] = &[
+    "rain-pane.js",
+    "param-spec.js",
+    "pane-style.js",
+    "pane-backgrounds.js",
+    "pane-controls.js",
+    "inspector.js",
+    "plots.js",
+    "tilt.js",
+    "live.js",
+    "decode.js",
+    "decode-worker.js",
+    "url-state.js",
+    "rain-pane.d.ts",
+    "react.d.ts",
+    "custom-elements.json",
+];
+/// Of each wasm build: its JavaScript and its wasm.
+const BUILD_FILES: &[&str] = &["rainpane.js", "rainpane_bg.wasm"];
+
+/// The crate's version, from the top-level Cargo.toml's [package].
+fn crate_version() -> Result<String> {
+    let toml = std::fs::read_to_string(root().join("Cargo.toml")).map_err(|e| format!("Cargo.toml: {e}"))?;
+    toml.lines()
+        .skip_while(|l| l.trim() != "[package]")
+        .find_map(|l| {
+            let v = l.trim().strip_prefix("version")?.trim().strip_prefix('=')?.trim();
+            Some(v.trim_matches('"').to_string())
+        })
+        .ok_or_else(|| "no version in Cargo.toml's [package]".into())
+}
+
+fn copy(from: &Path, to: &Path) -> Result {
+    if let Some(dir) = to.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    std::fs::copy(from, to).map_err(|e| format!("copying {}: {e}", from.display()))?;
+    Ok(())
+}
+
+fn package_json(version: &str) -> String {
+    let files: Vec<String> = MODULES
+        .iter()
+        .map(|f| format!("\"{f}\""))
+        .chain([
+            "\"pkg/\"".into(),
+            "\"pkg-webgl/\"".into(),
+            "\"LICENSE-MIT\"".into(),
+            "\"LICENSE-APACHE\"".into(),
+            "\"NOTICE.md\"".into(),
+        ])
+        .collect();
+    format!(
+        r#"{{
+  "name": "rainpane",
+  "version": "{version}",
+  "description": "Water droplets running down a glass pane, after Kaneda, Kagawa and Yamashita: a <rain-pane> custom element (WebGPU, WebGL2), simulated and drawn in WebAssembly",
+  "type": "module",
+  "main": "./rain-pane.js",
+  "module": "./rain-pane.js",
+  "types": "./rain-pane.d.ts",
+  "exports": {{
+    ".": {{
+      "types": "./rain-pane.d.ts",
+      "default": "./rain-pane.js"
+    }},
+    "./react": {{
+      "types": "./react.d.ts"
+    }},
+    "./param-spec.js": "./param-spec.js",
+    "./url-state.js": "./url-state.js",
+    "./custom-elements.json": "./custom-elements.json",
+    "./package.json": "./package.json"
+  }},
+  "customElements": "custom-elements.json",
+  "sideEffects": ["./rain-pane.js"],
+  "files": [{}],
+  "keywords": ["rain", "water", "droplets", "glass", "webgpu", "webgl2", "webassembly", "custom-element", "web-component"],
+  "license": "MIT OR Apache-2.0"
+}}
+"#,
+        files.join(", ")
+    )
+}
+
+const LICENSE_MIT: &str = "MIT License
+
+Copyright (c) the rainpane authors
+
+Permission is hereby granted, free of charge, to any person obtaining a copy
+of this software and associated documentation files (the \"Software\"), to deal
+in the Software without restriction, including without limitation the rights
+to use, copy, modify, merge, publish, distribute, sublicense, and/or sell
+copies of the Software, and to permit persons to whom the Software is
+furnished to do so, subject to the following conditions:
+
+The above copyright notice and this permission notice shall be included in all
+copies or substantial portions of the Software.
+
+THE SOFTWARE IS PROVIDED \"AS IS\", WITHOUT WARRANTY OF ANY KIND, EXPRESS OR
+IMPLIED, INCLUDING BUT NOT LIMITED TO THE WARRANTIES OF MERCHANTABILITY,
+FITNESS FOR A PARTICULAR PURPOSE AND NONINFRINGEMENT. IN NO EVENT SHALL THE
+AUTHORS OR COPYRIGHT HOLDERS BE LIABLE FOR ANY CLAIM, DAMAGES OR OTHER
+LIABILITY, WHETHER IN AN ACTION OF CONTRACT, TORT OR OTHERWISE, ARISING FROM,
+OUT OF OR IN CONNECTION WITH THE SOFTWARE OR THE USE OR OTHER DEALINGS IN THE
+SOFTWARE.
+";
+
+const LICENSE_APACHE: &str = "Licensed under the Apache License, Version 2.0 (the \"License\"); you may not
+use this software except in compliance with the License. You may obtain a copy
+of the License at
+
+    http://www.apache.org/licenses/LICENSE-2.0
+
+Unless required by applicable law or agreed to in writing, software
+distributed under the License is distributed on an \"AS IS\" BASIS, WITHOUT
+WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied. See the
+License for the specific language governing permissions and limitations under
+the License.
+";
+
+/// Builds the package (after the wasm builds, unless `built` says they
+/// are); returns the tarball's path.
+pub fn package(built: bool) -> Result<PathBuf> {
+    if ensure_e2e_node().is_err() || output(Command::new("npm").arg("--version")).is_none() {
+        return Err("`cargo xtask package` needs Node.js and npm (`npm pack`): install them (Debian: apt-get install nodejs npm; elsewhere https://nodejs.org)".into());
+    }
+    let version = crate_version()?;
+    if !built {
+        build_web(true)?;
+    }
+    let base = target_dir().join("package");
+    let out = base.join("rainpane");
+    if out.exists() {
+        std::fs::remove_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    }
+    let www = root().join("www");
+    for f in MODULES {
+        copy(&www.join(f), &out.join(f))?;
+    }
+    for dir in ["pkg", "pkg-webgl"] {
+        for f in BUILD_FILES {
+            copy(&www.join(dir).join(f), &out.join(dir).join(f))?;
+        }
+    }
+    let readme = std::fs::read_to_string(root().join("xtask/package/README.md"))
+        .map_err(|e| format!("xtask/package/README.md: {e}"))?;
+    let write = |name: &str, text: &str| std::fs::write(out.join(name), text).map_err(|e| format!("{name}: {e}"));
+    write("README.md", &readme.replace("{version}", &version))?;
+    write("package.json", &package_json(&version))?;
+    write("LICENSE-MIT", LICENSE_MIT)?;
+    write("LICENSE-APACHE", LICENSE_APACHE)?;
+    write(
+        "NOTICE.md",
+        "rainpane: MIT OR Apache-2.0. The wasm builds contain compiled Rust crates (wgpu, naga, glam, image, wasm-bindgen and their dependencies), each under MIT or Apache-2.0 (or both); their notices are in their own crates.\n",
+    )?;
+    let tarball = base.join(format!("rainpane-{version}.tgz"));
+    let _ = std::fs::remove_file(&tarball);
+    run(Command::new("npm")
+        .args(["pack", "--pack-destination"])
+        .arg(&base)
+        .current_dir(&out))?;
+    let size = std::fs::metadata(&tarball)
+        .map_err(|e| format!("{}: {e}", tarball.display()))?
+        .len();
+    eprintln!("xtask: {} ({} KB)", tarball.display(), size / 1024);
+    Ok(tarball)
+}
