@@ -149,3 +149,36 @@ async fn app_refuses_bad_values_and_keeps_going() {
     app.set_params(bad("angle", 35.0.into())).map_err(|_| "angle").unwrap();
     assert_eq!(app.simulation().params().angle_deg, 35.0);
 }
+
+#[wasm_bindgen_test]
+async fn stats_and_params_are_what_the_types_say() {
+    use rainpane::app::param_table::{Scope, TABLE};
+    use rainpane::app::spec::STATS;
+    let c = canvas(64, 48);
+    let mut app = create_app_for_tests(c, "webgl2", "rain", "day").await.unwrap();
+    assert!(app.frame(1.0 / 60.0).map_err(|_| "frame").unwrap());
+    let keys = |o: &js_sys::Object| -> Vec<String> {
+        js_sys::Object::keys(o).iter().map(|k| k.as_string().unwrap()).collect()
+    };
+    // Every field stats() gives is declared, and every declared one is there
+    // (but those present only sometimes).
+    let stats = keys(&app.stats());
+    let declared: Vec<&str> = STATS.iter().map(|s| s.name).collect();
+    for k in &stats {
+        assert!(declared.contains(&k.as_str()), "stats().{k} is not in app::spec::STATS");
+    }
+    for k in declared.iter().filter(|k| !["lostReason", "lastError"].contains(k)) {
+        assert!(stats.iter().any(|s| s == k), "stats() has no {k}");
+    }
+    // params() holds the table's setParams keys, and takes itself back unchanged.
+    let params = app.params();
+    let mut names = keys(&params);
+    names.sort();
+    let mut table: Vec<String> = TABLE.iter().filter(|s| s.scope == Scope::Params).map(|s| s.name.into()).collect();
+    table.sort();
+    assert_eq!(names, table);
+    let (time, snapshot) = (app.simulation().time(), app.simulation().snapshot());
+    app.set_params(params.into()).map_err(|_| "round trip").unwrap();
+    assert_eq!(app.simulation().snapshot(), snapshot, "the same water");
+    assert_eq!(app.simulation().time(), time);
+}

@@ -303,6 +303,10 @@ impl Simulation {
     /// the seed (replacing any `set_affinity` edits).
     pub fn set_params(&mut self, params: Params) -> Result<(), SimError> {
         params.validate()?;
+        // The same parameters again change nothing (a page's round trip).
+        if params == self.params {
+            return Ok(());
+        }
         let pitch = params.pitch_cm;
         super::wiper::check_fit(&params, self.width as f32 * pitch, self.height as f32 * pitch)?;
         // New blades: what the old ones carry is left where they stand.

@@ -32,7 +32,8 @@ cargo xtask <command>
                   then the npm package in a Vite + TypeScript app and a plain
                   page (tests/consumer/check.mjs)
   bench           run the benchmarks (release builds); the browser half
-                  writes <target>/bench/browser.json
+                  writes <target>/bench/browser.json, the npm package's size
+                  <target>/bench/package.json
   still [options] render a still to PNG with the rainpane-still binary
                   (release): --preset NAME --seconds S --seed N --view V
                   --scene S --fov F --rule R --wiper M --aperture A --focus F
@@ -499,7 +500,14 @@ fn bench() -> Result {
         .arg("tests/bench/browser.mjs")
         .env("RAINPANE_URL", format!("http://127.0.0.1:{port}/"))
         .env("BENCH_FRAMES", frames)
-        .env("BENCH_OUT", target_dir().join("bench").join("browser.json")))
+        .env("BENCH_OUT", target_dir().join("bench").join("browser.json")))?;
+    // The npm package's size, as `npm pack` makes it.
+    let tarball = package::package(true)?;
+    let bytes = std::fs::metadata(&tarball).map_err(|e| e.to_string())?.len();
+    let json = format!("{{ \"tarball\": {:?}, \"bytes\": {bytes} }}\n", tarball.display().to_string());
+    std::fs::write(target_dir().join("bench").join("package.json"), json).map_err(|e| e.to_string())?;
+    println!("npm package: {} KB ({})", bytes / 1024, tarball.display());
+    Ok(())
 }
 
 fn still(args: &[String]) -> Result {
