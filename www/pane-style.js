@@ -9,6 +9,11 @@ canvas { width: 100%; height: 100%; display: block; touch-action: none; cursor: 
 .msg { position: absolute; left: 8px; right: 8px; top: 8px; margin: 0; padding: 8px 10px; border-radius: 6px;
        background: rgba(70, 20, 20, .92); color: #ffe2e2; white-space: pre-wrap; }
 .msg[hidden] { display: none; }
+.play { position: absolute; left: 50%; top: 50%; transform: translate(-50%, -50%); padding: 10px 18px; border-radius: 22px;
+        border: 1px solid rgba(255, 255, 255, .5); background: rgba(10, 14, 18, .78); color: #fff; font: 600 16px system-ui, sans-serif;
+        cursor: pointer; }
+.play:focus-visible { outline: 2px solid #8cf; outline-offset: 2px; }
+.play[hidden] { display: none; }
 .panel { position: absolute; right: 8px; top: 8px; width: min(300px, calc(100% - 16px)); max-height: calc(100% - 16px);
          overflow: auto; background: rgba(14, 18, 22, .86); border-radius: 8px; padding: 10px 12px; display: grid; gap: 8px;
          backdrop-filter: blur(4px); }

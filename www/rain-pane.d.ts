@@ -8,6 +8,8 @@ export type RainPaneWiper = 'off' | 'intermittent' | 'low' | 'high';
 export type RainPaneBackend = 'auto' | 'webgpu' | 'webgl2';
 export type RainPaneControls = 'none' | 'basic' | 'full';
 export type RainPaneTilt = 'off' | 'device';
+export type RainPaneMotion = 'auto' | 'always';
+export type RainPaneRenderScale = 'auto' | 'full';
 export type RainPaneFace = 'right' | 'left' | 'top' | 'bottom' | 'front' | 'back';
 
 /** Every parameter setParams takes and params() returns. */
@@ -182,6 +184,12 @@ export interface RainPaneStats {
   lastError?: string;
   /** When the first frame was drawn (performance.now()) */
   firstFrameMs?: number;
+  /** Seen: in the viewport of a visible tab (it steps and draws only then) */
+  visible: boolean;
+  /** Canvas pixels per CSS pixel now (render-scale, frame-budget) */
+  renderScale: number;
+  /** The frame call's main-thread milliseconds (simulation step included), median of the last 60 frames */
+  cpuMs: number;
 }
 
 /** A background file read, or refused and why. */
@@ -297,6 +305,14 @@ export interface RainPaneAttributes {
   'background'?: string;
   /** The pane's angle and roll from how the phone is held. @default "off" */
   'tilt'?: 'off' | 'device';
+  /** A click shows the ray of Fig. 6 through that pixel and follows the droplet there. @default false */
+  'inspect'?: boolean | '';
+  /** Under prefers-reduced-motion the pane waits after its first frame with a play button; always: it runs anyway. @default "auto" */
+  'motion'?: 'auto' | 'always';
+  /** auto: canvas pixels lowered (down to half a CSS pixel) to keep each frame in its budget, raised back when there is room; full: the device's pixels (up to 2 a CSS pixel). @default "auto" */
+  'render-scale'?: 'auto' | 'full';
+  /** The frame time render-scale="auto" keeps to: ms in 4..=1000. @default 16.7 */
+  'frame-budget'?: number | string;
   /** The pane's inclination φ from the horizontal: degrees in 0..=90. @default 90 */
   'angle'?: number | string;
   /** Raindrops landing a second per square metre: drops/s/m² in 0..=1000000. @default 400 */

@@ -38,6 +38,7 @@ import { backgroundMethods, num } from './pane-backgrounds.js';
 import { controlMethods } from './pane-controls.js';
 import { droplet, legend, sideView } from './inspector.js';
 import { tiltMethods } from './tilt.js';
+import { guestMethods } from './pane-guest.js';
 import { PARAMS } from './param-spec.js';
 
 // Written out literally, so that bundlers (Vite, webpack, Rollup) see both
@@ -88,7 +89,10 @@ export class RainPaneElement extends HTMLElement {
     this._last = 0;
     this._raf = 0;
     this._faceStatus = {};
-    this._started = false;
+    this._scale = null;
+    this._intervals = [];
+    /** The frame call's main-thread milliseconds, the last 60 frames. */
+    this._cpu = [];
     const root = this.attachShadow({ mode: 'open' });
     root.innerHTML = `<style>${STYLE}</style><div class="stage"><canvas tabindex="0" aria-label="Rain on a glass pane. Click to put a droplet."></canvas></div>
       <p class="msg" role="alert" hidden></p><div class="panel" hidden></div>
@@ -101,17 +105,16 @@ export class RainPaneElement extends HTMLElement {
   }
 
   connectedCallback() {
-    if (!this._started) {
-      this._started = true;
-      this._queue(() => this._start());
-      return;
-    }
+    // It starts when it first comes near the viewport (pane-guest.js).
+    if (!this._observers) this._guestWatch(() => this._queue(() => this._start()));
+    if (!this._startedOnce) return;
     // Moved (a framework reordering, a new parent) or back after a while.
     clearTimeout(this._releaseTimer);
     if (this._tiltMode === 'device') this._tiltListen(true);
     this._queue(async () => {
       if (!this.isConnected || !this.app) return;
-      if (this._released) await this._rebuildGpu();
+      if (this._released && this._near) { await this._rebuildGpu(); this._drawOnce(); }
+      this._guestUpdate();
       this._run();
     });
   }
@@ -119,6 +122,8 @@ export class RainPaneElement extends HTMLElement {
   disconnectedCallback() {
     this._stop();
     this._tiltListen(false);
+    this._guestUnwatch();
+    clearTimeout(this._farTimer);
     clearTimeout(this._releaseTimer);
     this._releaseTimer = setTimeout(() => this._queue(async () => {
       if (!this.isConnected && this.app && !this._released) this._releaseGpu();
@@ -131,8 +136,9 @@ export class RainPaneElement extends HTMLElement {
     return this._jobs;
   }
 
+  /** Steps and draws each animation frame while the pane is seen; its time does not run on while it rests. */
   _run() {
-    if (!this.isConnected || !this.app || this._raf || this._failed) return;
+    if (!this.isConnected || !this.app || this._raf || this._failed || this._released || !this._visible()) return;
     this._ro?.observe(this._stage);
     this._resize();
     this._last = performance.now();
@@ -203,6 +209,8 @@ export class RainPaneElement extends HTMLElement {
       if (name === 'tilt') this._setTilt(value ?? 'off');
       else if (name === 'controls') this._buildControls();
       else if (name === 'background') { if (value) this.setBackground(value); }
+      else if (name === 'motion') this._applyMotion();
+      else if (name === 'render-scale' || name === 'frame-budget') { this._scaleMode(); this._budget(); this._resize(); }
       else if (p.setParams && (value !== null || p.type === 'boolean')) this._setParams({ [p.name]: fromAttribute(p, value) }, 'attribute');
     } catch (e) { this._error(e); }
   }
@@ -250,7 +258,12 @@ export class RainPaneElement extends HTMLElement {
     this._buildControls();
     if (this.hasAttribute('background')) this.setBackground(this.getAttribute('background'));
     this._ro = new ResizeObserver(() => this._resize());
-    this._run();
+    // A first frame wherever it is, so it has a picture when scrolled to;
+    // then it runs while seen (or waits, under reduced motion).
+    this._resize();
+    this._drawOnce();
+    this._applyMotion();
+    this._guestUpdate();
     // Taken out while it started: give the device back later as usual.
     if (!this.isConnected) this.disconnectedCallback();
     this.dispatchEvent(new CustomEvent('ready', { detail: { backend: this.app.backend() } }));
@@ -265,7 +278,7 @@ export class RainPaneElement extends HTMLElement {
 
   _sizeCanvas(canvas) {
     canvas.dataset.used = '1';
-    const dpr = Math.min(window.devicePixelRatio || 1, 2);
+    const dpr = this._renderScale();
     canvas.width = Math.max(1, Math.round((this._stage.clientWidth || this.clientWidth || 300) * dpr));
     canvas.height = Math.max(1, Math.round((this._stage.clientHeight || this.clientHeight || 150) * dpr));
   }
@@ -323,7 +336,7 @@ export class RainPaneElement extends HTMLElement {
 
   _resize() {
     if (!this.app) return;
-    const dpr = Math.min(window.devicePixelRatio || 1, 2);
+    const dpr = this._renderScale();
     // The stage, not the element: the basic controls take a row below it.
     const w = Math.max(1, Math.round(this._stage.clientWidth * dpr));
     const h = Math.max(1, Math.round(this._stage.clientHeight * dpr));
@@ -333,16 +346,20 @@ export class RainPaneElement extends HTMLElement {
   _animate(t) {
     this._raf = 0;
     if (!this.isConnected || !this.app) return;
-    const dt = Math.max(0, (t - this._last) / 1000);
+    const interval = t - this._last;
+    const dt = Math.max(0, interval / 1000);
     this._last = t;
     this._applyTilt();
     let alive = !this._contextLost;
     if (alive) {
+      const c0 = performance.now();
       try {
         alive = this.app.frame(dt);
       } catch (e) {
         this._error(e);
       }
+      this._cpu.push(performance.now() - c0);
+      if (this._cpu.length > 60) this._cpu.shift();
     }
     if ((!alive && this.app.lost()) || this._contextLost) {
       // A lost device: a new one, the same water; the loop resumes after.
@@ -355,6 +372,7 @@ export class RainPaneElement extends HTMLElement {
       return;
     }
     this._raf = requestAnimationFrame((tt) => this._animate(tt));
+    this._measureFrame(interval);
     this._followed();
     if (((this._n = (this._n || 0) + 1) % 15) === 0) this._renderStats();
   }
@@ -424,7 +442,7 @@ export class RainPaneElement extends HTMLElement {
   }
 
   pause() { this._need().pause(); this._paused = true; this._syncControls(); }
-  play() { this._need().play(); this._paused = false; this._syncControls(); }
+  play() { this._need().play(); this._paused = false; this._motionPaused = false; this._showPlay(false); this._syncControls(); }
 
   step(n = 1) {
     this._need().step(num('n', n));
@@ -442,7 +460,10 @@ export class RainPaneElement extends HTMLElement {
   }
 
   /** What the pane is doing now (rain-pane.d.ts's RainPaneStats lists every field). */
-  stats() { return this._need().stats(); }
+  stats() {
+    const cpu = [...this._cpu].sort((a, b) => a - b);
+    return { ...this._need().stats(), visible: this._visible(), renderScale: this._renderScale(), cpuMs: cpu.length ? cpu[cpu.length >> 1] : 0 };
+  }
 
   /**
    * The ray through canvas pixel (x, y), traced by the CPU reference (§3,
@@ -508,6 +529,6 @@ export class RainPaneElement extends HTMLElement {
   }
 }
 
-Object.assign(RainPaneElement.prototype, backgroundMethods, controlMethods, tiltMethods);
+Object.assign(RainPaneElement.prototype, backgroundMethods, controlMethods, tiltMethods, guestMethods);
 
 if (!customElements.get('rain-pane')) customElements.define('rain-pane', RainPaneElement);

@@ -41,9 +41,12 @@ const round = (x) => Math.round(x * 100) / 100;
  * The address for the pane's state: the preset and the seed always, every
  * other parameter with a URL key where it differs from the table's default
  * (the visitor's own backgrounds, which a link cannot carry, left out);
- * `keep` names keys copied from `query` as they are (backend, tilt, …).
+ * `keep` names keys copied from `query` as they are (the element's own:
+ * backend, tilt, controls, motion, render-scale, …).
  */
-export function paneToUrl(pane, query, keep = ['backend', 'tilt', 'controls']) {
+const ELEMENT_KEYS = WITH_URL.filter((p) => !p.setParams && p.name !== 'seed').map((p) => p.url);
+
+export function paneToUrl(pane, query, keep = ELEMENT_KEYS) {
   const p = pane.params();
   const s = pane.stats();
   const out = new URLSearchParams({ preset: p.preset, seed: s.seed });

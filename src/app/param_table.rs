@@ -176,6 +176,8 @@ pub const BACKENDS: &[(&str, &str)] = &[
 ];
 pub const PANELS: &[(&str, &str)] = &[("none", "none"), ("basic", "angle and rain"), ("full", "everything")];
 pub const TILTS: &[(&str, &str)] = &[("off", "off"), ("device", "from how the phone is held")];
+pub const MOTIONS: &[(&str, &str)] = &[("auto", "as the visitor's system asks"), ("always", "always running")];
+pub const SCALES: &[(&str, &str)] = &[("auto", "within the frame budget"), ("full", "the device's pixels")];
 
 const DEG: &str = "°";
 const TURN: f64 = MAX_TURN_DEG as f64;
@@ -220,6 +222,18 @@ pub const TABLE: &[Spec] = &[
     )
     .attr("tilt", "tilt")
     .element(),
+    p("inspect", Kind::Boolean, "A click shows the ray of Fig. 6 through that pixel and follows the droplet there")
+        .attr("inspect", "inspect")
+        .element(),
+    p("motion", Kind::Mode(MOTIONS), "Under prefers-reduced-motion the pane waits after its first frame with a play button; always: it runs anyway")
+        .attr("motion", "motion")
+        .element(),
+    p("renderScale", Kind::Mode(SCALES), "auto: canvas pixels lowered (down to half a CSS pixel) to keep each frame in its budget, raised back when there is room; full: the device's pixels (up to 2 a CSS pixel)")
+        .attr("render-scale", "render-scale")
+        .element(),
+    p("frameBudget", number("ms", 4.0, 1000.0), "The frame time render-scale=\"auto\" keeps to")
+        .attr("frame-budget", "frame-budget")
+        .element(),
     // §2: the pane and the rain.
     p(
         "angle",

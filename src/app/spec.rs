@@ -161,6 +161,25 @@ pub const STATS: &[Member] = &[
     ),
 ];
 
+/// The fields the element adds to the app's (`www/rain-pane.js`).
+pub const ELEMENT_STATS: &[Member] = &[
+    f(
+        "visible",
+        "boolean",
+        "Seen: in the viewport of a visible tab (it steps and draws only then)",
+    ),
+    f(
+        "renderScale",
+        "number",
+        "Canvas pixels per CSS pixel now (render-scale, frame-budget)",
+    ),
+    f(
+        "cpuMs",
+        "number",
+        "The frame call's main-thread milliseconds (simulation step included), median of the last 60 frames",
+    ),
+];
+
 /// Stats that are there only sometimes.
 const OPTIONAL_STATS: &[&str] = &["lostReason", "lastError", "firstFrameMs"];
 
@@ -185,6 +204,9 @@ pub fn defaults() -> Vec<(&'static str, Value)> {
             "controls" => Value::Text("none".into()),
             "tilt" => Value::Text("off".into()),
             "inspect" => Value::Bool(false),
+            "motion" => Value::Text("auto".into()),
+            "renderScale" => Value::Text("auto".into()),
+            "frameBudget" => Value::Number(16.7),
             _ => continue,
         };
         out.push((s.name, v));
@@ -330,7 +352,7 @@ const GENERATED: &str = "Made from src/app/param_table.rs and src/app/spec.rs by
 pub fn param_spec_js() -> String {
     let defaults = defaults();
     let rows: Vec<_> = TABLE.iter().map(|s| spec_json(s, &defaults)).collect();
-    let stats: Vec<_> = STATS.iter().map(|s| js(s.name)).collect();
+    let stats: Vec<_> = STATS.iter().chain(ELEMENT_STATS).map(|s| js(s.name)).collect();
     format!(
         "// {GENERATED}\n\
          // Every public parameter of <rain-pane>: name, type (number with unit and\n\
@@ -373,6 +395,8 @@ pub fn dts() -> String {
         ("RainPaneBackend", "backend"),
         ("RainPaneControls", "controls"),
         ("RainPaneTilt", "tilt"),
+        ("RainPaneMotion", "motion"),
+        ("RainPaneRenderScale", "renderScale"),
     ];
     for (ty, name) in modes {
         let s = TABLE.iter().find(|s| s.name == name).expect("in the table");
@@ -393,7 +417,7 @@ pub fn dts() -> String {
         let _ = writeln!(o, "  {}: {ty};", s.name);
     }
     o.push_str("}\n\n/** What stats() returns. */\nexport interface RainPaneStats {\n");
-    for s in STATS {
+    for s in STATS.iter().chain(ELEMENT_STATS) {
         doc_comment(&mut o, "  ", s.doc);
         let opt = if OPTIONAL_STATS.contains(&s.name) { "?" } else { "" };
         let _ = writeln!(o, "  {}{opt}: {};", s.name, s.ts);

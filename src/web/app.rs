@@ -282,6 +282,10 @@ impl RainApp {
     /// a new device.
     #[wasm_bindgen(js_name = releaseGpu)]
     pub fn release_gpu(&mut self) {
+        // Given back, not lost: the device's own loss callback (destroyed)
+        // marks flags that are no longer this app's.
+        self.lost = Arc::new(AtomicBool::new(false));
+        self.lost_reason = Arc::new(Mutex::new(None));
         self.gpu = None;
     }
 

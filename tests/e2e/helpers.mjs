@@ -66,6 +66,17 @@ export function useBrowser() {
   return it;
 }
 
+/**
+ * The main and embedded pages at render-scale "full", so that pictures
+ * compare at a fixed size (on software rendering the automatic scale would
+ * sit at its floor); a path that names render-scale keeps its own.
+ */
+export function fullScale(path) {
+  const [page, query = ''] = path.split('?');
+  if (!['', 'index.html', 'embed.html'].includes(page) || /(^|&)render-scale=/.test(query)) return path;
+  return `${page}?${query ? `${query}&` : ''}render-scale=full`;
+}
+
 export async function open(browser, path = '', size = { width: 720, height: 450 }, ready = () => window.rainpane && window.rainpane.app, probe = false) {
   const page = await browser.newPage({ viewport: size });
   const errors = [];
@@ -74,7 +85,7 @@ export async function open(browser, path = '', size = { width: 720, height: 450 
   page.logs = [];
   page.on('console', (m) => page.logs.push(`${m.type()}: ${m.text()}`));
   if (probe) await page.addInitScript(gpuProbe);
-  await page.goto(url + path);
+  await page.goto(url + fullScale(path));
   // Starting compiles the wasm build and the GPU pipelines, which takes long
   // on a busy machine: two minutes before a pane starts, then as long as the
   // panes go on drawing.

@@ -1,0 +1,158 @@
+// End-to-end: <rain-pane> as a guest on someone else's page — panes out of
+// sight rest and go on where they were, twenty-four panes on one page each
+// show their water with a bounded number of live GPU contexts, reduced
+// motion starts paused with a play button, the automatic render scale keeps
+// a tight budget and comes back, and a hundred removals and hidings leave
+// memory and devices bounded. Chromium; both backends where it matters.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { useBrowser, waitFor } from './helpers.mjs';
+
+const chromium = useBrowser();
+const anyProgress = () => window.panes.filter((p) => p.app).reduce((n, p) => n + p.stats().frames + 1, 0);
+
+for (const backend of ['webgl2', 'webgpu']) {
+  test(`${backend}: panes out of sight rest, and go on where they were when scrolled to`, async () => {
+    const { page, errors } = await chromium.open(`examples/many.html?backend=${backend}`, { width: 900, height: 700 }, () => window.panes?.[0]?.app);
+    // Pane 0 in view runs; pane 23, far below, never started (nor stepped).
+    await waitFor(page, () => window.panes[0].stats().frames > 10, { progress: anyProgress, what: 'the first pane runs' });
+    const far = await page.evaluate(() => ({ started: !!window.panes[23].app }));
+    assert.equal(far.started, false, 'a pane far below has not started');
+    // Pane 2 (near, below the fold) started and drew its first frame, then rests.
+    await waitFor(page, () => window.panes[4].app && window.panes[4].stats().frames >= 1, { progress: anyProgress, what: 'a near pane drew once' });
+    const rest = await page.evaluate(async () => {
+      const p = window.panes[4];
+      const before = p.stats();
+      await new Promise((r) => setTimeout(r, 1500));
+      const after = p.stats();
+      return { visible: after.visible, steps: after.steps - before.steps, frames: after.frames - before.frames, time: after.time };
+    });
+    assert.deepEqual([rest.visible, rest.steps, rest.frames], [false, 0, 0], 'unseen: no steps, no frames');
+    await page.evaluate(() => window.panes[4].scrollIntoView());
+    await waitFor(page, () => window.panes[4].stats().visible && window.panes[4].stats().frames > 5, { progress: anyProgress, what: 'seen again, it runs' });
+    const on = await page.evaluate(() => window.panes[4].stats().time);
+    assert.ok(on >= rest.time && on < rest.time + 5, `its time went on from ${rest.time} (now ${on}), not the time it rested`);
+    assert.deepEqual(errors, []);
+  });
+
+  test(`${backend}: 24 panes each show their water when scrolled to, with few GPU contexts alive`, async () => {
+    const { page, errors } = await chromium.open(`examples/many.html?backend=${backend}&release=500`, { width: 900, height: 700 }, () => window.panes?.[0]?.app, true);
+    let most = 0;
+    for (let k = 0; k < 24; k++) {
+      await page.evaluate((k) => window.panes[k].scrollIntoView({ block: 'center' }), k);
+      await waitFor(page, (k) => {
+        const p = window.panes[k];
+        if (!p.app) return false;
+        const s = p.stats();
+        return s.visible && s.frames > 2 && s.wetPoints > 0 && !s.lost && !s.gpuReleased;
+      }, { arg: k, progress: anyProgress, what: `pane ${k} shows its water` });
+      const live = await page.evaluate(() => window.__gpu.live());
+      most = Math.max(most, live.devices + live.contexts);
+    }
+    const lost = await page.evaluate(() => window.panes.filter((p) => p.app && p.stats().lost).length);
+    assert.equal(lost, 0, 'no pane lost its context');
+    assert.ok(most <= 14, `at most 14 GPU devices or contexts alive at once, under Chromium's 16 (${most})`);
+    // Back to the top: the first pane comes back with its own water.
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await waitFor(page, () => { const s = window.panes[0].stats(); return s.visible && !s.gpuReleased && s.frames > 2 && s.wetPoints > 0; }, { progress: anyProgress, what: 'the first pane back' });
+    console.log(`# ${backend}: 24 panes, at most ${most} GPU devices/contexts alive`);
+    assert.deepEqual(errors, []);
+  });
+}
+
+test('under prefers-reduced-motion a pane draws its first frame and waits, with a play button; motion="always" runs', async () => {
+  const { browser } = chromium;
+  const page = await browser.newPage({ viewport: { width: 720, height: 450 }, reducedMotion: 'reduce' });
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(`${process.env.RAINPANE_URL || 'http://127.0.0.1:8080/'}?backend=webgl2&render-scale=full&preset=fig11`);
+  await page.waitForFunction(() => window.rainpane?.app && window.rainpane.stats().frames >= 1, null, { timeout: 300000 });
+  const r = await page.evaluate(async () => {
+    const p = window.rainpane;
+    const s0 = p.stats();
+    await new Promise((r) => setTimeout(r, 1000));
+    const s1 = p.stats();
+    const button = p.shadowRoot.querySelector('button.play');
+    return { paused: s1.paused, steps: s1.steps - s0.steps, button: !!button && !button.hidden, tag: button?.tagName, label: button?.getAttribute('aria-label') };
+  });
+  assert.equal(r.paused, true);
+  assert.equal(r.steps, 0, 'no steps while it waits');
+  assert.ok(r.button && r.tag === 'BUTTON' && /reduced motion/.test(r.label), JSON.stringify(r));
+  await page.locator('rain-pane button.play').click();
+  await page.waitForFunction(() => window.rainpane.stats().steps > 10, null, { timeout: 120000 });
+  assert.equal(await page.evaluate(() => window.rainpane.shadowRoot.querySelector('button.play').hidden), true);
+  // motion="always": the same preference, running from the start.
+  await page.goto(`${process.env.RAINPANE_URL || 'http://127.0.0.1:8080/'}?backend=webgl2&render-scale=full&motion=always`);
+  await page.waitForFunction(() => window.rainpane?.app && window.rainpane.stats().steps > 10, null, { timeout: 300000 });
+  assert.equal(await page.evaluate(() => window.rainpane.stats().paused), false);
+  // A bad value is refused by name, the setting kept.
+  const msg = await page.evaluate(() => new Promise((res) => {
+    window.rainpane.addEventListener('error', (e) => res(e.detail.message), { once: true });
+    window.rainpane.setAttribute('motion', 'sometimes');
+  }));
+  assert.match(msg, /motion="sometimes" is invalid/);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+for (const backend of ['webgl2', 'webgpu']) {
+  test(`${backend}: render-scale="auto" lowers the scale under a tight budget and raises it back`, async () => {
+    const { page, errors } = await chromium.open(`?backend=${backend}&render-scale=auto&frame-budget=4`);
+    const scale = () => window.rainpane.stats().renderScale;
+    const progress = () => window.rainpane.stats().frames;
+    const full = await page.evaluate(() => Math.min(window.devicePixelRatio || 1, 2));
+    await waitFor(page, () => window.rainpane.stats().renderScale <= 0.5, { progress, what: 'the scale at its floor' });
+    const small = await page.evaluate(() => [window.rainpane.stats().width, window.rainpane.stats().renderScale]);
+    await page.evaluate(() => window.rainpane.setAttribute('frame-budget', '1000'));
+    await waitFor(page, (full) => window.rainpane.stats().renderScale >= full, { arg: full, progress, what: 'the scale back' });
+    const big = await page.evaluate(() => window.rainpane.stats().width);
+    assert.ok(big > small[0] * 1.5, `the canvas grew back: ${small[0]} → ${big}`);
+    const msg = await page.evaluate(() => new Promise((res) => {
+      window.rainpane.addEventListener('error', (e) => res(e.detail.message), { once: true });
+      window.rainpane.setAttribute('render-scale', 'tiny');
+    }));
+    assert.match(msg, /render-scale="tiny" is invalid/);
+    assert.equal(await page.evaluate(scale), full, 'the setting kept');
+    assert.deepEqual(errors, []);
+  });
+}
+
+test('a hundred removals and moves and a hundred hidings leave memory and GPU devices bounded', async () => {
+  const { page, errors } = await chromium.open('embed.html?backend=webgl2&preset=fig11', { width: 480, height: 300 },
+    () => window.rainpane?.app && window.rainpane.stats().frames > 2, true);
+  const sample = () => page.evaluate(() => ({
+    wasm: window.rainpane.module.wasmMemoryBytes(),
+    heap: performance.memory ? performance.memory.usedJSHeapSize : 0,
+    live: window.__gpu.live(),
+  }));
+  const drawn = () => window.rainpane.stats().frames;
+  const cycle = async (kind, k) => {
+    const before = await page.evaluate(drawn);
+    const release = k % 10 === 0; // every tenth time away long enough to give the GPU back
+    await page.evaluate(([kind, release]) => {
+      const p = window.rainpane;
+      p.releaseDelayMs = release ? 0 : 60000;
+      if (kind === 'remove') p.remove();
+      else p.style.display = 'none';
+    }, [kind, release]);
+    const at = `${kind} ${k}`;
+    const why = (e) => { throw new Error(`${at}: ${e.message}\n${page.logs.slice(-5).join('\n')}`); };
+    if (release) await page.waitForFunction(() => window.rainpane.stats().gpuReleased, null, { timeout: 60000 }).catch(why);
+    await page.evaluate(([kind, k]) => {
+      const p = window.rainpane;
+      if (kind === 'remove') (k % 2 ? document.body : document.documentElement).appendChild(p);
+      else p.style.display = '';
+    }, [kind, k]);
+    await page.waitForFunction((n) => { const s = window.rainpane.stats(); return !s.gpuReleased && s.frames > n; }, before, { timeout: 120000 }).catch(why);
+  };
+  for (let k = 0; k < 10; k++) await cycle('remove', k + 1); // warm-up
+  const warm = await sample();
+  for (let k = 0; k < 100; k++) await cycle('remove', k);
+  for (let k = 0; k < 100; k++) await cycle('hide', k);
+  const end = await sample();
+  console.log(`# 200 cycles: wasm ${(warm.wasm / 2 ** 20).toFixed(1)} → ${(end.wasm / 2 ** 20).toFixed(1)} MiB, JS heap ${(warm.heap / 2 ** 20).toFixed(1)} → ${(end.heap / 2 ** 20).toFixed(1)} MiB, live ${JSON.stringify(end.live)}`);
+  assert.deepEqual(end.live, { devices: 0, contexts: 1 }, 'one WebGL2 context alive at the end');
+  assert.ok(end.wasm <= warm.wasm * 1.25 + 4 * 2 ** 20, `wasm memory bounded: ${warm.wasm} → ${end.wasm}`);
+  if (warm.heap) assert.ok(end.heap <= warm.heap * 2 + 16 * 2 ** 20, `JS heap bounded: ${warm.heap} → ${end.heap}`);
+  assert.deepEqual(errors, []);
+});
