@@ -32,6 +32,15 @@ pub(super) struct TracePass {
     /// The rest of the frame, where the pane without water is copied.
     gap_corners: Vec<[u16; 2]>,
     gaps: wgpu::Buffer,
+    /// What the spans were made from (the view, the pane, the size, the
+    /// marks' bits): the same again (still water) makes the same spans, so
+    /// the frame keeps them instead of solving every quad again.
+    made_from: Option<(View, Pane, (u32, u32))>,
+    made_marks: Vec<[u32; 5]>,
+}
+
+fn mark_bits(c: &Cap) -> [u32; 5] {
+    [c.a, c.b, c.r, c.z0, c.foot].map(f32::to_bits)
 }
 
 fn corner_bytes(c: &[[u16; 2]]) -> &[u8] {
@@ -63,6 +72,8 @@ impl TracePass {
             spans: vertex_buffer(device, "spans", 4 * 1024),
             gap_corners: Vec::new(),
             gaps: vertex_buffer(device, "gaps", 4 * 1024),
+            made_from: None,
+            made_marks: Vec::new(),
         }
     }
 
@@ -79,6 +90,15 @@ impl TracePass {
         features: TraceFeatures,
     ) {
         self.features = features;
+        let same = self.made_from.as_ref().is_some_and(|(v, p, s)| v == view && p == pane && *s == size)
+            && self.made_marks.len() == marks.len()
+            && self.made_marks.iter().zip(marks).all(|(m, c)| *m == mark_bits(c));
+        if same {
+            return;
+        }
+        self.made_from = Some((view.clone(), *pane, size));
+        self.made_marks.clear();
+        self.made_marks.extend(marks.iter().map(mark_bits));
         footprints::quads(view, pane, marks, size.0, size.1, &mut self.quads);
         footprints::spans(&self.quads, size.0, size.1, &mut self.span_corners);
         footprints::gaps(&self.span_corners, size.0, size.1, &mut self.gap_corners);

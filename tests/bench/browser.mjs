@@ -123,6 +123,12 @@ console.log(`budget: WebGL2 path ≤ 1.2 MB gzip: ${f(result.sizes.webgl2.gzip /
 console.log(`\n## frame time in the page (frame's work to GPU completion, ${frames} frames after 10 warm-up)\n`);
 console.log('| backend | size | droplets | median ms | p95 ms | simulation ms | rendering ms | pixels traced |\n|---|---|---|---|---|---|---|---|');
 for (const r of result.frame) console.log(`| ${r.backend} | ${r.w}×${r.h} | ${r.droplets} | ${f(r.medianMs, 1)} | ${f(r.p95Ms, 1)} | ${f(r.simMedianMs, 2)} | ${f(r.renderMedianMs, 1)} | ${f(100 * r.tracedShare, 0)}% |`);
+console.log(`\n## the main thread's part of a frame (the frame call alone, the GPU idle before it; median of ${frames})\n`);
+console.log('| backend | droplets | CPU ms | budget |\n|---|---|---|---|');
+for (const r of result.frame.filter((r) => r.w === 1280 && r.h === 720)) {
+  const budget = r.droplets >= 5000 ? 1.5 : r.droplets >= 1000 ? 0.5 : null;
+  console.log(`| ${r.backend} | ${r.droplets} | ${f(r.cpuMedianMs, 2)} | ${budget === null ? '—' : `≤ ${budget} ms: ${verdict(r.cpuMedianMs <= budget)}`} |`);
+}
 console.log(`\n## the lens, fog and mist (1280×720, 2,000 droplets), rain falling (10,000): against the rows above\n`);
 console.log('| backend | case | droplets | median ms | p95 ms | rendering ms | caps drawn (last frame) | ×still pinhole |\n|---|---|---|---|---|---|---|---|');
 for (const r of result.looks) {
