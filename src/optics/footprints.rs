@@ -93,6 +93,13 @@ fn ndc(view: &View, aspect: f32, p: Vec3) -> Option<Vec2> {
 /// can't be solved (seen edge-on) covers the whole frame.
 pub fn quads(view: &View, pane: &Pane, discs: &[Cap], width: u32, height: u32, out: &mut Vec<Vec2>) {
     out.clear();
+    for c in discs {
+        out.extend_from_slice(&quad(view, pane, c, width, height));
+    }
+}
+
+/// One disc's quad, as `quads` makes it: two triangles, six corners.
+pub fn quad(view: &View, pane: &Pane, c: &Cap, width: u32, height: u32) -> [Vec2; 6] {
     let aspect = width.max(1) as f32 / height.max(1) as f32;
     let eye = view.camera.eye;
     let n = pane.n;
@@ -102,31 +109,29 @@ pub fn quads(view: &View, pane: &Pane, discs: &[Cap], width: u32, height: u32, o
         Vec2::new(-1.0, 1.0),
         Vec2::new(1.0, 1.0),
     ];
-    for c in discs {
-        let h = c.foot + SLACK_CM;
-        let centre = pane.to_world(c.a, c.b, pane.thickness_cm);
-        // The S1 point for the centre: first on the straight line to it.
-        let dn = (centre - eye).dot(n);
-        let guess = eye + (-eye.dot(n) / dn) * (centre - eye);
-        let solved = if dn > 1e-6 {
-            s1_for(view, pane, centre, guess, 2).and_then(|p1c| {
-                let mut q = [Vec2::ZERO; 4];
-                for (k, (sa, sb)) in [(-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0), (1.0, 1.0)]
-                    .into_iter()
-                    .enumerate()
-                {
-                    let p2 = pane.to_world(c.a + sa * h, c.b + sb * h, pane.thickness_cm);
-                    let p1 = s1_for(view, pane, p2, p1c + (p2 - centre), 1)?;
-                    q[k] = ndc(view, aspect, p1)?;
-                }
-                Some(q)
-            })
-        } else {
-            None
-        };
-        let q = solved.unwrap_or(whole);
-        out.extend_from_slice(&[q[0], q[1], q[2], q[2], q[1], q[3]]);
-    }
+    let h = c.foot + SLACK_CM;
+    let centre = pane.to_world(c.a, c.b, pane.thickness_cm);
+    // The S1 point for the centre: first on the straight line to it.
+    let dn = (centre - eye).dot(n);
+    let guess = eye + (-eye.dot(n) / dn) * (centre - eye);
+    let solved = if dn > 1e-6 {
+        s1_for(view, pane, centre, guess, 2).and_then(|p1c| {
+            let mut q = [Vec2::ZERO; 4];
+            for (k, (sa, sb)) in [(-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0), (1.0, 1.0)]
+                .into_iter()
+                .enumerate()
+            {
+                let p2 = pane.to_world(c.a + sa * h, c.b + sb * h, pane.thickness_cm);
+                let p1 = s1_for(view, pane, p2, p1c + (p2 - centre), 1)?;
+                q[k] = ndc(view, aspect, p1)?;
+            }
+            Some(q)
+        })
+    } else {
+        None
+    };
+    let q = solved.unwrap_or(whole);
+    [q[0], q[1], q[2], q[2], q[1], q[3]]
 }
 
 /// Whether the pixel centre (x + ½, y + ½) lies in one of `quads` (as

@@ -90,16 +90,32 @@ impl TracePass {
         features: TraceFeatures,
     ) {
         self.features = features;
-        let same = self.made_from.as_ref().is_some_and(|(v, p, s)| v == view && p == pane && *s == size)
+        let same_view = self
+            .made_from
+            .as_ref()
+            .is_some_and(|(v, p, s)| v == view && p == pane && *s == size);
+        if same_view
             && self.made_marks.len() == marks.len()
-            && self.made_marks.iter().zip(marks).all(|(m, c)| *m == mark_bits(c));
-        if same {
+            && self.made_marks.iter().zip(marks).all(|(m, c)| *m == mark_bits(c))
+        {
             return;
         }
-        self.made_from = Some((view.clone(), *pane, size));
+        if !same_view {
+            self.made_from = Some((view.clone(), *pane, size));
+            self.made_marks.clear();
+        }
+        // Each mark's quad: kept where the mark at that place in the list is
+        // the one it was made for (most droplets stand still), solved anew
+        // elsewhere.
+        self.quads.resize(6 * marks.len(), glam::Vec2::ZERO);
+        for (k, c) in marks.iter().enumerate() {
+            let bits = mark_bits(c);
+            if self.made_marks.get(k) != Some(&bits) {
+                self.quads[6 * k..6 * k + 6].copy_from_slice(&footprints::quad(view, pane, c, size.0, size.1));
+            }
+        }
         self.made_marks.clear();
         self.made_marks.extend(marks.iter().map(mark_bits));
-        footprints::quads(view, pane, marks, size.0, size.1, &mut self.quads);
         footprints::spans(&self.quads, size.0, size.1, &mut self.span_corners);
         footprints::gaps(&self.span_corners, size.0, size.1, &mut self.gap_corners);
         upload_vertices(
