@@ -13,6 +13,11 @@ use crate::optics::RayRule;
 use crate::sim::Preset;
 use std::fmt::Write;
 
+mod manifest;
+mod types;
+pub use manifest::manifest;
+pub use types::{dts, react_dts};
+
 /// A method, field, event or stat: its name, its TypeScript type (a
 /// method's return type; an event's detail), its doc.
 pub struct Member {
@@ -181,7 +186,7 @@ pub const ELEMENT_STATS: &[Member] = &[
 ];
 
 /// Stats that are there only sometimes.
-const OPTIONAL_STATS: &[&str] = &["lostReason", "lastError", "firstFrameMs"];
+pub(super) const OPTIONAL_STATS: &[&str] = &["lostReason", "lastError", "firstFrameMs"];
 
 /// The defaults: the `rain` preset's parameters and view, the element's own.
 pub fn defaults() -> Vec<(&'static str, Value)> {
@@ -214,12 +219,12 @@ pub fn defaults() -> Vec<(&'static str, Value)> {
     out
 }
 
-fn default_of<'a>(defaults: &'a [(&str, Value)], name: &str) -> Option<&'a Value> {
+pub(super) fn default_of<'a>(defaults: &'a [(&str, Value)], name: &str) -> Option<&'a Value> {
     defaults.iter().find(|(k, _)| *k == name).map(|(_, v)| v)
 }
 
 /// A JSON string.
-fn js(s: &str) -> String {
+pub(super) fn js(s: &str) -> String {
     let mut out = String::from("\"");
     for c in s.chars() {
         match c {
@@ -244,7 +249,7 @@ fn num(x: f64) -> String {
     }
 }
 
-fn value_json(v: &Value) -> String {
+pub(super) fn value_json(v: &Value) -> String {
     match v {
         Value::Number(x) => num(*x),
         Value::Bool(b) => b.to_string(),
@@ -346,7 +351,7 @@ fn spec_json(s: &Spec, defaults: &[(&str, Value)]) -> String {
     format!("  {{ {} }}", o.join(", "))
 }
 
-const GENERATED: &str = "Made from src/app/param_table.rs and src/app/spec.rs by `RAINPANE_BLESS=1 cargo test --test spec`: edit those, not this.";
+pub(super) const GENERATED: &str = "Made from src/app/param_table.rs and src/app/spec.rs by `RAINPANE_BLESS=1 cargo test --test spec`: edit those, not this.";
 
 /// `www/param-spec.js`: the table as the element, the panel and the URL read it.
 pub fn param_spec_js() -> String {
@@ -366,11 +371,7 @@ pub fn param_spec_js() -> String {
     )
 }
 
-fn doc_comment(out: &mut String, indent: &str, doc: &str) {
-    let _ = writeln!(out, "{indent}/** {doc} */");
-}
-
-fn param_doc(s: &Spec, defaults: &[(&str, Value)]) -> String {
+pub(super) fn param_doc(s: &Spec, defaults: &[(&str, Value)]) -> String {
     let mut doc = s.doc.to_string();
     if let Kind::Number { .. } | Kind::Integer { .. } | Kind::Triple { .. } = s.kind {
         let _ = write!(doc, ": {}", expected(&s.kind));
@@ -379,260 +380,6 @@ fn param_doc(s: &Spec, defaults: &[(&str, Value)]) -> String {
         let _ = write!(doc, ". @default {}", value_json(d));
     }
     doc
-}
-
-/// `www/rain-pane.d.ts`.
-pub fn dts() -> String {
-    let defaults = defaults();
-    let mut o = String::new();
-    let _ = writeln!(o, "// {GENERATED}\n");
-    let modes = [
-        ("RainPanePreset", "preset"),
-        ("RainPaneScene", "scene"),
-        ("RainPaneView", "view"),
-        ("RainPaneRule", "rule"),
-        ("RainPaneWiper", "wiper"),
-        ("RainPaneBackend", "backend"),
-        ("RainPaneControls", "controls"),
-        ("RainPaneTilt", "tilt"),
-        ("RainPaneMotion", "motion"),
-        ("RainPaneRenderScale", "renderScale"),
-    ];
-    for (ty, name) in modes {
-        let s = TABLE.iter().find(|s| s.name == name).expect("in the table");
-        let _ = writeln!(o, "export type {ty} = {};", ts_type(&s.kind));
-    }
-    o.push_str("export type RainPaneFace = 'right' | 'left' | 'top' | 'bottom' | 'front' | 'back';\n\n");
-    o.push_str("/** Every parameter setParams takes and params() returns. */\nexport interface RainPaneParams {\n");
-    for s in TABLE.iter().filter(|s| s.scope == Scope::Params) {
-        doc_comment(&mut o, "  ", &param_doc(s, &defaults));
-        let ty = match s.name {
-            "preset" => "RainPanePreset".to_string(),
-            "scene" => "RainPaneScene".into(),
-            "view" => "RainPaneView".into(),
-            "rule" => "RainPaneRule".into(),
-            "wiper" => "RainPaneWiper".into(),
-            _ => ts_type(&s.kind),
-        };
-        let _ = writeln!(o, "  {}: {ty};", s.name);
-    }
-    o.push_str("}\n\n/** What stats() returns. */\nexport interface RainPaneStats {\n");
-    for s in STATS.iter().chain(ELEMENT_STATS) {
-        doc_comment(&mut o, "  ", s.doc);
-        let opt = if OPTIONAL_STATS.contains(&s.name) { "?" } else { "" };
-        let _ = writeln!(o, "  {}{opt}: {};", s.name, s.ts);
-    }
-    o.push_str("}\n\n");
-    o.push_str(TYPES);
-    o.push_str("\n/** One entry of RainPaneElement.paramSpec: a page can build its own controls from them. */\n");
-    o.push_str(PARAM_SPEC_TYPE);
-    o.push_str("\n/** The details of <rain-pane>'s events. */\nexport interface RainPaneEventMap {\n");
-    for e in EVENTS {
-        doc_comment(&mut o, "  ", e.doc);
-        let _ = writeln!(o, "  {}: CustomEvent<{}>;", e.name, e.ts);
-    }
-    o.push_str("}\n\n/** Its attributes, as HTML gives them (strings; a boolean by its presence). */\nexport interface RainPaneAttributes {\n");
-    for s in TABLE.iter().filter(|s| s.attribute.is_some()) {
-        doc_comment(&mut o, "  ", &param_doc(s, &defaults));
-        let ty = match s.kind {
-            Kind::Number { .. } | Kind::Integer { .. } => "number | string".to_string(),
-            Kind::Boolean => "boolean | ''".into(),
-            _ => ts_type(&s.kind),
-        };
-        let _ = writeln!(o, "  '{}'?: {ty};", s.attribute.expect("filtered"));
-    }
-    o.push_str(
-        "}\n\n/**\n * <rain-pane>: water droplets running down a glass pane (Kaneda, Kagawa and\n * Yamashita), simulated and drawn with WebGPU or WebGL2.\n */\nexport declare class RainPaneElement extends HTMLElement {\n",
-    );
-    o.push_str("  /** Every public parameter, for building controls. */\n  static readonly paramSpec: readonly RainPaneParamSpec[];\n");
-    o.push_str("  static readonly observedAttributes: readonly string[];\n");
-    for fd in FIELDS {
-        doc_comment(&mut o, "  ", fd.doc);
-        let _ = writeln!(o, "  {}: {};", fd.name, fd.ts);
-    }
-    for me in METHODS {
-        doc_comment(&mut o, "  ", me.doc);
-        let optional = ["seed", "radiusPx", "options", "n"];
-        let args: Vec<_> = me
-            .args
-            .iter()
-            .map(|(n, t)| format!("{n}{}: {t}", if optional.contains(n) { "?" } else { "" }))
-            .collect();
-        let _ = writeln!(o, "  {}({}): {};", me.name, args.join(", "), me.ts);
-    }
-    o.push_str(
-        "  addEventListener<K extends keyof RainPaneEventMap>(type: K, listener: (this: RainPaneElement, ev: RainPaneEventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;\n\
-         \x20 addEventListener<K extends keyof HTMLElementEventMap>(type: K, listener: (this: RainPaneElement, ev: HTMLElementEventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;\n\
-         \x20 addEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | AddEventListenerOptions): void;\n\
-         \x20 removeEventListener<K extends keyof RainPaneEventMap>(type: K, listener: (this: RainPaneElement, ev: RainPaneEventMap[K]) => unknown, options?: boolean | EventListenerOptions): void;\n\
-         \x20 removeEventListener<K extends keyof HTMLElementEventMap>(type: K, listener: (this: RainPaneElement, ev: HTMLElementEventMap[K]) => unknown, options?: boolean | EventListenerOptions): void;\n\
-         \x20 removeEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | EventListenerOptions): void;\n}\n\n\
-         declare global {\n  interface HTMLElementTagNameMap {\n    'rain-pane': RainPaneElement;\n  }\n}\n",
-    );
-    o
-}
-
-const PARAM_SPEC_TYPE: &str = "export interface RainPaneParamSpec {
-  readonly name: string;
-  readonly type: 'number' | 'integer' | 'numbers' | 'boolean' | 'mode' | 'text';
-  /** Whether setParams takes it (else the element's attribute or URL key only). */
-  readonly setParams: boolean;
-  readonly unit?: string;
-  readonly min?: number;
-  readonly max?: number;
-  /** min itself is not allowed. */
-  readonly aboveMin?: boolean;
-  readonly values?: readonly { readonly value: string; readonly label: string }[];
-  /** What a value should be, in words. */
-  readonly expected: string;
-  readonly default: number | boolean | string | readonly number[] | null;
-  readonly doc: string;
-  readonly attribute: string | null;
-  readonly url: string | null;
-  readonly control: { readonly panel: 'basic' | 'full' | 'advanced'; readonly label: string; readonly min: number; readonly max: number; readonly step: number } | null;
-}
-";
-
-const TYPES: &str = "/** A background file read, or refused and why. */
-export interface RainPaneFaceStatus {
-  ok: boolean;
-  face: RainPaneFace | null;
-  file?: string;
-  kind?: string;
-  width?: number;
-  height?: number;
-  error?: string;
-}
-
-/** What loadPanorama, loadPhoto and setBackground resolve to. */
-export interface RainPaneBackgroundResult {
-  ok: boolean;
-  kind: 'panorama' | 'photo' | 'video';
-  width?: number;
-  height?: number;
-  error?: string;
-}
-
-/** One interface the ray met (Fig. 6). */
-export interface RainPaneRayEvent {
-  surface: string;
-  point: [number, number, number];
-  pane: [number, number];
-  n1: number;
-  n2: number;
-  incidenceDeg: number;
-  refractionDeg: number | null;
-  reflectance: number;
-  transmittance: number;
-  followed: string;
-  tir: boolean;
-}
-
-/** The ray through one pixel, as the CPU reference traces it. */
-export interface RainPaneRay {
-  x: number;
-  y: number;
-  hitPane: boolean;
-  enteredWater: boolean;
-  reflections: number;
-  endedInRoom: boolean;
-  face: RainPaneFace;
-  texel: [number, number];
-  colour: [number, number, number];
-  events: RainPaneRayEvent[];
-  [more: string]: unknown;
-}
-
-/** A followed droplet and its moves (§2). */
-export interface RainPaneFollow {
-  mass: number;
-  mcs: number;
-  mcd: number;
-  running: boolean;
-  velocity: number;
-  contactAngleDeg: number;
-  moves: Record<string, unknown>[];
-  [more: string]: unknown;
-}
-";
-
-/// `www/react.d.ts`: React 19's JSX for `<rain-pane>`.
-pub fn react_dts() -> String {
-    format!(
-        "// {GENERATED}\n\
-         // `import 'rainpane/react'` (types only) makes <rain-pane> a JSX element in React 19.\n\
-         import type {{ DetailedHTMLProps, HTMLAttributes }} from 'react';\n\
-         import type {{ RainPaneAttributes, RainPaneElement }} from './rain-pane.js';\n\n\
-         export type RainPaneProps = DetailedHTMLProps<HTMLAttributes<RainPaneElement>, RainPaneElement> & RainPaneAttributes;\n\n\
-         declare module 'react' {{\n  namespace JSX {{\n    interface IntrinsicElements {{\n      'rain-pane': RainPaneProps;\n    }}\n  }}\n}}\n"
-    )
-}
-
-/// `www/custom-elements.json` (schema 2.1.0).
-pub fn manifest() -> String {
-    let defaults = defaults();
-    let attrs: Vec<_> = TABLE
-        .iter()
-        .filter_map(|s| {
-            let a = s.attribute?;
-            let default =
-                default_of(&defaults, s.name).map_or("".into(), |d| format!(", \"default\": {}", js(&value_json(d))));
-            let field = if s.scope == Scope::Params {
-                format!(", \"fieldName\": {}", js(s.name))
-            } else {
-                String::new()
-            };
-            Some(format!(
-                "            {{ \"name\": {}, \"type\": {{ \"text\": {} }}, \"description\": {}{default}{field} }}",
-                js(a),
-                js(&ts_type(&s.kind)),
-                js(&param_doc(s, &defaults))
-            ))
-        })
-        .collect();
-    let mut members: Vec<_> = FIELDS
-        .iter()
-        .map(|fd| {
-            format!(
-                "            {{ \"kind\": \"field\", \"name\": {}, \"type\": {{ \"text\": {} }}, \"description\": {} }}",
-                js(fd.name),
-                js(fd.ts),
-                js(fd.doc)
-            )
-        })
-        .collect();
-    members.push("            { \"kind\": \"field\", \"name\": \"paramSpec\", \"static\": true, \"readonly\": true, \"type\": { \"text\": \"readonly RainPaneParamSpec[]\" }, \"description\": \"Every public parameter, for building controls.\" }".into());
-    for me in METHODS {
-        let params: Vec<_> = me
-            .args
-            .iter()
-            .map(|(n, t)| format!("{{ \"name\": {}, \"type\": {{ \"text\": {} }} }}", js(n), js(t)))
-            .collect();
-        members.push(format!(
-            "            {{ \"kind\": \"method\", \"name\": {}, \"parameters\": [{}], \"return\": {{ \"type\": {{ \"text\": {} }} }}, \"description\": {} }}",
-            js(me.name),
-            params.join(", "),
-            js(me.ts),
-            js(me.doc)
-        ));
-    }
-    let events: Vec<_> = EVENTS
-        .iter()
-        .map(|e| {
-            format!(
-                "            {{ \"name\": {}, \"type\": {{ \"text\": {} }}, \"description\": {} }}",
-                js(e.name),
-                js(&format!("CustomEvent<{}>", e.ts)),
-                js(e.doc)
-            )
-        })
-        .collect();
-    format!(
-        "{{\n  \"schemaVersion\": \"2.1.0\",\n  \"readme\": \"README.md\",\n  \"modules\": [\n    {{\n      \"kind\": \"javascript-module\",\n      \"path\": \"rain-pane.js\",\n      \"declarations\": [\n        {{\n          \"kind\": \"class\",\n          \"name\": \"RainPaneElement\",\n          \"tagName\": \"rain-pane\",\n          \"customElement\": true,\n          \"superclass\": {{ \"name\": \"HTMLElement\" }},\n          \"description\": \"Water droplets running down a glass pane (Kaneda, Kagawa and Yamashita), simulated and drawn with WebGPU or WebGL2.\",\n          \"attributes\": [\n{}\n          ],\n          \"members\": [\n{}\n          ],\n          \"events\": [\n{}\n          ]\n        }}\n      ],\n      \"exports\": [\n        {{ \"kind\": \"js\", \"name\": \"RainPaneElement\", \"declaration\": {{ \"name\": \"RainPaneElement\", \"module\": \"rain-pane.js\" }} }},\n        {{ \"kind\": \"custom-element-definition\", \"name\": \"rain-pane\", \"declaration\": {{ \"name\": \"RainPaneElement\", \"module\": \"rain-pane.js\" }} }}\n      ]\n    }}\n  ]\n}}\n",
-        attrs.join(",\n"),
-        members.join(",\n"),
-        events.join(",\n")
-    )
 }
 
 /// The README's parameter table (between its markers).
