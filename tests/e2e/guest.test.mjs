@@ -6,7 +6,7 @@
 // memory and devices bounded. Chromium; both backends where it matters.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, waitFor } from './helpers.mjs';
+import { launch, open, useBrowser, waitFor } from './helpers.mjs';
 
 const chromium = useBrowser();
 const anyProgress = () => window.panes.filter((p) => p.app).reduce((n, p) => n + p.stats().frames + 1, 0);
@@ -33,10 +33,14 @@ for (const backend of ['webgl2', 'webgpu']) {
     const on = await page.evaluate(() => window.panes[4].stats().time);
     assert.ok(on >= rest.time && on < rest.time + 5, `its time went on from ${rest.time} (now ${on}), not the time it rested`);
     assert.deepEqual(errors, []);
+    await page.close();
   });
 
-  test(`${backend}: 24 panes each show their water when scrolled to, with few GPU contexts alive`, async () => {
-    const { page, errors } = await chromium.open(`examples/many.html?backend=${backend}&release=500`, { width: 900, height: 700 }, () => window.panes?.[0]?.app, true);
+  test(`${backend}: 24 panes each show their water when scrolled to, with few GPU contexts alive`, async (t) => {
+    // A browser of its own: two dozen GPU contexts come and go here.
+    const browser = await launch();
+    t.after(() => browser.close());
+    const { page, errors } = await open(browser, `examples/many.html?backend=${backend}&release=500`, { width: 900, height: 700 }, () => window.panes?.[0]?.app, true);
     let most = 0;
     for (let k = 0; k < 24; k++) {
       await page.evaluate((k) => window.panes[k].scrollIntoView({ block: 'center' }), k);
@@ -114,6 +118,7 @@ for (const backend of ['webgl2', 'webgpu']) {
     assert.match(msg, /render-scale="tiny" is invalid/);
     assert.equal(await page.evaluate(scale), full, 'the setting kept');
     assert.deepEqual(errors, []);
+    await page.close();
   });
 }
 
@@ -155,4 +160,5 @@ test('a hundred removals and moves and a hundred hidings leave memory and GPU de
   assert.ok(end.wasm <= warm.wasm * 1.25 + 4 * 2 ** 20, `wasm memory bounded: ${warm.wasm} → ${end.wasm}`);
   if (warm.heap) assert.ok(end.heap <= warm.heap * 2 + 16 * 2 ** 20, `JS heap bounded: ${warm.heap} → ${end.heap}`);
   assert.deepEqual(errors, []);
+  await page.close();
 });
