@@ -504,7 +504,10 @@ fn bench() -> Result {
     // The npm package's size, as `npm pack` makes it.
     let tarball = package::package(true)?;
     let bytes = std::fs::metadata(&tarball).map_err(|e| e.to_string())?.len();
-    let json = format!("{{ \"tarball\": {:?}, \"bytes\": {bytes} }}\n", tarball.display().to_string());
+    let json = format!(
+        "{{ \"tarball\": {:?}, \"bytes\": {bytes} }}\n",
+        tarball.display().to_string()
+    );
     std::fs::write(target_dir().join("bench").join("package.json"), json).map_err(|e| e.to_string())?;
     println!("npm package: {} KB ({})", bytes / 1024, tarball.display());
     Ok(())

@@ -19,6 +19,7 @@ const MODULES: &[&str] = &[
     "inspector.js",
     "plots.js",
     "tilt.js",
+    "pane-guest.js",
     "live.js",
     "decode.js",
     "decode-worker.js",
@@ -155,6 +156,7 @@ pub fn package(built: bool) -> Result<PathBuf> {
             copy(&www.join(dir).join(f), &out.join(dir).join(f))?;
         }
     }
+    check_imports(&out)?;
     let readme = std::fs::read_to_string(root().join("xtask/package/README.md"))
         .map_err(|e| format!("xtask/package/README.md: {e}"))?;
     let write = |name: &str, text: &str| std::fs::write(out.join(name), text).map_err(|e| format!("{name}: {e}"));
@@ -177,4 +179,24 @@ pub fn package(built: bool) -> Result<PathBuf> {
         .len();
     eprintln!("xtask: {} ({} KB)", tarball.display(), size / 1024);
     Ok(tarball)
+}
+
+/// Every module the package's modules import by a relative path is in the
+/// package (a new module of the element not listed in MODULES fails here,
+/// not in a user's bundler).
+fn check_imports(out: &Path) -> Result {
+    for f in MODULES.iter().filter(|f| f.ends_with(".js")) {
+        let text = std::fs::read_to_string(out.join(f)).map_err(|e| format!("{f}: {e}"))?;
+        for part in text
+            .split(['\'', '"'])
+            .filter(|p| p.starts_with("./") && p.ends_with(".js"))
+        {
+            if !out.join(part.trim_start_matches("./")).exists() {
+                return Err(format!(
+                    "{f} imports {part}, which the package does not carry (xtask/src/package.rs, MODULES)"
+                ));
+            }
+        }
+    }
+    Ok(())
 }
