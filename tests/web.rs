@@ -174,7 +174,11 @@ async fn stats_and_params_are_what_the_types_say() {
     let params = app.params();
     let mut names = keys(&params);
     names.sort();
-    let mut table: Vec<String> = TABLE.iter().filter(|s| s.scope == Scope::Params).map(|s| s.name.into()).collect();
+    let mut table: Vec<String> = TABLE
+        .iter()
+        .filter(|s| s.scope == Scope::Params)
+        .map(|s| s.name.into())
+        .collect();
     table.sort();
     assert_eq!(names, table);
     let (time, snapshot) = (app.simulation().time(), app.simulation().snapshot());
