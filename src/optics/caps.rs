@@ -34,6 +34,11 @@ impl Cap {
         }
     }
 
+    /// The cap's numbers as bits: equal bits, the same cap.
+    pub fn bits(&self) -> [u32; 5] {
+        [self.a, self.b, self.r, self.z0, self.foot].map(f32::to_bits)
+    }
+
     /// Radius of the cap's shadow on S2 (wider than the footprint when θ > 90°).
     pub fn extent(&self) -> f32 {
         if self.z0 > 0.0 {
@@ -69,15 +74,18 @@ pub fn jitter(seed: u64, i: usize, j: usize) -> (f32, f32) {
 pub fn caps_from_sim(sim: &Simulation) -> Vec<Cap> {
     let pitch = sim.params().pitch_cm;
     let seed = sim.seed();
-    sim.droplets()
-        .filter(|d| d.radius > 0.0)
-        .map(|d| {
-            let (dx, dy) = jitter(seed, d.i, d.j);
-            let a = (d.i as f32 + 0.5 + dx) * pitch;
-            let b = (d.j as f32 + 0.5 + dy) * pitch;
-            Cap::new(a, b, d.radius, d.contact_angle)
-        })
-        .collect()
+    sim.droplets().filter_map(|d| cap_of(&d, seed, pitch)).collect()
+}
+
+/// The cap of one droplet (None for too little water to have one) of a
+/// simulation of `seed` and lattice pitch `pitch` (cm).
+pub fn cap_of(d: &crate::sim::Droplet, seed: u64, pitch: f32) -> Option<Cap> {
+    (d.radius > 0.0).then(|| {
+        let (dx, dy) = jitter(seed, d.i, d.j);
+        let a = (d.i as f32 + 0.5 + dx) * pitch;
+        let b = (d.j as f32 + 0.5 + dy) * pitch;
+        Cap::new(a, b, d.radius, d.contact_angle)
+    })
 }
 
 /// A uniform grid over the pane for exact union queries: which cap's

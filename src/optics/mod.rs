@@ -3,6 +3,7 @@
 //! renderer. glam and image only; no GPU, no browser.
 
 pub mod backgrounds;
+pub mod cap_set;
 pub mod caps;
 pub mod compose;
 pub mod cuboid;
@@ -20,7 +21,8 @@ pub mod view;
 pub mod wipers;
 
 pub use backgrounds::BackgroundError;
-pub use caps::{caps_from_sim, Cap, CapGrid};
+pub use cap_set::{CapChange, CapSet};
+pub use caps::{cap_of, caps_from_sim, Cap, CapGrid};
 pub use cuboid::{Cuboid, CuboidError, Face, FACE_NAMES};
 pub use reference::{pane_of, pane_point, pick, render_reference, render_reference_video, SurfaceGrids};
 pub use scene::{StreetScene, TimeOfDay};

@@ -12,9 +12,11 @@ use crate::sim::{Simulation, WiperBlade};
 impl Renderer {
     /// Takes the simulation's state for the next frame, seen through `view`.
     pub fn prepare(&mut self, sim: &Simulation, view: &View) {
+        let t0 = std::time::Instant::now();
         let pane = pane_of(sim, view);
         let outer = caps_from_sim(sim);
         let inner = sim.inside().map(caps_from_sim).unwrap_or_default();
+        let t1 = std::time::Instant::now();
         let (device, queue) = (&self.device, &self.queue);
         let mut rebind = self
             .caps
@@ -24,6 +26,7 @@ impl Renderer {
             self.compose.resize(device, &self.sampler, self.format, size);
             rebind = true;
         }
+        let t2 = std::time::Instant::now();
         rebind |= self.compose.prepare_film(device, queue, sim);
         if rebind {
             self.rebind();
@@ -42,9 +45,12 @@ impl Renderer {
             lens: view.camera.aperture_cm > 0.0,
             wipers: !blades.is_empty(),
         };
+        let t3 = std::time::Instant::now();
         let marks = footprints::marks(&pane, outer, &inner, &blades, view.camera.eye);
         self.trace
             .prepare(&self.device, &self.queue, view, &pane, &marks, size, features);
+        let t4 = std::time::Instant::now();
+        if std::env::var("PROF").is_ok() { eprintln!("caps_from_sim {:?} caps {:?} mid {:?} trace {:?}", t1-t0, t2-t1, t3-t2, t4-t3); }
         if self.mode != ViewMode::Rendered {
             let encode = !self.format.is_srgb();
             self.lattice

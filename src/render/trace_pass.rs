@@ -116,8 +116,10 @@ impl TracePass {
         }
         self.made_marks.clear();
         self.made_marks.extend(marks.iter().map(mark_bits));
+        let t0 = std::time::Instant::now();
         footprints::spans(&self.quads, size.0, size.1, &mut self.span_corners);
         footprints::gaps(&self.span_corners, size.0, size.1, &mut self.gap_corners);
+        if std::env::var("PROF").is_ok() { eprintln!("  spans+gaps {:?}", t0.elapsed()); }
         upload_vertices(
             device,
             queue,

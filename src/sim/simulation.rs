@@ -18,6 +18,7 @@
 mod evaporating;
 mod feeding;
 mod fog_and_mist;
+mod journal;
 mod reading;
 mod running;
 mod settling;
@@ -25,7 +26,9 @@ mod snapshot;
 mod steering;
 mod wiping;
 
+pub use journal::JournalMark;
 pub use snapshot::SNAPSHOT_VERSION;
+use journal::Journal;
 use wiping::WiperState;
 
 use super::affinity;
@@ -201,6 +204,8 @@ pub struct Simulation {
     /// The inner surface S1's own lattice, once fog has beaded up there:
     /// its droplets run by the same rules (eq. 1–7).
     inside: Option<Box<Simulation>>,
+    /// The points whose water changed, for readers (`journal`).
+    journal: Journal,
 }
 
 const RESTING: usize = 0;
@@ -268,6 +273,7 @@ impl Simulation {
             wipers,
             film: None,
             inside: None,
+            journal: Journal::new(),
         })
     }
 
@@ -337,6 +343,7 @@ impl Simulation {
         }
         // The critical mass may have dropped: every resting point is a candidate.
         self.dirty.extend(self.wet.iter().copied());
+        self.journal.forget_all();
         Ok(())
     }
 
@@ -456,6 +463,7 @@ impl Simulation {
             self.wet_pos[k] = self.wet.len() as u32;
             self.wet.push(k as u32);
         }
+        self.journal.touch(k);
     }
 
     pub(super) fn mark_dry(&mut self, k: usize) {
@@ -470,6 +478,7 @@ impl Simulation {
         }
         self.wet_pos[k] = NONE;
         self.flags[k] = 0;
+        self.journal.touch(k);
     }
 
     pub(super) fn index(&self, i: usize, j: usize) -> Option<usize> {

@@ -35,6 +35,7 @@ impl Simulation {
             } else {
                 self.evaporated += loss;
                 self.mass[k] = m - loss;
+                self.journal.touch(k);
                 pos += 1;
             }
         }

@@ -84,6 +84,7 @@ impl Simulation {
     pub(super) fn place(&mut self, k: usize, m: f64) {
         let old = self.mass[k];
         self.mass[k] = old + m;
+        self.journal.touch(k);
         if old <= 0.0 {
             self.mark_wet(k);
         }

@@ -37,6 +37,7 @@ impl Simulation {
         for (k, m) in joined {
             self.fed += m;
             self.mass[k] += m;
+            self.journal.touch(k);
         }
         if let Some(inside) = self.inside.as_mut() {
             inside.substep(h);
@@ -78,6 +79,7 @@ impl Simulation {
         if taken > 0.0 {
             self.fed += taken;
             self.mass[k] += taken;
+            self.journal.touch(k);
         }
     }
 

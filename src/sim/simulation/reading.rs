@@ -109,30 +109,60 @@ impl Simulation {
 
     /// One `Droplet` per wet point, in no particular order.
     pub fn droplets(&self) -> impl Iterator<Item = Droplet> + '_ {
-        let theta = self.params.contact_angle_deg.to_radians();
-        let theta_a = self.params.advancing_angle_deg.to_radians();
-        let theta_r = self.params.receding_angle_deg.to_radians();
-        self.wet.iter().map(move |&k| {
-            let k = k as usize;
-            let (i, j) = (k % self.width, k / self.width);
-            let r = self.runner_at[k];
-            let (velocity, angle) = if r != NONE {
-                let ahead = self.water_ahead(i, j);
-                (self.runners[r as usize].v, if ahead { theta_r } else { theta_a })
-            } else if self.flags[k] & TRAIL != 0 {
-                (0.0, theta_r)
-            } else {
-                (0.0, theta)
-            };
-            let mass = self.mass[k] as f32;
-            Droplet {
-                i,
-                j,
-                mass,
-                velocity,
-                radius: droplet_radius(mass, angle),
-                contact_angle: angle,
-            }
-        })
+        let angles = self.angles_rad();
+        self.wet.iter().map(move |&k| self.droplet_of(k as usize, angles))
+    }
+
+    /// The droplet at lattice index `k` (`j · width + i`), if it is wet.
+    pub fn droplet_at(&self, k: usize) -> Option<Droplet> {
+        (k < self.mass.len() && self.wet_pos[k] != NONE).then(|| self.droplet_of(k, self.angles_rad()))
+    }
+
+    /// The lattice indices of the running droplets. Their contact angle
+    /// follows the water ahead of them (θ_A or θ_R), which changes without
+    /// their own water changing, so a reader of the journal reads them anew.
+    pub fn running_points(&self) -> impl Iterator<Item = usize> + '_ {
+        self.runners.iter().map(|r| r.idx as usize)
+    }
+
+    /// Where the journal of changed points stands now (`touched_since`).
+    pub fn journal_mark(&self) -> JournalMark {
+        self.journal.mark()
+    }
+
+    /// The lattice indices whose water (mass, stream flag, running state)
+    /// changed since `mark`, with repeats; None when the journal no longer
+    /// reaches back that far, or `mark` is another simulation's: then every
+    /// point may have changed.
+    pub fn touched_since(&self, mark: JournalMark) -> Option<&[u32]> {
+        self.journal.since(mark)
+    }
+
+    /// θ, θ_A, θ_R in radians.
+    fn angles_rad(&self) -> [f32; 3] {
+        let p = &self.params;
+        [p.contact_angle_deg, p.advancing_angle_deg, p.receding_angle_deg].map(f32::to_radians)
+    }
+
+    fn droplet_of(&self, k: usize, [theta, theta_a, theta_r]: [f32; 3]) -> Droplet {
+        let (i, j) = (k % self.width, k / self.width);
+        let r = self.runner_at[k];
+        let (velocity, angle) = if r != NONE {
+            let ahead = self.water_ahead(i, j);
+            (self.runners[r as usize].v, if ahead { theta_r } else { theta_a })
+        } else if self.flags[k] & TRAIL != 0 {
+            (0.0, theta_r)
+        } else {
+            (0.0, theta)
+        };
+        let mass = self.mass[k] as f32;
+        Droplet {
+            i,
+            j,
+            mass,
+            velocity,
+            radius: droplet_radius(mass, angle),
+            contact_angle: angle,
+        }
     }
 }

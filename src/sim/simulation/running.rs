@@ -164,6 +164,7 @@ impl Simulation {
         // Eq. 3: what stays behind is part of the stream.
         self.mass[k] = res;
         self.runner_at[k] = NONE;
+        self.journal.touch(k);
         if res > 0.0 {
             self.flags[k] |= TRAIL;
             if self.force.starts(res) {
@@ -206,6 +207,7 @@ impl Simulation {
             self.mark_wet(t);
         }
         self.flags[t] &= !TRAIL;
+        self.journal.touch(t);
         self.take_mist_at(t);
         let q = self.runner_at[t];
         if q != NONE {
@@ -230,6 +232,7 @@ impl Simulation {
         event.target_mass_before = existing;
         event.v_after = run.v;
         self.runner_at[t] = r as u32;
+        self.journal.touch(t);
         if let Some(log) = &mut self.moves {
             log.push(event);
         }

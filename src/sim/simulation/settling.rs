@@ -72,6 +72,7 @@ impl Simulation {
         self.mass[winner] += gained;
         // The merged droplet is a droplet of its own, no longer part of a stream.
         self.flags[winner] &= !TRAIL;
+        self.journal.touch(winner);
         winner
     }
 
@@ -117,11 +118,13 @@ impl Simulation {
             progress: 0.0,
         });
         self.flags[k] &= !TRAIL;
+        self.journal.touch(k);
     }
 
     pub(super) fn remove_runner(&mut self, r: usize) {
         let gone = self.runners.swap_remove(r);
         self.runner_at[gone.idx as usize] = NONE;
+        self.journal.touch(gone.idx as usize);
         if r < self.runners.len() {
             let moved = self.runners[r].idx as usize;
             self.runner_at[moved] = r as u32;

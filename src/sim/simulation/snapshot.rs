@@ -293,6 +293,7 @@ impl Simulation {
             wipers,
             film,
             inside,
+            journal: _,
         } = self;
         let mut w = Writer(Vec::with_capacity(256 + wet.len() * 13 + runners.len() * 12));
         w.0.extend_from_slice(MAGIC);

@@ -216,6 +216,7 @@ impl Simulation {
         }
         self.flags[k] &= !TRAIL;
         self.mass[k] = keep;
+        self.journal.touch(k);
         if keep <= 0.0 {
             self.mass[k] = 0.0;
             self.mark_dry(k);
