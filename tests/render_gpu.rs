@@ -7,6 +7,8 @@
 //! `artifacts/render/` to be looked at.
 #![cfg(not(target_arch = "wasm32"))]
 
+mod common;
+
 use image::RgbaImage;
 use rainpane::optics::{render_reference, Cuboid, RayRule, StreetScene, TimeOfDay, View};
 use rainpane::render::{Offscreen, ViewMode};
@@ -296,16 +298,28 @@ fn gpu_scales_down_a_face_beyond_its_limit_instead_of_failing() {
 
 /// Fig. 12 with the wipers on high, stopped mid-sweep.
 fn wiping_after(seconds: f32) -> Simulation {
-    let mut sim = Preset::Fig12.build(1);
-    let p = rainpane::sim::Params {
-        wiper: rainpane::sim::WiperMode::High,
-        ..sim.params().clone()
-    };
-    sim.set_params(p).unwrap();
-    for _ in 0..(seconds * 60.0) as usize {
-        sim.step(1.0 / 60.0).unwrap();
-    }
-    sim
+    common::wiping(1, seconds)
+}
+
+#[test]
+fn gpu_frame_after_frame_of_rain_and_wipers_ends_as_a_fresh_renderer_draws_it() {
+    // The caps, their quads and the spans are kept from frame to frame and
+    // redone where the water or the blades moved: after a second of frames
+    // the picture is the one a fresh renderer draws, bit for bit.
+    let view = View::windshield();
+    let cuboid = Cuboid::test_pattern(128);
+    let (w, h) = (320, 247);
+    let mut sim = wiping_after(7.0);
+    let kept = with_gpu(|g| {
+        for _ in 0..60 {
+            sim.step(1.0 / 60.0).unwrap();
+            g.draw(&sim, &view, &cuboid, w, h).unwrap();
+        }
+        g.render(&sim, &view, &cuboid, w, h).unwrap()
+    });
+    let fresh = Offscreen::new().unwrap().render(&sim, &view, &cuboid, w, h).unwrap();
+    let d = diff(&kept, &fresh);
+    assert!(d.max == 0, "kept against fresh: mean {:.4}, max {}", d.mean, d.max);
 }
 
 /// The pixel of a `w × h` frame where the eye sees world point `q` (ignoring

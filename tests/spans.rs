@@ -5,8 +5,10 @@
 //! elsewhere changes no pixel; and with little water on the pane, most
 //! pixels are left out.
 
+mod common;
+
 use rainpane::optics::footprints;
-use rainpane::optics::{caps_from_sim, pane_of, CapGrid, Cuboid, Tracer, View};
+use rainpane::optics::{caps_from_sim, pane_of, CapGrid, CapSet, Cuboid, SpanSet, Tracer, View};
 use rainpane::sim::{Preset, Simulation};
 
 struct Coverage {
@@ -161,15 +163,7 @@ fn a_dry_pane_traces_no_pixel() {
 #[test]
 fn every_pixel_that_sees_a_wiper_blade_is_in_a_traced_span() {
     for seconds in [7.6f32, 7.75, 7.9] {
-        let mut sim = Preset::Fig12.build(3);
-        let p = rainpane::sim::Params {
-            wiper: rainpane::sim::WiperMode::High,
-            ..sim.params().clone()
-        };
-        sim.set_params(p).unwrap();
-        for _ in 0..(seconds * 60.0) as usize {
-            sim.step(1.0 / 60.0).unwrap();
-        }
+        let sim = common::wiping(3, seconds);
         let view = View::windshield();
         let (w, h) = (256, 198);
         let pane = pane_of(&sim, &view);
@@ -205,4 +199,42 @@ fn every_pixel_that_sees_a_wiper_blade_is_in_a_traced_span() {
             "{seconds} s: {missed} of {blade_pixels} blade pixels outside the quads or the spans"
         );
     }
+}
+
+/// The spans kept from frame to frame (`SpanSet`, fed each frame the quads
+/// of the caps that changed, as the renderer feeds it) are those made from
+/// all the quads, frame after frame of rain and wipers.
+#[test]
+fn spans_kept_from_frame_to_frame_are_those_made_anew() {
+    let mut sim = common::wiping(5, 2.0);
+    let view = View::windshield();
+    let (w, h) = (320, 247);
+    let mut caps = CapSet::new();
+    let mut kept = SpanSet::new();
+    let (mut changed_frames, mut redone) = (0, 0);
+    for frame in 0..120 {
+        common::run(&mut sim, common::H);
+        let pane = pane_of(&sim, &view);
+        caps.update(&sim);
+        let quad = |c: &rainpane::optics::Cap| footprints::quad(&view, &pane, c, w, h);
+        if frame == 0 {
+            kept.reset(w, h);
+            for (slot, c) in caps.slots().iter().enumerate() {
+                kept.set(slot as u32, c.as_ref().map(quad).as_ref());
+            }
+        } else {
+            assert!(!caps.full());
+            for ch in caps.changes() {
+                kept.set(ch.slot, ch.new.as_ref().map(quad).as_ref());
+            }
+            redone += caps.changes().len();
+        }
+        changed_frames += kept.finish() as usize;
+        let mut quads = Vec::new();
+        footprints::quads(&view, &pane, &caps_from_sim(&sim), w, h, &mut quads);
+        let mut spans = Vec::new();
+        footprints::spans(&quads, w, h, &mut spans);
+        assert_eq!(kept.corners(), &spans[..], "frame {frame}: the kept spans differ");
+    }
+    assert!(changed_frames > 10 && redone > 100, "{changed_frames} frames changed the spans, {redone} quads redone");
 }

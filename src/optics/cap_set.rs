@@ -162,8 +162,16 @@ impl CapSet {
         &self.changes
     }
 
-    /// Forgets everything: the next update makes every slot anew.
-    pub fn clear(&mut self) {
-        self.made = None;
+    /// No simulation (the inner surface before fog beads up there): no
+    /// caps; a full change when there were some.
+    pub fn update_none(&mut self) {
+        self.changes.clear();
+        self.full = self.made.is_some() || !self.slots.is_empty();
+        if self.full {
+            *self = CapSet {
+                full: true,
+                ..CapSet::default()
+            };
+        }
     }
 }

@@ -32,23 +32,31 @@ pub const SLACK_CM: f32 = 0.005;
 /// blades' footprints (`wipers::footprints`). What the renderer traces.
 pub fn marks(pane: &Pane, outer: Vec<Cap>, inner: &[Cap], blades: &[WiperBlade], eye: Vec3) -> Vec<Cap> {
     let mut marks = outer;
-    marks.extend(inner.iter().map(|c| Cap {
+    marks.extend(inner.iter().map(|c| inner_mark(pane, c)));
+    marks.extend(blade_marks(pane, blades, eye));
+    marks
+}
+
+/// The disc on S2 that a cap on S1 may be seen through.
+pub fn inner_mark(pane: &Pane, c: &Cap) -> Cap {
+    Cap {
         foot: c.foot + pane.thickness_cm,
         r: c.r + pane.thickness_cm,
         ..*c
-    }));
-    marks.extend(
-        super::wipers::footprints(pane, blades, eye)
-            .into_iter()
-            .map(|(a, b, r)| Cap {
-                a,
-                b,
-                r,
-                z0: 0.0,
-                foot: r,
-            }),
-    );
-    marks
+    }
+}
+
+/// The blades' footprints as discs on S2 (`wipers::footprints`).
+pub fn blade_marks(pane: &Pane, blades: &[WiperBlade], eye: Vec3) -> impl Iterator<Item = Cap> {
+    super::wipers::footprints(pane, blades, eye)
+        .into_iter()
+        .map(|(a, b, r)| Cap {
+            a,
+            b,
+            r,
+            z0: 0.0,
+            foot: r,
+        })
 }
 
 /// The point where the ray `d` from the eye, refracted at S1, meets S2.
@@ -156,84 +164,101 @@ pub const SPAN_ROWS: u32 = 4;
 /// The screen rows' spans that cover `quads` (as `quads` made them), as
 /// two triangles each (corners in pixels from the top left) appended to
 /// `out`, without overlap (so no pixel is traced twice), each widened to
-/// even pixels. Returns the pixels they cover.
+/// even pixels. Returns the pixels they cover. (`SpanSet` makes the same
+/// spans again only in the bands where quads changed.)
 pub fn spans(quads: &[Vec2], width: u32, height: u32, out: &mut Vec<[u16; 2]>) -> u64 {
     out.clear();
+    let mut per_band: Vec<Vec<(f32, f32)>> = vec![Vec::new(); height.div_ceil(SPAN_ROWS) as usize];
+    for q in quads.chunks(6) {
+        quad_bands(q, width, height, |b, x0, x1| per_band[b].push((x0, x1)));
+    }
+    let mut covered = 0;
+    for (b, band) in per_band.iter_mut().enumerate() {
+        covered += band_spans(b, band, width, height, out);
+    }
+    covered
+}
+
+/// The bands of `SPAN_ROWS` rows that quad `q` (six corners, as `quad`
+/// made it) crosses, each with the quad's extent across it in pixels:
+/// `f(band, x_min, x_max)`.
+pub fn quad_bands(q: &[Vec2], width: u32, height: u32, mut f: impl FnMut(usize, f32, f32)) {
     let bands = height.div_ceil(SPAN_ROWS) as usize;
-    let mut per_band: Vec<Vec<(f32, f32)>> = vec![Vec::new(); bands];
     let (w, h) = (width as f32, height as f32);
     let rows = SPAN_ROWS as f32;
-    for q in quads.chunks(6) {
-        // The corners in order around the quad, in pixels.
-        let poly = [q[0], q[1], q[5], q[2]].map(|p| Vec2::new((p.x + 1.0) * 0.5 * w, (1.0 - p.y) * 0.5 * h));
-        if poly.iter().any(|p| !p.is_finite()) {
-            continue;
-        }
-        let (y_min, y_max) = poly
-            .iter()
-            .fold((f32::MAX, f32::MIN), |(a, b), p| (a.min(p.y), b.max(p.y)));
-        if y_max < 0.0 || y_min > h {
-            continue;
-        }
-        let b0 = (y_min.max(0.0) / rows).floor() as usize;
-        let b1 = ((y_max.min(h) / rows).floor() as usize).min(bands - 1);
-        for (b, band) in per_band.iter_mut().enumerate().take(b1 + 1).skip(b0) {
-            let (y0, y1) = (b as f32 * rows, (b as f32 + 1.0) * rows);
-            let (mut x_min, mut x_max) = (f32::MAX, f32::MIN);
-            for k in 0..4 {
-                let (p, r) = (poly[k], poly[(k + 1) % 4]);
-                // The edge's part within the band's rows.
-                let (lo, hi) = (p.y.min(r.y), p.y.max(r.y));
-                if hi < y0 || lo > y1 {
-                    continue;
-                }
-                let at = |y: f32| {
-                    if (r.y - p.y).abs() < 1e-12 {
-                        (p.x, r.x)
-                    } else {
-                        let x = p.x + (r.x - p.x) * ((y - p.y) / (r.y - p.y));
-                        (x, x)
-                    }
-                };
-                for (a, c) in [at(lo.max(y0)), at(hi.min(y1))] {
-                    x_min = x_min.min(a.min(c));
-                    x_max = x_max.max(a.max(c));
-                }
+    // The corners in order around the quad, in pixels.
+    let poly = [q[0], q[1], q[5], q[2]].map(|p| Vec2::new((p.x + 1.0) * 0.5 * w, (1.0 - p.y) * 0.5 * h));
+    if poly.iter().any(|p| !p.is_finite()) {
+        return;
+    }
+    let (y_min, y_max) = poly
+        .iter()
+        .fold((f32::MAX, f32::MIN), |(a, b), p| (a.min(p.y), b.max(p.y)));
+    if y_max < 0.0 || y_min > h {
+        return;
+    }
+    let b0 = (y_min.max(0.0) / rows).floor() as usize;
+    let b1 = ((y_max.min(h) / rows).floor() as usize).min(bands - 1);
+    for b in b0..=b1 {
+        let (y0, y1) = (b as f32 * rows, (b as f32 + 1.0) * rows);
+        let (mut x_min, mut x_max) = (f32::MAX, f32::MIN);
+        for k in 0..4 {
+            let (p, r) = (poly[k], poly[(k + 1) % 4]);
+            // The edge's part within the band's rows.
+            let (lo, hi) = (p.y.min(r.y), p.y.max(r.y));
+            if hi < y0 || lo > y1 {
+                continue;
             }
-            if x_max >= 0.0 && x_min <= w {
-                band.push((x_min, x_max));
+            let at = |y: f32| {
+                if (r.y - p.y).abs() < 1e-12 {
+                    (p.x, r.x)
+                } else {
+                    let x = p.x + (r.x - p.x) * ((y - p.y) / (r.y - p.y));
+                    (x, x)
+                }
+            };
+            for (a, c) in [at(lo.max(y0)), at(hi.min(y1))] {
+                x_min = x_min.min(a.min(c));
+                x_max = x_max.max(a.max(c));
             }
+        }
+        if x_max >= 0.0 && x_min <= w {
+            f(b, x_min, x_max);
         }
     }
+}
+
+/// Band `b`'s spans from the extents of the quads that cross it (sorted
+/// here), appended to `out` as `spans` makes them; the pixels they cover.
+pub fn band_spans(b: usize, extents: &mut [(f32, f32)], width: u32, height: u32, out: &mut Vec<[u16; 2]>) -> u64 {
+    if extents.is_empty() {
+        return 0;
+    }
+    let w = width as f32;
+    extents.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    let y0 = b as u32 * SPAN_ROWS;
+    let y1 = (y0 + SPAN_ROWS).min(height);
     let mut covered = 0u64;
-    for (b, band) in per_band.iter_mut().enumerate() {
-        if band.is_empty() {
-            continue;
+    let mut emit = |x0: f32, x1: f32| {
+        let x0 = ((x0.max(0.0) / 2.0).floor() * 2.0) as u32;
+        let x1 = (((x1.min(w) / 2.0).ceil() * 2.0) as u32).min(width);
+        if x1 > x0 {
+            covered += u64::from((x1 - x0) * (y1 - y0));
+            let (x0, x1, ya, yb) = (x0 as u16, x1 as u16, y0 as u16, y1 as u16);
+            out.extend_from_slice(&[[x0, ya], [x1, ya], [x0, yb], [x0, yb], [x1, ya], [x1, yb]]);
         }
-        band.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let y0 = b as u32 * SPAN_ROWS;
-        let y1 = (y0 + SPAN_ROWS).min(height);
-        let mut emit = |x0: f32, x1: f32| {
-            let x0 = ((x0.max(0.0) / 2.0).floor() * 2.0) as u32;
-            let x1 = (((x1.min(w) / 2.0).ceil() * 2.0) as u32).min(width);
-            if x1 > x0 {
-                covered += u64::from((x1 - x0) * (y1 - y0));
-                let (x0, x1, ya, yb) = (x0 as u16, x1 as u16, y0 as u16, y1 as u16);
-                out.extend_from_slice(&[[x0, ya], [x1, ya], [x0, yb], [x0, yb], [x1, ya], [x1, yb]]);
-            }
-        };
-        let (mut s0, mut s1) = band[0];
-        for &(a, c) in &band[1..] {
-            // Spans closer than two quads merge (their rounding could meet).
-            if a <= s1 + 4.0 {
-                s1 = s1.max(c);
-            } else {
-                emit(s0, s1);
-                (s0, s1) = (a, c);
-            }
+    };
+    let (mut s0, mut s1) = extents[0];
+    for &(a, c) in &extents[1..] {
+        // Spans closer than two quads merge (their rounding could meet).
+        if a <= s1 + 4.0 {
+            s1 = s1.max(c);
+        } else {
+            emit(s0, s1);
+            (s0, s1) = (a, c);
         }
-        emit(s0, s1);
     }
+    emit(s0, s1);
     covered
 }
 

@@ -11,7 +11,7 @@
 
 use super::caps_pass::{CAP_VERTEX_BYTES, CAP_VERTICES};
 use super::resources::{texture_2d, upload_vertices, vertex_buffer};
-use crate::optics::Cap;
+use crate::optics::{Cap, CapSet};
 
 /// Side of a tile, caps texels.
 const TILE: u32 = 32;
@@ -21,20 +21,14 @@ const FULL_SHARE: f32 = 0.5;
 /// Per-vertex data of the tiles' clears: texel corners.
 pub(super) const CLEAR_VERTEX_BYTES: u64 = 8;
 
-/// What a caps texture holds: its caps (bits of a, b, r, z0) over a pane of
-/// that size (bits of its width and height, cm). A new texture holds none.
-#[derive(Clone, PartialEq)]
-struct Held {
-    pane: [u32; 2],
-    caps: Vec<[u32; 4]>,
-}
-
-/// The next draw: clear `clears` tile runs (or all, `full`), then draw `caps`.
+/// The next draw: clear `clears` tile runs (or all, `full`), then draw
+/// `caps`; the texture then holds the caps over a pane of `pane` (bits of
+/// its width and height, cm).
 struct Plan {
     full: bool,
     clears: u32,
     caps: u32,
-    target: Held,
+    pane: [u32; 2],
 }
 
 /// One caps texture (the droplets on S2, or those on S1) and its depth.
@@ -44,8 +38,14 @@ pub(super) struct CapsLayer {
     size: (u32, u32),
     vertices: wgpu::Buffer,
     clear_corners: wgpu::Buffer,
-    held: Option<Held>,
+    /// The pane the texture's caps were drawn over (None: a new texture).
+    drawn_pane: Option<[u32; 2]>,
     next: Option<Plan>,
+    /// Each slot's tiles (`tile_box`), for the texel and size they were
+    /// found for.
+    boxes: Vec<Option<[usize; 4]>>,
+    boxes_for: Option<([u32; 2], (u32, u32))>,
+    tile_slots: Vec<Vec<u32>>,
     /// Caps drawn in the last frame.
     pub(super) drawn: u32,
 }
@@ -54,8 +54,8 @@ pub(super) struct CapsLayer {
 /// texels with one to spare each way: the quad the caps pass draws for it
 /// (its footprint widened by half a texel's diagonal), or None when it lies
 /// off the texture (or has a NaN edge: then only full redraws draw it).
-fn tile_box(c: &[u32; 4], texel: (f32, f32), size: (u32, u32)) -> Option<[usize; 4]> {
-    let [a, b, r, z0] = c.map(f32::from_bits);
+fn tile_box(c: &Cap, texel: (f32, f32), size: (u32, u32)) -> Option<[usize; 4]> {
+    let Cap { a, b, r, z0, .. } = *c;
     let reach = (r * r - z0 * z0).max(0.0).sqrt() + 0.5 * (texel.0.hypot(texel.1)) * 1.001;
     let lo = |p: f32, t: f32| (p / t).floor() - 1.0;
     let hi = |p: f32, t: f32| (p / t).floor() + 1.0;
@@ -74,6 +74,11 @@ fn tile_box(c: &[u32; 4], texel: (f32, f32), size: (u32, u32)) -> Option<[usize;
     ])
 }
 
+/// The tiles (indices, rows of `across`) of a tile box.
+fn box_tiles([x0, x1, y0, y1]: [usize; 4], across: usize) -> impl Iterator<Item = usize> {
+    (y0..=y1).flat_map(move |ty| (x0..=x1).map(move |tx| ty * across + tx))
+}
+
 impl CapsLayer {
     pub(super) fn new(device: &wgpu::Device, format: wgpu::TextureFormat, label: &str) -> CapsLayer {
         let (view, depth) = Self::targets(device, format, (1, 1));
@@ -83,8 +88,11 @@ impl CapsLayer {
             size: (1, 1),
             vertices: vertex_buffer(device, label, CAP_VERTEX_BYTES * CAP_VERTICES as u64 * 64),
             clear_corners: vertex_buffer(device, "caps clears", CLEAR_VERTEX_BYTES * 6 * 16),
-            held: None,
+            drawn_pane: None,
             next: None,
+            boxes: Vec::new(),
+            boxes_for: None,
+            tile_slots: Vec::new(),
             drawn: 0,
         }
     }
@@ -116,65 +124,71 @@ impl CapsLayer {
         }
         (self.view, self.depth) = Self::targets(device, format, size);
         self.size = size;
-        self.held = None;
+        self.drawn_pane = None;
         true
     }
 
-    /// Plans the next draw of `caps` over a pane of `pane_cm`: nothing when
-    /// the texture holds them already, else the tiles where they changed.
-    pub(super) fn plan(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, caps: &[Cap], pane_cm: (f32, f32)) {
+    /// Plans the next draw of `set`'s caps over a pane of `pane_cm`:
+    /// nothing when the texture holds them already (or will, once the
+    /// planned draw is recorded), the tiles where they changed when it
+    /// holds the caps before this update, else all.
+    pub(super) fn plan(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, set: &CapSet, pane_cm: (f32, f32)) {
         let size = self.size;
-        let target = Held {
-            pane: [pane_cm.0.to_bits(), pane_cm.1.to_bits()],
-            caps: caps.iter().map(|c| [c.a, c.b, c.r, c.z0].map(f32::to_bits)).collect(),
-        };
-        let held = match &self.held {
-            Some(h) if h.pane == target.pane => h,
-            _ => return self.plan_full(device, queue, target),
-        };
-        if held.caps == target.caps {
-            self.next = None;
-            return;
-        }
+        let pane = [pane_cm.0.to_bits(), pane_cm.1.to_bits()];
         let texel = (pane_cm.0 / size.0 as f32, pane_cm.1 / size.1 as f32);
+        // The slots' tiles, kept with the slots, and each tile's slots.
         let tiles = (size.0.div_ceil(TILE) as usize, size.1.div_ceil(TILE) as usize);
-        let mut dirty = vec![false; tiles.0 * tiles.1];
-        // The caps in one list and not the other (sorted, then merged).
-        let (mut old, mut new) = (held.caps.clone(), target.caps.clone());
-        old.sort_unstable();
-        new.sort_unstable();
-        let (mut i, mut j) = (0, 0);
-        let mut mark = |c: &[u32; 4]| {
-            if let Some([x0, x1, y0, y1]) = tile_box(c, texel, size) {
-                for row in dirty[y0 * tiles.0..=y1 * tiles.0 + x1].chunks_mut(tiles.0) {
-                    row[x0..=x1].fill(true);
+        let old_boxes = if set.full() || self.boxes_for != Some((pane, size)) {
+            self.boxes_for = Some((pane, size));
+            self.boxes.clear();
+            self.boxes
+                .extend(set.slots().iter().map(|c| c.as_ref().and_then(|c| tile_box(c, texel, size))));
+            self.tile_slots.iter_mut().for_each(Vec::clear);
+            self.tile_slots.resize_with(tiles.0 * tiles.1, Vec::new);
+            for (slot, b) in self.boxes.iter().enumerate() {
+                for t in b.iter().flat_map(|b| box_tiles(*b, tiles.0)) {
+                    self.tile_slots[t].push(slot as u32);
                 }
             }
+            None
+        } else {
+            self.boxes.resize(set.slots().len(), None);
+            let mut old = Vec::with_capacity(set.changes().len());
+            for ch in set.changes() {
+                let slot = ch.slot as usize;
+                let new = ch.new.as_ref().and_then(|c| tile_box(c, texel, size));
+                let was = std::mem::replace(&mut self.boxes[slot], new);
+                for t in was.iter().flat_map(|b| box_tiles(*b, tiles.0)) {
+                    let list = &mut self.tile_slots[t];
+                    if let Some(at) = list.iter().position(|&s| s == ch.slot) {
+                        list.swap_remove(at);
+                    }
+                }
+                for t in new.iter().flat_map(|b| box_tiles(*b, tiles.0)) {
+                    self.tile_slots[t].push(ch.slot);
+                }
+                old.push(was);
+            }
+            Some(old)
         };
-        while i < old.len() || j < new.len() {
-            match (old.get(i), new.get(j)) {
-                (Some(o), Some(n)) if o == n => {
-                    i += 1;
-                    j += 1;
-                }
-                (Some(o), Some(n)) if o < n => {
-                    mark(o);
-                    i += 1;
-                }
-                (Some(o), None) => {
-                    mark(o);
-                    i += 1;
-                }
-                (_, Some(n)) => {
-                    mark(n);
-                    j += 1;
-                }
-                (None, None) => unreachable!(),
+        let pending_full = matches!(&self.next, Some(p) if p.full && p.pane == pane);
+        let held = self.drawn_pane == Some(pane) || pending_full;
+        if held && !set.full() && set.changes().is_empty() {
+            return;
+        }
+        let Some(old_boxes) = old_boxes.filter(|_| self.drawn_pane == Some(pane) && self.next.is_none()) else {
+            return self.plan_full(device, queue, set, pane);
+        };
+        let mut dirty = vec![false; tiles.0 * tiles.1];
+        let changed = set.changes().iter().map(|ch| self.boxes[ch.slot as usize]);
+        for [x0, x1, y0, y1] in old_boxes.into_iter().chain(changed).flatten() {
+            for row in dirty[y0 * tiles.0..=y1 * tiles.0 + x1].chunks_mut(tiles.0) {
+                row[x0..=x1].fill(true);
             }
         }
         let count = dirty.iter().filter(|&&d| d).count();
         if count as f32 > FULL_SHARE * dirty.len() as f32 {
-            return self.plan_full(device, queue, target);
+            return self.plan_full(device, queue, set, pane);
         }
         // The dirty tiles as runs along their rows, in texel corners.
         let mut runs = Vec::new();
@@ -196,39 +210,42 @@ impl CapsLayer {
                 runs.extend_from_slice(&[x0, y0, x1, y0, x0, y1, x0, y1, x1, y0, x1, y1]);
             }
         }
-        let touches = |c: &[u32; 4]| {
-            tile_box(c, texel, size).is_some_and(|[x0, x1, y0, y1]| {
-                (y0..=y1).any(|ty| dirty[ty * tiles.0 + x0..=ty * tiles.0 + x1].contains(&true))
-            })
-        };
-        self.next = Some(self.upload(device, queue, false, &runs, target, touches));
+        // The caps over the dirty tiles: each once.
+        let mut slots: Vec<u32> = (0..dirty.len())
+            .filter(|&t| dirty[t])
+            .flat_map(|t| self.tile_slots[t].iter().copied())
+            .collect();
+        slots.sort_unstable();
+        slots.dedup();
+        self.next = Some(self.upload(device, queue, false, &runs, set, pane, slots.into_iter()));
     }
 
     /// The whole texture drawn again.
-    fn plan_full(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, target: Held) {
-        self.next = Some(self.upload(device, queue, true, &[], target, |_| true));
+    fn plan_full(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, set: &CapSet, pane: [u32; 2]) {
+        let all = 0..set.slots().len() as u32;
+        self.next = Some(self.upload(device, queue, true, &[], set, pane, all));
     }
 
+    #[allow(clippy::too_many_arguments)]
     fn upload(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         full: bool,
         runs: &[f32],
-        target: Held,
-        keep: impl Fn(&[u32; 4]) -> bool,
+        set: &CapSet,
+        pane: [u32; 2],
+        slots: impl Iterator<Item = u32>,
     ) -> Plan {
-        let mut data = Vec::new();
+        let mut data: Vec<[f32; 4]> = Vec::new();
         let mut caps = 0;
-        for c in target.caps.iter().filter(|c| keep(c)) {
-            for _ in 0..CAP_VERTICES {
-                for x in c {
-                    data.extend_from_slice(&x.to_le_bytes());
-                }
+        for slot in slots {
+            if let Some(c) = &set.slots()[slot as usize] {
+                data.extend(std::iter::repeat_n([c.a, c.b, c.r, c.z0], CAP_VERTICES));
+                caps += 1;
             }
-            caps += 1;
         }
-        upload_vertices(device, queue, &mut self.vertices, "cap vertices", &data);
+        upload_vertices(device, queue, &mut self.vertices, "cap vertices", bytemuck::cast_slice(&data));
         upload_vertices(
             device,
             queue,
@@ -240,7 +257,7 @@ impl CapsLayer {
             full,
             clears: (runs.len() / 12) as u32,
             caps,
-            target,
+            pane,
         }
     }
 
@@ -296,6 +313,6 @@ impl CapsLayer {
             pass.draw(0..plan.caps * CAP_VERTICES as u32, 0..1);
         }
         self.drawn = plan.caps;
-        self.held = Some(plan.target);
+        self.drawn_pane = Some(plan.pane);
     }
 }

@@ -9,7 +9,7 @@ use super::caps_layer::{CapsLayer, CLEAR_VERTEX_BYTES};
 use super::resources::{render_pipeline, shader_module, uniform_buffer, uniform_entry, PipelineSpec};
 use super::uniforms::CapsUniforms;
 use super::{CAPS_TEXELS_PER_POINT, CAPS_WGSL};
-use crate::optics::{Cap, Pane};
+use crate::optics::{CapSet, Pane};
 
 /// Height (cm) that maps to depth 0 in the caps pass; caps are well under it.
 const CAPS_MAX_HEIGHT: f32 = 8.0;
@@ -123,8 +123,8 @@ impl CapsPass {
         queue: &wgpu::Queue,
         points: (usize, usize),
         pane: &Pane,
-        outer: &[Cap],
-        inner: &[Cap],
+        outer: &CapSet,
+        inner: &CapSet,
     ) -> bool {
         let max = device.limits().max_texture_dimension_2d.min(2048);
         self.size = (

@@ -6,27 +6,30 @@ use super::resources::{cleared, colour_pass};
 use super::trace_pipelines::{TraceFeatures, TraceTarget};
 use super::uniforms::PaneUniforms;
 use super::{Renderer, ViewMode};
-use crate::optics::{caps_from_sim, footprints, pane_of, Pane, RayRule, View};
+use crate::optics::{footprints, pane_of, Pane, RayRule, View};
 use crate::sim::{Simulation, WiperBlade};
 
 impl Renderer {
     /// Takes the simulation's state for the next frame, seen through `view`.
     pub fn prepare(&mut self, sim: &Simulation, view: &View) {
-        let t0 = std::time::Instant::now();
         let pane = pane_of(sim, view);
-        let outer = caps_from_sim(sim);
-        let inner = sim.inside().map(caps_from_sim).unwrap_or_default();
-        let t1 = std::time::Instant::now();
+        // The caps, kept from frame to frame: only those whose water changed
+        // are made again, and the passes redo only where they changed.
+        self.outer_caps.update(sim);
+        match sim.inside() {
+            Some(inside) => self.inner_caps.update(inside),
+            None => self.inner_caps.update_none(),
+        }
         let (device, queue) = (&self.device, &self.queue);
+        let (outer, inner) = (&self.outer_caps, &self.inner_caps);
         let mut rebind = self
             .caps
-            .prepare(device, queue, (sim.width(), sim.height()), &pane, &outer, &inner);
+            .prepare(device, queue, (sim.width(), sim.height()), &pane, outer, inner);
         let size = (self.width, self.height);
         if self.dry.resize(device, self.format, size) {
             self.compose.resize(device, &self.sampler, self.format, size);
             rebind = true;
         }
-        let t2 = std::time::Instant::now();
         rebind |= self.compose.prepare_film(device, queue, sim);
         if rebind {
             self.rebind();
@@ -40,17 +43,22 @@ impl Renderer {
         self.dry.prepare(&uniforms, self.blend);
         let features = TraceFeatures {
             blend: self.blend,
-            inner: !inner.is_empty(),
+            inner: !self.inner_caps.is_empty(),
             video: self.background.video.is_some(),
             lens: view.camera.aperture_cm > 0.0,
             wipers: !blades.is_empty(),
         };
-        let t3 = std::time::Instant::now();
-        let marks = footprints::marks(&pane, outer, &inner, &blades, view.camera.eye);
-        self.trace
-            .prepare(&self.device, &self.queue, view, &pane, &marks, size, features);
-        let t4 = std::time::Instant::now();
-        if std::env::var("PROF").is_ok() { eprintln!("caps_from_sim {:?} caps {:?} mid {:?} trace {:?}", t1-t0, t2-t1, t3-t2, t4-t3); }
+        let blade_marks = footprints::blade_marks(&pane, &blades, view.camera.eye).collect();
+        self.trace.prepare(
+            &self.device,
+            &self.queue,
+            view,
+            &pane,
+            (&self.outer_caps, &self.inner_caps),
+            blade_marks,
+            size,
+            features,
+        );
         if self.mode != ViewMode::Rendered {
             let encode = !self.format.is_srgb();
             self.lattice

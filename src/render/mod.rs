@@ -150,6 +150,9 @@ pub struct Renderer {
     caps: CapsPass,
     dry: DryPass,
     trace: TracePass,
+    /// The caps on S2 and on S1, kept from frame to frame.
+    outer_caps: crate::optics::CapSet,
+    inner_caps: crate::optics::CapSet,
     compose: ComposePass,
     lattice: LatticePass,
     /// This frame's: the Fresnel blend (else the paper's rule); drawn in
@@ -223,6 +226,8 @@ impl Renderer {
             caps,
             dry,
             trace,
+            outer_caps: Default::default(),
+            inner_caps: Default::default(),
             compose,
             lattice,
             blend: false,

@@ -9,7 +9,7 @@
 
 use super::resources::{render_pipeline, upload_vertices, vertex_buffer, PipelineSpec};
 use super::trace_pipelines::{TraceFeatures, TracePipelines, TraceTarget};
-use crate::optics::{footprints, Cap, Pane, View};
+use crate::optics::{footprints, Cap, CapSet, Pane, SpanSet, View};
 
 /// The vertices of the traced spans and of the gaps between them: a
 /// corner's (x, y) in pixels (`optics::footprints`).
@@ -24,23 +24,24 @@ pub(super) struct TracePass {
     copy_pipeline: wgpu::RenderPipeline,
     /// The features this frame uses.
     features: TraceFeatures,
-    /// The marks' screen quads, the spans that cover them as triangles
-    /// (pixel corners) and their buffer.
-    quads: Vec<glam::Vec2>,
-    span_corners: Vec<[u16; 2]>,
-    spans: wgpu::Buffer,
+    /// The spans that cover the marks' screen quads, kept from frame to
+    /// frame (`optics::SpanSet`), and their buffer.
+    spans: SpanSet,
+    span_buffer: wgpu::Buffer,
     /// The rest of the frame, where the pane without water is copied.
     gap_corners: Vec<[u16; 2]>,
     gaps: wgpu::Buffer,
-    /// What the spans were made from (the view, the pane, the size, the
-    /// marks' bits): the same again (still water) makes the same spans, so
-    /// the frame keeps them instead of solving every quad again.
+    /// What the spans were made for (the view, the pane, the size): while
+    /// it stays, only the quads of caps that changed are solved again.
     made_from: Option<(View, Pane, (u32, u32))>,
-    made_marks: Vec<[u32; 5]>,
+    /// The blades' discs of the last frame.
+    blades: Vec<Cap>,
 }
 
-fn mark_bits(c: &Cap) -> [u32; 5] {
-    [c.a, c.b, c.r, c.z0, c.foot].map(f32::to_bits)
+/// A quad's id in the span set: the caps on S2 and S1 by slot, the blades
+/// by number.
+fn quad_id(layer: u32, slot: u32) -> u32 {
+    slot * 3 + layer
 }
 
 fn corner_bytes(c: &[[u16; 2]]) -> &[u8] {
@@ -67,72 +68,76 @@ impl TracePass {
             pipelines: TracePipelines::new(module.clone(), layout.clone(), format),
             copy_pipeline,
             features: TraceFeatures::default(),
-            quads: Vec::new(),
-            span_corners: Vec::new(),
-            spans: vertex_buffer(device, "spans", 4 * 1024),
+            spans: SpanSet::new(),
+            span_buffer: vertex_buffer(device, "spans", 4 * 1024),
             gap_corners: Vec::new(),
             gaps: vertex_buffer(device, "gaps", 4 * 1024),
             made_from: None,
-            made_marks: Vec::new(),
+            blades: Vec::new(),
         }
     }
 
-    /// The spans to trace at `size`: those of the discs on S2 (`marks`)
-    /// whose rays can meet water or a blade.
+    /// The spans to trace at `size`: those of the discs on S2 whose rays
+    /// can meet water (the caps on S2, `outer`, and on S1, `inner`) or a
+    /// blade (`blades`, as `footprints::blade_marks` makes them).
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn prepare(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         view: &View,
         pane: &Pane,
-        marks: &[Cap],
+        (outer, inner): (&CapSet, &CapSet),
+        blades: Vec<Cap>,
         size: (u32, u32),
         features: TraceFeatures,
     ) {
         self.features = features;
+        let quad = |c: &Cap| footprints::quad(view, pane, c, size.0, size.1);
+        let inner_quad = |c: &Cap| quad(&footprints::inner_mark(pane, c));
         let same_view = self
             .made_from
             .as_ref()
             .is_some_and(|(v, p, s)| v == view && p == pane && *s == size);
-        if same_view
-            && self.made_marks.len() == marks.len()
-            && self.made_marks.iter().zip(marks).all(|(m, c)| *m == mark_bits(c))
-        {
-            return;
-        }
-        if !same_view {
+        if !same_view || outer.full() || inner.full() {
             self.made_from = Some((view.clone(), *pane, size));
-            self.made_marks.clear();
-        }
-        // Each mark's quad: kept where the mark at that place in the list is
-        // the one it was made for (most droplets stand still), solved anew
-        // elsewhere.
-        self.quads.resize(6 * marks.len(), glam::Vec2::ZERO);
-        for (k, c) in marks.iter().enumerate() {
-            let bits = mark_bits(c);
-            if self.made_marks.get(k) != Some(&bits) {
-                self.quads[6 * k..6 * k + 6].copy_from_slice(&footprints::quad(view, pane, c, size.0, size.1));
+            self.spans.reset(size.0, size.1);
+            for (layer, set) in [(0, outer), (1, inner)] {
+                for (slot, c) in set.slots().iter().enumerate() {
+                    if let Some(c) = c {
+                        let q = if layer == 0 { quad(c) } else { inner_quad(c) };
+                        self.spans.set(quad_id(layer, slot as u32), Some(&q));
+                    }
+                }
+            }
+            self.blades.clear();
+        } else {
+            for ch in outer.changes() {
+                self.spans.set(quad_id(0, ch.slot), ch.new.as_ref().map(quad).as_ref());
+            }
+            for ch in inner.changes() {
+                self.spans.set(quad_id(1, ch.slot), ch.new.as_ref().map(inner_quad).as_ref());
             }
         }
-        self.made_marks.clear();
-        self.made_marks.extend(marks.iter().map(mark_bits));
-        let t0 = std::time::Instant::now();
-        footprints::spans(&self.quads, size.0, size.1, &mut self.span_corners);
-        footprints::gaps(&self.span_corners, size.0, size.1, &mut self.gap_corners);
-        if std::env::var("PROF").is_ok() { eprintln!("  spans+gaps {:?}", t0.elapsed()); }
-        upload_vertices(
-            device,
-            queue,
-            &mut self.spans,
-            "spans",
-            corner_bytes(&self.span_corners),
-        );
-        upload_vertices(device, queue, &mut self.gaps, "gaps", corner_bytes(&self.gap_corners));
+        // The blades move while they wipe: those that did, solved again.
+        for k in 0..self.blades.len().max(blades.len()) {
+            let (old, new) = (self.blades.get(k), blades.get(k));
+            if old.map(Cap::bits) != new.map(Cap::bits) {
+                self.spans.set(quad_id(2, k as u32), new.map(quad).as_ref());
+            }
+        }
+        self.blades = blades;
+        if self.spans.finish() {
+            let spans = self.spans.corners();
+            footprints::gaps(spans, size.0, size.1, &mut self.gap_corners);
+            upload_vertices(device, queue, &mut self.span_buffer, "spans", corner_bytes(spans));
+            upload_vertices(device, queue, &mut self.gaps, "gaps", corner_bytes(&self.gap_corners));
+        }
     }
 
     /// Makes the pipeline `record` will use for `target`, if any is needed.
     pub(super) fn make_pipeline(&mut self, device: &wgpu::Device, target: TraceTarget) {
-        if !self.span_corners.is_empty() {
+        if !self.spans.corners().is_empty() {
             self.pipelines.make(device, target, self.features);
         }
     }
@@ -157,16 +162,18 @@ impl TracePass {
     }
 
     fn record_spans(&self, pass: &mut wgpu::RenderPass, target: TraceTarget) {
-        if !self.span_corners.is_empty() {
+        let spans = self.spans.corners();
+        if !spans.is_empty() {
             pass.set_pipeline(self.pipelines.get(target, self.features));
-            pass.set_vertex_buffer(0, self.spans.slice(..));
-            pass.draw(0..self.span_corners.len() as u32, 0..1);
+            pass.set_vertex_buffer(0, self.span_buffer.slice(..));
+            pass.draw(0..spans.len() as u32, 0..1);
         }
     }
 
     /// Pixels traced in the last frame.
     pub(super) fn traced_pixels(&self) -> u64 {
-        self.span_corners
+        self.spans
+            .corners()
             .chunks(6)
             .map(|s| u64::from(s[5][0] - s[0][0]) * u64::from(s[5][1] - s[0][1]))
             .sum()

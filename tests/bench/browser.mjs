@@ -30,6 +30,21 @@ async function bench(query, timeout = 900000, pageName = 'index.html') {
   return r;
 }
 
+// BENCH_ONLY=cpu: only the main thread's part of a frame (#23's budgets),
+// 1280×720, 2,000 and 10,000 droplets, both backends, median of 40 frames.
+if (process.env.BENCH_ONLY === 'cpu') {
+  console.log('| backend | droplets | CPU ms (median of 40) | budget |\n|---|---|---|---|');
+  for (const backend of ['webgpu', 'webgl2']) {
+    for (const drops of [2000, 10000]) {
+      const r = await bench(`case=frame&backend=${backend}&w=1280&h=720&drops=${drops}&frames=40&warm=10`);
+      const budget = drops >= 5000 ? 1.5 : 0.5;
+      console.log(`| ${backend} | ${r.droplets} | ${r.cpuMedianMs.toFixed(2)} | ≤ ${budget} ms: ${r.cpuMedianMs <= budget ? 'pass' : 'falls short'} |`);
+    }
+  }
+  await browser.close();
+  process.exit(0);
+}
+
 // 1. The simulation step in wasm.
 result.sim.push({ case: 'heavy rain', n: 1024, ...(await bench('case=sim&kind=heavy&steps=600')) });
 for (const n of [512, 1024, 2048]) result.sim.push({ case: 'same water', n, ...(await bench(`case=sim&kind=same&n=${n}&steps=240`)) });

@@ -2,7 +2,7 @@
 //! frame time, and the mass ledger.
 #![allow(dead_code)]
 
-use rainpane::sim::Simulation;
+use rainpane::sim::{Params, Preset, Simulation, WiperMode};
 
 /// One step: the page's 60 frames a second.
 pub const H: f32 = 1.0 / 60.0;
@@ -28,4 +28,16 @@ pub fn ledger_error(sim: &Simulation) -> f64 {
     } else {
         ledger_gap(sim)
     }
+}
+
+/// Fig. 12 from `seed` with the wipers on high, after `seconds`.
+pub fn wiping(seed: u64, seconds: f32) -> Simulation {
+    let mut sim = Preset::Fig12.build(seed);
+    let p = Params {
+        wiper: WiperMode::High,
+        ..sim.params().clone()
+    };
+    sim.set_params(p).unwrap();
+    run(&mut sim, seconds);
+    sim
 }
