@@ -9,7 +9,7 @@
 
 use super::mips::{Chain, MipMaker};
 use super::resources::{
-    cleared, colour_pass, extent, plain_texture, render_pipeline, texture_2d, write_texels, PipelineSpec,
+    cleared, colour_pass, extent, plain_texture, render_pipeline, texture_2d, write_texel_rows, PipelineSpec,
 };
 use super::trace_pass::TracePass;
 use crate::sim::Simulation;
@@ -62,6 +62,8 @@ struct FilmTexture {
     texture: wgpu::Texture,
     view: wgpu::TextureView,
     size: (u32, u32),
+    /// The cover texels it holds.
+    held: Vec<u8>,
 }
 
 pub(super) struct ComposePass {
@@ -138,11 +140,28 @@ impl ComposePass {
             let usage = wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST;
             let texture = texture_2d(device, "fog and mist", FILM_FORMAT, size, usage);
             let view = texture.create_view(&Default::default());
-            self.film = Some(FilmTexture { texture, view, size });
+            self.film = Some(FilmTexture {
+                texture,
+                view,
+                size,
+                held: Vec::new(),
+            });
             rebind = true;
         }
-        let f = self.film.as_ref().expect("made above");
-        write_texels(queue, &f.texture, &bytes, 2, size);
+        let f = self.film.as_mut().expect("made above");
+        // Only the rows whose cover changed (none while the fog stands).
+        let row = 2 * size.0 as usize;
+        let rows = if f.held.len() == bytes.len() {
+            let differs = |r: &usize| bytes[r * row..(r + 1) * row] != f.held[r * row..(r + 1) * row];
+            let first = (0..size.1 as usize).find(differs);
+            first.map(|a| a..(0..size.1 as usize).rev().find(differs).unwrap_or(a) + 1)
+        } else {
+            Some(0..size.1 as usize)
+        };
+        if let Some(rows) = rows {
+            write_texel_rows(queue, &f.texture, &bytes, 2, size, rows.start as u32..rows.end as u32);
+            f.held = bytes;
+        }
         rebind
     }
 

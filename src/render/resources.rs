@@ -111,20 +111,38 @@ pub(super) fn write_texels(
     bytes_per_texel: u32,
     size: (u32, u32),
 ) {
+    write_texel_rows(queue, texture, bytes, bytes_per_texel, size, 0..size.1);
+}
+
+/// Rows `rows` of a texture of `size` from `bytes`, the whole texture's
+/// texels (the rest left as they are).
+pub(super) fn write_texel_rows(
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+    bytes: &[u8],
+    bytes_per_texel: u32,
+    size: (u32, u32),
+    rows: std::ops::Range<u32>,
+) {
+    let row = (bytes_per_texel * size.0) as usize;
     queue.write_texture(
         wgpu::TexelCopyTextureInfo {
             texture,
             mip_level: 0,
-            origin: wgpu::Origin3d::ZERO,
+            origin: wgpu::Origin3d {
+                x: 0,
+                y: rows.start,
+                z: 0,
+            },
             aspect: wgpu::TextureAspect::All,
         },
-        bytes,
+        &bytes[rows.start as usize * row..rows.end as usize * row],
         wgpu::TexelCopyBufferLayout {
             offset: 0,
-            bytes_per_row: Some(bytes_per_texel * size.0),
-            rows_per_image: Some(size.1),
+            bytes_per_row: Some(row as u32),
+            rows_per_image: Some(rows.len() as u32),
         },
-        extent(size),
+        extent((size.0, rows.len() as u32)),
     );
 }
 
