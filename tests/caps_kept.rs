@@ -31,7 +31,10 @@ fn check(set: &mut CapSet, before: &[[u32; 5]], sim: &Simulation) -> Option<usiz
     let mut after = before.to_vec();
     for c in set.changes() {
         if let Some(old) = c.old {
-            let at = after.iter().position(|b| *b == old.bits()).expect("a changed cap was there");
+            let at = after
+                .iter()
+                .position(|b| *b == old.bits())
+                .expect("a changed cap was there");
             after.swap_remove(at);
         }
         if let Some(new) = c.new {
@@ -137,7 +140,11 @@ fn new_parameters_remake_every_cap() {
         ..sim.params().clone()
     };
     sim.set_params(p).unwrap();
-    assert_eq!(check(&mut set, &before, &sim), None, "a new contact angle remakes every cap");
+    assert_eq!(
+        check(&mut set, &before, &sim),
+        None,
+        "a new contact angle remakes every cap"
+    );
     // Another simulation, or a clone of this one, is never read as this one.
     let other = sim.clone();
     assert_eq!(check(&mut set, &[], &other), None);

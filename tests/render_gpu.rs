@@ -512,3 +512,46 @@ fn gpu_matches_reference_with_droplets_on_the_inner_surface() {
     let view = View::windowpane();
     compare("fig11-inside", &sim, &view, &day(&view, 400.0));
 }
+
+#[test]
+fn pipelines_made_ahead_are_those_a_switch_then_uses() {
+    // After warm_up has made every pipeline a frame may switch to, turning
+    // on the lens, the wipers or the blend makes none at the switch.
+    let cuboid = Cuboid::test_pattern(64);
+    let (w, h) = (160, 120);
+    let mut sim = Preset::Fig12.build(2);
+    common::run(&mut sim, 1.0);
+    let view = View::windshield();
+    with_gpu(|g| {
+        g.draw(&sim, &view, &cuboid, w, h).unwrap();
+        let r = g.renderer();
+        let first = r.trace_pipelines_made();
+        let mut calls = 0;
+        let mut left = usize::MAX;
+        while left > 0 {
+            let now = r.warm_up();
+            assert!(now < left, "warm_up goes down: {now} after {left}");
+            left = now;
+            calls += 1;
+        }
+        let made = r.trace_pipelines_made();
+        assert!(made > first + 5 && calls <= 12, "{made} made in {calls} calls");
+        let lens = view.clone().focused_on_glass(0.4);
+        let mut wiping = sim.clone();
+        let p = rainpane::sim::Params {
+            wiper: rainpane::sim::WiperMode::High,
+            ..sim.params().clone()
+        };
+        wiping.set_params(p).unwrap();
+        common::run(&mut wiping, 0.5);
+        let blend = View {
+            rule: RayRule::FresnelBlend,
+            ..view.clone()
+        };
+        for (s, v) in [(&sim, &lens), (&wiping, &view), (&sim, &blend)] {
+            g.draw(s, v, &cuboid, w, h).unwrap();
+            assert_eq!(g.renderer().trace_pipelines_made(), made, "a switch made a pipeline");
+        }
+        g.finish().unwrap();
+    });
+}

@@ -236,5 +236,8 @@ fn spans_kept_from_frame_to_frame_are_those_made_anew() {
         footprints::spans(&quads, w, h, &mut spans);
         assert_eq!(kept.corners(), &spans[..], "frame {frame}: the kept spans differ");
     }
-    assert!(changed_frames > 10 && redone > 100, "{changed_frames} frames changed the spans, {redone} quads redone");
+    assert!(
+        changed_frames > 10 && redone > 100,
+        "{changed_frames} frames changed the spans, {redone} quads redone"
+    );
 }

@@ -50,6 +50,26 @@ export const guestMethods = {
     return this.isConnected && this._seen && document.visibilityState !== 'hidden';
   },
 
+  /**
+   * When the page is idle, the pipelines a switch would need (a lens, fog,
+   * the wipers, a video turned on) made ahead, one at a time, so the frame
+   * that first uses one does not stall on its compiling.
+   */
+  _warmSoon() {
+    if (this._warming || !this.app) return;
+    this._warming = true;
+    const idle = window.requestIdleCallback || ((f) => setTimeout(f, 50));
+    const step = () => {
+      let left = 0;
+      if (this.app && this._visible() && !this._released) {
+        try { left = this.app.warmPipelines(); } catch { left = 0; }
+      }
+      if (left > 0) idle(step, { timeout: 1000 });
+      else this._warming = false;
+    };
+    idle(step, { timeout: 1000 });
+  },
+
   /** Runs or rests as the pane is seen; away from the viewport for long, gives its GPU back. */
   _guestUpdate() {
     if (!this.app || this._failed) return;

@@ -375,6 +375,7 @@ export class RainPaneElement extends HTMLElement {
     this._measureFrame(interval);
     this._followed();
     if (((this._n = (this._n || 0) + 1) % 15) === 0) this._renderStats();
+    if (this._n % 60 === 30) this._warmSoon();
   }
 
   _fail(e) {

@@ -141,8 +141,11 @@ impl CapsLayer {
         let old_boxes = if set.full() || self.boxes_for != Some((pane, size)) {
             self.boxes_for = Some((pane, size));
             self.boxes.clear();
-            self.boxes
-                .extend(set.slots().iter().map(|c| c.as_ref().and_then(|c| tile_box(c, texel, size))));
+            self.boxes.extend(
+                set.slots()
+                    .iter()
+                    .map(|c| c.as_ref().and_then(|c| tile_box(c, texel, size))),
+            );
             self.tile_slots.iter_mut().for_each(Vec::clear);
             self.tile_slots.resize_with(tiles.0 * tiles.1, Vec::new);
             for (slot, b) in self.boxes.iter().enumerate() {
@@ -245,7 +248,13 @@ impl CapsLayer {
                 caps += 1;
             }
         }
-        upload_vertices(device, queue, &mut self.vertices, "cap vertices", bytemuck::cast_slice(&data));
+        upload_vertices(
+            device,
+            queue,
+            &mut self.vertices,
+            "cap vertices",
+            bytemuck::cast_slice(&data),
+        );
         upload_vertices(
             device,
             queue,

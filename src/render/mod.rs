@@ -362,6 +362,25 @@ impl Renderer {
         self.rebind();
     }
 
+    /// Makes ahead, between frames, one of the pipelines the next frames
+    /// may switch to (a lens, fog, the wipers, a video turned on or off), so
+    /// the frame that first uses it does not wait for its compiling; how
+    /// many are left (0: all made). A page calls it when idle.
+    pub fn warm_up(&mut self) -> usize {
+        let target = if self.layered {
+            trace_pipelines::TraceTarget::WaterPicture
+        } else {
+            trace_pipelines::TraceTarget::Screen
+        };
+        self.trace.make_next_pipeline(&self.device, target)
+    }
+
+    /// How many of the trace's pipelines are made (one per set of features
+    /// and target, `warm_up`).
+    pub fn trace_pipelines_made(&self) -> usize {
+        self.trace.pipelines_made()
+    }
+
     /// Pixels traced in the last frame, and all of them (the rest were
     /// copied from the pane without water).
     pub fn traced_pixels(&self) -> (u64, u64) {

@@ -116,7 +116,8 @@ impl TracePass {
                 self.spans.set(quad_id(0, ch.slot), ch.new.as_ref().map(quad).as_ref());
             }
             for ch in inner.changes() {
-                self.spans.set(quad_id(1, ch.slot), ch.new.as_ref().map(inner_quad).as_ref());
+                self.spans
+                    .set(quad_id(1, ch.slot), ch.new.as_ref().map(inner_quad).as_ref());
             }
         }
         // The blades move while they wipe: those that did, solved again.
@@ -140,6 +141,16 @@ impl TracePass {
         if !self.spans.corners().is_empty() {
             self.pipelines.make(device, target, self.features);
         }
+    }
+
+    /// Makes ahead one pipeline the next frames may switch to (the last
+    /// frame drawn into `target`); how many are left to make.
+    pub(super) fn make_next_pipeline(&mut self, device: &wgpu::Device, target: TraceTarget) -> usize {
+        self.pipelines.make_next(device, target, self.features)
+    }
+
+    pub(super) fn pipelines_made(&self) -> usize {
+        self.pipelines.count()
     }
 
     /// Into a pass over the target: the copy over the gaps (unless the

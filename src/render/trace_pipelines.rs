@@ -98,8 +98,55 @@ impl TracePipelines {
         self.made.insert((which, features), pipeline);
     }
 
+    /// Makes one pipeline a frame may switch to from `which` with
+    /// `features` (`next_ones`) unless all are made; how many are left.
+    pub fn make_next(&mut self, device: &wgpu::Device, which: TraceTarget, features: TraceFeatures) -> usize {
+        let left: Vec<_> = next_ones(which, features)
+            .filter(|k| !self.made.contains_key(k))
+            .collect();
+        if let Some(&(w, f)) = left.first() {
+            self.make(device, w, f);
+        }
+        left.len().saturating_sub(1)
+    }
+
+    /// How many pipelines are made.
+    pub fn count(&self) -> usize {
+        self.made.len()
+    }
+
     /// The pipeline `make` made.
     pub fn get(&self, which: TraceTarget, features: TraceFeatures) -> &wgpu::RenderPipeline {
         &self.made[&(which, features)]
     }
+}
+
+/// The pipelines a page may switch to next from `which` with `features`:
+/// each feature turned on or off (a lens, fog beading up inside, the
+/// wipers, a video, the blend), and each of those into the water's picture
+/// (a lens or fog lays the frame in layers), the likeliest first.
+pub(super) fn next_ones(
+    which: TraceTarget,
+    features: TraceFeatures,
+) -> impl Iterator<Item = (TraceTarget, TraceFeatures)> {
+    let toggles: [fn(&mut TraceFeatures); 5] = [
+        |f| f.lens = !f.lens,
+        |f| f.wipers = !f.wipers,
+        |f| f.inner = !f.inner,
+        |f| f.video = !f.video,
+        |f| f.blend = !f.blend,
+    ];
+    let other = match which {
+        TraceTarget::Screen => TraceTarget::WaterPicture,
+        TraceTarget::WaterPicture => TraceTarget::Screen,
+    };
+    let flipped = move |t: fn(&mut TraceFeatures)| {
+        let mut f = features;
+        t(&mut f);
+        f
+    };
+    std::iter::once((which, features))
+        .chain(toggles.into_iter().map(move |t| (which, flipped(t))))
+        .chain(std::iter::once((other, features)))
+        .chain(toggles.into_iter().map(move |t| (other, flipped(t))))
 }

@@ -24,7 +24,7 @@ pub use presets::{Preset, Weathering};
 pub use rng::{hash01, mix64, Rng};
 pub use shape::{cap_height, cap_volume, contact_radius, droplet_radius};
 pub use simulation::{
-    residual_mass, Candidate, Droplet, JournalMark, MoveEvent, Simulation, Source, MAX_POINTS, MAX_STEP_DT, MAX_SUBSTEP,
-    SNAPSHOT_VERSION,
+    residual_mass, Candidate, Droplet, JournalMark, MoveEvent, Simulation, Source, MAX_POINTS, MAX_STEP_DT,
+    MAX_SUBSTEP, SNAPSHOT_VERSION,
 };
 pub use wiper::{WiperBlade, WiperMode};

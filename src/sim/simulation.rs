@@ -26,9 +26,9 @@ mod snapshot;
 mod steering;
 mod wiping;
 
+use journal::Journal;
 pub use journal::JournalMark;
 pub use snapshot::SNAPSHOT_VERSION;
-use journal::Journal;
 use wiping::WiperState;
 
 use super::affinity;

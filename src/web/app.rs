@@ -380,6 +380,17 @@ impl RainApp {
         self.paused = true;
     }
 
+    /// Makes ahead one of the pipelines the next frames may switch to (a
+    /// lens, fog, the wipers, a video), so the frame that first uses it
+    /// does not stall; how many are left. The element calls it when idle.
+    #[wasm_bindgen(js_name = warmPipelines)]
+    pub fn warm_pipelines(&mut self) -> u32 {
+        match &mut self.gpu {
+            Some(g) if self.frames > 0 => g.renderer.warm_up() as u32,
+            _ => 0,
+        }
+    }
+
     /// Whether the GPU has finished the last frame's work (polls the device;
     /// for timing a frame's work apart from the browser's frame cadence).
     #[wasm_bindgen(js_name = gpuIdle)]

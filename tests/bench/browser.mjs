@@ -45,6 +45,29 @@ if (process.env.BENCH_ONLY === 'cpu') {
   process.exit(0);
 }
 
+// The hitch when a part is first switched on (#23): pipelines made when
+// first needed, against made ahead as the element does when idle.
+async function switches() {
+  const rows = [];
+  for (const backend of ['webgpu', 'webgl2']) {
+    for (const part of ['lens', 'fog', 'wipers', 'video']) {
+      const cold = await bench(`case=switch&backend=${backend}&part=${part}&ahead=0`);
+      const ahead = await bench(`case=switch&backend=${backend}&part=${part}&ahead=1`);
+      rows.push({ backend, part, steadyMs: cold.steadyMs, coldMs: cold.longestMs, aheadSteadyMs: ahead.steadyMs, aheadMs: ahead.longestMs, madeAhead: ahead.madeAhead });
+    }
+  }
+  return rows;
+}
+function printSwitches(rows) {
+  console.log('| backend | part switched on | steady frame ms | longest of the next 10, made when first needed | steady ms | longest, made ahead when idle | pipelines made ahead |\n|---|---|---|---|---|---|---|');
+  for (const r of rows) console.log(`| ${r.backend} | ${r.part} | ${r.steadyMs.toFixed(1)} | ${r.coldMs.toFixed(1)} | ${r.aheadSteadyMs.toFixed(1)} | ${r.aheadMs.toFixed(1)} | ${r.madeAhead} |`);
+}
+if (process.env.BENCH_ONLY === 'switch') {
+  printSwitches(await switches());
+  await browser.close();
+  process.exit(0);
+}
+
 // 1. The simulation step in wasm.
 result.sim.push({ case: 'heavy rain', n: 1024, ...(await bench('case=sim&kind=heavy&steps=600')) });
 for (const n of [512, 1024, 2048]) result.sim.push({ case: 'same water', n, ...(await bench(`case=sim&kind=same&n=${n}&steps=240`)) });
@@ -115,6 +138,7 @@ for (const backend of ['webgpu', 'webgl2']) {
     console.error(`frame ${backend} 1280x720 ${name}: median ${r.medianMs.toFixed(1)} ms`);
   }
 }
+result.switches = await switches();
 await browser.close();
 
 mkdirSync(dirname(outPath), { recursive: true });
@@ -176,3 +200,5 @@ for (const backend of ['webgl2', 'webgpu']) {
   budget('1280×720, 10,000 droplets, at most 1.0× the peer with 2,000', backend, 1280, 10000, 1280, 1.0);
   budget('1920×1080, 2,000 droplets, at most 1.0× the peer at 1920×1080', backend, 1920, 2000, 1920, 1.0);
 }
+console.log('\n## the longest frame when a part is first switched on (1280×720, Fig. 12, 2,000 droplets)\n');
+printSwitches(result.switches);
