@@ -58,3 +58,14 @@ export const PARAMS = Object.freeze([
 
 /** The fields of stats(). */
 export const STATS = Object.freeze(["backend", "fps", "weathering", "weatheredMs", "weatheredAtMs", "frameMs", "simMs", "running", "wetPoints", "totalMass", "fedMass", "drainedMass", "evaporatedMass", "fogMass", "fogCondensed", "fogEvaporated", "fogWiped", "mistMass", "glassDistance", "steps", "time", "paused", "preset", "wiperPhase", "wiperBead", "scene", "sceneReady", "width", "height", "seed", "lost", "lostReason", "frames", "recoveries", "gpuReleased", "tracedPixels", "pixels", "capsDrawn", "dryDraws", "lastError", "firstFrameMs", "visible", "renderScale", "cpuMs"]);
+
+/**
+ * A parameter's value from text, an attribute's or the address's (one rule
+ * for both): a boolean is on unless absent (null), "false", "0" or "off";
+ * a number is a number (NaN where the text is none); the rest as written.
+ */
+export function fromText(p, text) {
+  if (p.type === 'boolean') return text !== null && !['false', '0', 'off'].includes(text);
+  if (p.type === 'number' || p.type === 'integer') return text === null || text.trim() === '' ? NaN : Number(text);
+  return text;
+}

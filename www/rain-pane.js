@@ -39,7 +39,7 @@ import { controlMethods } from './pane-controls.js';
 import { droplet, legend, sideView } from './inspector.js';
 import { tiltMethods } from './tilt.js';
 import { guestMethods } from './pane-guest.js';
-import { PARAMS } from './param-spec.js';
+import { PARAMS, fromText } from './param-spec.js';
 
 // Written out literally, so that bundlers (Vite, webpack, Rollup) see both
 // builds and their wasm (wasm-bindgen's `new URL('…_bg.wasm', import.meta.url)`)
@@ -59,9 +59,9 @@ const BY_ATTRIBUTE = Object.fromEntries(PARAMS.filter((p) => p.attribute).map((p
 
 /** A parameter's value from its attribute's text (null: the attribute is absent). */
 function fromAttribute(p, text) {
-  if (p.type === 'boolean') return text !== null && text !== 'false';
-  if (p.type === 'number' || p.type === 'integer') return num(p.attribute, text);
-  return text;
+  const v = fromText(p, text);
+  if (typeof v === 'number' && !Number.isFinite(v)) throw new Error(`${p.attribute} must be a finite number, not ${JSON.stringify(text)}`);
+  return v;
 }
 
 /** The keys of `after` whose values differ from `before`'s. */

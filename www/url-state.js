@@ -2,7 +2,7 @@
 // table (param-spec.js, made from src/app/param_table.rs): read into the
 // element's attributes before it starts, written back when they change, and
 // read again (as setParams, source 'url') when the address changes.
-import { PARAMS } from './param-spec.js';
+import { PARAMS, fromText } from './param-spec.js';
 
 const WITH_URL = PARAMS.filter((p) => p.url);
 
@@ -12,14 +12,12 @@ function raw(p, query) {
   return null;
 }
 
-const on = (text) => !['0', 'false', 'off'].includes(text);
-
 /** Sets the attributes the address gives (before the element is defined, so it starts with them). */
 export function urlToAttributes(pane, query) {
   for (const p of WITH_URL) {
     const v = raw(p, query);
     if (v === null || !p.attribute) continue;
-    if (p.type === 'boolean') { if (on(v)) pane.setAttribute(p.attribute, ''); else pane.removeAttribute(p.attribute); }
+    if (p.type === 'boolean') { if (fromText(p, v)) pane.setAttribute(p.attribute, ''); else pane.removeAttribute(p.attribute); }
     else pane.setAttribute(p.attribute, v);
   }
 }
@@ -30,7 +28,7 @@ export function urlToParams(query) {
   for (const p of WITH_URL.filter((q) => q.setParams)) {
     const v = raw(p, query);
     if (v === null) continue;
-    out[p.name] = p.type === 'boolean' ? on(v) : p.type === 'number' || p.type === 'integer' ? Number(v) : v;
+    out[p.name] = fromText(p, v);
   }
   return out;
 }

@@ -365,7 +365,17 @@ pub fn param_spec_js() -> String {
          // setParams takes it, default, doc, attribute, URL key, panel control.\n\
          export const PARAMS = Object.freeze([\n{}\n].map(Object.freeze));\n\n\
          /** The fields of stats(). */\n\
-         export const STATS = Object.freeze([{}]);\n",
+         export const STATS = Object.freeze([{}]);\n\n\
+         /**\n \
+         * A parameter's value from text, an attribute's or the address's (one rule\n \
+         * for both): a boolean is on unless absent (null), \"false\", \"0\" or \"off\";\n \
+         * a number is a number (NaN where the text is none); the rest as written.\n \
+         */\n\
+         export function fromText(p, text) {{\n  \
+         if (p.type === 'boolean') return text !== null && !['false', '0', 'off'].includes(text);\n  \
+         if (p.type === 'number' || p.type === 'integer') return text === null || text.trim() === '' ? NaN : Number(text);\n  \
+         return text;\n\
+         }}\n",
         rows.join(",\n"),
         stats.join(", ")
     )

@@ -297,16 +297,15 @@ fn ensure_e2e_deps() -> Result {
 fn ensure_wasm_opt() -> Option<PathBuf> {
     let dir = root().join("xtask").join("wasm-opt");
     let bin = dir.join("node_modules").join(".bin").join("wasm-opt");
-    if !bin.exists() {
-        if ensure_e2e_node().is_err()
+    if !bin.exists()
+        && (ensure_e2e_node().is_err()
             || run(Command::new("npm")
                 .args(["ci", "--no-audit", "--no-fund"])
                 .current_dir(&dir))
-            .is_err()
-        {
-            eprintln!("xtask: wasm-opt (npm's binaryen) is not available: the wasm stays as wasm-bindgen wrote it");
-            return None;
-        }
+            .is_err())
+    {
+        eprintln!("xtask: wasm-opt (npm's binaryen) is not available: the wasm stays as wasm-bindgen wrote it");
+        return None;
     }
     Some(bin)
 }

@@ -11,8 +11,13 @@ export function exercise(pane: RainPaneElement): void {
   const s: RainPaneStats = pane.stats();
   const frames: number = s.frames;
   const backend: 'webgpu' | 'webgl2' | 'none' = s.backend;
+  // A guest on the page: where it is seen, its scale, its main-thread time.
+  const seen: boolean = s.visible;
+  const scale: number = s.renderScale;
+  const cpu: number = s.cpuMs;
   void frames;
   void backend;
+  void [seen, scale, cpu];
   pane.pause();
   pane.step(5);
   pane.play();
