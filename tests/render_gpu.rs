@@ -525,7 +525,6 @@ fn pipelines_made_ahead_are_those_a_switch_then_uses() {
     with_gpu(|g| {
         g.draw(&sim, &view, &cuboid, w, h).unwrap();
         let r = g.renderer();
-        let first = r.trace_pipelines_made();
         let mut calls = 0;
         let mut left = usize::MAX;
         while left > 0 {
@@ -535,7 +534,10 @@ fn pipelines_made_ahead_are_those_a_switch_then_uses() {
             calls += 1;
         }
         let made = r.trace_pipelines_made();
-        assert!(made > first + 5 && calls <= 12, "{made} made in {calls} calls");
+        // The frame's own, each feature turned on or off, into the screen
+        // and into the water's picture: twelve (other tests share this
+        // renderer, so some may be made already).
+        assert!(made >= 12 && calls <= 12, "{made} made in {calls} calls");
         let lens = view.clone().focused_on_glass(0.4);
         let mut wiping = sim.clone();
         let p = rainpane::sim::Params {

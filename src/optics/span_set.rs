@@ -65,7 +65,10 @@ impl SpanSet {
         let mut crossed: Option<(u32, u32)> = None;
         let (extents, dirty) = (&mut self.extents, &mut self.dirty);
         quad_bands(q, self.size.0, self.size.1, |b, x0, x1| {
-            extents[b].push((x0, x1, id));
+            // Kept in order across, so merging the band sorts a sorted list.
+            let band = &mut extents[b];
+            let at = band.partition_point(|e| e.0 < x0);
+            band.insert(at, (x0, x1, id));
             dirty[b] = true;
             let b = b as u32;
             crossed = Some(crossed.map_or((b, b), |(f, l)| (f.min(b), l.max(b))));

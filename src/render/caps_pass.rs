@@ -32,6 +32,8 @@ pub(super) struct CapsPass {
     /// The caps texture's size (texels) and a texel's size (cm).
     pub(super) size: (u32, u32),
     pub(super) texel: (f32, f32),
+    /// The uniforms the buffer holds.
+    written: Option<CapsUniforms>,
 }
 
 impl CapsPass {
@@ -111,6 +113,7 @@ impl CapsPass {
             inner: CapsLayer::new(device, format, "inner cap vertices"),
             size: (1, 1),
             texel: (1.0, 1.0),
+            written: None,
         }
     }
 
@@ -141,7 +144,10 @@ impl CapsPass {
             pane_texel: [pane.width_cm, pane.height_cm, self.texel.0, self.texel.1],
             misc: [CAPS_MAX_HEIGHT, 0.0, 0.0, 0.0],
         };
-        queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&u));
+        if self.written != Some(u) {
+            queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&u));
+            self.written = Some(u);
+        }
         resized
     }
 

@@ -23,6 +23,8 @@ pub(super) struct PaneTextures<'a> {
 pub(super) struct PaneBindings {
     pub(super) layout: wgpu::BindGroupLayout,
     uniforms: wgpu::Buffer,
+    /// What the buffer holds: the same again is not written.
+    written: std::cell::Cell<Option<PaneUniforms>>,
 }
 
 impl PaneBindings {
@@ -54,11 +56,16 @@ impl PaneBindings {
                 entries: &entries,
             }),
             uniforms: uniform_buffer::<PaneUniforms>(device, "pane uniforms"),
+            written: std::cell::Cell::new(None),
         }
     }
 
     pub(super) fn write(&self, queue: &wgpu::Queue, u: &PaneUniforms) {
+        if self.written.get().is_some_and(|w| bytemuck::bytes_of(&w) == bytemuck::bytes_of(u)) {
+            return;
+        }
         queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(u));
+        self.written.set(Some(*u));
     }
 
     /// A bind group of these textures: none may be one the pass draws into.
