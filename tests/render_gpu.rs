@@ -557,3 +557,26 @@ fn pipelines_made_ahead_are_those_a_switch_then_uses() {
         g.finish().unwrap();
     });
 }
+
+#[test]
+fn a_picture_at_another_size_is_the_scene_drawn_at_that_size() {
+    // Renderer::picture (the page's toBlob) draws the same state again at
+    // the asked size: against the CPU reference at that size, within the
+    // usual tolerance; and the renderer's own frames after it are unchanged.
+    let view = View::windowpane();
+    let cuboid = Cuboid::test_pattern(128);
+    let sim = sim_after(Preset::Fig11, 4.0);
+    let (w, h) = (240, 180);
+    let (before, picture, after) = with_gpu(|g| {
+        let before = g.render(&sim, &view, &cuboid, w, h).unwrap();
+        let capture = g.renderer().picture(&sim, &view, 2 * w, 2 * h);
+        let picture = g.wait_for(&capture).unwrap();
+        let after = g.render(&sim, &view, &cuboid, w, h).unwrap();
+        (before, picture, after)
+    });
+    assert_eq!(picture.dimensions(), (2 * w, 2 * h));
+    let cpu = render_reference(&sim, &view, &cuboid, 2 * w, 2 * h);
+    let d = diff(&picture, &cpu);
+    assert!(d.mean <= 2.0 && d.p99 <= 16, "picture against the reference: mean {:.3}, p99 {}", d.mean, d.p99);
+    assert_eq!(diff(&before, &after).max, 0, "the frames after a picture are those before");
+}

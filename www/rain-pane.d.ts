@@ -383,6 +383,8 @@ export declare class RainPaneElement extends HTMLElement {
   saveState(): Uint8Array;
   /** Puts back what saveState returned; anything else throws and changes nothing. */
   loadState(bytes: Uint8Array | ArrayBuffer): void;
+  /** A picture of the current view drawn again at width × height (1..=4096; the canvas's size by default), PNG by default, the transparent layer's alpha kept in PNG and WebP; quality 0..1 for JPEG and WebP. Bad options reject and nothing changes. */
+  toBlob(options?: { type?: 'image/png' | 'image/jpeg' | 'image/webp'; width?: number; height?: number; quality?: number }): Promise<Blob>;
   /** Six cube-face photos, by their file names or by hand. */
   loadFaces(input: FileList | File[] | string[] | Partial<Record<RainPaneFace, File | string>>): Promise<RainPaneFaceStatus[]>;
   /** A 360° panorama (2:1) behind the pane. */

@@ -10,7 +10,8 @@
 // setBackground(element, selector, MediaStream, video File or 'webcam'),
 // pause(), play(), step(n), reset(seed), setPreset(name, seed), stats(),
 // saveState(), loadState(bytes), wipe(x, y, radiusPx) (a drag on the pane
-// does it too), inspectRay(x, y), followDroplet(x, y), unfollow(), plotData().
+// does it too), inspectRay(x, y), followDroplet(x, y), unfollow(), plotData(),
+// toBlob({ type, width, height, quality }) (a picture drawn again at that size).
 // Every parameter, its attribute and URL key: RainPaneElement.paramSpec
 // (param-spec.js, made from src/app/param_table.rs); the types:
 // rain-pane.d.ts. tilt="device" takes the pane's angle and roll from how the
@@ -39,6 +40,7 @@ import { controlMethods } from './pane-controls.js';
 import { droplet, legend, sideView } from './inspector.js';
 import { tiltMethods } from './tilt.js';
 import { guestMethods } from './pane-guest.js';
+import { exportMethods } from './pane-export.js';
 import { PARAMS, fromText } from './param-spec.js';
 
 // Written out literally, so that bundlers (Vite, webpack, Rollup) see both
@@ -530,6 +532,6 @@ export class RainPaneElement extends HTMLElement {
   }
 }
 
-Object.assign(RainPaneElement.prototype, backgroundMethods, controlMethods, tiltMethods, guestMethods);
+Object.assign(RainPaneElement.prototype, backgroundMethods, controlMethods, tiltMethods, guestMethods, exportMethods);
 
 if (!customElements.get('rain-pane')) customElements.define('rain-pane', RainPaneElement);

@@ -65,6 +65,7 @@ pub const METHODS: &[Member] = &[
     m("plotData", &[], "Record<string, unknown>", "What the live plots draw: the ledger, the masses, eq. 1–3."),
     m("saveState", &[], "Uint8Array", "The simulation and its preset as bytes, for loadState here or on another page."),
     m("loadState", &[("bytes", "Uint8Array | ArrayBuffer")], "void", "Puts back what saveState returned; anything else throws and changes nothing."),
+    m("toBlob", &[("options", "{ type?: 'image/png' | 'image/jpeg' | 'image/webp'; width?: number; height?: number; quality?: number }")], "Promise<Blob>", "A picture of the current view drawn again at width × height (1..=4096; the canvas's size by default), PNG by default, the transparent layer's alpha kept in PNG and WebP; quality 0..1 for JPEG and WebP. Bad options reject and nothing changes."),
     m("loadFaces", &[("input", "FileList | File[] | string[] | Partial<Record<RainPaneFace, File | string>>")], "Promise<RainPaneFaceStatus[]>", "Six cube-face photos, by their file names or by hand."),
     m("loadPanorama", &[("src", "File | Blob | string")], BACKGROUND_RESULT, "A 360° panorama (2:1) behind the pane."),
     m("loadPhoto", &[("src", "File | Blob | string"), ("options", "{ fov?: number }")], BACKGROUND_RESULT, "One photo as the view ahead, spanning fov degrees across (60)."),

@@ -37,6 +37,7 @@ pub use crate::app::ViewMode;
 pub use video::VIDEO_FORMAT;
 
 mod background;
+mod capture;
 mod caps_layer;
 mod caps_pass;
 mod compose_pass;
@@ -53,6 +54,7 @@ mod trace_pass;
 mod trace_pipelines;
 pub mod uniforms;
 mod video;
+pub use capture::{Capture, MAX_PICTURE};
 #[cfg(not(target_arch = "wasm32"))]
 pub use offscreen::Offscreen;
 

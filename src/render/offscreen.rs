@@ -136,54 +136,27 @@ impl Offscreen {
             .ok_or(RenderError::Readback("nothing rendered".into()))?;
         let (w, h) = (*w, *h);
         let device = self.renderer.device();
-        let row = (4 * w).div_ceil(256) * 256;
-        let buf = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("readback"),
-            size: (row * h) as u64,
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
         let mut enc = device.create_command_encoder(&Default::default());
-        enc.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture: tex,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            wgpu::TexelCopyBufferInfo {
-                buffer: &buf,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(row),
-                    rows_per_image: Some(h),
-                },
-            },
-            wgpu::Extent3d {
-                width: w,
-                height: h,
-                depth_or_array_layers: 1,
-            },
-        );
+        let capture = super::Capture::record(device, &mut enc, tex, (w, h), FORMAT);
         self.renderer.queue().submit([enc.finish()]);
+        self.wait_for(&capture)
+    }
+
+    /// A capture's pixels, once the GPU has made them.
+    pub fn wait_for(&self, capture: &super::Capture) -> Result<RgbaImage, RenderError> {
         let (tx, rx) = std::sync::mpsc::channel();
-        buf.map_async(wgpu::MapMode::Read, .., move |r| {
+        capture.map(move |r| {
             let _ = tx.send(r);
         });
         self.finish()?;
         rx.recv()
             .map_err(|e| RenderError::Readback(e.to_string()))?
             .map_err(|e| RenderError::Readback(e.to_string()))?;
-        let data = buf
-            .get_mapped_range(..)
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
-        let mut img = RgbaImage::new(w, h);
-        for y in 0..h as usize {
-            let src = &data[y * row as usize..y * row as usize + 4 * w as usize];
-            img.as_mut()[y * 4 * w as usize..(y + 1) * 4 * w as usize].copy_from_slice(src);
-        }
-        drop(data);
-        buf.unmap();
+        let (w, h) = capture.size();
+        let data = capture
+            .rgba()
+            .ok_or(RenderError::Readback("the read-back was not mapped".into()))?;
+        let img = RgbaImage::from_raw(w, h, data).ok_or(RenderError::Readback("a short read-back".into()))?;
         Ok(img)
     }
 }

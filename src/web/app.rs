@@ -15,6 +15,7 @@ use crate::optics::{Cuboid, View};
 use crate::sim::{Params, Preset, Simulation};
 
 mod backgrounds;
+mod export;
 mod inspect;
 mod report;
 mod run;

@@ -24,6 +24,7 @@ const MODULES: &[&str] = &[
     "decode.js",
     "decode-worker.js",
     "url-state.js",
+    "pane-export.js",
     "rain-pane.d.ts",
     "react.d.ts",
     "custom-elements.json",
