@@ -577,6 +577,15 @@ fn a_picture_at_another_size_is_the_scene_drawn_at_that_size() {
     assert_eq!(picture.dimensions(), (2 * w, 2 * h));
     let cpu = render_reference(&sim, &view, &cuboid, 2 * w, 2 * h);
     let d = diff(&picture, &cpu);
-    assert!(d.mean <= 2.0 && d.p99 <= 16, "picture against the reference: mean {:.3}, p99 {}", d.mean, d.p99);
-    assert_eq!(diff(&before, &after).max, 0, "the frames after a picture are those before");
+    assert!(
+        d.mean <= 2.0 && d.p99 <= 16,
+        "picture against the reference: mean {:.3}, p99 {}",
+        d.mean,
+        d.p99
+    );
+    assert_eq!(
+        diff(&before, &after).max,
+        0,
+        "the frames after a picture are those before"
+    );
 }

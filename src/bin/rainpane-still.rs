@@ -23,6 +23,8 @@
 //!   --roll D         the pane turned in its plane, °         (0)
 //!   --size WxH                                               (512x395, the paper's)
 //!   --out FILE                                               (<preset>-<view>.png)
+//!   --frames N       a sequence of N stills, FILE-0001.png…, 1/F s apart (1)
+//!   --fps F          the sequence's frames a second: each a step of 1/F s (30)
 #[cfg(target_arch = "wasm32")]
 fn main() {}
 
@@ -45,6 +47,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut fov = rainpane::optics::backgrounds::DEFAULT_PHOTO_FOV_DEG;
     let (mut aperture, mut focus, mut humidity, mut mist, mut wipe) = (None::<f32>, None::<f32>, 0.0f32, 0.0f32, None);
     let (mut wind, mut wind_dir, mut roll) = (0.0f32, 180.0f32, 0.0f32);
+    let (mut frames, mut fps) = (1usize, 30.0f32);
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut val = || args.next().ok_or(format!("{a} needs a value"));
@@ -86,8 +89,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "--wind" => wind = val()?.parse()?,
             "--wind-dir" => wind_dir = val()?.parse()?,
             "--roll" => roll = val()?.parse()?,
+            "--frames" => frames = val()?.parse()?,
+            "--fps" => fps = val()?.parse()?,
             other => return Err(format!("unknown argument {other:?}").into()),
         }
+    }
+    if !(1..=100_000).contains(&frames) {
+        return Err(format!("--frames {frames}: expected 1..=100000").into());
+    }
+    if !(fps.is_finite() && (1.0..=120.0).contains(&fps)) {
+        return Err(format!("--fps {fps}: expected 1..=120").into());
     }
     let seconds = seconds.unwrap_or(preset.showcase_seconds());
     let out = out.unwrap_or_else(|| format!("{}-{}.png", preset.name(), view_kind));
@@ -155,28 +166,50 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let scene_ms = t0.elapsed().as_secs_f64() * 1e3;
     let t1 = Instant::now();
-    let img = match view_kind.as_str() {
-        "lattice" => {
-            let mut rgba = Vec::new();
-            lattice_view::mass_rgba(&sim, &mut rgba);
-            let img = image::RgbaImage::from_raw(sim.width() as u32, sim.height() as u32, rgba).ok_or("bad size")?;
-            image::imageops::resize(
-                &img,
-                img.width() * 2,
-                img.height() * 2,
-                image::imageops::FilterType::Nearest,
-            )
-        }
-        "cpu" => rainpane::optics::render_reference(&sim, &view, &cuboid, width, height),
-        "gpu" => {
-            let mut off = rainpane::render::Offscreen::new()?;
-            off.render(&sim, &view, &cuboid, width, height)?
-        }
+    let mut off = match view_kind.as_str() {
+        "gpu" => Some(rainpane::render::Offscreen::new()?),
+        "lattice" | "cpu" => None,
         other => return Err(format!("unknown view {other:?}").into()),
     };
-    img.save(&out)?;
+    let mut render = |sim: &rainpane::sim::Simulation| -> Result<image::RgbaImage, Box<dyn std::error::Error>> {
+        Ok(match &mut off {
+            Some(off) => off.render(sim, &view, &cuboid, width, height)?,
+            None if view_kind == "lattice" => {
+                let mut rgba = Vec::new();
+                lattice_view::mass_rgba(sim, &mut rgba);
+                let img =
+                    image::RgbaImage::from_raw(sim.width() as u32, sim.height() as u32, rgba).ok_or("bad size")?;
+                image::imageops::resize(
+                    &img,
+                    img.width() * 2,
+                    img.height() * 2,
+                    image::imageops::FilterType::Nearest,
+                )
+            }
+            None => rainpane::optics::render_reference(sim, &view, &cuboid, width, height),
+        })
+    };
+    // One still, or a sequence at a fixed step: the same run on any machine.
+    let path = |k: usize| {
+        if frames == 1 {
+            return out.clone();
+        }
+        let p = std::path::Path::new(&out);
+        let stem = p.file_stem().and_then(|s| s.to_str()).unwrap_or("frame");
+        let ext = p.extension().and_then(|s| s.to_str()).unwrap_or("png");
+        p.with_file_name(format!("{stem}-{:04}.{ext}", k + 1))
+            .display()
+            .to_string()
+    };
+    for k in 0..frames {
+        if k > 0 {
+            sim.step(1.0 / fps)?;
+        }
+        render(&sim)?.save(path(k))?;
+    }
+    let last = path(frames - 1);
     eprintln!(
-        "{}: {:.1} s simulated, {} running, {} wet points; scene {scene_ms:.0} ms, {view_kind} render {:.0} ms → {out}",
+        "{}: {:.1} s simulated, {} running, {} wet points; scene {scene_ms:.0} ms, {view_kind} render {:.0} ms for {frames} → {last}",
         preset.title(),
         sim.time(),
         sim.running_count(),

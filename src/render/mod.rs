@@ -37,9 +37,9 @@ pub use crate::app::ViewMode;
 pub use video::VIDEO_FORMAT;
 
 mod background;
-mod capture;
 mod caps_layer;
 mod caps_pass;
+mod capture;
 mod compose_pass;
 mod dry_pass;
 mod faces;

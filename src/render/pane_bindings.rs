@@ -61,7 +61,11 @@ impl PaneBindings {
     }
 
     pub(super) fn write(&self, queue: &wgpu::Queue, u: &PaneUniforms) {
-        if self.written.get().is_some_and(|w| bytemuck::bytes_of(&w) == bytemuck::bytes_of(u)) {
+        if self
+            .written
+            .get()
+            .is_some_and(|w| bytemuck::bytes_of(&w) == bytemuck::bytes_of(u))
+        {
             return;
         }
         queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(u));
