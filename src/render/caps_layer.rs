@@ -244,7 +244,7 @@ impl CapsLayer {
         let mut caps = 0;
         for slot in slots {
             if let Some(c) = &set.slots()[slot as usize] {
-                data.extend(std::iter::repeat_n([c.a, c.b, c.r, c.z0], CAP_VERTICES));
+                data.extend((0..CAP_VERTICES).map(|_| [c.a, c.b, c.r, c.z0]));
                 caps += 1;
             }
         }
