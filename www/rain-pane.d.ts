@@ -289,6 +289,8 @@ export interface RainPaneEventMap {
   inspect: CustomEvent<RainPaneRay>;
   /** The followed droplet moved. */
   follow: CustomEvent<RainPaneFollow>;
+  /** A clip's progress; the last also says how it was made (realtime: false, frame by frame). */
+  record: CustomEvent<{ frame: number; frames: number; realtime?: boolean; codec?: string; msPerFrame?: number }>;
 }
 
 /** Its attributes, as HTML gives them (strings; a boolean by its presence). */
@@ -385,6 +387,8 @@ export declare class RainPaneElement extends HTMLElement {
   loadState(bytes: Uint8Array | ArrayBuffer): void;
   /** A picture of the current view drawn again at width × height (1..=4096; the canvas's size by default), PNG by default, the transparent layer's alpha kept in PNG and WebP; quality 0..1 for JPEG and WebP. Bad options reject and nothing changes. */
   toBlob(options?: { type?: 'image/png' | 'image/jpeg' | 'image/webp'; width?: number; height?: number; quality?: number }): Promise<Blob>;
+  /** A clip rendered frame by frame at dt = 1/fps from the pane's state (10 s at 30 fps, the canvas's size, WebM by default), the same on any machine; the live pane then goes on from where it was. Progress as record events; signal cancels it. Bad options reject and nothing changes. */
+  record(options?: { seconds?: number; fps?: number; width?: number; height?: number; type?: 'video/webm' | 'video/mp4'; bitrate?: number; signal?: AbortSignal }): Promise<Blob>;
   /** Six cube-face photos, by their file names or by hand. */
   loadFaces(input: FileList | File[] | string[] | Partial<Record<RainPaneFace, File | string>>): Promise<RainPaneFaceStatus[]>;
   /** A 360° panorama (2:1) behind the pane. */

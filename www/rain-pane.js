@@ -352,6 +352,8 @@ export class RainPaneElement extends HTMLElement {
     const dt = Math.max(0, interval / 1000);
     this._last = t;
     this._applyTilt();
+    // A clip being recorded steps and draws the water itself.
+    if (this._recording) { this._raf = requestAnimationFrame((tt) => this._animate(tt)); return; }
     let alive = !this._contextLost;
     if (alive) {
       const c0 = performance.now();

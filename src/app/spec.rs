@@ -66,6 +66,7 @@ pub const METHODS: &[Member] = &[
     m("saveState", &[], "Uint8Array", "The simulation and its preset as bytes, for loadState here or on another page."),
     m("loadState", &[("bytes", "Uint8Array | ArrayBuffer")], "void", "Puts back what saveState returned; anything else throws and changes nothing."),
     m("toBlob", &[("options", "{ type?: 'image/png' | 'image/jpeg' | 'image/webp'; width?: number; height?: number; quality?: number }")], "Promise<Blob>", "A picture of the current view drawn again at width × height (1..=4096; the canvas's size by default), PNG by default, the transparent layer's alpha kept in PNG and WebP; quality 0..1 for JPEG and WebP. Bad options reject and nothing changes."),
+    m("record", &[("options", "{ seconds?: number; fps?: number; width?: number; height?: number; type?: 'video/webm' | 'video/mp4'; bitrate?: number; signal?: AbortSignal }")], "Promise<Blob>", "A clip rendered frame by frame at dt = 1/fps from the pane's state (10 s at 30 fps, the canvas's size, WebM by default), the same on any machine; the live pane then goes on from where it was. Progress as record events; signal cancels it. Bad options reject and nothing changes."),
     m("loadFaces", &[("input", "FileList | File[] | string[] | Partial<Record<RainPaneFace, File | string>>")], "Promise<RainPaneFaceStatus[]>", "Six cube-face photos, by their file names or by hand."),
     m("loadPanorama", &[("src", "File | Blob | string")], BACKGROUND_RESULT, "A 360° panorama (2:1) behind the pane."),
     m("loadPhoto", &[("src", "File | Blob | string"), ("options", "{ fov?: number }")], BACKGROUND_RESULT, "One photo as the view ahead, spanning fov degrees across (60)."),
@@ -103,6 +104,11 @@ pub const EVENTS: &[Member] = &[
     ),
     f("inspect", "RainPaneRay", "inspectRay traced a ray."),
     f("follow", "RainPaneFollow", "The followed droplet moved."),
+    f(
+        "record",
+        "{ frame: number; frames: number; realtime?: boolean; codec?: string; msPerFrame?: number }",
+        "A clip's progress; the last also says how it was made (realtime: false, frame by frame).",
+    ),
 ];
 
 /// `stats()`'s fields (`web/app/report.rs` writes them; a browser test

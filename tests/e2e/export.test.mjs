@@ -108,3 +108,91 @@ test('toBlob keeps the transparent layer\'s alpha in PNG (webgl2)', async () => 
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+// In the page: a clip decoded by mediabunny (the page's own vendored copy).
+const readClip = async (blob) => {
+  const mb = await import('./vendor/mediabunny.min.mjs');
+  const input = new mb.Input({ source: new mb.BlobSource(blob), formats: mb.ALL_FORMATS });
+  const track = await input.getPrimaryVideoTrack();
+  const sink = new mb.CanvasSink(track, { poolSize: 0 });
+  const frames = [];
+  for await (const { canvas, timestamp } of sink.canvases()) {
+    const g = canvas.getContext('2d');
+    frames.push({ t: timestamp, px: g.getImageData(0, 0, canvas.width, canvas.height).data });
+  }
+  const url = URL.createObjectURL(blob);
+  const video = document.createElement('video');
+  video.muted = true;
+  video.src = url;
+  await new Promise((resolve, reject) => { video.onloadedmetadata = resolve; video.onerror = () => reject(new Error('the <video> could not load the clip')); });
+  return { codec: track.codec, w: track.displayWidth, h: track.displayHeight, duration: await input.computeDuration(), frames, video: [video.videoWidth, video.videoHeight, video.duration] };
+};
+
+for (const backend of ['webgl2', 'webgpu']) {
+  test(`record makes a clip frame by frame at a fixed step, the same twice, the pane going on as it was (${backend})`, async () => {
+    const { page, errors } = await chromium.open(`embed.html?backend=${backend}&preset=fig12&seed=3`);
+    await waitSteps(page, 30);
+    const r = await page.evaluate(async ({ decodeSrc, readSrc }) => {
+      const decode = eval(decodeSrc);
+      const readClip = eval(readSrc);
+      const pane = window.rainpane;
+      pane.pause();
+      const before = pane.stats();
+      const first = await decode(await pane.toBlob({ width: 320, height: 240 }));
+      const events = [];
+      pane.addEventListener('record', (e) => events.push(e.detail));
+      const a = await pane.record({ seconds: 2, fps: 30, width: 320, height: 240 });
+      const firstEvents = events.slice();
+      const after = pane.stats();
+      const b = await pane.record({ seconds: 2, fps: 30, width: 320, height: 240 });
+      const [ca, cb] = [await readClip(a), await readClip(b)];
+      const mad = (x, y) => { let s = 0; for (let k = 0; k < x.length; k += 4) s += Math.abs(x[k] - y[k]) + Math.abs(x[k + 1] - y[k + 1]) + Math.abs(x[k + 2] - y[k + 2]); return s / (3 * x.length / 4); };
+      const twice = ca.frames.map((f, k) => (cb.frames[k] ? mad(f.px, cb.frames[k].px) : 255));
+      const moved = mad(ca.frames[0].px, ca.frames[59].px);
+      // Cancelled after its third frame: rejected, the pane as before.
+      const ctl = new AbortController();
+      const onThird = (e) => { if (e.detail.frame === 3) ctl.abort(); };
+      pane.addEventListener('record', onThird);
+      let cancelled = null;
+      try { await pane.record({ seconds: 1, fps: 30, width: 160, height: 120, signal: ctl.signal }); } catch (e) { cancelled = e.name; }
+      pane.removeEventListener('record', onThird);
+      const refusals = [];
+      for (const bad of [{ seconds: 0 }, { seconds: 121 }, { fps: 0 }, { fps: 500 }, { type: 'video/avi' }, { width: 5000 }, { speed: 2 }]) {
+        try { await pane.record(bad); refusals.push(null); } catch (e) { refusals.push(e.message); }
+      }
+      const end = pane.stats();
+      pane.play();
+      return {
+        before: [before.time, before.steps, before.wetPoints], after: [after.time, after.steps, after.wetPoints], end: [end.time, end.steps],
+        clip: { codec: ca.codec, w: ca.w, h: ca.h, duration: ca.duration, frames: ca.frames.length, video: ca.video, t1: ca.frames[1]?.t },
+        firstVsPicture: mad(ca.frames[0].px, first.px), twiceWorst: Math.max(...twice), moved,
+        events: firstEvents.length, last: firstEvents[firstEvents.length - 1], cancelled, refusals, sizes: [a.size, b.size], type: a.type,
+      };
+    }, { decodeSrc: `(${decode})`, readSrc: `(${readClip})` });
+    mkdirSync(out, { recursive: true });
+    writeFileSync(`${out}/record-${backend}.json`, JSON.stringify(r, null, 1));
+    assert.equal(r.type, 'video/webm');
+    assert.ok(['vp9', 'vp8'].includes(r.clip.codec), r.clip.codec);
+    assert.deepEqual([r.clip.w, r.clip.h], [320, 240]);
+    assert.equal(r.clip.frames, 60, 'two seconds at 30 frames a second');
+    assert.ok(Math.abs(r.clip.duration - 2) <= 1 / 30 + 1e-6, `duration ${r.clip.duration}`);
+    assert.ok(Math.abs(r.clip.t1 - 1 / 30) < 1e-3, `the second frame at 1/30 s: ${r.clip.t1}`);
+    assert.deepEqual(r.clip.video.slice(0, 2), [320, 240], 'a <video> loads it at its size');
+    assert.ok(Math.abs(r.clip.video[2] - 2) <= 1 / 30 + 0.01, `the <video>'s duration ${r.clip.video[2]}`);
+    assert.ok(r.firstVsPicture <= 6, `the first frame against toBlob at the same time: ${r.firstVsPicture.toFixed(2)}`);
+    assert.ok(r.twiceWorst <= 0.5, `the same clip twice, frame by frame: worst ${r.twiceWorst.toFixed(3)}`);
+    assert.ok(r.moved > 0.05, `the water moved in two seconds: ${r.moved.toFixed(3)}`);
+    assert.deepEqual(r.after, r.before, 'the pane goes on from where it was');
+    assert.deepEqual(r.end, r.before.slice(0, 2), 'a cancelled clip leaves the pane as it was');
+    assert.equal(r.events, 60);
+    assert.equal(r.last.realtime, false);
+    assert.equal(r.cancelled, 'AbortError');
+    r.refusals.forEach((m, k) => assert.ok(m && /^record: /.test(m), `refusal ${k}: ${m}`));
+    assert.match(r.refusals[0], /seconds = 0 is invalid/);
+    assert.match(r.refusals[4], /type = "video\/avi"/);
+    assert.match(r.refusals[5], /record: width = 5000/);
+    assert.match(r.refusals[6], /unknown option "speed"/);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+}

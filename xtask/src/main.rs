@@ -372,7 +372,38 @@ pub(crate) fn build_web(release: bool) -> Result {
             if wasm_opt.is_some() { ", wasm-opt" } else { "" }
         );
     }
+    vendor_mediabunny();
     Ok(())
+}
+
+/// mediabunny (MPL-2.0, pinned in xtask/mediabunny), the muxer the page
+/// loads only when it records a clip: its browser bundle and licence into
+/// www/vendor/. Where npm cannot provide it the page still works, and
+/// `record()` says the muxer is missing.
+fn vendor_mediabunny() {
+    let dir = root().join("xtask").join("mediabunny");
+    let dist = dir.join("node_modules").join("mediabunny");
+    if !dist.join("package.json").exists()
+        && (ensure_e2e_node().is_err()
+            || run(Command::new("npm")
+                .args(["ci", "--no-audit", "--no-fund"])
+                .current_dir(&dir))
+            .is_err())
+    {
+        eprintln!("xtask: mediabunny is not available from npm: the page cannot record clips");
+        return;
+    }
+    let vendor = root().join("www").join("vendor");
+    let copied = std::fs::create_dir_all(&vendor).and_then(|()| {
+        std::fs::copy(
+            dist.join("dist/bundles/mediabunny.min.mjs"),
+            vendor.join("mediabunny.min.mjs"),
+        )?;
+        std::fs::copy(dist.join("LICENSE"), vendor.join("mediabunny-LICENSE.txt"))
+    });
+    if let Err(e) = copied {
+        eprintln!("xtask: mediabunny not copied to www/vendor: {e}");
+    }
 }
 
 fn build(args: &[String]) -> Result {

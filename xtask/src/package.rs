@@ -25,6 +25,8 @@ const MODULES: &[&str] = &[
     "decode-worker.js",
     "url-state.js",
     "pane-export.js",
+    "vendor/mediabunny.min.mjs",
+    "vendor/mediabunny-LICENSE.txt",
     "rain-pane.d.ts",
     "react.d.ts",
     "custom-elements.json",
@@ -167,7 +169,7 @@ pub fn package(built: bool) -> Result<PathBuf> {
     write("LICENSE-APACHE", LICENSE_APACHE)?;
     write(
         "NOTICE.md",
-        "rainpane: MIT OR Apache-2.0. The wasm builds contain compiled Rust crates (wgpu, naga, glam, image, wasm-bindgen and their dependencies), each under MIT or Apache-2.0 (or both); their notices are in their own crates.\n",
+        "rainpane: MIT OR Apache-2.0. The wasm builds contain compiled Rust crates (wgpu, naga, glam, image, wasm-bindgen and their dependencies), each under MIT or Apache-2.0 (or both); their notices are in their own crates. vendor/mediabunny.min.mjs is mediabunny 1.66.5 (https://github.com/Vanilagy/mediabunny), MPL-2.0, its licence in vendor/mediabunny-LICENSE.txt; it is loaded only when a clip is recorded.\n",
     )?;
     let tarball = base.join(format!("rainpane-{version}.tgz"));
     let _ = std::fs::remove_file(&tarball);
@@ -190,7 +192,7 @@ fn check_imports(out: &Path) -> Result {
         let text = std::fs::read_to_string(out.join(f)).map_err(|e| format!("{f}: {e}"))?;
         for part in text
             .split(['\'', '"'])
-            .filter(|p| p.starts_with("./") && p.ends_with(".js"))
+            .filter(|p| p.starts_with("./") && (p.ends_with(".js") || p.ends_with(".mjs")))
         {
             if !out.join(part.trim_start_matches("./")).exists() {
                 return Err(format!(

@@ -26,6 +26,15 @@ impl RainApp {
     /// pixels, rows from the top, alpha kept where the pane is transparent.
     /// The GPU must be polled (`gpuIdle`) until it settles. Bad sizes throw
     /// and nothing changes; the animation goes on as it was.
+    /// Steps the simulation by `dt` seconds (0..=1) without drawing: a
+    /// clip's fixed step, however long its frames take to make.
+    pub fn advance(&mut self, dt: f64) -> Result<(), JsError> {
+        let dt = crate::web::finite("dt", dt, 0.0, 1.0)?;
+        self.sim.step(dt as f32).map_err(super::err)?;
+        self.track_follow();
+        Ok(())
+    }
+
     #[wasm_bindgen(js_name = renderPicture)]
     pub fn render_picture(&mut self, width: f64, height: f64) -> Result<js_sys::Promise, JsError> {
         let Some(gpu) = &mut self.gpu else {
