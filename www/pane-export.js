@@ -62,15 +62,10 @@ export const exportMethods = {
    * reject naming the option; the animation goes on as it was.
    */
   async toBlob(options = {}) {
-    if (options === null || typeof options !== 'object') throw new Error('toBlob: options must be an object');
-    const known = ['type', 'width', 'height', 'quality'];
-    for (const k of Object.keys(options)) if (!known.includes(k)) throw new Error(`toBlob: unknown option "${k}" (expected ${known.join(', ')})`);
+    checkOptions('toBlob', options, ['type', 'width', 'height', 'quality']);
     const type = options.type ?? 'image/png';
     if (!TYPES.includes(type)) throw new Error(`toBlob: type = ${JSON.stringify(type)} is invalid: expected one of ${TYPES.join(', ')}`);
-    const { quality } = options;
-    if (quality !== undefined && !(typeof quality === 'number' && quality >= 0 && quality <= 1)) {
-      throw new Error(`toBlob: quality = ${JSON.stringify(quality)} is invalid: expected a number in 0..=1`);
-    }
+    const quality = inRange('toBlob: quality', options.quality, undefined, 0, 1);
     const app = this._need();
     const canvas = app.canvas();
     const width = side('width', options.width, canvas.width);

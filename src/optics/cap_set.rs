@@ -26,8 +26,7 @@ pub struct CapChange {
 #[derive(Default)]
 pub struct CapSet {
     slots: Vec<Option<Cap>>,
-    /// Slot → lattice index, and back.
-    point: Vec<u32>,
+    /// Lattice index → slot.
     slot_of: HashMap<u32, u32>,
     free: Vec<u32>,
     /// What the caps were made from: the journal's mark, and the seed and
@@ -103,7 +102,6 @@ impl CapSet {
     fn make_all(&mut self, sim: &Simulation, seed: u64, pitch: f32) {
         self.full = true;
         self.slots.clear();
-        self.point.clear();
         self.slot_of.clear();
         self.free.clear();
         let width = sim.width();
@@ -120,12 +118,10 @@ impl CapSet {
         let slot = match self.free.pop() {
             Some(s) => {
                 self.slots[s as usize] = Some(cap);
-                self.point[s as usize] = k;
                 s
             }
             None => {
                 self.slots.push(Some(cap));
-                self.point.push(k);
                 (self.slots.len() - 1) as u32
             }
         };

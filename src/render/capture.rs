@@ -51,11 +51,7 @@ impl Capture {
                     rows_per_image: Some(height),
                 },
             },
-            wgpu::Extent3d {
-                width,
-                height,
-                depth_or_array_layers: 1,
-            },
+            super::resources::extent((width, height)),
         );
         let bgra = matches!(
             format,
@@ -106,20 +102,8 @@ impl Renderer {
         let own = (self.width, self.height);
         self.resize(width, height);
         self.prepare(sim, view);
-        let texture = self.device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("picture"),
-            size: wgpu::Extent3d {
-                width,
-                height,
-                depth_or_array_layers: 1,
-            },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: self.format,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-            view_formats: &[],
-        });
+        let usage = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC;
+        let texture = super::resources::texture_2d(&self.device, "picture", self.format, (width, height), usage);
         let target = texture.create_view(&Default::default());
         let mut enc = self
             .device

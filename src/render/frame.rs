@@ -3,7 +3,7 @@
 //! records the passes into the caller's encoder.
 
 use super::resources::{cleared, colour_pass};
-use super::trace_pipelines::{TraceFeatures, TraceTarget};
+use super::trace_pipelines::TraceFeatures;
 use super::uniforms::PaneUniforms;
 use super::{Renderer, ViewMode};
 use crate::optics::{footprints, pane_of, Pane, RayRule, View};
@@ -83,12 +83,7 @@ impl Renderer {
             self.lattice.record(enc, target, clear);
             return;
         }
-        let trace_target = if self.layered {
-            TraceTarget::WaterPicture
-        } else {
-            TraceTarget::Screen
-        };
-        self.trace.make_pipeline(&self.device, trace_target);
+        self.trace.make_pipeline(&self.device, self.trace_target());
         self.caps.record(enc);
         // With fog or mist, what the pane shows through the fog's cone too.
         let wide = self.compose.film_on().then_some(&self.compose.layers.wide);

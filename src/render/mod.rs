@@ -369,12 +369,17 @@ impl Renderer {
     /// the frame that first uses it does not wait for its compiling; how
     /// many are left (0: all made). A page calls it when idle.
     pub fn warm_up(&mut self) -> usize {
-        let target = if self.layered {
+        self.trace.make_next_pipeline(&self.device, self.trace_target())
+    }
+
+    /// What the trace draws into this frame: the water's own picture when
+    /// the frame is laid in layers (fog, a lens), else the screen.
+    fn trace_target(&self) -> trace_pipelines::TraceTarget {
+        if self.layered {
             trace_pipelines::TraceTarget::WaterPicture
         } else {
             trace_pipelines::TraceTarget::Screen
-        };
-        self.trace.make_next_pipeline(&self.device, target)
+        }
     }
 
     /// How many of the trace's pipelines are made (one per set of features

@@ -86,20 +86,8 @@ impl Offscreen {
             return Err(RenderError::BadSize { width, height, max });
         }
         if self.target.as_ref().map(|t| (t.2, t.3)) != Some((width, height)) {
-            let tex = self.renderer.device().create_texture(&wgpu::TextureDescriptor {
-                label: Some("offscreen"),
-                size: wgpu::Extent3d {
-                    width,
-                    height,
-                    depth_or_array_layers: 1,
-                },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: FORMAT,
-                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-                view_formats: &[],
-            });
+            let usage = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC;
+            let tex = super::resources::texture_2d(self.renderer.device(), "offscreen", FORMAT, (width, height), usage);
             let view = tex.create_view(&Default::default());
             self.target = Some((tex, view, width, height));
         }

@@ -26,7 +26,7 @@ fn main() {
             return;
         }
     };
-    println!("| droplets | step ms | prepare ms | render + submit ms |");
+    println!("| droplets | step ms | prepare ms | draw ms (prepare again, record, submit) |");
     println!("|---|---|---|---|");
     for drops in [2000, 10000] {
         let mut sim = Preset::Fig11.build(1);

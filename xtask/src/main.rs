@@ -297,17 +297,21 @@ fn ensure_e2e_deps() -> Result {
 fn ensure_wasm_opt() -> Option<PathBuf> {
     let dir = root().join("xtask").join("wasm-opt");
     let bin = dir.join("node_modules").join(".bin").join("wasm-opt");
-    if !bin.exists()
-        && (ensure_e2e_node().is_err()
-            || run(Command::new("npm")
-                .args(["ci", "--no-audit", "--no-fund"])
-                .current_dir(&dir))
-            .is_err())
-    {
+    if !bin.exists() && !npm_ci(&dir) {
         eprintln!("xtask: wasm-opt (npm's binaryen) is not available: the wasm stays as wasm-bindgen wrote it");
         return None;
     }
     Some(bin)
+}
+
+/// `npm ci` in `dir` (Node.js and npm installed first where missing);
+/// whether it worked.
+fn npm_ci(dir: &Path) -> bool {
+    ensure_e2e_node().is_ok()
+        && run(Command::new("npm")
+            .args(["ci", "--no-audit", "--no-fund"])
+            .current_dir(dir))
+        .is_ok()
 }
 
 /// Builds the two wasm packages the page's loader chooses between:
@@ -383,13 +387,7 @@ pub(crate) fn build_web(release: bool) -> Result {
 fn vendor_mediabunny() {
     let dir = root().join("xtask").join("mediabunny");
     let dist = dir.join("node_modules").join("mediabunny");
-    if !dist.join("package.json").exists()
-        && (ensure_e2e_node().is_err()
-            || run(Command::new("npm")
-                .args(["ci", "--no-audit", "--no-fund"])
-                .current_dir(&dir))
-            .is_err())
-    {
+    if !dist.join("package.json").exists() && !npm_ci(&dir) {
         eprintln!("xtask: mediabunny is not available from npm: the page cannot record clips");
         return;
     }

@@ -232,7 +232,6 @@ impl Simulation {
         event.target_mass_before = existing;
         event.v_after = run.v;
         self.runner_at[t] = r as u32;
-        self.journal.touch(t);
         if let Some(log) = &mut self.moves {
             log.push(event);
         }

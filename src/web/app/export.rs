@@ -49,7 +49,8 @@ impl RainApp {
         Ok(js_sys::Promise::new(&mut |resolve, reject| {
             let c = capture.clone();
             capture.map(move |r| {
-                let settled = match r.map(|()| c.rgba()) {
+                // The promise settles either way; call1's own result is nothing to act on.
+                let _ = match r.map(|()| c.rgba()) {
                     Ok(Some(px)) => resolve.call1(&JsValue::NULL, &js_sys::Uint8ClampedArray::from(&px[..])),
                     Ok(None) => reject.call1(&JsValue::NULL, &JsError::new("the picture was not mapped").into()),
                     Err(e) => reject.call1(
@@ -57,7 +58,6 @@ impl RainApp {
                         &JsError::new(&format!("the picture could not be read back: {e}")).into(),
                     ),
                 };
-                let _ = settled;
             });
         }))
     }
