@@ -46,6 +46,11 @@ export function everything(pane: RainPaneElement, file: File): void {
   void pane.loadPanorama('pano.jpg').then((r) => r.ok);
   void pane.loadPhoto(file, { fov: 50 });
   void pane.setBackground('webcam');
+  // Keeping what it shows: a picture at any size, a clip frame by frame.
+  const picture: Promise<Blob> = pane.toBlob({ type: 'image/webp', width: 1920, height: 1080, quality: 0.9 });
+  const clip: Promise<Blob> = pane.record({ seconds: 2, fps: 30, type: 'video/webm', bitrate: 2e6, signal: new AbortController().signal });
+  void [picture, clip];
+  pane.addEventListener('record', (e) => e.detail.frame / e.detail.frames + (e.detail.msPerFrame ?? 0));
   pane.addEventListener('ready', (e) => e.detail.backend);
   pane.addEventListener('error', (e) => e.detail.fatal && e.detail.message);
   pane.addEventListener('change', (e) => {
