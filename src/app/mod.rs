@@ -1,16 +1,18 @@
 //! What a pane is, whatever draws it: a preset's view, eye and lens, the
 //! background's rules, the saved-state framing, a reset that keeps the
-//! parameters, the finger's geometry on the glass, the teaching views, and
-//! the public parameters' names and checks. Pure Rust over `sim` and
-//! `optics` (no wgpu, no browser), so the page (`web`), the still renderer
-//! (`bin/rainpane-still.rs`) and native tests share it: a still and the
-//! page show the same picture for the same preset.
+//! parameters, the finger's geometry on the glass, a run's log and its
+//! replay, the teaching views, and the public parameters' names and checks.
+//! Pure Rust over `sim` and `optics` (no wgpu, no browser), so the page
+//! (`web`), the still renderer (`bin/rainpane-still.rs`) and native tests
+//! share it: a still and the page show the same picture for the same preset.
 
 pub mod finger;
 pub mod lattice_view;
 pub mod pane;
 pub mod param_table;
 pub mod params;
+pub mod replay;
+pub mod run_log;
 pub mod spec;
 pub mod state;
 

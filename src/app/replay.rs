@@ -1,0 +1,260 @@
+//! A run made again from its log (`app::run_log`): the log is checked
+//! whole before anything runs (its opening, each action's values, the
+//! lattice's bounds, the limits), then run a slice at a time so a page can
+//! keep drawing meanwhile. Nothing of the pane changes until the caller
+//! takes the finished run; a log that fails part way changes nothing.
+
+use super::params::{apply, PaneSettings};
+use super::run_log::{Action, LogError, RunLog, MAX_ACTIONS, MAX_DT_S, MAX_STEPS};
+use crate::sim::{Params, Simulation, Weathering};
+
+fn refuse<T>(why: String) -> Result<T, LogError> {
+    Err(LogError(why))
+}
+
+/// The parameters `pairs` make of `p`, and the pane's settings they set,
+/// checked as `setParams` checks them; `what` names them in errors.
+fn applied(
+    what: &str,
+    pairs: &[(String, crate::app::params::Value)],
+    p: &mut Params,
+    settings: &mut PaneSettings,
+    log: &RunLog,
+) -> Result<(), LogError> {
+    for (k, v) in pairs {
+        apply(k, v, p, settings).map_err(|e| LogError(format!("{what}: {e}")))?;
+    }
+    if let Some(other) = settings.preset.filter(|&q| q != log.preset) {
+        return refuse(format!(
+            "{what}: preset {:?} is not the log's {:?} (a new preset starts a new log)",
+            other.name(),
+            log.preset.name()
+        ));
+    }
+    p.validate().map_err(|e| LogError(format!("{what}: {e}")))
+}
+
+/// A log being run again.
+pub struct Replay {
+    log: RunLog,
+    sim: Simulation,
+    /// The pane's settings as the log leaves them (each key's last value).
+    settings: PaneSettings,
+    next: usize,
+    /// Steps of `log.actions[next]` already run.
+    within: u32,
+    weathering: Option<Box<Weathering>>,
+    paused: bool,
+    done_steps: u64,
+    total_steps: u64,
+}
+
+/// What a finished replay hands the pane.
+pub struct Replayed {
+    pub sim: Simulation,
+    pub settings: PaneSettings,
+    pub paused: bool,
+    /// The log itself, which the pane goes on from.
+    pub log: RunLog,
+}
+
+impl Replay {
+    /// Checks `log` whole and makes its opening: the preset from the seed,
+    /// with every parameter of the reset.
+    pub fn new(log: RunLog) -> Result<Replay, LogError> {
+        if log.overflowed || log.actions.len() > MAX_ACTIONS {
+            return refuse(format!(
+                "the log is too long: {} actions (at most {MAX_ACTIONS})",
+                log.actions.len()
+            ));
+        }
+        let total_steps = log.step_count();
+        if total_steps > MAX_STEPS {
+            return refuse(format!(
+                "the log is too long: {total_steps} steps (at most {MAX_STEPS})"
+            ));
+        }
+        let mut sim = log.preset.build(log.seed);
+        let mut p = sim.params().clone();
+        let mut settings = PaneSettings::default();
+        applied("params", &log.params, &mut p, &mut settings, &log)?;
+        sim.set_params(p.clone())
+            .map_err(|e| LogError(format!("params: {e}")))?;
+        let (w, h) = (sim.width() as u32, sim.height() as u32);
+        let finite = |k: usize, what: &str, xs: &[f64]| {
+            if xs.iter().all(|x| x.is_finite()) {
+                Ok(())
+            } else {
+                refuse(format!("actions[{k}] ({what}): a value is not a finite number"))
+            }
+        };
+        let mut scratch = settings.clone();
+        for (k, a) in log.actions.iter().enumerate() {
+            match a {
+                Action::Steps { dt, n } => {
+                    finite(k, "steps", &[*dt])?;
+                    if !(0.0..=MAX_DT_S).contains(dt) || *n == 0 {
+                        return refuse(format!(
+                            "actions[{k}] (steps): {n} steps of {dt} s: expected at least one step of 0..={MAX_DT_S} s"
+                        ));
+                    }
+                }
+                Action::Params(pairs) => applied(&format!("actions[{k}] (params)"), pairs, &mut p, &mut scratch, &log)?,
+                Action::Droplet { i, j, mass } => {
+                    finite(k, "droplet", &[*mass])?;
+                    if *i >= w || *j >= h || !(1e-6..=1000.0).contains(mass) {
+                        return refuse(format!(
+                            "actions[{k}] (droplet): {mass} g at ({i}, {j}): expected 1e-6..=1000 g on the {w} × {h} lattice"
+                        ));
+                    }
+                }
+                Action::Wipe { from, to, radius_cm } => {
+                    finite(k, "wipe", &[from[0], from[1], to[0], to[1], *radius_cm])?;
+                    if *radius_cm <= 0.0 {
+                        return refuse(format!("actions[{k}] (wipe): radius {radius_cm} cm: expected above 0"));
+                    }
+                }
+                Action::Scatter { count, min, max } => {
+                    finite(k, "scatter", &[*min, *max])?;
+                    if *count > 1_000_000 || !(1e-6..=1000.0).contains(min) || !(1e-6..=1000.0).contains(max) {
+                        return refuse(format!(
+                            "actions[{k}] (scatter): {count} droplets of {min}..{max} g: expected at most 1e6 of 1e-6..=1000 g"
+                        ));
+                    }
+                }
+                Action::Weathered => {
+                    if log.preset.weathering_seconds() <= 0.0 {
+                        return refuse(format!(
+                            "actions[{k}] (weathered): preset {:?} has no weathering",
+                            log.preset.name()
+                        ));
+                    }
+                }
+                Action::Pause | Action::Play => {}
+            }
+        }
+        Ok(Replay {
+            log,
+            sim,
+            settings,
+            next: 0,
+            within: 0,
+            weathering: None,
+            paused: false,
+            done_steps: 0,
+            total_steps,
+        })
+    }
+
+    /// Runs up to `budget` steps (a weathering's steps count too); true
+    /// once the whole log has run. An error leaves the pane as it was.
+    pub fn advance(&mut self, mut budget: usize) -> Result<bool, LogError> {
+        while budget > 0 {
+            if let Some(w) = self.weathering.as_mut() {
+                let n = budget.min(240);
+                budget -= n;
+                if w.advance(n) {
+                    self.swap_in_weathering()?;
+                    self.next += 1;
+                }
+                continue;
+            }
+            let Some(a) = self.log.actions.get(self.next) else {
+                return Ok(true);
+            };
+            let k = self.next;
+            let failed = |e: &dyn std::fmt::Display| LogError(format!("actions[{k}] ({}): {e}", a.name()));
+            match a {
+                &Action::Steps { dt, n } => {
+                    let run = (n - self.within).min(budget.min(u32::MAX as usize) as u32);
+                    for _ in 0..run {
+                        self.sim.step(dt as f32).map_err(|e| failed(&e))?;
+                    }
+                    budget -= run as usize;
+                    self.within += run;
+                    self.done_steps += u64::from(run);
+                    if self.within < n {
+                        continue;
+                    }
+                    self.within = 0;
+                }
+                Action::Params(pairs) => {
+                    let mut p = self.sim.params().clone();
+                    applied("params", pairs, &mut p, &mut self.settings, &self.log).map_err(|e| failed(&e))?;
+                    self.sim.set_params(p).map_err(|e| failed(&e))?;
+                }
+                &Action::Droplet { i, j, mass } => {
+                    self.sim
+                        .add_water(i as usize, j as usize, mass as f32)
+                        .map_err(|e| failed(&e))?;
+                }
+                &Action::Wipe { from, to, radius_cm } => {
+                    let c = |x: f64| x as f32;
+                    self.sim
+                        .wipe_fog(c(from[0]), c(from[1]), c(to[0]), c(to[1]), c(radius_cm))
+                        .map_err(|e| failed(&e))?;
+                }
+                &Action::Scatter { count, min, max } => {
+                    self.sim
+                        .scatter(count as usize, min as f32, max as f32)
+                        .map_err(|e| failed(&e))?;
+                    budget = budget.saturating_sub(1);
+                }
+                Action::Weathered => {
+                    self.weathering = Weathering::new(self.log.preset, self.log.seed).map(Box::new);
+                    continue;
+                }
+                Action::Pause => self.paused = true,
+                Action::Play => self.paused = false,
+            }
+            self.next += 1;
+        }
+        Ok(self.next >= self.log.actions.len() && self.weathering.is_none())
+    }
+
+    /// The weathered window in place of the water, with the parameters set
+    /// so far (as the live pane swaps it in).
+    fn swap_in_weathering(&mut self) -> Result<(), LogError> {
+        let mut sim = self.weathering.take().expect("called with one").into_simulation();
+        let params = self.sim.params().clone();
+        if &params != sim.params() {
+            sim.set_params(params)
+                .map_err(|e| LogError(format!("actions[{}] (weathered): {e}", self.next)))?;
+        }
+        self.sim = sim;
+        Ok(())
+    }
+
+    /// 0 at the start, 1 when done (by steps).
+    pub fn progress(&self) -> f64 {
+        if self.total_steps == 0 {
+            return if self.next >= self.log.actions.len() { 1.0 } else { 0.0 };
+        }
+        self.done_steps as f64 / self.total_steps as f64
+    }
+
+    pub fn steps_done(&self) -> u64 {
+        self.done_steps
+    }
+
+    pub fn steps_total(&self) -> u64 {
+        self.total_steps
+    }
+
+    /// The finished run; `None` while some of the log is left.
+    pub fn finish(self) -> Option<Replayed> {
+        (self.next >= self.log.actions.len() && self.weathering.is_none()).then(|| Replayed {
+            sim: self.sim,
+            settings: self.settings,
+            paused: self.paused,
+            log: self.log,
+        })
+    }
+
+    /// The whole log at once (native tests and the still renderer).
+    pub fn run(log: RunLog) -> Result<Replayed, LogError> {
+        let mut r = Replay::new(log)?;
+        while !r.advance(usize::MAX / 2)? {}
+        Ok(r.finish().expect("advance said done"))
+    }
+}
