@@ -169,7 +169,14 @@ fn the_weathered_window_comes_in_where_the_log_says() {
     live.sim = w;
     live.log.weathered();
     frames(&mut live, 20, 3);
-    same_run(&live.sim, &Replay::run(live.log.clone()).unwrap().sim);
+    let done = Replay::run(live.log.clone()).unwrap();
+    same_run(&live.sim, &done.sim);
+    assert!(!done.weathering_pending);
+    // Taken before it came, the log says it is still to come.
+    live.log.actions.truncate(2);
+    assert!(Replay::run(live.log.clone()).unwrap().weathering_pending);
+    live.log.no_weathering();
+    assert!(!Replay::run(live.log).unwrap().weathering_pending);
 }
 
 fn refused(log: RunLog, says: &str) {
@@ -191,7 +198,7 @@ fn damaged_logs_are_refused_by_name() {
         l
     };
     refused(with(0, Action::Steps { dt: f64::NAN, n: 1 }), "actions[0] (steps)");
-    refused(with(0, Action::Steps { dt: 5.0, n: 1 }), "0..=0.1 s");
+    refused(with(0, Action::Steps { dt: 5.0, n: 1 }), "0..=1 s");
     refused(
         with(
             2,

@@ -5,7 +5,7 @@
 //! takes the finished run; a log that fails part way changes nothing.
 
 use super::params::{apply, PaneSettings};
-use super::run_log::{Action, LogError, RunLog, MAX_ACTIONS, MAX_DT_S, MAX_STEPS};
+use super::run_log::{Action, LogError, RunLog, MAX_ACTIONS, MAX_LOGGED_DT_S, MAX_STEPS};
 use crate::sim::{Params, Simulation, Weathering};
 
 fn refuse<T>(why: String) -> Result<T, LogError> {
@@ -44,6 +44,8 @@ pub struct Replay {
     /// Steps of `log.actions[next]` already run.
     within: u32,
     weathering: Option<Box<Weathering>>,
+    /// Whether the weathering has come or been dropped.
+    weathering_settled: bool,
     paused: bool,
     done_steps: u64,
     total_steps: u64,
@@ -54,6 +56,9 @@ pub struct Replayed {
     pub sim: Simulation,
     pub settings: PaneSettings,
     pub paused: bool,
+    /// Whether the preset's weathering is still to come (it had neither
+    /// come nor been dropped when the log was taken).
+    pub weathering_pending: bool,
     /// The log itself, which the pane goes on from.
     pub log: RunLog,
 }
@@ -93,9 +98,9 @@ impl Replay {
             match a {
                 Action::Steps { dt, n } => {
                     finite(k, "steps", &[*dt])?;
-                    if !(0.0..=MAX_DT_S).contains(dt) || *n == 0 {
+                    if !(0.0..=MAX_LOGGED_DT_S).contains(dt) || *n == 0 {
                         return refuse(format!(
-                            "actions[{k}] (steps): {n} steps of {dt} s: expected at least one step of 0..={MAX_DT_S} s"
+                            "actions[{k}] (steps): {n} steps of {dt} s: expected at least one step of 0..={MAX_LOGGED_DT_S} s"
                         ));
                     }
                 }
@@ -122,10 +127,11 @@ impl Replay {
                         ));
                     }
                 }
-                Action::Weathered => {
+                Action::Weathered | Action::NoWeathering => {
                     if log.preset.weathering_seconds() <= 0.0 {
                         return refuse(format!(
-                            "actions[{k}] (weathered): preset {:?} has no weathering",
+                            "actions[{k}] ({}): preset {:?} has no weathering",
+                            a.name(),
                             log.preset.name()
                         ));
                     }
@@ -140,6 +146,7 @@ impl Replay {
             next: 0,
             within: 0,
             weathering: None,
+            weathering_settled: false,
             paused: false,
             done_steps: 0,
             total_steps,
@@ -202,8 +209,10 @@ impl Replay {
                 }
                 Action::Weathered => {
                     self.weathering = Weathering::new(self.log.preset, self.log.seed).map(Box::new);
+                    self.weathering_settled = true;
                     continue;
                 }
+                Action::NoWeathering => self.weathering_settled = true,
                 Action::Pause => self.paused = true,
                 Action::Play => self.paused = false,
             }
@@ -241,12 +250,18 @@ impl Replay {
         self.total_steps
     }
 
+    /// Whether the whole log has run.
+    pub fn is_done(&self) -> bool {
+        self.next >= self.log.actions.len() && self.weathering.is_none()
+    }
+
     /// The finished run; `None` while some of the log is left.
     pub fn finish(self) -> Option<Replayed> {
         (self.next >= self.log.actions.len() && self.weathering.is_none()).then(|| Replayed {
             sim: self.sim,
             settings: self.settings,
             paused: self.paused,
+            weathering_pending: !self.weathering_settled && self.log.preset.weathering_seconds() > 0.0,
             log: self.log,
         })
     }

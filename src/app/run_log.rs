@@ -25,8 +25,10 @@ pub const MAX_STEPS: u64 = 1_000_000;
 /// The live loop's `dt` is kept to 0.1 ms, so that a log reads short and
 /// steady frames make runs of one entry.
 pub const DT_QUANTUM_S: f64 = 1.0e-4;
-/// No step is longer: a long gap (a hidden tab) is not simulated at once.
+/// No live step is longer: a long gap (a hidden tab) is not simulated at once.
 pub const MAX_DT_S: f64 = 0.1;
+/// The longest step a log may hold (a clip's frame at 1 fps).
+pub const MAX_LOGGED_DT_S: f64 = 1.0;
 
 /// One change to a run.
 #[derive(Clone, Debug, PartialEq)]
@@ -59,6 +61,8 @@ pub enum Action {
     /// The preset's weathering (`sim::Weathering` from the log's seed) put
     /// in place of the water here, keeping the parameters set so far.
     Weathered,
+    /// The visitor's own water kept: the weathering will not come.
+    NoWeathering,
     Pause,
     Play,
 }
@@ -73,6 +77,7 @@ impl Action {
             Action::Wipe { .. } => "wipe",
             Action::Scatter { .. } => "scatter",
             Action::Weathered => "weathered",
+            Action::NoWeathering => "no-weathering",
             Action::Pause => "pause",
             Action::Play => "play",
         }
@@ -182,6 +187,10 @@ impl RunLog {
 
     pub fn weathered(&mut self) {
         self.push(Action::Weathered);
+    }
+
+    pub fn no_weathering(&mut self) {
+        self.push(Action::NoWeathering);
     }
 
     /// Pause and play, where they change the pane's state.

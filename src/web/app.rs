@@ -9,21 +9,24 @@ use std::sync::{Arc, Mutex};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
+use crate::app::run_log::{live_dt, RunLog};
 use crate::app::ViewMode;
 use crate::optics::scene_builder::SceneBuilder;
 use crate::optics::{Cuboid, View};
-use crate::sim::{Params, Preset, Simulation};
+use crate::sim::{Preset, Simulation};
 
 mod backgrounds;
 mod export;
 mod inspect;
+mod replay;
 mod report;
 mod run;
+mod settings;
 mod touch;
 mod weathering;
 
 use super::gpu::{connect, Gpu, GpuConnection, DEVICES_HELD};
-use super::params::{apply_js_params, params_to_js};
+use super::params::params_to_js;
 use crate::app::view_for;
 use backgrounds::{SceneKind, Source, SCENE_TEXELS_PER_FRAME};
 
@@ -84,6 +87,10 @@ pub struct RainApp {
     gpu_done: Arc<AtomicBool>,
     /// A window that has been raining, made a slice a frame (`weathering.rs`).
     rained_on: weathering::RainedOn,
+    /// The run since the last reset, as its actions (`replay.rs`)…
+    log: RunLog,
+    /// …or why there is none (the water came from a saved state).
+    no_log: Option<&'static str>,
 }
 
 /// Starts the app on `canvas`. `options`: `{ backend: "auto"|"webgpu"|"webgl2",
@@ -118,8 +125,24 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
         .ok_or_else(|| JsError::new(&format!("scene {scene_name:?}: expected day, night or test")))?;
 
     let view = view_for(preset);
+    let sim = preset.build(seed);
     let mut app = RainApp {
-        sim: preset.build(seed),
+        log: RunLog::new(
+            preset,
+            seed,
+            sim.params(),
+            &crate::app::params::PaneState {
+                preset,
+                rule: view.rule,
+                mode: ViewMode::Rendered,
+                scene: scene.name(),
+                transparent: false,
+                aperture: view.camera.aperture_cm,
+                focus: view.camera.focus_cm,
+            },
+        ),
+        no_log: None,
+        sim,
         preset,
         cuboid: Cuboid::test_pattern(16),
         builder: None,
@@ -314,8 +337,11 @@ impl RainApp {
         }
         let t0 = now_ms();
         if !self.paused {
-            // A long gap (a hidden tab) is not simulated in one go.
-            self.sim.step(dt.min(0.1) as f32).map_err(err)?;
+            // To 0.1 ms, for a short log; a long gap (a hidden tab) is not
+            // simulated in one go.
+            let dt = live_dt(dt);
+            self.sim.step(dt as f32).map_err(err)?;
+            self.log.step(dt);
             self.track_follow();
         }
         let t1 = now_ms();
@@ -378,6 +404,9 @@ impl RainApp {
     }
 
     pub fn pause(&mut self) {
+        if !self.paused {
+            self.log.pause(true);
+        }
         self.paused = true;
     }
 
@@ -406,13 +435,18 @@ impl RainApp {
     /// random points (for benchmarks and demonstrations).
     pub fn scatter(&mut self, count: f64, min: f64, max: f64) -> Result<(), JsError> {
         let count = super::finite("count", count, 0.0, 1.0e6)? as usize;
-        let min = super::finite("min", min, 1e-6, 1000.0)? as f32;
-        let max = super::finite("max", max, 1e-6, 1000.0)? as f32;
+        let min = super::finite("min", min, 1e-6, 1000.0)?;
+        let max = super::finite("max", max, 1e-6, 1000.0)?;
+        self.sim.scatter(count, min as f32, max as f32).map_err(err)?;
         self.cancel_weathering();
-        self.sim.scatter(count, min, max).map_err(err)
+        self.log.scatter(count, min, max);
+        Ok(())
     }
 
     pub fn play(&mut self) {
+        if self.paused {
+            self.log.pause(false);
+        }
         self.paused = false;
     }
 
@@ -425,90 +459,11 @@ impl RainApp {
             )));
         }
         self.cancel_weathering();
+        let dt = 1.0f32 / 60.0;
         for _ in 0..n as usize {
-            self.sim.step(1.0 / 60.0).map_err(err)?;
+            self.sim.step(dt).map_err(err)?;
+            self.log.step(f64::from(dt));
             self.track_follow();
-        }
-        Ok(())
-    }
-
-    /// Sets any of the parameters `params()` returns (`app::param_table`;
-    /// the README's table, `RainPaneElement.paramSpec`). `setParams(params())`
-    /// changes nothing: the same preset keeps its water, the same scene its
-    /// background (the visitor's photos, panorama, photo or video
-    /// included). A new preset starts its own water and parameters, and the
-    /// call's other keys apply on top of those. All or nothing: a value of
-    /// the wrong type, not finite, out of range or an unknown name throws
-    /// an Error naming it and changes nothing.
-    #[wasm_bindgen(js_name = setParams)]
-    pub fn set_params(&mut self, obj: JsValue) -> Result<(), JsError> {
-        let mut params: Params = self.sim.params().clone();
-        let mut extra = apply_js_params(&obj, &mut params)?;
-        let fresh = match extra.preset.filter(|&p| p != self.preset) {
-            Some(preset) => {
-                let sim = preset.build(self.sim.seed());
-                params = sim.params().clone();
-                extra = apply_js_params(&obj, &mut params)?;
-                Some((preset, sim))
-            }
-            None => None,
-        };
-        params.validate().map_err(err)?;
-        let scene = match &extra.scene {
-            Some(s) if s == self.scene.name() => None,
-            Some(s) => Some(
-                SceneKind::from_name(s)
-                    .filter(|k| {
-                        !matches!(k, SceneKind::Panorama | SceneKind::Photo)
-                            || matches!(
-                                (k, &self.source),
-                                (SceneKind::Panorama, Some(Source::Panorama(_)))
-                                    | (SceneKind::Photo, Some(Source::Photo(..)))
-                            )
-                    })
-                    .ok_or_else(|| {
-                        JsError::new(&format!(
-                            "scene {s:?}: expected day, night or test (or panorama or photo once one is loaded)"
-                        ))
-                    })?,
-            ),
-            None => None,
-        };
-        if let Some((preset, sim)) = fresh {
-            let seed = sim.seed();
-            self.sim = sim;
-            self.follow = None;
-            self.use_preset(preset);
-            self.start_weathering(seed);
-        }
-        self.sim.set_params(params).map_err(err)?;
-        if let Some(rule) = extra.rule {
-            self.view.rule = rule;
-        }
-        if let Some(a) = extra.aperture {
-            self.view.camera.aperture_cm = a;
-        }
-        if let Some(f) = extra.focus {
-            self.view.camera.focus_cm = f;
-        }
-        if let Some(mode) = extra.mode {
-            self.mode = mode;
-            if let Some(g) = &mut self.gpu {
-                g.renderer.set_mode(mode);
-            }
-        }
-        if let Some(on) = extra.transparent {
-            self.transparent = on;
-            if let Some(g) = &mut self.gpu {
-                g.set_transparent(on);
-            }
-        }
-        if let Some(scene) = scene {
-            if scene != self.scene {
-                self.stop_video();
-                self.scene = scene;
-                self.start_scene();
-            }
         }
         Ok(())
     }
@@ -520,7 +475,7 @@ impl RainApp {
     pub fn add_droplet_at(&mut self, x: f64, y: f64, mass: f64) -> Result<bool, JsError> {
         let x = super::finite("x", x, -1.0e6, 1.0e6)? as f32;
         let y = super::finite("y", y, -1.0e6, 1.0e6)? as f32;
-        let mass = super::finite("mass", mass, 1e-6, 1000.0)? as f32;
+        let mass = super::finite("mass", mass, 1e-6, 1000.0)?;
         let (w, h) = self.size;
         let point = if self.mode == ViewMode::Rendered {
             crate::optics::pick(&self.sim, &self.view(), x, y, w, h)
@@ -529,8 +484,9 @@ impl RainApp {
         };
         match point {
             Some((i, j)) => {
-                self.sim.add_water(i, j, mass).map_err(err)?;
+                self.sim.add_water(i, j, mass as f32).map_err(err)?;
                 self.cancel_weathering();
+                self.log.droplet(i, j, mass);
                 Ok(true)
             }
             None => Ok(false),

@@ -11,6 +11,7 @@ use wasm_bindgen::prelude::*;
 
 mod app;
 mod gpu;
+mod log;
 mod params;
 
 pub use app::RainApp;

@@ -6,7 +6,7 @@ use wasm_bindgen::prelude::*;
 use crate::app::params::{apply, values, PaneSettings, PaneState, Value};
 use crate::sim::Params;
 
-fn value_of(v: &JsValue) -> Value {
+pub(crate) fn value_of(v: &JsValue) -> Value {
     if let Some(x) = v.as_f64() {
         Value::Number(x)
     } else if let Some(b) = v.as_bool() {
@@ -30,26 +30,45 @@ fn js_of(v: &Value) -> JsValue {
     }
 }
 
-/// Applies the keys of `obj` to a copy the caller validates and commits.
-pub(crate) fn apply_js_params(obj: &JsValue, p: &mut Params) -> Result<PaneSettings, JsError> {
-    if !obj.is_object() {
-        return Err(JsError::new("setParams expects an object such as { angle: 35 }"));
+/// The keys of `obj` and their values, in its order (`what` names the
+/// object in the error when it is not one).
+pub(crate) fn js_pairs(obj: &JsValue, what: &str) -> Result<Vec<(String, Value)>, JsError> {
+    if !obj.is_object() || js_sys::Array::is_array(obj) {
+        return Err(JsError::new(&format!(
+            "{what} expects an object such as {{ angle: 35 }}"
+        )));
     }
-    let mut settings = PaneSettings::default();
     let keys = js_sys::Object::keys(obj.unchecked_ref::<js_sys::Object>());
-    for key in keys.iter() {
-        let key = key.as_string().unwrap_or_default();
-        let v = js_sys::Reflect::get(obj, &key.as_str().into()).unwrap_or(JsValue::UNDEFINED);
-        apply(&key, &value_of(&v), p, &mut settings).map_err(|e| JsError::new(&e.to_string()))?;
+    Ok(keys
+        .iter()
+        .map(|key| {
+            let key = key.as_string().unwrap_or_default();
+            let v = js_sys::Reflect::get(obj, &key.as_str().into()).unwrap_or(JsValue::UNDEFINED);
+            (key, value_of(&v))
+        })
+        .collect())
+}
+
+/// Applies `pairs` to a copy the caller validates and commits.
+pub(crate) fn apply_pairs(pairs: &[(String, Value)], p: &mut Params) -> Result<PaneSettings, JsError> {
+    let mut settings = PaneSettings::default();
+    for (key, v) in pairs {
+        apply(key, v, p, &mut settings).map_err(|e| JsError::new(&e.to_string()))?;
     }
     Ok(settings)
 }
 
-/// Every parameter under `setParams`'s names (what it takes back unchanged).
-pub(crate) fn params_to_js(p: &Params, pane: &PaneState) -> js_sys::Object {
+/// `pairs` as a plain object.
+pub(crate) fn pairs_to_js<'a>(pairs: impl IntoIterator<Item = (&'a str, &'a Value)>) -> js_sys::Object {
     let o = js_sys::Object::new();
-    for (k, v) in values(p, pane) {
-        super::set(&o, k, &js_of(&v));
+    for (k, v) in pairs {
+        super::set(&o, k, &js_of(v));
     }
     o
+}
+
+/// Every parameter under `setParams`'s names (what it takes back unchanged).
+pub(crate) fn params_to_js(p: &Params, pane: &PaneState) -> js_sys::Object {
+    let vs = values(p, pane);
+    pairs_to_js(vs.iter().map(|(k, v)| (*k, v)))
 }

@@ -31,6 +31,7 @@ impl RainApp {
     pub fn advance(&mut self, dt: f64) -> Result<(), JsError> {
         let dt = crate::web::finite("dt", dt, 0.0, 1.0)?;
         self.sim.step(dt as f32).map_err(super::err)?;
+        self.log.step(f64::from(dt as f32));
         self.track_follow();
         Ok(())
     }

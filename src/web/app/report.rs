@@ -9,6 +9,19 @@ use super::params_to_js;
 use super::RainApp;
 
 impl RainApp {
+    /// What the pane holds besides the simulation's parameters.
+    pub(super) fn pane_state(&self) -> crate::app::params::PaneState<'_> {
+        crate::app::params::PaneState {
+            preset: self.preset,
+            rule: self.view.rule,
+            mode: self.mode,
+            scene: self.scene.name(),
+            transparent: self.transparent,
+            aperture: self.view.camera.aperture_cm,
+            focus: self.view.camera.focus_cm,
+        }
+    }
+
     pub(super) fn stat_object(&self) -> js_sys::Object {
         let s = &self.sim;
         let o = js_sys::Object::new();
@@ -93,16 +106,6 @@ impl RainApp {
 
     /// All parameters, in `setParams`'s names.
     pub fn params(&self) -> js_sys::Object {
-        let scene = self.scene.name();
-        let pane = crate::app::params::PaneState {
-            preset: self.preset,
-            rule: self.view.rule,
-            mode: self.mode,
-            scene,
-            transparent: self.transparent,
-            aperture: self.view.camera.aperture_cm,
-            focus: self.view.camera.focus_cm,
-        };
-        params_to_js(self.sim.params(), &pane)
+        params_to_js(self.sim.params(), &self.pane_state())
     }
 }

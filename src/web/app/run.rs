@@ -1,6 +1,7 @@
 //! Which run the pane holds: a preset with its view, the same preset again
 //! from a seed, and saved states carried across builds and pages (the
-//! rules and the framing are `app::pane` and `app::state`).
+//! rules and the framing are `app::pane` and `app::state`). Each reset
+//! starts a new log (`app::run_log`).
 
 use wasm_bindgen::prelude::*;
 
@@ -46,6 +47,8 @@ impl RainApp {
         if preset != self.preset {
             self.use_preset(preset);
         }
+        self.no_log =
+            Some("the water came from a saved state (loadState), which a log cannot replay; reset to start one");
         Ok(())
     }
 
@@ -55,6 +58,7 @@ impl RainApp {
         self.sim = pane::reset(self.preset, seed, self.sim.params().clone()).map_err(err)?;
         self.follow = None;
         self.start_weathering(seed);
+        self.new_log();
         Ok(())
     }
 
@@ -68,6 +72,7 @@ impl RainApp {
         self.follow = None;
         self.use_preset(preset);
         self.start_weathering(seed);
+        self.new_log();
         Ok(())
     }
 }

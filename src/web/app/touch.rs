@@ -35,6 +35,7 @@ impl RainApp {
         self.sim
             .wipe_fog(s.from.0, s.from.1, s.to.0, s.to.1, s.radius_cm)
             .map_err(|e| JsError::new(&e.to_string()))?;
+        self.log.wipe(s.from, s.to, s.radius_cm);
         Ok(true)
     }
 }

@@ -38,6 +38,9 @@ impl RainApp {
     /// The visitor has changed the water itself (a droplet, a finger, a
     /// loaded state, explicit steps): theirs is kept, the weathering dropped.
     pub(super) fn cancel_weathering(&mut self) {
+        if self.rained_on.pending.is_some() || self.rained_on.job.is_some() {
+            self.log.no_weathering();
+        }
         self.rained_on.pending = None;
         self.rained_on.job = None;
     }
@@ -68,6 +71,7 @@ impl RainApp {
         self.sim = sim;
         self.follow = None;
         w.done = Some((w.spent_ms, super::now_ms()));
+        self.log.weathered();
     }
 
     /// `weathering` (0..1 while it runs; 1 when done or where there is

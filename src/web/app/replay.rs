@@ -1,0 +1,129 @@
+//! The run's log and its replay for the page: `actions()`, `startReplay`
+//! (a job the page runs a slice at a time while the pane goes on drawing),
+//! `finishReplay` (the replayed run put in place at once), `continueLog`.
+//! The log and the replay are `app::run_log` and `app::replay`; the
+//! object's shape is `web::log`.
+
+use wasm_bindgen::prelude::*;
+
+use super::RainApp;
+use crate::app::replay::Replay;
+use crate::app::run_log::{RunLog, MAX_ACTIONS};
+use crate::web::log::{from_js, to_js};
+
+/// A log being run again, apart from the pane until `finishReplay`.
+#[wasm_bindgen]
+pub struct ReplayJob {
+    inner: Option<Replay>,
+}
+
+fn gone() -> JsError {
+    JsError::new("replay: this job has already been finished")
+}
+
+#[wasm_bindgen]
+impl ReplayJob {
+    /// Runs up to `steps` more steps (1..=1e6); true once the whole log has
+    /// run. An error (a value the simulation refuses part way) throws, and
+    /// the pane is left as it was.
+    pub fn advance(&mut self, steps: f64) -> Result<bool, JsError> {
+        let n = crate::web::finite("steps", steps, 1.0, 1.0e6)? as usize;
+        let r = self.inner.as_mut().ok_or_else(gone)?;
+        r.advance(n).map_err(|e| JsError::new(&format!("replay: {e}")))
+    }
+
+    /// Steps run so far.
+    #[wasm_bindgen(getter)]
+    pub fn step(&self) -> f64 {
+        self.inner.as_ref().map_or(0.0, |r| r.steps_done() as f64)
+    }
+
+    /// Steps in all.
+    #[wasm_bindgen(getter)]
+    pub fn steps(&self) -> f64 {
+        self.inner.as_ref().map_or(0.0, |r| r.steps_total() as f64)
+    }
+}
+
+impl RainApp {
+    /// A new log, opening with the pane as it is now (after a reset).
+    pub(super) fn new_log(&mut self) {
+        self.log = RunLog::new(self.preset, self.sim.seed(), self.sim.params(), &self.pane_state());
+        self.no_log = None;
+    }
+}
+
+#[wasm_bindgen]
+impl RainApp {
+    /// The run since the last reset as its actions (a plain object the page
+    /// may keep as JSON; `web::log` gives its shape). Throws where there is
+    /// none: the water came from `loadState`, or the log grew too long.
+    pub fn actions(&self) -> Result<js_sys::Object, JsError> {
+        if let Some(why) = self.no_log {
+            return Err(JsError::new(&format!("actions: {why}")));
+        }
+        if self.log.overflowed {
+            return Err(JsError::new(&format!(
+                "actions: the run since the last reset is longer than {MAX_ACTIONS} actions; reset to start a new log"
+            )));
+        }
+        Ok(to_js(&self.log))
+    }
+
+    /// Checks `log` whole and starts running it again, apart from the pane:
+    /// a damaged log, one too long or from another version throws, naming
+    /// why, and nothing changes.
+    #[wasm_bindgen(js_name = startReplay)]
+    pub fn start_replay(&self, log: JsValue) -> Result<ReplayJob, JsError> {
+        let log = from_js(&log)?;
+        let r = Replay::new(log).map_err(|e| JsError::new(&format!("replay: {e}")))?;
+        Ok(ReplayJob { inner: Some(r) })
+    }
+
+    /// Puts the finished replay in place of the pane's run: its water, its
+    /// parameters, its pause, its log. Returns `{ steps, time, paused,
+    /// backgroundKept }` (`backgroundKept`: the log's background needs a
+    /// photo or panorama this pane has not been given, so it keeps its own).
+    #[wasm_bindgen(js_name = finishReplay)]
+    pub fn finish_replay(&mut self, job: &mut ReplayJob) -> Result<js_sys::Object, JsError> {
+        if !job.inner.as_ref().ok_or_else(gone)?.is_done() {
+            return Err(JsError::new(
+                "replay: the log has not run to its end yet (advance until it returns true)",
+            ));
+        }
+        let done = job.inner.take().ok_or_else(gone)?.finish().expect("checked done");
+        let (scene, kept) = match self.scene_for(done.settings.scene.as_deref()) {
+            Ok(s) => (s, false),
+            Err(_) => (None, true),
+        };
+        self.sim = done.sim;
+        self.follow = None;
+        self.cancel_weathering();
+        if done.log.preset != self.preset {
+            self.use_preset(done.log.preset);
+        }
+        self.apply_settings(&done.settings, scene);
+        self.paused = done.paused;
+        if done.weathering_pending {
+            self.start_weathering(done.log.seed);
+        }
+        self.log = done.log;
+        self.no_log = None;
+        let o = js_sys::Object::new();
+        let put = |k: &str, v: JsValue| crate::web::set(&o, k, &v);
+        put("steps", (self.sim.steps() as f64).into());
+        put("time", self.sim.time().into());
+        put("paused", self.paused.into());
+        put("backgroundKept", kept.into());
+        Ok(o)
+    }
+
+    /// Takes `log` as this pane's own without running it: for a pane that
+    /// was given the same water by `loadState` (the move to WebGL2).
+    #[wasm_bindgen(js_name = continueLog)]
+    pub fn continue_log(&mut self, log: JsValue) -> Result<(), JsError> {
+        self.log = from_js(&log)?;
+        self.no_log = None;
+        Ok(())
+    }
+}
