@@ -11,13 +11,21 @@ await import('./rain-pane.js');
 function toUrl() {
   if (!pane.app) return;
   const next = '?' + paneToUrl(pane, new URLSearchParams(location.search));
-  if (next !== location.search) history.replaceState(null, '', next);
+  if (next !== location.search) history.replaceState(null, '', next + location.hash);
+}
+
+// A shared run (#run=…, pane.shareLink()): replayed once the pane is up.
+// A refused link is named in the pane, which keeps its own run.
+function replayFromLink() {
+  if (location.hash.startsWith('#run=')) pane.replayLink(location.href).catch((e) => console.error(e.message));
 }
 
 pane.addEventListener('ready', () => {
   toUrl();
   pane.addEventListener('change', toUrl);
-});
+  replayFromLink();
+}, { once: true });
+window.addEventListener('hashchange', replayFromLink);
 // Back and forward through the page's history: the address's settings again.
 window.addEventListener('popstate', () => {
   try { pane.setParams(urlToParams(new URLSearchParams(location.search)), { source: 'url' }); } catch (e) { console.error(e.message); }

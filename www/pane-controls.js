@@ -46,7 +46,9 @@ export const controlMethods = {
         <label class="inline">seed <input data-k="seed" type="number" min="0" step="1" value="1"></label><button data-a="reset" type="button">Reset</button>
         <button data-a="picture" type="button" title="A PNG of the view at twice the canvas's size (up to 4096 pixels)">Save picture</button>
         <button data-a="clip" type="button" title="Ten seconds from now, rendered frame by frame (WebM)">Record 10 s</button>
-        <progress data-o="clip" max="1" value="0" hidden aria-label="Recording"></progress>` : ''}</div>
+        <progress data-o="clip" max="1" value="0" hidden aria-label="Recording"></progress>
+        <button data-a="link" type="button" title="A link that replays this run, the same rain frame for frame">Copy link</button>
+        <input data-o="link" type="text" readonly hidden aria-label="A link that replays this run" style="width:100%">` : ''}</div>
       ${full ? `
       <details><summary>Your cubemap photos</summary>
         <p style="margin:4px 0;font-size:12px;color:#9aa7b4">Drop one photo or a 360° panorama (2:1) on the pane, or six cube faces named px/nx/py/ny/pz/nz, posx…, right/left/top/bottom/front/back. Or one face at a time:</p>
@@ -102,6 +104,7 @@ export const controlMethods = {
     // Asked only now, on the visitor's click.
     panel.querySelector('[data-a=webcam]')?.addEventListener('click', () => this.setBackground('webcam'));
     panel.querySelector('[data-a=picture]')?.addEventListener('click', () => this._savePicture());
+    panel.querySelector('[data-a=link]')?.addEventListener('click', () => this._copyLink(panel.querySelector('input[data-o=link]')));
     panel.querySelector('[data-a=clip]')?.addEventListener('click', (e) => this._saveClip(e.target, panel.querySelector('progress[data-o=clip]')));
     panel.querySelectorAll('[data-face]').forEach((el) => el.addEventListener('change', () => {
       if (el.files[0]) this.loadFaces({ [el.dataset.face]: el.files[0] });

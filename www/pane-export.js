@@ -134,6 +134,8 @@ export const exportMethods = {
     if (!codec) throw new Error(`record: this browser cannot encode ${type} (${candidates.join(' or ')}) at ${width}×${height}`);
     const frames = Math.max(1, Math.round(seconds * fps));
     const saved = app.saveState();
+    let log = null;
+    try { log = app.actions(); } catch { /* no log to keep: the water came from loadState */ }
     this._recording = true;
     const t0 = performance.now();
     try {
@@ -156,7 +158,10 @@ export const exportMethods = {
       return new Blob([output.target.buffer], { type });
     } finally {
       // The live pane goes on from where it was.
-      try { app.loadState(saved); } catch (e) { this._error(e); }
+      try {
+        app.loadState(saved);
+        if (log) app.continueLog(log);
+      } catch (e) { this._error(e); }
       this._recording = false;
     }
   },

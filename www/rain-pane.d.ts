@@ -242,7 +242,35 @@ export interface RainPaneRay {
   [more: string]: unknown;
 }
 
-/** A followed droplet and its moves (§2). */
+/** One change to a run, as pane.actions() logs it. */
+export type RainPaneAction =
+  | ['steps', number, number]
+  | ['params', Partial<RainPaneParams>]
+  | ['droplet', number, number, number]
+  | ['wipe', number, number, number, number, number]
+  | ['scatter', number, number, number]
+  | ['weathered'] | ['no-weathering'] | ['pause'] | ['play'];
+
+/** The run since the last reset (pane.actions()), for pane.replay(). */
+export interface RainPaneRunLog {
+  format: 'rainpane-log';
+  version: number;
+  model: number;
+  preset: RainPanePreset;
+  seed: number;
+  params: RainPaneParams;
+  actions: RainPaneAction[];
+}
+
+/** What pane.replay() resolves with. */
+export interface RainPaneReplayed {
+  steps: number;
+  time: number;
+  paused: boolean;
+  backgroundKept: boolean;
+}
+
+/** A followed droplet and its moves (§2).
 export interface RainPaneFollow {
   mass: number;
   mcs: number;
@@ -282,7 +310,7 @@ export interface RainPaneEventMap {
   /** Something went wrong (fatal: the pane stopped); the message says what. */
   error: CustomEvent<{ message: string; fatal: boolean }>;
   /** Parameters changed, with their new values and where the change came from. */
-  change: CustomEvent<{ changed: Partial<RainPaneParams>; source: 'api' | 'panel' | 'attribute' | 'url' }>;
+  change: CustomEvent<{ changed: Partial<RainPaneParams>; source: 'api' | 'panel' | 'attribute' | 'url' | 'replay' }>;
   /** A background file was read, or refused and why. */
   facestatus: CustomEvent<RainPaneFaceStatus>;
   /** inspectRay traced a ray. */
@@ -291,6 +319,8 @@ export interface RainPaneEventMap {
   follow: CustomEvent<RainPaneFollow>;
   /** A clip's progress; the last also says how it was made (realtime: false, frame by frame). */
   record: CustomEvent<{ frame: number; frames: number; realtime?: boolean; codec?: string; msPerFrame?: number }>;
+  /** A replay's progress, in steps of the log. */
+  replay: CustomEvent<{ step: number; steps: number }>;
 }
 
 /** Its attributes, as HTML gives them (strings; a boolean by its presence). */
@@ -389,6 +419,14 @@ export declare class RainPaneElement extends HTMLElement {
   toBlob(options?: { type?: 'image/png' | 'image/jpeg' | 'image/webp'; width?: number; height?: number; quality?: number }): Promise<Blob>;
   /** A clip rendered frame by frame at dt = 1/fps from the pane's state (10 s at 30 fps, the canvas's size, WebM by default), the same on any machine; the live pane then goes on from where it was. Progress as record events; signal cancels it. Bad options reject and nothing changes. */
   record(options?: { seconds?: number; fps?: number; width?: number; height?: number; type?: 'video/webm' | 'video/mp4'; bitrate?: number; signal?: AbortSignal }): Promise<Blob>;
+  /** The run since the last reset as its actions: the seed, the preset and every parameter at the reset, then each step with its dt, parameter change, droplet, wipe, pause and play. Throws where the water came from loadState. */
+  actions(): RainPaneRunLog;
+  /** Runs a log again, in slices while the pane draws on, and puts the result in place: the same water, ledger and pixels at the same simulated time. A damaged log, one too long or of another version rejects naming why, and the pane keeps its state. Progress as replay events. */
+  replay(log: RainPaneRunLog, options?: { signal?: AbortSignal }): Promise<RainPaneReplayed>;
+  /** This page's address with the run since the last reset in its #run= fragment (deflated, base64url). */
+  shareLink(): Promise<string>;
+  /** Replays the run a shareLink() address carries; a damaged or over-long link rejects naming why, and the pane keeps its state. */
+  replayLink(link: string): Promise<RainPaneReplayed>;
   /** Six cube-face photos, by their file names or by hand. */
   loadFaces(input: FileList | File[] | string[] | Partial<Record<RainPaneFace, File | string>>): Promise<RainPaneFaceStatus[]>;
   /** A 360° panorama (2:1) behind the pane. */

@@ -11,7 +11,9 @@
 // pause(), play(), step(n), reset(seed), setPreset(name, seed), stats(),
 // saveState(), loadState(bytes), wipe(x, y, radiusPx) (a drag on the pane
 // does it too), inspectRay(x, y), followDroplet(x, y), unfollow(), plotData(),
-// toBlob({ type, width, height, quality }) (a picture drawn again at that size).
+// toBlob({ type, width, height, quality }) (a picture drawn again at that size),
+// record({ seconds, fps, … }) (a clip), actions(), replay(log), shareLink()
+// (the run since the last reset, run again to the same water: pane-replay.js).
 // Every parameter, its attribute and URL key: RainPaneElement.paramSpec
 // (param-spec.js, made from src/app/param_table.rs); the types:
 // rain-pane.d.ts. tilt="device" takes the pane's angle and roll from how the
@@ -41,6 +43,7 @@ import { droplet, legend, sideView } from './inspector.js';
 import { tiltMethods } from './tilt.js';
 import { guestMethods } from './pane-guest.js';
 import { exportMethods } from './pane-export.js';
+import { replayMethods } from './pane-replay.js';
 import { PARAMS, fromText } from './param-spec.js';
 
 // Written out literally, so that bundlers (Vite, webpack, Rollup) see both
@@ -193,10 +196,13 @@ export class RainPaneElement extends HTMLElement {
     });
     // Read only now: the page may have changed the old app while we waited.
     const state = old.saveState();
+    let log = null;
+    try { log = old.actions(); } catch { /* its water came from loadState: no log to go on with */ }
     const { preset, scene, ...params } = old.params();
     const faces = own(scene) ? old.faces().map(([face, w, h]) => [face, w, h, old.faceRgba(face)]) : [];
     app.loadState(state);
     app.setParams(own(scene) ? params : { ...params, scene });
+    if (log) app.continueLog(log);
     for (const [face, w, h, rgba] of faces) app.setFace(face, w, h, rgba);
     if (scene === 'video' && this._live) app.setLiveSource(...this._live);
     if (this._paused) app.pause();
@@ -534,6 +540,6 @@ export class RainPaneElement extends HTMLElement {
   }
 }
 
-Object.assign(RainPaneElement.prototype, backgroundMethods, controlMethods, tiltMethods, guestMethods, exportMethods);
+Object.assign(RainPaneElement.prototype, backgroundMethods, controlMethods, tiltMethods, guestMethods, exportMethods, replayMethods);
 
 if (!customElements.get('rain-pane')) customElements.define('rain-pane', RainPaneElement);

@@ -25,6 +25,7 @@ const MODULES: &[&str] = &[
     "decode-worker.js",
     "url-state.js",
     "pane-export.js",
+    "pane-replay.js",
     "vendor/mediabunny.min.mjs",
     "vendor/mediabunny-LICENSE.txt",
     "rain-pane.d.ts",

@@ -171,7 +171,35 @@ export interface RainPaneRay {
   [more: string]: unknown;
 }
 
-/** A followed droplet and its moves (§2). */
+/** One change to a run, as pane.actions() logs it. */
+export type RainPaneAction =
+  | ['steps', number, number]
+  | ['params', Partial<RainPaneParams>]
+  | ['droplet', number, number, number]
+  | ['wipe', number, number, number, number, number]
+  | ['scatter', number, number, number]
+  | ['weathered'] | ['no-weathering'] | ['pause'] | ['play'];
+
+/** The run since the last reset (pane.actions()), for pane.replay(). */
+export interface RainPaneRunLog {
+  format: 'rainpane-log';
+  version: number;
+  model: number;
+  preset: RainPanePreset;
+  seed: number;
+  params: RainPaneParams;
+  actions: RainPaneAction[];
+}
+
+/** What pane.replay() resolves with. */
+export interface RainPaneReplayed {
+  steps: number;
+  time: number;
+  paused: boolean;
+  backgroundKept: boolean;
+}
+
+/** A followed droplet and its moves (§2).
 export interface RainPaneFollow {
   mass: number;
   mcs: number;
