@@ -137,6 +137,31 @@ fn steady_frames_make_one_entry_and_a_slice_at_a_time_is_the_same() {
 }
 
 #[test]
+fn a_paced_replay_runs_at_the_log_s_own_time_and_ends_the_same() {
+    let live = busy_run();
+    let seconds = live.log.seconds();
+    let mut r = Replay::new(live.log.clone()).unwrap();
+    let mut frames = 0;
+    let mut last = 0.0;
+    // Frames of 1/60 s, as an animation frame gives them.
+    while !r.advance_paced(1.0 / 60.0, 10_000).unwrap() {
+        frames += 1;
+        let t = r.simulation().time();
+        assert!(
+            t >= last && t - last < 0.1,
+            "a frame moves it on by its own time: {last} → {t}"
+        );
+        last = t;
+    }
+    let expected = seconds * 60.0;
+    assert!(
+        (frames as f64 - expected).abs() < expected * 0.05 + 3.0,
+        "{frames} frames for {seconds} s"
+    );
+    same_run(&live.sim, &r.finish().unwrap().sim);
+}
+
+#[test]
 fn each_action_counts() {
     let live = busy_run();
     let full = Replay::run(live.log.clone()).unwrap();

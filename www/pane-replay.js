@@ -83,19 +83,44 @@ export const replayMethods = {
    * Runs `log` (what actions() returned) again and puts the result in place
    * of the pane's run: the same water, parameters and time. Runs in slices,
    * the pane drawing its own run meanwhile; "replay" events bring { step,
-   * steps }. { signal } cancels it. A damaged log, one too long or from
+   * steps }. { signal } cancels it. { pace } watches it as it went: that many
+   * simulated seconds a second (1: as it was; 0, the default: at once).
+   * A damaged log, one too long or from
    * another version rejects naming why, and the pane keeps its state.
    * Resolves with { steps, time, paused, backgroundKept }.
    */
   async replay(log, options = {}) {
     if (options === null || typeof options !== 'object') throw new Error('replay: options must be an object');
-    for (const k of Object.keys(options)) if (k !== 'signal') throw new Error(`replay: unknown option "${k}" (expected signal)`);
-    const { signal } = options;
+    for (const k of Object.keys(options)) if (!['signal', 'pace'].includes(k)) throw new Error(`replay: unknown option "${k}" (expected signal, pace)`);
+    const { signal, pace = 0 } = options;
+    if (typeof pace !== 'number' || !Number.isFinite(pace) || pace < 0 || pace > 100) throw new Error(`replay: pace = ${JSON.stringify(pace)} is invalid: expected simulated seconds a second in 0..=100 (0: at once)`);
     if (signal !== undefined && !(signal instanceof AbortSignal)) throw new Error('replay: signal must be an AbortSignal');
     if (signal?.aborted) throw aborted();
     const job = this._need().startReplay(log);
+    let restore = null;
+    let finished = false;
     try {
       let done = false;
+      if (pace > 0) {
+        // Watched as it went: the replay's water shown each frame instead
+        // of the pane's own, moving on by the frame's time (the pane's own
+        // run kept aside, for a replay cancelled or refused part way).
+        const app = this._need();
+        const kept = app.saveState();
+        let keptLog = null;
+        try { keptLog = app.actions(); } catch { /* the water came from loadState */ }
+        restore = () => { const a = this._need(); a.loadState(kept); if (keptLog) a.continueLog(keptLog); };
+        this._replaying = true;
+        let last = performance.now();
+        while (!done) {
+          const now = await new Promise((r) => requestAnimationFrame(r));
+          done = job.advancePaced(Math.min(1, (Math.max(0, now - last) / 1000) * pace), 5000);
+          last = now;
+          if (!done) this._need().showReplay(job);
+          this.dispatchEvent(new CustomEvent('replay', { detail: { step: job.step, steps: job.steps } }));
+          if (signal?.aborted) throw aborted();
+        }
+      }
       while (!done) {
         const t0 = performance.now();
         while (!done && performance.now() - t0 < SLICE_MS) done = job.advance(120);
@@ -106,12 +131,15 @@ export const replayMethods = {
       // The pane's app now (a device may have been replaced meanwhile).
       let info;
       this._changing('replay', () => { info = this._need().finishReplay(job); });
+      finished = true;
       this._paused = info.paused;
       if (!info.paused) this._motionPaused = false;
       this._showPlay?.(false);
       this._syncControls();
       return info;
     } finally {
+      this._replaying = false;
+      if (!finished && restore) restore();
       job.free();
     }
   },

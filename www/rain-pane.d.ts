@@ -421,8 +421,8 @@ export declare class RainPaneElement extends HTMLElement {
   record(options?: { seconds?: number; fps?: number; width?: number; height?: number; type?: 'video/webm' | 'video/mp4'; bitrate?: number; signal?: AbortSignal }): Promise<Blob>;
   /** The run since the last reset as its actions: the seed, the preset and every parameter at the reset, then each step with its dt, parameter change, droplet, wipe, pause and play. Throws where the water came from loadState. */
   actions(): RainPaneRunLog;
-  /** Runs a log again, in slices while the pane draws on, and puts the result in place: the same water, ledger and pixels at the same simulated time. A damaged log, one too long or of another version rejects naming why, and the pane keeps its state. Progress as replay events. */
-  replay(log: RainPaneRunLog, options?: { signal?: AbortSignal }): Promise<RainPaneReplayed>;
+  /** Runs a log again and puts the result in place: the same water, ledger and pixels at the same simulated time. At once by default (in slices, the pane drawing on); pace: simulated seconds a second to watch it as it went (1: as it was). A damaged log, one too long or of another version rejects naming why, and the pane keeps its state. Progress as replay events. */
+  replay(log: RainPaneRunLog, options?: { signal?: AbortSignal; pace?: number }): Promise<RainPaneReplayed>;
   /** This page's address with the run since the last reset in its #run= fragment (deflated, base64url). */
   shareLink(): Promise<string>;
   /** Replays the run a shareLink() address carries; a damaged or over-long link rejects naming why, and the pane keeps its state. */

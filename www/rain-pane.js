@@ -364,7 +364,8 @@ export class RainPaneElement extends HTMLElement {
     if (alive) {
       const c0 = performance.now();
       try {
-        alive = this.app.frame(dt);
+        // A replay being watched moves the water itself.
+        alive = this.app.frame(this._replaying ? 0 : dt);
       } catch (e) {
         this._error(e);
       }

@@ -49,6 +49,8 @@ pub struct Replay {
     paused: bool,
     done_steps: u64,
     total_steps: u64,
+    /// Simulated seconds owed to a paced replay.
+    credit: f64,
 }
 
 /// What a finished replay hands the pane.
@@ -150,75 +152,129 @@ impl Replay {
             paused: false,
             done_steps: 0,
             total_steps,
+            credit: 0.0,
         })
     }
 
     /// Runs up to `budget` steps (a weathering's steps count too); true
     /// once the whole log has run. An error leaves the pane as it was.
     pub fn advance(&mut self, mut budget: usize) -> Result<bool, LogError> {
-        while budget > 0 {
-            if let Some(w) = self.weathering.as_mut() {
-                let n = budget.min(240);
-                budget -= n;
-                if w.advance(n) {
-                    self.swap_in_weathering()?;
-                    self.next += 1;
-                }
-                continue;
+        while !self.is_done() {
+            if budget == 0 {
+                return Ok(false);
             }
-            let Some(a) = self.log.actions.get(self.next) else {
-                return Ok(true);
-            };
-            let k = self.next;
-            let failed = |e: &dyn std::fmt::Display| LogError(format!("actions[{k}] ({}): {e}", a.name()));
-            match a {
-                &Action::Steps { dt, n } => {
-                    let run = (n - self.within).min(budget.min(u32::MAX as usize) as u32);
-                    for _ in 0..run {
-                        self.sim.step(dt as f32).map_err(|e| failed(&e))?;
-                    }
-                    budget -= run as usize;
-                    self.within += run;
-                    self.done_steps += u64::from(run);
-                    if self.within < n {
-                        continue;
-                    }
-                    self.within = 0;
-                }
-                Action::Params(pairs) => {
-                    let mut p = self.sim.params().clone();
-                    applied("params", pairs, &mut p, &mut self.settings, &self.log).map_err(|e| failed(&e))?;
-                    self.sim.set_params(p).map_err(|e| failed(&e))?;
-                }
-                &Action::Droplet { i, j, mass } => {
-                    self.sim
-                        .add_water(i as usize, j as usize, mass as f32)
-                        .map_err(|e| failed(&e))?;
-                }
-                &Action::Wipe { from, to, radius_cm } => {
-                    let c = |x: f64| x as f32;
-                    self.sim
-                        .wipe_fog(c(from[0]), c(from[1]), c(to[0]), c(to[1]), c(radius_cm))
-                        .map_err(|e| failed(&e))?;
-                }
-                &Action::Scatter { count, min, max } => {
-                    self.sim
-                        .scatter(count as usize, min as f32, max as f32)
-                        .map_err(|e| failed(&e))?;
-                    budget = budget.saturating_sub(1);
-                }
-                Action::Weathered => {
-                    self.weathering = Weathering::new(self.log.preset, self.log.seed).map(Box::new);
-                    self.weathering_settled = true;
-                    continue;
-                }
-                Action::NoWeathering => self.weathering_settled = true,
-                Action::Pause => self.paused = true,
-                Action::Play => self.paused = false,
-            }
-            self.next += 1;
+            budget -= self.apply_next(budget)?.min(budget);
         }
-        Ok(self.next >= self.log.actions.len() && self.weathering.is_none())
+        Ok(true)
+    }
+
+    /// Runs the log at its own pace: `seconds` more of its simulated time
+    /// (its steps' own `dt`, at most `budget` steps now; a shortfall is made
+    /// up later, up to a quarter of a second), the other actions as they
+    /// come. For watching a run again as it went; true once done.
+    pub fn advance_paced(&mut self, seconds: f64, mut budget: usize) -> Result<bool, LogError> {
+        self.credit = (self.credit + seconds.max(0.0)).min(0.25);
+        while !self.is_done() {
+            let step = match (&self.weathering, self.log.actions.get(self.next)) {
+                (None, Some(&Action::Steps { dt, n })) => Some((f64::from(dt as f32), n - self.within)),
+                _ => None,
+            };
+            let used = match step {
+                Some((h, left)) => {
+                    let due = if h > 0.0 {
+                        (self.credit / h).floor() as usize
+                    } else {
+                        usize::MAX
+                    };
+                    let now = due.min(budget).min(left as usize);
+                    if now == 0 {
+                        return Ok(false);
+                    }
+                    let used = self.apply_next(now)?;
+                    self.credit -= h * used as f64;
+                    used
+                }
+                None if budget == 0 => return Ok(false),
+                None => self.apply_next(budget)?,
+            };
+            budget -= used.min(budget);
+        }
+        Ok(true)
+    }
+
+    /// The current action, or up to `budget` steps of it (of a step run or
+    /// of the weathering); the steps it used.
+    fn apply_next(&mut self, budget: usize) -> Result<usize, LogError> {
+        if let Some(w) = self.weathering.as_mut() {
+            let n = budget.min(240);
+            if w.advance(n) {
+                self.swap_in_weathering()?;
+                self.next += 1;
+            }
+            return Ok(n);
+        }
+        let Some(a) = self.log.actions.get(self.next) else {
+            return Ok(0);
+        };
+        let k = self.next;
+        let failed = |e: &dyn std::fmt::Display| LogError(format!("actions[{k}] ({}): {e}", a.name()));
+        let mut used = 0;
+        match a {
+            &Action::Steps { dt, n } => {
+                let run = (n - self.within).min(budget.min(u32::MAX as usize) as u32);
+                for _ in 0..run {
+                    self.sim.step(dt as f32).map_err(|e| failed(&e))?;
+                }
+                self.within += run;
+                self.done_steps += u64::from(run);
+                if self.within < n {
+                    return Ok(run as usize);
+                }
+                self.within = 0;
+                used = run as usize;
+            }
+            Action::Params(pairs) => {
+                let mut p = self.sim.params().clone();
+                applied("params", pairs, &mut p, &mut self.settings, &self.log).map_err(|e| failed(&e))?;
+                self.sim.set_params(p).map_err(|e| failed(&e))?;
+            }
+            &Action::Droplet { i, j, mass } => {
+                self.sim
+                    .add_water(i as usize, j as usize, mass as f32)
+                    .map_err(|e| failed(&e))?;
+            }
+            &Action::Wipe { from, to, radius_cm } => {
+                let c = |x: f64| x as f32;
+                self.sim
+                    .wipe_fog(c(from[0]), c(from[1]), c(to[0]), c(to[1]), c(radius_cm))
+                    .map_err(|e| failed(&e))?;
+            }
+            &Action::Scatter { count, min, max } => {
+                self.sim
+                    .scatter(count as usize, min as f32, max as f32)
+                    .map_err(|e| failed(&e))?;
+                used = 1;
+            }
+            Action::Weathered => {
+                self.weathering_settled = true;
+                // The swap moves on past this action (`new` checked the
+                // preset has a weathering).
+                if let Some(w) = Weathering::new(self.log.preset, self.log.seed) {
+                    self.weathering = Some(Box::new(w));
+                    return Ok(0);
+                }
+            }
+            Action::NoWeathering => self.weathering_settled = true,
+            Action::Pause => self.paused = true,
+            Action::Play => self.paused = false,
+        }
+        self.next += 1;
+        Ok(used)
+    }
+
+    /// The water as the replay has it so far (for watching it).
+    pub fn simulation(&self) -> &Simulation {
+        &self.sim
     }
 
     /// The weathered window in place of the water, with the parameters set

@@ -68,7 +68,7 @@ pub const METHODS: &[Member] = &[
     m("toBlob", &[("options", "{ type?: 'image/png' | 'image/jpeg' | 'image/webp'; width?: number; height?: number; quality?: number }")], "Promise<Blob>", "A picture of the current view drawn again at width × height (1..=4096; the canvas's size by default), PNG by default, the transparent layer's alpha kept in PNG and WebP; quality 0..1 for JPEG and WebP. Bad options reject and nothing changes."),
     m("record", &[("options", "{ seconds?: number; fps?: number; width?: number; height?: number; type?: 'video/webm' | 'video/mp4'; bitrate?: number; signal?: AbortSignal }")], "Promise<Blob>", "A clip rendered frame by frame at dt = 1/fps from the pane's state (10 s at 30 fps, the canvas's size, WebM by default), the same on any machine; the live pane then goes on from where it was. Progress as record events; signal cancels it. Bad options reject and nothing changes."),
     m("actions", &[], "RainPaneRunLog", "The run since the last reset as its actions: the seed, the preset and every parameter at the reset, then each step with its dt, parameter change, droplet, wipe, pause and play. Throws where the water came from loadState."),
-    m("replay", &[("log", "RainPaneRunLog"), ("options", "{ signal?: AbortSignal }")], "Promise<RainPaneReplayed>", "Runs a log again, in slices while the pane draws on, and puts the result in place: the same water, ledger and pixels at the same simulated time. A damaged log, one too long or of another version rejects naming why, and the pane keeps its state. Progress as replay events."),
+    m("replay", &[("log", "RainPaneRunLog"), ("options", "{ signal?: AbortSignal; pace?: number }")], "Promise<RainPaneReplayed>", "Runs a log again and puts the result in place: the same water, ledger and pixels at the same simulated time. At once by default (in slices, the pane drawing on); pace: simulated seconds a second to watch it as it went (1: as it was). A damaged log, one too long or of another version rejects naming why, and the pane keeps its state. Progress as replay events."),
     m("shareLink", &[], "Promise<string>", "This page's address with the run since the last reset in its #run= fragment (deflated, base64url)."),
     m("replayLink", &[("link", "string")], "Promise<RainPaneReplayed>", "Replays the run a shareLink() address carries; a damaged or over-long link rejects naming why, and the pane keeps its state."),
     m("loadFaces", &[("input", "FileList | File[] | string[] | Partial<Record<RainPaneFace, File | string>>")], "Promise<RainPaneFaceStatus[]>", "Six cube-face photos, by their file names or by hand."),
@@ -113,7 +113,11 @@ pub const EVENTS: &[Member] = &[
         "{ frame: number; frames: number; realtime?: boolean; codec?: string; msPerFrame?: number }",
         "A clip's progress; the last also says how it was made (realtime: false, frame by frame).",
     ),
-    f("replay", "{ step: number; steps: number }", "A replay's progress, in steps of the log."),
+    f(
+        "replay",
+        "{ step: number; steps: number }",
+        "A replay's progress, in steps of the log.",
+    ),
 ];
 
 /// `stats()`'s fields (`web/app/report.rs` writes them; a browser test

@@ -50,11 +50,22 @@ for (const backend of ['webgl2', 'webgpu']) {
     const fed = await page.evaluate(() => window.lesson.panes[0].stats().fedMass);
     await page.click('#drop');
     assert.ok(await page.evaluate((f) => window.lesson.panes[0].stats().fedMass > f + 0.19, fed));
-    // 600 steps of 1/60 s on both fig9 panes, at once.
-    const t0 = await page.evaluate(() => window.lesson.panes[1].stats().time);
+    // 600 steps of 1/60 s on both fig9 panes, at once, from the seed.
     await page.click('#run');
-    const t1 = await page.evaluate(() => window.lesson.panes[1].stats().time);
-    assert.ok(t1 >= t0 + 10 - 1e-3, `10 simulated seconds: ${t0} → ${t1} s`);
+    const after = await page.evaluate(() => window.lesson.afterStep);
+    assert.ok(Math.abs(after.time - 10) < 1e-3, `10 simulated seconds from the start: ${after.time} s`);
+    // "Replay this step", twice: the same ten seconds watched as they went
+    // (many frames, not one jump), ending on the same water each time.
+    for (let k = 1; k <= 2; k++) {
+      await page.click('#replay');
+      await waitFor(page, (n) => window.lesson.replays.length >= n, { arg: k, progress: panesProgress, what: `replay ${k}` });
+    }
+    const replays = await page.evaluate(() => window.lesson.replays);
+    const ledger = (s) => [s.steps, s.time, s.totalMass, s.fedMass, s.drainedMass, s.running, s.wetPoints];
+    for (const r of replays) {
+      assert.deepEqual(ledger(r.stats), ledger(after), 'the same droplets as the step left');
+      assert.ok(r.frames >= 10, `watched over ${r.frames} frames`);
+    }
     await page.click('#rim');
     const rim = await page.evaluate(() => window.lesson.rim);
     assert.ok(rim && rim.events.some((e) => e.tir), 'a ray near the rim, totally reflected');

@@ -32,6 +32,17 @@ impl ReplayJob {
         r.advance(n).map_err(|e| JsError::new(&format!("replay: {e}")))
     }
 
+    /// Runs `seconds` more of the log's own simulated time (0..=1; at most
+    /// `steps` steps now, 1..=1e6): for watching a run again as it went.
+    /// True once done.
+    #[wasm_bindgen(js_name = advancePaced)]
+    pub fn advance_paced(&mut self, seconds: f64, steps: f64) -> Result<bool, JsError> {
+        let t = crate::web::finite("seconds", seconds, 0.0, 1.0)?;
+        let n = crate::web::finite("steps", steps, 1.0, 1.0e6)? as usize;
+        let r = self.inner.as_mut().ok_or_else(gone)?;
+        r.advance_paced(t, n).map_err(|e| JsError::new(&format!("replay: {e}")))
+    }
+
     /// Steps run so far.
     #[wasm_bindgen(getter)]
     pub fn step(&self) -> f64 {
@@ -116,6 +127,16 @@ impl RainApp {
         put("paused", self.paused.into());
         put("backgroundKept", kept.into());
         Ok(o)
+    }
+
+    /// Shows the water of a replay under way in place of the pane's own
+    /// (which `finishReplay` then replaces for good).
+    #[wasm_bindgen(js_name = showReplay)]
+    pub fn show_replay(&mut self, job: &ReplayJob) -> Result<(), JsError> {
+        self.sim = job.inner.as_ref().ok_or_else(gone)?.simulation().clone();
+        self.follow = None;
+        self.cancel_weathering();
+        Ok(())
     }
 
     /// Takes `log` as this pane's own without running it: for a pane that
