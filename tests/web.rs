@@ -119,9 +119,22 @@ async fn webgl2_app_renders_what_the_reference_renders() {
     assert_eq!(backend, "webgl2");
 }
 
+/// Where the engine has WebGPU (feature detection, not the user agent):
+/// the WebGPU app against the reference; where it has none (Firefox ESR
+/// here), asking for WebGPU is refused in words and WebGL2 is what remains.
 #[wasm_bindgen_test]
 async fn webgpu_app_renders_what_the_reference_renders() {
-    app_matches_reference("webgpu").await;
+    let gpu = js_sys::Reflect::get(&web_sys::window().unwrap().navigator(), &"gpu".into()).unwrap();
+    if !gpu.is_undefined() {
+        app_matches_reference("webgpu").await;
+        return;
+    }
+    let e = match create_app_for_tests(canvas(64, 48), "webgpu", "fig11", "test").await {
+        Ok(_) => panic!("WebGPU was asked for where navigator.gpu is missing, and an app started"),
+        Err(e) => e,
+    };
+    assert!(e.contains("WebGPU"), "the refusal names WebGPU: {e}");
+    web_sys::console::log_1(&format!("no WebGPU in this engine: {e}").into());
 }
 
 #[wasm_bindgen_test]

@@ -211,6 +211,14 @@ export class RainPaneElement extends HTMLElement {
   }
 
   attributeChangedCallback(name, _old, value) {
+    // A pane that could not start with the backend it was given starts again.
+    if (name === 'backend' && this._failed && !this.app && value !== 'webgpu') {
+      this._failed = false;
+      this._msg.hidden = true;
+      this._msg.textContent = '';
+      this._queue(() => this._start());
+      return;
+    }
     if (!this.app) return;
     const p = BY_ATTRIBUTE[name];
     try {
@@ -394,6 +402,15 @@ export class RainPaneElement extends HTMLElement {
     this._stop();
     this._msg.textContent = `rainpane cannot run here: ${e && e.message ? e.message : e}`;
     this._msg.hidden = false;
+    // Asked for WebGPU where there is none: a way back to the automatic choice.
+    if (!this.app && this.getAttribute('backend') === 'webgpu') {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.dataset.a = 'auto-backend';
+      b.textContent = 'Use the automatic choice (WebGL2 here)';
+      b.onclick = () => this.setAttribute('backend', 'auto');
+      this._msg.append(' ', b);
+    }
     this.dispatchEvent(new CustomEvent('error', { detail: { message: String(e && e.message ? e.message : e), fatal: true } }));
   }
 

@@ -35,8 +35,9 @@ const differ = (a, b) => {
 
 /** A run with a bit of everything, then paused: its log, ledger and picture. */
 async function liveRun(page) {
-  // The weathered window comes in a few frames after the start.
-  await waitFor(page, () => window.rainpane.stats().weathering === 1, { progress: panesProgress, what: 'the weathering' });
+  // The weathered window comes in a few frames after the start; the street
+  // behind sharpens over frames too (pictures compare only once it is done).
+  await waitFor(page, () => window.rainpane.stats().weathering === 1 && window.rainpane.stats().sceneReady, { progress: panesProgress, what: 'the weathering and the street' });
   await waitSteps(page, 10);
   await page.evaluate(() => window.rainpane.setParams({ angle: 60, humidity: 0.95 }));
   await waitSteps(page, 20);
@@ -101,7 +102,7 @@ test('a share link replays the same run on a fresh page; damaged links and logs 
   const at = new URL(link);
   assert.match(at.search, /render-scale=full/, 'the link keeps the element\'s own settings');
   const fresh = await chromium.open(at.pathname.slice(1) + at.search + at.hash);
-  await waitFor(fresh.page, (steps) => { const s = window.rainpane.stats(); return s.paused && s.steps === steps; },
+  await waitFor(fresh.page, (steps) => { const s = window.rainpane.stats(); return s.paused && s.steps === steps && s.sceneReady; },
     { arg: run.stats.steps, progress: panesProgress, what: 'the linked run replayed' });
   const linked = await fresh.page.evaluate(async (src) => ({ stats: window.rainpane.stats(), pixels: await eval(src)(window.rainpane) }), String(picture));
   assert.deepEqual(ledger(linked.stats), ledger(run.stats), 'the link gives the same ledger');

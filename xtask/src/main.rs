@@ -224,6 +224,26 @@ fn ensure_wasm_bindgen() -> Result {
     ]))
 }
 
+/// geckodriver, which wasm-bindgen-test-runner drives Firefox with: from
+/// crates.io (Debian has no package of it), once.
+const GECKODRIVER_VERSION: &str = "0.37.1";
+
+fn ensure_geckodriver() -> Result<PathBuf> {
+    let bin = cargo_bin("geckodriver");
+    let have = output(Command::new(&bin).arg("--version")).unwrap_or_default();
+    if have.split_whitespace().nth(1) != Some(GECKODRIVER_VERSION) {
+        eprintln!("xtask: installing geckodriver {GECKODRIVER_VERSION} (a few minutes, once)");
+        run(Command::new(cargo()).args([
+            "install",
+            "geckodriver",
+            "--version",
+            &format!("={GECKODRIVER_VERSION}"),
+            "--force",
+        ]))?;
+    }
+    Ok(bin)
+}
+
 /// Debian's packages, installed with apt when running as root; otherwise a
 /// message that names them.
 fn ensure_debian(packages: &[(&str, &str)]) -> Result {
@@ -265,6 +285,20 @@ fn ensure_browser() -> Result {
     ])
 }
 
+/// The other engines of the end-to-end matrix (tests/e2e/engines.mjs):
+/// Firefox ESR, WebKitGTK's WebKitWebDriver and MiniBrowser, an X server
+/// for them to draw into, and Mesa's software GL behind their WebGL2.
+fn ensure_engines() -> Result {
+    ensure_debian(&[
+        ("firefox-esr", "/usr/bin/firefox-esr"),
+        ("webkit2gtk-driver", "/usr/bin/WebKitWebDriver"),
+        ("xvfb", "/usr/bin/Xvfb"),
+        ("xauth", "/usr/bin/xauth"),
+        ("libgl1-mesa-dri", "/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so"),
+        ("libegl1", "/usr/lib/x86_64-linux-gnu/libEGL.so.1"),
+    ])
+}
+
 pub(crate) fn ensure_e2e_node() -> Result {
     if output(Command::new("node").arg("--version")).is_none() || output(Command::new("npm").arg("--version")).is_none()
     {
@@ -273,13 +307,14 @@ pub(crate) fn ensure_e2e_node() -> Result {
     Ok(())
 }
 
-/// Node.js and npm for the end-to-end tests, and playwright-core from npm
+/// Node.js and npm for the end-to-end tests, and from npm playwright-core
 /// (driving Debian's Chromium: Playwright's own browser download does not
-/// work on these machines) with mediabunny (the fixtures' WebM muxer).
+/// work on these machines), puppeteer-core (Firefox over WebDriver BiDi)
+/// and mediabunny (the fixtures' WebM muxer).
 fn ensure_e2e_deps() -> Result {
     ensure_e2e_node()?;
     let e2e = root().join("tests").join("e2e");
-    if ["playwright-core", "mediabunny"]
+    if ["playwright-core", "puppeteer-core", "mediabunny"]
         .iter()
         .all(|p| e2e.join("node_modules").join(p).join("package.json").exists())
     {
@@ -458,6 +493,7 @@ fn test() -> Result {
     ensure_wasm_target()?;
     ensure_wasm_bindgen()?;
     ensure_browser()?;
+    ensure_engines()?;
     ensure_vulkan()?;
     // Native: every test of the crate and of xtask.
     run(Command::new(cargo()).args(["test", "--workspace"]))?;
@@ -477,7 +513,18 @@ fn test() -> Result {
     .env("CHROMEDRIVER", "/usr/bin/chromedriver")
     .env("PATH", path_with_cargo_bin());
     run(&mut wasm)?;
-    // End-to-end: the built page in Chromium, driven by playwright-core.
+    // The same wasm tests in Firefox ESR (geckodriver; its options are in
+    // webdriver.json too): WebGL2 there, and WebGPU refused by name.
+    let gecko = ensure_geckodriver()?;
+    let mut firefox = Command::new(cargo());
+    firefox
+        .args(["test", "--target", WASM_TARGET, "-p", "rainpane", "--features", "webgl", "--test", "web"])
+        .env_remove("CHROMEDRIVER")
+        .env("GECKODRIVER", gecko)
+        .env("PATH", path_with_cargo_bin());
+    run(&mut firefox)?;
+    // End-to-end: the built page in Chromium, driven by playwright-core, and
+    // the core of it in Firefox ESR and WebKitGTK too (engines.test.mjs).
     ensure_e2e_deps()?;
     build_web(true)?;
     let clip = ensure_e2e_fixtures()?;

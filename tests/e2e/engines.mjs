@@ -1,0 +1,156 @@
+// The three browser engines behind one small interface, for the tests that
+// run on each (engines.test.mjs): Chromium (Debian's, by playwright-core),
+// Firefox ESR (WebDriver BiDi, by puppeteer-core) and WebKitGTK's
+// MiniBrowser (classic W3C WebDriver: WebKitWebDriver, spoken to here with
+// fetch). A page offers evaluate(fn, arg) (fn may be async; what it returns
+// must be JSON), waitFor(fn, arg, what), screenshot(file) and close().
+// Firefox and WebKit draw into an Xvfb display started here (Mesa's
+// llvmpipe behind WebGL2, no GPU).
+import { spawn } from 'node:child_process';
+import { existsSync, writeFileSync } from 'node:fs';
+import { launch as launchChromium, url } from './helpers.mjs';
+
+export const ENGINES = ['chromium', 'firefox', 'webkit'];
+
+const FIREFOX = '/usr/bin/firefox-esr';
+const WEBKIT_DRIVER = '/usr/bin/WebKitWebDriver';
+const MINIBROWSER = '/usr/lib/x86_64-linux-gnu/webkit2gtk-4.1/MiniBrowser';
+
+/** Polls `check()` until it gives something truthy; fails after `limitMs` naming `what`. */
+async function poll(check, what, limitMs) {
+  const start = Date.now();
+  let last;
+  for (;;) {
+    last = await check();
+    if (last) return last;
+    if (Date.now() - start > limitMs) throw new Error(`${what}: not after ${Math.round(limitMs / 1000)} s`);
+    await new Promise((r) => setTimeout(r, 200));
+  }
+}
+
+let xvfb = null;
+/** An X display for the engines that need one: one Xvfb for the whole run. */
+async function display() {
+  if (xvfb) return xvfb.name;
+  for (let n = 90; n < 120; n++) {
+    if (existsSync(`/tmp/.X11-unix/X${n}`) || existsSync(`/tmp/.X${n}-lock`)) continue;
+    const proc = spawn('Xvfb', [`:${n}`, '-screen', '0', '1600x1200x24', '-nolisten', 'tcp'], { stdio: 'ignore' });
+    const ok = await poll(() => existsSync(`/tmp/.X11-unix/X${n}`) || proc.exitCode !== null, `Xvfb :${n}`, 20000);
+    if (ok && proc.exitCode === null) {
+      xvfb = { name: `:${n}`, proc };
+      process.on('exit', () => proc.kill());
+      return xvfb.name;
+    }
+  }
+  throw new Error('no X display could be started (Xvfb)');
+}
+
+export function stopDisplay() {
+  xvfb?.proc.kill();
+  xvfb = null;
+}
+
+/** Wraps `fn` for an engine whose evaluate takes source: called with `arg`, awaited. */
+const call = (fn) => `(${fn})`;
+
+async function chromium() {
+  const browser = await launchChromium();
+  return {
+    version: `Chromium ${browser.version()}`,
+    async open(path, size) {
+      const page = await browser.newPage({ viewport: size });
+      const errors = [];
+      page.on('pageerror', (e) => errors.push(String(e)));
+      await page.goto(url + path);
+      return {
+        errors,
+        evaluate: (fn, arg) => page.evaluate(fn, arg),
+        waitFor: (fn, arg, what, limitMs = 240000) => poll(() => page.evaluate(fn, arg).catch(() => false), what, limitMs),
+        screenshot: (file) => page.screenshot({ path: file }),
+        close: () => page.close(),
+      };
+    },
+    close: () => browser.close(),
+  };
+}
+
+async function firefox() {
+  const puppeteer = (await import('puppeteer-core')).default;
+  const browser = await puppeteer.launch({
+    browser: 'firefox',
+    executablePath: FIREFOX,
+    headless: true,
+    env: { ...process.env, DISPLAY: await display() },
+    // Firefox refuses software GL for WebGL unless told otherwise.
+    extraPrefsFirefox: { 'webgl.force-enabled': true },
+  });
+  return {
+    version: `Firefox ${(await browser.version()).replace(/^firefox\//, '')}`,
+    async open(path, size) {
+      const page = await browser.newPage();
+      await page.setViewport(size);
+      const errors = [];
+      page.on('pageerror', (e) => errors.push(String(e)));
+      await page.goto(url + path);
+      return {
+        errors,
+        evaluate: (fn, arg) => page.evaluate(fn, arg),
+        waitFor: (fn, arg, what, limitMs = 240000) => poll(() => page.evaluate(fn, arg).catch(() => false), what, limitMs),
+        screenshot: (file) => page.screenshot({ path: file }),
+        close: () => page.close(),
+      };
+    },
+    close: () => browser.close(),
+  };
+}
+
+async function webkit() {
+  const port = 4400 + Math.floor(Math.random() * 500);
+  const driver = spawn(WEBKIT_DRIVER, [`--port=${port}`], { stdio: process.env.RAINPANE_WEBKIT_LOG ? 'inherit' : 'ignore', env: { ...process.env, DISPLAY: await display() } });
+  const base = `http://127.0.0.1:${port}`;
+  const wd = async (method, path, body) => {
+    const r = await fetch(base + path, { method, headers: { 'content-type': 'application/json' }, body: body === undefined ? undefined : JSON.stringify(body) });
+    const j = await r.json();
+    if (!r.ok) throw new Error(`WebDriver ${method} ${path}: ${j.value?.message || JSON.stringify(j.value)}`);
+    return j.value;
+  };
+  await poll(() => fetch(`${base}/status`).then(() => true, () => false), 'WebKitWebDriver', 20000);
+  const s = await wd('POST', '/session', {
+    capabilities: { alwaysMatch: { 'webkitgtk:browserOptions': { binary: MINIBROWSER, args: ['--automation'] } } },
+  });
+  const sid = s.sessionId;
+  await wd('POST', `/session/${sid}/timeouts`, { script: 600000, pageLoad: 300000 });
+  const evaluate = async (fn, arg) => {
+    const script = `const done = arguments[arguments.length - 1];
+      Promise.resolve().then(() => ${call(fn)}(arguments[0]))
+        .then((v) => done({ ok: v === undefined ? null : v }), (e) => done({ err: String((e && e.message) || e) }));`;
+    const r = await wd('POST', `/session/${sid}/execute/async`, { script, args: [arg ?? null] });
+    if (r && 'err' in r) throw new Error(r.err);
+    return r?.ok;
+  };
+  return {
+    version: `WebKitGTK ${s.capabilities.browserVersion} (MiniBrowser)`,
+    async open(path, size) {
+      await wd('POST', `/session/${sid}/window/rect`, { width: size.width, height: size.height }).catch(() => {});
+      await wd('POST', `/session/${sid}/url`, { url: url + path });
+      return {
+        errors: [],
+        evaluate,
+        waitFor: (fn, arg, what, limitMs = 240000) => poll(() => evaluate(fn, arg).catch(() => false), what, limitMs),
+        screenshot: async (file) => writeFileSync(file, Buffer.from(await wd('GET', `/session/${sid}/screenshot`), 'base64')),
+        close: () => wd('POST', `/session/${sid}/url`, { url: 'about:blank' }),
+      };
+    },
+    async close() {
+      await wd('DELETE', `/session/${sid}`).catch(() => {});
+      driver.kill();
+    },
+  };
+}
+
+/** Starts `name` (one of ENGINES); throws naming what is missing. */
+export async function launchEngine(name) {
+  const need = { firefox: [FIREFOX], webkit: [WEBKIT_DRIVER, MINIBROWSER] }[name] || [];
+  for (const p of need) if (!existsSync(p)) throw new Error(`${name}: ${p} is missing (cargo xtask test installs it: firefox-esr, webkit2gtk-driver, xvfb)`);
+  return { chromium, firefox, webkit }[name]();
+}

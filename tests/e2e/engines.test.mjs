@@ -1,0 +1,355 @@
+// End-to-end on every engine: Chromium, Firefox ESR and WebKitGTK
+// (engines.mjs drives them). What matters to a visitor runs on each — the
+// page loads and animates on the backend feature detection picks;
+// setParams and its refusals; a photo, a panorama and a page element
+// behind the glass; the transparent layer, the lens, fog, wipers; the
+// inspector; a picture, a clip and a replay; the element removed, re-added,
+// moved and given back; a lost WebGL context; the lesson page; a page that
+// forces WebGPU. Where an engine lacks what a feature uses, the feature
+// works another way or refuses with a named reason, and the cell says which.
+// The cells make the README's engine table (RAINPANE_BLESS=1 writes it
+// there; every run writes engines.md among the artifacts).
+import { describe, test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdirSync, writeFileSync, readFileSync } from 'node:fs';
+import { ENGINES, launchEngine, stopDisplay } from './engines.mjs';
+import { out } from './helpers.mjs';
+
+const ONLY = process.env.RAINPANE_ENGINES ? process.env.RAINPANE_ENGINES.split(',') : ENGINES;
+const SIZE = { width: 640, height: 400 };
+const table = {};
+const versions = {};
+
+// In the page: a Blob (or the pane's picture) as { w, h, px }.
+const decode = async (blob) => {
+  const bmp = await createImageBitmap(blob);
+  const c = document.createElement('canvas');
+  c.width = bmp.width;
+  c.height = bmp.height;
+  const g = c.getContext('2d');
+  g.drawImage(bmp, 0, 0);
+  return { w: bmp.width, h: bmp.height, px: g.getImageData(0, 0, bmp.width, bmp.height).data };
+};
+const DECODE = String(decode);
+
+// Where the engine itself dies (a crash of its web process takes the whole
+// WebDriver session with it), named rather than run.
+const KNOWN_CRASHES = {
+  webkit: { clip: 'WebKitGTK 2.50.6 (Debian 12) crashes its web process in WebCodecs\' VideoEncoder (constructing one, or isConfigSupported, with any codec) on these machines' },
+};
+for (const [engine, crashes] of Object.entries(KNOWN_CRASHES)) for (const [name, why] of Object.entries(crashes)) (table[engine] ||= {})[name] = `✗ engine crash: ${why.split(' crashes ')[1].replace(/ on these machines$/, '')}`;
+
+const ready = () => Boolean(window.rainpane?.app && window.rainpane.stats().frames >= 3);
+const steps = () => window.rainpane.stats().steps;
+
+for (const engine of ONLY) describe(engine, () => {
+  let browser = null;
+  let page = null;
+  const cells = (table[engine] ||= {});
+  const check = (name, f) => test(`${engine}: ${name}`, { skip: KNOWN_CRASHES[engine]?.[name] }, async () => {
+    assert.ok(browser, `${engine} did not start`);
+    try {
+      cells[name] = await f();
+    } catch (e) {
+      cells[name] = `✗ ${String(e.message).split('\n')[0].slice(0, 80)}`;
+      throw e;
+    }
+  });
+  const waitSteps = async (n) => {
+    const s = await page.evaluate(steps);
+    await page.waitFor((t) => window.rainpane.stats().steps >= t, s + n, `${n} more steps`);
+  };
+
+  before(async () => {
+    browser = await launchEngine(engine);
+    versions[engine] = browser.version;
+    page = await browser.open('embed.html?preset=fig12&seed=3&render-scale=full', SIZE);
+    await page.waitFor(ready, null, `${engine}: the pane started`);
+  });
+  after(async () => {
+    await browser?.close();
+  });
+
+  check('backend', async () => {
+    await waitSteps(5);
+    const r = await page.evaluate(async (src) => {
+      const { px } = await eval(src)(await window.rainpane.toBlob({ width: 320, height: 200 }));
+      let s = 0, s2 = 0;
+      for (let k = 0; k < px.length; k += 4) { const y = (px[k] + px[k + 1] + px[k + 2]) / 3; s += y; s2 += y * y; }
+      const n = px.length / 4;
+      return { backend: window.rainpane.stats().backend, spread: Math.sqrt(s2 / n - (s / n) ** 2), webgpu: Boolean(navigator.gpu) };
+    }, DECODE);
+    await page.screenshot(`${out}/engine-${engine}.png`);
+    assert.ok(r.spread > 8, `a picture, not a blank pane (spread ${r.spread})`);
+    assert.ok(['webgpu', 'webgl2'].includes(r.backend));
+    return r.backend;
+  });
+
+  check('setParams', async () => {
+    const r = await page.evaluate(() => {
+      const pane = window.rainpane;
+      pane.setParams({ angle: 40, rainRate: 300 });
+      let refused = null;
+      try { pane.setParams({ angle: NaN, rainRate: 5 }); } catch (e) { refused = e.message; }
+      const p = pane.params();
+      return { angle: p.angle, rain: p.rainRate, refused };
+    });
+    assert.equal(r.angle, 40);
+    assert.equal(r.rain, 300, 'all or nothing');
+    assert.match(String(r.refused), /angle/);
+    return '✓';
+  });
+
+  // A picture made in the page, handed over as a File (as an <input type=file> gives it).
+  const file = (w, h, type, name) => `(() => new Promise((resolve) => {
+    const c = document.createElement('canvas'); c.width = ${w}; c.height = ${h};
+    const g = c.getContext('2d');
+    const grad = g.createLinearGradient(0, 0, ${w}, ${h}); grad.addColorStop(0, '#36c'); grad.addColorStop(1, '#fc3');
+    g.fillStyle = grad; g.fillRect(0, 0, ${w}, ${h});
+    for (let k = 0; k < 12; k++) { g.fillStyle = k % 2 ? '#fff' : '#222'; g.fillRect(k * ${w} / 12, ${h} / 3, ${w} / 24, ${h} / 3); }
+    c.toBlob((b) => resolve(new File([b], '${name}', { type: '${type}' })), '${type}', 0.9);
+  }))()`;
+
+  for (const [name, method, w, h, type, scene] of [
+    ['photo upload', 'loadPhoto', 640, 360, 'image/jpeg', 'photo'],
+    ['panorama', 'loadPanorama', 1024, 512, 'image/png', 'panorama'],
+  ]) {
+    check(name, async () => {
+      const r = await page.evaluate(async ({ src, method }) => {
+        const f = await eval(src);
+        const res = await window.rainpane[method](f);
+        return { res, scene: window.rainpane.stats().scene };
+      }, { src: file(w, h, type, `test.${type.split('/')[1]}`), method });
+      assert.ok(r.res.ok, `${method}: ${r.res.error}`);
+      assert.equal(r.scene, scene);
+      return `✓ ${r.res.width}×${r.res.height}`;
+    });
+  }
+
+  check('video', async () => {
+    // A page element as a live background (a canvas drawn each frame).
+    const r = await page.evaluate(async () => {
+      const c = document.createElement('canvas');
+      c.id = 'live-bg';
+      c.width = 320; c.height = 180;
+      c.style.cssText = 'position:fixed;left:0;top:0;width:32px;height:18px;opacity:0.01';
+      document.body.append(c);
+      let k = 0;
+      const draw = () => { const g = c.getContext('2d'); g.fillStyle = `hsl(${(k++ * 5) % 360} 70% 50%)`; g.fillRect(0, 0, 320, 180); requestAnimationFrame(draw); };
+      draw();
+      const res = await window.rainpane.setBackground(c);
+      return { res, scene: window.rainpane.stats().scene };
+    });
+    assert.ok(r.res.ok, r.res.error);
+    assert.equal(r.scene, 'video');
+    await waitSteps(3);
+    await page.evaluate(() => window.rainpane.setParams({ scene: 'day' }));
+    return `✓ ${r.res.kind}`;
+  });
+
+  check('transparent layer', async () => {
+    const r = await page.evaluate(async (src) => {
+      const pane = window.rainpane;
+      pane.setParams({ transparent: true });
+      const { px } = await eval(src)(await pane.toBlob({ width: 320, height: 200 }));
+      pane.setParams({ transparent: false });
+      let clear = 0, solid = 0;
+      for (let k = 3; k < px.length; k += 4) { if (px[k] === 0) clear++; else if (px[k] === 255) solid++; }
+      return { clear, solid };
+    }, DECODE);
+    assert.ok(r.clear > 0 && r.solid > 0, `clear where dry, solid drops: ${JSON.stringify(r)}`);
+    return '✓';
+  });
+
+  check('lens', async () => {
+    await page.evaluate(() => window.rainpane.setParams({ aperture: 0.8 }));
+    await waitSteps(3);
+    const err = await page.evaluate(() => window.rainpane.stats().lastError ?? null);
+    await page.evaluate(() => window.rainpane.setParams({ aperture: 0 }));
+    assert.equal(err, null);
+    return '✓';
+  });
+
+  check('fog', async () => {
+    const r = await page.evaluate(() => {
+      const pane = window.rainpane;
+      pane.setParams({ humidity: 1 });
+      pane.step(240);
+      const c = pane.app.canvas();
+      const on = pane.wipe(c.width / 2, c.height / 2);
+      const s = pane.stats();
+      pane.setParams({ humidity: 0 });
+      return { on, fog: s.fogMass, wiped: s.fogWiped };
+    });
+    assert.ok(r.fog > 0 && r.on && r.wiped > 0, JSON.stringify(r));
+    return '✓';
+  });
+
+  check('wipers', async () => {
+    const p0 = await page.evaluate(() => { window.rainpane.setParams({ wiper: 'high' }); return window.rainpane.stats().wiperPhase; });
+    await waitSteps(5);
+    const p1 = await page.evaluate(() => window.rainpane.stats().wiperPhase);
+    await page.evaluate(() => window.rainpane.setParams({ wiper: 'off' }));
+    assert.notEqual(p1, p0);
+    return '✓';
+  });
+
+  check('inspector', async () => {
+    const ray = await page.evaluate(() => { const c = window.rainpane.app.canvas(); const r = window.rainpane.inspectRay(c.width / 2, c.height / 2); return { hit: r.hitPane, events: r.events.length }; });
+    assert.ok(ray.hit && ray.events > 0, JSON.stringify(ray));
+    return '✓';
+  });
+
+  check('picture', async () => {
+    const r = await page.evaluate(async (src) => { const d = await eval(src)(await window.rainpane.toBlob({ width: 1280, height: 720 })); return [d.w, d.h]; }, DECODE);
+    assert.deepEqual(r, [1280, 720]);
+    return '✓ PNG';
+  });
+
+  check('clip', async () => {
+    const r = await page.evaluate(async () => {
+      const pane = window.rainpane;
+      let last = null;
+      const on = (e) => { last = e.detail; };
+      pane.addEventListener('record', on);
+      try {
+        const blob = await pane.record({ seconds: 0.5, fps: 10, width: 160, height: 120 });
+        return { size: blob.size, type: blob.type, last, webcodecs: typeof VideoEncoder === 'function' };
+      } catch (e) {
+        return { refused: e.message, webcodecs: typeof VideoEncoder === 'function' };
+      } finally {
+        pane.removeEventListener('record', on);
+      }
+    });
+    if (r.refused) {
+      // Only a named refusal, where the engine has neither way to encode.
+      assert.match(r.refused, /^record: this browser (has neither|cannot encode)/);
+      return `refused: ${r.refused.replace(/^record: /, '')}`;
+    }
+    assert.ok(r.size > 0, 'a clip');
+    assert.equal(r.last.realtime, !r.webcodecs, 'WebCodecs where the engine has it, MediaRecorder otherwise');
+    return r.last.realtime ? `✓ MediaRecorder, real time (${r.last.codec})` : `✓ WebCodecs, ${r.last.codec}`;
+  });
+
+  check('replay', async () => {
+    const r = await page.evaluate(async () => {
+      const pane = window.rainpane;
+      const c = pane.app.canvas();
+      pane.app.addDropletAt(c.width / 2, c.height / 3, 0.3);
+      pane.step(10);
+      pane.pause();
+      const log = pane.actions();
+      const want = pane.stats();
+      pane.play();
+      pane.reset(11);
+      await pane.replay(log);
+      const got = pane.stats();
+      pane.play();
+      const k = ['steps', 'time', 'totalMass', 'fedMass', 'drainedMass', 'running', 'wetPoints'];
+      return { want: k.map((x) => want[x]), got: k.map((x) => got[x]) };
+    });
+    assert.deepEqual(r.got, r.want);
+    return '✓';
+  });
+
+  check('element life', async () => {
+    const r = await page.evaluate(async () => {
+      const pane = window.rainpane;
+      const frames = (n) => new Promise((res) => { let k = 0; const f = () => (++k >= n ? res() : requestAnimationFrame(f)); requestAnimationFrame(f); });
+      const until = async (f) => { for (let k = 0; k < 6000 && !f(); k++) await new Promise((res) => setTimeout(res, 50)); return f(); };
+      const s0 = pane.stats();
+      // Removed and put back at once, then moved under another parent.
+      pane.remove();
+      document.body.append(pane);
+      const box = document.createElement('div');
+      document.body.append(box);
+      box.append(pane);
+      await until(() => pane.stats().steps > s0.steps + 3);
+      const s1 = pane.stats();
+      // Away longer than releaseDelayMs: the GPU given back, the same water when it returns.
+      pane.releaseDelayMs = 100;
+      pane.remove();
+      const released = await until(() => pane.stats().gpuReleased);
+      const away = pane.stats();
+      box.append(pane);
+      const back = await until(() => !pane.stats().gpuReleased && pane.stats().steps > away.steps + 3);
+      await frames(2);
+      const s2 = pane.stats();
+      pane.releaseDelayMs = 3000;
+      return { moved: s1.steps > s0.steps, released, back, kept: s2.fedMass >= away.fedMass && s2.time >= away.time, backend: s2.backend };
+    });
+    assert.deepEqual(r, { moved: true, released: true, back: true, kept: true, backend: r.backend });
+    return '✓';
+  });
+
+  check('lost WebGL context', async () => {
+    const p = await browser.open('embed.html?backend=webgl2&preset=fig9&render-scale=full', SIZE);
+    try {
+      await p.waitFor(ready, null, `${engine}: the WebGL2 pane started`);
+      const before = await p.evaluate(() => { const s = window.rainpane.stats(); window.rainpane.app.canvas().getContext('webgl2').getExtension('WEBGL_lose_context').loseContext(); return s; });
+      await p.waitFor((n) => window.rainpane.stats().recoveries > n && window.rainpane.stats().frames > 0, before.recoveries, 'the pane came back');
+      const s = await p.evaluate(() => window.rainpane.stats());
+      assert.ok(s.time >= before.time && s.fedMass >= before.fedMass, `water kept: ${before.time} → ${s.time} s`);
+      return `✓ ${s.backend} again`;
+    } finally {
+      await p.close();
+    }
+  });
+
+  check('lesson page', async () => {
+    const p = await browser.open('examples/lesson.html', { width: 1000, height: 1600 });
+    try {
+      await p.waitFor(() => window.lesson?.ready === true, null, `${engine}: the lesson's four panes`, 480000);
+      const r = await p.evaluate(() => ({ plots: document.querySelectorAll('svg polyline').length, backends: window.lesson.panes.map((q) => q.stats().backend) }));
+      assert.ok(r.plots >= 4, `plots drawn: ${r.plots}`);
+      return `✓ ${r.backends.length} panes`;
+    } finally {
+      await p.close();
+    }
+  });
+
+  check('backend=webgpu', async () => {
+    const p = await browser.open('embed.html?backend=webgpu&preset=fig8&render-scale=full', SIZE);
+    try {
+      const first = await p.waitFor(() => {
+        const pane = window.rainpane;
+        if (pane?.app && pane.stats().frames > 0) return { ran: pane.stats().backend };
+        const msg = pane?.shadowRoot?.querySelector('.msg');
+        return msg && !msg.hidden && msg.querySelector('[data-a=auto-backend]') ? { said: msg.textContent } : null;
+      }, null, `${engine}: WebGPU, or words saying there is none`);
+      if (first.ran) {
+        assert.equal(first.ran, 'webgpu');
+        return '✓ webgpu';
+      }
+      assert.match(first.said, /WebGPU/);
+      // The way back: the automatic choice starts the pane.
+      await p.evaluate(() => window.rainpane.shadowRoot.querySelector('[data-a=auto-backend]').click());
+      await p.waitFor(ready, null, `${engine}: started again on the automatic choice`);
+      const b = await p.evaluate(() => window.rainpane.stats().backend);
+      return `no WebGPU: said so, then ${b}`;
+    } finally {
+      await p.close();
+    }
+  });
+});
+
+const ROWS = ['backend', 'setParams', 'photo upload', 'panorama', 'video', 'transparent layer', 'lens', 'fog', 'wipers',
+  'inspector', 'picture', 'clip', 'replay', 'element life', 'lost WebGL context', 'lesson page', 'backend=webgpu'];
+
+after(() => {
+  stopDisplay();
+  const cols = ONLY.filter((e) => versions[e]);
+  if (!cols.length) return;
+  const md = [`| | ${cols.map((e) => versions[e]).join(' | ')} |`, `|---|${cols.map(() => '---').join('|')}|`,
+    ...ROWS.map((r) => `| ${r} | ${cols.map((e) => table[e][r] ?? '✗ not run').join(' | ')} |`)].join('\n');
+  mkdirSync(out, { recursive: true });
+  writeFileSync(`${out}/engines.md`, `${md}\n`);
+  writeFileSync(`${out}/engines.json`, JSON.stringify({ versions, table }, null, 1));
+  if (process.env.RAINPANE_BLESS === '1' && cols.length === ENGINES.length) {
+    const readme = new URL('../../README.md', import.meta.url);
+    const text = readFileSync(readme, 'utf8');
+    const [a, rest] = text.split('<!-- engines:begin -->');
+    const [, b] = rest.split('<!-- engines:end -->');
+    writeFileSync(readme, `${a}<!-- engines:begin -->\n${md}\n<!-- engines:end -->${b}`);
+  }
+});
