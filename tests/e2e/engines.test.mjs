@@ -39,7 +39,17 @@ const KNOWN_CRASHES = {
 };
 for (const [engine, crashes] of Object.entries(KNOWN_CRASHES)) for (const [name, why] of Object.entries(crashes)) (table[engine] ||= {})[name] = `✗ engine crash: ${why.split(' crashes ')[1].replace(/ on these machines$/, '')}`;
 
-const ready = () => Boolean(window.rainpane?.app && window.rainpane.stats().frames >= 3);
+// Started and drawing; or stopped, with the pane's words for why.
+const ready = () => {
+  const pane = window.rainpane;
+  const msg = pane?.shadowRoot?.querySelector('.msg');
+  if (pane?._failed && msg && !msg.hidden) return { failed: msg.textContent };
+  return pane?.app && pane.stats().frames >= 3 ? { ok: true } : null;
+};
+async function started(page, what) {
+  const r = await page.waitFor(ready, null, what);
+  if (r.failed) throw new Error(`${what}: ${r.failed}`);
+}
 const steps = () => window.rainpane.stats().steps;
 
 for (const engine of ONLY) describe(engine, () => {
@@ -64,7 +74,7 @@ for (const engine of ONLY) describe(engine, () => {
     browser = await launchEngine(engine);
     versions[engine] = browser.version;
     page = await browser.open('embed.html?preset=fig12&seed=3&render-scale=full', SIZE);
-    await page.waitFor(ready, null, `${engine}: the pane started`);
+    await started(page, `${engine}: the pane started`);
   });
   after(async () => {
     await browser?.close();
@@ -285,7 +295,7 @@ for (const engine of ONLY) describe(engine, () => {
   check('lost WebGL context', async () => {
     const p = await browser.open('embed.html?backend=webgl2&preset=fig9&render-scale=full', SIZE);
     try {
-      await p.waitFor(ready, null, `${engine}: the WebGL2 pane started`);
+      await started(p, `${engine}: the WebGL2 pane started`);
       const before = await p.evaluate(() => { const s = window.rainpane.stats(); window.rainpane.app.canvas().getContext('webgl2').getExtension('WEBGL_lose_context').loseContext(); return s; });
       await p.waitFor((n) => window.rainpane.stats().recoveries > n && window.rainpane.stats().frames > 0, before.recoveries, 'the pane came back');
       const s = await p.evaluate(() => window.rainpane.stats());
@@ -324,7 +334,7 @@ for (const engine of ONLY) describe(engine, () => {
       assert.match(first.said, /WebGPU/);
       // The way back: the automatic choice starts the pane.
       await p.evaluate(() => window.rainpane.shadowRoot.querySelector('[data-a=auto-backend]').click());
-      await p.waitFor(ready, null, `${engine}: started again on the automatic choice`);
+      await started(p, `${engine}: started again on the automatic choice`);
       const b = await p.evaluate(() => window.rainpane.stats().backend);
       return `no WebGPU: said so, then ${b}`;
     } finally {
