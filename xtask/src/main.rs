@@ -514,11 +514,24 @@ fn test() -> Result {
     .env("PATH", path_with_cargo_bin());
     run(&mut wasm)?;
     // The same wasm tests in Firefox ESR (geckodriver; its options are in
-    // webdriver.json too): WebGL2 there, and WebGPU refused by name.
+    // webdriver.json too): WebGL2 there, and WebGPU refused by name. Its
+    // WebGL needs an X display even headless: an Xvfb of its own.
     let gecko = ensure_geckodriver()?;
-    let mut firefox = Command::new(cargo());
+    let mut firefox = Command::new("xvfb-run");
     firefox
-        .args(["test", "--target", WASM_TARGET, "-p", "rainpane", "--features", "webgl", "--test", "web"])
+        .arg("-a")
+        .arg(cargo())
+        .args([
+            "test",
+            "--target",
+            WASM_TARGET,
+            "-p",
+            "rainpane",
+            "--features",
+            "webgl",
+            "--test",
+            "web",
+        ])
         .env_remove("CHROMEDRIVER")
         .env("GECKODRIVER", gecko)
         .env("PATH", path_with_cargo_bin());
