@@ -6,7 +6,8 @@
 // line by line, on a file of misuses; `vite build`; the built app served and
 // opened in headless Chromium on both backends (the pane draws moving water,
 // stats() answers, no console error); and the unpacked package served from
-// a deep folder, loaded by one <script type="module"> line.
+// a deep folder, loaded by one <script type="module"> line, in Chromium,
+// Firefox ESR and WebKitGTK.
 import { execFileSync, spawnSync } from 'node:child_process';
 import { cpSync, mkdtempSync, mkdirSync, readFileSync, rmSync, writeFileSync, createReadStream, existsSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
@@ -19,6 +20,7 @@ const here = dirname(fileURLToPath(import.meta.url));
 const tarball = resolve(process.argv[2] || '');
 assert.ok(process.argv[2] && existsSync(tarball), `usage: node tests/consumer/check.mjs <rainpane-<version>.tgz> (${tarball} not found)`);
 const { chromium } = await import(pathToFileURL(join(here, '..', 'e2e', 'node_modules', 'playwright-core', 'index.mjs')).href);
+const { launchEngine, stopDisplay } = await import(pathToFileURL(join(here, '..', 'e2e', 'engines.mjs')).href);
 
 const scratch = mkdtempSync(join(tmpdir(), 'rainpane-consumer-'));
 const app = join(scratch, 'app');
@@ -117,7 +119,25 @@ try {
     }
     step('the plain page from a deep folder');
     const got = await check('/site/a/b/c/', 'auto', () => { const p = document.getElementById('pane'); return p?.app && p.stats().frames > 0 && p; });
-    step(`all good (the plain page ran on ${got})`);
+    // The same plain page in the other engines (tests/e2e/engines.mjs).
+    const ran = [`Chromium: ${got}`];
+    for (const name of ['firefox', 'webkit']) {
+      step(`the plain page in ${name}`);
+      const engine = await launchEngine(name);
+      try {
+        const page = await engine.open('/site/a/b/c/', { width: 640, height: 400 }, base);
+        const started = () => { const p = document.getElementById('pane'); return p?.app && p.stats().frames > 2 ? p.stats() : null; };
+        const s0 = await page.waitFor(started, null, `${name}: the plain page's pane`);
+        const s1 = await page.waitFor((n) => { const s = document.getElementById('pane').stats(); return s.steps > n + 5 ? s : null; }, s0.steps, `${name}: the pane runs`);
+        assert.ok(s1.wetPoints > 0, `${name}: water on the pane`);
+        ran.push(`${engine.version}: ${s1.backend}`);
+        await page.close();
+      } finally {
+        await engine.close();
+      }
+    }
+    stopDisplay();
+    step(`all good (the plain page ran on ${ran.join('; ')})`);
   } finally {
     await browser.close();
     server.close();

@@ -3,7 +3,8 @@
 // Firefox ESR (WebDriver BiDi, by puppeteer-core) and WebKitGTK's
 // MiniBrowser (classic W3C WebDriver: WebKitWebDriver, spoken to here with
 // fetch). A page offers evaluate(fn, arg) (fn may be async; what it returns
-// must be JSON), waitFor(fn, arg, what), screenshot(file) and close().
+// must be JSON), waitFor(fn, arg, what), screenshot(file) and close();
+// open(path, size, base) opens base + path (the suite's server by default).
 // Firefox and WebKit draw into an Xvfb display started here (Mesa's
 // llvmpipe behind WebGL2, no GPU).
 import { spawn } from 'node:child_process';
@@ -57,11 +58,11 @@ async function chromium() {
   const browser = await launchChromium();
   return {
     version: `Chromium ${browser.version()}`,
-    async open(path, size) {
+    async open(path, size, base = url) {
       const page = await browser.newPage({ viewport: size });
       const errors = [];
       page.on('pageerror', (e) => errors.push(String(e)));
-      await page.goto(url + path);
+      await page.goto(base + path);
       return {
         errors,
         evaluate: (fn, arg) => page.evaluate(fn, arg),
@@ -86,12 +87,12 @@ async function firefox() {
   });
   return {
     version: `Firefox ${(await browser.version()).replace(/^firefox\//, '')}`,
-    async open(path, size) {
+    async open(path, size, base = url) {
       const page = await browser.newPage();
       await page.setViewport(size);
       const errors = [];
       page.on('pageerror', (e) => errors.push(String(e)));
-      await page.goto(url + path);
+      await page.goto(base + path);
       return {
         errors,
         evaluate: (fn, arg) => page.evaluate(fn, arg),
@@ -130,9 +131,9 @@ async function webkit() {
   };
   return {
     version: `WebKitGTK ${s.capabilities.browserVersion} (MiniBrowser)`,
-    async open(path, size) {
+    async open(path, size, base = url) {
       await wd('POST', `/session/${sid}/window/rect`, { width: size.width, height: size.height }).catch(() => {});
-      await wd('POST', `/session/${sid}/url`, { url: url + path });
+      await wd('POST', `/session/${sid}/url`, { url: base + path });
       return {
         errors: [],
         evaluate,

@@ -1,8 +1,8 @@
 // End-to-end on every engine: Chromium, Firefox ESR and WebKitGTK
 // (engines.mjs drives them). What matters to a visitor runs on each — the
 // page loads and animates on the backend feature detection picks;
-// setParams and its refusals; a photo, a panorama and a page element
-// behind the glass; the transparent layer, the lens, fog, wipers; the
+// setParams and its refusals; a photo, a panorama, a page canvas and a
+// video file behind the glass; the transparent layer, the lens, fog, wipers; the
 // inspector; a picture, a clip and a replay; the element removed, re-added,
 // moved and given back; a lost WebGL context; the lesson page; a page that
 // forces WebGPU. Where an engine lacks what a feature uses, the feature
@@ -35,9 +35,10 @@ const DECODE = String(decode);
 // Where the engine itself dies (a crash of its web process takes the whole
 // WebDriver session with it), named rather than run.
 const KNOWN_CRASHES = {
-  webkit: { clip: 'WebKitGTK 2.50.6 (Debian 12) crashes its web process in WebCodecs\' VideoEncoder (constructing one, or isConfigSupported, with any codec) on these machines' },
+  webkit: { clip: ['WebKitGTK 2.50.6 (Debian 12) crashes its web process in WebCodecs\' VideoEncoder (constructing one, or isConfigSupported, with any codec) on these machines',
+    '✗ not run: the engine\'s web process crashes in WebCodecs\' VideoEncoder'] },
 };
-for (const [engine, crashes] of Object.entries(KNOWN_CRASHES)) for (const [name, why] of Object.entries(crashes)) (table[engine] ||= {})[name] = `✗ engine crash: ${why.split(' crashes ')[1].replace(/ on these machines$/, '')}`;
+for (const [engine, crashes] of Object.entries(KNOWN_CRASHES)) for (const [name, [, cell]] of Object.entries(crashes)) (table[engine] ||= {})[name] = cell;
 
 // Started and drawing; or stopped, with the pane's words for why.
 const ready = () => {
@@ -56,7 +57,7 @@ for (const engine of ONLY) describe(engine, () => {
   let browser = null;
   let page = null;
   const cells = (table[engine] ||= {});
-  const check = (name, f) => test(`${engine}: ${name}`, { skip: KNOWN_CRASHES[engine]?.[name] }, async () => {
+  const check = (name, f) => test(`${engine}: ${name}`, { skip: KNOWN_CRASHES[engine]?.[name]?.[0] }, async () => {
     assert.ok(browser, `${engine} did not start`);
     try {
       cells[name] = await f();
@@ -136,7 +137,7 @@ for (const engine of ONLY) describe(engine, () => {
     });
   }
 
-  check('video', async () => {
+  check('live canvas', async () => {
     // A page element as a live background (a canvas drawn each frame).
     const r = await page.evaluate(async () => {
       const c = document.createElement('canvas');
@@ -154,7 +155,26 @@ for (const engine of ONLY) describe(engine, () => {
     assert.equal(r.scene, 'video');
     await waitSteps(3);
     await page.evaluate(() => window.rainpane.setParams({ scene: 'day' }));
-    return `✓ ${r.res.kind}`;
+    return `✓ ${r.res.width}×${r.res.height}`;
+  });
+
+  check('video', async () => {
+    // The suite's WebM fixture (fixtures/make-clip.mjs), handed over as a File.
+    const clip = readFileSync(process.env.RAINPANE_CLIP || new URL('../../target/fixtures/clip.webm', import.meta.url)).toString('base64');
+    const r = await page.evaluate(async (b64) => {
+      const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+      const res = await window.rainpane.setBackground(new File([bytes], 'clip.webm', { type: 'video/webm' }));
+      const scene = window.rainpane.stats().scene;
+      window.rainpane.setParams({ scene: 'day' });
+      return { res, scene };
+    }, clip);
+    if (!r.res.ok) {
+      // Where the engine cannot play WebM: refused in words, the pane as it was.
+      assert.ok(engine === 'webkit' && r.res.error, `${engine}: ${JSON.stringify(r.res)}`);
+      return `refused: ${r.res.error}`;
+    }
+    assert.equal(r.scene, 'video');
+    return `✓ WebM ${r.res.width}×${r.res.height}`;
   });
 
   check('transparent layer', async () => {
@@ -343,7 +363,7 @@ for (const engine of ONLY) describe(engine, () => {
   });
 });
 
-const ROWS = ['backend', 'setParams', 'photo upload', 'panorama', 'video', 'transparent layer', 'lens', 'fog', 'wipers',
+const ROWS = ['backend', 'setParams', 'photo upload', 'panorama', 'live canvas', 'video', 'transparent layer', 'lens', 'fog', 'wipers',
   'inspector', 'picture', 'clip', 'replay', 'element life', 'lost WebGL context', 'lesson page', 'backend=webgpu'];
 
 after(() => {

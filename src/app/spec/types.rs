@@ -199,7 +199,7 @@ export interface RainPaneReplayed {
   backgroundKept: boolean;
 }
 
-/** A followed droplet and its moves (§2).
+/** A followed droplet and its moves (§2). */
 export interface RainPaneFollow {
   mass: number;
   mcs: number;

@@ -1,7 +1,7 @@
 // Every method, property and event of <rain-pane>, typed: `tsc` checks this
 // file against the package's declarations; `exercise` runs the harmless half.
 import { RainPaneElement } from 'rainpane';
-import type { RainPaneParams, RainPaneStats, RainPaneParamSpec, RainPaneEventMap } from 'rainpane';
+import type { RainPaneParams, RainPaneStats, RainPaneParamSpec, RainPaneEventMap, RainPaneRunLog, RainPaneReplayed, RainPaneAction } from 'rainpane';
 
 export function exercise(pane: RainPaneElement): void {
   const p: RainPaneParams = pane.params();
@@ -55,7 +55,7 @@ export function everything(pane: RainPaneElement, file: File): void {
   pane.addEventListener('error', (e) => e.detail.fatal && e.detail.message);
   pane.addEventListener('change', (e) => {
     const angle: number | undefined = e.detail.changed.angle;
-    const source: 'api' | 'panel' | 'attribute' | 'url' = e.detail.source;
+    const source: 'api' | 'panel' | 'attribute' | 'url' | 'replay' = e.detail.source;
     void angle;
     void source;
   });
@@ -69,4 +69,18 @@ export function everything(pane: RainPaneElement, file: File): void {
   void found;
   const detail: RainPaneEventMap['change']['detail'] = { changed: { wiper: 'high' }, source: 'api' };
   void detail;
+  // A run's log: read here; replayed, shared and opened in `replays` below.
+  const log: RainPaneRunLog = pane.actions();
+  const first: RainPaneAction | undefined = log.actions[0];
+  const seed: number = log.seed;
+  void [first, seed];
+  pane.addEventListener('replay', (e) => e.detail.step / e.detail.steps);
+}
+
+/** Replays, typed (not run by the app: each one replaces the pane's run). */
+export async function replays(pane: RainPaneElement, log: RainPaneRunLog): Promise<boolean> {
+  const done: RainPaneReplayed = await pane.replay(log, { pace: 1, signal: new AbortController().signal });
+  const link: string = await pane.shareLink();
+  const again: RainPaneReplayed = await pane.replayLink(link);
+  return done.paused && again.backgroundKept && done.steps + done.time > 0;
 }
