@@ -294,6 +294,14 @@ fn ensure_engines() -> Result {
         ("webkit2gtk-driver", "/usr/bin/WebKitWebDriver"),
         ("xvfb", "/usr/bin/Xvfb"),
         ("xauth", "/usr/bin/xauth"),
+        // Recommended, not required, so named (apt runs without
+        // recommends): the X server's default font, and the GL upload
+        // WebKit's video path uses.
+        ("xfonts-base", "/usr/share/fonts/X11/misc/10x20-ISO8859-1.pcf.gz"),
+        ("gstreamer1.0-gl", "/usr/lib/x86_64-linux-gnu/gstreamer-1.0/libgstopengl.so"),
+        // firefox-esr's recommendation, there when the README's engine
+        // table was made: FFmpeg, which Firefox's media code loads if present.
+        ("libavcodec59", "/usr/lib/x86_64-linux-gnu/libavcodec.so.59"),
         ("libgl1-mesa-dri", "/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so"),
         ("libegl1", "/usr/lib/x86_64-linux-gnu/libEGL.so.1"),
     ])
