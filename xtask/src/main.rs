@@ -298,7 +298,10 @@ fn ensure_engines() -> Result {
         // recommends): the X server's default font, and the GL upload
         // WebKit's video path uses.
         ("xfonts-base", "/usr/share/fonts/X11/misc/10x20-ISO8859-1.pcf.gz"),
-        ("gstreamer1.0-gl", "/usr/lib/x86_64-linux-gnu/gstreamer-1.0/libgstopengl.so"),
+        (
+            "gstreamer1.0-gl",
+            "/usr/lib/x86_64-linux-gnu/gstreamer-1.0/libgstopengl.so",
+        ),
         // firefox-esr's recommendation, there when the README's engine
         // table was made: FFmpeg, which Firefox's media code loads if present.
         ("libavcodec59", "/usr/lib/x86_64-linux-gnu/libavcodec.so.59"),
