@@ -4,9 +4,13 @@
 //! Every command first installs what it needs and is missing, and skips what
 //! is already there, so it works on a bare machine and on a warm one alike.
 
+mod install;
 mod package;
 mod serve;
+mod test;
 
+pub(crate) use install::ensure_e2e_node;
+use install::{cargo_bin, ensure_browser, ensure_e2e_deps, ensure_vulkan, ensure_wasm_bindgen, ensure_wasm_target};
 use serve::serve_forever;
 use std::net::TcpListener;
 use std::path::{Path, PathBuf};
@@ -56,7 +60,7 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("serve") => serve(&args[1..]),
         Some("build") => build(&args[1..]),
-        Some("test") => no_args(&args[1..]).and_then(|()| test()),
+        Some("test") => no_args(&args[1..]).and_then(|()| test::test()),
         Some("bench") => no_args(&args[1..]).and_then(|()| bench()),
         Some("still") => still(&args[1..]),
         Some("package") => no_args(&args[1..]).and_then(|()| package::package(false).map(|_| ())),
@@ -184,156 +188,6 @@ pub(crate) fn output(cmd: &mut Command) -> Option<String> {
     out.status
         .success()
         .then(|| String::from_utf8_lossy(&out.stdout).into_owned())
-}
-
-fn is_root() -> bool {
-    output(Command::new("id").arg("-u")).is_some_and(|s| s.trim() == "0")
-}
-
-// ----- installing what is missing ---------------------------------------------
-
-fn ensure_wasm_target() -> Result {
-    let installed = output(Command::new("rustup").args(["target", "list", "--installed"])).unwrap_or_default();
-    if installed.lines().any(|l| l.trim() == WASM_TARGET) {
-        return Ok(());
-    }
-    run(Command::new("rustup").args(["target", "add", WASM_TARGET]))
-}
-
-fn cargo_bin(name: &str) -> PathBuf {
-    let home = std::env::var("CARGO_HOME")
-        .map(PathBuf::from)
-        .unwrap_or_else(|_| PathBuf::from(std::env::var("HOME").unwrap_or_default()).join(".cargo"));
-    home.join("bin").join(name)
-}
-
-/// wasm-bindgen's CLI must match the `wasm-bindgen` crate exactly.
-fn ensure_wasm_bindgen() -> Result {
-    let have = output(Command::new(cargo_bin("wasm-bindgen")).arg("--version")).unwrap_or_default();
-    if have.split_whitespace().nth(1) == Some(WASM_BINDGEN_VERSION) {
-        return Ok(());
-    }
-    eprintln!("xtask: installing wasm-bindgen-cli {WASM_BINDGEN_VERSION} (a few minutes, once)");
-    // Not --locked: its lock file pins crates this registry lacks.
-    run(Command::new(cargo()).args([
-        "install",
-        "wasm-bindgen-cli",
-        "--version",
-        &format!("={WASM_BINDGEN_VERSION}"),
-        "--force",
-    ]))
-}
-
-/// geckodriver, which wasm-bindgen-test-runner drives Firefox with: from
-/// crates.io (Debian has no package of it), once.
-const GECKODRIVER_VERSION: &str = "0.37.1";
-
-fn ensure_geckodriver() -> Result<PathBuf> {
-    let bin = cargo_bin("geckodriver");
-    let have = output(Command::new(&bin).arg("--version")).unwrap_or_default();
-    if have.split_whitespace().nth(1) != Some(GECKODRIVER_VERSION) {
-        eprintln!("xtask: installing geckodriver {GECKODRIVER_VERSION} (a few minutes, once)");
-        run(Command::new(cargo()).args([
-            "install",
-            "geckodriver",
-            "--version",
-            &format!("={GECKODRIVER_VERSION}"),
-            "--force",
-        ]))?;
-    }
-    Ok(bin)
-}
-
-/// Debian's packages, installed with apt when running as root; otherwise a
-/// message that names them.
-fn ensure_debian(packages: &[(&str, &str)]) -> Result {
-    let missing: Vec<&str> = packages
-        .iter()
-        .filter(|(_, path)| !Path::new(path).exists())
-        .map(|(p, _)| *p)
-        .collect();
-    if missing.is_empty() {
-        return Ok(());
-    }
-    if !is_root() {
-        return Err(format!(
-            "missing Debian packages: {}. Install them with: sudo apt-get install -y {}",
-            missing.join(", "),
-            missing.join(" ")
-        ));
-    }
-    run(Command::new("apt-get")
-        .arg("update")
-        .env("DEBIAN_FRONTEND", "noninteractive"))?;
-    let mut cmd = Command::new("apt-get");
-    cmd.args(["install", "-y", "--no-install-recommends"])
-        .args(&missing)
-        .env("DEBIAN_FRONTEND", "noninteractive");
-    run(&mut cmd)
-}
-
-/// A Vulkan driver for the native GPU tests: Debian's lavapipe renders in
-/// software where there is no GPU.
-fn ensure_vulkan() -> Result {
-    ensure_debian(&[("mesa-vulkan-drivers", "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json")])
-}
-
-fn ensure_browser() -> Result {
-    ensure_debian(&[
-        ("chromium", "/usr/bin/chromium"),
-        ("chromium-driver", "/usr/bin/chromedriver"),
-    ])
-}
-
-/// The other engines of the end-to-end matrix (tests/e2e/engines.mjs):
-/// Firefox ESR, WebKitGTK's WebKitWebDriver and MiniBrowser, an X server
-/// for them to draw into, and Mesa's software GL behind their WebGL2.
-fn ensure_engines() -> Result {
-    ensure_debian(&[
-        ("firefox-esr", "/usr/bin/firefox-esr"),
-        ("webkit2gtk-driver", "/usr/bin/WebKitWebDriver"),
-        ("xvfb", "/usr/bin/Xvfb"),
-        ("xauth", "/usr/bin/xauth"),
-        // Recommended, not required, so named (apt runs without
-        // recommends): the X server's default font, and the GL upload
-        // WebKit's video path uses.
-        ("xfonts-base", "/usr/share/fonts/X11/misc/10x20-ISO8859-1.pcf.gz"),
-        (
-            "gstreamer1.0-gl",
-            "/usr/lib/x86_64-linux-gnu/gstreamer-1.0/libgstopengl.so",
-        ),
-        // firefox-esr's recommendation, there when the README's engine
-        // table was made: FFmpeg, which Firefox's media code loads if present.
-        ("libavcodec59", "/usr/lib/x86_64-linux-gnu/libavcodec.so.59"),
-        ("libgl1-mesa-dri", "/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so"),
-        ("libegl1", "/usr/lib/x86_64-linux-gnu/libEGL.so.1"),
-    ])
-}
-
-pub(crate) fn ensure_e2e_node() -> Result {
-    if output(Command::new("node").arg("--version")).is_none() || output(Command::new("npm").arg("--version")).is_none()
-    {
-        ensure_debian(&[("nodejs", "/usr/bin/node"), ("npm", "/usr/bin/npm")])?;
-    }
-    Ok(())
-}
-
-/// Node.js and npm for the end-to-end tests, and from npm playwright-core
-/// (driving Debian's Chromium: Playwright's own browser download does not
-/// work on these machines), puppeteer-core (Firefox over WebDriver BiDi)
-/// and mediabunny (the fixtures' WebM muxer).
-fn ensure_e2e_deps() -> Result {
-    ensure_e2e_node()?;
-    let e2e = root().join("tests").join("e2e");
-    if ["playwright-core", "puppeteer-core", "mediabunny"]
-        .iter()
-        .all(|p| e2e.join("node_modules").join(p).join("package.json").exists())
-    {
-        return Ok(());
-    }
-    run(Command::new("npm")
-        .args(["ci", "--no-audit", "--no-fund"])
-        .current_dir(&e2e))
 }
 
 // ----- build and serve ----------------------------------------------------------
@@ -498,85 +352,7 @@ fn spawn_server() -> Result<u16> {
     Ok(port)
 }
 
-// ----- tests and benches --------------------------------------------------------
-
-fn test() -> Result {
-    ensure_wasm_target()?;
-    ensure_wasm_bindgen()?;
-    ensure_browser()?;
-    ensure_engines()?;
-    ensure_vulkan()?;
-    // Native: every test of the crate and of xtask.
-    run(Command::new(cargo()).args(["test", "--workspace"]))?;
-    // wasm-bindgen-test in headless Chromium; the runner reads webdriver.json.
-    let mut wasm = Command::new(cargo());
-    wasm.args([
-        "test",
-        "--target",
-        WASM_TARGET,
-        "-p",
-        "rainpane",
-        "--features",
-        "webgl",
-        "--test",
-        "web",
-    ])
-    .env("CHROMEDRIVER", "/usr/bin/chromedriver")
-    .env("PATH", path_with_cargo_bin());
-    run(&mut wasm)?;
-    // The same wasm tests in Firefox ESR (geckodriver; its options are in
-    // webdriver.json too): WebGL2 there, and WebGPU refused by name. Its
-    // WebGL needs an X display even headless: an Xvfb of its own.
-    let gecko = ensure_geckodriver()?;
-    let mut firefox = Command::new("xvfb-run");
-    firefox
-        .arg("-a")
-        .arg(cargo())
-        .args([
-            "test",
-            "--target",
-            WASM_TARGET,
-            "-p",
-            "rainpane",
-            "--features",
-            "webgl",
-            "--test",
-            "web",
-        ])
-        .env_remove("CHROMEDRIVER")
-        .env("GECKODRIVER", gecko)
-        .env("PATH", path_with_cargo_bin());
-    run(&mut firefox)?;
-    // End-to-end: the built page in Chromium, driven by playwright-core, and
-    // the core of it in Firefox ESR and WebKitGTK too (engines.test.mjs).
-    ensure_e2e_deps()?;
-    build_web(true)?;
-    let clip = ensure_e2e_fixtures()?;
-    let port = spawn_server()?;
-    let artifacts = root().join("artifacts").join("e2e");
-    run(Command::new("node")
-        .args(["--test", "--test-concurrency=1", "tests/e2e/"])
-        .env("RAINPANE_URL", format!("http://127.0.0.1:{port}/"))
-        .env("RAINPANE_ARTIFACTS", &artifacts)
-        .env("RAINPANE_CLIP", &clip))?;
-    // The npm package as a user installs it: a Vite + TypeScript app outside
-    // the repository type-checks, builds and shows it; a plain page loads it.
-    let tarball = package::package(true)?;
-    run(Command::new("node").arg("tests/consumer/check.mjs").arg(&tarball))?;
-    eprintln!("xtask: all tests passed; screenshots in {}", artifacts.display());
-    Ok(())
-}
-
-/// The e2e tests' fixtures, made where missing: a WebM clip of a moving
-/// picture, encoded frame by frame in headless Chromium (so it does not
-/// depend on how fast this machine is). Returns the clip's path.
-fn ensure_e2e_fixtures() -> Result<PathBuf> {
-    let clip = target_dir().join("fixtures").join("clip.webm");
-    if !clip.exists() {
-        run(Command::new("node").arg("tests/e2e/fixtures/make-clip.mjs").arg(&clip))?;
-    }
-    Ok(clip)
-}
+// ----- benches and stills -------------------------------------------------------
 
 fn bench() -> Result {
     run(Command::new(cargo()).args(["bench", "-p", "rainpane", "--bench", "sim_step"]))?;
@@ -616,12 +392,6 @@ fn still(args: &[String]) -> Result {
     run(Command::new(cargo())
         .args(["run", "--release", "-p", "rainpane", "--bin", "rainpane-still", "--"])
         .args(args))
-}
-
-/// PATH with ~/.cargo/bin first, so cargo finds wasm-bindgen-test-runner.
-fn path_with_cargo_bin() -> String {
-    let bin = cargo_bin("");
-    format!("{}:{}", bin.display(), std::env::var("PATH").unwrap_or_default())
 }
 
 #[cfg(test)]
