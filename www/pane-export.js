@@ -32,12 +32,12 @@ async function polled(promise, poll) {
 
 const VIDEO_TYPES = ['video/webm', 'video/mp4'];
 
-function checkOptions(name, options, known) {
+export function checkOptions(name, options, known) {
   if (options === null || typeof options !== 'object') throw new Error(`${name}: options must be an object`);
   for (const k of Object.keys(options)) if (!known.includes(k)) throw new Error(`${name}: unknown option "${k}" (expected ${known.join(', ')})`);
 }
 
-function inRange(name, v, fallback, lo, hi, { above = false, whole = false } = {}) {
+export function inRange(name, v, fallback, lo, hi, { above = false, whole = false } = {}) {
   if (v === undefined) return fallback;
   const ok = typeof v === 'number' && Number.isFinite(v) && (above ? v > lo : v >= lo) && v <= hi && (!whole || Number.isInteger(v));
   if (!ok) throw new Error(`${name} = ${JSON.stringify(v)} is invalid: expected ${whole ? 'a whole number' : 'a number'} in ${above ? `(${lo}, ${hi}]` : `${lo}..=${hi}`}`);

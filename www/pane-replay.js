@@ -4,6 +4,7 @@
 // the same ledger, lattice and pixels at the same simulated time — and a
 // share link that carries it (deflated, base64url, in the URL fragment).
 // Mixed into RainPaneElement's prototype; `this` is the element.
+import { checkOptions, inRange } from './pane-export.js';
 
 /** The longest fragment a link may carry (characters) and the longest log it may unpack to (bytes). */
 export const MAX_LINK = 2_000_000;
@@ -90,10 +91,9 @@ export const replayMethods = {
    * Resolves with { steps, time, paused, backgroundKept }.
    */
   async replay(log, options = {}) {
-    if (options === null || typeof options !== 'object') throw new Error('replay: options must be an object');
-    for (const k of Object.keys(options)) if (!['signal', 'pace'].includes(k)) throw new Error(`replay: unknown option "${k}" (expected signal, pace)`);
-    const { signal, pace = 0 } = options;
-    if (typeof pace !== 'number' || !Number.isFinite(pace) || pace < 0 || pace > 100) throw new Error(`replay: pace = ${JSON.stringify(pace)} is invalid: expected simulated seconds a second in 0..=100 (0: at once)`);
+    checkOptions('replay', options, ['signal', 'pace']);
+    const { signal } = options;
+    const pace = inRange('replay: pace', options.pace, 0, 0, 100);
     if (signal !== undefined && !(signal instanceof AbortSignal)) throw new Error('replay: signal must be an AbortSignal');
     if (signal?.aborted) throw aborted();
     const job = this._need().startReplay(log);

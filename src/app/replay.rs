@@ -313,7 +313,7 @@ impl Replay {
 
     /// The finished run; `None` while some of the log is left.
     pub fn finish(self) -> Option<Replayed> {
-        (self.next >= self.log.actions.len() && self.weathering.is_none()).then(|| Replayed {
+        self.is_done().then(|| Replayed {
             sim: self.sim,
             settings: self.settings,
             paused: self.paused,

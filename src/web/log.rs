@@ -182,17 +182,11 @@ fn action(k: usize, row: &JsValue) -> Result<Action, JsError> {
                 max: x[2],
             }
         }
-        "weathered" | "no-weathering" | "pause" | "play" => {
-            if n != 0 {
-                return Err(shape(&format!("[{name:?}]")));
-            }
-            match name.as_str() {
-                "weathered" => Action::Weathered,
-                "no-weathering" => Action::NoWeathering,
-                "pause" => Action::Pause,
-                _ => Action::Play,
-            }
-        }
+        "weathered" | "no-weathering" | "pause" | "play" if n != 0 => return Err(shape(&format!("[{name:?}]"))),
+        "weathered" => Action::Weathered,
+        "no-weathering" => Action::NoWeathering,
+        "pause" => Action::Pause,
+        "play" => Action::Play,
         _ => {
             let v = value_of(&row.get(0));
             let shown = match v {

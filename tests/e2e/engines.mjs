@@ -54,23 +54,25 @@ export function stopDisplay() {
 /** Wraps `fn` for an engine whose evaluate takes source: called with `arg`, awaited. */
 const call = (fn) => `(${fn})`;
 
+/** A playwright or puppeteer page (the two agree on these calls), opened at `address`. */
+async function driven(page, address) {
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(address);
+  return {
+    errors,
+    evaluate: (fn, arg) => page.evaluate(fn, arg),
+    waitFor: (fn, arg, what, limitMs = 240000) => poll(() => page.evaluate(fn, arg).catch(() => false), what, limitMs),
+    screenshot: (file) => page.screenshot({ path: file }),
+    close: () => page.close(),
+  };
+}
+
 async function chromium() {
   const browser = await launchChromium();
   return {
     version: `Chromium ${browser.version()}`,
-    async open(path, size, base = url) {
-      const page = await browser.newPage({ viewport: size });
-      const errors = [];
-      page.on('pageerror', (e) => errors.push(String(e)));
-      await page.goto(base + path);
-      return {
-        errors,
-        evaluate: (fn, arg) => page.evaluate(fn, arg),
-        waitFor: (fn, arg, what, limitMs = 240000) => poll(() => page.evaluate(fn, arg).catch(() => false), what, limitMs),
-        screenshot: (file) => page.screenshot({ path: file }),
-        close: () => page.close(),
-      };
-    },
+    open: async (path, size, base = url) => driven(await browser.newPage({ viewport: size }), base + path),
     close: () => browser.close(),
   };
 }
@@ -90,16 +92,7 @@ async function firefox() {
     async open(path, size, base = url) {
       const page = await browser.newPage();
       await page.setViewport(size);
-      const errors = [];
-      page.on('pageerror', (e) => errors.push(String(e)));
-      await page.goto(base + path);
-      return {
-        errors,
-        evaluate: (fn, arg) => page.evaluate(fn, arg),
-        waitFor: (fn, arg, what, limitMs = 240000) => poll(() => page.evaluate(fn, arg).catch(() => false), what, limitMs),
-        screenshot: (file) => page.screenshot({ path: file }),
-        close: () => page.close(),
-      };
+      return driven(page, base + path);
     },
     close: () => browser.close(),
   };
