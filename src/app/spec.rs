@@ -167,7 +167,12 @@ pub const STATS: &[Member] = &[
     f("seed", "number", "The seed the water started from"),
     f("lost", "boolean", "The GPU device is lost (being replaced)"),
     f("lostReason", "string", "Why the last device was lost, if one was"),
-    f("frames", "number", "Frames drawn"),
+    f("frames", "number", "Frames shown: drawn, or kept where nothing changed"),
+    f(
+        "framesDrawn",
+        "number",
+        "Frames that drew (a still pane draws none and submits nothing)",
+    ),
     f("recoveries", "number", "Devices replaced"),
     f("gpuReleased", "boolean", "The GPU was given back (out of the page)"),
     f("tracedPixels", "number", "Pixels traced in the last frame"),

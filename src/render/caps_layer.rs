@@ -270,6 +270,11 @@ impl CapsLayer {
         }
     }
 
+    /// Whether a draw is planned (the texture does not hold the caps yet).
+    pub(super) fn planned(&self) -> bool {
+        self.next.is_some()
+    }
+
     /// Records the planned draw, if any: the texture then holds the caps.
     pub(super) fn draw(
         &mut self,

@@ -158,6 +158,11 @@ impl CapsPass {
         }
     }
 
+    /// Whether a draw is planned (the caps changed, or a texture is new).
+    pub(super) fn planned(&self) -> bool {
+        self.outer.planned() || self.inner.planned()
+    }
+
     /// Nothing drawn this frame (the teaching views draw no caps).
     pub(super) fn skip(&mut self) {
         self.outer.drawn = 0;

@@ -124,16 +124,24 @@ impl ComposePass {
         self.film.is_some()
     }
 
-    /// Takes the fog's and the mist's cover from `sim`; true if the bind
-    /// groups must be made again (the texture came, went or changed size).
-    pub(super) fn prepare_film(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, sim: &Simulation) -> bool {
+    /// Takes the fog's and the mist's cover from `sim`: whether the bind
+    /// groups must be made again (the texture came, went or changed size),
+    /// and whether the cover changed.
+    pub(super) fn prepare_film(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        sim: &Simulation,
+    ) -> (bool, bool) {
         let Some(bytes) = crate::optics::film::cover_texels(sim) else {
-            return self.film.take().is_some();
+            let gone = self.film.take().is_some();
+            return (gone, gone);
         };
         let size = (sim.width() as u32, sim.height() as u32);
         let max = device.limits().max_texture_dimension_2d;
         if size.0 > max || size.1 > max {
-            return self.film.take().is_some();
+            let gone = self.film.take().is_some();
+            return (gone, gone);
         }
         let mut rebind = false;
         if self.film.as_ref().map(|f| f.size) != Some(size) {
@@ -158,11 +166,12 @@ impl ComposePass {
         } else {
             Some(0..size.1 as usize)
         };
+        let changed = rows.is_some();
         if let Some(rows) = rows {
             write_texel_rows(queue, &f.texture, &bytes, 2, size, rows.start as u32..rows.end as u32);
             f.held = bytes;
         }
-        rebind
+        (rebind, changed)
     }
 
     /// The water's picture over the spans (`trace`, with `trace_bind`), its

@@ -16,7 +16,7 @@ pub(super) struct DryPass {
     pub(super) size: (u32, u32),
     /// What it was drawn from (None: draw it).
     key: Option<(PaneUniforms, bool)>,
-    stale: bool,
+    pub(super) stale: bool,
     pub(super) draws: u64,
 }
 

@@ -30,7 +30,9 @@ impl Renderer {
             self.compose.resize(device, &self.sampler, self.format, size);
             rebind = true;
         }
-        rebind |= self.compose.prepare_film(device, queue, sim);
+        let (film_rebind, film_changed) = self.compose.prepare_film(device, queue, sim);
+        rebind |= film_rebind;
+        let mut changed = film_changed || self.caps.planned();
         if rebind {
             self.rebind();
         }
@@ -39,8 +41,9 @@ impl Renderer {
         self.compose.water_last = crate::optics::compose::pane_last_level(view, &pane, self.width, self.height);
         self.layered = self.compose.film_on() || self.compose.water_last > 0;
         let uniforms = self.pane_uniforms(view, &pane, &blades);
-        self.bindings.write(&self.queue, &uniforms);
+        changed |= self.bindings.write(&self.queue, &uniforms);
         self.dry.prepare(&uniforms, self.blend);
+        changed |= self.dry.stale || self.background.video.as_ref().is_some_and(|v| v.stale);
         let features = TraceFeatures {
             blend: self.blend,
             inner: !self.inner_caps.is_empty(),
@@ -49,7 +52,7 @@ impl Renderer {
             wipers: !blades.is_empty(),
         };
         let blade_marks = footprints::blade_marks(&pane, &blades, view.camera.eye).collect();
-        self.trace.prepare(
+        changed |= self.trace.prepare(
             &self.device,
             &self.queue,
             view,
@@ -63,12 +66,16 @@ impl Renderer {
             let encode = !self.format.is_srgb();
             self.lattice
                 .prepare(&self.device, &self.queue, sim, self.mode, size, encode);
+            // The teaching views draw the lattice afresh each frame.
+            changed = true;
         }
+        self.redraw |= changed;
     }
 
     /// Records the frame `prepare` took into `target` (of the renderer's
     /// format and size); the caller submits `enc`.
     pub fn render(&mut self, enc: &mut wgpu::CommandEncoder, target: &wgpu::TextureView) {
+        self.redraw = false;
         if self.background.record(enc) {
             self.dry.invalidate();
         }

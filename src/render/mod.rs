@@ -161,6 +161,9 @@ pub struct Renderer {
     /// layers (`compose_pass`).
     blend: bool,
     layered: bool,
+    /// The picture on the target is not this state's: something that the
+    /// frame reads changed since it was last drawn (`due`).
+    redraw: bool,
 }
 
 /// The pane shader's bind groups, one a pass (none samples a texture it
@@ -234,6 +237,7 @@ impl Renderer {
             lattice,
             blend: false,
             layered: false,
+            redraw: true,
         }
     }
 
@@ -277,6 +281,7 @@ impl Renderer {
 
     /// The bind groups again, after any of their textures changed.
     fn rebind(&mut self) {
+        self.redraw = true;
         self.groups = Self::groups(
             &self.device,
             &self.bindings,
@@ -289,10 +294,33 @@ impl Renderer {
         );
     }
 
-    /// The target's size in pixels.
+    /// The target's size in pixels. A target given a size again (a canvas
+    /// whose size is set is cleared) is drawn again at the next frame.
     pub fn resize(&mut self, width: u32, height: u32) {
         self.width = width.max(1);
         self.height = height.max(1);
+        self.redraw = true;
+    }
+
+    /// Whether the frame `prepare` took would draw a picture other than the
+    /// one last drawn by `render`: the caps, spans, uniforms, film, pane
+    /// without water, background, features, size or mode changed. When not,
+    /// a target that still holds the last frame needs no drawing (a still
+    /// pane submits nothing); the picture is the same bit for bit.
+    pub fn due(&self) -> bool {
+        self.redraw
+    }
+
+    /// The next frame is drawn even if nothing it shows changed (a
+    /// benchmark's frame time; a target something else drew over).
+    pub fn invalidate(&mut self) {
+        self.redraw = true;
+    }
+
+    /// The frame `prepare` took is not drawn (it was not due): it drew no
+    /// caps.
+    pub fn keep_last(&mut self) {
+        self.caps.skip();
     }
 
     pub fn size(&self) -> (u32, u32) {
@@ -300,6 +328,7 @@ impl Renderer {
     }
 
     pub fn set_mode(&mut self, mode: ViewMode) {
+        self.redraw |= self.mode != mode;
         self.mode = mode;
     }
 
@@ -332,6 +361,7 @@ impl Renderer {
     pub fn video_frame(&mut self) {
         if let Some(v) = &mut self.background.video {
             v.stale = true;
+            self.redraw = true;
         }
     }
 
@@ -339,12 +369,14 @@ impl Renderer {
     pub fn upload_video_frame(&mut self, rgba: &[u8]) {
         if let Some(v) = &mut self.background.video {
             v.upload(&self.queue, rgba);
+            self.redraw = true;
         }
     }
 
     /// Frames transparent where the glass is dry, premultiplied: the canvas
     /// must then be composited with premultiplied alpha.
     pub fn set_transparent(&mut self, on: bool) {
+        self.redraw |= self.transparent != on;
         self.transparent = on;
     }
 

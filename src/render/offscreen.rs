@@ -81,6 +81,17 @@ impl Offscreen {
         width: u32,
         height: u32,
     ) -> Result<(), RenderError> {
+        self.frame(sim, view, cuboid, (width, height), false).map(|_| ())
+    }
+
+    fn frame(
+        &mut self,
+        sim: &Simulation,
+        view: &View,
+        cuboid: &Cuboid,
+        (width, height): (u32, u32),
+        only_if_due: bool,
+    ) -> Result<bool, RenderError> {
         let max = self.renderer.device().limits().max_texture_dimension_2d;
         if width == 0 || height == 0 || width > max || height > max {
             return Err(RenderError::BadSize { width, height, max });
@@ -96,8 +107,13 @@ impl Offscreen {
             self.renderer.set_cuboid(cuboid);
             self.cuboid_version = Some(cuboid.version());
         }
-        self.renderer.resize(width, height);
+        if self.renderer.size() != (width, height) {
+            self.renderer.resize(width, height);
+        }
         self.renderer.prepare(sim, view);
+        if only_if_due && !self.renderer.due() {
+            return Ok(false);
+        }
         let (_, target, _, _) = self.target.as_ref().expect("made above");
         let mut enc = self
             .renderer
@@ -105,7 +121,26 @@ impl Offscreen {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
         self.renderer.render(&mut enc, target);
         self.renderer.queue().submit([enc.finish()]);
-        Ok(())
+        Ok(true)
+    }
+
+    /// Draws only if the frame is due (`Renderer::due`), as a pane on a
+    /// page does: the target keeps the last frame drawn otherwise. True if
+    /// it drew; `read` then gives what the target shows.
+    pub fn draw_if_due(
+        &mut self,
+        sim: &Simulation,
+        view: &View,
+        cuboid: &Cuboid,
+        width: u32,
+        height: u32,
+    ) -> Result<bool, RenderError> {
+        self.frame(sim, view, cuboid, (width, height), true)
+    }
+
+    /// What the target holds (the last frame drawn).
+    pub fn read(&mut self) -> Result<RgbaImage, RenderError> {
+        self.read_back()
     }
 
     /// Waits for the GPU to finish what was submitted.

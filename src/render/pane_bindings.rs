@@ -60,16 +60,18 @@ impl PaneBindings {
         }
     }
 
-    pub(super) fn write(&self, queue: &wgpu::Queue, u: &PaneUniforms) {
+    /// Writes `u` unless it is what the buffer holds; true if it wrote.
+    pub(super) fn write(&self, queue: &wgpu::Queue, u: &PaneUniforms) -> bool {
         if self
             .written
             .get()
             .is_some_and(|w| bytemuck::bytes_of(&w) == bytemuck::bytes_of(u))
         {
-            return;
+            return false;
         }
         queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(u));
         self.written.set(Some(*u));
+        true
     }
 
     /// A bind group of these textures: none may be one the pass draws into.

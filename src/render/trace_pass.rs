@@ -79,7 +79,8 @@ impl TracePass {
 
     /// The spans to trace at `size`: those of the discs on S2 whose rays
     /// can meet water (the caps on S2, `outer`, and on S1, `inner`) or a
-    /// blade (`blades`, as `footprints::blade_marks` makes them).
+    /// blade (`blades`, as `footprints::blade_marks` makes them); true if
+    /// the spans or the features changed.
     #[allow(clippy::too_many_arguments)]
     pub(super) fn prepare(
         &mut self,
@@ -91,7 +92,8 @@ impl TracePass {
         blades: Vec<Cap>,
         size: (u32, u32),
         features: TraceFeatures,
-    ) {
+    ) -> bool {
+        let mut changed = self.features != features;
         self.features = features;
         let quad = |c: &Cap| footprints::quad(view, pane, c, size.0, size.1);
         let inner_quad = |c: &Cap| quad(&footprints::inner_mark(pane, c));
@@ -129,11 +131,13 @@ impl TracePass {
         }
         self.blades = blades;
         if self.spans.finish() {
+            changed = true;
             let spans = self.spans.corners();
             footprints::gaps(spans, size.0, size.1, &mut self.gap_corners);
             upload_vertices(device, queue, &mut self.span_buffer, "spans", corner_bytes(spans));
             upload_vertices(device, queue, &mut self.gaps, "gaps", corner_bytes(&self.gap_corners));
         }
+        changed
     }
 
     /// Makes the pipeline `record` will use for `target`, if any is needed.

@@ -71,6 +71,8 @@ pub struct RainApp {
     /// Frames presented in all, and since the current device started.
     frames: u64,
     device_frames: u64,
+    /// Frames that drew (the others showed the same picture again).
+    frames_drawn: u64,
     recoveries: u32,
     /// Why the last device that was replaced was lost.
     last_loss: Option<String>,
@@ -160,6 +162,7 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
         gpu_error: Arc::new(Mutex::new(None)),
         frames: 0,
         device_frames: 0,
+        frames_drawn: 0,
         recoveries: 0,
         last_loss: None,
         paused: false,
@@ -369,27 +372,35 @@ impl RainApp {
             .view
             .fitted(&self.sim, self.size.0 as f32 / self.size.1.max(1) as f32);
         gpu.renderer.prepare(&self.sim, &view);
-        let frame = match gpu.surface.get_current_texture() {
-            wgpu::CurrentSurfaceTexture::Success(t) | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
-            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
-                gpu.surface.configure(&gpu.device, &gpu.config);
-                return Ok(true);
-            }
-            _ => return Ok(true),
-        };
-        let target = frame.texture.create_view(&Default::default());
-        let mut enc = gpu
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
-        gpu.renderer.render(&mut enc, &target);
-        gpu.queue.submit([enc.finish()]);
-        gpu.queue.present(frame);
+        // Nothing the picture shows changed: the canvas keeps the last frame
+        // (a canvas not drawn to is not cleared), and nothing is submitted.
+        if gpu.renderer.due() {
+            let frame = match gpu.surface.get_current_texture() {
+                wgpu::CurrentSurfaceTexture::Success(t) | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
+                wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+                    gpu.surface.configure(&gpu.device, &gpu.config);
+                    gpu.renderer.resize(self.size.0, self.size.1);
+                    return Ok(true);
+                }
+                _ => return Ok(true),
+            };
+            let target = frame.texture.create_view(&Default::default());
+            let mut enc = gpu
+                .device
+                .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+            gpu.renderer.render(&mut enc, &target);
+            gpu.queue.submit([enc.finish()]);
+            gpu.queue.present(frame);
+            self.frames_drawn += 1;
+            let done = self.gpu_done.clone();
+            done.store(false, Ordering::SeqCst);
+            gpu.queue
+                .on_submitted_work_done(move || done.store(true, Ordering::SeqCst));
+        } else {
+            gpu.renderer.keep_last();
+        }
         self.frames += 1;
         self.device_frames += 1;
-        let done = self.gpu_done.clone();
-        done.store(false, Ordering::SeqCst);
-        gpu.queue
-            .on_submitted_work_done(move || done.store(true, Ordering::SeqCst));
         if self.first_frame_ms.is_none() {
             self.first_frame_ms = Some(now_ms());
         }
@@ -401,6 +412,15 @@ impl RainApp {
         }
         self.frame_ms = self.frame_ms * 0.9 + (now_ms() - t0) * 0.1;
         Ok(true)
+    }
+
+    /// Draws the next frame even if nothing it shows changed (a frame is
+    /// otherwise drawn only when the water, the view or the scene did; for
+    /// timing the drawing, or a canvas something else drew on).
+    pub fn redraw(&mut self) {
+        if let Some(g) = &mut self.gpu {
+            g.renderer.invalidate();
+        }
     }
 
     pub fn pause(&mut self) {

@@ -30,17 +30,33 @@ async function bench(query, timeout = 900000, pageName = 'index.html') {
   return r;
 }
 
-// BENCH_ONLY=cpu: only the main thread's part of a frame (#23's budgets),
-// 1280×720, 2,000 and 10,000 droplets, both backends, median of 40 frames.
-if (process.env.BENCH_ONLY === 'cpu') {
-  console.log('| backend | droplets | CPU ms (median of 40) | budget |\n|---|---|---|---|');
+// The main thread's part of a frame (#23's budgets): 1280×720, 2,000 and
+// 10,000 droplets, both backends, median of 40 frames; as a pane runs (a
+// frame draws only when the picture changes) and with every frame drawn;
+// and 2,000 under falling rain, where every frame has new water to draw.
+async function cpuRows() {
+  const rows = [];
   for (const backend of ['webgpu', 'webgl2']) {
-    for (const drops of [2000, 10000]) {
-      const r = await bench(`case=frame&backend=${backend}&w=1280&h=720&drops=${drops}&frames=40&warm=10`);
-      const budget = drops >= 5000 ? 1.5 : 0.5;
-      console.log(`| ${backend} | ${r.droplets} | ${r.cpuMedianMs.toFixed(2)} | ≤ ${budget} ms: ${r.cpuMedianMs <= budget ? 'pass' : 'falls short'} |`);
+    for (const [drops, extra, name] of [[2000, '', 'still'], [10000, '', 'still'], [2000, '&rainRate=1500', 'rain falling']]) {
+      const q = `case=frame&backend=${backend}&w=1280&h=720&drops=${drops}&frames=40&warm=10${extra}`;
+      const due = await bench(`${q}&draw=due`);
+      const every = await bench(q);
+      rows.push({ backend, name, droplets: due.droplets, cpuMedianMs: due.cpuMedianMs, framesDrawn: due.framesDrawn,
+        drawnCpuMedianMs: due.drawnCpuMedianMs, everyCpuMedianMs: every.cpuMedianMs, budget: name === 'still' ? (drops >= 5000 ? 1.5 : 0.5) : null });
     }
   }
+  return rows;
+}
+function printCpu(rows) {
+  console.log('| backend | water | droplets | CPU ms, as the pane runs | frames drawn (of 40) | CPU ms of a frame that draws | CPU ms, every frame drawn | budget |\n|---|---|---|---|---|---|---|---|');
+  const f = (x) => (typeof x === 'number' ? x.toFixed(2) : '—');
+  for (const r of rows) {
+    const verdict = r.budget === null ? '—' : `≤ ${r.budget} ms: ${r.cpuMedianMs <= r.budget ? 'pass' : 'falls short'}`;
+    console.log(`| ${r.backend} | ${r.name} | ${r.droplets} | ${f(r.cpuMedianMs)} | ${r.framesDrawn} | ${f(r.drawnCpuMedianMs)} | ${f(r.everyCpuMedianMs)} | ${verdict} |`);
+  }
+}
+if (process.env.BENCH_ONLY === 'cpu') {
+  printCpu(await cpuRows());
   await browser.close();
   process.exit(0);
 }
@@ -139,6 +155,7 @@ for (const backend of ['webgpu', 'webgl2']) {
   }
 }
 result.switches = await switches();
+result.cpu = await cpuRows();
 await browser.close();
 
 mkdirSync(dirname(outPath), { recursive: true });
@@ -162,12 +179,8 @@ console.log(`budget: WebGL2 path ≤ 1.2 MB gzip: ${f(result.sizes.webgl2.gzip /
 console.log(`\n## frame time in the page (frame's work to GPU completion, ${frames} frames after 10 warm-up)\n`);
 console.log('| backend | size | droplets | median ms | p95 ms | simulation ms | rendering ms | pixels traced |\n|---|---|---|---|---|---|---|---|');
 for (const r of result.frame) console.log(`| ${r.backend} | ${r.w}×${r.h} | ${r.droplets} | ${f(r.medianMs, 1)} | ${f(r.p95Ms, 1)} | ${f(r.simMedianMs, 2)} | ${f(r.renderMedianMs, 1)} | ${f(100 * r.tracedShare, 0)}% |`);
-console.log(`\n## the main thread's part of a frame (the frame call alone, the GPU idle before it; median of ${frames})\n`);
-console.log('| backend | droplets | CPU ms | budget |\n|---|---|---|---|');
-for (const r of result.frame.filter((r) => r.w === 1280 && r.h === 720)) {
-  const budget = r.droplets >= 5000 ? 1.5 : r.droplets >= 1000 ? 0.5 : null;
-  console.log(`| ${r.backend} | ${r.droplets} | ${f(r.cpuMedianMs, 2)} | ${budget === null ? '—' : `≤ ${budget} ms: ${verdict(r.cpuMedianMs <= budget)}`} |`);
-}
+console.log('\n## the main thread\'s part of a frame (the frame call alone, the GPU idle before it; 1280×720, median of 40)\n');
+printCpu(result.cpu);
 console.log(`\n## the lens, fog and mist (1280×720, 2,000 droplets), rain falling (10,000): against the rows above\n`);
 console.log('| backend | case | droplets | median ms | p95 ms | rendering ms | caps drawn (last frame) | ×still pinhole |\n|---|---|---|---|---|---|---|---|');
 for (const r of result.looks) {

@@ -3,7 +3,8 @@
 // show their water with a bounded number of live GPU contexts, reduced
 // motion starts paused with a play button, the automatic render scale keeps
 // a tight budget and comes back, and a hundred removals and hidings leave
-// memory and devices bounded. Chromium; both backends where it matters.
+// memory and devices bounded, and a still pane draws nothing. Chromium;
+// both backends where it matters.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { launch, open, useBrowser, waitFor } from './helpers.mjs';
@@ -117,6 +118,52 @@ for (const backend of ['webgl2', 'webgpu']) {
     }));
     assert.match(msg, /render-scale="tiny" is invalid/);
     assert.equal(await page.evaluate(scale), full, 'the setting kept');
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+}
+
+// What a still pane submits to the GPU: WebGPU queue submits, or WebGL2
+// draw calls and flushes, counted from here on.
+const countSubmits = () => {
+  window.__submits = 0;
+  const count = (proto, names) => {
+    for (const n of names) {
+      const f = proto?.[n];
+      if (typeof f !== 'function') continue;
+      proto[n] = function (...a) { window.__submits++; return f.apply(this, a); };
+    }
+  };
+  if (window.GPUQueue) count(GPUQueue.prototype, ['submit']);
+  count(WebGL2RenderingContext.prototype, ['drawArrays', 'drawArraysInstanced', 'drawElements', 'drawElementsInstanced', 'flush']);
+};
+
+for (const backend of ['webgl2', 'webgpu']) {
+  test(`${backend}: a pane whose water is still draws nothing and keeps its picture; a change is drawn at once`, async () => {
+    const { page, errors } = await chromium.open(`embed.html?backend=${backend}&preset=fig11`, { width: 480, height: 320 },
+      () => window.rainpane?.app && window.rainpane.stats().sceneReady && window.rainpane.stats().frames > 2);
+    const pane = await page.$('rain-pane');
+    const progress = () => window.rainpane.stats().frames;
+    await page.evaluate(() => window.rainpane.pause());
+    await page.evaluate(() => new Promise((r) => setTimeout(r, 200)));
+    await page.evaluate(countSubmits);
+    const before = await page.evaluate(() => window.rainpane.stats());
+    await waitFor(page, (n) => window.rainpane.stats().frames >= n + 30, { arg: before.frames, progress, what: '30 frames' });
+    const still = await page.evaluate(() => ({ drawn: window.rainpane.stats().framesDrawn, submits: window.__submits }));
+    assert.deepEqual([still.drawn - before.framesDrawn, still.submits], [0, 0], 'thirty still frames: none drawn, nothing submitted');
+    const kept = await pane.screenshot();
+    // The same frame drawn afresh is the picture the canvas kept.
+    await page.evaluate(() => window.rainpane.app.redraw());
+    await waitFor(page, (n) => window.rainpane.stats().framesDrawn > n, { arg: still.drawn, progress, what: 'one frame drawn' });
+    await waitFor(page, (n) => window.rainpane.stats().frames >= n + 3, { arg: (await page.evaluate(progress)), progress, what: 'three frames' });
+    assert.equal(await page.evaluate(() => window.rainpane.stats().framesDrawn), still.drawn + 1, 'one redraw, then still again');
+    assert.ok(await page.evaluate(() => window.__submits) > 0, 'the redraw submitted');
+    const drawn = await pane.screenshot();
+    assert.ok(kept.equals(drawn), 'the kept picture is the frame drawn afresh');
+    // A change the picture shows (the lens) is drawn at the next frame.
+    await page.evaluate(() => window.rainpane.setParams({ aperture: 0.4, focus: 50 }));
+    await waitFor(page, (n) => window.rainpane.stats().framesDrawn > n, { arg: still.drawn + 1, progress, what: 'the lens drawn' });
+    assert.ok(!(await pane.screenshot()).equals(drawn), 'the lens changed the picture');
     assert.deepEqual(errors, []);
     await page.close();
   });

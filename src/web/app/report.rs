@@ -67,6 +67,7 @@ impl RainApp {
             put("lostReason", r.into());
         }
         put("frames", (self.frames as f64).into());
+        put("framesDrawn", (self.frames_drawn as f64).into());
         put("recoveries", self.recoveries.into());
         put("gpuReleased", self.gpu.is_none().into());
         let (traced, pixels) = self.gpu.as_ref().map_or((0, 0), |g| g.renderer.traced_pixels());
@@ -98,7 +99,7 @@ impl RainApp {
     /// evaporatedMass, fogMass, fogCondensed, fogEvaporated, fogWiped,
     /// mistMass, glassDistance, steps, time, paused, preset, wiperPhase,
     /// wiperBead, scene, sceneReady, width, height, seed, lost, lostReason?,
-    /// frames, recoveries, gpuReleased, tracedPixels, pixels, capsDrawn,
+    /// frames, framesDrawn, recoveries, gpuReleased, tracedPixels, pixels, capsDrawn,
     /// dryDraws, lastError?, firstFrameMs? }` (? only where there is one).
     pub fn stats(&self) -> js_sys::Object {
         self.stat_object()

@@ -66,6 +66,7 @@ impl RainApp {
 
     /// `setParams` of `pairs` (already read from the page's object).
     pub(super) fn set_pairs(&mut self, pairs: Vec<(String, Value)>) -> Result<(), JsError> {
+        let before = crate::app::params::values(self.sim.params(), &self.pane_state());
         let mut params: Params = self.sim.params().clone();
         let mut extra = apply_pairs(&pairs, &mut params)?;
         let fresh = match extra.preset.filter(|&p| p != self.preset) {
@@ -91,7 +92,8 @@ impl RainApp {
         self.apply_settings(&extra, scene);
         if new_run {
             self.new_log();
-        } else {
+        } else if crate::app::params::values(self.sim.params(), &self.pane_state()) != before {
+            // A call that changed nothing (`setParams(params())`) is no action.
             self.log.params(pairs);
         }
         Ok(())
