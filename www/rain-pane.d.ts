@@ -166,8 +166,10 @@ export interface RainPaneStats {
   lost: boolean;
   /** Why the last device was lost, if one was */
   lostReason?: string;
-  /** Frames drawn */
+  /** Frames shown: drawn, or kept where nothing changed */
   frames: number;
+  /** Frames that drew (a still pane draws none and submits nothing) */
+  framesDrawn: number;
   /** Devices replaced */
   recoveries: number;
   /** The GPU was given back (out of the page) */
