@@ -41,18 +41,18 @@ async function cpuRows() {
       const q = `case=frame&backend=${backend}&w=1280&h=720&drops=${drops}&frames=40&warm=10${extra}`;
       const due = await bench(`${q}&draw=due`);
       const every = await bench(q);
-      rows.push({ backend, name, droplets: due.droplets, cpuMedianMs: due.cpuMedianMs, framesDrawn: due.framesDrawn,
+      rows.push({ backend, name, droplets: due.droplets, cpuMedianMs: due.cpuMedianMs, cpuMeanMs: due.cpuMeanMs, framesDrawn: due.framesDrawn,
         drawnCpuMedianMs: due.drawnCpuMedianMs, everyCpuMedianMs: every.cpuMedianMs, budget: name === 'still' ? (drops >= 5000 ? 1.5 : 0.5) : null });
     }
   }
   return rows;
 }
 function printCpu(rows) {
-  console.log('| backend | water | droplets | CPU ms, as the pane runs | frames drawn (of 40) | CPU ms of a frame that draws | CPU ms, every frame drawn | budget |\n|---|---|---|---|---|---|---|---|');
+  console.log('| backend | water | droplets | CPU ms, as the pane runs: median (mean) | frames drawn (of 40) | CPU ms of a frame that draws | CPU ms, every frame drawn | budget |\n|---|---|---|---|---|---|---|---|');
   const f = (x) => (typeof x === 'number' ? x.toFixed(2) : '—');
   for (const r of rows) {
     const verdict = r.budget === null ? '—' : `≤ ${r.budget} ms: ${r.cpuMedianMs <= r.budget ? 'pass' : 'falls short'}`;
-    console.log(`| ${r.backend} | ${r.name} | ${r.droplets} | ${f(r.cpuMedianMs)} | ${r.framesDrawn} | ${f(r.drawnCpuMedianMs)} | ${f(r.everyCpuMedianMs)} | ${verdict} |`);
+    console.log(`| ${r.backend} | ${r.name} | ${r.droplets} | ${f(r.cpuMedianMs)} (${f(r.cpuMeanMs)}) | ${r.framesDrawn} | ${f(r.drawnCpuMedianMs)} | ${f(r.everyCpuMedianMs)} | ${verdict} |`);
   }
 }
 if (process.env.BENCH_ONLY === 'cpu') {

@@ -111,6 +111,34 @@ for (const engine of ONLY) describe(engine, () => {
     return '✓';
   });
 
+  // Paused, nothing the picture shows changes: no frame draws, and the
+  // canvas the engine composites keeps the last one (a screenshot before
+  // and after drawing that frame afresh is the same).
+  check('still pane', async () => {
+    const frames = () => window.rainpane.stats().frames;
+    await page.evaluate(() => { window.rainpane.pause(); });
+    try { return await stillPane(frames); } finally { await page.evaluate(() => { window.rainpane.play(); }); }
+  });
+  const stillPane = async (frames) => {
+    // The street behind is made a slice a frame until it is whole.
+    await page.waitFor(() => window.rainpane.stats().sceneReady, null, 'the whole street');
+    let f = await page.evaluate(frames);
+    await page.waitFor((n) => window.rainpane.stats().frames >= n + 5, f, 'five paused frames');
+    const drawn = await page.evaluate(() => window.rainpane.stats().framesDrawn);
+    f = await page.evaluate(frames);
+    await page.waitFor((n) => window.rainpane.stats().frames >= n + 20, f, 'twenty still frames');
+    assert.equal(await page.evaluate(() => window.rainpane.stats().framesDrawn), drawn, 'no still frame drew');
+    const [a, b] = [`${out}/engine-${engine}-kept.png`, `${out}/engine-${engine}-redrawn.png`];
+    await page.screenshot(a);
+    await page.evaluate(() => window.rainpane.app.redraw());
+    await page.waitFor((n) => window.rainpane.stats().framesDrawn > n, drawn, 'the frame drawn again');
+    f = await page.evaluate(frames);
+    await page.waitFor((n) => window.rainpane.stats().frames >= n + 3, f, 'three more frames');
+    await page.screenshot(b);
+    assert.ok(readFileSync(a).equals(readFileSync(b)), 'the kept picture is the frame drawn again');
+    return '✓';
+  };
+
   // A picture made in the page, handed over as a File (as an <input type=file> gives it).
   const file = (w, h, type, name) => `(() => new Promise((resolve) => {
     const c = document.createElement('canvas'); c.width = ${w}; c.height = ${h};
@@ -363,7 +391,7 @@ for (const engine of ONLY) describe(engine, () => {
   });
 });
 
-const ROWS = ['backend', 'setParams', 'photo upload', 'panorama', 'live canvas', 'video', 'transparent layer', 'lens', 'fog', 'wipers',
+const ROWS = ['backend', 'setParams', 'still pane', 'photo upload', 'panorama', 'live canvas', 'video', 'transparent layer', 'lens', 'fog', 'wipers',
   'inspector', 'picture', 'clip', 'replay', 'element life', 'lost WebGL context', 'lesson page', 'backend=webgpu'];
 
 after(() => {
