@@ -152,3 +152,54 @@ fn a_finger_in_standing_fog_is_drawn_though_no_droplet_changed() {
     assert!(pair.frame("a finger's stroke", &sim, &view, &cuboid, size));
     assert!(!pair.frame("the stroke kept", &sim, &view, &cuboid, size));
 }
+
+#[test]
+fn the_gpu_times_a_frame_where_the_device_has_timestamp_queries() {
+    use rainpane::render::GpuTimer;
+    let mut g = Offscreen::new().unwrap();
+    let sim = common::wiping(1, 1.0);
+    let view = View::windshield();
+    let cuboid = day(&view);
+    let (w, h) = (320, 247);
+    g.draw(&sim, &view, &cuboid, w, h).unwrap();
+    let has = g.adapter_info().clone();
+    let r = g.renderer();
+    let Some(mut timer) = GpuTimer::new(r.device(), r.queue()) else {
+        assert!(
+            !r.device().features().contains(wgpu::Features::TIMESTAMP_QUERY),
+            "the device has timestamp queries but no timer was made"
+        );
+        eprintln!("{} has no timestamp queries: nothing to time", has.name);
+        return;
+    };
+    let target = r.device().create_texture(&wgpu::TextureDescriptor {
+        label: Some("timed"),
+        size: wgpu::Extent3d {
+            width: w,
+            height: h,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: r.format(),
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+        view_formats: &[],
+    });
+    let target = target.create_view(&Default::default());
+    for _ in 0..2 {
+        r.invalidate();
+        r.prepare(&sim, &view);
+        let mut enc = r.device().create_command_encoder(&Default::default());
+        timer.begin(&mut enc);
+        r.render(&mut enc, &target);
+        timer.end(&mut enc);
+        r.queue().submit([enc.finish()]);
+        timer.submitted();
+        r.device().poll(wgpu::PollType::wait_indefinitely()).unwrap();
+        let ms = timer.take().expect("the frame's time, once the GPU is done");
+        eprintln!("{}: a frame of {w}×{h} took {ms:.3} ms on the GPU", has.name);
+        assert!(ms > 0.0 && ms < 60_000.0, "{ms} ms");
+        assert_eq!(timer.take(), None, "each time is read once");
+    }
+}

@@ -171,14 +171,20 @@ export const guestMethods = {
   },
 
   /**
-   * After each drawn frame: its interval (the frame cadence, which on every
-   * backend includes the GPU's time, since a frame waits for the last) goes
-   * into a window; a full window over budget lowers the scale a step, one
-   * well under budget raises it back.
+   * After each frame: the GPU's own time for a drawn frame where the device
+   * has timestamp queries (WebGPU; `stats().scaleBy` "gpu"), else the
+   * frame's interval (the cadence, which includes the GPU's time, since a
+   * frame waits for the last) goes into a window; a full window over budget
+   * lowers the scale a step, one well under budget raises it back.
    */
   _measureFrame(interval) {
-    if (this._scaleMode() !== 'auto' || !(interval > 0)) return;
-    this._intervals.push(interval);
+    // Read every frame: each time is given once.
+    const gpu = this.app?.timesGpu?.() ? this.app.gpuTime() : undefined;
+    this._scaleBy = this.app?.timesGpu?.() ? 'gpu' : 'cadence';
+    if (this._scaleMode() !== 'auto') return;
+    const sample = this._scaleBy === 'gpu' ? gpu : interval;
+    if (!(sample > 0)) return;
+    this._intervals.push(sample);
     if (this._intervals.length < WINDOW) return;
     const sorted = [...this._intervals].sort((a, b) => a - b);
     const median = sorted[sorted.length >> 1];

@@ -57,7 +57,7 @@ export const PARAMS = Object.freeze([
 ].map(Object.freeze));
 
 /** The fields of stats(). */
-export const STATS = Object.freeze(["backend", "fps", "weathering", "weatheredMs", "weatheredAtMs", "frameMs", "simMs", "running", "wetPoints", "totalMass", "fedMass", "drainedMass", "evaporatedMass", "fogMass", "fogCondensed", "fogEvaporated", "fogWiped", "mistMass", "glassDistance", "steps", "time", "paused", "preset", "wiperPhase", "wiperBead", "scene", "sceneReady", "width", "height", "seed", "lost", "lostReason", "frames", "framesDrawn", "recoveries", "gpuReleased", "tracedPixels", "pixels", "capsDrawn", "dryDraws", "lastError", "firstFrameMs", "visible", "renderScale", "cpuMs"]);
+export const STATS = Object.freeze(["backend", "fps", "weathering", "weatheredMs", "weatheredAtMs", "frameMs", "simMs", "running", "wetPoints", "totalMass", "fedMass", "drainedMass", "evaporatedMass", "fogMass", "fogCondensed", "fogEvaporated", "fogWiped", "mistMass", "glassDistance", "steps", "time", "paused", "preset", "wiperPhase", "wiperBead", "scene", "sceneReady", "width", "height", "seed", "lost", "lostReason", "frames", "gpuMs", "framesDrawn", "recoveries", "gpuReleased", "tracedPixels", "pixels", "capsDrawn", "dryDraws", "lastError", "firstFrameMs", "visible", "renderScale", "cpuMs", "scaleBy"]);
 
 /**
  * A parameter's value from text, an attribute's or the address's (one rule

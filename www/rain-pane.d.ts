@@ -168,6 +168,8 @@ export interface RainPaneStats {
   lostReason?: string;
   /** Frames shown: drawn, or kept where nothing changed */
   frames: number;
+  /** The GPU's own time for a recent frame, ms (timestamp queries: WebGPU) */
+  gpuMs?: number;
   /** Frames that drew (a still pane draws none and submits nothing) */
   framesDrawn: number;
   /** Devices replaced */
@@ -192,6 +194,8 @@ export interface RainPaneStats {
   renderScale: number;
   /** The frame call's main-thread milliseconds (simulation step included), median of the last 60 frames */
   cpuMs: number;
+  /** What the automatic render scale measures: "gpu" (timestamp queries) or "cadence" (the frame interval) */
+  scaleBy: string;
 }
 
 /** A background file read, or refused and why. */

@@ -491,7 +491,7 @@ export class RainPaneElement extends HTMLElement {
   /** What the pane is doing now (rain-pane.d.ts's RainPaneStats lists every field). */
   stats() {
     const cpu = [...this._cpu].sort((a, b) => a - b);
-    return { ...this._need().stats(), visible: this._visible(), renderScale: this._renderScale(), cpuMs: cpu.length ? cpu[cpu.length >> 1] : 0 };
+    return { ...this._need().stats(), visible: this._visible(), renderScale: this._renderScale(), scaleBy: this._scaleBy || 'cadence', cpuMs: cpu.length ? cpu[cpu.length >> 1] : 0 };
   }
 
   /**

@@ -169,6 +169,11 @@ pub const STATS: &[Member] = &[
     f("lostReason", "string", "Why the last device was lost, if one was"),
     f("frames", "number", "Frames shown: drawn, or kept where nothing changed"),
     f(
+        "gpuMs",
+        "number",
+        "The GPU's own time for a recent frame, ms (timestamp queries: WebGPU)",
+    ),
+    f(
         "framesDrawn",
         "number",
         "Frames that drew (a still pane draws none and submits nothing)",
@@ -204,10 +209,15 @@ pub const ELEMENT_STATS: &[Member] = &[
         "number",
         "The frame call's main-thread milliseconds (simulation step included), median of the last 60 frames",
     ),
+    f(
+        "scaleBy",
+        "string",
+        "What the automatic render scale measures: \"gpu\" (timestamp queries) or \"cadence\" (the frame interval)",
+    ),
 ];
 
 /// Stats that are there only sometimes.
-pub(super) const OPTIONAL_STATS: &[&str] = &["lostReason", "lastError", "firstFrameMs"];
+pub(super) const OPTIONAL_STATS: &[&str] = &["lostReason", "lastError", "firstFrameMs", "gpuMs"];
 
 /// The defaults: the `rain` preset's parameters and view, the element's own.
 pub fn defaults() -> Vec<(&'static str, Value)> {

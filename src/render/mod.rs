@@ -27,6 +27,7 @@ use background::Background;
 use caps_pass::CapsPass;
 use compose_pass::ComposePass;
 use dry_pass::DryPass;
+pub use gpu_timer::GpuTimer;
 use lattice_pass::LatticePass;
 use pane_bindings::{PaneBindings, PaneTextures};
 use resources::{plain_texture, shader_module};
@@ -44,6 +45,7 @@ mod compose_pass;
 mod dry_pass;
 mod faces;
 mod frame;
+mod gpu_timer;
 mod lattice_pass;
 mod mips;
 #[cfg(not(target_arch = "wasm32"))]
@@ -111,11 +113,12 @@ impl fmt::Display for RenderError {
 impl std::error::Error for RenderError {}
 
 /// The device the renderer needs: WebGL2's limits (at the adapter's own
-/// resolution limits), no optional features. Used natively and in the page.
+/// resolution limits); timestamp queries where the adapter has them
+/// (`GpuTimer`), nothing else optional. Used natively and in the page.
 pub fn device_descriptor(adapter: &wgpu::Adapter) -> wgpu::DeviceDescriptor<'static> {
     wgpu::DeviceDescriptor {
         label: Some("rainpane"),
-        required_features: wgpu::Features::empty(),
+        required_features: adapter.features() & wgpu::Features::TIMESTAMP_QUERY,
         required_limits: wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
         experimental_features: Default::default(),
         memory_hints: wgpu::MemoryHints::Performance,

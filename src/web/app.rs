@@ -73,6 +73,8 @@ pub struct RainApp {
     device_frames: u64,
     /// Frames that drew (the others showed the same picture again).
     frames_drawn: u64,
+    /// The GPU's own time for the latest frame timed (`gpuTime`).
+    gpu_ms: Option<f64>,
     recoveries: u32,
     /// Why the last device that was replaced was lost.
     last_loss: Option<String>,
@@ -163,6 +165,7 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
         frames: 0,
         device_frames: 0,
         frames_drawn: 0,
+        gpu_ms: None,
         recoveries: 0,
         last_loss: None,
         paused: false,
@@ -388,9 +391,18 @@ impl RainApp {
             let mut enc = gpu
                 .device
                 .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+            if let Some(t) = &mut gpu.timer {
+                t.begin(&mut enc);
+            }
             gpu.renderer.render(&mut enc, &target);
+            if let Some(t) = &mut gpu.timer {
+                t.end(&mut enc);
+            }
             gpu.queue.submit([enc.finish()]);
             gpu.queue.present(frame);
+            if let Some(t) = &mut gpu.timer {
+                t.submitted();
+            }
             self.frames_drawn += 1;
             let done = self.gpu_done.clone();
             done.store(false, Ordering::SeqCst);
@@ -412,6 +424,23 @@ impl RainApp {
         }
         self.frame_ms = self.frame_ms * 0.9 + (now_ms() - t0) * 0.1;
         Ok(true)
+    }
+
+    /// The GPU's own time, in ms, for the latest drawn frame it finished
+    /// since the last call; undefined where the device has no timestamp
+    /// queries (WebGL2) or no frame finished since (the element's automatic
+    /// render scale reads it, and falls back on the frame cadence).
+    #[wasm_bindgen(js_name = gpuTime)]
+    pub fn gpu_time(&mut self) -> Option<f64> {
+        let ms = self.gpu.as_ref()?.timer.as_ref()?.take()?;
+        self.gpu_ms = Some(ms);
+        Some(ms)
+    }
+
+    /// Whether the device has timestamp queries (`gpuTime` gives times).
+    #[wasm_bindgen(js_name = timesGpu)]
+    pub fn times_gpu(&self) -> bool {
+        self.gpu.as_ref().is_some_and(|g| g.timer.is_some())
     }
 
     /// Draws the next frame even if nothing it shows changed (a frame is

@@ -38,6 +38,8 @@ pub(crate) struct Gpu {
     pub(crate) backend: &'static str,
     /// The surface's alpha modes (a transparent layer needs PreMultiplied).
     pub(crate) alpha_modes: Vec<wgpu::CompositeAlphaMode>,
+    /// The GPU's own time for a frame, where the device has timestamp queries.
+    pub(crate) timer: Option<crate::render::GpuTimer>,
 }
 
 impl Gpu {
@@ -59,6 +61,8 @@ impl Gpu {
         if self.config.alpha_mode != want {
             self.config.alpha_mode = want;
             self.surface.configure(&self.device, &self.config);
+            // A canvas configured again is blank until drawn.
+            self.renderer.invalidate();
         }
     }
 }
@@ -168,7 +172,9 @@ async fn finish_gpu(
     surface.configure(&device, &config);
     let f32_ok = crate::render::caps_float32_supported(&adapter);
     let renderer = Renderer::new(&device, &queue, format, f32_ok);
+    let timer = crate::render::GpuTimer::new(&device, &queue);
     Ok(Gpu {
+        timer,
         surface,
         device,
         queue,

@@ -112,6 +112,15 @@ for (const backend of ['webgl2', 'webgpu']) {
     await waitFor(page, (full) => window.rainpane.stats().renderScale >= full, { arg: full, progress, what: 'the scale back' });
     const big = await page.evaluate(() => window.rainpane.stats().width);
     assert.ok(big > small[0] * 1.5, `the canvas grew back: ${small[0]} → ${big}`);
+    // Measured by the GPU's own clock where the device has timestamp queries.
+    const by = await page.evaluate(async () => {
+      const a = navigator.gpu && await navigator.gpu.requestAdapter();
+      const s = window.rainpane.stats();
+      return { timestamps: Boolean(a?.features.has('timestamp-query')), scaleBy: s.scaleBy, gpuMs: s.gpuMs, backend: s.backend };
+    });
+    const expect = by.backend === 'webgpu' && by.timestamps ? 'gpu' : 'cadence';
+    assert.equal(by.scaleBy, expect, `measured by ${by.scaleBy} on ${by.backend}`);
+    if (expect === 'gpu') assert.ok(by.gpuMs > 0, `the GPU's own time for a frame: ${by.gpuMs} ms`);
     const msg = await page.evaluate(() => new Promise((res) => {
       window.rainpane.addEventListener('error', (e) => res(e.detail.message), { once: true });
       window.rainpane.setAttribute('render-scale', 'tiny');

@@ -68,6 +68,9 @@ impl RainApp {
         }
         put("frames", (self.frames as f64).into());
         put("framesDrawn", (self.frames_drawn as f64).into());
+        if let Some(ms) = self.gpu_ms {
+            put("gpuMs", ms.into());
+        }
         put("recoveries", self.recoveries.into());
         put("gpuReleased", self.gpu.is_none().into());
         let (traced, pixels) = self.gpu.as_ref().map_or((0, 0), |g| g.renderer.traced_pixels());
