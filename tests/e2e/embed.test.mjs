@@ -31,6 +31,7 @@ for (const backend of ['webgl2', 'webgpu']) {
       pane.pause();
       const c = pane.app.canvas();
       pane.app.addDropletAt(c.width / 2, c.height / 2, 0.4);
+      pane.app.redraw();
       pane.app.frame(0);
       const g = document.createElement('canvas');
       g.width = c.width; g.height = c.height;

@@ -14,6 +14,8 @@ const open = (...args) => openIn(browser, ...args);
 /** Mean absolute difference of neighbouring pixels' luma over a band of the canvas (rows y0..y1 as fractions). */
 const contrast = (page, y0, y1, x0 = 0.15, x1 = 0.85) => page.evaluate(([y0, y1, x0, x1]) => {
   const pane = window.rainpane;
+  // Drawn in this task, even if nothing changed: a composited canvas reads back blank.
+  pane.app.redraw();
   pane.app.frame(0);
   const c = pane.app.canvas();
   const g = document.createElement('canvas');

@@ -101,8 +101,13 @@ export async function waitSteps(page, n, sel = null, key = 'steps', timeout = 60
   await page.waitForFunction(([s, k, target]) => (s ? document.querySelector(s) : window.rainpane).stats()[k] >= target, [sel, key, start + n], { timeout });
 }
 
-/** The RGBA of the canvas's centre: a frame drawn and read back in one task, before the page composites it. */
+/**
+ * The RGBA of the canvas's centre: a frame drawn and read back in one task,
+ * before the page composites it (drawn even if nothing changed: a pane
+ * draws only when something did, and a composited canvas reads back blank).
+ */
 export const centrePixel = (page) => page.evaluate(() => {
+  window.rainpane.app.redraw();
   window.rainpane.app.frame(0);
   const c = window.rainpane.app.canvas();
   const g = document.createElement('canvas');
