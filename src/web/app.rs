@@ -68,7 +68,8 @@ pub struct RainApp {
     lost: Arc<AtomicBool>,
     lost_reason: Arc<Mutex<Option<String>>>,
     gpu_error: Arc<Mutex<Option<String>>>,
-    /// Frames presented in all, and since the current device started.
+    /// Frames shown in all (drawn, or kept where nothing changed), and
+    /// frames drawn since the current device started.
     frames: u64,
     device_frames: u64,
     /// Frames that drew (the others showed the same picture again).
@@ -404,6 +405,7 @@ impl RainApp {
                 t.submitted();
             }
             self.frames_drawn += 1;
+            self.device_frames += 1;
             let done = self.gpu_done.clone();
             done.store(false, Ordering::SeqCst);
             gpu.queue
@@ -412,7 +414,6 @@ impl RainApp {
             gpu.renderer.keep_last();
         }
         self.frames += 1;
-        self.device_frames += 1;
         if self.first_frame_ms.is_none() {
             self.first_frame_ms = Some(now_ms());
         }
