@@ -166,7 +166,7 @@ async fn app_refuses_bad_values_and_keeps_going() {
 #[wasm_bindgen_test]
 async fn stats_and_params_are_what_the_types_say() {
     use rainpane::app::param_table::{Scope, TABLE};
-    use rainpane::app::spec::STATS;
+    use rainpane::app::spec::{OPTIONAL_STATS, STATS};
     let c = canvas(64, 48);
     let mut app = create_app_for_tests(c, "webgl2", "rain", "day").await.unwrap();
     assert!(app.frame(1.0 / 60.0).map_err(|_| "frame").unwrap());
@@ -180,7 +180,7 @@ async fn stats_and_params_are_what_the_types_say() {
     for k in &stats {
         assert!(declared.contains(&k.as_str()), "stats().{k} is not in app::spec::STATS");
     }
-    for k in declared.iter().filter(|k| !["lostReason", "lastError"].contains(k)) {
+    for k in declared.iter().filter(|k| !OPTIONAL_STATS.contains(k)) {
         assert!(stats.iter().any(|s| s == k), "stats() has no {k}");
     }
     // params() holds the table's setParams keys, and takes itself back unchanged.

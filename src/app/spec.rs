@@ -217,7 +217,7 @@ pub const ELEMENT_STATS: &[Member] = &[
 ];
 
 /// Stats that are there only sometimes.
-pub(super) const OPTIONAL_STATS: &[&str] = &["lostReason", "lastError", "firstFrameMs", "gpuMs"];
+pub const OPTIONAL_STATS: &[&str] = &["lostReason", "lastError", "firstFrameMs", "gpuMs"];
 
 /// The defaults: the `rain` preset's parameters and view, the element's own.
 pub fn defaults() -> Vec<(&'static str, Value)> {
