@@ -195,7 +195,18 @@ async fn stats_and_params_are_what_the_types_say() {
     table.sort();
     assert_eq!(names, table);
     let (time, snapshot) = (app.simulation().time(), app.simulation().snapshot());
+    let logged = |app: &RainApp| {
+        let log = app.actions().map_err(|_| "actions").unwrap();
+        js_sys::Array::from(&js_sys::Reflect::get(&log, &"actions".into()).unwrap()).length()
+    };
+    let before = logged(&app);
     app.set_params(params.into()).map_err(|_| "round trip").unwrap();
     assert_eq!(app.simulation().snapshot(), snapshot, "the same water");
     assert_eq!(app.simulation().time(), time);
+    // A call that changed nothing is no action in the run's log; one that did is.
+    assert_eq!(logged(&app), before, "setParams(params()) was logged");
+    let o = js_sys::Object::new();
+    js_sys::Reflect::set(&o, &"angle".into(), &40.0.into()).unwrap();
+    app.set_params(o.into()).map_err(|_| "angle").unwrap();
+    assert_eq!(logged(&app), before + 1, "a change is logged");
 }
