@@ -179,10 +179,11 @@ export const guestMethods = {
    */
   _measureFrame(interval) {
     // Read every frame: each time is given once.
-    const gpu = this.app?.timesGpu?.() ? this.app.gpuTime() : undefined;
-    this._scaleBy = this.app?.timesGpu?.() ? 'gpu' : 'cadence';
+    const timed = Boolean(this.app?.timesGpu());
+    const gpu = timed ? this.app.gpuTime() : undefined;
+    this._scaleBy = timed ? 'gpu' : 'cadence';
     if (this._scaleMode() !== 'auto') return;
-    const sample = this._scaleBy === 'gpu' ? gpu : interval;
+    const sample = timed ? gpu : interval;
     if (!(sample > 0)) return;
     this._intervals.push(sample);
     if (this._intervals.length < WINDOW) return;

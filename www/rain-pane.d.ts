@@ -195,7 +195,7 @@ export interface RainPaneStats {
   /** The frame call's main-thread milliseconds (simulation step included), median of the last 60 frames */
   cpuMs: number;
   /** What the automatic render scale measures: "gpu" (timestamp queries) or "cadence" (the frame interval) */
-  scaleBy: string;
+  scaleBy: 'gpu' | 'cadence';
 }
 
 /** A background file read, or refused and why. */

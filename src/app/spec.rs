@@ -211,7 +211,7 @@ pub const ELEMENT_STATS: &[Member] = &[
     ),
     f(
         "scaleBy",
-        "string",
+        "'gpu' | 'cadence'",
         "What the automatic render scale measures: \"gpu\" (timestamp queries) or \"cadence\" (the frame interval)",
     ),
 ];

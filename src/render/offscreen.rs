@@ -69,7 +69,7 @@ impl Offscreen {
         height: u32,
     ) -> Result<RgbaImage, RenderError> {
         self.draw(sim, view, cuboid, width, height)?;
-        self.read_back()
+        self.read()
     }
 
     /// Renders without reading back (for timing the GPU frame).
@@ -138,11 +138,6 @@ impl Offscreen {
         self.frame(sim, view, cuboid, (width, height), true)
     }
 
-    /// What the target holds (the last frame drawn).
-    pub fn read(&mut self) -> Result<RgbaImage, RenderError> {
-        self.read_back()
-    }
-
     /// Waits for the GPU to finish what was submitted.
     pub fn finish(&self) -> Result<(), RenderError> {
         self.renderer
@@ -152,7 +147,8 @@ impl Offscreen {
             .map_err(|e| RenderError::Readback(e.to_string()))
     }
 
-    fn read_back(&mut self) -> Result<RgbaImage, RenderError> {
+    /// What the target holds (the last frame drawn), as sRGB pixels.
+    pub fn read(&mut self) -> Result<RgbaImage, RenderError> {
         let (tex, _, w, h) = self
             .target
             .as_ref()

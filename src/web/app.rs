@@ -379,37 +379,11 @@ impl RainApp {
         // Nothing the picture shows changed: the canvas keeps the last frame
         // (a canvas not drawn to is not cleared), and nothing is submitted.
         if gpu.renderer.due() {
-            let frame = match gpu.surface.get_current_texture() {
-                wgpu::CurrentSurfaceTexture::Success(t) | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
-                wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
-                    gpu.surface.configure(&gpu.device, &gpu.config);
-                    gpu.renderer.resize(self.size.0, self.size.1);
-                    return Ok(true);
-                }
-                _ => return Ok(true),
-            };
-            let target = frame.texture.create_view(&Default::default());
-            let mut enc = gpu
-                .device
-                .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
-            if let Some(t) = &mut gpu.timer {
-                t.begin(&mut enc);
-            }
-            gpu.renderer.render(&mut enc, &target);
-            if let Some(t) = &mut gpu.timer {
-                t.end(&mut enc);
-            }
-            gpu.queue.submit([enc.finish()]);
-            gpu.queue.present(frame);
-            if let Some(t) = &mut gpu.timer {
-                t.submitted();
+            if !gpu.draw(&self.gpu_done) {
+                return Ok(true);
             }
             self.frames_drawn += 1;
             self.device_frames += 1;
-            let done = self.gpu_done.clone();
-            done.store(false, Ordering::SeqCst);
-            gpu.queue
-                .on_submitted_work_done(move || done.store(true, Ordering::SeqCst));
         } else {
             gpu.renderer.keep_last();
         }

@@ -22,7 +22,8 @@
 //!   offer no sRGB format and WebGL2 rejects `view_formats`, so the shaders
 //!   encode sRGB themselves.
 
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Arc;
 
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
@@ -48,6 +49,43 @@ impl Gpu {
     /// but its context is made with the browser's defaults, premultiplied
     /// alpha included, so the alpha the shader writes is what the page
     /// composites).
+    /// Draws the frame the renderer prepared into the canvas, timed where
+    /// the device can (`timer`); `done` is set when the GPU has finished it.
+    /// False when there was no texture to draw into (a surface out of date
+    /// is configured again, and drawn at the next frame).
+    pub(crate) fn draw(&mut self, done: &Arc<AtomicBool>) -> bool {
+        let frame = match self.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(t) | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
+            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+                self.surface.configure(&self.device, &self.config);
+                self.renderer.invalidate();
+                return false;
+            }
+            _ => return false,
+        };
+        let target = frame.texture.create_view(&Default::default());
+        let mut enc = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+        if let Some(t) = &mut self.timer {
+            t.begin(&mut enc);
+        }
+        self.renderer.render(&mut enc, &target);
+        if let Some(t) = &mut self.timer {
+            t.end(&mut enc);
+        }
+        self.queue.submit([enc.finish()]);
+        self.queue.present(frame);
+        if let Some(t) = &mut self.timer {
+            t.submitted();
+        }
+        done.store(false, Ordering::SeqCst);
+        let done = done.clone();
+        self.queue
+            .on_submitted_work_done(move || done.store(true, Ordering::SeqCst));
+        true
+    }
+
     pub(crate) fn set_transparent(&mut self, on: bool) {
         let want = if on && self.alpha_modes.contains(&wgpu::CompositeAlphaMode::PreMultiplied) {
             wgpu::CompositeAlphaMode::PreMultiplied

@@ -15,9 +15,13 @@ export function exercise(pane: RainPaneElement): void {
   const seen: boolean = s.visible;
   const scale: number = s.renderScale;
   const cpu: number = s.cpuMs;
+  // Frames drawn (a still pane draws none), and what the scale is measured by.
+  const drawn: number = s.framesDrawn;
+  const gpuMs: number | undefined = s.gpuMs;
+  const by: 'gpu' | 'cadence' = s.scaleBy;
   void frames;
   void backend;
-  void [seen, scale, cpu];
+  void [seen, scale, cpu, drawn, gpuMs, by];
   pane.pause();
   pane.step(5);
   pane.play();
