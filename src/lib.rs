@@ -3,14 +3,15 @@
 //!
 //! - [`sim`]: the paper's §2, the lattice simulation, pure Rust.
 //! - [`optics`]: the paper's §3, geometry and light, and the CPU reference renderer.
-//! - [`app`]: what a pane is, whatever draws it (presets → view, saved
-//!   states, the parameters' names and checks, the teaching views), pure.
+//! - [`pane`]: what a pane is and its rules, whatever draws it ([`pane::RainPane`]:
+//!   presets → view, background, parameters as one step, saved states, the
+//!   run's log and replay; the parameter table), pure.
 //! - [`render`]: the GPU path on wgpu (no DOM), and a native offscreen renderer.
 //! - `web` (wasm only): the browser glue, the only module that touches
 //!   wasm-bindgen, web-sys and js-sys.
 
-pub mod app;
 pub mod optics;
+pub mod pane;
 pub mod render;
 pub mod sim;
 

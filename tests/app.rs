@@ -1,11 +1,11 @@
-//! The app layer (`rainpane::app`), natively: what the page and the still
+//! The pane layer (`rainpane::pane`), natively: what the page and the still
 //! renderer share.
 
-use rainpane::app::param_table::{Kind, Scope, TABLE};
-use rainpane::app::params::{apply, nearest, values, PaneSettings, PaneState, ParamError, Value};
-use rainpane::app::state::{self, StateError, STATE_MAGIC};
-use rainpane::app::{finger, pane, view_for, Background, ViewMode};
 use rainpane::optics::{RayRule, View};
+use rainpane::pane::param_table::{Kind, Scope, TABLE};
+use rainpane::pane::param_values::{apply, nearest, values, PaneSettings, PaneState, ParamError, Value};
+use rainpane::pane::state::{self, StateError, STATE_MAGIC};
+use rainpane::pane::{finger, preset_view as pane, view_for, Background, ViewMode};
 use rainpane::sim::{Params, Preset};
 
 mod common;

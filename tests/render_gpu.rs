@@ -173,7 +173,7 @@ fn gpu_mass_view_shows_the_lattice() {
     .unwrap();
     // At the lattice's own size, pixel (i, j) is point (i, j): as lattice_view draws it.
     let mut want = Vec::new();
-    rainpane::app::lattice_view::mass_rgba(&sim, &mut want);
+    rainpane::pane::lattice_view::mass_rgba(&sim, &mut want);
     let want = RgbaImage::from_raw(sim.width() as u32, sim.height() as u32, want).unwrap();
     let d = diff(&img, &want);
     assert!(d.max <= 1, "mass view differs by up to {}/255", d.max);

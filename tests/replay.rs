@@ -1,13 +1,13 @@
-//! A run's log run again reaches the same state (`app::run_log`,
-//! `app::replay`): the same lattice, bit for bit (the snapshot), the same
+//! A run's log run again reaches the same state (`pane::run_log`,
+//! `pane::replay`): the same lattice, bit for bit (the snapshot), the same
 //! ledger and time; and a log that is damaged is refused by name.
 
-use rainpane::app::pane;
-use rainpane::app::params::{apply, PaneSettings, PaneState, Value};
-use rainpane::app::replay::Replay;
-use rainpane::app::run_log::{live_dt, Action, RunLog, MAX_ACTIONS};
-use rainpane::app::ViewMode;
 use rainpane::optics::RayRule;
+use rainpane::pane::param_values::{apply, PaneSettings, PaneState, Value};
+use rainpane::pane::preset_view as pane;
+use rainpane::pane::replay::Replay;
+use rainpane::pane::run_log::{live_dt, Action, RunLog, MAX_ACTIONS};
+use rainpane::pane::ViewMode;
 use rainpane::sim::{Preset, Simulation};
 
 /// A pane as the page drives it: each change made and logged, as the

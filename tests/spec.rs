@@ -1,9 +1,9 @@
-//! The files made from the parameter table (`app::spec`) are the ones in
+//! The files made from the parameter table (`pane::spec`) are the ones in
 //! the repository: `www/param-spec.js`, the types, the manifest and the
 //! README's table. `RAINPANE_BLESS=1 cargo test --test spec` writes them.
 
-use rainpane::app::param_table::{Scope, TABLE};
-use rainpane::app::spec;
+use rainpane::pane::param_table::{Scope, TABLE};
+use rainpane::pane::spec;
 use std::path::Path;
 
 fn root() -> &'static Path {

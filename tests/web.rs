@@ -165,8 +165,8 @@ async fn app_refuses_bad_values_and_keeps_going() {
 
 #[wasm_bindgen_test]
 async fn stats_and_params_are_what_the_types_say() {
-    use rainpane::app::param_table::{Scope, TABLE};
-    use rainpane::app::spec::{OPTIONAL_STATS, STATS};
+    use rainpane::pane::param_table::{Scope, TABLE};
+    use rainpane::pane::spec::{OPTIONAL_STATS, STATS};
     let c = canvas(64, 48);
     let mut app = create_app_for_tests(c, "webgl2", "rain", "day").await.unwrap();
     assert!(app.frame(1.0 / 60.0).map_err(|_| "frame").unwrap());

@@ -1,220 +1,327 @@
 //! Renders a still of a preset to PNG: the mass lattice (Figs. 8–10), or the
 //! view through the pane by the CPU reference renderer or the GPU renderer.
-//! The preset's view, eye, lens and street are the page's (`app::pane`), so
-//! a still shows what the page shows.
+//! The pane is the page's own (`pane::RainPane`: the preset's view, eye,
+//! lens and street, the weathered window, the parameters checked by the
+//! same table), so a still shows what the page shows.
 //!
-//! cargo run --release --bin rainpane-still -- [options]   (or `cargo xtask still …`)
-//!   --preset NAME    fig8 fig9 fig10 fig11 fig12 rain        (fig11)
-//!   --seconds S      simulated seconds before the still      (the figure's own)
-//!   --seed N                                                 (1)
-//!   --view V         lattice | cpu | gpu                     (cpu)
-//!   --scene S        day | night | test | street-panorama | street-photo
-//!                    | panorama:FILE | photo:FILE            (day)
-//!   --fov F          a photo's horizontal field of view, °  (60)
-//!   --rule R         paper | blend                           (paper)
-//!   --wiper M        off | intermittent | low | high         (off)
-//!   --aperture A     the lens's diameter, cm; 0 = pinhole     (the preset's, as the page)
-//!   --focus F        cm from the eye; default the glass
-//!   --humidity H     fog inside, 0..1                        (0)
-//!   --mist M         the rain's fine spray outside, 0..1     (0)
-//!   --wipe X0,Y0,X1,Y1   a finger's trail through the fog, cm on the pane, at the end
-//!   --wind KMH       air over the glass, km/h                (0)
-//!   --wind-dir D     its direction on the pane, °; 180 = up  (180)
-//!   --roll D         the pane turned in its plane, °         (0)
-//!   --size WxH                                               (512x395, the paper's)
-//!   --out FILE                                               (<preset>-<view>.png)
-//!   --frames N       a sequence of N stills, FILE-0001.png…, 1/F s apart (1)
-//!   --fps F          the sequence's frames a second: each a step of 1/F s (30)
+//! cargo run --release --bin rainpane-still -- [options]   (or `cargo xtask still …`);
+//! `--help` lists the options.
+
+/// One option: its flag, what its value looks like, what it does, and its
+/// default. The usage text is made from this list.
+struct Opt {
+    flag: &'static str,
+    value: &'static str,
+    help: &'static str,
+    default: &'static str,
+}
+
+const fn opt(flag: &'static str, value: &'static str, help: &'static str, default: &'static str) -> Opt {
+    Opt {
+        flag,
+        value,
+        help,
+        default,
+    }
+}
+
+const OPTIONS: &[Opt] = &[
+    opt("--preset", "NAME", "fig8 fig9 fig10 fig11 fig12 rain", "fig11"),
+    opt(
+        "--seconds",
+        "S",
+        "simulated seconds before the still",
+        "the figure's own",
+    ),
+    opt("--seed", "N", "the run's seed", "1"),
+    opt("--view", "V", "lattice | cpu | gpu", "cpu"),
+    opt(
+        "--scene",
+        "S",
+        "day | night | test | street-panorama | street-photo | panorama:FILE | photo:FILE",
+        "day",
+    ),
+    opt("--fov", "F", "a photo's horizontal field of view, °", "60"),
+    opt("--rule", "R", "paper | blend", "paper"),
+    opt("--wiper", "M", "off | intermittent | low | high", "off"),
+    opt(
+        "--aperture",
+        "A",
+        "the lens's diameter, cm, focused on the glass; 0 = pinhole",
+        "the preset's",
+    ),
+    opt("--focus", "F", "cm from the eye", "the preset's"),
+    opt("--humidity", "H", "fog inside, 0..1", "0"),
+    opt("--mist", "M", "the rain's fine spray outside, 0..1", "0"),
+    opt(
+        "--wipe",
+        "X0,Y0,X1,Y1",
+        "a finger's trail through the fog at the end, cm on the pane",
+        "none",
+    ),
+    opt("--wind", "KMH", "air over the glass, km/h", "0"),
+    opt("--wind-dir", "D", "its direction on the pane, °; 180 = up", "180"),
+    opt("--roll", "D", "the pane turned in its plane, °", "0"),
+    opt("--size", "WxH", "the picture's size in pixels", "512x395, the paper's"),
+    opt("--out", "FILE", "where the PNG goes", "<preset>-<view>.png"),
+    opt(
+        "--frames",
+        "N",
+        "a sequence of N stills, FILE-0001.png…, 1/F s apart",
+        "1",
+    ),
+    opt(
+        "--fps",
+        "F",
+        "the sequence's frames a second: each a step of 1/F s",
+        "30",
+    ),
+];
+
+/// The usage text, from `OPTIONS`.
+fn usage() -> String {
+    let mut s = String::from("rainpane-still [options]: a still of a preset as PNG\n\n");
+    for o in OPTIONS {
+        let head = format!("  {} {}", o.flag, o.value);
+        s += &format!("{head:<26}{} ({})\n", o.help, o.default);
+    }
+    s + "  --help                  this text\n"
+}
+
+fn main() -> std::process::ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.iter().any(|a| a == "--help" || a == "-h") {
+        print!("{}", usage());
+        return std::process::ExitCode::SUCCESS;
+    }
+    match still::run(&args) {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("rainpane-still: {e}\n\n{}", usage());
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
 #[cfg(target_arch = "wasm32")]
-fn main() {}
+mod still {
+    pub fn run(_: &[String]) -> Result<(), Box<dyn std::error::Error>> {
+        Err("the still renderer runs natively".into())
+    }
+}
 
 #[cfg(not(target_arch = "wasm32"))]
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    use rainpane::app::{lattice_view, pane, Background};
-    use rainpane::optics::{Cuboid, RayRule};
-    use rainpane::sim::Preset;
+mod still {
+    use rainpane::optics::{lattice_view, Cuboid};
+    use rainpane::pane::param_values::Value;
+    use rainpane::pane::{finger, preset_view, Background, RainPane};
+    use rainpane::sim::{Preset, Simulation};
+    use std::error::Error;
     use std::time::Instant;
 
-    let mut preset = Preset::Fig11;
-    let mut seconds: Option<f32> = None;
-    let mut seed = 1u64;
-    let mut view_kind = "cpu".to_string();
-    let mut scene = "day".to_string();
-    let mut rule = RayRule::OneDirection;
-    let (mut width, mut height) = (512u32, 395u32);
-    let mut out: Option<String> = None;
-    let mut wiper = rainpane::sim::WiperMode::Off;
-    let mut fov = rainpane::optics::backgrounds::DEFAULT_PHOTO_FOV_DEG;
-    let (mut aperture, mut focus, mut humidity, mut mist, mut wipe) = (None::<f32>, None::<f32>, 0.0f32, 0.0f32, None);
-    let (mut wind, mut wind_dir, mut roll) = (0.0f32, 180.0f32, 0.0f32);
-    let (mut frames, mut fps) = (1usize, 30.0f32);
-    let mut args = std::env::args().skip(1);
-    while let Some(a) = args.next() {
-        let mut val = || args.next().ok_or(format!("{a} needs a value"));
-        match a.as_str() {
-            "--preset" => {
-                let v = val()?;
-                preset = Preset::from_name(&v).ok_or(format!("unknown preset {v:?}"))?;
-            }
-            "--seconds" => seconds = Some(val()?.parse()?),
-            "--seed" => seed = val()?.parse()?,
-            "--view" => view_kind = val()?,
-            "--scene" => scene = val()?,
-            "--rule" => {
-                let v = val()?;
-                rule = RayRule::from_name(&v).ok_or(format!("unknown rule {v:?}"))?;
-            }
-            "--size" => {
-                let v = val()?;
-                let (w, h) = v.split_once('x').ok_or("--size wants WxH")?;
-                (width, height) = (w.parse()?, h.parse()?);
-            }
-            "--out" => out = Some(val()?),
-            "--fov" => fov = val()?.parse()?,
-            "--wiper" => {
-                let v = val()?;
-                wiper = rainpane::sim::WiperMode::from_name(&v).ok_or(format!("unknown wiper mode {v:?}"))?;
-            }
-            "--aperture" => aperture = Some(val()?.parse()?),
-            "--focus" => focus = Some(val()?.parse()?),
-            "--humidity" => humidity = val()?.parse()?,
-            "--mist" => mist = val()?.parse()?,
-            "--wipe" => {
-                let v: Vec<f32> = val()?.split(',').map(|x| x.parse()).collect::<Result<_, _>>()?;
-                if v.len() != 4 {
-                    return Err("--wipe wants X0,Y0,X1,Y1".into());
+    type Result<T> = std::result::Result<T, Box<dyn Error>>;
+
+    /// What the command line asked for.
+    struct Still {
+        preset: Preset,
+        seconds: Option<f32>,
+        seed: u64,
+        view: String,
+        scene: String,
+        fov: f32,
+        size: (u32, u32),
+        out: Option<String>,
+        wipe: Option<[f32; 4]>,
+        frames: usize,
+        fps: f32,
+        /// The pane's parameters, by the page's names (checked by the table).
+        params: Vec<(String, Value)>,
+        /// `--aperture` focuses on the glass unless `--focus` is given.
+        focus_given: bool,
+    }
+
+    impl Still {
+        fn parse(args: &[String]) -> Result<Still> {
+            let mut s = Still {
+                preset: Preset::Fig11,
+                seconds: None,
+                seed: 1,
+                view: "cpu".into(),
+                scene: "day".into(),
+                fov: rainpane::optics::backgrounds::DEFAULT_PHOTO_FOV_DEG,
+                size: (512, 395),
+                out: None,
+                wipe: None,
+                frames: 1,
+                fps: 30.0,
+                params: Vec::new(),
+                focus_given: false,
+            };
+            let mut it = args.iter();
+            while let Some(flag) = it.next() {
+                if !super::OPTIONS.iter().any(|o| o.flag == flag) {
+                    return Err(format!("unknown argument {flag:?}").into());
                 }
-                wipe = Some([v[0], v[1], v[2], v[3]]);
+                let v = it.next().ok_or(format!("{flag} needs a value"))?;
+                s.set(flag, v).map_err(|e| format!("{flag} {v}: {e}"))?;
             }
-            "--wind" => wind = val()?.parse()?,
-            "--wind-dir" => wind_dir = val()?.parse()?,
-            "--roll" => roll = val()?.parse()?,
-            "--frames" => frames = val()?.parse()?,
-            "--fps" => fps = val()?.parse()?,
-            other => return Err(format!("unknown argument {other:?}").into()),
+            if !(1..=100_000).contains(&s.frames) {
+                return Err(format!("--frames {}: expected 1..=100000", s.frames).into());
+            }
+            if !(s.fps.is_finite() && (1.0..=120.0).contains(&s.fps)) {
+                return Err(format!("--fps {}: expected 1..=120", s.fps).into());
+            }
+            Ok(s)
+        }
+
+        fn set(&mut self, flag: &str, v: &str) -> Result<()> {
+            let mut param = |name: &str, value: Value| self.params.push((name.into(), value));
+            let number = |v: &str| -> Result<Value> { Ok(Value::Number(v.parse()?)) };
+            match flag {
+                "--preset" => self.preset = Preset::from_name(v).ok_or("unknown preset")?,
+                "--seconds" => self.seconds = Some(v.parse()?),
+                "--seed" => self.seed = v.parse()?,
+                "--view" => self.view = v.into(),
+                "--scene" => self.scene = v.into(),
+                "--fov" => self.fov = v.parse()?,
+                "--size" => {
+                    let (w, h) = v.split_once('x').ok_or("expected WxH")?;
+                    self.size = (w.parse()?, h.parse()?);
+                }
+                "--out" => self.out = Some(v.into()),
+                "--wipe" => {
+                    let xs: Vec<f32> = v.split(',').map(str::parse).collect::<std::result::Result<_, _>>()?;
+                    let xs: [f32; 4] = xs.try_into().map_err(|_| "expected X0,Y0,X1,Y1")?;
+                    self.wipe = Some(xs);
+                }
+                "--frames" => self.frames = v.parse()?,
+                "--fps" => self.fps = v.parse()?,
+                "--rule" | "--wiper" => param(&flag[2..], Value::Text(v.into())),
+                "--aperture" => param("aperture", number(v)?),
+                "--focus" => {
+                    param("focus", number(v)?);
+                    self.focus_given = true;
+                }
+                "--humidity" | "--mist" | "--roll" => param(&flag[2..], number(v)?),
+                "--wind" => param("windSpeed", number(v)?),
+                "--wind-dir" => param("windDirection", number(v)?),
+                _ => unreachable!("every flag of OPTIONS is handled"),
+            }
+            Ok(())
         }
     }
-    if !(1..=100_000).contains(&frames) {
-        return Err(format!("--frames {frames}: expected 1..=100000").into());
-    }
-    if !(fps.is_finite() && (1.0..=120.0).contains(&fps)) {
-        return Err(format!("--fps {fps}: expected 1..=120").into());
-    }
-    let seconds = seconds.unwrap_or(preset.showcase_seconds());
-    let out = out.unwrap_or_else(|| format!("{}-{}.png", preset.name(), view_kind));
-    // The `rain` preset as the page shows it: a window that has been raining.
-    let mut sim = preset.build_weathered(seed);
-    if wiper != rainpane::sim::WiperMode::Off || humidity > 0.0 || mist > 0.0 || wind > 0.0 || roll != 0.0 {
-        let p = rainpane::sim::Params {
-            wiper,
-            humidity,
-            mist,
-            wind_kmh: wind,
-            wind_dir_deg: wind_dir,
-            roll_deg: roll,
-            ..sim.params().clone()
+
+    /// The background the still asks for, made for the pane's view.
+    fn background(s: &Still, pane: &mut RainPane) -> Result<Cuboid> {
+        let view = pane.preset_view().clone();
+        let (half, front) = (view.cuboid_half_extents, preset_view::STREET_FRONT);
+        let street = |b: Background| b.street(s.preset).expect("a street");
+        let photo = |path: &str| -> Result<image::RgbaImage> {
+            Ok(rainpane::optics::photos::decode_photo(&std::fs::read(path)?)?)
         };
-        sim.set_params(p)?;
-    }
-    for _ in 0..(seconds * 60.0).round() as usize {
-        sim.step(1.0 / 60.0)?;
-    }
-    let mut view = pane::view_for(preset);
-    view.rule = rule;
-    if let Some(a) = aperture {
-        view = view.focused_on_glass(a);
-    }
-    if let Some(f) = focus {
-        view.camera.focus_cm = f;
-    }
-    if let Some([x0, y0, x1, y1]) = wipe {
-        sim.wipe_fog(x0, y0, x1, y1, rainpane::app::finger::FINGER_RADIUS_CM)?;
-    }
-    let half = view.cuboid_half_extents;
-    let street = |b: Background| b.street(preset).expect("a street");
-    let front = pane::STREET_FRONT;
-    let t0 = Instant::now();
-    let cuboid = match scene.as_str() {
-        "day" => street(Background::Day).cuboid(half, front),
-        "night" => street(Background::Night).cuboid(half, front),
-        "test" => Cuboid::test_pattern(512),
-        // The built-in street as a panorama or a photo would bring it: through
-        // the projections of optics::backgrounds.
-        "street-panorama" => Cuboid::from_equirect(&street(Background::Night).equirect(2048), half, front)?,
-        "street-photo" => {
-            let street = street(Background::Day).cuboid(half, front);
-            // A 3:2 picture of the street at that field of view, with no glass
-            // between (a pane of one lattice point, 2 mm across).
-            let speck = rainpane::sim::Simulation::new(1, 1, rainpane::sim::Params::paper_table1(), 1)?;
-            let mut camera = view.clone();
-            camera.camera.fov_y_deg = 2.0 * ((fov.to_radians() * 0.5).tan() * 2.0 / 3.0).atan().to_degrees();
-            camera.camera.aperture_cm = 0.0;
-            let photo = rainpane::optics::render_reference(&speck, &camera, &street, 900, 600);
-            Cuboid::from_photo(&photo, fov, half, view.eye_in_cuboid(), front)?
-        }
-        other => match other.split_once(':') {
-            Some(("panorama", path)) => {
-                let img = rainpane::optics::photos::decode_photo(&std::fs::read(path)?)?;
-                Cuboid::from_equirect(&img, half, front)?
+        match s.scene.as_str() {
+            "test" => {}
+            "day" | "night" => {
+                pane.set_params(vec![("scene".into(), Value::Text(s.scene.clone()))])?;
+                pane.finish_scene();
             }
-            Some(("photo", path)) => {
-                let img = rainpane::optics::photos::decode_photo(&std::fs::read(path)?)?;
-                Cuboid::from_photo(&img, fov, half, view.eye_in_cuboid(), front)?
+            // The built-in street as a panorama or a photo would bring it:
+            // through the projections of optics::backgrounds.
+            "street-panorama" => pane.set_panorama(street(Background::Night).equirect(2048))?,
+            "street-photo" => {
+                let street = street(Background::Day).cuboid(half, front);
+                // A 3:2 picture of the street at that field of view, with no
+                // glass between (a pane of one lattice point, 2 mm across).
+                let speck = Simulation::new(1, 1, rainpane::sim::Params::paper_table1(), 1)?;
+                let mut camera = view.clone();
+                camera.camera.fov_y_deg = 2.0 * ((s.fov.to_radians() * 0.5).tan() * 2.0 / 3.0).atan().to_degrees();
+                camera.camera.aperture_cm = 0.0;
+                let img = rainpane::optics::render_reference(&speck, &camera, &street, 900, 600);
+                pane.set_photo(img, s.fov)?;
             }
-            _ => return Err(format!("unknown scene {other:?}").into()),
-        },
-    };
-    let scene_ms = t0.elapsed().as_secs_f64() * 1e3;
-    let t1 = Instant::now();
-    let mut off = match view_kind.as_str() {
-        "gpu" => Some(rainpane::render::Offscreen::new()?),
-        "lattice" | "cpu" => None,
-        other => return Err(format!("unknown view {other:?}").into()),
-    };
-    let mut render = |sim: &rainpane::sim::Simulation| -> Result<image::RgbaImage, Box<dyn std::error::Error>> {
-        Ok(match &mut off {
-            Some(off) => off.render(sim, &view, &cuboid, width, height)?,
-            None if view_kind == "lattice" => {
-                let mut rgba = Vec::new();
-                lattice_view::mass_rgba(sim, &mut rgba);
-                let img =
-                    image::RgbaImage::from_raw(sim.width() as u32, sim.height() as u32, rgba).ok_or("bad size")?;
-                image::imageops::resize(
-                    &img,
-                    img.width() * 2,
-                    img.height() * 2,
-                    image::imageops::FilterType::Nearest,
-                )
-            }
-            None => rainpane::optics::render_reference(sim, &view, &cuboid, width, height),
-        })
-    };
-    // One still, or a sequence at a fixed step: the same run on any machine.
-    let path = |k: usize| {
-        if frames == 1 {
-            return out.clone();
+            other => match other.split_once(':') {
+                Some(("panorama", path)) => pane.set_panorama(photo(path)?)?,
+                Some(("photo", path)) => pane.set_photo(photo(path)?, s.fov)?,
+                _ => return Err(format!("unknown scene {other:?}").into()),
+            },
         }
-        let p = std::path::Path::new(&out);
-        let stem = p.file_stem().and_then(|s| s.to_str()).unwrap_or("frame");
-        let ext = p.extension().and_then(|s| s.to_str()).unwrap_or("png");
-        p.with_file_name(format!("{stem}-{:04}.{ext}", k + 1))
-            .display()
-            .to_string()
-    };
-    for k in 0..frames {
-        if k > 0 {
-            sim.step(1.0 / fps)?;
-        }
-        render(&sim)?.save(path(k))?;
+        Ok(pane.cuboid().clone())
     }
-    let last = path(frames - 1);
-    eprintln!(
-        "{}: {:.1} s simulated, {} running, {} wet points; scene {scene_ms:.0} ms, {view_kind} render {:.0} ms for {frames} → {last}",
-        preset.title(),
-        sim.time(),
-        sim.running_count(),
-        sim.wet_count(),
-        t1.elapsed().as_secs_f64() * 1e3
-    );
-    Ok(())
+
+    pub fn run(args: &[String]) -> Result<()> {
+        let mut s = Still::parse(args)?;
+        let seconds = s.seconds.unwrap_or(s.preset.showcase_seconds());
+        let out = s
+            .out
+            .clone()
+            .unwrap_or_else(|| format!("{}-{}.png", s.preset.name(), s.view));
+        // The `rain` preset as the page shows it: a window that has been raining.
+        let mut pane = RainPane::new(s.preset, s.seed, Background::Test)?;
+        pane.weather_now();
+        if !s.focus_given && s.params.iter().any(|(k, _)| k == "aperture") {
+            let glass = pane.preset_view().camera.eye.length();
+            s.params.push(("focus".into(), Value::Number(f64::from(glass))));
+        }
+        pane.set_params(std::mem::take(&mut s.params))?;
+        pane.step((seconds * 60.0).round() as usize)?;
+        if let Some([x0, y0, x1, y1]) = s.wipe {
+            pane.wipe_cm((x0, y0), (x1, y1), finger::FINGER_RADIUS_CM)?;
+        }
+        let t0 = Instant::now();
+        let cuboid = background(&s, &mut pane)?;
+        let scene_ms = t0.elapsed().as_secs_f64() * 1e3;
+        let t1 = Instant::now();
+        let view = pane.preset_view().clone();
+        let (width, height) = s.size;
+        let mut off = match s.view.as_str() {
+            "gpu" => Some(rainpane::render::Offscreen::new()?),
+            "lattice" | "cpu" => None,
+            other => return Err(format!("unknown view {other:?}").into()),
+        };
+        let mut render = |sim: &Simulation| -> Result<image::RgbaImage> {
+            Ok(match &mut off {
+                Some(off) => off.render(sim, &view, &cuboid, width, height)?,
+                None if s.view == "lattice" => {
+                    let mut rgba = Vec::new();
+                    lattice_view::mass_rgba(sim, &mut rgba);
+                    let img =
+                        image::RgbaImage::from_raw(sim.width() as u32, sim.height() as u32, rgba).ok_or("bad size")?;
+                    let (w, h) = (img.width() * 2, img.height() * 2);
+                    image::imageops::resize(&img, w, h, image::imageops::FilterType::Nearest)
+                }
+                None => rainpane::optics::render_reference(sim, &view, &cuboid, width, height),
+            })
+        };
+        // One still, or a sequence at a fixed step: the same run on any machine.
+        let path = |k: usize| {
+            if s.frames == 1 {
+                return out.clone();
+            }
+            let p = std::path::Path::new(&out);
+            let stem = p.file_stem().and_then(|s| s.to_str()).unwrap_or("frame");
+            let ext = p.extension().and_then(|s| s.to_str()).unwrap_or("png");
+            p.with_file_name(format!("{stem}-{:04}.{ext}", k + 1))
+                .display()
+                .to_string()
+        };
+        for k in 0..s.frames {
+            if k > 0 {
+                pane.advance(1.0 / s.fps)?;
+            }
+            render(pane.simulation())?.save(path(k))?;
+        }
+        let sim = pane.simulation();
+        eprintln!(
+            "{}: {:.1} s simulated, {} running, {} wet points; scene {scene_ms:.0} ms, {} render {:.0} ms for {} → {}",
+            s.preset.title(),
+            sim.time(),
+            sim.running_count(),
+            sim.wet_count(),
+            s.view,
+            t1.elapsed().as_secs_f64() * 1e3,
+            s.frames,
+            path(s.frames - 1)
+        );
+        Ok(())
+    }
 }

@@ -1,5 +1,5 @@
 //! The teaching views (Figs. 8–10): the lattice's mass or affinity as an
-//! image made on the CPU (`app::lattice_view`), drawn point for point and
+//! image made on the CPU (`optics::lattice_view`), drawn point for point and
 //! letterboxed (shaders/lattice.wgsl) instead of the view through the pane.
 
 use super::resources::{
@@ -8,7 +8,7 @@ use super::resources::{
 };
 use super::uniforms::LatticeUniforms;
 use super::{ViewMode, LATTICE_WGSL};
-use crate::app::lattice_view;
+use crate::optics::lattice_view;
 use crate::sim::Simulation;
 
 pub(super) struct LatticePass {

@@ -34,7 +34,7 @@ use resources::{plain_texture, shader_module};
 use std::fmt;
 use trace_pass::TracePass;
 
-pub use crate::app::ViewMode;
+pub use crate::optics::ViewMode;
 pub use video::VIDEO_FORMAT;
 
 mod background;

@@ -1,5 +1,7 @@
-//! The demo app on a canvas: the simulation (wasm) driving the wgpu renderer,
-//! WebGPU where the browser gives a working adapter and WebGL2 otherwise.
+//! The pane on a canvas: a `pane::RainPane` (its rules) hosted on the wgpu
+//! renderer, WebGPU where the browser gives a working adapter and WebGL2
+//! otherwise. Its methods turn JavaScript values into the pane's calls and
+//! its results back; the GPU host keeps the renderer in step with the pane.
 //!
 //! Backend choice and device recovery: see `super::gpu`.
 
@@ -9,10 +11,9 @@ use std::sync::{Arc, Mutex};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
-use crate::app::run_log::{live_dt, RunLog};
-use crate::app::ViewMode;
-use crate::optics::scene_builder::SceneBuilder;
 use crate::optics::{Cuboid, View};
+use crate::pane::background::SCENE_TEXELS_PER_FRAME;
+use crate::pane::{Background, RainPane};
 use crate::sim::{Preset, Simulation};
 
 mod backgrounds;
@@ -23,12 +24,9 @@ mod report;
 mod run;
 mod settings;
 mod touch;
-mod weathering;
 
 use super::gpu::{connect, Gpu, GpuConnection, DEVICES_HELD};
-use super::params::params_to_js;
-use crate::app::view_for;
-use backgrounds::{SceneKind, Source, SCENE_TEXELS_PER_FRAME};
+use super::js_values::params_to_js;
 
 fn err(e: impl std::fmt::Display) -> JsError {
     JsError::new(&e.to_string())
@@ -44,22 +42,13 @@ const FRAMES_TO_TRUST_WEBGPU: u64 = 3;
 
 #[wasm_bindgen]
 pub struct RainApp {
-    sim: Simulation,
-    preset: Preset,
-    view: View,
-    scene: SceneKind,
-    cuboid: Cuboid,
-    builder: Option<SceneBuilder>,
-    cuboid_dirty: bool,
-    /// The visitor's panorama or photo, if one was given.
-    source: Option<Source>,
-    /// A video source's size and field of view (`setLiveSource`), kept so a
-    /// new device can make its texture again.
-    video_source: Option<(u32, u32, f32)>,
-    /// The droplet followed by the droplet inspector, if any.
-    follow: Option<inspect::Follow>,
+    /// The pane and its rules (`pane::RainPane`); the rest is the GPU host.
+    pane: RainPane,
     canvas: HtmlCanvasElement,
     gpu: Option<Gpu>,
+    /// The live background the renderer has a texture for, as the pane's
+    /// `live_source` was when last synced.
+    live_shown: Option<(u32, u32, f32)>,
     /// WebGPU is not tried again: the page asked for WebGL2, or WebGPU did
     /// not start (or was lost before it drew `FRAMES_TO_TRUST_WEBGPU` frames).
     webgpu_failed: bool,
@@ -79,23 +68,12 @@ pub struct RainApp {
     recoveries: u32,
     /// Why the last device that was replaced was lost.
     last_loss: Option<String>,
-    paused: bool,
-    mode: ViewMode,
-    /// Transparent where the glass is dry (`setParams({ transparent })`).
-    transparent: bool,
-    size: (u32, u32),
     fps: f64,
     frame_ms: f64,
     sim_ms: f64,
     last_error: Option<String>,
     first_frame_ms: Option<f64>,
     gpu_done: Arc<AtomicBool>,
-    /// A window that has been raining, made a slice a frame (`weathering.rs`).
-    rained_on: weathering::RainedOn,
-    /// The run since the last reset, as its actions (`replay.rs`)…
-    log: RunLog,
-    /// …or why there is none (the water came from a saved state).
-    no_log: Option<&'static str>,
 }
 
 /// Starts the app on `canvas`. `options`: `{ backend: "auto"|"webgpu"|"webgl2",
@@ -125,40 +103,14 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
         None => 1,
     };
     let scene_name = get("scene").and_then(|v| v.as_string()).unwrap_or_else(|| "day".into());
-    let scene = SceneKind::from_name(&scene_name)
-        .filter(|k| !matches!(k, SceneKind::Panorama | SceneKind::Photo))
+    let background = Background::from_name(&scene_name)
+        .filter(|b| matches!(b, Background::Day | Background::Night | Background::Test))
         .ok_or_else(|| JsError::new(&format!("scene {scene_name:?}: expected day, night or test")))?;
-
-    let view = view_for(preset);
-    let sim = preset.build(seed);
     let mut app = RainApp {
-        log: RunLog::new(
-            preset,
-            seed,
-            sim.params(),
-            &crate::app::params::PaneState {
-                preset,
-                rule: view.rule,
-                mode: ViewMode::Rendered,
-                scene: scene.name(),
-                transparent: false,
-                aperture: view.camera.aperture_cm,
-                focus: view.camera.focus_cm,
-            },
-        ),
-        no_log: None,
-        sim,
-        preset,
-        cuboid: Cuboid::test_pattern(16),
-        builder: None,
-        cuboid_dirty: true,
-        source: None,
-        video_source: None,
-        follow: None,
-        view,
-        scene,
+        pane: RainPane::new(preset, seed, background).map_err(err)?,
         canvas,
         gpu: None,
+        live_shown: None,
         webgpu_failed: backend == "webgl2",
         lost: Arc::new(AtomicBool::new(false)),
         lost_reason: Arc::new(Mutex::new(None)),
@@ -169,20 +121,13 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
         gpu_ms: None,
         recoveries: 0,
         last_loss: None,
-        paused: false,
-        mode: ViewMode::Rendered,
-        transparent: false,
-        size: (1, 1),
         fps: 0.0,
         frame_ms: 0.0,
         sim_ms: 0.0,
         last_error: None,
         first_frame_ms: None,
         gpu_done: Arc::new(AtomicBool::new(true)),
-        rained_on: Default::default(),
     };
-    app.start_weathering(seed);
-    app.start_scene();
     let conn = connect(app.canvas.clone(), app.webgpu_failed, backend == "webgpu")
         .await
         .map_err(|e| JsError::new(&e))?;
@@ -193,15 +138,31 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
 impl RainApp {
     /// The simulation, view and background, for Rust-side tests.
     pub fn simulation(&self) -> &Simulation {
-        &self.sim
+        self.pane.simulation()
     }
     /// The view as drawn on the current canvas (fitted to its aspect).
     pub fn view(&self) -> View {
-        self.view
-            .fitted(&self.sim, self.size.0 as f32 / self.size.1.max(1) as f32)
+        self.pane.view()
     }
     pub fn cuboid(&self) -> &Cuboid {
-        &self.cuboid
+        self.pane.cuboid()
+    }
+
+    /// The renderer made to show what the pane now holds: its teaching
+    /// view, transparency and live background (the cuboid goes at the
+    /// frame). Called after every call that may change them.
+    fn sync(&mut self) {
+        let Some(gpu) = &mut self.gpu else { return };
+        gpu.renderer.set_mode(self.pane.mode());
+        gpu.set_transparent(self.pane.transparent());
+        let live = self.pane.live_source();
+        if live != self.live_shown {
+            match live {
+                Some((w, h, fov)) => gpu.renderer.set_video(w, h, fov),
+                None => gpu.renderer.clear_video(),
+            }
+            self.live_shown = live;
+        }
     }
 
     /// Takes a device made by `connect` (its canvas may be a fresh one).
@@ -213,7 +174,7 @@ impl RainApp {
         }
     }
 
-    fn install(&mut self, mut gpu: Gpu) {
+    fn install(&mut self, gpu: Gpu) {
         DEVICES_HELD.fetch_add(1, Ordering::SeqCst);
         self.lost = Arc::new(AtomicBool::new(false));
         self.lost_reason = Arc::new(Mutex::new(None));
@@ -240,14 +201,11 @@ impl RainApp {
                 *s = Some(e.to_string());
             }
         }));
-        gpu.renderer.set_mode(self.mode);
-        gpu.set_transparent(self.transparent);
-        if let Some((w, h, fov)) = self.video_source {
-            gpu.renderer.set_video(w, h, fov);
-        }
         self.gpu = Some(gpu);
-        self.cuboid_dirty = true;
-        let (w, h) = self.size;
+        self.live_shown = None;
+        self.sync();
+        self.pane.cuboid_wanted();
+        let (w, h) = self.pane.size();
         self.configure(w, h);
     }
 
@@ -261,7 +219,7 @@ impl RainApp {
             gpu.config.height = h;
             gpu.surface.configure(&gpu.device, &gpu.config);
             gpu.renderer.resize(w, h);
-            self.size = (w, h);
+            self.pane.set_size(w, h);
         }
     }
 }
@@ -343,39 +301,23 @@ impl RainApp {
             };
         }
         let t0 = now_ms();
-        if !self.paused {
-            // To 0.1 ms, for a short log; a long gap (a hidden tab) is not
-            // simulated in one go.
-            let dt = live_dt(dt);
-            self.sim.step(dt as f32).map_err(err)?;
-            self.log.step(dt);
-            self.track_follow();
-        }
+        self.pane.tick(dt).map_err(err)?;
         let t1 = now_ms();
         self.sim_ms = self.sim_ms * 0.9 + (t1 - t0) * 0.1;
         // After the first frame: that one shows the fresh preset at once.
         if self.frames > 0 {
-            self.weather(dt);
+            self.pane.weather(dt, &now_ms);
         }
         if self.lost.load(Ordering::SeqCst) {
             return Ok(false);
         }
-        if let Some(b) = &mut self.builder {
-            if b.step(SCENE_TEXELS_PER_FRAME) {
-                let b = self.builder.take().expect("checked above");
-                self.cuboid = b.finish();
-                self.cuboid_dirty = true;
-            }
-        }
+        self.pane.build_scene(SCENE_TEXELS_PER_FRAME);
         let Some(gpu) = &mut self.gpu else { return Ok(false) };
-        if self.cuboid_dirty {
-            gpu.renderer.set_cuboid(&self.cuboid);
-            self.cuboid_dirty = false;
+        if let Some(cuboid) = self.pane.take_cuboid() {
+            gpu.renderer.set_cuboid(cuboid);
         }
-        let view = self
-            .view
-            .fitted(&self.sim, self.size.0 as f32 / self.size.1.max(1) as f32);
-        gpu.renderer.prepare(&self.sim, &view);
+        let view = self.pane.view();
+        gpu.renderer.prepare(self.pane.simulation(), &view);
         // Nothing the picture shows changed: the canvas keeps the last frame
         // (a canvas not drawn to is not cleared), and nothing is submitted.
         if gpu.renderer.due() {
@@ -428,10 +370,7 @@ impl RainApp {
     }
 
     pub fn pause(&mut self) {
-        if !self.paused {
-            self.log.pause(true);
-        }
-        self.paused = true;
+        self.pane.pause();
     }
 
     /// Makes ahead one of the pipelines the next frames may switch to (a
@@ -461,17 +400,11 @@ impl RainApp {
         let count = super::finite("count", count, 0.0, 1.0e6)? as usize;
         let min = super::finite("min", min, 1e-6, 1000.0)?;
         let max = super::finite("max", max, 1e-6, 1000.0)?;
-        self.sim.scatter(count, min as f32, max as f32).map_err(err)?;
-        self.cancel_weathering();
-        self.log.scatter(count, min, max);
-        Ok(())
+        self.pane.scatter(count, min, max).map_err(err)
     }
 
     pub fn play(&mut self) {
-        if self.paused {
-            self.log.pause(false);
-        }
-        self.paused = false;
+        self.pane.play();
     }
 
     /// `n` steps of 1/60 s (whole number, 1..=6000), paused or not.
@@ -482,14 +415,7 @@ impl RainApp {
                 "n = {n} is invalid: expected a whole number of steps"
             )));
         }
-        self.cancel_weathering();
-        let dt = 1.0f32 / 60.0;
-        for _ in 0..n as usize {
-            self.sim.step(dt).map_err(err)?;
-            self.log.step(f64::from(dt));
-            self.track_follow();
-        }
-        Ok(())
+        self.pane.step(n as usize).map_err(err)
     }
 
     /// Puts a droplet of `mass` grams where canvas pixel `(x, y)` sees the
@@ -500,20 +426,6 @@ impl RainApp {
         let x = super::finite("x", x, -1.0e6, 1.0e6)? as f32;
         let y = super::finite("y", y, -1.0e6, 1.0e6)? as f32;
         let mass = super::finite("mass", mass, 1e-6, 1000.0)?;
-        let (w, h) = self.size;
-        let point = if self.mode == ViewMode::Rendered {
-            crate::optics::pick(&self.sim, &self.view(), x, y, w, h)
-        } else {
-            crate::app::lattice_view::pick(&self.sim, x, y, w, h)
-        };
-        match point {
-            Some((i, j)) => {
-                self.sim.add_water(i, j, mass as f32).map_err(err)?;
-                self.cancel_weathering();
-                self.log.droplet(i, j, mass);
-                Ok(true)
-            }
-            None => Ok(false),
-        }
+        self.pane.add_droplet_at(x, y, mass).map_err(err)
     }
 }

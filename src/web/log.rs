@@ -1,4 +1,4 @@
-//! A run's log (`app::run_log`) to and from a plain JavaScript object:
+//! A run's log (`pane::run_log`) to and from a plain JavaScript object:
 //!
 //! ```text
 //! { format: "rainpane-log", version, model, preset, seed, params: {…},
@@ -8,13 +8,13 @@
 //! ```
 //!
 //! What comes back is checked for its shape here (each refusal names the
-//! field) and for its values by `app::replay`.
+//! field) and for its values by `pane::replay`.
 
 use wasm_bindgen::prelude::*;
 
-use super::params::{js_pairs, pairs_to_js, value_of};
-use crate::app::params::Value;
-use crate::app::run_log::{Action, RunLog, LOG_VERSION, MAX_ACTIONS, MODEL_VERSION};
+use super::js_values::{js_pairs, pairs_to_js, value_of};
+use crate::pane::param_values::Value;
+use crate::pane::run_log::{Action, RunLog, LOG_VERSION, MAX_ACTIONS, MODEL_VERSION};
 use crate::sim::Preset;
 
 pub const FORMAT: &str = "rainpane-log";

@@ -11,8 +11,8 @@ use wasm_bindgen::prelude::*;
 
 mod app;
 mod gpu;
+mod js_values;
 mod log;
-mod params;
 
 pub use app::RainApp;
 

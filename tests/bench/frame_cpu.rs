@@ -7,7 +7,7 @@
 //!
 //! `cargo bench --bench frame_cpu`.
 
-use rainpane::app::{view_for, Background};
+use rainpane::pane::{view_for, Background};
 use rainpane::render::Offscreen;
 use rainpane::sim::Preset;
 use std::time::Instant;

@@ -21,21 +21,18 @@ fn side(name: &str, v: f64, max: u32) -> Result<u32, JsError> {
 
 #[wasm_bindgen]
 impl RainApp {
+    /// Steps the simulation by `dt` seconds (0..=1) without drawing: a
+    /// clip's fixed step, however long its frames take to make.
+    pub fn advance(&mut self, dt: f64) -> Result<(), JsError> {
+        let dt = crate::web::finite("dt", dt, 0.0, 1.0)?;
+        self.pane.advance(dt as f32).map_err(super::err)
+    }
+
     /// The current view drawn again at `width × height` (up to 4096 a side,
     /// or the device's limit) from the same state: a promise of its RGBA
     /// pixels, rows from the top, alpha kept where the pane is transparent.
     /// The GPU must be polled (`gpuIdle`) until it settles. Bad sizes throw
     /// and nothing changes; the animation goes on as it was.
-    /// Steps the simulation by `dt` seconds (0..=1) without drawing: a
-    /// clip's fixed step, however long its frames take to make.
-    pub fn advance(&mut self, dt: f64) -> Result<(), JsError> {
-        let dt = crate::web::finite("dt", dt, 0.0, 1.0)?;
-        self.sim.step(dt as f32).map_err(super::err)?;
-        self.log.step(f64::from(dt as f32));
-        self.track_follow();
-        Ok(())
-    }
-
     #[wasm_bindgen(js_name = renderPicture)]
     pub fn render_picture(&mut self, width: f64, height: f64) -> Result<js_sys::Promise, JsError> {
         let Some(gpu) = &mut self.gpu else {
@@ -45,8 +42,8 @@ impl RainApp {
         };
         let max = gpu.device.limits().max_texture_dimension_2d.min(MAX_PICTURE);
         let (w, h) = (side("width", width, max)?, side("height", height, max)?);
-        let view = self.view.fitted(&self.sim, w as f32 / h as f32);
-        let capture = Rc::new(gpu.renderer.picture(&self.sim, &view, w, h));
+        let view = self.pane.view_at(w, h);
+        let capture = Rc::new(gpu.renderer.picture(self.pane.simulation(), &view, w, h));
         Ok(js_sys::Promise::new(&mut |resolve, reject| {
             let c = capture.clone();
             capture.map(move |r| {

@@ -7,20 +7,7 @@ use wasm_bindgen::prelude::*;
 use super::RainApp;
 use crate::optics::cuboid::linear_to_srgb;
 use crate::optics::SurfaceGrids;
-use crate::sim::MoveEvent;
 use crate::web::{finite, set};
-
-/// Rows of a followed droplet's moves kept.
-const FOLLOW_ROWS: usize = 400;
-
-/// A droplet followed row by row (§2, the droplet inspector).
-pub(crate) struct Follow {
-    /// Where it is now; None once it left the pane.
-    pub(crate) at: Option<(usize, usize)>,
-    pub(crate) moves: std::collections::VecDeque<MoveEvent>,
-    /// New moves since the page last asked.
-    pub(crate) changed: bool,
-}
 
 fn array(v: &[f64]) -> JsValue {
     v.iter().map(|&x| JsValue::from(x)).collect::<js_sys::Array>().into()
@@ -40,18 +27,19 @@ impl RainApp {
     /// live background the face is the cuboid's, the colour the faces'.
     #[wasm_bindgen(js_name = inspectRay)]
     pub fn inspect_ray(&self, x: f64, y: f64) -> Result<js_sys::Object, JsError> {
-        let (w, h) = self.size;
+        let (w, h) = self.pane.size();
         let x = finite("x", x, 0.0, w as f64 - 1e-6)?;
         let y = finite("y", y, 0.0, h as f64 - 1e-6)?;
-        let view = self.view();
-        let grids = SurfaceGrids::of(&self.sim, &view);
+        let view = self.pane.view();
+        let (sim, cuboid) = (self.pane.simulation(), self.pane.cuboid());
+        let grids = SurfaceGrids::of(sim, &view);
         let (pane, grid) = (grids.pane, &grids.outer);
-        let linear = self.cuboid.linear();
-        let tracer = grids.tracer(&view, &linear, &self.sim, &self.cuboid);
+        let linear = cuboid.linear();
+        let tracer = grids.tracer(&view, &linear, sim, cuboid);
         let d = view.primary_ray(x.floor() as f32, y.floor() as f32, w, h);
         let (c, info, events) = tracer.trace_path(d);
         let (face, s, t) = tracer.face_at(info.end_pos, info.end_dir);
-        let img = self.cuboid.face(face);
+        let img = cuboid.face(face);
         let o = js_sys::Object::new();
         set(&o, "x", &x.into());
         set(&o, "y", &y.into());
@@ -124,44 +112,21 @@ impl RainApp {
     /// simulation's own move records, row by row, through merges.
     #[wasm_bindgen(js_name = followDroplet)]
     pub fn follow_droplet(&mut self, x: f64, y: f64) -> Result<js_sys::Object, JsError> {
-        let (w, h) = self.size;
         let x = finite("x", x, -1.0e6, 1.0e6)? as f32;
         let y = finite("y", y, -1.0e6, 1.0e6)? as f32;
-        let seen = if self.mode == crate::render::ViewMode::Rendered {
-            crate::optics::pick(&self.sim, &self.view(), x, y, w, h)
-        } else {
-            crate::app::lattice_view::pick(&self.sim, x, y, w, h)
-        };
-        let (ci, cj) = seen.ok_or_else(|| JsError::new("followDroplet: that pixel does not see the pane"))?;
-        let mut best: Option<((usize, usize), f32)> = None;
-        for j in cj.saturating_sub(4)..(cj + 5).min(self.sim.height()) {
-            for i in ci.saturating_sub(4)..(ci + 5).min(self.sim.width()) {
-                let m = self.sim.mass(i, j);
-                if m > 0.0 && best.map_or(true, |(_, bm)| m > bm) {
-                    best = Some(((i, j), m));
-                }
-            }
-        }
-        let (at, _) = best.ok_or_else(|| JsError::new("followDroplet: no water there to follow"))?;
-        self.sim.record_moves(true);
-        self.follow = Some(Follow {
-            at: Some(at),
-            moves: Default::default(),
-            changed: true,
-        });
+        self.pane.follow_droplet(x, y).map_err(super::err)?;
         Ok(self.followed())
     }
 
     /// Stops following.
     pub fn unfollow(&mut self) {
-        self.follow = None;
-        self.sim.record_moves(false);
+        self.pane.unfollow();
     }
 
     /// Whether the followed droplet moved since `followed()` was last read.
     #[wasm_bindgen(js_name = followChanged)]
     pub fn follow_changed(&self) -> bool {
-        self.follow.as_ref().is_some_and(|f| f.changed)
+        self.pane.follow_changed()
     }
 
     /// The followed droplet: `{ following, i, j, mass, mcs, mcd, running,
@@ -173,12 +138,13 @@ impl RainApp {
     /// `mcs` and `mcd` the critical masses m_c^s(φ), m_c^d(φ) of eq. 1 and 7.
     pub fn followed(&mut self) -> js_sys::Object {
         let o = js_sys::Object::new();
-        let Some(f) = &mut self.follow else {
+        self.pane.mark_follow_read();
+        let sim = self.pane.simulation();
+        let Some(f) = self.pane.follow() else {
             set(&o, "following", &false.into());
             return o;
         };
-        f.changed = false;
-        let p = self.sim.params();
+        let p = sim.params();
         set(&o, "following", &true.into());
         set(&o, "mcs", &p.static_critical_mass_at().into());
         set(&o, "mcd", &p.dynamic_critical_mass_at().into());
@@ -186,10 +152,10 @@ impl RainApp {
         if let Some((i, j)) = f.at {
             set(&o, "i", &(i as f64).into());
             set(&o, "j", &(j as f64).into());
-            set(&o, "mass", &self.sim.mass(i, j).into());
-            set(&o, "running", &self.sim.is_running(i, j).into());
-            set(&o, "velocity", &self.sim.velocity(i, j).into());
-            if let Some(d) = self.sim.droplets().find(|d| (d.i, d.j) == (i, j)) {
+            set(&o, "mass", &sim.mass(i, j).into());
+            set(&o, "running", &sim.is_running(i, j).into());
+            set(&o, "velocity", &sim.velocity(i, j).into());
+            if let Some(d) = sim.droplets().find(|d| (d.i, d.j) == (i, j)) {
                 set(&o, "contactAngleDeg", &d.contact_angle.to_degrees().into());
             }
         }
@@ -238,23 +204,6 @@ impl RainApp {
     }
 }
 
-impl RainApp {
-    /// After the simulation stepped: the followed droplet's new moves.
-    pub(super) fn track_follow(&mut self) {
-        let Some(f) = &mut self.follow else { return };
-        for m in self.sim.take_moves() {
-            if f.at == Some(m.from) {
-                f.at = m.to;
-                if f.moves.len() == FOLLOW_ROWS {
-                    f.moves.pop_front();
-                }
-                f.moves.push_back(m);
-                f.changed = true;
-            }
-        }
-    }
-}
-
 #[wasm_bindgen]
 impl RainApp {
     /// What the live plots draw, from the simulation and its current
@@ -266,81 +215,35 @@ impl RainApp {
     /// angle }`.
     #[wasm_bindgen(js_name = plotData)]
     pub fn plot_data(&self) -> js_sys::Object {
-        let s = &self.sim;
-        let p = s.params().clone();
-        let o = js_sys::Object::new();
-        let ledger = js_sys::Object::new();
-        set(&ledger, "fed", &s.fed_mass().into());
-        set(&ledger, "onPane", &s.total_mass().into());
-        set(&ledger, "drained", &s.drained_mass().into());
-        set(&ledger, "evaporated", &s.evaporated_mass().into());
-        set(&ledger, "time", &s.time().into());
-        set(&o, "ledger", &ledger);
-        // Masses of the droplets (wet points), in log-spaced bins.
-        let bins = 24;
-        let (lo, hi) = (1.0e-3f64.ln(), 2.0f64.ln());
-        let edges: Vec<f64> = (0..=bins)
-            .map(|k| (lo + (hi - lo) * k as f64 / bins as f64).exp())
-            .collect();
-        let mut counts = vec![0.0f64; bins];
-        for d in s.droplets() {
-            let m = (d.mass as f64).max(1e-12).ln();
-            let k = (((m - lo) / (hi - lo)) * bins as f64)
-                .floor()
-                .clamp(0.0, bins as f64 - 1.0) as usize;
-            counts[k] += 1.0;
-        }
-        let hist = js_sys::Object::new();
-        set(&hist, "edges", &array(&edges));
-        set(&hist, "counts", &array(&counts));
-        set(&o, "histogram", &hist);
-        // Eq. 3: m'(m) for a few affinities.
-        let ms: Vec<f64> = (0..=60).map(|k| 1.2 * p.m_min as f64 + k as f64 / 60.0 * 1.5).collect();
-        let fs = [0.25, 0.5, 0.75, 1.0];
-        let residual = js_sys::Object::new();
-        set(&residual, "m", &array(&ms));
-        set(&residual, "f", &array(&fs));
-        let curves: js_sys::Array = fs
-            .iter()
-            .map(|&f| {
-                array(
-                    &ms.iter()
-                        .map(|&m| crate::sim::residual_mass(m, f, &p))
-                        .collect::<Vec<_>>(),
-                )
-            })
-            .collect();
-        set(&residual, "mPrime", &curves);
-        set(&o, "residual", &residual);
-        // Eq. 2's weights and eq. 1's critical mass against the angle.
-        let phis: Vec<f64> = (0..=18).map(|k| 5.0 * k as f64).collect();
-        let at = |phi: f64| crate::sim::Params {
-            angle_deg: phi as f32,
-            ..p.clone()
+        let d = self.pane.plot_data();
+        let obj = |pairs: &[(&str, JsValue)]| {
+            let o = js_sys::Object::new();
+            for (k, v) in pairs {
+                set(&o, k, v);
+            }
+            JsValue::from(o)
         };
-        let w1 = js_sys::Object::new();
-        set(&w1, "phi", &array(&phis));
-        let ks: js_sys::Array = [-1, 0, 1]
-            .iter()
-            .map(|&k| array(&phis.iter().map(|&phi| at(phi).w1_at(k) as f64).collect::<Vec<_>>()))
-            .collect();
-        set(&w1, "k", &ks);
-        set(&o, "w1", &w1);
-        let mcs = js_sys::Object::new();
-        let phis_mcs: Vec<f64> = (1..=18).map(|k| 5.0 * k as f64).collect();
-        set(&mcs, "phi", &array(&phis_mcs));
+        let arrays = |rows: &[Vec<f64>]| JsValue::from(rows.iter().map(|r| array(r)).collect::<js_sys::Array>());
+        let l = &d.ledger;
+        let o = js_sys::Object::new();
+        let ledger = [
+            ("fed", l.fed.into()),
+            ("onPane", l.on_pane.into()),
+            ("drained", l.drained.into()),
+            ("evaporated", l.evaporated.into()),
+            ("time", l.time.into()),
+        ];
+        set(&o, "ledger", &obj(&ledger));
         set(
-            &mcs,
-            "m",
-            &array(
-                &phis_mcs
-                    .iter()
-                    .map(|&phi| at(phi).static_critical_mass_at() as f64)
-                    .collect::<Vec<_>>(),
-            ),
+            &o,
+            "histogram",
+            &obj(&[("edges", array(&d.edges)), ("counts", array(&d.counts))]),
         );
-        set(&o, "mcs", &mcs);
-        set(&o, "angle", &(p.angle_deg as f64).into());
+        let residual = [("m", array(&d.m)), ("f", array(&d.f)), ("mPrime", arrays(&d.m_prime))];
+        set(&o, "residual", &obj(&residual));
+        set(&o, "w1", &obj(&[("phi", array(&d.phi)), ("k", arrays(&d.w1))]));
+        set(&o, "mcs", &obj(&[("phi", array(&d.mcs_phi)), ("m", array(&d.mcs))]));
+        set(&o, "angle", &d.angle.into());
         o
     }
 }

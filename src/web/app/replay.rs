@@ -1,14 +1,13 @@
 //! The run's log and its replay for the page: `actions()`, `startReplay`
 //! (a job the page runs a slice at a time while the pane goes on drawing),
 //! `finishReplay` (the replayed run put in place at once), `continueLog`.
-//! The log and the replay are `app::run_log` and `app::replay`; the
+//! The log and the replay are `pane::run_log` and `pane::replay`; the
 //! object's shape is `web::log`.
 
 use wasm_bindgen::prelude::*;
 
-use super::RainApp;
-use crate::app::replay::Replay;
-use crate::app::run_log::{RunLog, MAX_ACTIONS};
+use super::{err, RainApp};
+use crate::pane::replay::Replay;
 use crate::web::log::{from_js, to_js};
 
 /// A log being run again, apart from the pane until `finishReplay`.
@@ -56,29 +55,13 @@ impl ReplayJob {
     }
 }
 
-impl RainApp {
-    /// A new log, opening with the pane as it is now (after a reset).
-    pub(super) fn new_log(&mut self) {
-        self.log = RunLog::new(self.preset, self.sim.seed(), self.sim.params(), &self.pane_state());
-        self.no_log = None;
-    }
-}
-
 #[wasm_bindgen]
 impl RainApp {
     /// The run since the last reset as its actions (a plain object the page
     /// may keep as JSON; `web::log` gives its shape). Throws where there is
     /// none: the water came from `loadState`, or the log grew too long.
     pub fn actions(&self) -> Result<js_sys::Object, JsError> {
-        if let Some(why) = self.no_log {
-            return Err(JsError::new(&format!("actions: {why}")));
-        }
-        if self.log.overflowed {
-            return Err(JsError::new(&format!(
-                "actions: the run since the last reset is longer than {MAX_ACTIONS} actions; reset to start a new log"
-            )));
-        }
-        Ok(to_js(&self.log))
+        self.pane.actions().map(to_js).map_err(err)
     }
 
     /// Checks `log` whole and starts running it again, apart from the pane:
@@ -103,29 +86,14 @@ impl RainApp {
             ));
         }
         let done = job.inner.take().ok_or_else(gone)?.finish().expect("checked done");
-        let (scene, kept) = match self.scene_for(done.settings.scene.as_deref()) {
-            Ok(s) => (s, false),
-            Err(_) => (None, true),
-        };
-        self.sim = done.sim;
-        self.follow = None;
-        self.cancel_weathering();
-        if done.log.preset != self.preset {
-            self.use_preset(done.log.preset);
-        }
-        self.apply_settings(&done.settings, scene);
-        self.paused = done.paused;
-        if done.weathering_pending {
-            self.start_weathering(done.log.seed);
-        }
-        self.log = done.log;
-        self.no_log = None;
+        let f = self.pane.finish_replay(done);
+        self.sync();
         let o = js_sys::Object::new();
         let put = |k: &str, v: JsValue| crate::web::set(&o, k, &v);
-        put("steps", (self.sim.steps() as f64).into());
-        put("time", self.sim.time().into());
-        put("paused", self.paused.into());
-        put("backgroundKept", kept.into());
+        put("steps", (f.steps as f64).into());
+        put("time", f.time.into());
+        put("paused", f.paused.into());
+        put("backgroundKept", f.background_kept.into());
         Ok(o)
     }
 
@@ -133,9 +101,7 @@ impl RainApp {
     /// (which `finishReplay` then replaces for good).
     #[wasm_bindgen(js_name = showReplay)]
     pub fn show_replay(&mut self, job: &ReplayJob) -> Result<(), JsError> {
-        self.sim = job.inner.as_ref().ok_or_else(gone)?.simulation().clone();
-        self.follow = None;
-        self.cancel_weathering();
+        self.pane.show_replay(job.inner.as_ref().ok_or_else(gone)?);
         Ok(())
     }
 
@@ -143,8 +109,7 @@ impl RainApp {
     /// was given the same water by `loadState` (the move to WebGL2).
     #[wasm_bindgen(js_name = continueLog)]
     pub fn continue_log(&mut self, log: JsValue) -> Result<(), JsError> {
-        self.log = from_js(&log)?;
-        self.no_log = None;
+        self.pane.continue_log(from_js(&log)?);
         Ok(())
     }
 }

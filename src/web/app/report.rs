@@ -9,29 +9,20 @@ use super::params_to_js;
 use super::RainApp;
 
 impl RainApp {
-    /// What the pane holds besides the simulation's parameters.
-    pub(super) fn pane_state(&self) -> crate::app::params::PaneState<'_> {
-        crate::app::params::PaneState {
-            preset: self.preset,
-            rule: self.view.rule,
-            mode: self.mode,
-            scene: self.scene.name(),
-            transparent: self.transparent,
-            aperture: self.view.camera.aperture_cm,
-            focus: self.view.camera.focus_cm,
-        }
-    }
-
     pub(super) fn stat_object(&self) -> js_sys::Object {
-        let s = &self.sim;
+        let s = self.pane.simulation();
         let o = js_sys::Object::new();
         let put = |k: &str, v: JsValue| crate::web::set(&o, k, &v);
         put("backend", self.gpu.as_ref().map_or("none", |g| g.backend).into());
         put("fps", self.fps.into());
         // A window that has been raining (the `rain` preset).
-        for (k, v) in self.weathering_stats() {
-            put(k, v);
-        }
+        let w = self.pane.weathering();
+        put("weathering", w.progress.into());
+        let (ms, at) = w
+            .done
+            .map_or((JsValue::NULL, JsValue::NULL), |(ms, at)| (ms.into(), at.into()));
+        put("weatheredMs", ms);
+        put("weatheredAtMs", at);
         put("frameMs", self.frame_ms.into());
         put("simMs", self.sim_ms.into());
         put("running", (s.running_count() as f64).into());
@@ -49,17 +40,20 @@ impl RainApp {
         put("fogWiped", g(crate::sim::Film::fingered));
         put("mistMass", g(crate::sim::Film::mist_mass));
         // Where the glass is, for a focus control (glass ↔ street), cm.
-        put("glassDistance", (self.view.camera.eye.length() as f64).into());
+        put(
+            "glassDistance",
+            (self.pane.preset_view().camera.eye.length() as f64).into(),
+        );
         put("steps", (s.steps() as f64).into());
         put("time", s.time().into());
-        put("paused", self.paused.into());
-        put("preset", self.preset.name().into());
+        put("paused", self.pane.paused().into());
+        put("preset", self.pane.preset().name().into());
         put("wiperPhase", s.wiper_phase().into());
         put("wiperBead", s.wiper_bead_mass().into());
-        put("scene", self.scene.name().into());
-        put("sceneReady", self.builder.is_none().into());
-        put("width", self.size.0.into());
-        put("height", self.size.1.into());
+        put("scene", self.pane.background().name().into());
+        put("sceneReady", self.pane.scene_ready().into());
+        put("width", self.pane.size().0.into());
+        put("height", self.pane.size().1.into());
         put("seed", (s.seed() as f64).into());
         put("lost", self.lost.load(Ordering::SeqCst).into());
         let reason = self.lost_reason.lock().ok().and_then(|r| r.clone());
@@ -110,6 +104,6 @@ impl RainApp {
 
     /// All parameters, in `setParams`'s names.
     pub fn params(&self) -> js_sys::Object {
-        params_to_js(self.sim.params(), &self.pane_state())
+        params_to_js(&self.pane.params())
     }
 }

@@ -1,10 +1,9 @@
 //! A hand on the glass: a finger wiping the fog inside the pane, from
-//! canvas pixels (the geometry is `app::finger`).
+//! canvas pixels (the geometry is `pane::finger`, the rule `RainPane::wipe`).
 
 use wasm_bindgen::prelude::*;
 
 use super::RainApp;
-use crate::app::finger;
 use crate::web::finite;
 
 #[wasm_bindgen]
@@ -28,14 +27,6 @@ impl RainApp {
         let fx = from_x.map(|v| finite("fromX", v, -1.0e6, 1.0e6)).transpose()?;
         let fy = from_y.map(|v| finite("fromY", v, -1.0e6, 1.0e6)).transpose()?;
         let from = fx.zip(fy).map(|(a, b)| (a as f32, b as f32));
-        let Some(s) = finger::stroke(&self.sim, &self.view(), self.size, (x, y), r.map(|r| r as f32), from) else {
-            return Ok(false);
-        };
-        self.cancel_weathering();
-        self.sim
-            .wipe_fog(s.from.0, s.from.1, s.to.0, s.to.1, s.radius_cm)
-            .map_err(|e| JsError::new(&e.to_string()))?;
-        self.log.wipe(s.from, s.to, s.radius_cm);
-        Ok(true)
+        self.pane.wipe((x, y), r.map(|r| r as f32), from).map_err(super::err)
     }
 }

@@ -3,7 +3,7 @@
 //! doc, attribute, URL key and panel control. `setParams`' checks, the
 //! element's attributes, the URL state, the controls panel, the types
 //! (`rain-pane.d.ts`), the custom-elements manifest, `paramSpec` and the
-//! README's table are all made from it (`app::spec`).
+//! README's table are all made from it (`pane::spec`).
 
 use crate::optics::lens::{MAX_APERTURE_CM, MAX_FOCUS_CM, MIN_FOCUS_CM};
 use crate::sim::{MAX_TURN_DEG, MAX_WIND_KMH};

@@ -7,7 +7,7 @@
 //! are these (`RAINPANE_BLESS=1` writes them).
 
 use super::param_table::{Control, Kind, Panel, Scope, Spec, TABLE};
-use super::params::{expected, values, PaneState, Value};
+use super::param_values::{expected, values, PaneState, Value};
 use super::{view_for, ViewMode};
 use crate::optics::RayRule;
 use crate::sim::Preset;

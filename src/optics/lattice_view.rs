@@ -5,6 +5,34 @@
 
 use crate::sim::Simulation;
 
+/// Which picture a pane draws.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ViewMode {
+    /// The view through the pane (§3).
+    Rendered,
+    /// The lattice's mass as grey levels (Figs. 8–10).
+    Mass,
+    /// The affinity field, water drawn over it.
+    Affinity,
+}
+
+impl ViewMode {
+    pub const ALL: [ViewMode; 3] = [ViewMode::Rendered, ViewMode::Mass, ViewMode::Affinity];
+
+    /// The name the page and the still renderer use.
+    pub fn name(self) -> &'static str {
+        match self {
+            ViewMode::Rendered => "rendered",
+            ViewMode::Mass => "mass",
+            ViewMode::Affinity => "affinity",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<ViewMode> {
+        Self::ALL.into_iter().find(|m| m.name() == name)
+    }
+}
+
 /// Mass shown as full white, g. Table 1's critical mass (0.15 g) is near
 /// white; residual water (~0.01 g) a dim grey, as in Fig. 8.
 pub const MASS_WHITE: f32 = 0.2;

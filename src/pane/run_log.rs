@@ -4,12 +4,12 @@
 //! alone would not do), parameters, droplets put by hand, a finger's wipe,
 //! scattered water, the preset's weathering swapped in, pause and play.
 //! The simulation is deterministic, so running the log again
-//! (`app::replay`) reaches the same state: the same ledger, lattice and
+//! (`pane::replay`) reaches the same state: the same ledger, lattice and
 //! pixels at the same simulated time. A log holds actions, never a state.
 
 use std::fmt;
 
-use super::params::{values, PaneState, Value};
+use super::param_values::{values, PaneState, Value};
 use crate::sim::{Params, Preset};
 
 /// The log's own format; a log of another is refused by name.

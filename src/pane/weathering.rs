@@ -2,10 +2,9 @@
 //! preset draws at once, and its weathering (`sim::Weathering`, minutes of
 //! the preset's own rain at a fixed `dt`) runs a slice each frame within a
 //! small budget, then is swapped in. The first frame waits for none of it.
+//! Time comes from the caller's clock, so the rules stay pure.
 
-use wasm_bindgen::JsValue;
-
-use super::RainApp;
+use super::RainPane;
 use crate::sim::Weathering;
 
 /// The least a frame gives the weathering, ms; a slow frame gives a quarter
@@ -20,13 +19,21 @@ pub(super) struct RainedOn {
     /// The seed to make it from, in the next frame's slice.
     pending: Option<u64>,
     job: Option<Box<Weathering>>,
-    /// Main-thread time spent on it so far, ms.
+    /// Time spent on it so far, ms.
     spent_ms: f64,
-    /// Once swapped in: the time it took and when (the page's clock), ms.
+    /// Once swapped in: the time it took and when (the caller's clock), ms.
     done: Option<(f64, f64)>,
 }
 
-impl RainApp {
+/// How far the weathering is: `progress` 0..1 while it runs (1 when done or
+/// where there is none); once done, the time it took and when, ms.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WeatheringReport {
+    pub progress: f64,
+    pub done: Option<(f64, f64)>,
+}
+
+impl RainPane {
     /// The preset's weathering from `seed`, if it has one.
     pub(super) fn start_weathering(&mut self, seed: u64) {
         self.rained_on = RainedOn {
@@ -45,10 +52,11 @@ impl RainApp {
         self.rained_on.job = None;
     }
 
-    /// One frame's slice; swaps the weathered pane in when it is done,
-    /// with the parameters set meanwhile.
-    pub(super) fn weather(&mut self, dt_s: f64) {
-        let t0 = super::now_ms();
+    /// One frame's slice (the frame `dt_s` seconds long; `now_ms` the
+    /// caller's clock); swaps the weathered pane in when it is done, with
+    /// the parameters set meanwhile.
+    pub fn weather(&mut self, dt_s: f64, now_ms: &dyn Fn() -> f64) {
+        let t0 = now_ms();
         let w = &mut self.rained_on;
         if let Some(seed) = w.pending.take() {
             w.job = Weathering::new(self.preset, seed).map(Box::new);
@@ -56,10 +64,10 @@ impl RainApp {
         let Some(job) = w.job.as_mut() else { return };
         let budget = BUDGET_MS.max(dt_s.min(0.5) * 1000.0 * 0.25);
         let mut finished = false;
-        while !finished && super::now_ms() - t0 < budget {
+        while !finished && now_ms() - t0 < budget {
             finished = job.advance(SLICE);
         }
-        w.spent_ms += super::now_ms() - t0;
+        w.spent_ms += now_ms() - t0;
         if !finished {
             return;
         }
@@ -70,26 +78,26 @@ impl RainApp {
         }
         self.sim = sim;
         self.follow = None;
-        w.done = Some((w.spent_ms, super::now_ms()));
+        w.done = Some((w.spent_ms, now_ms()));
         self.log.weathered();
     }
 
-    /// `weathering` (0..1 while it runs; 1 when done or where there is
-    /// none), `weatheredMs` and `weatheredAtMs` (null until done).
-    pub(super) fn weathering_stats(&self) -> [(&'static str, JsValue); 3] {
+    /// The weathering run to its end now (a still, a test): the pane as the
+    /// page shows it once the weathered window is swapped in.
+    pub fn weather_now(&mut self) {
+        while self.rained_on.pending.is_some() || self.rained_on.job.is_some() {
+            self.weather(0.0, &|| 0.0);
+        }
+    }
+
+    /// Where the weathering stands.
+    pub fn weathering(&self) -> WeatheringReport {
         let w = &self.rained_on;
         let progress = match (&w.job, w.pending) {
             (Some(job), _) => job.progress() as f64,
             (None, Some(_)) => 0.0,
             (None, None) => 1.0,
         };
-        let (ms, at) = w
-            .done
-            .map_or((JsValue::NULL, JsValue::NULL), |(ms, at)| (ms.into(), at.into()));
-        [
-            ("weathering", progress.into()),
-            ("weatheredMs", ms),
-            ("weatheredAtMs", at),
-        ]
+        WeatheringReport { progress, done: w.done }
     }
 }

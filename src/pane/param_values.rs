@@ -290,6 +290,16 @@ pub struct PaneState<'a> {
     pub focus: f32,
 }
 
+/// Applies `pairs` in their order to `p` (a copy the caller validates and
+/// commits): the pane's own settings they hold, or the first refusal.
+pub fn apply_all(pairs: &[(String, Value)], p: &mut Params) -> Result<PaneSettings, ParamError> {
+    let mut settings = PaneSettings::default();
+    for (key, v) in pairs {
+        apply(key, v, p, &mut settings)?;
+    }
+    Ok(settings)
+}
+
 /// Every parameter `apply` takes, under the page's names, in the table's
 /// order: what `params()` returns, and `setParams` takes back unchanged.
 pub fn values(p: &Params, pane: &PaneState) -> Vec<(&'static str, Value)> {

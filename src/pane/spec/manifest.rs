@@ -1,8 +1,8 @@
 //! `www/custom-elements.json` (the Custom Elements Manifest, schema 2.1.0),
-//! from the parameter table and the lists of `app::spec`.
+//! from the parameter table and the lists of `pane::spec`.
 
 use super::{default_of, defaults, js, param_doc, ts_type, value_json, EVENTS, FIELDS, METHODS};
-use crate::app::param_table::{Scope, TABLE};
+use crate::pane::param_table::{Scope, TABLE};
 
 /// `www/custom-elements.json` (schema 2.1.0).
 pub fn manifest() -> String {

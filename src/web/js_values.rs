@@ -1,10 +1,9 @@
-//! `setParams` and `params()`: JavaScript objects to and from the app
-//! layer's parameters (`app::params`, which checks each by its name).
+//! `setParams` and `params()`: JavaScript objects to and from the pane's
+//! parameters (`pane::param_values`, which checks each by its name).
 
 use wasm_bindgen::prelude::*;
 
-use crate::app::params::{apply, values, PaneSettings, PaneState, Value};
-use crate::sim::Params;
+use crate::pane::param_values::Value;
 
 pub(crate) fn value_of(v: &JsValue) -> Value {
     if let Some(x) = v.as_f64() {
@@ -49,15 +48,6 @@ pub(crate) fn js_pairs(obj: &JsValue, what: &str) -> Result<Vec<(String, Value)>
         .collect())
 }
 
-/// Applies `pairs` to a copy the caller validates and commits.
-pub(crate) fn apply_pairs(pairs: &[(String, Value)], p: &mut Params) -> Result<PaneSettings, JsError> {
-    let mut settings = PaneSettings::default();
-    for (key, v) in pairs {
-        apply(key, v, p, &mut settings).map_err(|e| JsError::new(&e.to_string()))?;
-    }
-    Ok(settings)
-}
-
 /// `pairs` as a plain object.
 pub(crate) fn pairs_to_js<'a>(pairs: impl IntoIterator<Item = (&'a str, &'a Value)>) -> js_sys::Object {
     let o = js_sys::Object::new();
@@ -68,7 +58,6 @@ pub(crate) fn pairs_to_js<'a>(pairs: impl IntoIterator<Item = (&'a str, &'a Valu
 }
 
 /// Every parameter under `setParams`'s names (what it takes back unchanged).
-pub(crate) fn params_to_js(p: &Params, pane: &PaneState) -> js_sys::Object {
-    let vs = values(p, pane);
-    pairs_to_js(vs.iter().map(|(k, v)| (*k, v)))
+pub(crate) fn params_to_js(values: &[(&'static str, Value)]) -> js_sys::Object {
+    pairs_to_js(values.iter().map(|(k, v)| (*k, v)))
 }

@@ -1,10 +1,10 @@
-//! A run made again from its log (`app::run_log`): the log is checked
+//! A run made again from its log (`pane::run_log`): the log is checked
 //! whole before anything runs (its opening, each action's values, the
 //! lattice's bounds, the limits), then run a slice at a time so a page can
 //! keep drawing meanwhile. Nothing of the pane changes until the caller
 //! takes the finished run; a log that fails part way changes nothing.
 
-use super::params::{apply, PaneSettings};
+use super::param_values::{apply, PaneSettings};
 use super::run_log::{Action, LogError, RunLog, MAX_ACTIONS, MAX_LOGGED_DT_S, MAX_STEPS};
 use crate::sim::{Params, Simulation, Weathering};
 
@@ -16,7 +16,7 @@ fn refuse<T>(why: String) -> Result<T, LogError> {
 /// checked as `setParams` checks them; `what` names them in errors.
 fn applied(
     what: &str,
-    pairs: &[(String, crate::app::params::Value)],
+    pairs: &[(String, crate::pane::param_values::Value)],
     p: &mut Params,
     settings: &mut PaneSettings,
     log: &RunLog,

@@ -1,8 +1,8 @@
 //! `www/rain-pane.d.ts` and `www/react.d.ts`, from the parameter table and
-//! the lists of `app::spec`.
+//! the lists of `pane::spec`.
 
 use super::{defaults, param_doc, ts_type, ELEMENT_STATS, EVENTS, FIELDS, GENERATED, METHODS, OPTIONAL_STATS, STATS};
-use crate::app::param_table::{Kind, Scope, TABLE};
+use crate::pane::param_table::{Kind, Scope, TABLE};
 use std::fmt::Write;
 
 fn doc_comment(out: &mut String, indent: &str, doc: &str) {
