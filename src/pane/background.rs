@@ -3,8 +3,8 @@
 //! photo (`optics::backgrounds`) or a live source, and the rules for when
 //! each is made again.
 
+use super::error::refuse;
 use super::preset_view::{eye_height, view_for, STREET_FRONT};
-use super::rain_pane::refuse;
 use super::{PaneError, RainPane};
 use crate::optics::cuboid::{face_from_file_name, MAX_FACE};
 use crate::optics::scene_builder::SceneBuilder;

@@ -3,7 +3,7 @@
 
 use std::collections::VecDeque;
 
-use super::rain_pane::refuse;
+use super::error::refuse;
 use super::{PaneError, RainPane};
 use crate::sim::MoveEvent;
 

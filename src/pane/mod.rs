@@ -10,6 +10,7 @@
 //! share it: a still and the page show the same picture for the same preset.
 
 pub mod background;
+mod error;
 pub mod finger;
 pub mod follow;
 pub mod param_table;
@@ -28,6 +29,7 @@ pub mod weathering;
 
 pub use crate::optics::lattice_view::{self, ViewMode};
 pub use background::{Background, VisitorBackground};
+pub use error::PaneError;
 pub use preset_view::view_for;
-pub use rain_pane::{PaneError, RainPane};
+pub use rain_pane::RainPane;
 pub use replayed::ReplayFinished;

@@ -4,48 +4,15 @@
 //! and reads what to draw from it; every change the page can ask for is a
 //! call here, checked first and applied all or nothing.
 
-use std::fmt;
-
+use super::error::{refuse, PaneError};
 use super::follow::Follow;
-use super::param_values::{PaneState, ParamError};
+use super::param_values::PaneState;
 use super::run_log::{live_dt, RunLog};
 use super::weathering::RainedOn;
 use super::{finger, view_for, Background, ViewMode, VisitorBackground};
 use crate::optics::scene_builder::SceneBuilder;
 use crate::optics::{Cuboid, View};
-use crate::sim::{Preset, SimError, Simulation};
-
-/// Why the pane refused a call, in words for the page.
-#[derive(Clone, Debug, PartialEq)]
-pub struct PaneError(pub String);
-
-impl fmt::Display for PaneError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for PaneError {}
-
-impl From<SimError> for PaneError {
-    fn from(e: SimError) -> Self {
-        PaneError(e.to_string())
-    }
-}
-
-impl From<ParamError> for PaneError {
-    fn from(e: ParamError) -> Self {
-        PaneError(e.0)
-    }
-}
-
-pub(super) fn refuse<T>(why: impl Into<String>) -> Result<T, PaneError> {
-    Err(PaneError(why.into()))
-}
-
-/// Why a run has no log: the water came from a saved state.
-pub(super) const NO_LOG_AFTER_LOAD: &str =
-    "the water came from a saved state (loadState), which a log cannot replay; reset to start one";
+use crate::sim::{Preset, Simulation};
 
 /// A rained-on pane: what it holds and what it shows.
 pub struct RainPane {

@@ -1,7 +1,7 @@
 //! The pane's run as a log, and a replayed run put in its place (the log
 //! and the replay themselves are `pane::run_log` and `pane::replay`).
 
-use super::rain_pane::refuse;
+use super::error::refuse;
 use super::replay::{Replay, Replayed};
 use super::run_log::{RunLog, MAX_ACTIONS};
 use super::{PaneError, RainPane};

@@ -2,11 +2,15 @@
 //! from a seed, and saved states carried across builds and pages (the
 //! framing is `pane::state`). Each reset starts a new log.
 
-use super::rain_pane::{refuse, NO_LOG_AFTER_LOAD};
+use super::error::refuse;
 use super::run_log::RunLog;
 use super::{preset_view, state, view_for, PaneError, RainPane};
 use crate::optics::View;
 use crate::sim::Preset;
+
+/// Why a run has no log: the water came from a saved state.
+const NO_LOG_AFTER_LOAD: &str =
+    "the water came from a saved state (loadState), which a log cannot replay; reset to start one";
 
 impl RainPane {
     /// The view of `preset` (keeping the ray rule), and the background made

@@ -2,8 +2,8 @@
 //! (ray rule, lens, view, transparency, background), all or nothing, and
 //! logged for a replay (`pane::run_log`).
 
+use super::error::refuse;
 use super::param_values::{apply_all, values, PaneSettings, Value};
-use super::rain_pane::refuse;
 use super::{Background, PaneError, RainPane, VisitorBackground};
 use crate::sim::Params;
 

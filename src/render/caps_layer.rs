@@ -9,7 +9,6 @@
 //! tile was not cleared writes what is there already (an equal depth fails
 //! the test), so the texture ends as a full redraw would leave it.
 
-use super::caps_pass::{CAP_VERTEX_BYTES, CAP_VERTICES};
 use super::resources::{texture_2d, upload_vertices, vertex_buffer};
 use crate::optics::{Cap, CapSet};
 
@@ -20,6 +19,11 @@ const TILE: u32 = 32;
 const FULL_SHARE: f32 = 0.5;
 /// Per-vertex data of the tiles' clears: texel corners.
 pub(super) const CLEAR_VERTEX_BYTES: u64 = 8;
+/// Per-vertex data, six vertices a cap: pane cm (a, b), r, z0. Not
+/// instanced: software rasterisers (SwiftShader) pay a draw's setup for
+/// every instance, which thousands of caps made the frame's largest cost.
+pub(super) const CAP_VERTEX_BYTES: u64 = 16;
+pub(super) const CAP_VERTICES: usize = 6;
 
 /// The next draw: clear `clears` tile runs (or all, `full`), then draw
 /// `caps`; the texture then holds the caps over a pane of `pane` (bits of

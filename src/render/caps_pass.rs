@@ -5,7 +5,7 @@
 //! up, `Simulation::inside`), each drawn again only where its caps changed
 //! (`caps_layer`).
 
-use super::caps_layer::{CapsLayer, CLEAR_VERTEX_BYTES};
+use super::caps_layer::{CapsLayer, CAP_VERTEX_BYTES, CLEAR_VERTEX_BYTES};
 use super::resources::{render_pipeline, shader_module, uniform_buffer, uniform_entry, PipelineSpec};
 use super::uniforms::CapsUniforms;
 use super::{CAPS_TEXELS_PER_POINT, CAPS_WGSL};
@@ -13,11 +13,6 @@ use crate::optics::{CapSet, Pane};
 
 /// Height (cm) that maps to depth 0 in the caps pass; caps are well under it.
 const CAPS_MAX_HEIGHT: f32 = 8.0;
-/// Per-vertex data, six vertices a cap: pane cm (a, b), r, z0. Not
-/// instanced: software rasterisers (SwiftShader) pay a draw's setup for
-/// every instance, which thousands of caps made the frame's largest cost.
-pub(super) const CAP_VERTEX_BYTES: u64 = 16;
-pub(super) const CAP_VERTICES: usize = 6;
 
 pub(super) struct CapsPass {
     pipeline: wgpu::RenderPipeline,

@@ -11,13 +11,8 @@ use super::mips::{Chain, MipMaker};
 use super::resources::{
     cleared, colour_pass, extent, plain_texture, render_pipeline, texture_2d, write_texel_rows, PipelineSpec,
 };
-use super::trace_pass::TracePass;
+use super::WATER_FORMAT;
 use crate::sim::Simulation;
-
-/// The water's picture: premultiplied linear colour and cover, filterable
-/// and renderable on WebGPU and WebGL2 (EXT_color_buffer_half_float /
-/// _float, which the caps pass already needs).
-pub(super) const WATER_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
 /// The fog's and the mist's cover, a texel a lattice point.
 pub(super) const FILM_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rg8Unorm;
 
@@ -174,22 +169,20 @@ impl ComposePass {
         (rebind, changed)
     }
 
-    /// The water's picture over the spans (`trace`, with `trace_bind`), its
-    /// levels, and the layers laid into `target` (with `bind`).
-    pub(super) fn record(
+    /// The pass that draws the water's picture (the trace pass draws into it).
+    pub(super) fn water_picture_pass<'e>(&self, enc: &'e mut wgpu::CommandEncoder) -> wgpu::RenderPass<'e> {
+        let colour = [cleared(self.layers.chain.base(), wgpu::Color::TRANSPARENT)];
+        colour_pass(enc, "water picture", &colour)
+    }
+
+    /// The water picture's levels, and the layers laid into `target` (with `bind`).
+    pub(super) fn record_layers(
         &self,
         enc: &mut wgpu::CommandEncoder,
-        trace: &TracePass,
-        trace_bind: &wgpu::BindGroup,
         bind: &wgpu::BindGroup,
         target: &wgpu::TextureView,
         clear: wgpu::Color,
     ) {
-        {
-            let colour = [cleared(self.layers.chain.base(), wgpu::Color::TRANSPARENT)];
-            let mut pass = colour_pass(enc, "water picture", &colour);
-            trace.record_water(&mut pass, trace_bind);
-        }
         self.layers
             .chain
             .record_to(&self.water_mips, enc, self.water_last as usize + 1);

@@ -96,14 +96,11 @@ impl Renderer {
         let wide = self.compose.film_on().then_some(&self.compose.layers.wide);
         self.dry.record(enc, &self.groups.dry, wide, self.blend);
         if self.layered {
-            self.compose.record(
-                enc,
-                &self.trace,
-                &self.groups.trace,
-                &self.groups.compose,
-                target,
-                clear,
-            );
+            {
+                let mut pass = self.compose.water_picture_pass(enc);
+                self.trace.record_water(&mut pass, &self.groups.trace);
+            }
+            self.compose.record_layers(enc, &self.groups.compose, target, clear);
         } else {
             let colour = [cleared(target, clear)];
             let mut pass = colour_pass(enc, "view", &colour);

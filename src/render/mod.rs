@@ -60,10 +60,14 @@ pub use capture::{Capture, MAX_PICTURE};
 #[cfg(not(target_arch = "wasm32"))]
 pub use offscreen::Offscreen;
 
+/// The water's picture: premultiplied linear colour and cover, filterable
+/// and renderable on WebGPU and WebGL2 (EXT_color_buffer_half_float /
+/// _float, which the caps pass already needs).
+pub(super) const WATER_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
+
 /// The WGSL sources as the renderer compiles them (WGSL has no includes:
 /// `common.wgsl` goes before the full-screen shaders, pane.wgsl's parts
 /// after it), validated by naga in a native test.
-pub const COMMON_WGSL: &str = include_str!("../../shaders/common.wgsl");
 pub const CAPS_WGSL: &str = include_str!("../../shaders/caps.wgsl");
 pub const PANE_WGSL: &str = concat!(
     include_str!("../../shaders/common.wgsl"),

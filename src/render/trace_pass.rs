@@ -8,16 +8,8 @@
 //! (`trace_pipelines`).
 
 use super::resources::{render_pipeline, upload_vertices, vertex_buffer, PipelineSpec};
-use super::trace_pipelines::{TraceFeatures, TracePipelines, TraceTarget};
+use super::trace_pipelines::{TraceFeatures, TracePipelines, TraceTarget, SPAN_BUFFER};
 use crate::optics::{footprints, Cap, CapSet, Pane, SpanSet, View};
-
-/// The vertices of the traced spans and of the gaps between them: a
-/// corner's (x, y) in pixels (`optics::footprints`).
-pub(super) const SPAN_BUFFER: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout {
-    array_stride: 4,
-    step_mode: wgpu::VertexStepMode::Vertex,
-    attributes: &wgpu::vertex_attr_array![0 => Uint16x2],
-};
 
 pub(super) struct TracePass {
     pipelines: TracePipelines,

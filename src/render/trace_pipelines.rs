@@ -13,10 +13,17 @@
 //! 384 ms. The passes drawn only when the view changes keep every feature,
 //! chosen by the uniforms.
 
-use super::compose_pass::WATER_FORMAT;
 use super::resources::{render_pipeline, PipelineSpec};
-use super::trace_pass::SPAN_BUFFER;
+use super::WATER_FORMAT;
 use std::collections::HashMap;
+
+/// The vertices of the traced spans and of the gaps between them: a
+/// corner's (x, y) in pixels (`optics::footprints`).
+pub(super) const SPAN_BUFFER: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout {
+    array_stride: 4,
+    step_mode: wgpu::VertexStepMode::Vertex,
+    attributes: &wgpu::vertex_attr_array![0 => Uint16x2],
+};
 
 /// The trace's optional features, as pipeline constants of shaders/pane.wgsl.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]

@@ -16,6 +16,7 @@ pub mod scenarios;
 mod shape;
 mod simulation;
 pub mod wiper;
+mod wiper_mode;
 
 pub use error::SimError;
 pub use film::Film;

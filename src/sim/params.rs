@@ -19,7 +19,7 @@
 //!   `w1(φ, ±1) = 1 − (1 − w1(90°, ±1)) · sin φ`, `w1(φ, 0) = w1(90°, 0)`;
 //! - at φ = 0 nothing runs (the critical masses are infinite).
 
-pub use super::wiper::WiperMode;
+pub use super::wiper_mode::WiperMode;
 use super::SimError;
 
 /// Every parameter of the model. Fields hold the values at φ = 90° where the

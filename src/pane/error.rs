@@ -1,0 +1,34 @@
+//! Why the pane refused a call, in words for the page.
+
+use std::fmt;
+
+use super::param_values::ParamError;
+use crate::sim::SimError;
+
+/// Why the pane refused a call, in words for the page.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PaneError(pub String);
+
+impl fmt::Display for PaneError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for PaneError {}
+
+impl From<SimError> for PaneError {
+    fn from(e: SimError) -> Self {
+        PaneError(e.to_string())
+    }
+}
+
+impl From<ParamError> for PaneError {
+    fn from(e: ParamError) -> Self {
+        PaneError(e.0)
+    }
+}
+
+pub(super) fn refuse<T>(why: impl Into<String>) -> Result<T, PaneError> {
+    Err(PaneError(why.into()))
+}
