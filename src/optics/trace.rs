@@ -329,198 +329,230 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
         cuboid::intersect(o, dd, self.view.cuboid_half_extents)
     }
 
-    fn trace_logged(&self, d: Vec3, mut log: Option<&mut Vec<Interface>>) -> (Vec3, TraceInfo) {
-        let mut note = |surface, p, nrm, dir, n1, n2, c: &Choice| {
-            if let Some(l) = log.as_deref_mut() {
-                l.push(Interface::new(surface, p, nrm, dir, n1, n2, c));
-            }
-        };
+    fn trace_logged(&self, d: Vec3, log: Option<&mut Vec<Interface>>) -> (Vec3, TraceInfo) {
         let eye = self.view.camera.eye;
-        let glass = &self.view.glass;
-        let blend = self.view.rule == RayRule::FresnelBlend;
         let n = self.pane.n;
-        let thick = self.pane.thickness_cm;
-        let mut info = TraceInfo {
-            hit_pane: false,
-            entered_water: false,
-            reflections: 0,
-            ended_in_room: false,
-            face: None,
-            end_pos: eye,
-            end_dir: d,
-            wiper: false,
+        let mut w = Walk {
+            tracer: self,
+            log,
+            blend: self.view.rule == RayRule::FresnelBlend,
+            colour: Vec3::ZERO,
+            weight: 1.0,
+            pos: eye,
+            dir: d,
+            info: TraceInfo {
+                hit_pane: false,
+                entered_water: false,
+                reflections: 0,
+                ended_in_room: false,
+                face: None,
+                end_pos: eye,
+                end_dir: d,
+                wiper: false,
+            },
         };
-        let mut colour = Vec3::ZERO;
-        let mut weight = 1.0f32;
-
-        let finish = |colour: Vec3, weight: f32, p: Vec3, d: Vec3, mut info: TraceInfo, room: bool| {
-            let (c, face, wiper) = self.see(p, d, info.entered_water, Gather::Lens);
-            info.face = Some(face);
-            info.wiper = wiper;
-            info.ended_in_room = room;
-            info.end_pos = p;
-            info.end_dir = d;
-            (colour + weight * c, info)
-        };
-
         // Eye to S1 (n·x = 0), from the room side.
         let dn = d.dot(n);
         if dn <= 1e-6 {
-            return finish(colour, weight, eye, d, info, true);
+            return w.finish(true);
         }
         let t1 = -eye.dot(n) / dn;
         let p1 = eye + t1 * d;
         let (a1, b1) = self.pane.to_pane(p1);
         if t1 <= 0.0 || !self.pane.contains(a1, b1) {
-            return finish(colour, weight, eye, d, info, true);
+            return w.finish(true);
         }
-        info.hit_pane = true;
-        let inner = |a: f32, b: f32| self.inner.and_then(|g| g.highest_at(a, b).copied());
-        let inner_centre = |cap: &Cap| self.pane.to_world(cap.a, cap.b, -cap.z0);
+        w.info.hit_pane = true;
+        let Some(mut medium) = w.onto_s1(p1, t1) else {
+            return w.finish(true);
+        };
+        for _ in 0..MAX_EVENTS {
+            let next = match medium {
+                Medium::Glass => w.in_glass(),
+                Medium::Water(cap) => w.in_water(cap, true),
+                Medium::WaterIn(cap) => w.in_water(cap, false),
+            };
+            match next {
+                Next::Go(m) => medium = m,
+                Next::End { room } => return w.finish(room),
+                Next::Stuck => break,
+            }
+        }
+        let room = w.dir.dot(n) < 0.0;
+        w.finish(room)
+    }
 
-        // A droplet on S1 first: the ray meets its sphere before the plane.
-        let mut start = None;
-        if let Some(cap) = inner(a1, b1) {
-            let centre = inner_centre(&cap);
+    /// The cap on the inner surface S1 highest at `(a, b)`, and its sphere's centre.
+    fn inner_cap(&self, a: f32, b: f32) -> Option<(Cap, Vec3)> {
+        let cap = self.inner.and_then(|g| g.highest_at(a, b).copied())?;
+        Some((cap, self.pane.to_world(cap.a, cap.b, -cap.z0)))
+    }
+}
+
+/// What a ray meets next on its walk.
+enum Next {
+    /// On, in this medium.
+    Go(Medium),
+    /// Out of the pane, into the room's side or the street's.
+    End { room: bool },
+    /// Along the glass, never to leave it.
+    Stuck,
+}
+
+/// A ray on its way through the pane (§3, Fig. 6): where it is and where it
+/// goes, the colour it has gathered and the weight left, what it met, and
+/// the log of its events if one is kept.
+struct Walk<'t, 'l, Q: Fn(f32, f32) -> Option<Cap>> {
+    tracer: &'t Tracer<'t, Q>,
+    log: Option<&'l mut Vec<Interface>>,
+    blend: bool,
+    colour: Vec3,
+    weight: f32,
+    pos: Vec3,
+    dir: Vec3,
+    info: TraceInfo,
+}
+
+impl<Q: Fn(f32, f32) -> Option<Cap>> Walk<'_, '_, Q> {
+    /// The ray meets `surface` at `p` (its normal facing the ray), going
+    /// from index `n1` to `n2`: logged, the part it does not follow blended
+    /// in, turned. True where it went through, false where reflected.
+    fn cross(&mut self, surface: Surface, p: Vec3, normal: Vec3, n1: f32, n2: f32) -> bool {
+        let c = choose(self.dir, normal, n1, n2);
+        if let Some(l) = self.log.as_deref_mut() {
+            l.push(Interface::new(surface, p, normal, self.dir, n1, n2, &c));
+        }
+        let wet = self.info.entered_water;
+        self.tracer
+            .blend_minor(self.blend, &mut self.colour, &mut self.weight, p, &c, wet);
+        self.pos = p;
+        self.dir = c.dir;
+        if c.reflected {
+            self.info.reflections += 1;
+        }
+        !c.reflected
+    }
+
+    /// Onto S1 at `p1` (`t1` along the ray from the eye): into a droplet on
+    /// S1 if the ray meets its sphere first, or into the glass; None where
+    /// it is reflected back into the room.
+    fn onto_s1(&mut self, p1: Vec3, t1: f32) -> Option<Medium> {
+        let (eye, d) = (self.pos, self.dir);
+        let glass = &self.tracer.view.glass;
+        let (a1, b1) = self.tracer.pane.to_pane(p1);
+        if let Some((cap, centre)) = self.tracer.inner_cap(a1, b1) {
             let (t, disc) = sphere_roots(eye, d, centre, cap.r);
             if disc >= 0.0 && t.0 > 0.0 && t.0 < t1 {
-                let t = t.0;
-                let p = eye + t * d;
+                let p = eye + t.0 * d;
                 let normal = ((p - centre) / cap.r).normalize();
-                let c = choose(d, normal, 1.0, glass.water_ior);
-                note(Surface::Cap, p, normal, d, 1.0, glass.water_ior, &c);
-                self.blend_minor(blend, &mut colour, &mut weight, p, &c, false);
-                if c.reflected {
-                    info.reflections += 1;
-                    return finish(colour, weight, p, c.dir, info, true);
+                if !self.cross(Surface::Cap, p, normal, 1.0, glass.water_ior) {
+                    return None;
                 }
-                info.entered_water = true;
-                start = Some((p, c.dir, Medium::WaterIn(cap)));
+                self.info.entered_water = true;
+                return Some(Medium::WaterIn(cap));
             }
         }
-        let (mut pos, mut dir, mut medium) = match start {
-            Some(s) => s,
-            None => {
-                // Air → glass at S1; its normal facing the ray is −n.
-                let c = choose(d, -n, 1.0, glass.ior);
-                note(Surface::S1, p1, -n, d, 1.0, glass.ior, &c);
-                self.blend_minor(blend, &mut colour, &mut weight, p1, &c, false);
-                if c.reflected {
-                    info.reflections += 1;
-                    return finish(colour, weight, p1, c.dir, info, true);
-                }
-                (p1, c.dir, Medium::Glass)
-            }
-        };
+        // Air → glass at S1; its normal facing the ray is −n.
+        let n = self.tracer.pane.n;
+        self.cross(Surface::S1, p1, -n, 1.0, glass.ior).then_some(Medium::Glass)
+    }
 
-        for _ in 0..MAX_EVENTS {
-            match medium {
-                Medium::Glass => {
-                    let dn = dir.dot(n);
-                    if dn > 1e-7 {
-                        // To S2 (n·x = thick): water there, or air.
-                        let p = pos + ((thick - pos.dot(n)) / dn) * dir;
-                        let (a, b) = self.pane.to_pane(p);
-                        let cap = if self.pane.contains(a, b) {
-                            (self.caps_at)(a, b)
-                        } else {
-                            None
-                        };
-                        let n2 = if cap.is_some() { glass.water_ior } else { 1.0 };
-                        let c = choose(dir, -n, glass.ior, n2);
-                        note(Surface::S2, p, -n, dir, glass.ior, n2, &c);
-                        self.blend_minor(blend, &mut colour, &mut weight, p, &c, info.entered_water);
-                        pos = p;
-                        dir = c.dir;
-                        if c.reflected {
-                            info.reflections += 1;
-                        } else if let Some(cap) = cap {
-                            info.entered_water = true;
-                            medium = Medium::Water(cap);
-                        } else {
-                            return finish(colour, weight, pos, dir, info, false);
-                        }
-                    } else if dn < -1e-7 {
-                        // Back to S1 (n·x = 0), towards the room: into a
-                        // droplet there, or the room's air.
-                        let p = pos + (-pos.dot(n) / dn) * dir;
-                        let (a, b) = self.pane.to_pane(p);
-                        let cap = if self.pane.contains(a, b) { inner(a, b) } else { None };
-                        let n2 = if cap.is_some() { glass.water_ior } else { 1.0 };
-                        let c = choose(dir, n, glass.ior, n2);
-                        note(Surface::S1, p, n, dir, glass.ior, n2, &c);
-                        self.blend_minor(blend, &mut colour, &mut weight, p, &c, info.entered_water);
-                        pos = p;
-                        dir = c.dir;
-                        if c.reflected {
-                            info.reflections += 1;
-                        } else if let Some(cap) = cap {
-                            info.entered_water = true;
-                            medium = Medium::WaterIn(cap);
-                        } else {
-                            return finish(colour, weight, pos, dir, info, true);
-                        }
-                    } else {
-                        break;
-                    }
-                }
-                Medium::Water(cap) | Medium::WaterIn(cap) => {
-                    // In a droplet on S2 (or on S1, in the room): back into
-                    // the glass through the plane it stands on, or out
-                    // through its sphere.
-                    let outer = matches!(medium, Medium::Water(_));
-                    let centre = if outer {
-                        self.pane.to_world(cap.a, cap.b, thick + cap.z0)
-                    } else {
-                        inner_centre(&cap)
-                    };
-                    // Leaving the sphere: the far root of |pos + t·dir − centre| = r.
-                    let t_sphere = sphere_roots(pos, dir, centre, cap.r).0 .1;
-                    let dn = dir.dot(n);
-                    // The plane, its normal facing the ray, and which surface it is.
-                    let (t_plane, plane_n, plane) = if outer {
-                        let t = if dn < -1e-7 {
-                            (thick - pos.dot(n)) / dn
-                        } else {
-                            f32::INFINITY
-                        };
-                        (t, n, Surface::S2)
-                    } else {
-                        let t = if dn > 1e-7 { -pos.dot(n) / dn } else { f32::INFINITY };
-                        (t, -n, Surface::S1)
-                    };
-                    if t_plane < t_sphere {
-                        let p = pos + t_plane * dir;
-                        let c = choose(dir, plane_n, glass.water_ior, glass.ior);
-                        note(plane, p, plane_n, dir, glass.water_ior, glass.ior, &c);
-                        self.blend_minor(blend, &mut colour, &mut weight, p, &c, info.entered_water);
-                        pos = p;
-                        dir = c.dir;
-                        if c.reflected {
-                            info.reflections += 1;
-                        } else {
-                            medium = Medium::Glass;
-                        }
-                    } else {
-                        // P3 on the droplet's surface; outward normal N.
-                        let p = pos + t_sphere.max(0.0) * dir;
-                        let normal = ((p - centre) / cap.r).normalize();
-                        let c = choose(dir, -normal, glass.water_ior, 1.0);
-                        note(Surface::Cap, p, -normal, dir, glass.water_ior, 1.0, &c);
-                        self.blend_minor(blend, &mut colour, &mut weight, p, &c, info.entered_water);
-                        pos = p;
-                        dir = c.dir;
-                        if c.reflected {
-                            info.reflections += 1;
-                        } else {
-                            // Out of a drop on S1, the ray is in the room.
-                            return finish(colour, weight, pos, dir, info, !outer);
-                        }
-                    }
-                }
-            }
+    /// In the glass: on to S2 (water there, or air) or back to S1 (a
+    /// droplet there, or the room's air).
+    fn in_glass(&mut self) -> Next {
+        let t = self.tracer;
+        let (n, thick, glass) = (t.pane.n, t.pane.thickness_cm, &t.view.glass);
+        let dn = self.dir.dot(n);
+        let (p, toward_s2) = if dn > 1e-7 {
+            (self.pos + ((thick - self.pos.dot(n)) / dn) * self.dir, true)
+        } else if dn < -1e-7 {
+            (self.pos + (-self.pos.dot(n) / dn) * self.dir, false)
+        } else {
+            return Next::Stuck;
+        };
+        let (a, b) = t.pane.to_pane(p);
+        let cap = match (t.pane.contains(a, b), toward_s2) {
+            (false, _) => None,
+            (true, true) => (t.caps_at)(a, b),
+            (true, false) => t.inner_cap(a, b).map(|(cap, _)| cap),
+        };
+        let n2 = if cap.is_some() { glass.water_ior } else { 1.0 };
+        let (surface, normal) = if toward_s2 { (Surface::S2, -n) } else { (Surface::S1, n) };
+        if !self.cross(surface, p, normal, glass.ior, n2) {
+            return Next::Go(Medium::Glass);
         }
-        let room = dir.dot(n) < 0.0;
-        finish(colour, weight, pos, dir, info, room)
+        match cap {
+            Some(cap) => {
+                self.info.entered_water = true;
+                Next::Go(if toward_s2 {
+                    Medium::Water(cap)
+                } else {
+                    Medium::WaterIn(cap)
+                })
+            }
+            None => Next::End { room: !toward_s2 },
+        }
+    }
+
+    /// In a droplet on S2 (`outer`), or on S1 in the room: back into the
+    /// glass through the plane it stands on, or out through its sphere.
+    fn in_water(&mut self, cap: Cap, outer: bool) -> Next {
+        let t = self.tracer;
+        let (n, thick, glass) = (t.pane.n, t.pane.thickness_cm, &t.view.glass);
+        let here = if outer {
+            Medium::Water(cap)
+        } else {
+            Medium::WaterIn(cap)
+        };
+        let centre = if outer {
+            t.pane.to_world(cap.a, cap.b, thick + cap.z0)
+        } else {
+            t.pane.to_world(cap.a, cap.b, -cap.z0)
+        };
+        // Leaving the sphere: the far root of |pos + t·dir − centre| = r.
+        let t_sphere = sphere_roots(self.pos, self.dir, centre, cap.r).0 .1;
+        let dn = self.dir.dot(n);
+        // The plane, its normal facing the ray, and which surface it is.
+        let (t_plane, plane_n, plane) = if outer {
+            let t = if dn < -1e-7 {
+                (thick - self.pos.dot(n)) / dn
+            } else {
+                f32::INFINITY
+            };
+            (t, n, Surface::S2)
+        } else {
+            let t = if dn > 1e-7 {
+                -self.pos.dot(n) / dn
+            } else {
+                f32::INFINITY
+            };
+            (t, -n, Surface::S1)
+        };
+        if t_plane < t_sphere {
+            let p = self.pos + t_plane * self.dir;
+            let through = self.cross(plane, p, plane_n, glass.water_ior, glass.ior);
+            return Next::Go(if through { Medium::Glass } else { here });
+        }
+        // P3 on the droplet's surface; outward normal N.
+        let p = self.pos + t_sphere.max(0.0) * self.dir;
+        let normal = ((p - centre) / cap.r).normalize();
+        if self.cross(Surface::Cap, p, -normal, glass.water_ior, 1.0) {
+            // Out of a drop on S1, the ray is in the room.
+            Next::End { room: !outer }
+        } else {
+            Next::Go(here)
+        }
+    }
+
+    /// What the ray sees where it leaves the pane, added to what it gathered.
+    fn finish(self, room: bool) -> (Vec3, TraceInfo) {
+        let mut info = self.info;
+        let (c, face, wiper) = self.tracer.see(self.pos, self.dir, info.entered_water, Gather::Lens);
+        info.face = Some(face);
+        info.wiper = wiper;
+        info.ended_in_room = room;
+        info.end_pos = self.pos;
+        info.end_dir = self.dir;
+        (self.colour + self.weight * c, info)
     }
 }
