@@ -447,30 +447,9 @@ impl StreetScene {
             }
         };
         let night = self.night();
-        // Vertical posts (trunks, lamp poles): cylinders from the ground up to `top`.
         let ground = self.ground_y();
         let post = |cx: f32, cz: f32, r: f32, top: f32, colour: Vec3, best: &mut Option<Hit>| {
-            let (ox, oz) = (o.x - cx, o.z - cz);
-            let a = d.x * d.x + d.z * d.z;
-            if a < 1e-9 {
-                return;
-            }
-            let b = ox * d.x + oz * d.z;
-            let q = ox * ox + oz * oz - r * r;
-            let disc = b * b - a * q;
-            if disc < 0.0 {
-                return;
-            }
-            let t = (-b - disc.sqrt()) / a;
-            let y = o.y + t * d.y;
-            if t > 1e-3 && y > ground && y < top && best.as_ref().map_or(true, |h| t < h.t) {
-                // Lit from one side, so the posts read as round.
-                let nx = (ox + t * d.x) / r;
-                *best = Some(Hit {
-                    t,
-                    colour: colour * (0.6 + 0.4 * nx.abs()),
-                });
-            }
+            hit_post(o, d, ground, Post { cx, cz, r, top, colour }, best)
         };
         let mut posts: Option<Hit> = None;
         for side in [-1.0f32, 1.0] {
@@ -579,5 +558,41 @@ impl StreetScene {
                 .map(|v| (linear_to_srgb(v) * 255.0 + 0.5) as u8);
             Rgba([c[0], c[1], c[2], 255])
         })
+    }
+}
+
+/// A vertical post (a trunk, a lamp pole): a cylinder of radius `r` about
+/// (`cx`, `cz`), from the ground up to `top`.
+struct Post {
+    cx: f32,
+    cz: f32,
+    r: f32,
+    top: f32,
+    colour: Vec3,
+}
+
+/// The ray `o + t·d` against `post`, kept in `best` where nearer.
+fn hit_post(o: Vec3, d: Vec3, ground: f32, post: Post, best: &mut Option<Hit>) {
+    let Post { cx, cz, r, top, colour } = post;
+    let (ox, oz) = (o.x - cx, o.z - cz);
+    let a = d.x * d.x + d.z * d.z;
+    if a < 1e-9 {
+        return;
+    }
+    let b = ox * d.x + oz * d.z;
+    let q = ox * ox + oz * oz - r * r;
+    let disc = b * b - a * q;
+    if disc < 0.0 {
+        return;
+    }
+    let t = (-b - disc.sqrt()) / a;
+    let y = o.y + t * d.y;
+    if t > 1e-3 && y > ground && y < top && best.as_ref().map_or(true, |h| t < h.t) {
+        // Lit from one side, so the posts read as round.
+        let nx = (ox + t * d.x) / r;
+        *best = Some(Hit {
+            t,
+            colour: colour * (0.6 + 0.4 * nx.abs()),
+        });
     }
 }

@@ -288,124 +288,106 @@ impl Params {
     }
 
     /// Refuses NaN, infinite, negative and out-of-range values with the name
-    /// of the first offending field.
+    /// of the first offending field, then parameters that contradict each
+    /// other.
     pub fn validate(&self) -> Result<(), SimError> {
-        fn range(name: &'static str, v: f32, lo: f32, hi: f32, expected: &'static str) -> Result<(), SimError> {
-            if v.is_finite() && v >= lo && v <= hi {
-                Ok(())
-            } else {
-                Err(SimError::InvalidParam {
+        for (name, value, check) in self.bounds() {
+            let fine = value.is_finite()
+                && match check {
+                    Bound::In(lo, hi, _) => value >= lo && value <= hi,
+                    Bound::Positive(hi) => value > 0.0 && value <= hi,
+                };
+            if !fine {
+                let expected = match check {
+                    Bound::In(.., expected) => expected,
+                    Bound::Positive(_) => "a finite value > 0",
+                };
+                return Err(SimError::InvalidParam {
                     name,
-                    value: v as f64,
+                    value: value as f64,
                     expected,
-                })
+                });
             }
         }
-        fn positive(name: &'static str, v: f32, hi: f32) -> Result<(), SimError> {
-            if v.is_finite() && v > 0.0 && v <= hi {
-                Ok(())
-            } else {
-                Err(SimError::InvalidParam {
-                    name,
-                    value: v as f64,
-                    expected: "a finite value > 0",
-                })
-            }
-        }
-        range("angle_deg", self.angle_deg, 0.0, 90.0, "degrees in 0..=90")?;
-        range("pitch_cm", self.pitch_cm, 0.01, 10.0, "cm in 0.01..=10")?;
-        positive("static_critical_mass", self.static_critical_mass, 1.0e3)?;
-        positive("dynamic_critical_mass", self.dynamic_critical_mass, 1.0e3)?;
-        for (k, name) in [(0, "w1[k=-1]"), (1, "w1[k=0]"), (2, "w1[k=+1]")] {
-            positive(name, self.w1[k], 1.0)?;
-        }
-        positive("m_min", self.m_min, 1.0e3)?;
-        positive("m_max", self.m_max, 1.0e3)?;
-        positive("w2", self.w2, 1.0)?;
-        range("accel_dry", self.accel_dry, 0.0, 1.0e4, "cm/s² in 0..=10000")?;
-        range("decel_dry", self.decel_dry, 0.0, 1.0e4, "cm/s² in 0..=10000")?;
-        range("accel_wet", self.accel_wet, 0.0, 1.0e4, "cm/s² in 0..=10000")?;
-        range(
-            "contact_angle_deg",
-            self.contact_angle_deg,
-            1.0,
-            179.0,
-            "degrees in 1..=179",
-        )?;
-        range(
-            "advancing_angle_deg",
-            self.advancing_angle_deg,
-            1.0,
-            179.0,
-            "degrees in 1..=179",
-        )?;
-        range(
-            "receding_angle_deg",
-            self.receding_angle_deg,
-            1.0,
-            179.0,
-            "degrees in 1..=179",
-        )?;
-        range("affinity_mean", self.affinity_mean, 0.0, 1.0, "a value in 0..=1")?;
-        range(
-            "affinity_contrast",
-            self.affinity_contrast,
-            0.0,
-            1.0,
-            "a value in 0..=1",
-        )?;
-        range(
-            "affinity_scale_cm",
-            self.affinity_scale_cm,
-            0.01,
-            1.0e4,
-            "cm in 0.01..=10000",
-        )?;
-        range("rain_rate", self.rain_rate, 0.0, 1.0e6, "drops/s/m² in 0..=1e6")?;
-        positive("rain_mass_min", self.rain_mass_min, 1.0e3)?;
-        positive("rain_mass_max", self.rain_mass_max, 1.0e3)?;
-        range("evaporation_rate", self.evaporation_rate, 0.0, 1.0, "g/s/cm in 0..=1")?;
-        if !(1..=2).contains(&self.wiper_blades) {
-            return Err(SimError::InvalidParam {
-                name: "wiper_blades",
-                value: self.wiper_blades as f64,
-                expected: "1 or 2 blades",
-            });
-        }
-        range("wiper_length_cm", self.wiper_length_cm, 1.0, 1.0e3, "cm in 1..=1000")?;
-        range(
-            "wiper_blade_cm",
-            self.wiper_blade_cm,
-            0.5,
-            self.wiper_length_cm.max(0.5),
-            "cm from 0.5 up to the wiper's length",
-        )?;
-        range(
-            "wiper_sweep_deg",
-            self.wiper_sweep_deg,
-            1.0,
-            180.0,
-            "degrees in 1..=180",
-        )?;
-        range("wiper_pivot_cm", self.wiper_pivot_cm, 0.0, 1.0e3, "cm in 0..=1000")?;
-        range("wiper_film_g", self.wiper_film_g, 0.0, 0.1, "grams in 0..=0.1")?;
-        range("humidity", self.humidity, 0.0, 1.0, "a value in 0..=1")?;
-        range("mist", self.mist, 0.0, 1.0, "a value in 0..=1")?;
-        range(
-            "roll_deg",
-            self.roll_deg,
-            -3600.0,
-            3600.0,
-            "finite degrees in -3600..=3600",
-        )?;
-        range("wind_kmh", self.wind_kmh, 0.0, 500.0, "km/h in 0..=500")?;
-        range(
-            "wind_dir_deg",
-            self.wind_dir_deg,
-            -3600.0,
-            3600.0,
-            "finite degrees in -3600..=3600",
-        )?;
+        self.consistent()
+    }
+
+    /// Each number's bounds, in the order they are checked.
+    fn bounds(&self) -> [(&'static str, f32, Bound); 34] {
+        use Bound::{In, Positive};
+        const ANGLE: Bound = In(1.0, 179.0, "degrees in 1..=179");
+        const UNIT: Bound = In(0.0, 1.0, "a value in 0..=1");
+        const ACCEL: Bound = In(0.0, 1.0e4, "cm/s² in 0..=10000");
+        const TURN: Bound = In(-3600.0, 3600.0, "finite degrees in -3600..=3600");
+        [
+            ("angle_deg", self.angle_deg, In(0.0, 90.0, "degrees in 0..=90")),
+            ("pitch_cm", self.pitch_cm, In(0.01, 10.0, "cm in 0.01..=10")),
+            ("static_critical_mass", self.static_critical_mass, Positive(1.0e3)),
+            ("dynamic_critical_mass", self.dynamic_critical_mass, Positive(1.0e3)),
+            ("w1[k=-1]", self.w1[0], Positive(1.0)),
+            ("w1[k=0]", self.w1[1], Positive(1.0)),
+            ("w1[k=+1]", self.w1[2], Positive(1.0)),
+            ("m_min", self.m_min, Positive(1.0e3)),
+            ("m_max", self.m_max, Positive(1.0e3)),
+            ("w2", self.w2, Positive(1.0)),
+            ("accel_dry", self.accel_dry, ACCEL),
+            ("decel_dry", self.decel_dry, ACCEL),
+            ("accel_wet", self.accel_wet, ACCEL),
+            ("contact_angle_deg", self.contact_angle_deg, ANGLE),
+            ("advancing_angle_deg", self.advancing_angle_deg, ANGLE),
+            ("receding_angle_deg", self.receding_angle_deg, ANGLE),
+            ("affinity_mean", self.affinity_mean, UNIT),
+            ("affinity_contrast", self.affinity_contrast, UNIT),
+            (
+                "affinity_scale_cm",
+                self.affinity_scale_cm,
+                In(0.01, 1.0e4, "cm in 0.01..=10000"),
+            ),
+            ("rain_rate", self.rain_rate, In(0.0, 1.0e6, "drops/s/m² in 0..=1e6")),
+            ("rain_mass_min", self.rain_mass_min, Positive(1.0e3)),
+            ("rain_mass_max", self.rain_mass_max, Positive(1.0e3)),
+            (
+                "evaporation_rate",
+                self.evaporation_rate,
+                In(0.0, 1.0, "g/s/cm in 0..=1"),
+            ),
+            // A whole number of blades: 1 and 2 are the only ones in 1..=2.
+            (
+                "wiper_blades",
+                f32::from(self.wiper_blades),
+                In(1.0, 2.0, "1 or 2 blades"),
+            ),
+            (
+                "wiper_length_cm",
+                self.wiper_length_cm,
+                In(1.0, 1.0e3, "cm in 1..=1000"),
+            ),
+            (
+                "wiper_blade_cm",
+                self.wiper_blade_cm,
+                In(
+                    0.5,
+                    self.wiper_length_cm.max(0.5),
+                    "cm from 0.5 up to the wiper's length",
+                ),
+            ),
+            (
+                "wiper_sweep_deg",
+                self.wiper_sweep_deg,
+                In(1.0, 180.0, "degrees in 1..=180"),
+            ),
+            ("wiper_pivot_cm", self.wiper_pivot_cm, In(0.0, 1.0e3, "cm in 0..=1000")),
+            ("wiper_film_g", self.wiper_film_g, In(0.0, 0.1, "grams in 0..=0.1")),
+            ("humidity", self.humidity, UNIT),
+            ("mist", self.mist, UNIT),
+            ("roll_deg", self.roll_deg, TURN),
+            ("wind_kmh", self.wind_kmh, In(0.0, 500.0, "km/h in 0..=500")),
+            ("wind_dir_deg", self.wind_dir_deg, TURN),
+        ]
+    }
+
+    /// Parameters that each pass but contradict each other.
+    fn consistent(&self) -> Result<(), SimError> {
         if self.dynamic_critical_mass > self.static_critical_mass {
             return Err(SimError::Inconsistent(
                 "m_c^d must not exceed m_c^s (a droplet that may start must be able to keep running)",
@@ -424,6 +406,14 @@ impl Params {
         }
         Ok(())
     }
+}
+
+/// What a parameter's value must be: within `lo..=hi` (and what to call
+/// that in an error), or above zero up to `hi`.
+#[derive(Clone, Copy)]
+enum Bound {
+    In(f32, f32, &'static str),
+    Positive(f32),
 }
 
 fn scale_inverse(m90: f32, s: f32) -> f32 {
