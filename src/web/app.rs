@@ -25,7 +25,7 @@ mod run;
 mod settings;
 mod touch;
 
-use super::gpu::{connect, Gpu, GpuConnection, DEVICES_HELD};
+use super::gpu::{connect, Gpu, GpuConnection};
 use super::js_values::params_to_js;
 
 fn err(e: impl std::fmt::Display) -> JsError {
@@ -175,7 +175,6 @@ impl RainApp {
     }
 
     fn install(&mut self, gpu: Gpu) {
-        DEVICES_HELD.fetch_add(1, Ordering::SeqCst);
         self.lost = Arc::new(AtomicBool::new(false));
         self.lost_reason = Arc::new(Mutex::new(None));
         self.device_frames = 0;

@@ -22,7 +22,7 @@
 //!   offer no sRGB format and WebGL2 rejects `view_formats`, so the shaders
 //!   encode sRGB themselves.
 
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
 use wasm_bindgen::prelude::*;
@@ -105,33 +105,12 @@ impl Gpu {
     }
 }
 
-/// Devices this wasm instance holds now (all panes of the page that use it).
-pub(crate) static DEVICES_HELD: AtomicUsize = AtomicUsize::new(0);
-
 impl Drop for Gpu {
     fn drop(&mut self) {
         // Give the GPU memory back now rather than when the garbage collector
         // gets to the JavaScript objects.
         self.device.destroy();
-        DEVICES_HELD.fetch_sub(1, Ordering::SeqCst);
     }
-}
-
-/// How many GPU devices this wasm instance holds (for tests of the element's
-/// life in a page).
-#[wasm_bindgen(js_name = devicesHeld)]
-pub fn devices_held() -> usize {
-    DEVICES_HELD.load(Ordering::SeqCst)
-}
-
-/// Bytes of this wasm instance's linear memory (it grows, never shrinks).
-#[wasm_bindgen(js_name = wasmMemoryBytes)]
-pub fn wasm_memory_bytes() -> f64 {
-    wasm_bindgen::memory()
-        .dyn_into::<js_sys::WebAssembly::Memory>()
-        .ok()
-        .and_then(|m| m.buffer().dyn_into::<js_sys::ArrayBuffer>().ok())
-        .map_or(0.0, |b| b.byte_length() as f64)
 }
 
 async fn try_webgpu(canvas: &HtmlCanvasElement) -> Result<(Gpu, bool), (String, bool)> {

@@ -181,8 +181,9 @@ for (const backend of ['webgl2', 'webgpu']) {
 test('a hundred removals and moves and a hundred hidings leave memory and GPU devices bounded', async () => {
   const { page, errors } = await chromium.open('embed.html?backend=webgl2&preset=fig11', { width: 480, height: 300 },
     () => window.rainpane?.app && window.rainpane.stats().frames > 2, true);
-  const sample = () => page.evaluate(() => ({
-    wasm: window.rainpane.module.wasmMemoryBytes(),
+  // The wasm instance's memory, from its exports (the glue's init returns them).
+  const sample = () => page.evaluate(async () => ({
+    wasm: (await window.rainpane.module.default()).memory.buffer.byteLength,
     heap: performance.memory ? performance.memory.usedJSHeapSize : 0,
     live: window.__gpu.live(),
   }));

@@ -25,10 +25,11 @@ for (const backend of ['webgl2', 'webgpu']) {
     for (let batch = 0; batch < 36; batch++) {
       await page.evaluate(() => window.rainpane.step(6000));
       await waitSteps(page, 10, null, 'frames');
-      samples.push(await page.evaluate(() => {
+      samples.push(await page.evaluate(async () => {
         const s = window.rainpane.stats();
+        const wasm = await window.rainpane.module.default();
         return {
-          time: s.time, heapBytes: performance.memory.usedJSHeapSize, wasmBytes: window.rainpane.module.wasmMemoryBytes(),
+          time: s.time, heapBytes: performance.memory.usedJSHeapSize, wasmBytes: wasm.memory.buffer.byteLength,
           frameMs: s.frameMs, wetPoints: s.wetPoints, running: s.running,
           fed: s.fedMass, books: s.totalMass + s.drainedMass + s.evaporatedMass,
         };

@@ -29,12 +29,16 @@ cargo xtask <command>
                   --no-build serves www/ as it was last built
   build [--debug] install what is missing and build the wasm demo into
                   www/pkg (WebGPU) and www/pkg-webgl (with the WebGL2 fallback)
-  test            install what is missing and run every test: native, then
-                  wasm-bindgen-test in headless Chromium, then the end-to-end
-                  tests (tests/e2e/*.test.mjs) against the built page (making
-                  the e2e fixtures first where missing, <target>/fixtures/),
-                  then the npm package in a Vite + TypeScript app and a plain
-                  page (tests/consumer/check.mjs)
+  test [--only STAGE] [FILE…]
+                  install what is missing and run every test: native, then
+                  wasm-bindgen-test in headless Chromium and Firefox, then the
+                  end-to-end tests (tests/e2e/*.test.mjs) against the built
+                  page (making the e2e fixtures first where missing,
+                  <target>/fixtures/), then the npm package in a Vite +
+                  TypeScript app and a plain page (tests/consumer/check.mjs);
+                  --only native|wasm|e2e|engines|consumer runs one
+                  stage, FILE names
+                  pick end-to-end test files (`guest`, `engines`)
   bench           run the benchmarks (release builds); the browser half
                   writes <target>/bench/browser.json, the npm package's size
                   <target>/bench/package.json
@@ -60,7 +64,7 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("serve") => serve(&args[1..]),
         Some("build") => build(&args[1..]),
-        Some("test") => no_args(&args[1..]).and_then(|()| test::test()),
+        Some("test") => test::test(&args[1..]),
         Some("bench") => no_args(&args[1..]).and_then(|()| bench()),
         Some("still") => still(&args[1..]),
         Some("package") => no_args(&args[1..]).and_then(|()| package::package(false).map(|_| ())),
@@ -220,7 +224,9 @@ fn npm_ci(dir: &Path) -> bool {
 /// before compression). Release builds then go through wasm-opt: `-O3` for
 /// the WebGPU build, `-Oz` for the WebGL2 one, whose download budget needs
 /// it (RAINPANE_WASM_OPT=0 skips it, for quick rebuilds).
-pub(crate) fn build_web(release: bool) -> Result {
+/// The two wasm builds into www/pkg and www/pkg-webgl: `release` or debug,
+/// and with the bench's hook (`bench`) or as published.
+pub(crate) fn build_web(release: bool, bench: bool) -> Result {
     ensure_wasm_target()?;
     ensure_wasm_bindgen()?;
     let wasm_opt = if release && std::env::var("RAINPANE_WASM_OPT").as_deref() != Ok("0") {
@@ -238,11 +244,13 @@ pub(crate) fn build_web(release: bool) -> Result {
         // whose wasm the decoding worker runs for every photo; none in the
         // WebGL2 build; WebP nowhere (the worker hands it to the browser's
         // own decoder, which saves 57 KB gzip on the WebGPU path).
-        if webgl {
-            build.args(["--no-default-features", "--features", "webgl"]);
-        } else {
-            build.args(["--no-default-features", "--features", "photos"]);
-        }
+        let features = match (webgl, bench) {
+            (true, false) => "webgl",
+            (true, true) => "webgl,bench",
+            (false, false) => "photos",
+            (false, true) => "photos,bench",
+        };
+        build.args(["--no-default-features", "--features", features]);
         run(&mut build)?;
         let profile = if release { "release" } else { "debug" };
         let wasm = target_dir().join(WASM_TARGET).join(profile).join("rainpane.wasm");
@@ -312,7 +320,7 @@ fn build(args: &[String]) -> Result {
             other => return Err(format!("unknown argument {other:?}\n{USAGE}")),
         }
     }
-    build_web(release)
+    build_web(release, false)
 }
 
 fn serve(args: &[String]) -> Result {
@@ -331,7 +339,7 @@ fn serve(args: &[String]) -> Result {
         }
     }
     if build {
-        build_web(release)?;
+        build_web(release, false)?;
     } else if !root().join("www/pkg/rainpane_bg.wasm").exists()
         || !root().join("www/pkg-webgl/rainpane_bg.wasm").exists()
     {
@@ -361,7 +369,7 @@ fn bench() -> Result {
     // The browser half: wasm steps, frames per backend, start-up, sizes.
     ensure_browser()?;
     ensure_e2e_deps()?;
-    build_web(true)?;
+    build_web(true, true)?;
     // The peer effect, from npm (never committed).
     let bench_dir = root().join("tests").join("bench");
     if !bench_dir.join("node_modules/raindrop-fx/bundle/index.js").exists() {

@@ -144,7 +144,7 @@ pub fn package(built: bool) -> Result<PathBuf> {
     }
     let version = crate_version()?;
     if !built {
-        build_web(true)?;
+        build_web(true, false)?;
     }
     let base = target_dir().join("package");
     let out = base.join("rainpane");

@@ -12,40 +12,142 @@ use super::install::{
 };
 use super::{build_web, cargo, package, root, run, spawn_server, target_dir, Result, WASM_TARGET};
 
-pub(crate) fn test() -> Result {
+/// The stages `--only` picks from, in the order a whole run takes them.
+/// `e2e` is the end-to-end suite on Chromium, `engines` its core on Firefox
+/// and WebKitGTK (engines.test.mjs); a whole run takes both at once.
+const STAGES: [&str; 5] = ["native", "wasm", "e2e", "engines", "consumer"];
+
+/// `cargo xtask test [--only STAGE] [FILTER…]`: every stage, or one; FILTER
+/// names end-to-end test files (`guest`, `engines.test.mjs`).
+pub(crate) fn test(args: &[String]) -> Result {
+    let mut only: Option<&str> = None;
+    let mut filters: Vec<&str> = Vec::new();
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--only" => {
+                let stage = it.next().map(String::as_str).unwrap_or("");
+                if !STAGES.contains(&stage) {
+                    return Err(format!("--only {stage:?}: expected one of {}", STAGES.join(", ")));
+                }
+                only = Some(stage);
+            }
+            f if !f.starts_with('-') => filters.push(f),
+            other => return Err(format!("unknown argument {other:?}")),
+        }
+    }
+    match only {
+        Some("engines") => filters = vec!["engines"],
+        Some("e2e") if filters.is_empty() => filters = vec!["!engines"],
+        _ => {}
+    }
+    if !filters.is_empty() && only.is_some_and(|o| o != "e2e" && o != "engines") {
+        return Err("file filters pick end-to-end tests: use them with --only e2e, or alone".into());
+    }
+    let runs = |stage: &str| match only {
+        Some(o) => o == stage,
+        None => filters.is_empty() || stage == "e2e",
+    };
     ensure_wasm_target()?;
     ensure_wasm_bindgen()?;
     ensure_browser()?;
+    if runs("native") {
+        ensure_vulkan()?;
+        // Every test of the crate and of xtask.
+        run(Command::new(cargo()).args(["test", "--workspace"]))?;
+    }
+    if runs("wasm") {
+        wasm_stage()?;
+    }
+    let artifacts = root().join("artifacts").join("e2e");
+    if runs("e2e") || runs("engines") || runs("consumer") {
+        ensure_engines()?;
+        ensure_e2e_deps()?;
+        build_web(true, false)?;
+        published_without_hooks()?;
+    }
+    if runs("e2e") || runs("engines") {
+        e2e_stage(&filters, &artifacts)?;
+    }
+    if runs("consumer") {
+        // The npm package as a user installs it: a Vite + TypeScript app
+        // outside the repository type-checks, builds and shows it; a plain
+        // page loads it.
+        let tarball = package::package(true)?;
+        run(Command::new("node").arg("tests/consumer/check.mjs").arg(&tarball))?;
+    }
+    eprintln!("xtask: the tests passed; screenshots in {}", artifacts.display());
+    Ok(())
+}
+
+/// wasm-bindgen-test in headless Chromium (the runner reads
+/// webdriver.json), then in Firefox ESR (geckodriver; its options are in
+/// webdriver.json too): WebGL2 there, and WebGPU refused by name. Firefox's
+/// WebGL needs an X display even headless: an Xvfb of its own.
+fn wasm_stage() -> Result {
     ensure_engines()?;
-    ensure_vulkan()?;
-    // Native: every test of the crate and of xtask.
-    run(Command::new(cargo()).args(["test", "--workspace"]))?;
-    // wasm-bindgen-test in headless Chromium; the runner reads webdriver.json.
     run(wasm_tests(Command::new(cargo())).env("CHROMEDRIVER", "/usr/bin/chromedriver"))?;
-    // The same wasm tests in Firefox ESR (geckodriver; its options are in
-    // webdriver.json too): WebGL2 there, and WebGPU refused by name. Its
-    // WebGL needs an X display even headless: an Xvfb of its own.
     let gecko = ensure_geckodriver()?;
     let mut firefox = Command::new("xvfb-run");
     firefox.arg("-a").arg(cargo());
-    run(wasm_tests(firefox).env_remove("CHROMEDRIVER").env("GECKODRIVER", gecko))?;
-    // End-to-end: the built page in Chromium, driven by playwright-core, and
-    // the core of it in Firefox ESR and WebKitGTK too (engines.test.mjs).
-    ensure_e2e_deps()?;
-    build_web(true)?;
+    run(wasm_tests(firefox).env_remove("CHROMEDRIVER").env("GECKODRIVER", gecko))
+}
+
+/// The built page in Chromium, driven by playwright-core, and the core of
+/// it in Firefox ESR and WebKitGTK too (engines.test.mjs); `filters` pick
+/// files by name.
+fn e2e_stage(filters: &[&str], artifacts: &std::path::Path) -> Result {
     let clip = ensure_e2e_fixtures()?;
     let port = spawn_server()?;
-    let artifacts = root().join("artifacts").join("e2e");
+    let mut files: Vec<String> = Vec::new();
+    if !filters.is_empty() {
+        let dir = root().join("tests").join("e2e");
+        let mut all: Vec<String> = std::fs::read_dir(&dir)
+            .map_err(|e| format!("{}: {e}", dir.display()))?
+            .filter_map(|e| e.ok()?.file_name().into_string().ok())
+            .filter(|n| n.ends_with(".test.mjs"))
+            .collect();
+        all.sort();
+        for f in filters {
+            // `!name`: every file but those that match it.
+            let picked: Vec<&String> = match f.strip_prefix('!') {
+                Some(not) => all.iter().filter(|n| !n.contains(not)).collect(),
+                None => all.iter().filter(|n| n.contains(f)).collect(),
+            };
+            if picked.is_empty() {
+                return Err(format!(
+                    "no end-to-end test file matches {f:?} (tests/e2e: {})",
+                    all.join(", ")
+                ));
+            }
+            files.extend(picked.into_iter().map(|n| format!("tests/e2e/{n}")));
+        }
+        files.dedup();
+    } else {
+        files.push("tests/e2e/".into());
+    }
     run(Command::new("node")
-        .args(["--test", "--test-concurrency=1", "tests/e2e/"])
+        .args(["--test", "--test-concurrency=1"])
+        .args(&files)
         .env("RAINPANE_URL", format!("http://127.0.0.1:{port}/"))
-        .env("RAINPANE_ARTIFACTS", &artifacts)
-        .env("RAINPANE_CLIP", &clip))?;
-    // The npm package as a user installs it: a Vite + TypeScript app outside
-    // the repository type-checks, builds and shows it; a plain page loads it.
-    let tarball = package::package(true)?;
-    run(Command::new("node").arg("tests/consumer/check.mjs").arg(&tarball))?;
-    eprintln!("xtask: all tests passed; screenshots in {}", artifacts.display());
+        .env("RAINPANE_ARTIFACTS", artifacts)
+        .env("RAINPANE_CLIP", &clip))
+}
+
+/// The hooks only the bench uses are not in the published builds' glue.
+fn published_without_hooks() -> Result {
+    for dir in ["pkg", "pkg-webgl"] {
+        let glue = root().join("www").join(dir).join("rainpane.js");
+        let text = std::fs::read_to_string(&glue).map_err(|e| format!("{}: {e}", glue.display()))?;
+        for hook in ["benchSimStep", "devicesHeld", "wasmMemoryBytes"] {
+            if text.contains(hook) {
+                return Err(format!(
+                    "{} exports {hook}, which only the bench's build may carry",
+                    glue.display()
+                ));
+            }
+        }
+    }
     Ok(())
 }
 
