@@ -5,15 +5,15 @@
 use super::faces::Faces;
 use super::mips::MipMaker;
 use super::resources::plain_texture;
-use super::video::{VideoBackground, VIDEO_FORMAT};
+use super::video::{VideoTexture, VIDEO_FORMAT};
 use crate::optics::Cuboid;
 
-pub(super) struct Background {
+pub(super) struct BackgroundTextures {
     pub(super) faces: Faces,
     face_mips: MipMaker,
     /// Mip levels of sRGB 2-D textures (a video background's).
     video_mips: MipMaker,
-    pub(super) video: Option<VideoBackground>,
+    pub(super) video: Option<VideoTexture>,
     /// Bound where no video background is.
     pub(super) video_stand_in: wgpu::TextureView,
     /// The sky's light on the wiper blades (from the cuboid's top face).
@@ -22,15 +22,15 @@ pub(super) struct Background {
     pub(super) room_light: glam::Vec3,
 }
 
-impl Background {
+impl BackgroundTextures {
     /// Grey faces until `set_cuboid`.
-    pub(super) fn new(device: &wgpu::Device, queue: &wgpu::Queue, sampler: &wgpu::Sampler) -> Background {
+    pub(super) fn new(device: &wgpu::Device, queue: &wgpu::Queue, sampler: &wgpu::Sampler) -> BackgroundTextures {
         let grey = Cuboid::from_faces(std::array::from_fn(|_| {
             image::RgbaImage::from_pixel(1, 1, image::Rgba([128, 128, 128, 255]))
         }))
         .expect("1×1 faces are valid");
         let face_mips = MipMaker::for_layers(device, VIDEO_FORMAT);
-        Background {
+        BackgroundTextures {
             faces: Faces::upload(device, queue, &grey, &face_mips, sampler),
             face_mips,
             video_mips: MipMaker::new(device, VIDEO_FORMAT),
@@ -61,7 +61,7 @@ impl Background {
         height: u32,
         fov_deg: f32,
     ) {
-        self.video = Some(VideoBackground::new(
+        self.video = Some(VideoTexture::new(
             device,
             width,
             height,

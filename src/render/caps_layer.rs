@@ -83,6 +83,15 @@ fn box_tiles([x0, x1, y0, y1]: [usize; 4], across: usize) -> impl Iterator<Item 
     (y0..=y1).flat_map(move |ty| (x0..=x1).map(move |tx| ty * across + tx))
 }
 
+/// One upload's drawing: the whole texture (`full`) or the caps in `slots`,
+/// after clearing the texel `runs`; `pane` the texture's size in texels.
+struct Draw<'r, I> {
+    full: bool,
+    runs: &'r [f32],
+    pane: [u32; 2],
+    slots: I,
+}
+
 impl CapsLayer {
     pub(super) fn new(device: &wgpu::Device, format: wgpu::TextureFormat, label: &str) -> CapsLayer {
         let (view, depth) = Self::targets(device, format, (1, 1));
@@ -224,26 +233,40 @@ impl CapsLayer {
             .collect();
         slots.sort_unstable();
         slots.dedup();
-        self.next = Some(self.upload(device, queue, false, &runs, set, pane, slots.into_iter()));
+        let draw = Draw {
+            full: false,
+            runs: &runs,
+            pane,
+            slots: slots.into_iter(),
+        };
+        self.next = Some(self.upload(device, queue, set, draw));
     }
 
     /// The whole texture drawn again.
     fn plan_full(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, set: &CapSet, pane: [u32; 2]) {
         let all = 0..set.slots().len() as u32;
-        self.next = Some(self.upload(device, queue, true, &[], set, pane, all));
+        let draw = Draw {
+            full: true,
+            runs: &[],
+            pane,
+            slots: all,
+        };
+        self.next = Some(self.upload(device, queue, set, draw));
     }
 
-    #[allow(clippy::too_many_arguments)]
     fn upload(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
-        full: bool,
-        runs: &[f32],
         set: &CapSet,
-        pane: [u32; 2],
-        slots: impl Iterator<Item = u32>,
+        draw: Draw<impl Iterator<Item = u32>>,
     ) -> Plan {
+        let Draw {
+            full,
+            runs,
+            pane,
+            slots,
+        } = draw;
         let mut data: Vec<[f32; 4]> = Vec::new();
         let mut caps = 0;
         for slot in slots {

@@ -3,6 +3,7 @@
 //! records the passes into the caller's encoder.
 
 use super::resources::{cleared, colour_pass};
+use super::trace_pass::SpanSources;
 use super::trace_pipelines::TraceFeatures;
 use super::uniforms::PaneUniforms;
 use super::{Renderer, ViewMode};
@@ -52,16 +53,15 @@ impl Renderer {
             wipers: !blades.is_empty(),
         };
         let blade_marks = footprints::blade_marks(&pane, &blades, view.camera.eye).collect();
-        changed |= self.trace.prepare(
-            &self.device,
-            &self.queue,
+        let spans = SpanSources {
             view,
-            &pane,
-            (&self.outer_caps, &self.inner_caps),
-            blade_marks,
+            pane: &pane,
+            caps: (&self.outer_caps, &self.inner_caps),
+            blades: blade_marks,
             size,
             features,
-        );
+        };
+        changed |= self.trace.prepare(&self.device, &self.queue, spans);
         if self.mode != ViewMode::Rendered {
             let encode = !self.format.is_srgb();
             self.lattice

@@ -23,7 +23,7 @@
 //! `Limits::downlevel_webgl2_defaults()`: no compute, no storage buffers.
 
 use crate::optics::Cuboid;
-use background::Background;
+use background::BackgroundTextures;
 use caps_pass::CapsPass;
 use compose_pass::ComposePass;
 use dry_pass::DryPass;
@@ -153,7 +153,7 @@ pub struct Renderer {
     /// Bound in the dry pass where the textures it draws into would be (a
     /// texture can't be sampled and drawn to in one pass).
     stand_in: wgpu::TextureView,
-    background: Background,
+    background: BackgroundTextures,
     bindings: PaneBindings,
     groups: PaneGroups,
     caps: CapsPass,
@@ -181,6 +181,18 @@ struct PaneGroups {
     compose: wgpu::BindGroup,
 }
 
+/// What the bind groups are made of: the layout, the sampler, a stand-in
+/// texture, and the textures the background and the passes hold.
+struct GroupSources<'a> {
+    bindings: &'a PaneBindings,
+    sampler: &'a wgpu::Sampler,
+    stand_in: &'a wgpu::TextureView,
+    background: &'a BackgroundTextures,
+    caps: &'a CapsPass,
+    dry: &'a DryPass,
+    compose: &'a ComposePass,
+}
+
 impl Renderer {
     /// A renderer drawing into targets of `format`, from a device created
     /// with at least `Limits::downlevel_webgl2_defaults()` (`device_descriptor`);
@@ -205,7 +217,7 @@ impl Renderer {
         });
         let pane = shader_module(&device, "pane.wgsl", PANE_WGSL);
         let bindings = PaneBindings::new(&device);
-        let background = Background::new(&device, &queue, &sampler);
+        let background = BackgroundTextures::new(&device, &queue, &sampler);
         let caps = CapsPass::new(&device, caps_float32);
         let dry = DryPass::new(&device, &pane, &bindings.layout, format);
         let trace = TracePass::new(&device, &pane, &bindings.layout, format);
@@ -214,13 +226,15 @@ impl Renderer {
         let stand_in = plain_texture(&device, "stand-in", format, (1, 1));
         let groups = Self::groups(
             &device,
-            &bindings,
-            &sampler,
-            &stand_in,
-            &background,
-            &caps,
-            &dry,
-            &compose,
+            GroupSources {
+                bindings: &bindings,
+                sampler: &sampler,
+                stand_in: &stand_in,
+                background: &background,
+                caps: &caps,
+                dry: &dry,
+                compose: &compose,
+            },
         );
         Renderer {
             device,
@@ -248,17 +262,16 @@ impl Renderer {
         }
     }
 
-    #[allow(clippy::too_many_arguments)]
-    fn groups(
-        device: &wgpu::Device,
-        bindings: &PaneBindings,
-        sampler: &wgpu::Sampler,
-        stand_in: &wgpu::TextureView,
-        background: &Background,
-        caps: &CapsPass,
-        dry: &DryPass,
-        compose: &ComposePass,
-    ) -> PaneGroups {
+    fn groups(device: &wgpu::Device, sources: GroupSources) -> PaneGroups {
+        let GroupSources {
+            bindings,
+            sampler,
+            stand_in,
+            background,
+            caps,
+            dry,
+            compose,
+        } = sources;
         let textures = |dry, water, wide| PaneTextures {
             caps: &caps.outer.view,
             faces: &background.faces.view,
@@ -291,13 +304,15 @@ impl Renderer {
         self.redraw = true;
         self.groups = Self::groups(
             &self.device,
-            &self.bindings,
-            &self.sampler,
-            &self.stand_in,
-            &self.background,
-            &self.caps,
-            &self.dry,
-            &self.compose,
+            GroupSources {
+                bindings: &self.bindings,
+                sampler: &self.sampler,
+                stand_in: &self.stand_in,
+                background: &self.background,
+                caps: &self.caps,
+                dry: &self.dry,
+                compose: &self.compose,
+            },
         );
     }
 

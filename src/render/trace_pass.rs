@@ -40,6 +40,17 @@ fn corner_bytes(c: &[[u16; 2]]) -> &[u8] {
     bytemuck::cast_slice(c)
 }
 
+/// What the spans are made from: the view and the slab, the caps on S2
+/// and on S1, the blades' marks, the target's size and the trace's features.
+pub(super) struct SpanSources<'a> {
+    pub view: &'a View,
+    pub pane: &'a Pane,
+    pub caps: (&'a CapSet, &'a CapSet),
+    pub blades: Vec<Cap>,
+    pub size: (u32, u32),
+    pub features: TraceFeatures,
+}
+
 impl TracePass {
     pub(super) fn new(
         device: &wgpu::Device,
@@ -73,18 +84,15 @@ impl TracePass {
     /// can meet water (the caps on S2, `outer`, and on S1, `inner`) or a
     /// blade (`blades`, as `footprints::blade_marks` makes them); true if
     /// the spans or the features changed.
-    #[allow(clippy::too_many_arguments)]
-    pub(super) fn prepare(
-        &mut self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        view: &View,
-        pane: &Pane,
-        (outer, inner): (&CapSet, &CapSet),
-        blades: Vec<Cap>,
-        size: (u32, u32),
-        features: TraceFeatures,
-    ) -> bool {
+    pub(super) fn prepare(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, spans: SpanSources) -> bool {
+        let SpanSources {
+            view,
+            pane,
+            caps: (outer, inner),
+            blades,
+            size,
+            features,
+        } = spans;
         let mut changed = self.features != features;
         self.features = features;
         let quad = |c: &Cap| footprints::quad(view, pane, c, size.0, size.1);

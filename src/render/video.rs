@@ -11,7 +11,7 @@ use crate::optics::backgrounds::photo_levels;
 
 /// A video, the webcam or a page element behind the pane, its frames
 /// copied in as they come.
-pub(super) struct VideoBackground {
+pub(super) struct VideoTexture {
     pub(super) texture: wgpu::Texture,
     /// Every level, for the pane shader.
     pub(super) view: wgpu::TextureView,
@@ -27,7 +27,7 @@ pub(super) struct VideoBackground {
 /// The video texture's format: sRGB, so sampling and mip making are in linear light.
 pub const VIDEO_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 
-impl VideoBackground {
+impl VideoTexture {
     pub(super) fn new(
         device: &wgpu::Device,
         width: u32,
@@ -35,7 +35,7 @@ impl VideoBackground {
         fov_deg: f32,
         sampler: &wgpu::Sampler,
         maker: &MipMaker,
-    ) -> VideoBackground {
+    ) -> VideoTexture {
         let limit = device.limits().max_texture_dimension_2d;
         let size = (width.clamp(1, limit), height.clamp(1, limit));
         let mips = photo_levels(size.0, size.1);
@@ -57,7 +57,7 @@ impl VideoBackground {
         });
         let view = texture.create_view(&Default::default());
         let chain = Chain::new(device, maker, &texture, 0, mips, sampler);
-        VideoBackground {
+        VideoTexture {
             texture,
             view,
             chain,

@@ -70,6 +70,18 @@ fn delta(old: f32, new: f32) -> f64 {
     new as f64 - old as f64
 }
 
+/// What a film step is given: the sub-step `h` (s), the humidity inside
+/// (0..1), the mist landing (g/s per point), the model's evaporation rate
+/// (`Params::evaporation_rate`) and the lattice's pitch (cm).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct FilmWeather {
+    pub h: f64,
+    pub humidity: f64,
+    pub mist_rate: f64,
+    pub evaporation_rate: f64,
+    pub pitch_cm: f64,
+}
+
 impl Film {
     pub(crate) fn new(width: usize, height: usize, seed: u64) -> Film {
         let mut rng = super::Rng::new(seed ^ 0x5EED_F06F_1A11);
@@ -97,18 +109,20 @@ impl Film {
     /// landing where the lattice holds water (`lattice`, g per point) joins
     /// it: those points and grams go into `joined`; piles that bead up
     /// (past `FOG_BEADS`) into `beads`.
-    #[allow(clippy::too_many_arguments)]
     pub(crate) fn step(
         &mut self,
-        h: f64,
-        humidity: f64,
-        mist_rate: f64,
-        evaporation_rate: f64,
-        pitch_cm: f64,
+        weather: FilmWeather,
         lattice: &[f64],
         joined: &mut Vec<(usize, f64)>,
         beads: &mut Vec<(usize, f64)>,
     ) {
+        let FilmWeather {
+            h,
+            humidity,
+            mist_rate,
+            evaporation_rate,
+            pitch_cm,
+        } = weather;
         let dt = h * FILM_SLICES as f64;
         let area = pitch_cm * pitch_cm;
         let full = FOG_FULL_G_PER_CM2 * area;

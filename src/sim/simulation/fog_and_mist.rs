@@ -4,7 +4,7 @@
 //! wiped by a finger.
 
 use super::*;
-use crate::sim::film::MIST_SHARE;
+use crate::sim::film::{FilmWeather, MIST_SHARE};
 use crate::sim::Film;
 
 impl Simulation {
@@ -23,11 +23,13 @@ impl Simulation {
         let (w, hgt, seed) = (self.width, self.height, self.seed);
         let (mut joined, mut beads) = (Vec::new(), Vec::new());
         self.film.get_or_insert_with(|| Box::new(Film::new(w, hgt, seed))).step(
-            h as f64,
-            humidity,
-            mist_rate,
-            evaporation,
-            pitch,
+            FilmWeather {
+                h: h as f64,
+                humidity,
+                mist_rate,
+                evaporation_rate: evaporation,
+                pitch_cm: pitch,
+            },
             &self.mass,
             &mut joined,
             &mut beads,
