@@ -7,83 +7,43 @@
 //! cargo run --release --bin rainpane-still -- [options]   (or `cargo xtask still …`);
 //! `--help` lists the options.
 
-/// One option: its flag, what its value looks like, what it does, and its
-/// default. The usage text is made from this list.
-struct Opt {
-    flag: &'static str,
-    value: &'static str,
-    help: &'static str,
-    default: &'static str,
-}
+/// The options, a line each: the flag, what its value looks like, what it
+/// does, and (after the last `;`) its default. The usage text and the
+/// check for unknown flags are made from this list.
+const OPTIONS: &str = "\
+--preset NAME: fig8 fig9 fig10 fig11 fig12 rain; fig11
+--seconds S: simulated seconds before the still; the figure's own
+--seed N: the run's seed; 1
+--view V: lattice | cpu | gpu; cpu
+--scene S: day | night | test | street-panorama | street-photo | panorama:FILE | photo:FILE; day
+--fov F: a photo's horizontal field of view, °; 60
+--rule R: paper | blend; paper
+--wiper M: off | intermittent | low | high; off
+--aperture A: the lens's diameter, cm, focused on the glass (0: a pinhole); the preset's
+--focus F: cm from the eye; the preset's
+--humidity H: fog inside, 0..1; 0
+--mist M: the rain's fine spray outside, 0..1; 0
+--wipe X0,Y0,X1,Y1: a finger's trail through the fog at the end, cm on the pane; none
+--wind KMH: air over the glass, km/h; 0
+--wind-dir D: its direction on the pane, ° (180: up); 180
+--roll D: the pane turned in its plane, °; 0
+--size WxH: the picture's size in pixels; 512x395, the paper's
+--out FILE: where the PNG goes; <preset>-<view>.png
+--frames N: a sequence of N stills, FILE-0001.png…, 1/F s apart; 1
+--fps F: the sequence's frames a second, each a step of 1/F s; 30";
 
-const fn opt(flag: &'static str, value: &'static str, help: &'static str, default: &'static str) -> Opt {
-    Opt {
-        flag,
-        value,
-        help,
-        default,
-    }
+/// The flags `OPTIONS` lists.
+fn flags() -> impl Iterator<Item = &'static str> {
+    OPTIONS.lines().filter_map(|l| l.split(' ').next())
 }
-
-const OPTIONS: &[Opt] = &[
-    opt("--preset", "NAME", "fig8 fig9 fig10 fig11 fig12 rain", "fig11"),
-    opt(
-        "--seconds",
-        "S",
-        "simulated seconds before the still",
-        "the figure's own",
-    ),
-    opt("--seed", "N", "the run's seed", "1"),
-    opt("--view", "V", "lattice | cpu | gpu", "cpu"),
-    opt(
-        "--scene",
-        "S",
-        "day | night | test | street-panorama | street-photo | panorama:FILE | photo:FILE",
-        "day",
-    ),
-    opt("--fov", "F", "a photo's horizontal field of view, °", "60"),
-    opt("--rule", "R", "paper | blend", "paper"),
-    opt("--wiper", "M", "off | intermittent | low | high", "off"),
-    opt(
-        "--aperture",
-        "A",
-        "the lens's diameter, cm, focused on the glass; 0 = pinhole",
-        "the preset's",
-    ),
-    opt("--focus", "F", "cm from the eye", "the preset's"),
-    opt("--humidity", "H", "fog inside, 0..1", "0"),
-    opt("--mist", "M", "the rain's fine spray outside, 0..1", "0"),
-    opt(
-        "--wipe",
-        "X0,Y0,X1,Y1",
-        "a finger's trail through the fog at the end, cm on the pane",
-        "none",
-    ),
-    opt("--wind", "KMH", "air over the glass, km/h", "0"),
-    opt("--wind-dir", "D", "its direction on the pane, °; 180 = up", "180"),
-    opt("--roll", "D", "the pane turned in its plane, °", "0"),
-    opt("--size", "WxH", "the picture's size in pixels", "512x395, the paper's"),
-    opt("--out", "FILE", "where the PNG goes", "<preset>-<view>.png"),
-    opt(
-        "--frames",
-        "N",
-        "a sequence of N stills, FILE-0001.png…, 1/F s apart",
-        "1",
-    ),
-    opt(
-        "--fps",
-        "F",
-        "the sequence's frames a second: each a step of 1/F s",
-        "30",
-    ),
-];
 
 /// The usage text, from `OPTIONS`.
 fn usage() -> String {
     let mut s = String::from("rainpane-still [options]: a still of a preset as PNG\n\n");
-    for o in OPTIONS {
-        let head = format!("  {} {}", o.flag, o.value);
-        s += &format!("{head:<26}{} ({})\n", o.help, o.default);
+    for line in OPTIONS.lines() {
+        let (head, rest) = line.split_once(": ").unwrap_or((line, ""));
+        let (help, default) = rest.rsplit_once("; ").unwrap_or((rest, ""));
+        s += &format!("  {head:<24}{help} ({default})\n");
     }
     s + "  --help                  this text\n"
 }
@@ -159,7 +119,7 @@ mod still {
             };
             let mut it = args.iter();
             while let Some(flag) = it.next() {
-                if !super::OPTIONS.iter().any(|o| o.flag == flag) {
+                if !super::flags().any(|f| f == flag) {
                     return Err(format!("unknown argument {flag:?}").into());
                 }
                 let v = it.next().ok_or(format!("{flag} needs a value"))?;

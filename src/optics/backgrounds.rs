@@ -7,7 +7,7 @@
 //! 0 straight ahead through the pane and growing to the right; latitude
 //! `φ = asin(y)`, +90° straight up.
 
-use super::cuboid::{face_point, linear_to_srgb, srgb_table, Cuboid, CuboidError, Face, MAX_FACE};
+use super::cuboid::{face_point, linear_texels, linear_to_srgb, Cuboid, CuboidError, Face, MAX_FACE};
 use glam::{Vec3, Vec4};
 use image::RgbaImage;
 use std::f32::consts::{PI, TAU};
@@ -72,21 +72,10 @@ struct Linear {
 
 impl Linear {
     fn new(img: &RgbaImage) -> Linear {
-        let lut = srgb_table();
         Linear {
             w: img.width(),
             h: img.height(),
-            data: img
-                .pixels()
-                .map(|p| {
-                    Vec4::new(
-                        lut[p[0] as usize],
-                        lut[p[1] as usize],
-                        lut[p[2] as usize],
-                        p[3] as f32 / 255.0,
-                    )
-                })
-                .collect(),
+            data: linear_texels(img),
         }
     }
 

@@ -106,6 +106,21 @@ pub fn face_sizes(front_width: u32, half: Vec3) -> [(u32, u32); 6] {
 
 /// sRGB (0..=255) to linear light for every value, made once: what the
 /// CPU renderer's faces and photos are converted through.
+/// An sRGB image's texels in linear light (alpha as it is, 0..1).
+pub fn linear_texels(img: &RgbaImage) -> Vec<Vec4> {
+    let lut = srgb_table();
+    img.pixels()
+        .map(|p| {
+            Vec4::new(
+                lut[p[0] as usize],
+                lut[p[1] as usize],
+                lut[p[2] as usize],
+                p[3] as f32 / 255.0,
+            )
+        })
+        .collect()
+}
+
 pub fn srgb_table() -> &'static [f32; 256] {
     static TABLE: std::sync::OnceLock<[f32; 256]> = std::sync::OnceLock::new();
     TABLE.get_or_init(|| std::array::from_fn(|c| srgb_to_linear(c as u8)))
@@ -181,21 +196,10 @@ impl Cuboid {
 
     /// The faces converted to linear light once, for the CPU renderer.
     pub fn linear(&self) -> LinearCuboid {
-        let lut = srgb_table();
         LinearCuboid {
             faces: self.faces.clone().map(|img| {
                 let (w, h) = img.dimensions();
-                let data = img
-                    .pixels()
-                    .map(|p| {
-                        Vec4::new(
-                            lut[p[0] as usize],
-                            lut[p[1] as usize],
-                            lut[p[2] as usize],
-                            p[3] as f32 / 255.0,
-                        )
-                    })
-                    .collect();
+                let data = linear_texels(&img);
                 LinearFace { w, h, data }
             }),
             mips: std::sync::OnceLock::new(),

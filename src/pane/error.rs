@@ -1,7 +1,5 @@
 //! Why the pane refused a call, in words for the page.
 
-use std::fmt;
-
 use super::param_values::ParamError;
 use crate::sim::SimError;
 
@@ -9,13 +7,7 @@ use crate::sim::SimError;
 #[derive(Clone, Debug, PartialEq)]
 pub struct PaneError(pub String);
 
-impl fmt::Display for PaneError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for PaneError {}
+words_error!(PaneError);
 
 impl From<SimError> for PaneError {
     fn from(e: SimError) -> Self {

@@ -9,6 +9,20 @@
 //! (`web`), the still renderer (`bin/rainpane-still.rs`) and native tests
 //! share it: a still and the page show the same picture for the same preset.
 
+/// A refusal that is its own words (a `String` newtype): `Display` writes
+/// them, and it is an `Error`.
+macro_rules! words_error {
+    ($t:ident) => {
+        impl std::fmt::Display for $t {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str(&self.0)
+            }
+        }
+
+        impl std::error::Error for $t {}
+    };
+}
+
 pub mod background;
 mod error;
 pub mod finger;

@@ -10,7 +10,6 @@ use super::param_table::{spec, Kind, Scope, Spec, TABLE};
 use super::ViewMode;
 use crate::optics::RayRule;
 use crate::sim::{Params, Preset, WiperMode};
-use std::fmt;
 
 /// A value as the page gives it.
 #[derive(Clone, Debug, PartialEq)]
@@ -40,13 +39,7 @@ impl Value {
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParamError(pub String);
 
-impl fmt::Display for ParamError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for ParamError {}
+words_error!(ParamError);
 
 fn refuse<T>(why: String) -> Result<T, ParamError> {
     Err(ParamError(why))

@@ -7,8 +7,6 @@
 //! (`pane::replay`) reaches the same state: the same ledger, lattice and
 //! pixels at the same simulated time. A log holds actions, never a state.
 
-use std::fmt;
-
 use super::param_values::{values, PaneState, Value};
 use crate::sim::{Params, Preset};
 
@@ -88,13 +86,7 @@ impl Action {
 #[derive(Clone, Debug, PartialEq)]
 pub struct LogError(pub String);
 
-impl fmt::Display for LogError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for LogError {}
+words_error!(LogError);
 
 /// The run since the last reset.
 #[derive(Clone, Debug, PartialEq)]
