@@ -259,3 +259,42 @@ fn the_plots_follow_the_parameters() {
     assert_eq!(b.edges.len(), b.counts.len() + 1);
     assert_eq!(b.m_prime.len(), b.f.len());
 }
+
+#[test]
+fn the_stats_come_from_the_pane_and_what_the_host_measured() {
+    use rainpane::pane::stats::{HostStats, Reading, STATS};
+    let mut p = pane(Preset::Rain);
+    p.step(20).unwrap();
+    let host = HostStats {
+        backend: "webgl2",
+        frames: 3,
+        ..HostStats::default()
+    };
+    let stats = p.stats(&host);
+    let get = |k: &str| stats.iter().find(|(n, _)| *n == k).map(|(_, v)| v.clone());
+    for s in STATS.iter().filter(|s| !s.optional) {
+        assert!(get(s.name).is_some(), "no {}", s.name);
+    }
+    assert_eq!(get("gpuMs"), None, "an optional stat is left out where there is none");
+    assert_eq!(get("backend"), Some(Reading::Text("webgl2".into())));
+    assert_eq!(get("frames"), Some(Reading::Number(3.0)));
+    assert_eq!(get("steps"), Some(Reading::Number(20.0)));
+    assert_eq!(get("preset"), Some(Reading::Text("rain".into())));
+    assert_eq!(
+        get("wetPoints"),
+        Some(Reading::Number(p.simulation().wet_count() as f64))
+    );
+    assert_eq!(
+        get("weatheredMs"),
+        Some(Reading::Null),
+        "the visitor's steps cancelled the weathering"
+    );
+    let host = HostStats {
+        gpu_ms: Some(2.5),
+        lost_reason: Some("destroyed".into()),
+        ..host
+    };
+    let stats = p.stats(&host);
+    assert!(stats.contains(&("gpuMs", Reading::Number(2.5))));
+    assert!(stats.contains(&("lostReason", Reading::Text("destroyed".into()))));
+}

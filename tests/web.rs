@@ -166,7 +166,7 @@ async fn app_refuses_bad_values_and_keeps_going() {
 #[wasm_bindgen_test]
 async fn stats_and_params_are_what_the_types_say() {
     use rainpane::pane::param_table::{Scope, TABLE};
-    use rainpane::pane::spec::{OPTIONAL_STATS, STATS};
+    use rainpane::pane::spec::STATS;
     let c = canvas(64, 48);
     let mut app = create_app_for_tests(c, "webgl2", "rain", "day").await.unwrap();
     assert!(app.frame(1.0 / 60.0).map_err(|_| "frame").unwrap());
@@ -178,10 +178,13 @@ async fn stats_and_params_are_what_the_types_say() {
     let stats = keys(&app.stats());
     let declared: Vec<&str> = STATS.iter().map(|s| s.name).collect();
     for k in &stats {
-        assert!(declared.contains(&k.as_str()), "stats().{k} is not in app::spec::STATS");
+        assert!(
+            declared.contains(&k.as_str()),
+            "stats().{k} is not in pane::stats::STATS"
+        );
     }
-    for k in declared.iter().filter(|k| !OPTIONAL_STATS.contains(k)) {
-        assert!(stats.iter().any(|s| s == k), "stats() has no {k}");
+    for s in STATS.iter().filter(|s| !s.optional) {
+        assert!(stats.iter().any(|k| k == s.name), "stats() has no {}", s.name);
     }
     // params() holds the table's setParams keys, and takes itself back unchanged.
     let params = app.params();

@@ -39,6 +39,7 @@ pub mod run_log;
 mod settings;
 pub mod spec;
 pub mod state;
+pub mod stats;
 pub mod weathering;
 
 pub use crate::optics::lattice_view::{self, ViewMode};

@@ -13,6 +13,8 @@ use crate::optics::RayRule;
 use crate::sim::Preset;
 use std::fmt::Write;
 
+pub use super::stats::STATS;
+
 mod manifest;
 mod types;
 pub use manifest::manifest;
@@ -120,78 +122,6 @@ pub const EVENTS: &[Member] = &[
     ),
 ];
 
-/// `stats()`'s fields (`web/app/report.rs` writes them; a browser test
-/// holds the two together).
-pub const STATS: &[Member] = &[
-    f("backend", "'webgpu' | 'webgl2' | 'none'", "The GPU path drawing it"),
-    f("fps", "number", "Frames a second"),
-    f(
-        "weathering",
-        "number",
-        "The rained-on window made so far, 0..1 (1 when done or not asked)",
-    ),
-    f("weatheredMs", "number", "Main-thread milliseconds spent making it"),
-    f(
-        "weatheredAtMs",
-        "number | null",
-        "When it was swapped in (performance.now())",
-    ),
-    f("frameMs", "number", "Milliseconds a frame's call takes"),
-    f("simMs", "number", "Milliseconds a step takes"),
-    f("running", "number", "Droplets running"),
-    f("wetPoints", "number", "Lattice points with water"),
-    f("totalMass", "number", "Water on the pane, g"),
-    f("fedMass", "number", "Water fed so far, g"),
-    f("drainedMass", "number", "Water that ran off, g"),
-    f("evaporatedMass", "number", "Water that evaporated, g"),
-    f("fogMass", "number", "Fog inside, g"),
-    f("fogCondensed", "number", "Fog condensed so far, g"),
-    f("fogEvaporated", "number", "Fog evaporated so far, g"),
-    f("fogWiped", "number", "Fog a finger moved, g"),
-    f("mistMass", "number", "Mist outside, g"),
-    f("glassDistance", "number", "The eye to the glass, cm"),
-    f("steps", "number", "Steps simulated"),
-    f("time", "number", "Seconds simulated"),
-    f("paused", "boolean", "Paused"),
-    f("preset", "RainPanePreset", "The preset"),
-    f("wiperPhase", "number", "Where the wipers are in their cycle"),
-    f("wiperBead", "number", "Water the blades carry, g"),
-    f("scene", "RainPaneScene", "The background"),
-    f(
-        "sceneReady",
-        "boolean",
-        "The built-in street is made at full resolution",
-    ),
-    f("width", "number", "The drawing buffer's width, px"),
-    f("height", "number", "The drawing buffer's height, px"),
-    f("seed", "number", "The seed the water started from"),
-    f("lost", "boolean", "The GPU device is lost (being replaced)"),
-    f("lostReason", "string", "Why the last device was lost, if one was"),
-    f("frames", "number", "Frames shown: drawn, or kept where nothing changed"),
-    f(
-        "gpuMs",
-        "number",
-        "The GPU's own time for a recent frame, ms (timestamp queries: WebGPU)",
-    ),
-    f(
-        "framesDrawn",
-        "number",
-        "Frames that drew (a still pane draws none and submits nothing)",
-    ),
-    f("recoveries", "number", "Devices replaced"),
-    f("gpuReleased", "boolean", "The GPU was given back (out of the page)"),
-    f("tracedPixels", "number", "Pixels traced in the last frame"),
-    f("pixels", "number", "Pixels in the frame"),
-    f("capsDrawn", "number", "Caps drawn in the last frame"),
-    f("dryDraws", "number", "Times the pane without water was drawn"),
-    f("lastError", "string", "The last GPU error, if any"),
-    f(
-        "firstFrameMs",
-        "number",
-        "When the first frame was drawn (performance.now())",
-    ),
-];
-
 /// The fields the element adds to the app's (`www/rain-pane.js`).
 pub const ELEMENT_STATS: &[Member] = &[
     f(
@@ -215,9 +145,6 @@ pub const ELEMENT_STATS: &[Member] = &[
         "What the automatic render scale measures: \"gpu\" (timestamp queries) or \"cadence\" (the frame interval)",
     ),
 ];
-
-/// Stats that are there only sometimes.
-pub const OPTIONAL_STATS: &[&str] = &["lostReason", "lastError", "firstFrameMs", "gpuMs"];
 
 /// The defaults: the `rain` preset's parameters and view, the element's own.
 pub fn defaults() -> Vec<(&'static str, Value)> {
@@ -388,7 +315,8 @@ pub(super) const GENERATED: &str = "Made from src/app/param_table.rs and src/app
 pub fn param_spec_js() -> String {
     let defaults = defaults();
     let rows: Vec<_> = TABLE.iter().map(|s| spec_json(s, &defaults)).collect();
-    let stats: Vec<_> = STATS.iter().chain(ELEMENT_STATS).map(|s| js(s.name)).collect();
+    let names = STATS.iter().map(|s| s.name).chain(ELEMENT_STATS.iter().map(|m| m.name));
+    let stats: Vec<_> = names.map(js).collect();
     format!(
         "// {GENERATED}\n\
          // Every public parameter of <rain-pane>: name, type (number with unit and\n\

@@ -1,7 +1,7 @@
 //! `www/rain-pane.d.ts` and `www/react.d.ts`, from the parameter table and
 //! the lists of `pane::spec`.
 
-use super::{defaults, param_doc, ts_type, ELEMENT_STATS, EVENTS, FIELDS, GENERATED, METHODS, OPTIONAL_STATS, STATS};
+use super::{defaults, param_doc, ts_type, ELEMENT_STATS, EVENTS, FIELDS, GENERATED, METHODS, STATS};
 use crate::pane::param_table::{Kind, Scope, TABLE};
 use std::fmt::Write;
 
@@ -45,10 +45,11 @@ pub fn dts() -> String {
         let _ = writeln!(o, "  {}: {ty};", s.name);
     }
     o.push_str("}\n\n/** What stats() returns. */\nexport interface RainPaneStats {\n");
-    for s in STATS.iter().chain(ELEMENT_STATS) {
-        doc_comment(&mut o, "  ", s.doc);
-        let opt = if OPTIONAL_STATS.contains(&s.name) { "?" } else { "" };
-        let _ = writeln!(o, "  {}{opt}: {};", s.name, s.ts);
+    let pane = STATS.iter().map(|s| (s.name, s.ts, s.doc, s.optional));
+    for (name, ts, doc, optional) in pane.chain(ELEMENT_STATS.iter().map(|m| (m.name, m.ts, m.doc, false))) {
+        doc_comment(&mut o, "  ", doc);
+        let opt = if optional { "?" } else { "" };
+        let _ = writeln!(o, "  {name}{opt}: {ts};");
     }
     o.push_str("}\n\n");
     o.push_str(TYPES);
