@@ -48,23 +48,12 @@ impl Simulation {
         let reach = self.reach_points(0.0);
         let (ci, cj) = (x.floor() as i64, y.floor() as i64);
         let mut best: Option<(usize, f64)> = None;
-        for dj in -reach..=reach {
-            for di in -reach..=reach {
-                let (pi, pj) = (ci + di, cj + dj);
-                if pi < 0 || pj < 0 || pi >= self.width as i64 || pj >= self.height as i64 {
-                    continue;
-                }
-                let k = pj as usize * self.width + pi as usize;
-                let m = self.mass[k];
-                if m <= 0.0 {
-                    continue;
-                }
-                // Lattice points sit at the centres of their cells.
-                let (dx, dy) = ((pi as f64 + 0.5 - x) * pitch, (pj as f64 + 0.5 - y) * pitch);
-                let rc = self.contact_radius_of(k);
-                if dx * dx + dy * dy <= rc * rc && best.map_or(true, |(_, bm)| m > bm) {
-                    best = Some((k, m));
-                }
+        for (pi, pj, k, m) in self.wet_around(ci, cj, reach) {
+            // Lattice points sit at the centres of their cells.
+            let (dx, dy) = ((pi as f64 + 0.5 - x) * pitch, (pj as f64 + 0.5 - y) * pitch);
+            let rc = self.contact_radius_of(k);
+            if dx * dx + dy * dy <= rc * rc && best.map_or(true, |(_, bm)| m > bm) {
+                best = Some((k, m));
             }
         }
         best.map(|(k, _)| k)

@@ -28,27 +28,36 @@ impl Simulation {
 
     /// Resting droplets whose footprints touch the one at `k` merge into the
     /// largest of them. Returns where the merged droplet is.
+    /// The wet points within `reach` of lattice point `(ci, cj)` (a square,
+    /// cut at the lattice's edges), row by row: `(i, j, index, mass)`.
+    pub(super) fn wet_around(&self, ci: i64, cj: i64, reach: i64) -> impl Iterator<Item = (i64, i64, usize, f64)> + '_ {
+        let (w, h) = (self.width as i64, self.height as i64);
+        let (i0, i1) = ((ci - reach).max(0), (ci + reach).min(w - 1));
+        let rows = (cj - reach).max(0)..=(cj + reach).min(h - 1);
+        rows.filter(move |_| i0 <= i1).flat_map(move |pj| {
+            let row = pj as usize * self.width;
+            let cells = &self.mass[row + i0 as usize..=row + i1 as usize];
+            (i0..)
+                .zip(cells)
+                .filter(|(_, &m)| m > 0.0)
+                .map(move |(pi, &m)| (pi, pj, row + pi as usize, m))
+        })
+    }
+
     pub(super) fn coalesce_at(&mut self, k: usize) -> usize {
         let pitch = self.params.pitch_cm as f64;
         let rc_k = self.contact_radius_of(k);
         let reach = self.reach_points(rc_k);
         let (ci, cj) = ((k % self.width) as i64, (k / self.width) as i64);
         let mut group: Vec<usize> = Vec::new();
-        for dj in -reach..=reach {
-            for di in -reach..=reach {
-                let (pi, pj) = (ci + di, cj + dj);
-                if (di == 0 && dj == 0) || pi < 0 || pj < 0 || pi >= self.width as i64 || pj >= self.height as i64 {
-                    continue;
-                }
-                let q = pj as usize * self.width + pi as usize;
-                if self.mass[q] <= 0.0 || self.runner_at[q] != NONE {
-                    continue;
-                }
-                let rc_q = self.contact_radius_of(q);
-                let (dx, dy) = (di as f64 * pitch, dj as f64 * pitch);
-                if (dx * dx + dy * dy).sqrt() < rc_k + rc_q {
-                    group.push(q);
-                }
+        for (pi, pj, q, _) in self.wet_around(ci, cj, reach) {
+            if q == k || self.runner_at[q] != NONE {
+                continue;
+            }
+            let rc_q = self.contact_radius_of(q);
+            let (dx, dy) = ((pi - ci) as f64 * pitch, (pj - cj) as f64 * pitch);
+            if (dx * dx + dy * dy).sqrt() < rc_k + rc_q {
+                group.push(q);
             }
         }
         if group.is_empty() {
