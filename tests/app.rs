@@ -270,3 +270,32 @@ fn a_finger_wipes_where_its_pixel_sees_the_pane() {
     assert!(wide.from.0 < wide.to.0, "the drag came from the left");
     assert!(finger::stroke(&sim, &view, size, (-5000.0, 250.0), None, None).is_none());
 }
+
+#[test]
+fn every_parameter_has_its_place_and_only_those() {
+    use rainpane::pane::param_table::Place;
+    for s in TABLE {
+        let element = matches!(s.place, Place::Element(_));
+        assert_eq!(
+            element,
+            s.scope == Scope::Element,
+            "{}: {:?} for {:?}",
+            s.name,
+            s.place,
+            s.scope
+        );
+    }
+    // Writing a number through its place and reading it back names the same field.
+    let mut p = Params::paper_table1();
+    for s in TABLE {
+        if let Place::Number(at) = s.place {
+            *at(&mut p) = 0.5;
+            let read = values(&p, &pane_state())
+                .into_iter()
+                .find(|(k, _)| *k == s.name)
+                .unwrap()
+                .1;
+            assert_eq!(read, Value::Number(0.5), "{}", s.name);
+        }
+    }
+}

@@ -23,11 +23,11 @@ fn same(path: &str, want: &str) {
     let have = std::fs::read_to_string(&file).unwrap_or_default();
     assert!(
         have == want,
-        "{path} is not what src/app/param_table.rs and src/app/spec.rs make: RAINPANE_BLESS=1 cargo test --test spec"
+        "{path} is not what src/pane/param_table.rs and src/pane/spec.rs make: RAINPANE_BLESS=1 cargo test --test spec"
     );
 }
 
-const BEGIN: &str = "<!-- params:begin (made by tests/spec.rs from src/app/param_table.rs) -->\n";
+const BEGIN: &str = "<!-- params:begin (made by tests/spec.rs from src/pane/param_table.rs) -->\n";
 const END: &str = "<!-- params:end -->";
 
 #[test]

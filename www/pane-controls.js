@@ -3,11 +3,11 @@
 // params() and stats(). Mixed into RainPaneElement's prototype; `this` is
 // the element.
 import { FACES, num } from './pane-backgrounds.js';
-import { PARAMS } from './param-spec.js';
+import { PARAMS, VISITOR_SCENES } from './param-spec.js';
 import { Ledger, allPlots } from './plots.js';
 
 const P = Object.fromEntries(PARAMS.map((p) => [p.name, p]));
-// The panel's controls, from the parameter table (src/app/param_table.rs).
+// The panel's controls, from the parameter table (src/pane/param_table.rs).
 const inPanel = (panel, type) => PARAMS.filter((p) => p.control?.panel === panel && (!type || type.includes(p.type)));
 const unitOf = (p) => (p.unit === '°' || !p.unit ? '' : ` ${p.unit}`);
 const decimals = (p) => (p.control.step < 1 ? Math.min(4, String(p.control.step).split('.')[1]?.length ?? 0) : 0);
@@ -16,8 +16,7 @@ const decimals = (p) => (p.control.step < 1 ? Math.min(4, String(p.control.step)
 const WRAP = { windSpeed: 'data-wind', wiper: 'data-windshield' };
 const slider = (p) => `<label ${WRAP[p.name] ?? ''}><span>${p.control.label} <output data-o="${p.name}"></output>${unitOf(p)}</span><input data-k="${p.name}" type="range" min="${p.control.min}" max="${p.control.max}" step="${p.control.step}"></label>`;
 // Backgrounds the visitor brings are chosen by bringing them, not here.
-const OWN = ['photos', 'panorama', 'photo', 'video'];
-const select = (p) => `<label ${WRAP[p.name] ?? ''}>${p.control.label}<select data-k="${p.name}">${p.values.map(({ value, label }) => `<option value="${value}"${p.name === 'scene' && OWN.includes(value) ? ' disabled' : ''}>${label}</option>`).join('')}</select></label>`;
+const select = (p) => `<label ${WRAP[p.name] ?? ''}>${p.control.label}<select data-k="${p.name}">${p.values.map(({ value, label }) => `<option value="${value}"${p.name === 'scene' && VISITOR_SCENES.includes(value) ? ' disabled' : ''}>${label}</option>`).join('')}</select></label>`;
 const advanced = (p) => (p.type === 'numbers'
   ? `<label class="inline">${p.control.label} ${[0, 1, 2].map((n) => `<input data-w1="${n}" type="number" min="${p.control.min}" max="${p.control.max}" step="${p.control.step}">`).join('')}</label>`
   : `<label class="inline" style="justify-content:space-between"><span>${p.control.label}</span><input data-k="${p.name}" type="number" min="${p.control.min}" max="${p.control.max}" step="${p.control.step}"></label>`);

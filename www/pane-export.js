@@ -7,10 +7,11 @@
 // the canvas in real time instead.
 // Mixed into RainPaneElement's prototype; `this` is the element.
 
-const TYPES = ['image/png', 'image/jpeg', 'image/webp'];
-const MAX_SIDE = 4096;
+import { MAX_PICTURE as MAX_SIDE } from './param-spec.js';
 
-/** A picture side: a whole number of pixels in 1..=4096 (or the canvas's, when not given). */
+const TYPES = ['image/png', 'image/jpeg', 'image/webp'];
+
+/** A picture side: a whole number of pixels in 1..=MAX_PICTURE (or the canvas's, when not given). */
 function side(name, v, fallback, method = 'toBlob') {
   if (v === undefined) return fallback;
   if (typeof v !== 'number' || !Number.isInteger(v) || v < 1 || v > MAX_SIDE) {

@@ -1,6 +1,6 @@
 // Replays: the run since the last reset as its actions (the seed, the preset
 // and every parameter at the reset, then each frame's step, parameter,
-// droplet, wipe, pause…; src/app/run_log.rs), run again to the same state —
+// droplet, wipe, pause…; src/pane/run_log.rs), run again to the same state —
 // the same ledger, lattice and pixels at the same simulated time — and a
 // share link that carries it (deflated, base64url, in the URL fragment).
 // Mixed into RainPaneElement's prototype; `this` is the element.

@@ -1,4 +1,4 @@
-// Made from src/app/param_table.rs and src/app/spec.rs by `RAINPANE_BLESS=1 cargo test --test spec`: edit those, not this.
+// Made from src/pane/param_table.rs and src/pane/spec.rs by `RAINPANE_BLESS=1 cargo test --test spec`: edit those, not this.
 // Every public parameter of <rain-pane>: name, type (number with unit and
 // range, integer, numbers, boolean, mode with its values, text), whether
 // setParams takes it, default, doc, attribute, URL key, panel control.
@@ -58,6 +58,15 @@ export const PARAMS = Object.freeze([
 
 /** The fields of stats(). */
 export const STATS = Object.freeze(["backend", "fps", "weathering", "weatheredMs", "weatheredAtMs", "frameMs", "simMs", "running", "wetPoints", "totalMass", "fedMass", "drainedMass", "evaporatedMass", "fogMass", "fogCondensed", "fogEvaporated", "fogWiped", "mistMass", "glassDistance", "steps", "time", "paused", "preset", "wiperPhase", "wiperBead", "scene", "sceneReady", "width", "height", "seed", "lost", "lostReason", "frames", "gpuMs", "framesDrawn", "recoveries", "gpuReleased", "tracedPixels", "pixels", "capsDrawn", "dryDraws", "lastError", "firstFrameMs", "visible", "renderScale", "cpuMs", "scaleBy"]);
+
+/** The backgrounds a pane starts with (`scene`), made without the visitor. */
+export const BUILT_IN_SCENES = Object.freeze(["day", "night", "test"]);
+
+/** The backgrounds made from what the visitor gives (setFace, photos, video). */
+export const VISITOR_SCENES = Object.freeze(["photos", "panorama", "photo", "video"]);
+
+/** The largest picture side toBlob and record take, pixels. */
+export const MAX_PICTURE = 4096;
 
 /**
  * A parameter's value from text, an attribute's or the address's (one rule

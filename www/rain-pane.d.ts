@@ -1,4 +1,4 @@
-// Made from src/app/param_table.rs and src/app/spec.rs by `RAINPANE_BLESS=1 cargo test --test spec`: edit those, not this.
+// Made from src/pane/param_table.rs and src/pane/spec.rs by `RAINPANE_BLESS=1 cargo test --test spec`: edit those, not this.
 
 export type RainPanePreset = 'rain' | 'fig8' | 'fig9' | 'fig10' | 'fig11' | 'fig12';
 export type RainPaneScene = 'day' | 'night' | 'test' | 'photos' | 'panorama' | 'photo' | 'video';

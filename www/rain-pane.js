@@ -15,7 +15,7 @@
 // record({ seconds, fps, … }) (a clip), actions(), replay(log), shareLink()
 // (the run since the last reset, run again to the same water: pane-replay.js).
 // Every parameter, its attribute and URL key: RainPaneElement.paramSpec
-// (param-spec.js, made from src/app/param_table.rs); the types:
+// (param-spec.js, made from src/pane/param_table.rs); the types:
 // rain-pane.d.ts. tilt="device" takes the pane's angle and roll from how the
 // phone is held (tilt.js). Events "ready", "error", "change" (parameters
 // changed: { changed, source }), "facestatus", "inspect" and "follow" (the
@@ -44,7 +44,7 @@ import { tiltMethods } from './tilt.js';
 import { guestMethods } from './pane-guest.js';
 import { exportMethods } from './pane-export.js';
 import { replayMethods } from './pane-replay.js';
-import { PARAMS, fromText } from './param-spec.js';
+import { PARAMS, BUILT_IN_SCENES, fromText } from './param-spec.js';
 
 // Written out literally, so that bundlers (Vite, webpack, Rollup) see both
 // builds and their wasm (wasm-bindgen's `new URL('…_bg.wasm', import.meta.url)`)
@@ -59,8 +59,10 @@ function loadModule(kind) {
   return modules[kind];
 }
 
-// The parameters by attribute (src/app/param_table.rs, through param-spec.js).
+// The parameters by attribute (src/pane/param_table.rs, through param-spec.js).
 const BY_ATTRIBUTE = Object.fromEntries(PARAMS.filter((p) => p.attribute).map((p) => [p.attribute, p]));
+// Each parameter's default, from the same table.
+const DEFAULT = Object.fromEntries(PARAMS.map((p) => [p.name, p.default]));
 
 /** A parameter's value from its attribute's text (null: the attribute is absent). */
 function fromAttribute(p, text) {
@@ -187,12 +189,13 @@ export class RainPaneElement extends HTMLElement {
   async _moveToWebgl() {
     const old = this.app;
     const first = old.params();
-    const own = (scene) => ['photos', 'panorama', 'photo'].includes(scene);
+    // The visitor's own pictures are carried over; a video source starts again.
+    const own = (scene) => !BUILT_IN_SCENES.includes(scene) && scene !== 'video';
     this.module = await loadModule('webgl');
     this._kind = 'webgl';
     const canvas = this._freshCanvas(old.canvas());
     const app = await this.module.createApp(canvas, {
-      backend: 'webgl2', preset: first.preset, seed: old.stats().seed, scene: own(first.scene) ? 'day' : first.scene,
+      backend: 'webgl2', preset: first.preset, seed: old.stats().seed, scene: BUILT_IN_SCENES.includes(first.scene) ? first.scene : DEFAULT.scene,
     });
     // Read only now: the page may have changed the old app while we waited.
     const state = old.saveState();
@@ -234,12 +237,12 @@ export class RainPaneElement extends HTMLElement {
   // ----- start-up: backend choice ---------------------------------------------
 
   async _start() {
-    const backend = this.getAttribute('backend') || 'auto';
+    const backend = this.getAttribute('backend') || DEFAULT.backend;
     const options = {
       backend,
-      preset: this.getAttribute('preset') || 'rain',
-      seed: this.hasAttribute('seed') ? num('seed', this.getAttribute('seed')) : 1,
-      scene: this.getAttribute('scene') || 'day',
+      preset: this.getAttribute('preset') || DEFAULT.preset,
+      seed: this.hasAttribute('seed') ? num('seed', this.getAttribute('seed')) : DEFAULT.seed,
+      scene: this.getAttribute('scene') || DEFAULT.scene,
     };
     const canvas = this._stage.querySelector('canvas');
     this._sizeCanvas(canvas);

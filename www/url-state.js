@@ -1,8 +1,8 @@
 // A pane's settings in the page's address, by the URL keys of the parameter
-// table (param-spec.js, made from src/app/param_table.rs): read into the
+// table (param-spec.js, made from src/pane/param_table.rs): read into the
 // element's attributes before it starts, written back when they change, and
 // read again (as setParams, source 'url') when the address changes.
-import { PARAMS, fromText } from './param-spec.js';
+import { PARAMS, BUILT_IN_SCENES, fromText } from './param-spec.js';
 
 const WITH_URL = PARAMS.filter((p) => p.url);
 
@@ -50,7 +50,7 @@ export function paneToUrl(pane, query, keep = ELEMENT_KEYS) {
   const out = new URLSearchParams({ preset: p.preset, seed: s.seed });
   for (const spec of WITH_URL.filter((q) => q.setParams && q.name !== 'preset')) {
     let v = p[spec.name];
-    if (spec.name === 'scene' && !['day', 'night', 'test'].includes(v)) continue;
+    if (spec.name === 'scene' && !BUILT_IN_SCENES.includes(v)) continue;
     if (typeof v === 'number') v = round(v);
     if (JSON.stringify(v) === JSON.stringify(typeof spec.default === 'number' ? round(spec.default) : spec.default)) continue;
     out.set(spec.url, spec.type === 'boolean' ? (v ? '1' : '0') : String(v));

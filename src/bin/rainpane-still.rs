@@ -33,6 +33,7 @@ const OPTIONS: &str = "\
 --fps F: the sequence's frames a second, each a step of 1/F s; 30";
 
 /// The flags `OPTIONS` lists.
+#[cfg(not(target_arch = "wasm32"))]
 fn flags() -> impl Iterator<Item = &'static str> {
     OPTIONS.lines().filter_map(|l| l.split(' ').next())
 }

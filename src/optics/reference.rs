@@ -11,6 +11,10 @@ use crate::sim::Simulation;
 use glam::Vec3;
 use image::RgbaImage;
 
+/// The largest picture side a page may ask for, pixels (a device may allow
+/// less): the element's `toBlob` and `record` check against it too.
+pub const MAX_PICTURE: u32 = 4096;
+
 /// The pane of `sim` (its angle and lattice size) with the view's glass.
 pub fn pane_of(sim: &Simulation, view: &View) -> Pane {
     let (w, h) = sim.size_cm();

@@ -69,6 +69,14 @@ impl Background {
         }
     }
 
+    /// The backgrounds a pane can start with, made without the visitor.
+    pub const BUILT_IN: [Background; 3] = [Background::Day, Background::Night, Background::Test];
+
+    /// Whether it is one of `BUILT_IN`.
+    pub fn built_in(self) -> bool {
+        Self::BUILT_IN.contains(&self)
+    }
+
     /// The backgrounds a page may ask for by name (`scene`): the built-in
     /// ones, and a panorama or a photo (once one is loaded).
     pub fn from_name(name: &str) -> Option<Background> {

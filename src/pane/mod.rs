@@ -46,5 +46,5 @@ pub use crate::optics::lattice_view::{self, ViewMode};
 pub use background::{Background, VisitorBackground};
 pub use error::PaneError;
 pub use preset_view::view_for;
-pub use rain_pane::RainPane;
+pub use rain_pane::{RainPane, DEFAULT_BACKGROUND, DEFAULT_PRESET, DEFAULT_SEED};
 pub use replayed::ReplayFinished;

@@ -6,7 +6,7 @@
 //! README's table are all made from it (`pane::spec`).
 
 use crate::optics::lens::{MAX_APERTURE_CM, MAX_FOCUS_CM, MIN_FOCUS_CM};
-use crate::sim::{MAX_TURN_DEG, MAX_WIND_KMH};
+use crate::sim::{Params, MAX_TURN_DEG, MAX_WIND_KMH};
 
 /// A parameter's type.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -65,7 +65,39 @@ pub struct Control {
     pub step: f64,
 }
 
+/// Where a `setParams` parameter's value lives: a number or flag of the
+/// simulation's `Params` (reached through the function), one of its other
+/// fields, or one of the pane's own settings. `apply` writes through it and
+/// `values` reads through it, so the row is the only list of them.
+#[derive(Clone, Copy, Debug)]
+pub enum Place {
+    Number(fn(&mut Params) -> &mut f32),
+    Flag(fn(&mut Params) -> &mut bool),
+    W1,
+    Wiper,
+    WiperBlades,
+    Preset,
+    Rule,
+    View,
+    Scene,
+    Transparent,
+    Aperture,
+    Focus,
+    /// The element's own (its attribute, not `setParams`), with its default.
+    Element(Given),
+}
+
+/// An element attribute's default.
 #[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Given {
+    Number(f64),
+    Bool(bool),
+    Text(&'static str),
+    /// No value: the attribute is absent.
+    None,
+}
+
+#[derive(Clone, Copy, Debug)]
 pub struct Spec {
     pub name: &'static str,
     pub kind: Kind,
@@ -74,6 +106,8 @@ pub struct Spec {
     pub attribute: Option<&'static str>,
     pub url: Option<&'static str>,
     pub control: Option<Control>,
+    /// Where its value lives (`Place::Element` for the element's own).
+    pub place: Place,
 }
 
 const fn number(unit: &'static str, min: f64, max: f64) -> Kind {
@@ -104,6 +138,7 @@ const fn p(name: &'static str, kind: Kind, doc: &'static str) -> Spec {
         attribute: None,
         url: None,
         control: None,
+        place: Place::Element(Given::None),
     }
 }
 
@@ -115,9 +150,11 @@ impl Spec {
             ..self
         }
     }
-    const fn element(self) -> Spec {
+    /// The element's own, with its default.
+    const fn element(self, default: Given) -> Spec {
         Spec {
             scope: Scope::Element,
+            place: Place::Element(default),
             ..self
         }
     }
@@ -135,6 +172,9 @@ impl Spec {
     }
     const fn select(self, panel: Panel, label: &'static str) -> Spec {
         self.control(panel, label, 0.0, 0.0, 0.0)
+    }
+    const fn at(self, place: Place) -> Spec {
+        Spec { place, ..self }
     }
 }
 
@@ -191,7 +231,8 @@ pub const TABLE: &[Spec] = &[
         "One of the paper's figures, or the rainy window; a new one starts its own water",
     )
     .attr("preset", "preset")
-    .select(Panel::Full, "Preset (the paper's figures)"),
+    .select(Panel::Full, "Preset (the paper's figures)")
+    .at(Place::Preset),
     p(
         "seed",
         Kind::Integer {
@@ -201,39 +242,39 @@ pub const TABLE: &[Spec] = &[
         "The random seed the water starts from (reset(seed) later)",
     )
     .attr("seed", "seed")
-    .element(),
+    .element(Given::Number(1.0)),
     p("backend", Kind::Mode(BACKENDS), "Which GPU path draws it")
         .attr("backend", "backend")
-        .element(),
+        .element(Given::Text("auto")),
     p("controls", Kind::Mode(PANELS), "The controls panel")
         .attr("controls", "controls")
-        .element(),
+        .element(Given::Text("none")),
     p(
         "background",
         Kind::Text,
         "A photo, panorama or video URL, or a CSS selector of a page element, behind the pane",
     )
     .attr("background", "background")
-    .element(),
+    .element(Given::None),
     p(
         "tilt",
         Kind::Mode(TILTS),
         "The pane's angle and roll from how the phone is held",
     )
     .attr("tilt", "tilt")
-    .element(),
+    .element(Given::Text("off")),
     p("inspect", Kind::Boolean, "A click shows the ray of Fig. 6 through that pixel and follows the droplet there")
         .attr("inspect", "inspect")
-        .element(),
+        .element(Given::Bool(false)),
     p("motion", Kind::Mode(MOTIONS), "Under prefers-reduced-motion the pane waits after its first frame with a play button; always: it runs anyway")
         .attr("motion", "motion")
-        .element(),
+        .element(Given::Text("auto")),
     p("renderScale", Kind::Mode(SCALES), "auto: canvas pixels lowered (down to half a CSS pixel) to keep each frame in its budget, raised back when there is room; full: the device's pixels (up to 2 a CSS pixel)")
         .attr("render-scale", "render-scale")
-        .element(),
+        .element(Given::Text("auto")),
     p("frameBudget", number("ms", 4.0, 1000.0), "The frame time render-scale=\"auto\" keeps to")
         .attr("frame-budget", "frame-budget")
-        .element(),
+        .element(Given::Number(16.7)),
     // §2: the pane and the rain.
     p(
         "angle",
@@ -241,27 +282,32 @@ pub const TABLE: &[Spec] = &[
         "The pane's inclination φ from the horizontal",
     )
     .attr("angle", "angle")
-    .control(Panel::Basic, "Pane angle φ", 0.0, 90.0, 1.0),
+    .control(Panel::Basic, "Pane angle φ", 0.0, 90.0, 1.0)
+    .at(Place::Number(|p| &mut p.angle_deg)),
     p(
         "rainRate",
         number("drops/s/m²", 0.0, 1.0e6),
         "Raindrops landing a second per square metre",
     )
     .attr("rain-rate", "rain")
-    .control(Panel::Basic, "Rain", 0.0, 5000.0, 50.0),
-    p("pitch", number("cm", 0.01, 10.0), "The lattice's pitch"),
+    .control(Panel::Basic, "Rain", 0.0, 5000.0, 50.0)
+    .at(Place::Number(|p| &mut p.rain_rate)),
+    p("pitch", number("cm", 0.01, 10.0), "The lattice's pitch")
+    .at(Place::Number(|p| &mut p.pitch_cm)),
     p(
         "mcs",
         positive("g", 1.0e3),
         "Eq. 1: the static critical mass m_c^s(90°)",
     )
-    .control(Panel::Advanced, "m<sub>c</sub><sup>s</sup>(90°) g", 0.01, 2.0, 0.01),
+    .control(Panel::Advanced, "m<sub>c</sub><sup>s</sup>(90°) g", 0.01, 2.0, 0.01)
+    .at(Place::Number(|p| &mut p.static_critical_mass)),
     p(
         "mcd",
         positive("g", 1.0e3),
         "Eq. 7: the dynamic critical mass m_c^d(90°)",
     )
-    .control(Panel::Advanced, "m<sub>c</sub><sup>d</sup>(90°) g", 0.01, 2.0, 0.01),
+    .control(Panel::Advanced, "m<sub>c</sub><sup>d</sup>(90°) g", 0.01, 2.0, 0.01)
+    .at(Place::Number(|p| &mut p.dynamic_critical_mass)),
     p(
         "w1",
         Kind::Triple {
@@ -271,112 +317,137 @@ pub const TABLE: &[Spec] = &[
         },
         "Eq. 2: w1(90°, k) for the three points below, k = −1, 0, +1",
     )
-    .control(Panel::Advanced, "w<sub>1</sub>(90°, k)", 0.01, 1.0, 0.05),
+    .control(Panel::Advanced, "w<sub>1</sub>(90°, k)", 0.01, 1.0, 0.05)
+    .at(Place::W1),
     p("mMin", positive("g", 1.0e3), "Eq. 3: the mass left behind, m_min").control(
         Panel::Advanced,
         "m<sub>min</sub> g",
         0.0001,
         0.05,
         0.0001,
-    ),
-    p("mMax", positive("g", 1.0e3), "Eq. 3: m_max").control(Panel::Advanced, "m<sub>max</sub> g", 0.01, 1.0, 0.01),
+    )
+    .at(Place::Number(|p| &mut p.m_min)),
+    p("mMax", positive("g", 1.0e3), "Eq. 3: m_max").control(Panel::Advanced, "m<sub>max</sub> g", 0.01, 1.0, 0.01)
+    .at(Place::Number(|p| &mut p.m_max)),
     p("w2", positive("", 1.0), "Eq. 2: the weight of water already on the way").control(
         Panel::Advanced,
         "w<sub>2</sub>",
         0.01,
         1.0,
         0.01,
-    ),
+    )
+    .at(Place::Number(|p| &mut p.w2)),
     p(
         "ad",
         number("cm/s²", 0.0, 1.0e4),
         "Eq. 5: the acceleration on dry glass, a_d(90°)",
     )
-    .control(Panel::Advanced, "a<sub>d</sub>(90°) cm/s²", 0.0, 50.0, 0.5),
+    .control(Panel::Advanced, "a<sub>d</sub>(90°) cm/s²", 0.0, 50.0, 0.5)
+    .at(Place::Number(|p| &mut p.accel_dry)),
     p(
         "adPrime",
         number("cm/s²", 0.0, 1.0e4),
         "Eq. 7: the deceleration below m_c^d, a'_d",
     )
-    .control(Panel::Advanced, "a'<sub>d</sub> cm/s²", 0.0, 50.0, 0.5),
+    .control(Panel::Advanced, "a'<sub>d</sub> cm/s²", 0.0, 50.0, 0.5)
+    .at(Place::Number(|p| &mut p.decel_dry)),
     p(
         "aw",
         number("cm/s²", 0.0, 1.0e4),
         "Eq. 6: the acceleration on wet glass, a_w(90°)",
     )
-    .control(Panel::Advanced, "a<sub>w</sub>(90°) cm/s²", 0.0, 50.0, 0.5),
+    .control(Panel::Advanced, "a<sub>w</sub>(90°) cm/s²", 0.0, 50.0, 0.5)
+    .at(Place::Number(|p| &mut p.accel_wet)),
     p("theta", number(DEG, 1.0, 179.0), "The contact angle θ (eq. 9–11)").control(
         Panel::Advanced,
         "θ °",
         5.0,
         120.0,
         1.0,
-    ),
+    )
+    .at(Place::Number(|p| &mut p.contact_angle_deg)),
     p("thetaA", number(DEG, 1.0, 179.0), "The advancing contact angle θ_A").control(
         Panel::Advanced,
         "θ<sub>A</sub> °",
         5.0,
         120.0,
         1.0,
-    ),
+    )
+    .at(Place::Number(|p| &mut p.advancing_angle_deg)),
     p("thetaR", number(DEG, 1.0, 179.0), "The receding contact angle θ_R").control(
         Panel::Advanced,
         "θ<sub>R</sub> °",
         5.0,
         120.0,
         1.0,
-    ),
+    )
+    .at(Place::Number(|p| &mut p.receding_angle_deg)),
     p(
         "affinityMean",
         number("", 0.0, 1.0),
         "The glass's mean affinity for water",
-    ),
+    )
+    .at(Place::Number(|p| &mut p.affinity_mean)),
     p(
         "affinityContrast",
         number("", 0.0, 1.0),
         "How much the affinity varies over the glass",
     )
-    .control(Panel::Advanced, "affinity contrast", 0.0, 1.0, 0.05),
+    .control(Panel::Advanced, "affinity contrast", 0.0, 1.0, 0.05)
+    .at(Place::Number(|p| &mut p.affinity_contrast)),
     p(
         "affinityScale",
         number("cm", 0.01, 1.0e4),
         "The size of the affinity's patches",
-    ),
-    p("rainMassMin", positive("g", 1.0e3), "The lightest raindrop"),
-    p("rainMassMax", positive("g", 1.0e3), "The heaviest raindrop"),
-    p("join", Kind::Boolean, "A raindrop landing on water joins it"),
-    p("coalesce", Kind::Boolean, "Droplets that touch merge (§2.3)"),
+    )
+    .at(Place::Number(|p| &mut p.affinity_scale_cm)),
+    p("rainMassMin", positive("g", 1.0e3), "The lightest raindrop")
+    .at(Place::Number(|p| &mut p.rain_mass_min)),
+    p("rainMassMax", positive("g", 1.0e3), "The heaviest raindrop")
+    .at(Place::Number(|p| &mut p.rain_mass_max)),
+    p("join", Kind::Boolean, "A raindrop landing on water joins it")
+    .at(Place::Flag(|p| &mut p.join_on_landing)),
+    p("coalesce", Kind::Boolean, "Droplets that touch merge (§2.3)")
+    .at(Place::Flag(|p| &mut p.coalesce)),
     p(
         "evaporation",
         number("g/s/cm", 0.0, 1.0),
         "Water lost to the air along a wet path",
-    ),
+    )
+    .at(Place::Number(|p| &mut p.evaporation_rate)),
     // Wipers (Fig. 12).
     p("wiper", Kind::Mode(WIPERS), "The windshield's wipers")
         .attr("wiper", "wiper")
-        .select(Panel::Full, "Wipers"),
-    p("wiperBlades", Kind::Integer { min: 1.0, max: 2.0 }, "Blades: 1 or 2"),
+        .select(Panel::Full, "Wipers")
+    .at(Place::Wiper),
+    p("wiperBlades", Kind::Integer { min: 1.0, max: 2.0 }, "Blades: 1 or 2")
+    .at(Place::WiperBlades),
     p(
         "wiperLength",
         number("cm", 1.0, 1.0e3),
         "A wiper from its pivot to its tip",
-    ),
+    )
+    .at(Place::Number(|p| &mut p.wiper_length_cm)),
     p(
         "wiperBlade",
         number("cm", 0.5, 1.0e3),
         "The rubber's length, up to the wiper's",
-    ),
-    p("wiperSweep", number(DEG, 1.0, 180.0), "The angle a wiper sweeps"),
+    )
+    .at(Place::Number(|p| &mut p.wiper_blade_cm)),
+    p("wiperSweep", number(DEG, 1.0, 180.0), "The angle a wiper sweeps")
+    .at(Place::Number(|p| &mut p.wiper_sweep_deg)),
     p(
         "wiperPivot",
         number("cm", 0.0, 1.0e3),
         "The pivots below the pane's lower edge",
-    ),
+    )
+    .at(Place::Number(|p| &mut p.wiper_pivot_cm)),
     p(
         "wiperFilm",
         number("g", 0.0, 0.1),
         "Water a blade leaves behind a centimetre",
-    ),
+    )
+    .at(Place::Number(|p| &mut p.wiper_film_g)),
     // The fog inside and the mist outside.
     p(
         "humidity",
@@ -384,14 +455,16 @@ pub const TABLE: &[Spec] = &[
         "Fog inside the pane, 0..1 (a finger wipes it)",
     )
     .attr("humidity", "humidity")
-    .control(Panel::Full, "Humidity inside (drag to wipe)", 0.0, 1.0, 0.05),
+    .control(Panel::Full, "Humidity inside (drag to wipe)", 0.0, 1.0, 0.05)
+    .at(Place::Number(|p| &mut p.humidity)),
     p(
         "mist",
         number("", 0.0, 1.0),
         "The rain's fine spray on the outside, 0..1",
     )
     .attr("mist", "mist")
-    .control(Panel::Full, "Mist", 0.0, 1.0, 0.05),
+    .control(Panel::Full, "Mist", 0.0, 1.0, 0.05)
+    .at(Place::Number(|p| &mut p.mist)),
     // The force in the pane's plane.
     p(
         "roll",
@@ -399,57 +472,66 @@ pub const TABLE: &[Spec] = &[
         "The pane turned in its plane: gravity's way down it (0 = straight down)",
     )
     .attr("roll", "roll")
-    .control(Panel::Full, "Pane turned in its plane", -180.0, 180.0, 5.0),
+    .control(Panel::Full, "Pane turned in its plane", -180.0, 180.0, 5.0)
+    .at(Place::Number(|p| &mut p.roll_deg)),
     p(
         "windSpeed",
         number("km/h", 0.0, MAX_WIND_KMH as f64),
         "Air over the glass (a car's head wind)",
     )
     .attr("wind-speed", "wind")
-    .control(Panel::Basic, "Speed (air up the glass)", 0.0, 130.0, 5.0),
+    .control(Panel::Basic, "Speed (air up the glass)", 0.0, 130.0, 5.0)
+    .at(Place::Number(|p| &mut p.wind_kmh)),
     p(
         "windDirection",
         number(DEG, -TURN, TURN),
         "The wind's way on the pane (180 = up it)",
     )
-    .attr("wind-direction", "wind-dir"),
+    .attr("wind-direction", "wind-dir")
+    .at(Place::Number(|p| &mut p.wind_dir_deg)),
     // §3: how it is drawn.
     p("scene", Kind::Mode(SCENES), "What lies behind the pane")
         .attr("scene", "scene")
-        .select(Panel::Full, "Background"),
+        .select(Panel::Full, "Background")
+    .at(Place::Scene),
     p(
         "view",
         Kind::Mode(VIEWS),
         "The view through the pane, or the lattice's mass or affinity",
     )
     .attr("view", "view")
-    .select(Panel::Full, "View"),
+    .select(Panel::Full, "View")
+    .at(Place::View),
     p(
         "rule",
         Kind::Mode(RULES),
         "The paper's one-direction rule at each interface, or the Fresnel blend",
     )
     .attr("rule", "rule")
-    .select(Panel::Full, "Rays"),
+    .select(Panel::Full, "Rays")
+    .at(Place::Rule),
     p(
         "transparent",
         Kind::Boolean,
         "Clear where the glass is dry: drops over the page",
     )
-    .attr("transparent", "transparent"),
+    .attr("transparent", "transparent")
+    .at(Place::Transparent),
     p(
         "aperture",
         number("cm", 0.0, MAX_APERTURE_CM as f64),
         "The lens's diameter (0 = the paper's pinhole)",
     )
     .attr("aperture", "aperture")
-    .control(Panel::Full, "Aperture", 0.0, 3.0, 0.05),
+    .control(Panel::Full, "Aperture", 0.0, 3.0, 0.05)
+    .at(Place::Aperture),
     p(
         "focus",
         number("cm", MIN_FOCUS_CM as f64, MAX_FOCUS_CM as f64),
         "Where the lens is focused, from the eye",
     )
-    .attr("focus", "focus"),
+    .attr("focus", "focus")
+    .at(Place::Focus),
 ];
 
 /// The entry for `name`.

@@ -6,7 +6,7 @@
 //! JavaScript values into `Value`s and back; the checks live here so native
 //! tests cover them.
 
-use super::param_table::{spec, Kind, Scope, Spec, TABLE};
+use super::param_table::{spec, Kind, Place, Scope, Spec, TABLE};
 use super::ViewMode;
 use crate::optics::RayRule;
 use crate::sim::{Params, Preset, WiperMode};
@@ -223,50 +223,21 @@ pub fn apply(key: &str, v: &Value, p: &mut Params, settings: &mut PaneSettings) 
         Checked::Triple(t) => (0.0, false, "", t, 0),
         Checked::Whole(n) => (0.0, false, "", [0.0; 3], n),
     };
-    match key {
-        "preset" => settings.preset = Preset::from_name(name),
-        "angle" => p.angle_deg = num,
-        "rainRate" => p.rain_rate = num,
-        "pitch" => p.pitch_cm = num,
-        "mcs" => p.static_critical_mass = num,
-        "mcd" => p.dynamic_critical_mass = num,
-        "w1" => p.w1 = triple,
-        "mMin" => p.m_min = num,
-        "mMax" => p.m_max = num,
-        "w2" => p.w2 = num,
-        "ad" => p.accel_dry = num,
-        "adPrime" => p.decel_dry = num,
-        "aw" => p.accel_wet = num,
-        "theta" => p.contact_angle_deg = num,
-        "thetaA" => p.advancing_angle_deg = num,
-        "thetaR" => p.receding_angle_deg = num,
-        "affinityMean" => p.affinity_mean = num,
-        "affinityContrast" => p.affinity_contrast = num,
-        "affinityScale" => p.affinity_scale_cm = num,
-        "rainMassMin" => p.rain_mass_min = num,
-        "rainMassMax" => p.rain_mass_max = num,
-        "join" => p.join_on_landing = flag,
-        "coalesce" => p.coalesce = flag,
-        "evaporation" => p.evaporation_rate = num,
-        "wiper" => p.wiper = WiperMode::from_name(name).expect("a wiper mode of the table"),
-        "wiperBlades" => p.wiper_blades = whole as u8,
-        "wiperLength" => p.wiper_length_cm = num,
-        "wiperBlade" => p.wiper_blade_cm = num,
-        "wiperSweep" => p.wiper_sweep_deg = num,
-        "wiperPivot" => p.wiper_pivot_cm = num,
-        "wiperFilm" => p.wiper_film_g = num,
-        "humidity" => p.humidity = num,
-        "mist" => p.mist = num,
-        "roll" => p.roll_deg = num,
-        "windSpeed" => p.wind_kmh = num,
-        "windDirection" => p.wind_dir_deg = num,
-        "rule" => settings.rule = RayRule::from_name(name),
-        "view" => settings.mode = ViewMode::from_name(name),
-        "scene" => settings.scene = Some(name.to_string()),
-        "transparent" => settings.transparent = Some(flag),
-        "aperture" => settings.aperture = Some(num),
-        "focus" => settings.focus = Some(num),
-        other => unreachable!("{other} is in the table but not set here"),
+    match spec.place {
+        Place::Number(at) => *at(p) = num,
+        Place::Flag(at) => *at(p) = flag,
+        Place::W1 => p.w1 = triple,
+        Place::Wiper => p.wiper = WiperMode::from_name(name).expect("a wiper mode of the table"),
+        Place::WiperBlades => p.wiper_blades = whole as u8,
+        Place::Preset => settings.preset = Preset::from_name(name),
+        Place::Rule => settings.rule = RayRule::from_name(name),
+        Place::View => settings.mode = ViewMode::from_name(name),
+        Place::Scene => settings.scene = Some(name.to_string()),
+        Place::Transparent => settings.transparent = Some(flag),
+        Place::Aperture => settings.aperture = Some(num),
+        Place::Focus => settings.focus = Some(num),
+        // The scope was checked above: the element's own are not set here.
+        Place::Element(_) => return refuse(format!("unknown parameter {key:?}")),
     }
     Ok(())
 }
@@ -298,54 +269,26 @@ pub fn apply_all(pairs: &[(String, Value)], p: &mut Params) -> Result<PaneSettin
 pub fn values(p: &Params, pane: &PaneState) -> Vec<(&'static str, Value)> {
     let n = |v: f32| Value::Number(v as f64);
     let t = |s: &str| Value::Text(s.to_string());
+    // The places reach into a `Params` they may write; these only read.
+    let mut q = p.clone();
     TABLE
         .iter()
         .filter(|s| s.scope == Scope::Params)
         .map(|s| {
-            let v = match s.name {
-                "preset" => t(pane.preset.name()),
-                "angle" => n(p.angle_deg),
-                "rainRate" => n(p.rain_rate),
-                "pitch" => n(p.pitch_cm),
-                "mcs" => n(p.static_critical_mass),
-                "mcd" => n(p.dynamic_critical_mass),
-                "w1" => Value::List(p.w1.iter().map(|&w| n(w)).collect()),
-                "mMin" => n(p.m_min),
-                "mMax" => n(p.m_max),
-                "w2" => n(p.w2),
-                "ad" => n(p.accel_dry),
-                "adPrime" => n(p.decel_dry),
-                "aw" => n(p.accel_wet),
-                "theta" => n(p.contact_angle_deg),
-                "thetaA" => n(p.advancing_angle_deg),
-                "thetaR" => n(p.receding_angle_deg),
-                "affinityMean" => n(p.affinity_mean),
-                "affinityContrast" => n(p.affinity_contrast),
-                "affinityScale" => n(p.affinity_scale_cm),
-                "rainMassMin" => n(p.rain_mass_min),
-                "rainMassMax" => n(p.rain_mass_max),
-                "join" => Value::Bool(p.join_on_landing),
-                "coalesce" => Value::Bool(p.coalesce),
-                "evaporation" => n(p.evaporation_rate),
-                "wiper" => t(p.wiper.name()),
-                "wiperBlades" => Value::Number(p.wiper_blades as f64),
-                "wiperLength" => n(p.wiper_length_cm),
-                "wiperBlade" => n(p.wiper_blade_cm),
-                "wiperSweep" => n(p.wiper_sweep_deg),
-                "wiperPivot" => n(p.wiper_pivot_cm),
-                "wiperFilm" => n(p.wiper_film_g),
-                "humidity" => n(p.humidity),
-                "mist" => n(p.mist),
-                "roll" => n(p.roll_deg),
-                "windSpeed" => n(p.wind_kmh),
-                "windDirection" => n(p.wind_dir_deg),
-                "rule" => t(pane.rule.name()),
-                "view" => t(pane.mode.name()),
-                "scene" => t(pane.scene),
-                "transparent" => Value::Bool(pane.transparent),
-                "aperture" => n(pane.aperture),
-                "focus" => n(pane.focus),
-                other => unreachable!("{other} is in the table but not read here"),
+            let v = match s.place {
+                Place::Number(at) => n(*at(&mut q)),
+                Place::Flag(at) => Value::Bool(*at(&mut q)),
+                Place::W1 => Value::List(p.w1.iter().map(|&w| n(w)).collect()),
+                Place::Wiper => t(p.wiper.name()),
+                Place::WiperBlades => Value::Number(p.wiper_blades as f64),
+                Place::Preset => t(pane.preset.name()),
+                Place::Rule => t(pane.rule.name()),
+                Place::View => t(pane.mode.name()),
+                Place::Scene => t(pane.scene),
+                Place::Transparent => Value::Bool(pane.transparent),
+                Place::Aperture => n(pane.aperture),
+                Place::Focus => n(pane.focus),
+                Place::Element(_) => Value::Other("the element's own".into()),
             };
             (s.name, v)
         })

@@ -14,6 +14,12 @@ use crate::optics::scene_builder::SceneBuilder;
 use crate::optics::{Cuboid, View};
 use crate::sim::{Preset, Simulation};
 
+/// What a pane starts as where nothing else is asked for: the rained-on
+/// window from seed 1 in front of the street by day.
+pub const DEFAULT_PRESET: Preset = Preset::Rain;
+pub const DEFAULT_SEED: u64 = 1;
+pub const DEFAULT_BACKGROUND: Background = Background::Day;
+
 /// A rained-on pane: what it holds and what it shows.
 pub struct RainPane {
     pub(super) sim: Simulation,
@@ -48,7 +54,7 @@ impl RainPane {
     /// `preset` from `seed` in front of `background` (a built-in one: day,
     /// night or test), its weathering (the `rain` preset) to come.
     pub fn new(preset: Preset, seed: u64, background: Background) -> Result<RainPane, PaneError> {
-        if !matches!(background, Background::Day | Background::Night | Background::Test) {
+        if !background.built_in() {
             return refuse(format!("scene {:?}: expected day, night or test", background.name()));
         }
         let view = view_for(preset);

@@ -6,11 +6,10 @@
 //! README's parameter table. `tests/spec.rs` checks the committed files
 //! are these (`RAINPANE_BLESS=1` writes them).
 
-use super::param_table::{Control, Kind, Panel, Scope, Spec, TABLE};
+use super::param_table::{Control, Given, Kind, Panel, Place, Scope, Spec, TABLE};
 use super::param_values::{expected, values, PaneState, Value};
-use super::{view_for, ViewMode};
+use super::{view_for, Background, ViewMode, DEFAULT_BACKGROUND, DEFAULT_PRESET, DEFAULT_SEED};
 use crate::optics::RayRule;
-use crate::sim::Preset;
 use std::fmt::Write;
 
 pub use super::stats::STATS;
@@ -148,28 +147,23 @@ pub const ELEMENT_STATS: &[Member] = &[
 
 /// The defaults: the `rain` preset's parameters and view, the element's own.
 pub fn defaults() -> Vec<(&'static str, Value)> {
-    let preset = Preset::Rain;
+    let preset = DEFAULT_PRESET;
     let view = view_for(preset);
     let pane = PaneState {
         preset,
         rule: RayRule::OneDirection,
         mode: ViewMode::Rendered,
-        scene: "day",
+        scene: DEFAULT_BACKGROUND.name(),
         transparent: false,
         aperture: view.camera.aperture_cm,
         focus: view.camera.focus_cm,
     };
-    let mut out = values(preset.build(1).params(), &pane);
-    for s in TABLE.iter().filter(|s| s.scope == Scope::Element) {
-        let v = match s.name {
-            "seed" => Value::Number(1.0),
-            "backend" => Value::Text("auto".into()),
-            "controls" => Value::Text("none".into()),
-            "tilt" => Value::Text("off".into()),
-            "inspect" => Value::Bool(false),
-            "motion" => Value::Text("auto".into()),
-            "renderScale" => Value::Text("auto".into()),
-            "frameBudget" => Value::Number(16.7),
+    let mut out = values(preset.build(DEFAULT_SEED).params(), &pane);
+    for s in TABLE {
+        let v = match s.place {
+            Place::Element(Given::Number(x)) => Value::Number(x),
+            Place::Element(Given::Bool(b)) => Value::Bool(b),
+            Place::Element(Given::Text(t)) => Value::Text(t.into()),
             _ => continue,
         };
         out.push((s.name, v));
@@ -309,7 +303,16 @@ fn spec_json(s: &Spec, defaults: &[(&str, Value)]) -> String {
     format!("  {{ {} }}", o.join(", "))
 }
 
-pub(super) const GENERATED: &str = "Made from src/app/param_table.rs and src/app/spec.rs by `RAINPANE_BLESS=1 cargo test --test spec`: edit those, not this.";
+pub(super) const GENERATED: &str = "Made from src/pane/param_table.rs and src/pane/spec.rs by `RAINPANE_BLESS=1 cargo test --test spec`: edit those, not this.";
+
+/// The backgrounds that are (or are not) built in, as JavaScript strings.
+fn scenes(built_in: bool) -> Vec<String> {
+    Background::ALL
+        .into_iter()
+        .filter(|b| b.built_in() == built_in)
+        .map(|b| js(b.name()))
+        .collect()
+}
 
 /// `www/param-spec.js`: the table as the element, the panel and the URL read it.
 pub fn param_spec_js() -> String {
@@ -325,6 +328,12 @@ pub fn param_spec_js() -> String {
          export const PARAMS = Object.freeze([\n{}\n].map(Object.freeze));\n\n\
          /** The fields of stats(). */\n\
          export const STATS = Object.freeze([{}]);\n\n\
+         /** The backgrounds a pane starts with (`scene`), made without the visitor. */\n\
+         export const BUILT_IN_SCENES = Object.freeze([{}]);\n\n\
+         /** The backgrounds made from what the visitor gives (setFace, photos, video). */\n\
+         export const VISITOR_SCENES = Object.freeze([{}]);\n\n\
+         /** The largest picture side toBlob and record take, pixels. */\n\
+         export const MAX_PICTURE = {};\n\n\
          /**\n \
          * A parameter's value from text, an attribute's or the address's (one rule\n \
          * for both): a boolean is on unless absent (null), \"false\", \"0\" or \"off\";\n \
@@ -336,7 +345,10 @@ pub fn param_spec_js() -> String {
          return text;\n\
          }}\n",
         rows.join(",\n"),
-        stats.join(", ")
+        stats.join(", "),
+        scenes(true).join(", "),
+        scenes(false).join(", "),
+        crate::optics::reference::MAX_PICTURE,
     )
 }
 

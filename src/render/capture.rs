@@ -8,8 +8,7 @@ use super::Renderer;
 use crate::optics::View;
 use crate::sim::Simulation;
 
-/// The largest picture side asked for (the device may allow less).
-pub const MAX_PICTURE: u32 = 4096;
+pub use crate::optics::reference::MAX_PICTURE;
 
 /// A copy of a frame on its way to the CPU.
 pub struct Capture {

@@ -13,7 +13,7 @@ use web_sys::HtmlCanvasElement;
 
 use crate::optics::{Cuboid, View};
 use crate::pane::background::SCENE_TEXELS_PER_FRAME;
-use crate::pane::{Background, RainPane};
+use crate::pane::{Background, RainPane, DEFAULT_BACKGROUND, DEFAULT_PRESET, DEFAULT_SEED};
 use crate::sim::{Preset, Simulation};
 
 mod backgrounds;
@@ -95,16 +95,18 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
     }
     let preset_name = get("preset")
         .and_then(|v| v.as_string())
-        .unwrap_or_else(|| "rain".into());
+        .unwrap_or_else(|| DEFAULT_PRESET.name().into());
     let preset =
         Preset::from_name(&preset_name).ok_or_else(|| JsError::new(&format!("unknown preset {preset_name:?}")))?;
     let seed = match get("seed") {
         Some(v) => super::seed_of(v.as_f64().ok_or_else(|| JsError::new("seed must be a number"))?)?,
-        None => 1,
+        None => DEFAULT_SEED,
     };
-    let scene_name = get("scene").and_then(|v| v.as_string()).unwrap_or_else(|| "day".into());
+    let scene_name = get("scene")
+        .and_then(|v| v.as_string())
+        .unwrap_or_else(|| DEFAULT_BACKGROUND.name().into());
     let background = Background::from_name(&scene_name)
-        .filter(|b| matches!(b, Background::Day | Background::Night | Background::Test))
+        .filter(|b| b.built_in())
         .ok_or_else(|| JsError::new(&format!("scene {scene_name:?}: expected day, night or test")))?;
     let mut app = RainApp {
         pane: RainPane::new(preset, seed, background).map_err(err)?,

@@ -3,7 +3,7 @@
 //! `<target>/package/rainpane-<version>.tgz` (`npm pack`): both wasm builds
 //! (release, wasm-opt), the element and its modules, the decoding worker,
 //! the types and the custom-elements manifest (made from the parameter
-//! table, `src/app/spec.rs`), a package.json and a README for npm users.
+//! table, `src/pane/spec.rs`), a package.json and a README for npm users.
 
 use super::{build_web, ensure_e2e_node, output, root, run, target_dir, Result};
 use std::path::{Path, PathBuf};
