@@ -62,25 +62,20 @@ fn every_parameter_has_a_doc_and_unique_names() {
 
 #[test]
 fn the_manifest_is_json_and_names_every_attribute() {
-    let m = spec::manifest();
-    // A light check of the JSON's shape: balanced brackets outside strings.
-    let (mut depth, mut in_str, mut esc) = (0i32, false, false);
-    for c in m.chars() {
-        match (in_str, esc, c) {
-            (true, true, _) => esc = false,
-            (true, false, '\\') => esc = true,
-            (true, false, '"') => in_str = false,
-            (false, _, '"') => in_str = true,
-            (false, _, '{' | '[') => depth += 1,
-            (false, _, '}' | ']') => {
-                depth -= 1;
-                assert!(depth >= 0);
-            }
-            _ => {}
+    let m: serde_json::Value = serde_json::from_str(&spec::manifest()).expect("the manifest is JSON");
+    let class = &m["modules"][0]["declarations"][0];
+    assert_eq!(class["tagName"], "rain-pane");
+    let attributes: Vec<&str> = class["attributes"]
+        .as_array()
+        .expect("attributes")
+        .iter()
+        .map(|a| a["name"].as_str().expect("a name"))
+        .collect();
+    let table: Vec<&str> = TABLE.iter().filter_map(|s| s.attribute).collect();
+    assert_eq!(attributes, table, "every attribute of the table, in its order");
+    for a in class["attributes"].as_array().unwrap() {
+        if let Some(d) = a["default"].as_str() {
+            serde_json::from_str::<serde_json::Value>(d).unwrap_or_else(|e| panic!("{}: default {d:?}: {e}", a["name"]));
         }
-    }
-    assert_eq!((depth, in_str), (0, false));
-    for s in TABLE.iter().filter_map(|s| s.attribute) {
-        assert!(m.contains(&format!("\"name\": \"{s}\"")), "{s}");
     }
 }

@@ -14,8 +14,10 @@ use std::fmt::Write;
 
 pub use super::stats::STATS;
 
+#[cfg(not(target_arch = "wasm32"))]
 mod manifest;
 mod types;
+#[cfg(not(target_arch = "wasm32"))]
 pub use manifest::manifest;
 pub use types::{dts, react_dts};
 

@@ -1,5 +1,5 @@
 //! Build, serve, test and bench orchestration (`cargo xtask …`), the
-//! convention wgpu itself uses. Std only, so it builds in seconds.
+//! convention wgpu itself uses. Std and serde_json only, so it builds in seconds.
 //!
 //! Every command first installs what it needs and is missing, and skips what
 //! is already there, so it works on a bare machine and on a warm one alike.

@@ -56,85 +56,35 @@ fn copy(from: &Path, to: &Path) -> Result {
 }
 
 fn package_json(version: &str) -> String {
-    let files: Vec<String> = MODULES
+    let files: Vec<&str> = MODULES
         .iter()
-        .map(|f| format!("\"{f}\""))
-        .chain([
-            "\"pkg/\"".into(),
-            "\"pkg-webgl/\"".into(),
-            "\"LICENSE-MIT\"".into(),
-            "\"LICENSE-APACHE\"".into(),
-            "\"NOTICE.md\"".into(),
-        ])
+        .copied()
+        .chain(["pkg/", "pkg-webgl/", "LICENSE-MIT", "LICENSE-APACHE", "NOTICE.md"])
         .collect();
-    format!(
-        r#"{{
-  "name": "rainpane",
-  "version": "{version}",
-  "description": "Water droplets running down a glass pane, after Kaneda, Kagawa and Yamashita: a <rain-pane> custom element (WebGPU, WebGL2), simulated and drawn in WebAssembly",
-  "type": "module",
-  "main": "./rain-pane.js",
-  "module": "./rain-pane.js",
-  "types": "./rain-pane.d.ts",
-  "exports": {{
-    ".": {{
-      "types": "./rain-pane.d.ts",
-      "default": "./rain-pane.js"
-    }},
-    "./react": {{
-      "types": "./react.d.ts"
-    }},
-    "./param-spec.js": "./param-spec.js",
-    "./url-state.js": "./url-state.js",
-    "./custom-elements.json": "./custom-elements.json",
-    "./package.json": "./package.json"
-  }},
-  "customElements": "custom-elements.json",
-  "sideEffects": ["./rain-pane.js"],
-  "files": [{}],
-  "keywords": ["rain", "water", "droplets", "glass", "webgpu", "webgl2", "webassembly", "custom-element", "web-component"],
-  "license": "MIT OR Apache-2.0"
-}}
-"#,
-        files.join(", ")
-    )
+    let json = serde_json::json!({
+        "name": "rainpane",
+        "version": version,
+        "description": "Water droplets running down a glass pane, after Kaneda, Kagawa and Yamashita: a <rain-pane> custom element (WebGPU, WebGL2), simulated and drawn in WebAssembly",
+        "type": "module",
+        "main": "./rain-pane.js",
+        "module": "./rain-pane.js",
+        "types": "./rain-pane.d.ts",
+        "exports": {
+            ".": { "types": "./rain-pane.d.ts", "default": "./rain-pane.js" },
+            "./react": { "types": "./react.d.ts" },
+            "./param-spec.js": "./param-spec.js",
+            "./url-state.js": "./url-state.js",
+            "./custom-elements.json": "./custom-elements.json",
+            "./package.json": "./package.json"
+        },
+        "customElements": "custom-elements.json",
+        "sideEffects": ["./rain-pane.js"],
+        "files": files,
+        "keywords": ["rain", "water", "droplets", "glass", "webgpu", "webgl2", "webassembly", "custom-element", "web-component"],
+        "license": "MIT OR Apache-2.0"
+    });
+    serde_json::to_string_pretty(&json).expect("a JSON value") + "\n"
 }
-
-const LICENSE_MIT: &str = "MIT License
-
-Copyright (c) the rainpane authors
-
-Permission is hereby granted, free of charge, to any person obtaining a copy
-of this software and associated documentation files (the \"Software\"), to deal
-in the Software without restriction, including without limitation the rights
-to use, copy, modify, merge, publish, distribute, sublicense, and/or sell
-copies of the Software, and to permit persons to whom the Software is
-furnished to do so, subject to the following conditions:
-
-The above copyright notice and this permission notice shall be included in all
-copies or substantial portions of the Software.
-
-THE SOFTWARE IS PROVIDED \"AS IS\", WITHOUT WARRANTY OF ANY KIND, EXPRESS OR
-IMPLIED, INCLUDING BUT NOT LIMITED TO THE WARRANTIES OF MERCHANTABILITY,
-FITNESS FOR A PARTICULAR PURPOSE AND NONINFRINGEMENT. IN NO EVENT SHALL THE
-AUTHORS OR COPYRIGHT HOLDERS BE LIABLE FOR ANY CLAIM, DAMAGES OR OTHER
-LIABILITY, WHETHER IN AN ACTION OF CONTRACT, TORT OR OTHERWISE, ARISING FROM,
-OUT OF OR IN CONNECTION WITH THE SOFTWARE OR THE USE OR OTHER DEALINGS IN THE
-SOFTWARE.
-";
-
-const LICENSE_APACHE: &str = "Licensed under the Apache License, Version 2.0 (the \"License\"); you may not
-use this software except in compliance with the License. You may obtain a copy
-of the License at
-
-    http://www.apache.org/licenses/LICENSE-2.0
-
-Unless required by applicable law or agreed to in writing, software
-distributed under the License is distributed on an \"AS IS\" BASIS, WITHOUT
-WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied. See the
-License for the specific language governing permissions and limitations under
-the License.
-";
 
 /// Builds the package (after the wasm builds, unless `built` says they
 /// are); returns the tarball's path.
@@ -166,8 +116,10 @@ pub fn package(built: bool) -> Result<PathBuf> {
     let write = |name: &str, text: &str| std::fs::write(out.join(name), text).map_err(|e| format!("{name}: {e}"));
     write("README.md", &readme.replace("{version}", &version))?;
     write("package.json", &package_json(&version))?;
-    write("LICENSE-MIT", LICENSE_MIT)?;
-    write("LICENSE-APACHE", LICENSE_APACHE)?;
+    // The licences as the repository holds them.
+    for name in ["LICENSE-MIT", "LICENSE-APACHE"] {
+        copy(&root().join(name), &out.join(name))?;
+    }
     write(
         "NOTICE.md",
         "rainpane: MIT OR Apache-2.0. The wasm builds contain compiled Rust crates (wgpu, naga, glam, image, wasm-bindgen and their dependencies), each under MIT or Apache-2.0 (or both); their notices are in their own crates. vendor/mediabunny.min.mjs is mediabunny 1.66.5 (https://github.com/Vanilagy/mediabunny), MPL-2.0, its licence in vendor/mediabunny-LICENSE.txt; it is loaded only when a clip is recorded.\n",
