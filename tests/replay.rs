@@ -265,3 +265,45 @@ fn damaged_logs_are_refused_by_name() {
     many.actions = vec![Action::Steps { dt: 0.01, n: u32::MAX }];
     refused(many, "too long");
 }
+
+#[test]
+fn a_log_as_the_pages_document_comes_back_whole_and_a_damaged_one_is_refused_by_name() {
+    use rainpane::pane::log_doc::{from_value, to_value};
+    let mut p = rainpane::pane::RainPane::new(Preset::Fig11, 4, rainpane::pane::Background::Test).unwrap();
+    p.set_size(320, 247);
+    p.set_params(vec![
+        ("angle".into(), Value::Number(60.0)),
+        ("w1".into(), Value::List(vec![Value::Number(0.5); 3])),
+    ])
+    .unwrap();
+    p.step(10).unwrap();
+    assert!(p.add_droplet_at(160.0, 100.0, 0.2).unwrap());
+    p.pause();
+    let log = p.actions().unwrap().clone();
+    let doc = to_value(&log);
+    assert_eq!(from_value(&doc).unwrap(), log);
+    let with = |key: &str, v: Value| match &doc {
+        Value::Map(pairs) => Value::Map(
+            pairs
+                .iter()
+                .map(|(k, old)| (k.clone(), if k == key { v.clone() } else { old.clone() }))
+                .collect(),
+        ),
+        _ => unreachable!(),
+    };
+    let refused = |d: &Value| from_value(d).unwrap_err().0;
+    assert!(refused(&Value::List(vec![])).contains("expected the object"));
+    assert!(refused(&with("format", Value::Text("other".into()))).contains("not a rainpane log"));
+    assert!(refused(&with("version", Value::Number(99.0))).contains("version 99"));
+    assert!(refused(&with("model", Value::Null)).contains("model ?"));
+    assert!(refused(&with("preset", Value::Text("fig99".into()))).contains("unknown preset \"fig99\""));
+    assert!(refused(&with("seed", Value::Number(-1.0))).contains("seed = -1"));
+    assert!(refused(&with("params", Value::List(vec![]))).contains("params: expected an object"));
+    let row = |r: Vec<Value>| with("actions", Value::List(vec![Value::List(r)]));
+    let t = |s: &str| Value::Text(s.into());
+    assert!(refused(&row(vec![t("steps"), Value::Number(0.01)])).contains("actions[0]: expected [\"steps\", dt, n]"));
+    assert!(refused(&row(vec![t("steps"), Value::Number(0.01), Value::Number(1.5)])).contains("whole number of steps"));
+    assert!(refused(&row(vec![t("pause"), Value::Number(1.0)])).contains("[\"pause\"]"));
+    assert!(refused(&row(vec![t("jump")])).contains("unknown action \"jump\""));
+    assert!(refused(&with("actions", Value::Text("x".into()))).contains("actions: expected an array"));
+}

@@ -75,7 +75,8 @@ fn the_manifest_is_json_and_names_every_attribute() {
     assert_eq!(attributes, table, "every attribute of the table, in its order");
     for a in class["attributes"].as_array().unwrap() {
         if let Some(d) = a["default"].as_str() {
-            serde_json::from_str::<serde_json::Value>(d).unwrap_or_else(|e| panic!("{}: default {d:?}: {e}", a["name"]));
+            serde_json::from_str::<serde_json::Value>(d)
+                .unwrap_or_else(|e| panic!("{}: default {d:?}: {e}", a["name"]));
         }
     }
 }

@@ -27,6 +27,7 @@ pub mod background;
 mod error;
 pub mod finger;
 pub mod follow;
+pub mod log_doc;
 pub mod param_table;
 pub mod param_values;
 pub mod plots;

@@ -18,8 +18,35 @@ pub enum Value {
     Bool(bool),
     Text(String),
     List(Vec<Value>),
+    /// A plain object's keys and values, in its order.
+    Map(Vec<(String, Value)>),
+    Null,
     /// Anything else, by its JavaScript `typeof`.
     Other(String),
+}
+
+impl Value {
+    /// The value at `key`, where this is a map that has it.
+    pub fn get(&self, key: &str) -> Option<&Value> {
+        match self {
+            Value::Map(pairs) => pairs.iter().find(|(k, _)| k == key).map(|(_, v)| v),
+            _ => None,
+        }
+    }
+
+    pub fn as_f64(&self) -> Option<f64> {
+        match self {
+            Value::Number(x) => Some(*x),
+            _ => None,
+        }
+    }
+
+    pub fn as_str(&self) -> Option<&str> {
+        match self {
+            Value::Text(t) => Some(t),
+            _ => None,
+        }
+    }
 }
 
 impl Value {
@@ -29,7 +56,7 @@ impl Value {
             Value::Number(_) => "number",
             Value::Bool(_) => "boolean",
             Value::Text(_) => "string",
-            Value::List(_) => "object",
+            Value::List(_) | Value::Map(_) | Value::Null => "object",
             Value::Other(t) => t,
         }
     }

@@ -209,7 +209,14 @@ pub(super) fn value_json(v: &Value) -> String {
         Value::Bool(b) => b.to_string(),
         Value::Text(t) => js(t),
         Value::List(items) => format!("[{}]", items.iter().map(value_json).collect::<Vec<_>>().join(", ")),
-        Value::Other(_) => "null".into(),
+        Value::Map(pairs) => {
+            let pairs: Vec<_> = pairs
+                .iter()
+                .map(|(k, v)| format!("{}: {}", js(k), value_json(v)))
+                .collect();
+            format!("{{ {} }}", pairs.join(", "))
+        }
+        Value::Null | Value::Other(_) => "null".into(),
     }
 }
 

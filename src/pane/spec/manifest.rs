@@ -2,8 +2,8 @@
 //! from the parameter table and the lists of `pane::spec`.
 
 use super::{default_of, defaults, param_doc, ts_type, value_json, EVENTS, FIELDS, METHODS};
-use serde_json::{json, Value};
 use crate::pane::param_table::{Scope, TABLE};
+use serde_json::{json, Value};
 
 /// `www/custom-elements.json` (schema 2.1.0).
 pub fn manifest() -> String {
@@ -36,7 +36,11 @@ pub fn manifest() -> String {
         "description": "Every public parameter, for building controls.",
     }));
     members.extend(METHODS.iter().map(|m| {
-        let parameters: Vec<Value> = m.args.iter().map(|(n, t)| json!({ "name": n, "type": text(t) })).collect();
+        let parameters: Vec<Value> = m
+            .args
+            .iter()
+            .map(|(n, t)| json!({ "name": n, "type": text(t) }))
+            .collect();
         json!({
             "kind": "method", "name": m.name, "parameters": parameters,
             "return": { "type": text(m.ts) }, "description": m.doc,

@@ -60,7 +60,7 @@ impl RainApp {
     /// The run since the last reset as its actions (a plain object the page
     /// may keep as JSON; `web::log` gives its shape). Throws where there is
     /// none: the water came from `loadState`, or the log grew too long.
-    pub fn actions(&self) -> Result<js_sys::Object, JsError> {
+    pub fn actions(&self) -> Result<JsValue, JsError> {
         self.pane.actions().map(to_js).map_err(err)
     }
 
