@@ -298,3 +298,30 @@ fn the_stats_come_from_the_pane_and_what_the_host_measured() {
     assert!(stats.contains(&("gpuMs", Reading::Number(2.5))));
     assert!(stats.contains(&("lostReason", Reading::Text("destroyed".into()))));
 }
+
+#[test]
+fn the_inspectors_report_the_traced_ray_and_the_followed_droplets_rows() {
+    let mut p = pane(Preset::Fig9);
+    assert!(p.add_droplet_at(160.0, 120.0, 0.6).unwrap());
+    let ray = p.ray_report(160.0, 120.0);
+    assert_eq!(ray.get("hitPane"), Some(&Value::Bool(true)));
+    let Some(Value::List(events)) = ray.get("events") else {
+        panic!("no events: {ray:?}")
+    };
+    assert!(events.len() >= 2, "through S1 and S2 at least");
+    assert_eq!(events[0].get("surface"), Some(&text("S1")));
+    assert!(ray.get("geometry").and_then(|g| g.get("thickness")).is_some());
+    assert_eq!(p.followed_report().get("following"), Some(&Value::Bool(false)));
+    p.follow_droplet(160.0, 120.0).unwrap();
+    p.step(30).unwrap();
+    let f = p.followed_report();
+    assert_eq!(f.get("following"), Some(&Value::Bool(true)));
+    let Some(Value::List(moves)) = f.get("moves") else {
+        panic!("no moves: {f:?}")
+    };
+    assert!(!moves.is_empty());
+    assert!(moves[0].get("candidates").is_some() && moves[0].get("chosen").is_some());
+    assert!(!p.follow_changed(), "the report marks the moves read");
+    let plots = p.plot_data().to_value();
+    assert!(plots.get("ledger").and_then(|l| l.get("fed")).is_some());
+}

@@ -35,6 +35,7 @@ pub mod preset_view;
 mod rain_pane;
 pub mod replay;
 mod replayed;
+pub mod reports;
 mod run;
 pub mod run_log;
 mod settings;
