@@ -63,6 +63,9 @@ for (const engine of ONLY) describe(engine, () => {
       cells[name] = await f();
     } catch (e) {
       cells[name] = `✗ ${String(e.message).split('\n')[0].slice(0, 80)}`;
+      // What the page said on its console (a Rust panic's message among it).
+      const said = await page?.evaluate(() => window.__said ?? []).catch(() => []);
+      if (said?.length) e.message += `\n  the page said: ${said.slice(-5).join('\n  ')}`;
       throw e;
     }
   });
@@ -75,6 +78,16 @@ for (const engine of ONLY) describe(engine, () => {
     browser = await launchEngine(engine);
     versions[engine] = browser.version;
     page = await browser.open('embed.html?preset=fig12&seed=3&render-scale=full', SIZE);
+    await page.evaluate(() => {
+      // Kept for a failing check's message: the engines' drivers do not all pass the console on.
+      window.__said = [];
+      const keep = (what) => { window.__said.push(what); };
+      const error = console.error.bind(console);
+      console.error = (...a) => { keep(a.map(String).join(' ')); error(...a); };
+      addEventListener('error', (e) => keep(String(e.message)));
+      addEventListener('unhandledrejection', (e) => keep(String(e.reason)));
+      return true;
+    });
     await started(page, `${engine}: the pane started`);
   });
   after(async () => {
