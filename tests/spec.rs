@@ -1,6 +1,6 @@
 //! The files made from the parameter table (`pane::spec`) are the ones in
 //! the repository: `www/param-spec.js`, the types, the manifest and the
-//! README's table. `RAINPANE_BLESS=1 cargo test --test spec` writes them.
+//! docs/api.md's parameter table. `RAINPANE_BLESS=1 cargo test --test spec` writes them.
 
 use rainpane::pane::param_table::{Scope, TABLE};
 use rainpane::pane::spec;
@@ -36,10 +36,10 @@ fn the_made_files_are_up_to_date() {
     same("www/rain-pane.d.ts", &spec::dts());
     same("www/react.d.ts", &spec::react_dts());
     same("www/custom-elements.json", &spec::manifest());
-    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
-    let (a, rest) = readme.split_once(BEGIN).expect("the README's params:begin marker");
-    let (_, b) = rest.split_once(END).expect("the README's params:end marker");
-    same("README.md", &format!("{a}{BEGIN}{}{END}{b}", spec::readme_table()));
+    let api = std::fs::read_to_string(root().join("docs/api.md")).unwrap();
+    let (a, rest) = api.split_once(BEGIN).expect("docs/api.md's params:begin marker");
+    let (_, b) = rest.split_once(END).expect("docs/api.md's params:end marker");
+    same("docs/api.md", &format!("{a}{BEGIN}{}{END}{b}", spec::readme_table()));
 }
 
 #[test]

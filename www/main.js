@@ -1,6 +1,6 @@
 // The main page: one full-window <rain-pane>, its state kept in the URL so a
 // view can be shared as a link (?preset=fig12&angle=35&rain=600&scene=night…:
-// every parameter's URL key is in the README's table).
+// every parameter's URL key is in docs/api.md's table).
 import { paneToUrl, urlToAttributes, urlToParams } from './url-state.js';
 
 const pane = document.getElementById('pane');

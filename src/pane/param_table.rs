@@ -3,7 +3,7 @@
 //! doc, attribute, URL key and panel control. `setParams`' checks, the
 //! element's attributes, the URL state, the controls panel, the types
 //! (`rain-pane.d.ts`), the custom-elements manifest, `paramSpec` and the
-//! README's table are all made from it (`pane::spec`).
+//! docs/api.md's table are all made from it (`pane::spec`).
 
 use crate::optics::lens::{MAX_APERTURE_CM, MAX_FOCUS_CM, MIN_FOCUS_CM};
 use crate::sim::{Params, MAX_TURN_DEG, MAX_WIND_KMH};
@@ -222,7 +222,7 @@ pub const SCALES: &[(&str, &str)] = &[("auto", "within the frame budget"), ("ful
 const DEG: &str = "°";
 const TURN: f64 = MAX_TURN_DEG as f64;
 
-/// The table, in the order the README lists it.
+/// The table, in the order docs/api.md lists it.
 pub const TABLE: &[Spec] = &[
     // The run.
     p(

@@ -3,7 +3,7 @@
 //! element, the panel, the URL and `RainPaneElement.paramSpec`),
 //! `www/rain-pane.d.ts` and `www/react.d.ts` (the types),
 //! `www/custom-elements.json` (the Custom Elements Manifest) and the
-//! README's parameter table. `tests/spec.rs` checks the committed files
+//! docs/api.md's parameter table. `tests/spec.rs` checks the committed files
 //! are these (`RAINPANE_BLESS=1` writes them).
 
 use super::param_table::{Control, Given, Kind, Panel, Place, Scope, Spec, TABLE};
@@ -372,7 +372,7 @@ pub(super) fn param_doc(s: &Spec, defaults: &[(&str, Value)]) -> String {
     doc
 }
 
-/// The README's parameter table (between its markers).
+/// docs/api.md's parameter table (between its markers).
 pub fn readme_table() -> String {
     let defaults = defaults();
     let mut o =

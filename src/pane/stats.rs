@@ -1,7 +1,7 @@
 //! `stats()`: what a pane reports, as one list of rows, each a stat's name,
 //! TypeScript type and doc and how it is read, from the pane or from what
 //! the drawing host measured. The page's object, the `.d.ts` and the
-//! README's list all come from this list.
+//! the list in docs/api.md come from this list.
 
 use super::RainPane;
 use crate::sim::Film;

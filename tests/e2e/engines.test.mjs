@@ -7,7 +7,7 @@
 // moved and given back; a lost WebGL context; the lesson page; a page that
 // forces WebGPU. Where an engine lacks what a feature uses, the feature
 // works another way or refuses with a named reason, and the cell says which.
-// The cells make the README's engine table (RAINPANE_BLESS=1 writes it
+// The cells make docs/api.md's engine table (RAINPANE_BLESS=1 writes it
 // there; every run writes engines.md among the artifacts).
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -417,7 +417,7 @@ after(() => {
   writeFileSync(`${out}/engines.md`, `${md}\n`);
   writeFileSync(`${out}/engines.json`, JSON.stringify({ versions, table }, null, 1));
   if (process.env.RAINPANE_BLESS === '1' && cols.length === ENGINES.length) {
-    const readme = new URL('../../README.md', import.meta.url);
+    const readme = new URL('../../docs/api.md', import.meta.url);
     const text = readFileSync(readme, 'utf8');
     const [a, rest] = text.split('<!-- engines:begin -->');
     const [, b] = rest.split('<!-- engines:end -->');

@@ -1,7 +1,7 @@
 // An hour of simulated heavy rain in the page (issue 9): `step(6000)`
 // batches of 100 s, with the JS heap, the wasm memory and the frame time
 // sampled after each. Memory must stop growing and frames stay steady; the
-// samples go to artifacts/e2e/soak-<backend>.json (the README's figures).
+// samples go to artifacts/e2e/soak-<backend>.json (the figures in docs/performance.md).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { writeFileSync } from 'node:fs';

@@ -122,8 +122,8 @@ pub(crate) fn ensure_engines() -> Result {
             "gstreamer1.0-gl",
             "/usr/lib/x86_64-linux-gnu/gstreamer-1.0/libgstopengl.so",
         ),
-        // firefox-esr's recommendation, there when the README's engine
-        // table was made: FFmpeg, which Firefox's media code loads if present.
+        // firefox-esr's recommendation, there when the engine
+        // table in docs/api.md was made: FFmpeg, which Firefox's media code loads if present.
         ("libavcodec59", "/usr/lib/x86_64-linux-gnu/libavcodec.so.59"),
         ("libgl1-mesa-dri", "/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so"),
         ("libegl1", "/usr/lib/x86_64-linux-gnu/libEGL.so.1"),

@@ -9,7 +9,7 @@ use crate::web::js_values::js_pairs;
 #[wasm_bindgen]
 impl RainApp {
     /// Sets any of the parameters `params()` returns (`pane::param_table`;
-    /// the README's table, `RainPaneElement.paramSpec`). `setParams(params())`
+    /// docs/api.md's table, `RainPaneElement.paramSpec`). `setParams(params())`
     /// changes nothing: the same preset keeps its water, the same scene its
     /// background (the visitor's photos, panorama, photo or video
     /// included). A new preset starts its own water and parameters (and a
