@@ -21,10 +21,10 @@
 //!   more, beside cleaner glass where they run straighter.
 //!
 //! The mean of `f` is `affinity_mean` in every patch, so eq. 3 takes the same
-//! share everywhere on average. `contrast = 0` is clean, uniform glass. An
-//! earlier field put the contrast in 4 cm patches of `f` itself: the path
-//! mean then differed threefold between columns and outweighed the mass
-//! (issue 10: Fig. 8 came out nearly unordered).
+//! share everywhere on average. `contrast = 0` is clean, uniform glass. With
+//! the contrast in 4 cm patches of `f` itself the path mean would differ
+//! threefold between columns and outweigh the mass: Fig. 8 would come out
+//! nearly unordered.
 
 use super::rng::splitmix64;
 use super::Params;
