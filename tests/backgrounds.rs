@@ -1,4 +1,4 @@
-//! Backgrounds people have (issue 11): a 360° panorama and one photo on
+//! Backgrounds people have: a 360° panorama and one photo on
 //! the cuboid, against their conventions, seamless, and seen through a dry
 //! pane as they should be.
 #![cfg(not(target_arch = "wasm32"))]

@@ -1,4 +1,4 @@
-//! The ray inspector's record (issue 14, Fig. 6): `Tracer::trace_path`, the
+//! The ray inspector's record (Fig. 6): `Tracer::trace_path`, the
 //! CPU reference's own trace, interface by interface.
 #![cfg(not(target_arch = "wasm32"))]
 

@@ -8,6 +8,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 mod common;
+use common::gpu::offscreen;
 
 use rainpane::optics::{Cuboid, StreetScene, TimeOfDay, View};
 use rainpane::render::{Offscreen, ViewMode};
@@ -22,14 +23,9 @@ struct Pair {
 
 impl Pair {
     fn new() -> Pair {
-        let gpu = || {
-            Offscreen::new().unwrap_or_else(|e| {
-                panic!("{e}. Install Debian's mesa-vulkan-drivers (lavapipe), as `cargo xtask test` does.")
-            })
-        };
         Pair {
-            lazy: gpu(),
-            every: gpu(),
+            lazy: offscreen(),
+            every: offscreen(),
             drawn: 0,
             frames: 0,
         }
@@ -156,7 +152,7 @@ fn a_finger_in_standing_fog_is_drawn_though_no_droplet_changed() {
 #[test]
 fn the_gpu_times_a_frame_where_the_device_has_timestamp_queries() {
     use rainpane::render::GpuTimer;
-    let mut g = Offscreen::new().unwrap();
+    let mut g = offscreen();
     let sim = common::wiping(1, 1.0);
     let view = View::windshield();
     let cuboid = day(&view);

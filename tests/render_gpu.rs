@@ -8,29 +8,12 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 mod common;
+use common::gpu::{offscreen, with_gpu};
 
 use image::RgbaImage;
 use rainpane::optics::{render_reference, Cuboid, RayRule, StreetScene, TimeOfDay, View};
-use rainpane::render::{Offscreen, ViewMode};
+use rainpane::render::ViewMode;
 use rainpane::sim::{Preset, Simulation};
-use std::sync::Mutex;
-
-// One device for all tests: lavapipe is happier with one at a time.
-static GPU: Mutex<Option<Offscreen>> = Mutex::new(None);
-
-fn with_gpu<T>(f: impl FnOnce(&mut Offscreen) -> T) -> T {
-    let mut guard = GPU.lock().unwrap_or_else(|e| e.into_inner());
-    if guard.is_none() {
-        match Offscreen::new() {
-            Ok(o) => *guard = Some(o),
-            Err(e) => panic!(
-                "{e}. The GPU tests need an adapter; on a machine without a GPU install \
-                 Debian's mesa-vulkan-drivers (lavapipe), as `cargo xtask test` does."
-            ),
-        }
-    }
-    f(guard.as_mut().unwrap())
-}
 
 fn sim_after(preset: Preset, seconds: f32) -> Simulation {
     let mut sim = preset.build(1);
@@ -256,7 +239,7 @@ fn gpu_draws_again_only_the_caps_that_changed_and_ends_as_a_full_draw() {
     );
     assert_eq!(still, 0, "nothing changed, nothing drawn");
     assert!(again == inc, "a frame with nothing drawn is the frame before");
-    let full = Offscreen::new().unwrap().render(&sim, &view, &cuboid, w, h).unwrap();
+    let full = offscreen().render(&sim, &view, &cuboid, w, h).unwrap();
     let d = diff(&inc, &full);
     assert!(
         d.max == 0,
@@ -317,7 +300,7 @@ fn gpu_frame_after_frame_of_rain_and_wipers_ends_as_a_fresh_renderer_draws_it() 
         }
         g.render(&sim, &view, &cuboid, w, h).unwrap()
     });
-    let fresh = Offscreen::new().unwrap().render(&sim, &view, &cuboid, w, h).unwrap();
+    let fresh = offscreen().render(&sim, &view, &cuboid, w, h).unwrap();
     let d = diff(&kept, &fresh);
     assert!(d.max == 0, "kept against fresh: mean {:.4}, max {}", d.mean, d.max);
 }

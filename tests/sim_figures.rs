@@ -1,6 +1,7 @@
 //! The paper's figures: the presets that set them up (Table 1, the
 //! windshield), what the paper says about Figs. 8–11 checked on the default
-//! affinity field at several seeds (issue 10), and the field itself.
+//! affinity field at several seeds (one seed could pass by luck), and the
+//! field itself.
 #![cfg(not(target_arch = "wasm32"))]
 
 use rainpane::sim::*;
@@ -50,7 +51,7 @@ fn stream_rows(sim: &Simulation, c: usize, half: usize, start: usize) -> f64 {
 
 #[test]
 fn fig8_heavier_droplets_make_longer_streams_in_every_column() {
-    // Issue 10's own check: ten droplets of 0.17, 0.22 … 0.62 g, 33 columns
+    // Fig. 8's setting: ten droplets of 0.17, 0.22 … 0.62 g, 33 columns
     // apart on one lattice, run until they stop (all have within 30 s).
     let masses: Vec<f64> = (0..10).map(|d| 0.17 + 0.05 * d as f64).collect();
     for seed in SEEDS {

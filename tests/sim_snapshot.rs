@@ -1,4 +1,4 @@
-//! `Simulation::snapshot` / `restore` (issue 9): a restored pane goes on
+//! `Simulation::snapshot` / `restore`: a restored pane goes on
 //! exactly as the original, and anything that is not a sound snapshot is
 //! refused with an error that says why.
 #![cfg(not(target_arch = "wasm32"))]

@@ -1,4 +1,4 @@
-//! Windshield wipers on the lattice (issue 15): what a sweep leaves, where
+//! Windshield wipers on the lattice: what a sweep leaves, where
 //! the water goes, the ledger, the timing, determinism and bad geometry.
 #![cfg(not(target_arch = "wasm32"))]
 

@@ -38,7 +38,7 @@ self.onmessage = async (e) => {
       const d = decodePhoto(bytes);
       img = { width: d.width, height: d.height, rgba: d.rgba };
     }
-    self.postMessage({ id, width: img.width, height: img.height, rgba: img.rgba }, [img.rgba.buffer]);
+    self.postMessage({ id, width: img.width, height: img.height, rgba: img.rgba }, { transfer: [img.rgba.buffer] });
   } catch (err) {
     self.postMessage({ id, error: err && err.message ? err.message : String(err) });
   }

@@ -65,7 +65,10 @@ async function videoOf(src) {
   return v;
 }
 
-/** The element's size in pixels. */
+/**
+ * The element's size in pixels.
+ * @returns {[number, number]}
+ */
 export function sizeOf(el) {
   if (el instanceof HTMLVideoElement) return [el.videoWidth, el.videoHeight];
   if (el instanceof HTMLImageElement) return [el.naturalWidth, el.naturalHeight];

@@ -3,13 +3,13 @@
 // every parameter's URL key is in docs/api.md's table).
 import { paneToUrl, urlToAttributes, urlToParams } from './url-state.js';
 
-const pane = document.getElementById('pane');
+const pane = /** @type {import('./rain-pane.js').RainPaneElement} */ (document.getElementById('pane'));
 urlToAttributes(pane, new URLSearchParams(location.search));
 // Define the element only now, so it starts with the URL's settings.
 await import('./rain-pane.js');
 
 function toUrl() {
-  if (!pane.app) return;
+  if (!pane.ready) return;
   const next = '?' + paneToUrl(pane, new URLSearchParams(location.search));
   if (next !== location.search) history.replaceState(null, '', next + location.hash);
 }
@@ -31,4 +31,5 @@ window.addEventListener('popstate', () => {
   try { pane.setParams(urlToParams(new URLSearchParams(location.search)), { source: 'url' }); } catch (e) { console.error(e.message); }
 });
 pane.addEventListener('error', (e) => { if (e.detail.fatal) console.error(e.detail.message); });
-window.rainpane = pane;
+// The page's pane, for the console and the end-to-end tests.
+/** @type {any} */ (window).rainpane = pane;

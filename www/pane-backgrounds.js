@@ -3,17 +3,13 @@
 // on RainPaneElement's prototype; `this` is the element.
 import { bytesOf, decodeInWorker } from './decode.js';
 import { checkReadable, openSource, pump, sizeOf } from './live.js';
+import { num } from './checks.js';
 
 export const FACES = ['right', 'left', 'top', 'bottom', 'front', 'back'];
 
-/** A finite number from a number or a numeric string, or an Error naming it. */
-export function num(name, v) {
-  const x = typeof v === 'string' && v.trim() !== '' ? Number(v) : v;
-  if (typeof x !== 'number' || !Number.isFinite(x)) throw new Error(`${name} must be a finite number, not ${JSON.stringify(v)}`);
-  return x;
-}
+/** @typedef {import('./pane-parts.js').Pane} Pane */
 
-export const backgroundMethods = {
+export const backgroundMethods = /** @satisfies {ThisType<Pane>} */ ({
   /**
    * Six photos as File objects, or URLs, or { face: File|URL } by hand.
    * Files are assigned to faces by their names (px nx py ny pz nz, posx …,
@@ -45,7 +41,7 @@ export const backgroundMethods = {
         this._setFaceStatus(label, r);
         return r;
       }
-      this._setFaceStatus(face, { file: label, face, pending: true });
+      this._setFaceStatus(face, { file: label, face, ok: false, pending: true });
       try {
         const img = await decodeInWorker(await bytesOf(src));
         // The app of now: a lost GPU may have moved the pane to another build.
@@ -69,6 +65,7 @@ export const backgroundMethods = {
    * a click: the browser asks first). Its frames go straight to the GPU.
    * Resolves to { ok, kind: 'video', width, height, error }; on failure the
    * background stays as it was.
+   * @returns {Promise<import('./rain-pane.js').RainPaneBackgroundResult>}
    */
   async setBackground(source, { fov = 60 } = {}) {
     this._need();
@@ -80,12 +77,12 @@ export const backgroundMethods = {
       if (!(w > 0 && h > 0)) { opened.stop(); throw new Error('the source has no picture yet (0×0)'); }
       try { checkReadable(el); } catch (e) { opened.stop(); throw e; }
       this._stopLive?.();
-      this._live = [w, h, fov];
+      this._live = /** @type {[number, number, number]} */ ([w, h, fov]);
       this.app.setLiveSource(w, h, fov);
       const stopPump = pump(el, () => {
         try {
           const [nw, nh] = sizeOf(el);
-          if (nw !== w || nh !== h) { [w, h] = [nw, nh]; this._live = [w, h, fov]; this.app.setLiveSource(w, h, fov); }
+          if (nw !== w || nh !== h) { [w, h] = [nw, nh]; this._live = /** @type {[number, number, number]} */ ([w, h, fov]); this.app.setLiveSource(w, h, fov); }
           this.app.liveFrame(el);
         } catch (e) { this._error(e); }
       });
@@ -93,7 +90,7 @@ export const backgroundMethods = {
       this._syncControls();
       return { ok: true, kind: 'video', width: w, height: h };
     } catch (e) {
-      const r = { ok: false, kind: 'video', error: e.message || String(e) };
+      const r = { ok: false, kind: /** @type {const} */ ('video'), error: e.message || String(e) };
       this._error(new Error(`background: ${r.error}`));
       return r;
     }
@@ -108,7 +105,7 @@ export const backgroundMethods = {
   async _loadBackground(src, kind, fov = 60) {
     const file = typeof src === 'string' ? src : src?.name || 'image';
     const status = (r) => { this._setFaceStatus('other', { ...r, face: null }); return r; };
-    status({ file, pending: true });
+    status({ file, ok: false, pending: true });
     try {
       num('fov', fov);
       const img = await decodeInWorker(await bytesOf(src));
@@ -117,7 +114,7 @@ export const backgroundMethods = {
       this._stopLive?.();
       if (as === 'panorama') this.app.setPanorama(img.width, img.height, img.rgba);
       else this.app.setPhoto(img.width, img.height, img.rgba, fov);
-      const opt = this._panel.querySelector(`[data-k=scene] option[value=${as}]`);
+      const opt = /** @type {HTMLOptionElement | null} */ (this._panel.querySelector(`[data-k=scene] option[value=${as}]`));
       if (opt) opt.disabled = false;
       this._syncControls();
       return status({ file, ok: true, kind: as, width: img.width, height: img.height });
@@ -125,4 +122,4 @@ export const backgroundMethods = {
       return status({ file, ok: false, kind, error: e.message || String(e) });
     }
   }
-};
+});

@@ -2,7 +2,8 @@
 // attribute, bound to the element's public API, and kept in step with
 // params() and stats(). Mixed into RainPaneElement's prototype; `this` is
 // the element.
-import { FACES, num } from './pane-backgrounds.js';
+import { FACES } from './pane-backgrounds.js';
+import { num } from './checks.js';
 import { PARAMS, VISITOR_SCENES } from './param-spec.js';
 import { Ledger, allPlots } from './plots.js';
 
@@ -26,7 +27,9 @@ const FAR_FOCUS_CM = 2000;
 const focusFromSlider = (glass, v) => glass * (FAR_FOCUS_CM / glass) ** (v / 100);
 const sliderFromFocus = (focus, glass) => Math.round(100 * Math.log(Math.max(focus, glass) / glass) / Math.log(FAR_FOCUS_CM / glass));
 
-export const controlMethods = {
+/** @typedef {import('./pane-parts.js').Pane} Pane */
+
+export const controlMethods = /** @satisfies {ThisType<Pane>} */ ({
   _buildControls() {
     const mode = this.getAttribute('controls') || 'none';
     const panel = this._panel;
@@ -61,7 +64,7 @@ export const controlMethods = {
       </details>
       <details data-plots><summary>Live plots: the ledger, the masses, eq. 1–3</summary><div class="plots"></div></details>
       <dl class="stats"></dl>` : ''}`;
-    panel.querySelectorAll('[data-k]').forEach((el) => {
+    /** @type {NodeListOf<HTMLInputElement | HTMLSelectElement>} */ (panel.querySelectorAll('[data-k]')).forEach((el) => {
       const k = el.dataset.k;
       const ev = el.tagName === 'SELECT' || el.type === 'number' ? 'change' : 'input';
       el.addEventListener(ev, () => {
@@ -73,11 +76,11 @@ export const controlMethods = {
       });
     });
     panel.querySelector('[data-f=focus]')?.addEventListener('input', (e) => {
-      try { this._setParams({ focus: focusFromSlider(this.app.stats().glassDistance, num('focus', e.target.value)) }, 'panel'); } catch (err) { this._error(err); this._syncControls(); }
+      try { this._setParams({ focus: focusFromSlider(this.app.stats().glassDistance, num('focus', /** @type {HTMLInputElement} */ (e.target).value)) }, 'panel'); } catch (err) { this._error(err); this._syncControls(); }
     });
     panel.querySelectorAll('[data-w1]').forEach((el) => el.addEventListener('change', () => {
       try {
-        const w1 = [...panel.querySelectorAll('[data-w1]')].map((x) => num('w1', x.value));
+        const w1 = [.../** @type {NodeListOf<HTMLInputElement>} */ (panel.querySelectorAll('[data-w1]'))].map((x) => num('w1', x.value));
         this._setParams({ w1 }, 'panel');
       } catch (e) { this._error(e); this._syncControls(); }
     }));
@@ -85,27 +88,30 @@ export const controlMethods = {
     // On a phone-sized pane the full panel starts folded, out of the picture.
     if (full && this.clientWidth > 0 && this.clientWidth <= 520) {
       panel.classList.add('collapsed');
-      const b = panel.querySelector('[data-a=collapse]');
+      const b = /** @type {HTMLButtonElement} */ (panel.querySelector('[data-a=collapse]'));
       b.textContent = 'Show controls';
       b.setAttribute('aria-expanded', 'false');
     }
     panel.querySelector('[data-a=collapse]')?.addEventListener('click', (e) => {
       const collapsed = panel.classList.toggle('collapsed');
-      e.target.textContent = collapsed ? 'Show controls' : 'Hide controls';
-      e.target.setAttribute('aria-expanded', String(!collapsed));
+      const b = /** @type {HTMLButtonElement} */ (e.target);
+      b.textContent = collapsed ? 'Show controls' : 'Hide controls';
+      b.setAttribute('aria-expanded', String(!collapsed));
     });
     panel.querySelector('[data-a=step]')?.addEventListener('click', () => { this.pause(); this.step(1); });
     panel.querySelector('[data-a=reset]')?.addEventListener('click', () => {
-      try { this.reset(num('seed', panel.querySelector('[data-k=seed]').value)); } catch (e) { this._error(e); }
+      try { this.reset(num('seed', /** @type {HTMLInputElement} */ (panel.querySelector('[data-k=seed]')).value)); } catch (e) { this._error(e); }
     });
-    panel.querySelector('[data-a=files]')?.addEventListener('change', (e) => this.loadFaces(e.target.files));
-    panel.querySelector('[data-a=video]')?.addEventListener('change', (e) => e.target.files[0] && this.setBackground(e.target.files[0]));
+    /** The files an <input type=file> holds. */
+    const files = (/** @type {Event} */ e) => /** @type {HTMLInputElement} */ (e.target).files;
+    panel.querySelector('[data-a=files]')?.addEventListener('change', (e) => this.loadFaces(files(e)));
+    panel.querySelector('[data-a=video]')?.addEventListener('change', (e) => files(e)[0] && this.setBackground(files(e)[0]));
     // Asked only now, on the visitor's click.
     panel.querySelector('[data-a=webcam]')?.addEventListener('click', () => this.setBackground('webcam'));
     panel.querySelector('[data-a=picture]')?.addEventListener('click', () => this._savePicture());
     panel.querySelector('[data-a=link]')?.addEventListener('click', () => this._copyLink(panel.querySelector('input[data-o=link]')));
-    panel.querySelector('[data-a=clip]')?.addEventListener('click', (e) => this._saveClip(e.target, panel.querySelector('progress[data-o=clip]')));
-    panel.querySelectorAll('[data-face]').forEach((el) => el.addEventListener('change', () => {
+    panel.querySelector('[data-a=clip]')?.addEventListener('click', (e) => this._saveClip(e.target, /** @type {HTMLProgressElement} */ (panel.querySelector('progress[data-o=clip]'))));
+    /** @type {NodeListOf<HTMLInputElement>} */ (panel.querySelectorAll('[data-face]')).forEach((el) => el.addEventListener('change', () => {
       if (el.files[0]) this.loadFaces({ [el.dataset.face]: el.files[0] });
     }));
     if (full) {
@@ -145,7 +151,7 @@ export const controlMethods = {
     // The car's speed, likewise: on the windshield, or wherever wind was set.
     const wind = q('[data-wind]');
     if (wind) wind.hidden = p.preset !== 'fig12' && p.windSpeed === 0;
-    for (const o of this._panel.querySelectorAll('output[data-o]')) {
+    for (const o of /** @type {NodeListOf<HTMLOutputElement>} */ (this._panel.querySelectorAll('output[data-o]'))) {
       const spec = P[o.dataset.o];
       if (spec?.control && typeof p[spec.name] === 'number') o.textContent = `${p[spec.name].toFixed(decimals(spec))}${spec.unit === '°' ? '°' : ''}`;
     }
@@ -154,7 +160,7 @@ export const controlMethods = {
   },
 
   _renderStats() {
-    const plots = this._panel.querySelector('[data-plots]');
+    const plots = /** @type {HTMLDetailsElement | null} */ (this._panel.querySelector('[data-plots]'));
     if (plots?.open && this.app) {
       this._ledger ||= new Ledger();
       plots.querySelector('.plots').innerHTML = allPlots(this.app.plotData(), this._ledger).join('');
@@ -177,7 +183,7 @@ export const controlMethods = {
       el.className = st.pending ? '' : st.ok ? 'ok' : 'bad';
       el.textContent = st.pending ? 'decoding…' : st.ok ? `✓ ${st.kind ? `${st.kind} ` : ''}${st.width}×${st.height}` : `✗ ${st.file}: ${st.error}`;
     }
-    const scene = this._panel.querySelector('[data-k=scene]');
+    const scene = /** @type {HTMLSelectElement | null} */ (this._panel.querySelector('[data-k=scene]'));
     if (scene && this.app) scene.value = this.app.stats().scene;
   },
-};
+});

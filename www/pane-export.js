@@ -8,6 +8,8 @@
 // Mixed into RainPaneElement's prototype; `this` is the element.
 
 import { MAX_PICTURE as MAX_SIDE } from './param-spec.js';
+import { aborted, checkOptions, inRange, signalOption } from './checks.js';
+import { keepRun } from './pane-state.js';
 
 const TYPES = ['image/png', 'image/jpeg', 'image/webp'];
 
@@ -33,18 +35,6 @@ async function polled(promise, poll) {
 
 const VIDEO_TYPES = ['video/webm', 'video/mp4'];
 
-export function checkOptions(name, options, known) {
-  if (options === null || typeof options !== 'object') throw new Error(`${name}: options must be an object`);
-  for (const k of Object.keys(options)) if (!known.includes(k)) throw new Error(`${name}: unknown option "${k}" (expected ${known.join(', ')})`);
-}
-
-export function inRange(name, v, fallback, lo, hi, { above = false, whole = false } = {}) {
-  if (v === undefined) return fallback;
-  const ok = typeof v === 'number' && Number.isFinite(v) && (above ? v > lo : v >= lo) && v <= hi && (!whole || Number.isInteger(v));
-  if (!ok) throw new Error(`${name} = ${JSON.stringify(v)} is invalid: expected ${whole ? 'a whole number' : 'a number'} in ${above ? `(${lo}, ${hi}]` : `${lo}..=${hi}`}`);
-  return v;
-}
-
 /** Hands `blob` to the visitor as a file. */
 function download(blob, name) {
   const a = document.createElement('a');
@@ -54,9 +44,9 @@ function download(blob, name) {
   setTimeout(() => URL.revokeObjectURL(a.href), 10000);
 }
 
-const aborted = () => Object.assign(new Error('record: cancelled'), { name: 'AbortError' });
+/** @typedef {import('./pane-parts.js').Pane} Pane */
 
-export const exportMethods = {
+export const exportMethods = /** @satisfies {ThisType<Pane>} */ ({
   /**
    * A picture of the current view: { type ('image/png'), width, height (the
    * canvas's), quality (0..1, JPEG and WebP) } → Promise<Blob>. Bad options
@@ -79,9 +69,14 @@ export const exportMethods = {
         if (a > 0 && a < 255) for (let c = k; c < k + 3; c++) pixels[c] = Math.min(255, Math.round((pixels[c] * 255) / a));
       }
     }
-    const out = typeof OffscreenCanvas === 'function' ? new OffscreenCanvas(width, height) : Object.assign(document.createElement('canvas'), { width, height });
-    out.getContext('2d').putImageData(new ImageData(pixels, width, height), 0, 0);
-    if (out.convertToBlob) return out.convertToBlob({ type, quality });
+    const image = new ImageData(pixels, width, height);
+    if (typeof OffscreenCanvas === 'function') {
+      const out = new OffscreenCanvas(width, height);
+      out.getContext('2d').putImageData(image, 0, 0);
+      return out.convertToBlob({ type, quality });
+    }
+    const out = Object.assign(document.createElement('canvas'), { width, height });
+    out.getContext('2d').putImageData(image, 0, 0);
     return new Promise((resolve, reject) => out.toBlob((b) => (b ? resolve(b) : reject(new Error('toBlob: the browser could not encode the picture'))), type, quality));
   },
 
@@ -112,15 +107,14 @@ export const exportMethods = {
     const type = options.type ?? 'video/webm';
     if (!VIDEO_TYPES.includes(type)) throw new Error(`record: type = ${JSON.stringify(type)} is invalid: expected one of ${VIDEO_TYPES.join(', ')}`);
     const bitrate = inRange('record: bitrate', options.bitrate, 4e6, 1e5, 1e8);
-    const { signal } = options;
-    if (signal !== undefined && !(signal instanceof AbortSignal)) throw new Error('record: signal must be an AbortSignal');
+    const signal = signalOption('record', options.signal);
     const app = this._need();
     const canvas = app.canvas();
     // Even sizes: the encoders' chroma is subsampled by two.
     const width = side('width', options.width, canvas.width - (canvas.width % 2), 'record');
     const height = side('height', options.height, canvas.height - (canvas.height % 2), 'record');
     if (this._recording) throw new Error('record: a clip is being recorded already');
-    if (signal?.aborted) throw aborted();
+    if (signal?.aborted) throw aborted('record');
     if (typeof VideoEncoder !== 'function') return this._recordRealtime(seconds, fps, type, bitrate, signal);
     let mb;
     try {
@@ -134,9 +128,7 @@ export const exportMethods = {
     for (const c of candidates) if (await mb.canEncodeVideo(c, { width, height, bitrate })) { codec = c; break; }
     if (!codec) throw new Error(`record: this browser cannot encode ${type} (${candidates.join(' or ')}) at ${width}×${height}`);
     const frames = Math.max(1, Math.round(seconds * fps));
-    const saved = app.saveState();
-    let log = null;
-    try { log = app.actions(); } catch { /* no log to keep: the water came from loadState */ }
+    const kept = keepRun(app);
     this._recording = true;
     const t0 = performance.now();
     try {
@@ -145,7 +137,7 @@ export const exportMethods = {
       output.addVideoTrack(source, { frameRate: fps });
       await output.start();
       for (let k = 0; k < frames; k++) {
-        if (signal?.aborted) { await output.cancel(); throw aborted(); }
+        if (signal?.aborted) { await output.cancel(); throw aborted('record'); }
         if (k > 0) app.advance(1 / fps);
         const pixels = await polled(app.renderPicture(width, height), () => app.gpuIdle());
         const sample = new mb.VideoSample(pixels, { format: 'RGBA', codedWidth: width, codedHeight: height, timestamp: k / fps, duration: 1 / fps });
@@ -159,10 +151,7 @@ export const exportMethods = {
       return new Blob([output.target.buffer], { type });
     } finally {
       // The live pane goes on from where it was.
-      try {
-        app.loadState(saved);
-        if (log) app.continueLog(log);
-      } catch (e) { this._error(e); }
+      try { kept.into(app); } catch (e) { this._error(e); }
       this._recording = false;
     }
   },
@@ -213,8 +202,8 @@ export const exportMethods = {
     clearInterval(tick);
     clearTimeout(timer);
     stream.getTracks().forEach((t) => t.stop());
-    if (signal?.aborted) throw aborted();
+    if (signal?.aborted) throw aborted('record');
     this.dispatchEvent(new CustomEvent('record', { detail: { frame: frames, frames, realtime: true, codec: mime } }));
     return new Blob(parts, { type });
   },
-};
+});

@@ -17,7 +17,9 @@ const SCALES = ['auto', 'full'];
 
 const reducedMotion = () => window.matchMedia?.('(prefers-reduced-motion: reduce)');
 
-export const guestMethods = {
+/** @typedef {import('./pane-parts.js').Pane} Pane */
+
+export const guestMethods = /** @satisfies {ThisType<Pane>} */ ({
   /** Watches where the pane is; `start` runs once it first comes near. */
   _guestWatch(start) {
     this._near = false;
@@ -124,7 +126,7 @@ export const guestMethods = {
   },
 
   _showPlay(on) {
-    let b = this.shadowRoot.querySelector('.play');
+    let b = /** @type {HTMLButtonElement | null} */ (this.shadowRoot.querySelector('.play'));
     if (on && !b) {
       b = document.createElement('button');
       b.type = 'button';
@@ -202,4 +204,4 @@ export const guestMethods = {
       this._resize();
     }
   },
-};
+});

@@ -4,15 +4,14 @@
 // the same ledger, lattice and pixels at the same simulated time — and a
 // share link that carries it (deflated, base64url, in the URL fragment).
 // Mixed into RainPaneElement's prototype; `this` is the element.
-import { checkOptions, inRange } from './pane-export.js';
+import { aborted, checkOptions, inRange, signalOption } from './checks.js';
+import { keepRun } from './pane-state.js';
 
 /** The longest fragment a link may carry (characters) and the longest log it may unpack to (bytes). */
 export const MAX_LINK = 2_000_000;
 export const MAX_LOG_BYTES = 32_000_000;
 /** Main-thread time a replay takes per slice before it lets the page draw, ms. */
 const SLICE_MS = 8;
-
-const aborted = () => Object.assign(new Error('replay: cancelled'), { name: 'AbortError' });
 
 function toBase64url(bytes) {
   let s = '';
@@ -70,7 +69,9 @@ export async function decodeRun(text) {
   }
 }
 
-export const replayMethods = {
+/** @typedef {import('./pane-parts.js').Pane} Pane */
+
+export const replayMethods = /** @satisfies {ThisType<Pane>} */ ({
   /**
    * The run since the last reset as its actions: { format, version, model,
    * preset, seed, params, actions: [["steps", dt, n], ["params", {…}],
@@ -92,10 +93,9 @@ export const replayMethods = {
    */
   async replay(log, options = {}) {
     checkOptions('replay', options, ['signal', 'pace']);
-    const { signal } = options;
+    const signal = signalOption('replay', options.signal);
     const pace = inRange('replay: pace', options.pace, 0, 0, 100);
-    if (signal !== undefined && !(signal instanceof AbortSignal)) throw new Error('replay: signal must be an AbortSignal');
-    if (signal?.aborted) throw aborted();
+    if (signal?.aborted) throw aborted('replay');
     const job = this._need().startReplay(log);
     let restore = null;
     let finished = false;
@@ -105,11 +105,8 @@ export const replayMethods = {
         // Watched as it went: the replay's water shown each frame instead
         // of the pane's own, moving on by the frame's time (the pane's own
         // run kept aside, for a replay cancelled or refused part way).
-        const app = this._need();
-        const kept = app.saveState();
-        let keptLog = null;
-        try { keptLog = app.actions(); } catch { /* the water came from loadState */ }
-        restore = () => { const a = this._need(); a.loadState(kept); if (keptLog) a.continueLog(keptLog); };
+        const kept = keepRun(this._need());
+        restore = () => kept.into(this._need());
         this._replaying = true;
         let last = performance.now();
         while (!done) {
@@ -118,7 +115,7 @@ export const replayMethods = {
           last = now;
           if (!done) this._need().showReplay(job);
           this.dispatchEvent(new CustomEvent('replay', { detail: { step: job.step, steps: job.steps } }));
-          if (signal?.aborted) throw aborted();
+          if (signal?.aborted) throw aborted('replay');
         }
       }
       while (!done) {
@@ -126,7 +123,7 @@ export const replayMethods = {
         while (!done && performance.now() - t0 < SLICE_MS) done = job.advance(120);
         this.dispatchEvent(new CustomEvent('replay', { detail: { step: job.step, steps: job.steps } }));
         if (!done) await new Promise((r) => setTimeout(r, 0));
-        if (signal?.aborted) throw aborted();
+        if (signal?.aborted) throw aborted('replay');
       }
       // The pane's app now (a device may have been replaced meanwhile).
       let info;
@@ -181,4 +178,4 @@ export const replayMethods = {
       this._error(e);
     }
   },
-};
+});

@@ -201,6 +201,8 @@ export interface RainPaneStats {
 /** A background file read, or refused and why. */
 export interface RainPaneFaceStatus {
   ok: boolean;
+  /** Still decoding: the next report for this face says how it went. */
+  pending?: boolean;
   face: RainPaneFace | null;
   file?: string;
   kind?: string;
@@ -391,6 +393,10 @@ export declare class RainPaneElement extends HTMLElement {
   static readonly observedAttributes: readonly string[];
   /** Milliseconds out of the document before the GPU device is given back (3000). */
   releaseDelayMs: number;
+  /** The canvas it draws on, in its shadow root (a fresh one after a lost device), for a page that captures it. */
+  readonly canvas: HTMLCanvasElement | null;
+  /** Whether it has started (its "ready" event has fired); the methods throw until then. */
+  readonly ready: boolean;
   /** Sets any of the parameters, all or nothing: a bad value throws an Error naming it and changes nothing. The change event names options.source (api). */
   setParams(params: Partial<RainPaneParams>, options?: { source?: 'api' | 'url' }): void;
   /** Every parameter; setParams(params()) changes nothing. */
@@ -415,6 +421,12 @@ export declare class RainPaneElement extends HTMLElement {
   followDroplet(x: number, y: number): RainPaneFollow;
   /** Stops following. */
   unfollow(): void;
+  /** The droplet followDroplet follows, as it is now: what the last "follow" event carried (null: none followed). */
+  followed(): RainPaneFollow | null;
+  /** Puts a droplet of grams (0.3 when left out) where canvas pixel (x, y) sees the pane, as a click does; whether it was on the pane. */
+  addDroplet(x: number, y: number, grams?: number): boolean;
+  /** Draws the current view now, so that the canvas can be read in the same task (drawImage, toDataURL). */
+  redraw(): void;
   /** What the live plots draw: the ledger, the masses, eq. 1–3. */
   plotData(): Record<string, unknown>;
   /** The simulation and its preset as bytes, for loadState here or on another page. */
@@ -440,7 +452,7 @@ export declare class RainPaneElement extends HTMLElement {
   /** One photo as the view ahead, spanning fov degrees across (60). */
   loadPhoto(src: File | Blob | string, options?: { fov?: number }): Promise<RainPaneBackgroundResult>;
   /** A moving background: a page element (or its selector), a stream, a video file, or 'webcam'. */
-  setBackground(source: HTMLImageElement | HTMLVideoElement | HTMLCanvasElement | MediaStream | File | string, options?: { fov?: number }): Promise<RainPaneBackgroundResult>;
+  setBackground(source: HTMLImageElement | HTMLVideoElement | HTMLCanvasElement | MediaStream | File | Blob | string, options?: { fov?: number }): Promise<RainPaneBackgroundResult>;
   addEventListener<K extends keyof RainPaneEventMap>(type: K, listener: (this: RainPaneElement, ev: RainPaneEventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;
   addEventListener<K extends keyof HTMLElementEventMap>(type: K, listener: (this: RainPaneElement, ev: HTMLElementEventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;
   addEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | AddEventListenerOptions): void;

@@ -31,7 +31,9 @@ export function tiltFromOrientation(beta, gamma, screenAngle = 0) {
   return { angle: Math.asin(inPlane) / r, roll: Math.atan2(gi, gj) / r };
 }
 
-export const tiltMethods = {
+/** @typedef {import('./pane-parts.js').Pane} Pane */
+
+export const tiltMethods = /** @satisfies {ThisType<Pane>} */ ({
   /** tilt="off" | "device"; anything else is refused and the mode stays. */
   _setTilt(mode) {
     if (!MODES.includes(mode)) {
@@ -76,11 +78,12 @@ export const tiltMethods = {
 
   /** iOS asks for motion access on a tap; elsewhere there is nothing to ask. */
   _askTiltPermission() {
-    const ask = globalThis.DeviceOrientationEvent?.requestPermission;
+    // Safari's own: not in the DOM's types.
+    const ask = /** @type {any} */ (globalThis.DeviceOrientationEvent)?.requestPermission;
     if (this._tiltMode !== 'device' || this._tiltAsked || typeof ask !== 'function') return;
     this._tiltAsked = true;
     ask.call(DeviceOrientationEvent).then((answer) => {
       if (answer !== 'granted') this._error(new Error('tilt="device": motion and orientation access was not granted, so the pane keeps its angle'));
     }, (e) => this._error(e));
   },
-};
+});

@@ -65,6 +65,9 @@ pub const METHODS: &[Member] = &[
     m("inspectRay", &[("x", "number"), ("y", "number")], "RainPaneRay", "The ray through canvas pixel (x, y), traced by the CPU reference (Fig. 6)."),
     m("followDroplet", &[("x", "number"), ("y", "number")], "RainPaneFollow", "Follows the droplet at canvas pixel (x, y); \"follow\" events as it moves."),
     m("unfollow", &[], "void", "Stops following."),
+    m("followed", &[], "RainPaneFollow | null", "The droplet followDroplet follows, as it is now: what the last \"follow\" event carried (null: none followed)."),
+    m("addDroplet", &[("x", "number"), ("y", "number"), ("grams", "number")], "boolean", "Puts a droplet of grams (0.3 when left out) where canvas pixel (x, y) sees the pane, as a click does; whether it was on the pane."),
+    m("redraw", &[], "void", "Draws the current view now, so that the canvas can be read in the same task (drawImage, toDataURL)."),
     m("plotData", &[], "Record<string, unknown>", "What the live plots draw: the ledger, the masses, eq. 1–3."),
     m("saveState", &[], "Uint8Array", "The simulation and its preset as bytes, for loadState here or on another page."),
     m("loadState", &[("bytes", "Uint8Array | ArrayBuffer")], "void", "Puts back what saveState returned; anything else throws and changes nothing."),
@@ -77,15 +80,30 @@ pub const METHODS: &[Member] = &[
     m("loadFaces", &[("input", "FileList | File[] | string[] | Partial<Record<RainPaneFace, File | string>>")], "Promise<RainPaneFaceStatus[]>", "Six cube-face photos, by their file names or by hand."),
     m("loadPanorama", &[("src", "File | Blob | string")], BACKGROUND_RESULT, "A 360° panorama (2:1) behind the pane."),
     m("loadPhoto", &[("src", "File | Blob | string"), ("options", "{ fov?: number }")], BACKGROUND_RESULT, "One photo as the view ahead, spanning fov degrees across (60)."),
-    m("setBackground", &[("source", "HTMLImageElement | HTMLVideoElement | HTMLCanvasElement | MediaStream | File | string"), ("options", "{ fov?: number }")], BACKGROUND_RESULT, "A moving background: a page element (or its selector), a stream, a video file, or 'webcam'."),
+    m("setBackground", &[("source", "HTMLImageElement | HTMLVideoElement | HTMLCanvasElement | MediaStream | File | Blob | string"), ("options", "{ fov?: number }")], BACKGROUND_RESULT, "A moving background: a page element (or its selector), a stream, a video file, or 'webcam'."),
 ];
 
 /// The element's public fields.
-pub const FIELDS: &[Member] = &[f(
-    "releaseDelayMs",
-    "number",
-    "Milliseconds out of the document before the GPU device is given back (3000).",
-)];
+pub const FIELDS: &[Member] = &[
+    f(
+        "releaseDelayMs",
+        "number",
+        "Milliseconds out of the document before the GPU device is given back (3000).",
+    ),
+    f(
+        "canvas",
+        "HTMLCanvasElement | null",
+        "The canvas it draws on, in its shadow root (a fresh one after a lost device), for a page that captures it.",
+    ),
+    f(
+        "ready",
+        "boolean",
+        "Whether it has started (its \"ready\" event has fired); the methods throw until then.",
+    ),
+];
+
+/// The fields a page reads but does not set.
+pub const READONLY_FIELDS: &[&str] = &["canvas", "ready"];
 
 /// Its events and their details.
 pub const EVENTS: &[Member] = &[
@@ -307,7 +325,9 @@ fn spec_json(s: &Spec, defaults: &[(&str, Value)]) -> String {
     o.push(format!("\"url\": {}", s.url.map_or("null".into(), js)));
     o.push(format!(
         "\"control\": {}",
-        s.control.as_ref().map_or("null".into(), control_json)
+        s.control
+            .as_ref()
+            .map_or("null".into(), |c| format!("Object.freeze({})", control_json(c)))
     ));
     format!("  {{ {} }}", o.join(", "))
 }
@@ -326,7 +346,10 @@ fn scenes(built_in: bool) -> Vec<String> {
 /// `www/param-spec.js`: the table as the element, the panel and the URL read it.
 pub fn param_spec_js() -> String {
     let defaults = defaults();
-    let rows: Vec<_> = TABLE.iter().map(|s| spec_json(s, &defaults)).collect();
+    let rows: Vec<_> = TABLE
+        .iter()
+        .map(|s| format!("  Object.freeze({})", spec_json(s, &defaults).trim_start()))
+        .collect();
     let names = STATS.iter().map(|s| s.name).chain(ELEMENT_STATS.iter().map(|m| m.name));
     let stats: Vec<_> = names.map(js).collect();
     format!(
@@ -334,7 +357,8 @@ pub fn param_spec_js() -> String {
          // Every public parameter of <rain-pane>: name, type (number with unit and\n\
          // range, integer, numbers, boolean, mode with its values, text), whether\n\
          // setParams takes it, default, doc, attribute, URL key, panel control.\n\
-         export const PARAMS = Object.freeze([\n{}\n].map(Object.freeze));\n\n\
+         /** @type {{readonly import('./rain-pane.js').RainPaneParamSpec[]}} */\n\
+         export const PARAMS = Object.freeze([\n{}\n]);\n\n\
          /** The fields of stats(). */\n\
          export const STATS = Object.freeze([{}]);\n\n\
          /** The backgrounds a pane starts with (`scene`), made without the visitor. */\n\
@@ -347,6 +371,8 @@ pub fn param_spec_js() -> String {
          * A parameter's value from text, an attribute's or the address's (one rule\n \
          * for both): a boolean is on unless absent (null), \"false\", \"0\" or \"off\";\n \
          * a number is a number (NaN where the text is none); the rest as written.\n \
+         * @param {{import('./rain-pane.js').RainPaneParamSpec}} p\n \
+         * @param {{string | null}} text\n \
          */\n\
          export function fromText(p, text) {{\n  \
          if (p.type === 'boolean') return text !== null && !['false', '0', 'off'].includes(text);\n  \

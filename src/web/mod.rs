@@ -18,6 +18,12 @@ mod log;
 
 pub use app::RainApp;
 
+/// The shapes the element declares (`www/rain-pane.d.ts`, made from the
+/// parameter table), which the glue's own types (`pkg/rainpane.d.ts`) name,
+/// so that `tsc` checks the element's use of the app against them.
+#[wasm_bindgen(typescript_custom_section)]
+const ELEMENT_TYPES: &'static str = "import type { RainPaneFace, RainPaneFollow, RainPaneParams, RainPaneRay, RainPaneReplayed, RainPaneRunLog, RainPaneStats } from '../rain-pane.js';";
+
 /// `createApp` from Rust, for the browser tests.
 pub async fn create_app_for_tests(
     canvas: web_sys::HtmlCanvasElement,

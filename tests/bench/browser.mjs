@@ -30,7 +30,7 @@ async function bench(query, timeout = 900000, pageName = 'index.html') {
   return r;
 }
 
-// The main thread's part of a frame (#23's budgets): 1280×720, 2,000 and
+// The main thread's part of a frame (the budgets in docs/performance.md): 1280×720, 2,000 and
 // 10,000 droplets, both backends, median of 40 frames; as a pane runs (a
 // frame draws only when the picture changes) and with every frame drawn;
 // and 2,000 under falling rain, where every frame has new water to draw.
@@ -61,7 +61,34 @@ if (process.env.BENCH_ONLY === 'cpu') {
   process.exit(0);
 }
 
-// The hitch when a part is first switched on (#23): pipelines made when
+// The frame after an hour of simulated heavy rain against the frame ten
+// minutes in (the soak test checks the memory; the frame's time is a
+// timing, so it is measured here): embed.html at 480×300, 1,500 drops/s/m²,
+// step(6000) batches of 100 s, median frame interval of 60 frames.
+async function soakFrames() {
+  const rows = [];
+  for (const backend of ['webgl2', 'webgpu']) {
+    const page = await (await browser.newContext({ viewport: { width: 480, height: 300 } })).newPage();
+    await page.goto(`${url}embed.html?backend=${backend}&preset=rain`);
+    await page.waitForFunction(() => window.rainpane?.ready && window.rainpane.stats().weathering === 1, null, { timeout: 900000, polling: 200 });
+    await page.evaluate(() => window.rainpane.setParams({ rainRate: 1500 }));
+    const frame = () => page.evaluate(() => new Promise((resolve) => {
+      const t = [];
+      const tick = (now) => { t.push(now); if (t.length < 61) requestAnimationFrame(tick); else resolve(t.slice(1).map((x, k) => x - t[k]).sort((a, b) => a - b)[30]); };
+      requestAnimationFrame(tick);
+    }));
+    let early = 0;
+    for (let batch = 0; batch < 36; batch++) {
+      await page.evaluate(() => window.rainpane.step(6000));
+      if (batch === 5) early = await frame();
+    }
+    rows.push({ backend, earlyMs: early, lateMs: await frame(), simulatedS: await page.evaluate(() => window.rainpane.stats().time) });
+    await page.context().close();
+  }
+  return rows;
+}
+
+// The hitch when a part is first switched on: pipelines made when
 // first needed, against made ahead as the element does when idle.
 async function switches() {
   const rows = [];
@@ -156,6 +183,7 @@ for (const backend of ['webgpu', 'webgl2']) {
 }
 result.switches = await switches();
 result.cpu = await cpuRows();
+result.soak = await soakFrames();
 await browser.close();
 
 mkdirSync(dirname(outPath), { recursive: true });
@@ -200,7 +228,7 @@ for (const p of result.peer) {
     }
   }
 }
-// Issue 13's budgets: the peer asked for 2,000 droplets (it keeps what its
+// The budgets against the peer: it is asked for 2,000 droplets (it keeps what its
 // own merging leaves).
 const budget = (what, backend, w, drops, peerW, limit) => {
   const p = peerAt(peerW, 2000), o = oursAt(backend, w, drops);
@@ -212,6 +240,9 @@ for (const backend of ['webgl2', 'webgpu']) {
   budget('1280×720, 2,000 droplets, at most 0.7× the peer with 2,000', backend, 1280, 2000, 1280, 0.7);
   budget('1280×720, 10,000 droplets, at most 1.0× the peer with 2,000', backend, 1280, 10000, 1280, 1.0);
   budget('1920×1080, 2,000 droplets, at most 1.0× the peer at 1920×1080', backend, 1920, 2000, 1920, 1.0);
+}
+for (const r of result.soak) {
+  console.log(`budget: the frame after an hour of heavy rain within 2× + 2 ms of ten minutes in (${r.backend}): ${f(r.earlyMs, 1)} → ${f(r.lateMs, 1)} ms — ${verdict(r.lateMs <= 2 * r.earlyMs + 2)}`);
 }
 console.log('\n## the longest frame when a part is first switched on (1280×720, Fig. 12, 2,000 droplets)\n');
 printSwitches(result.switches);

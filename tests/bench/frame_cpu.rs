@@ -2,8 +2,8 @@
 //! renderer's `prepare` + `render` (recording and submitting, not waiting
 //! for the GPU), in the browser benchmark's scene (Fig. 11, day scene,
 //! droplets scattered at 0.003–0.07 g, 1280 × 720), median of 40 frames.
-//! The browser's rows (`cargo xtask bench`) are the ones #23's budgets are
-//! for; this one shows where the time goes without a browser.
+//! The browser's rows (`cargo xtask bench`) are the ones the frame's budgets
+//! are for; this one shows where the time goes without a browser.
 //!
 //! `cargo bench --bench frame_cpu`.
 

@@ -2,6 +2,9 @@
 //! frame time, and the mass ledger.
 #![allow(dead_code)]
 
+#[cfg(not(target_arch = "wasm32"))]
+pub mod gpu;
+
 use rainpane::sim::{Params, Preset, Simulation, WiperMode};
 
 /// One step: the page's 60 frames a second.

@@ -15,6 +15,7 @@ import { tmpdir } from 'node:os';
 import { dirname, extname, join, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import assert from 'node:assert/strict';
+import { animationFrames, panesProgress, waitFor } from '../e2e/helpers.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const tarball = resolve(process.argv[2] || '');
@@ -91,7 +92,7 @@ try {
       page.on('console', (m) => { if (m.type() === 'error') problems.push(m.text()); });
       page.on('pageerror', (e) => problems.push(e.message));
       await page.goto(base + path);
-      await page.waitForFunction(paneOf, null, { timeout: 180_000, polling: 250 });
+      await waitFor(page, paneOf, { progress: panesProgress, stallMs: 180_000, what: `${path}: the pane started` });
       const pane = await page.evaluateHandle(paneOf);
       const got = await pane.evaluate((p) => p.stats().backend);
       if (backend !== 'auto') assert.equal(got, backend, path);
@@ -100,10 +101,11 @@ try {
       await pane.evaluate((p) => { p.setParams({ rainRate: 3000 }); p.step(120); });
       const first = await shot();
       await pane.evaluate((p) => p.step(120));
-      await page.waitForFunction((p) => p.stats().frames > 3, pane, { timeout: 120_000, polling: 100 });
+      await waitFor(page, (p) => p.stats().frames > 3, { arg: pane, progress: panesProgress, what: `${path}: frames` });
+      // Up to 600 of the page's frames (the pane's time, however busy the machine).
       let moved = false;
       for (let i = 0; i < 40 && !moved; i++) {
-        await page.waitForTimeout(250);
+        await animationFrames(page, 15);
         moved = (await shot()) !== first;
       }
       assert.ok(moved, `${path}: the picture changes as the water runs`);
@@ -118,7 +120,7 @@ try {
       await check(`/app/dist/?backend=${backend}`, backend, () => window.consumer?.ready && window.consumer.pane);
     }
     step('the plain page from a deep folder');
-    const got = await check('/site/a/b/c/', 'auto', () => { const p = document.getElementById('pane'); return p?.app && p.stats().frames > 0 && p; });
+    const got = await check('/site/a/b/c/', 'auto', () => { const p = document.getElementById('pane'); return p?.ready && p.stats().frames > 0 && p; });
     // The same plain page in the other engines (tests/e2e/engines.mjs).
     const ran = [`Chromium: ${got}`];
     for (const name of ['firefox', 'webkit']) {
@@ -126,7 +128,7 @@ try {
       const engine = await launchEngine(name);
       try {
         const page = await engine.open('/site/a/b/c/', { width: 640, height: 400 }, base);
-        const started = () => { const p = document.getElementById('pane'); return p?.app && p.stats().frames > 2 ? p.stats() : null; };
+        const started = () => { const p = document.getElementById('pane'); return p?.ready && p.stats().frames > 2 ? p.stats() : null; };
         const s0 = await page.waitFor(started, null, `${name}: the plain page's pane`);
         const s1 = await page.waitFor((n) => { const s = document.getElementById('pane').stats(); return s.steps > n + 5 ? s : null; }, s0.steps, `${name}: the pane runs`);
         assert.ok(s1.wetPoints > 0, `${name}: water on the pane`);

@@ -29,10 +29,9 @@ for (const backend of ['webgl2', 'webgpu']) {
     const px = await page.evaluate(() => {
       const pane = window.rainpane;
       pane.pause();
-      const c = pane.app.canvas();
-      pane.app.addDropletAt(c.width / 2, c.height / 2, 0.4);
-      pane.app.redraw();
-      pane.app.frame(0);
+      const c = pane.canvas;
+      pane.addDroplet(c.width / 2, c.height / 2, 0.4);
+      pane.redraw();
       const g = document.createElement('canvas');
       g.width = c.width; g.height = c.height;
       const x = g.getContext('2d');
@@ -58,7 +57,7 @@ for (const backend of ['webgl2', 'webgpu']) test(`${backend}: a small pane with 
   const boxes = await page.evaluate(() => {
     const pane = window.rainpane;
     const box = (el) => { const r = el.getBoundingClientRect(); return { top: r.top, bottom: r.bottom, left: r.left, right: r.right, h: r.height }; };
-    const c = pane.app.canvas();
+    const c = pane.canvas;
     return { canvas: box(c), panel: box(pane.shadowRoot.querySelector('.panel')), backing: [c.width, c.height] };
   });
   assert.ok(boxes.panel.h > 0 && boxes.panel.h < 80, `one row of controls: ${JSON.stringify(boxes.panel)}`);
@@ -78,7 +77,7 @@ test('on a phone: it renders, a tap puts a droplet, the controls open as a sheet
   page.logs = [];
   page.on('console', (m) => page.logs.push(`${m.type()}: ${m.text()}`));
   await page.goto(`${url}?backend=webgl2&preset=fig8`);
-  await waitFor(page, () => window.rainpane?.app && window.rainpane.stats().frames > 1, { progress: panesProgress, stallMs: 120000, what: 'the phone page' });
+  await waitFor(page, () => window.rainpane?.ready && window.rainpane.stats().frames > 1, { progress: panesProgress, stallMs: 120000, what: 'the phone page' });
   const s0 = await stats(page);
   assert.ok(s0.width >= 390 * 2 && s0.height >= 700, `drawn at the device's pixels (dpr capped at 2): ${s0.width}×${s0.height}`);
   await page.evaluate(() => window.rainpane.pause());

@@ -45,7 +45,7 @@ const ready = () => {
   const pane = window.rainpane;
   const msg = pane?.shadowRoot?.querySelector('.msg');
   if (pane?._failed && msg && !msg.hidden) return { failed: msg.textContent };
-  return pane?.app && pane.stats().frames >= 3 ? { ok: true } : null;
+  return pane?.ready && pane.stats().frames >= 3 ? { ok: true } : null;
 };
 async function started(page, what) {
   const r = await page.waitFor(ready, null, what);
@@ -143,7 +143,7 @@ for (const engine of ONLY) describe(engine, () => {
     assert.equal(await page.evaluate(() => window.rainpane.stats().framesDrawn), drawn, 'no still frame drew');
     const [a, b] = [`${out}/engine-${engine}-kept.png`, `${out}/engine-${engine}-redrawn.png`];
     await page.screenshot(a);
-    await page.evaluate(() => window.rainpane.app.redraw());
+    await page.evaluate(() => window.rainpane.redraw());
     await page.waitFor((n) => window.rainpane.stats().framesDrawn > n, drawn, 'the frame drawn again');
     f = await page.evaluate(frames);
     await page.waitFor((n) => window.rainpane.stats().frames >= n + 3, f, 'three more frames');
@@ -246,7 +246,7 @@ for (const engine of ONLY) describe(engine, () => {
       const pane = window.rainpane;
       pane.setParams({ humidity: 1 });
       pane.step(240);
-      const c = pane.app.canvas();
+      const c = pane.canvas;
       const on = pane.wipe(c.width / 2, c.height / 2);
       const s = pane.stats();
       pane.setParams({ humidity: 0 });
@@ -266,7 +266,7 @@ for (const engine of ONLY) describe(engine, () => {
   });
 
   check('inspector', async () => {
-    const ray = await page.evaluate(() => { const c = window.rainpane.app.canvas(); const r = window.rainpane.inspectRay(c.width / 2, c.height / 2); return { hit: r.hitPane, events: r.events.length }; });
+    const ray = await page.evaluate(() => { const c = window.rainpane.canvas; const r = window.rainpane.inspectRay(c.width / 2, c.height / 2); return { hit: r.hitPane, events: r.events.length }; });
     assert.ok(ray.hit && ray.events > 0, JSON.stringify(ray));
     return '✓';
   });
@@ -305,8 +305,8 @@ for (const engine of ONLY) describe(engine, () => {
   check('replay', async () => {
     const r = await page.evaluate(async () => {
       const pane = window.rainpane;
-      const c = pane.app.canvas();
-      pane.app.addDropletAt(c.width / 2, c.height / 3, 0.3);
+      const c = pane.canvas;
+      pane.addDroplet(c.width / 2, c.height / 3, 0.3);
       pane.step(10);
       pane.pause();
       const log = pane.actions();
@@ -357,7 +357,7 @@ for (const engine of ONLY) describe(engine, () => {
     const p = await browser.open('embed.html?backend=webgl2&preset=fig9&render-scale=full', SIZE);
     try {
       await started(p, `${engine}: the WebGL2 pane started`);
-      const before = await p.evaluate(() => { const s = window.rainpane.stats(); window.rainpane.app.canvas().getContext('webgl2').getExtension('WEBGL_lose_context').loseContext(); return s; });
+      const before = await p.evaluate(() => { const s = window.rainpane.stats(); window.rainpane.canvas.getContext('webgl2').getExtension('WEBGL_lose_context').loseContext(); return s; });
       await p.waitFor((n) => window.rainpane.stats().recoveries > n && window.rainpane.stats().frames > 0, before.recoveries, 'the pane came back');
       const s = await p.evaluate(() => window.rainpane.stats());
       assert.ok(s.time >= before.time && s.fedMass >= before.fedMass, `water kept: ${before.time} → ${s.time} s`);
@@ -384,7 +384,7 @@ for (const engine of ONLY) describe(engine, () => {
     try {
       const first = await p.waitFor(() => {
         const pane = window.rainpane;
-        if (pane?.app && pane.stats().frames > 0) return { ran: pane.stats().backend };
+        if (pane?.ready && pane.stats().frames > 0) return { ran: pane.stats().backend };
         const msg = pane?.shadowRoot?.querySelector('.msg');
         return msg && !msg.hidden && msg.querySelector('[data-a=auto-backend]') ? { said: msg.textContent } : null;
       }, null, `${engine}: WebGPU, or words saying there is none`);

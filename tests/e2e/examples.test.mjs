@@ -8,7 +8,7 @@ const { open } = useBrowser();
 
 test('two elements embed on one page, each independent', async () => {
   const { page, errors } = await open('examples/teaching.html', { width: 900, height: 700 },
-    () => document.getElementById('left').app && document.getElementById('right').app);
+    () => document.getElementById('left').ready && document.getElementById('right').ready);
   await waitSteps(page, 3, '#left');
   await waitSteps(page, 3, '#right');
   await page.evaluate(() => document.getElementById('left').setParams({ angle: 40 }));
@@ -29,7 +29,7 @@ test('two elements embed on one page, each independent', async () => {
 // when the page stops making progress, and simulated time is driven with
 // step(), never waited for.
 const PANES = 4;
-const started = (k) => Boolean(document.querySelectorAll('rain-pane')[k]?.app);
+const started = (k) => Boolean(document.querySelectorAll('rain-pane')[k]?.ready);
 const drawn = (k) => document.querySelectorAll('rain-pane')[k].stats().frames >= 1;
 
 for (const backend of ['webgl2', 'webgpu']) {

@@ -33,7 +33,7 @@ for (const backend of ['webgl2', 'webgpu']) {
     const r = await page.evaluate(async ({ shot, decodeSrc }) => {
       const decode = eval(decodeSrc);
       const pane = window.rainpane;
-      const c = pane.app.canvas();
+      const c = pane.canvas;
       const [w, h] = [c.width, c.height];
       const steps = pane.stats().steps;
       const same = await decode(await pane.toBlob());

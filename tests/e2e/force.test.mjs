@@ -21,13 +21,13 @@ const weathered = () => window.rainpane.stats().weathering;
 async function followMoves(page, mass, n) {
   await page.evaluate((mass) => {
     const pane = window.rainpane;
-    const c = pane.app.canvas();
+    const c = pane.canvas;
     const [x, y] = [c.width / 2, c.height / 2];
-    if (!pane.app.addDropletAt(x, y, mass)) throw new Error('the centre does not see the pane');
+    if (!pane.addDroplet(x, y, mass)) throw new Error('the centre does not see the pane');
     pane.followDroplet(x, y);
   }, mass);
-  await waitFor(page, (n) => window.rainpane.app.followed().moves.length >= n, { arg: n, progress: simTime, what: `${n} moves followed` });
-  return page.evaluate(() => window.rainpane.app.followed().moves);
+  await waitFor(page, (n) => window.rainpane.followed().moves.length >= n, { arg: n, progress: simTime, what: `${n} moves followed` });
+  return page.evaluate(() => window.rainpane.followed().moves);
 }
 
 for (const backend of ['webgl2', 'webgpu']) {

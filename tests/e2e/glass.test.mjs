@@ -15,9 +15,8 @@ const open = (...args) => openIn(browser, ...args);
 const contrast = (page, y0, y1, x0 = 0.15, x1 = 0.85) => page.evaluate(([y0, y1, x0, x1]) => {
   const pane = window.rainpane;
   // Drawn in this task, even if nothing changed: a composited canvas reads back blank.
-  pane.app.redraw();
-  pane.app.frame(0);
-  const c = pane.app.canvas();
+  pane.redraw();
+  const c = pane.canvas;
   const g = document.createElement('canvas');
   g.width = c.width; g.height = c.height;
   const x = g.getContext('2d');

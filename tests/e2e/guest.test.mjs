@@ -7,24 +7,25 @@
 // both backends where it matters.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, open, useBrowser, waitFor } from './helpers.mjs';
+import { animationFrames, launch, open, paneFrames, paneState, useBrowser, waitFor, waitFrames } from './helpers.mjs';
 
 const chromium = useBrowser();
-const anyProgress = () => window.panes.filter((p) => p.app).reduce((n, p) => n + p.stats().frames + 1, 0);
+const anyProgress = () => window.panes.filter((p) => p.ready).reduce((n, p) => n + p.stats().frames + 1, 0);
 
 for (const backend of ['webgl2', 'webgpu']) {
   test(`${backend}: panes out of sight rest, and go on where they were when scrolled to`, async () => {
-    const { page, errors } = await chromium.open(`examples/many.html?backend=${backend}`, { width: 900, height: 700 }, () => window.panes?.[0]?.app);
+    const { page, errors } = await chromium.open(`examples/many.html?backend=${backend}`, { width: 900, height: 700 }, () => window.panes?.[0]?.ready);
     // Pane 0 in view runs; pane 23, far below, never started (nor stepped).
     await waitFor(page, () => window.panes[0].stats().frames > 10, { progress: anyProgress, what: 'the first pane runs' });
-    const far = await page.evaluate(() => ({ started: !!window.panes[23].app }));
+    const far = await page.evaluate(() => ({ started: window.panes[23].ready }));
     assert.equal(far.started, false, 'a pane far below has not started');
     // Pane 2 (near, below the fold) started and drew its first frame, then rests.
-    await waitFor(page, () => window.panes[4].app && window.panes[4].stats().frames >= 1, { progress: anyProgress, what: 'a near pane drew once' });
+    await waitFor(page, () => window.panes[4].ready && window.panes[4].stats().frames >= 1, { progress: anyProgress, what: 'a near pane drew once' });
     const rest = await page.evaluate(async () => {
       const p = window.panes[4];
       const before = p.stats();
-      await new Promise((r) => setTimeout(r, 1500));
+      // Ninety of the page's frames: the pane would have stepped in each.
+      await new Promise((r) => { let k = 0; const t = () => (++k >= 90 ? r() : requestAnimationFrame(t)); requestAnimationFrame(t); });
       const after = p.stats();
       return { visible: after.visible, steps: after.steps - before.steps, frames: after.frames - before.frames, time: after.time };
     });
@@ -41,20 +42,20 @@ for (const backend of ['webgl2', 'webgpu']) {
     // A browser of its own: two dozen GPU contexts come and go here.
     const browser = await launch();
     t.after(() => browser.close());
-    const { page, errors } = await open(browser, `examples/many.html?backend=${backend}&release=500`, { width: 900, height: 700 }, () => window.panes?.[0]?.app, true);
+    const { page, errors } = await open(browser, `examples/many.html?backend=${backend}&release=500`, { width: 900, height: 700 }, () => window.panes?.[0]?.ready, true);
     let most = 0;
     for (let k = 0; k < 24; k++) {
       await page.evaluate((k) => window.panes[k].scrollIntoView({ block: 'center' }), k);
       await waitFor(page, (k) => {
         const p = window.panes[k];
-        if (!p.app) return false;
+        if (!p.ready) return false;
         const s = p.stats();
         return s.visible && s.frames > 2 && s.wetPoints > 0 && !s.lost && !s.gpuReleased;
       }, { arg: k, progress: anyProgress, what: `pane ${k} shows its water` });
       const live = await page.evaluate(() => window.__gpu.live());
       most = Math.max(most, live.devices + live.contexts);
     }
-    const lost = await page.evaluate(() => window.panes.filter((p) => p.app && p.stats().lost).length);
+    const lost = await page.evaluate(() => window.panes.filter((p) => p.ready && p.stats().lost).length);
     assert.equal(lost, 0, 'no pane lost its context');
     assert.ok(most <= 14, `at most 14 GPU devices or contexts alive at once, under Chromium's 16 (${most})`);
     // Back to the top: the first pane comes back with its own water.
@@ -71,11 +72,12 @@ test('under prefers-reduced-motion a pane draws its first frame and waits, with 
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
   await page.goto(`${process.env.RAINPANE_URL || 'http://127.0.0.1:8080/'}?backend=webgl2&render-scale=full&preset=fig11`);
-  await page.waitForFunction(() => window.rainpane?.app && window.rainpane.stats().frames >= 1, null, { timeout: 300000 });
+  await waitFor(page, () => window.rainpane?.ready && window.rainpane.stats().frames >= 1, { progress: paneFrames, stallMs: 300000, what: 'the first frame' });
   const r = await page.evaluate(async () => {
     const p = window.rainpane;
     const s0 = p.stats();
-    await new Promise((r) => setTimeout(r, 1000));
+    // Sixty of the page's frames: it would have stepped in each.
+    await new Promise((r) => { let k = 0; const t = () => (++k >= 60 ? r() : requestAnimationFrame(t)); requestAnimationFrame(t); });
     const s1 = p.stats();
     const button = p.shadowRoot.querySelector('button.play');
     return { paused: s1.paused, steps: s1.steps - s0.steps, button: !!button && !button.hidden, tag: button?.tagName, label: button?.getAttribute('aria-label') };
@@ -84,11 +86,11 @@ test('under prefers-reduced-motion a pane draws its first frame and waits, with 
   assert.equal(r.steps, 0, 'no steps while it waits');
   assert.ok(r.button && r.tag === 'BUTTON' && /reduced motion/.test(r.label), JSON.stringify(r));
   await page.locator('rain-pane button.play').click();
-  await page.waitForFunction(() => window.rainpane.stats().steps > 10, null, { timeout: 120000 });
+  await waitFor(page, () => window.rainpane.stats().steps > 10, { progress: paneFrames, what: 'steps after play' });
   assert.equal(await page.evaluate(() => window.rainpane.shadowRoot.querySelector('button.play').hidden), true);
   // motion="always": the same preference, running from the start.
   await page.goto(`${process.env.RAINPANE_URL || 'http://127.0.0.1:8080/'}?backend=webgl2&render-scale=full&motion=always`);
-  await page.waitForFunction(() => window.rainpane?.app && window.rainpane.stats().steps > 10, null, { timeout: 300000 });
+  await waitFor(page, () => window.rainpane?.ready && window.rainpane.stats().steps > 10, { progress: paneFrames, stallMs: 300000, what: 'motion="always" runs' });
   assert.equal(await page.evaluate(() => window.rainpane.stats().paused), false);
   // A bad value is refused by name, the setting kept.
   const msg = await page.evaluate(() => new Promise((res) => {
@@ -150,11 +152,12 @@ const countSubmits = () => {
 for (const backend of ['webgl2', 'webgpu']) {
   test(`${backend}: a pane whose water is still draws nothing and keeps its picture; a change is drawn at once`, async () => {
     const { page, errors } = await chromium.open(`embed.html?backend=${backend}&preset=fig11`, { width: 480, height: 320 },
-      () => window.rainpane?.app && window.rainpane.stats().sceneReady && window.rainpane.stats().frames > 2);
+      () => window.rainpane?.ready && window.rainpane.stats().sceneReady && window.rainpane.stats().frames > 2);
     const pane = await page.$('rain-pane');
     const progress = () => window.rainpane.stats().frames;
     await page.evaluate(() => window.rainpane.pause());
-    await page.evaluate(() => new Promise((r) => setTimeout(r, 200)));
+    // A frame in flight when it paused lands first.
+    await animationFrames(page, 5);
     await page.evaluate(countSubmits);
     const before = await page.evaluate(() => window.rainpane.stats());
     await waitFor(page, (n) => window.rainpane.stats().frames >= n + 30, { arg: before.frames, progress, what: '30 frames' });
@@ -162,7 +165,7 @@ for (const backend of ['webgl2', 'webgpu']) {
     assert.deepEqual([still.drawn - before.framesDrawn, still.submits], [0, 0], 'thirty still frames: none drawn, nothing submitted');
     const kept = await pane.screenshot();
     // The same frame drawn afresh is the picture the canvas kept.
-    await page.evaluate(() => window.rainpane.app.redraw());
+    await page.evaluate(() => window.rainpane.redraw());
     await waitFor(page, (n) => window.rainpane.stats().framesDrawn > n, { arg: still.drawn, progress, what: 'one frame drawn' });
     await waitFor(page, (n) => window.rainpane.stats().frames >= n + 3, { arg: (await page.evaluate(progress)), progress, what: 'three frames' });
     assert.equal(await page.evaluate(() => window.rainpane.stats().framesDrawn), still.drawn + 1, 'one redraw, then still again');
@@ -180,7 +183,7 @@ for (const backend of ['webgl2', 'webgpu']) {
 
 test('a hundred removals and moves and a hundred hidings leave memory and GPU devices bounded', async () => {
   const { page, errors } = await chromium.open('embed.html?backend=webgl2&preset=fig11', { width: 480, height: 300 },
-    () => window.rainpane?.app && window.rainpane.stats().frames > 2, true);
+    () => window.rainpane?.ready && window.rainpane.stats().frames > 2, true);
   // The wasm instance's memory, from its exports (the glue's init returns them).
   const sample = () => page.evaluate(async () => ({
     wasm: (await window.rainpane.module.default()).memory.buffer.byteLength,
@@ -199,13 +202,13 @@ test('a hundred removals and moves and a hundred hidings leave memory and GPU de
     }, [kind, release]);
     const at = `${kind} ${k}`;
     const why = (e) => { throw new Error(`${at}: ${e.message}\n${page.logs.slice(-5).join('\n')}`); };
-    if (release) await page.waitForFunction(() => window.rainpane.stats().gpuReleased, null, { timeout: 60000 }).catch(why);
+    if (release) await waitFrames(page, () => window.rainpane.stats().gpuReleased, { what: `${at}: the GPU given back`, state: paneState });
     await page.evaluate(([kind, k]) => {
       const p = window.rainpane;
       if (kind === 'remove') (k % 2 ? document.body : document.documentElement).appendChild(p);
       else p.style.display = '';
     }, [kind, k]);
-    await page.waitForFunction((n) => { const s = window.rainpane.stats(); return !s.gpuReleased && s.frames > n; }, before, { timeout: 120000 }).catch(why);
+    await waitFor(page, (n) => { const s = window.rainpane.stats(); return !s.gpuReleased && s.frames > n; }, { arg: before, progress: paneFrames, what: `${at}: drawing again` }).catch(why);
   };
   for (let k = 0; k < 10; k++) await cycle('remove', k + 1); // warm-up
   const warm = await sample();

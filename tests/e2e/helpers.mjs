@@ -77,7 +77,7 @@ export function fullScale(path) {
   return `${page}?${query ? `${query}&` : ''}render-scale=full`;
 }
 
-export async function open(browser, path = '', size = { width: 720, height: 450 }, ready = () => window.rainpane && window.rainpane.app, probe = false) {
+export async function open(browser, path = '', size = { width: 720, height: 450 }, ready = () => window.rainpane && window.rainpane.ready, probe = false) {
   const page = await browser.newPage({ viewport: size });
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
@@ -96,9 +96,15 @@ export async function open(browser, path = '', size = { width: 720, height: 450 
 export const stats = (page, sel = null) => page.evaluate((s) => (s ? document.querySelector(s) : window.rainpane).stats(), sel);
 
 /** Waits until the pane has taken `n` more steps (or, with `key`, until that stat grew by n). */
-export async function waitSteps(page, n, sel = null, key = 'steps', timeout = 60000) {
+export async function waitSteps(page, n, sel = null, key = 'steps', stallMs = 60000) {
   const start = (await stats(page, sel))[key];
-  await page.waitForFunction(([s, k, target]) => (s ? document.querySelector(s) : window.rainpane).stats()[k] >= target, [sel, key, start + n], { timeout });
+  await waitFor(page, ([s, k, target]) => (s ? document.querySelector(s) : window.rainpane).stats()[k] >= target, {
+    arg: [sel, key, start + n],
+    // It fails only when the stat itself has stood still that long.
+    progress: ([s, k]) => (s ? document.querySelector(s) : window.rainpane).stats()[k],
+    stallMs,
+    what: `${key} +${n}`,
+  });
 }
 
 /**
@@ -107,9 +113,8 @@ export async function waitSteps(page, n, sel = null, key = 'steps', timeout = 60
  * draws only when something did, and a composited canvas reads back blank).
  */
 export const centrePixel = (page) => page.evaluate(() => {
-  window.rainpane.app.redraw();
-  window.rainpane.app.frame(0);
-  const c = window.rainpane.app.canvas();
+  window.rainpane.redraw();
+  const c = window.rainpane.canvas;
   const g = document.createElement('canvas');
   g.width = c.width; g.height = c.height;
   const x = g.getContext('2d');
@@ -177,6 +182,41 @@ export const animationFrames = (page, n) => page.evaluate((n) => new Promise((re
 
 /** Progress for `waitFor`: how many of the page's panes have started, and the frames they have drawn. */
 export const panesProgress = () => [...document.querySelectorAll('rain-pane')].reduce((n, p) => {
-  if (!p.app) return n;
-  try { return n + 1e6 + p.app.stats().frames; } catch { return n + 1e6; }
+  if (!p.ready) return n;
+  try { return n + 1e6 + p.stats().frames; } catch { return n + 1e6; }
 }, 0);
+
+/**
+ * Waits until `cond(arg)` holds in the page, checked once an animation frame;
+ * fails once the page has run `frames` animation frames without it: time as
+ * the page lives it (a busy machine runs fewer a second), not the wall
+ * clock's. For what no counter of the pane's shows coming (a device given
+ * back while it rests, a lost context noticed). The message says what was
+ * awaited, `state()`'s reading of the page, and the page's console.
+ */
+export async function waitFrames(page, cond, { arg = null, frames = 900, what = String(cond), state = null } = {}) {
+  const ok = await page.evaluate(([src, arg, frames]) => new Promise((resolve) => {
+    const f = (0, eval)(`(${src})`);
+    let k = 0;
+    const tick = () => {
+      let v = false;
+      try { v = f(arg); } catch { v = false; }
+      if (v) resolve(true);
+      else if (++k >= frames) resolve(false);
+      else requestAnimationFrame(tick);
+    };
+    tick();
+  }), [cond.toString(), arg, frames]);
+  if (ok) return;
+  const seen = state ? await page.evaluate(state).then((s) => JSON.stringify(s), (e) => String(e)) : '';
+  throw new Error(`${what}: not within ${frames} of the page's animation frames ${seen}\n${(page.logs || []).join('\n')}`);
+}
+
+/** What a pane's lifecycle looks like from inside, for the messages of failed waits. */
+export const paneState = () => {
+  const p = window.rainpane;
+  return { near: p._near, seen: p._seen, released: p._released, failed: p._failed, connected: p.isConnected, ready: p.ready, jobs: p._n };
+};
+
+/** Progress for `waitFor`: the page's one pane's frames (0 before it starts). */
+export const paneFrames = () => (window.rainpane?.ready ? window.rainpane.stats().frames : 0);

@@ -12,8 +12,8 @@ for (const backend of ['webgl2', 'webgpu']) {
     const r = await page.evaluate(() => {
       const pane = window.rainpane;
       pane.pause();
-      const c = pane.app.canvas();
-      pane.app.addDropletAt(c.width / 2, c.height / 2, 0.6);
+      const c = pane.canvas;
+      pane.addDroplet(c.width / 2, c.height / 2, 0.6);
       const dry = pane.inspectRay(4, c.height - 4);
       // Across the droplet through its middle row.
       const row = [];
@@ -55,14 +55,14 @@ for (const backend of ['webgl2', 'webgpu']) {
       const pane = window.rainpane;
       pane.pause();
       pane.setAttribute('inspect', '');
-      const c = pane.app.canvas();
+      const c = pane.canvas;
       const [x, y] = [c.width * 0.4, c.height * 0.35];
-      pane.app.addDropletAt(x, y, 0.5);
+      pane.addDroplet(x, y, 0.5);
       window.follows = 0;
       pane.addEventListener('follow', () => { window.follows += 1; });
       const start = pane.followDroplet(x, y);
       pane.step(180);
-      return { start, now: pane.app.followed(), events: window.follows };
+      return { start, now: pane.followed(), events: window.follows };
     });
     assert.equal(f.start.following, true);
     assert.ok(f.start.mass > f.start.mcs, `heavier than m_c^s: ${f.start.mass} > ${f.start.mcs}`);

@@ -1,18 +1,18 @@
-// The element's life in a page and the GPU's (issue 9): moved between
+// The element's life in a page and the GPU's: moved between
 // parents as frameworks do, removed for longer than its grace period, a lost
 // WebGPU device or WebGL2 context, and saved/loaded state. Each time the
 // pane keeps animating with the same water, and the GPU objects it holds
 // stay bounded (counted from outside the app by helpers.gpuProbe).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { animationFrames, launch, open as openIn, out, stats, waitSteps } from './helpers.mjs';
+import { animationFrames, launch, open as openIn, out, paneState, stats, waitFrames, waitSteps } from './helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
 after(async () => { await browser?.close(); });
 
 const open = (path, size = { width: 480, height: 300 }) =>
-  openIn(browser, path, size, () => window.rainpane && window.rainpane.app && window.rainpane.stats().frames > 2, true);
+  openIn(browser, path, size, () => window.rainpane && window.rainpane.ready && window.rainpane.stats().frames > 2, true);
 const live = (page) => page.evaluate(() => window.__gpu.live());
 const frames = (page, n) => waitSteps(page, n, null, 'frames');
 
@@ -44,9 +44,9 @@ for (const backend of ['webgl2', 'webgpu']) {
     for (let round = 0; round < 4; round++) {
       const before = await stats(page);
       await page.evaluate(() => window.rainpane.remove());
-      await page.waitForFunction(() => window.rainpane.stats().backend === 'none', null, { timeout: 60000 });
+      await waitFrames(page, () => window.rainpane.stats().backend === 'none', { what: `round ${round}: the GPU given back`, state: paneState });
       // Given back: no device and no context left alive (counted from outside).
-      await page.waitForFunction(() => { const l = window.__gpu.live(); return l.devices + l.contexts === 0; }, null, { timeout: 60000 });
+      await waitFrames(page, () => { const l = window.__gpu.live(); return l.devices + l.contexts === 0; }, { what: `round ${round}: nothing alive`, state: () => window.__gpu.live() });
       const gone = { stats: await stats(page) };
       // Away, it does not simulate: no step while the page draws ten frames
       // (in the document it steps once a frame).
@@ -75,8 +75,7 @@ test('a lost WebGPU device comes back on WebGPU with the water, and on WebGL2 on
   const before = s;
   // Destroyed from outside the app (as a driver reset or a tab in the background would lose it).
   await page.evaluate(() => window.__gpu.devices.find((r) => !r.lost).device.destroy());
-  await page.waitForFunction((n) => window.rainpane.stats().recoveries > n, before.recoveries, { timeout: 60000 })
-    .catch((e) => { throw new Error(`${e.message}\n${page.logs.join('\n')}`); });
+  await waitFrames(page, (n) => window.rainpane.stats().recoveries > n, { arg: before.recoveries, what: 'a new WebGPU device', state: paneState });
   await frames(page, 3);
   s = await stats(page);
   assert.equal(s.backend, 'webgpu', 'recovered on WebGPU with a fresh device');
@@ -88,8 +87,7 @@ test('a lost WebGPU device comes back on WebGPU with the water, and on WebGL2 on
   await frames(page, 3);
   const mid = await stats(page);
   await page.evaluate(() => { window.__gpu.failDevices = true; window.__gpu.devices.find((r) => !r.lost).device.destroy(); });
-  await page.waitForFunction(() => window.rainpane.stats().backend === 'webgl2', null, { timeout: 60000 })
-    .catch((e) => { throw new Error(`${e.message}\n${page.logs.join('\n')}`); });
+  await waitFrames(page, () => window.rainpane.stats().backend === 'webgl2', { what: 'on WebGL2', state: paneState });
   await frames(page, 3);
   s = await stats(page);
   assert.ok(s.time >= mid.time && s.fedMass >= mid.fedMass, `water kept across builds: ${mid.time} s → ${s.time} s`);
@@ -104,7 +102,7 @@ test('a lost WebGL2 context comes back with the water', async () => {
   const { page, errors } = await open('embed.html?backend=webgl2&preset=fig9');
   const before = await stats(page);
   await page.evaluate(() => window.__gpu.contexts.find((r) => !r.ctx.isContextLost()).ctx.getExtension('WEBGL_lose_context').loseContext());
-  await page.waitForFunction((n) => window.rainpane.stats().recoveries > n, before.recoveries, { timeout: 60000 });
+  await waitFrames(page, (n) => window.rainpane.stats().recoveries > n, { arg: before.recoveries, what: 'a new WebGL2 context', state: paneState });
   await frames(page, 3);
   const s = await stats(page);
   assert.equal(s.backend, 'webgl2');

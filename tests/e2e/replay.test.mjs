@@ -44,8 +44,8 @@ async function liveRun(page) {
   return page.evaluate(async (src) => {
     const picture = eval(src.picture);
     const pane = window.rainpane;
-    const c = pane.app.canvas();
-    const dropped = pane.app.addDropletAt(c.width / 2, c.height / 2, 0.4);
+    const c = pane.canvas;
+    const dropped = pane.addDroplet(c.width / 2, c.height / 2, 0.4);
     const wiped = pane.wipe(c.width / 3, c.height / 2);
     pane.step(3);
     pane.setParams({ rainRate: 2 });

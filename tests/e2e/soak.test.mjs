@@ -1,7 +1,9 @@
-// An hour of simulated heavy rain in the page (issue 9): `step(6000)`
+// An hour of simulated heavy rain in the page: `step(6000)`
 // batches of 100 s, with the JS heap, the wasm memory and the frame time
-// sampled after each. Memory must stop growing and frames stay steady; the
-// samples go to artifacts/e2e/soak-<backend>.json (the figures in docs/performance.md).
+// sampled after each. Memory must stop growing and the ledger balance; the
+// samples go to artifacts/e2e/soak-<backend>.json (the figures in
+// docs/performance.md). Whether frames stay steady is a timing, measured by
+// the bench (tests/bench/browser.mjs, its soak row).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { writeFileSync } from 'node:fs';
@@ -16,7 +18,7 @@ const median = (v) => { const s = [...v].sort((a, b) => a - b); return s[s.lengt
 for (const backend of ['webgl2', 'webgpu']) {
   test(`${backend}: an hour of heavy rain, memory bounded and frames steady`, async () => {
     const { page, errors } = await open(browser, `embed.html?backend=${backend}&preset=rain`, { width: 480, height: 300 },
-      () => window.rainpane && window.rainpane.app && window.rainpane.stats().frames > 2);
+      () => window.rainpane && window.rainpane.ready && window.rainpane.stats().frames > 2);
     // From the rained-on window (minutes of rain made in its first frames).
     await waitFor(page, () => window.rainpane.stats().weathering === 1, { progress: () => window.rainpane.stats().weathering, what: 'the rained-on window' });
     await page.evaluate(() => window.rainpane.setParams({ rainRate: 1500 }));
@@ -51,9 +53,10 @@ for (const backend of ['webgl2', 'webgpu']) {
     const heap0 = median(early.map((s) => s.heapBytes));
     const heap1 = median(late.map((s) => s.heapBytes));
     assert.ok(heap1 <= 2 * heap0 + 4e6, `JS heap ${heap0} → ${heap1} bytes`);
+    // The frame's time is recorded, not judged: a timing is the bench's
+    // (`cargo xtask bench`, its soak row).
     const f0 = median(early.map((s) => s.frameMs));
     const f1 = median(late.map((s) => s.frameMs));
-    assert.ok(f1 <= 2 * f0 + 2, `frame ${f0.toFixed(1)} → ${f1.toFixed(1)} ms`);
     console.log(`soak ${backend}: wasm ${(wasm0 / 2 ** 20).toFixed(1)} → ${(wasm1 / 2 ** 20).toFixed(1)} MiB, heap ${(heap0 / 2 ** 20).toFixed(1)} → ${(heap1 / 2 ** 20).toFixed(1)} MiB, frame ${f0.toFixed(1)} → ${f1.toFixed(1)} ms, wet ${last.wetPoints}, running ${last.running}`);
     await page.screenshot({ path: `${out}/soak-${backend}.png` });
     assert.deepEqual(errors, []);

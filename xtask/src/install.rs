@@ -140,12 +140,13 @@ pub(crate) fn ensure_e2e_node() -> Result {
 
 /// Node.js and npm for the end-to-end tests, and from npm playwright-core
 /// (driving Debian's Chromium: Playwright's own browser download does not
-/// work on these machines), puppeteer-core (Firefox over WebDriver BiDi)
-/// and mediabunny (the fixtures' WebM muxer).
+/// work on these machines), puppeteer-core (Firefox over WebDriver BiDi),
+/// mediabunny (the fixtures' WebM muxer) and TypeScript (the element's
+/// type check).
 pub(crate) fn ensure_e2e_deps() -> Result {
     ensure_e2e_node()?;
     let e2e = root().join("tests").join("e2e");
-    if ["playwright-core", "puppeteer-core", "mediabunny"]
+    if ["playwright-core", "puppeteer-core", "mediabunny", "typescript"]
         .iter()
         .all(|p| e2e.join("node_modules").join(p).join("package.json").exists())
     {

@@ -256,7 +256,8 @@ pub(crate) fn build_web(release: bool, bench: bool) -> Result {
         let wasm = target_dir().join(WASM_TARGET).join(profile).join("rainpane.wasm");
         let out = root().join("www").join(dir);
         run(Command::new(cargo_bin("wasm-bindgen"))
-            .args(["--target", "web", "--no-typescript", "--out-dir"])
+            // Its types beside it: `tsc` checks the element against them.
+            .args(["--target", "web", "--out-dir"])
             .arg(&out)
             .arg(&wasm))?;
         let bg = out.join("rainpane_bg.wasm");
@@ -305,7 +306,16 @@ fn vendor_mediabunny() {
             dist.join("dist/bundles/mediabunny.min.mjs"),
             vendor.join("mediabunny.min.mjs"),
         )?;
-        std::fs::copy(dist.join("LICENSE"), vendor.join("mediabunny-LICENSE.txt"))
+        std::fs::copy(dist.join("LICENSE"), vendor.join("mediabunny-LICENSE.txt"))?;
+        // Its types beside it, for `tsc` (www/tsconfig.json): the WebCodecs
+        // types they reference are the DOM's own now, and two of the
+        // capture ones are plain tracks.
+        let types = std::fs::read_to_string(dist.join("dist/mediabunny.d.ts"))?;
+        let types: String = types.lines().filter(|l| !l.starts_with("/// <reference types=")).map(|l| format!("{l}\n")).collect();
+        std::fs::write(
+            vendor.join("mediabunny.min.d.mts"),
+            format!("{types}\ntype MediaStreamAudioTrack = MediaStreamTrack;\ntype MediaStreamVideoTrack = MediaStreamTrack;\n"),
+        )
     });
     if let Err(e) = copied {
         eprintln!("xtask: mediabunny not copied to www/vendor: {e}");

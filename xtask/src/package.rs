@@ -12,6 +12,11 @@ use std::process::Command;
 /// The page's files the element needs, beside `pkg/` and `pkg-webgl/`.
 const MODULES: &[&str] = &[
     "rain-pane.js",
+    "pane-state.js",
+    "pane-life.js",
+    "pane-api.js",
+    "checks.js",
+    "param-attributes.js",
     "param-spec.js",
     "pane-style.js",
     "pane-backgrounds.js",
@@ -155,4 +160,60 @@ fn check_imports(out: &Path) -> Result {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::MODULES;
+
+    /// The modules `www/<file>` imports by relative path (the wasm builds
+    /// aside; comments, where JSDoc names types, too).
+    fn imports(file: &str) -> Vec<String> {
+        let text = std::fs::read_to_string(super::root().join("www").join(file)).unwrap();
+        let code: String = text
+            .lines()
+            .filter(|l| !["//", "/*", "*"].iter().any(|c| l.trim_start().starts_with(c)))
+            .collect::<Vec<_>>()
+            .join("\n");
+        let mut out = Vec::new();
+        for quote in ['\'', '"'] {
+            for pat in ["from ", "import("] {
+                let start = format!("{pat}{quote}./");
+                let mut rest = code.as_str();
+                while let Some(at) = rest.find(&start) {
+                    rest = &rest[at + start.len()..];
+                    let name = &rest[..rest.find(quote).unwrap()];
+                    if !name.starts_with("pkg") {
+                        out.push(name.to_string());
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn the_package_holds_every_module_the_element_imports() {
+        let mut seen = vec!["rain-pane.js".to_string()];
+        let mut next = 0;
+        while next < seen.len() {
+            // The vendored muxer is copied in by the build; its own imports are its own.
+            if seen[next].starts_with("vendor/") {
+                next += 1;
+                continue;
+            }
+            for m in imports(&seen[next]) {
+                if !seen.contains(&m) {
+                    seen.push(m);
+                }
+            }
+            next += 1;
+        }
+        let missing: Vec<&String> = seen.iter().filter(|m| !MODULES.contains(&m.as_str())).collect();
+        assert!(
+            missing.is_empty(),
+            "rain-pane.js imports these, but the package leaves them out: {missing:?}"
+        );
+        assert!(seen.len() > 10, "the walk found only {seen:?}");
+    }
 }

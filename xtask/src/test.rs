@@ -48,35 +48,60 @@ pub(crate) fn test(args: &[String]) -> Result {
         Some(o) => o == stage,
         None => filters.is_empty() || stage == "e2e",
     };
-    ensure_wasm_target()?;
-    ensure_wasm_bindgen()?;
-    ensure_browser()?;
+    // Each stage's wall-clock time, said at the end (docs/testing.md).
+    let mut times: Vec<(&str, std::time::Duration)> = Vec::new();
+    let mut timed = |name: &'static str, f: &mut dyn FnMut() -> Result| -> Result {
+        let t = std::time::Instant::now();
+        let r = f();
+        times.push((name, t.elapsed()));
+        r
+    };
+    timed("installs", &mut || {
+        ensure_wasm_target()?;
+        ensure_wasm_bindgen()?;
+        ensure_browser()
+    })?;
     if runs("native") {
-        ensure_vulkan()?;
-        // Every test of the crate and of xtask.
-        run(Command::new(cargo()).args(["test", "--workspace"]))?;
+        timed("native", &mut || {
+            ensure_vulkan()?;
+            // Every test of the crate and of xtask.
+            run(Command::new(cargo()).args(["test", "--workspace"]))
+        })?;
     }
     if runs("wasm") {
-        wasm_stage()?;
+        timed("wasm", &mut wasm_stage)?;
     }
     let artifacts = root().join("artifacts").join("e2e");
     if runs("e2e") || runs("engines") || runs("consumer") {
-        ensure_engines()?;
-        ensure_e2e_deps()?;
-        build_web(true, false)?;
-        published_without_hooks()?;
+        timed("build and type check", &mut || {
+            ensure_engines()?;
+            ensure_e2e_deps()?;
+            build_web(true, false)?;
+            published_without_hooks()?;
+            typecheck()
+        })?;
     }
     if runs("e2e") || runs("engines") {
-        e2e_stage(&filters, &artifacts)?;
+        timed("e2e", &mut || e2e_stage(&filters, &artifacts))?;
     }
     if runs("consumer") {
         // The npm package as a user installs it: a Vite + TypeScript app
         // outside the repository type-checks, builds and shows it; a plain
         // page loads it.
-        let tarball = package::package(true)?;
-        run(Command::new("node").arg("tests/consumer/check.mjs").arg(&tarball))?;
+        timed("consumer", &mut || {
+            let tarball = package::package(true)?;
+            run(Command::new("node").arg("tests/consumer/check.mjs").arg(&tarball))
+        })?;
     }
-    eprintln!("xtask: the tests passed; screenshots in {}", artifacts.display());
+    let said: Vec<String> = times
+        .iter()
+        .map(|(n, d)| format!("{n} {:.0} s", d.as_secs_f64()))
+        .collect();
+    eprintln!(
+        "xtask: the tests passed ({}); screenshots in {}",
+        said.join(", "),
+        artifacts.display()
+    );
     Ok(())
 }
 
@@ -132,6 +157,69 @@ fn e2e_stage(filters: &[&str], artifacts: &std::path::Path) -> Result {
         .env("RAINPANE_URL", format!("http://127.0.0.1:{port}/"))
         .env("RAINPANE_ARTIFACTS", artifacts)
         .env("RAINPANE_CLIP", &clip))
+}
+
+/// The element's JavaScript type-checked (www/tsconfig.json) against the
+/// types it ships (rain-pane.d.ts) and the wasm builds' own; then a copy
+/// with one deliberate type error must fail, naming it, so that a pass
+/// means the check looked.
+fn typecheck() -> Result {
+    let tsc = root().join("tests/e2e/node_modules/typescript/bin/tsc");
+    let check = |dir: &std::path::Path| {
+        Command::new("node")
+            .arg(&tsc)
+            .args(["-p", "tsconfig.json", "--pretty", "false"])
+            .current_dir(dir)
+            .output()
+            .map_err(|e| format!("node {}: {e}", tsc.display()))
+    };
+    let www = root().join("www");
+    let out = check(&www)?;
+    if !out.status.success() {
+        return Err(format!(
+            "tsc: the element's JavaScript does not type-check:\n{}",
+            String::from_utf8_lossy(&out.stdout)
+        ));
+    }
+    // The probe: www's modules and types in a scratch folder, one of them wrong.
+    let probe = target_dir().join("typecheck-probe");
+    let _ = std::fs::remove_dir_all(&probe);
+    for sub in ["", "pkg", "pkg-webgl", "vendor"] {
+        std::fs::create_dir_all(probe.join(sub)).map_err(|e| format!("{}: {e}", probe.display()))?;
+        for e in std::fs::read_dir(www.join(sub))
+            .map_err(|e| format!("www/{sub}: {e}"))?
+            .flatten()
+        {
+            let name = e.file_name().to_string_lossy().into_owned();
+            if [".js", ".ts", ".json", ".mjs", ".mts"]
+                .iter()
+                .any(|x| name.ends_with(x))
+                && e.path().is_file()
+            {
+                std::fs::copy(e.path(), probe.join(sub).join(&name)).map_err(|e| format!("{name}: {e}"))?;
+            }
+        }
+    }
+    let wrong = probe.join("pane-api.js");
+    let text = std::fs::read_to_string(&wrong).map_err(|e| format!("{}: {e}", wrong.display()))?;
+    let broken = text.replacen("this._paused = true;", "this._paused = 'yes';", 1);
+    if broken == text {
+        return Err(
+            "typecheck probe: pane-api.js no longer sets this._paused = true; pick another line to break".into(),
+        );
+    }
+    std::fs::write(&wrong, broken).map_err(|e| format!("{}: {e}", wrong.display()))?;
+    let out = check(&probe)?;
+    let said = String::from_utf8_lossy(&out.stdout);
+    // Failing, and for that one error alone (not a copy left incomplete).
+    let errors: Vec<&str> = said.lines().filter(|l| l.contains("error TS")).collect();
+    if out.status.success() || errors.is_empty() || errors.iter().any(|l| !l.starts_with("pane-api.js(")) {
+        return Err(format!(
+            "tsc did not fail on the deliberate type error in pane-api.js alone: the check does not look\n{said}"
+        ));
+    }
+    eprintln!("xtask: the element's JavaScript type-checks (and a deliberate error fails it)");
+    Ok(())
 }
 
 /// The hooks only the bench uses are not in the published builds' glue.

@@ -1,7 +1,7 @@
 //! `www/custom-elements.json` (the Custom Elements Manifest, schema 2.1.0),
 //! from the parameter table and the lists of `pane::spec`.
 
-use super::{default_of, defaults, param_doc, ts_type, value_json, EVENTS, FIELDS, METHODS};
+use super::{default_of, defaults, param_doc, ts_type, value_json, EVENTS, FIELDS, METHODS, READONLY_FIELDS};
 use crate::pane::param_table::{Scope, TABLE};
 use serde_json::{json, Value};
 
@@ -28,7 +28,13 @@ pub fn manifest() -> String {
         .collect();
     let mut members: Vec<Value> = FIELDS
         .iter()
-        .map(|f| json!({ "kind": "field", "name": f.name, "type": text(f.ts), "description": f.doc }))
+        .map(|f| {
+            let mut field = json!({ "kind": "field", "name": f.name, "type": text(f.ts), "description": f.doc });
+            if READONLY_FIELDS.contains(&f.name) {
+                field["readonly"] = json!(true);
+            }
+            field
+        })
         .collect();
     members.push(json!({
         "kind": "field", "name": "paramSpec", "static": true, "readonly": true,

@@ -1,7 +1,7 @@
 //! `www/rain-pane.d.ts` and `www/react.d.ts`, from the parameter table and
 //! the lists of `pane::spec`.
 
-use super::{defaults, param_doc, ts_type, ELEMENT_STATS, EVENTS, FIELDS, GENERATED, METHODS, STATS};
+use super::{defaults, param_doc, ts_type, ELEMENT_STATS, EVENTS, FIELDS, GENERATED, METHODS, READONLY_FIELDS, STATS};
 use crate::pane::param_table::{Kind, Scope, TABLE};
 use std::fmt::Write;
 
@@ -77,11 +77,16 @@ pub fn dts() -> String {
     o.push_str("  static readonly observedAttributes: readonly string[];\n");
     for fd in FIELDS {
         doc_comment(&mut o, "  ", fd.doc);
-        let _ = writeln!(o, "  {}: {};", fd.name, fd.ts);
+        let readonly = if READONLY_FIELDS.contains(&fd.name) {
+            "readonly "
+        } else {
+            ""
+        };
+        let _ = writeln!(o, "  {readonly}{}: {};", fd.name, fd.ts);
     }
     for me in METHODS {
         doc_comment(&mut o, "  ", me.doc);
-        let optional = ["seed", "radiusPx", "options", "n"];
+        let optional = ["seed", "radiusPx", "options", "n", "grams"];
         let args: Vec<_> = me
             .args
             .iter()
@@ -125,6 +130,8 @@ const PARAM_SPEC_TYPE: &str = "export interface RainPaneParamSpec {
 const TYPES: &str = "/** A background file read, or refused and why. */
 export interface RainPaneFaceStatus {
   ok: boolean;
+  /** Still decoding: the next report for this face says how it went. */
+  pending?: boolean;
   face: RainPaneFace | null;
   file?: string;
   kind?: string;

@@ -12,7 +12,7 @@ use crate::pane::background::rgba_image;
 /// Decodes a photo with the `image` crate (limits, EXIF orientation,
 /// conversions): `{ width, height, rgba: Uint8Array }`, or a thrown Error
 /// naming what is wrong. Used by the page's decoding worker.
-#[wasm_bindgen(js_name = decodePhoto)]
+#[wasm_bindgen(js_name = decodePhoto, unchecked_return_type = "{ width: number; height: number; rgba: Uint8Array }")]
 pub fn decode_photo_js(bytes: &[u8]) -> Result<js_sys::Object, JsError> {
     let img = decode_photo(bytes).map_err(err)?;
     let o = js_sys::Object::new();
@@ -78,6 +78,7 @@ impl RainApp {
     }
 
     /// The faces as `[name, width, height]`, for the page's readout.
+    #[wasm_bindgen(unchecked_return_type = "[RainPaneFace, number, number][]")]
     pub fn faces(&self) -> js_sys::Array {
         Face::ALL
             .iter()

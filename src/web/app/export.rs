@@ -33,7 +33,7 @@ impl RainApp {
     /// pixels, rows from the top, alpha kept where the pane is transparent.
     /// The GPU must be polled (`gpuIdle`) until it settles. Bad sizes throw
     /// and nothing changes; the animation goes on as it was.
-    #[wasm_bindgen(js_name = renderPicture)]
+    #[wasm_bindgen(js_name = renderPicture, unchecked_return_type = "Promise<Uint8ClampedArray<ArrayBuffer>>")]
     pub fn render_picture(&mut self, width: f64, height: f64) -> Result<js_sys::Promise, JsError> {
         let Some(gpu) = &mut self.gpu else {
             return Err(JsError::new(

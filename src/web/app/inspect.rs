@@ -11,7 +11,7 @@ use crate::web::js_values::js_of;
 impl RainApp {
     /// The ray through canvas pixel `(x, y)`, traced by the CPU reference
     /// (`RainPane::ray_report` gives its shape).
-    #[wasm_bindgen(js_name = inspectRay)]
+    #[wasm_bindgen(js_name = inspectRay, unchecked_return_type = "RainPaneRay")]
     pub fn inspect_ray(&self, x: f64, y: f64) -> Result<JsValue, JsError> {
         let (w, h) = self.pane.size();
         let x = finite("x", x, 0.0, w as f64 - 1e-6)?;
@@ -23,7 +23,7 @@ impl RainApp {
     /// point within four of the one seen there): `followed()`'s object, or an
     /// Error where no water is near. Its moves then come from the
     /// simulation's own move records, row by row, through merges.
-    #[wasm_bindgen(js_name = followDroplet)]
+    #[wasm_bindgen(js_name = followDroplet, unchecked_return_type = "RainPaneFollow")]
     pub fn follow_droplet(&mut self, x: f64, y: f64) -> Result<JsValue, JsError> {
         let x = finite("x", x, -1.0e6, 1.0e6)? as f32;
         let y = finite("y", y, -1.0e6, 1.0e6)? as f32;
@@ -43,13 +43,14 @@ impl RainApp {
     }
 
     /// The followed droplet and its moves (`RainPane::followed_report`).
+    #[wasm_bindgen(unchecked_return_type = "RainPaneFollow | null")]
     pub fn followed(&mut self) -> JsValue {
         js_of(&self.pane.followed_report())
     }
 
     /// What the live plots draw, from the simulation and its current
     /// parameters (`PlotData::to_value` gives its shape).
-    #[wasm_bindgen(js_name = plotData)]
+    #[wasm_bindgen(js_name = plotData, unchecked_return_type = "Record<string, unknown>")]
     pub fn plot_data(&self) -> JsValue {
         js_of(&self.pane.plot_data().to_value())
     }

@@ -60,6 +60,7 @@ impl RainApp {
     /// The run since the last reset as its actions (a plain object the page
     /// may keep as JSON; `web::log` gives its shape). Throws where there is
     /// none: the water came from `loadState`, or the log grew too long.
+    #[wasm_bindgen(unchecked_return_type = "RainPaneRunLog")]
     pub fn actions(&self) -> Result<JsValue, JsError> {
         self.pane.actions().map(to_js).map_err(err)
     }
@@ -78,7 +79,7 @@ impl RainApp {
     /// parameters, its pause, its log. Returns `{ steps, time, paused,
     /// backgroundKept }` (`backgroundKept`: the log's background needs a
     /// photo or panorama this pane has not been given, so it keeps its own).
-    #[wasm_bindgen(js_name = finishReplay)]
+    #[wasm_bindgen(js_name = finishReplay, unchecked_return_type = "RainPaneReplayed")]
     pub fn finish_replay(&mut self, job: &mut ReplayJob) -> Result<js_sys::Object, JsError> {
         if !job.inner.as_ref().ok_or_else(gone)?.is_done() {
             return Err(JsError::new(

@@ -44,6 +44,7 @@ impl RainApp {
     /// The stats `pane::stats::STATS` lists (the `.d.ts`'s `RainPaneStats`,
     /// less what the element adds), those marked optional only where there
     /// is one.
+    #[wasm_bindgen(unchecked_return_type = "Omit<RainPaneStats, 'visible' | 'renderScale' | 'scaleBy' | 'cpuMs'>")]
     pub fn stats(&self) -> js_sys::Object {
         let o = js_sys::Object::new();
         for (k, v) in self.pane.stats(&self.host_stats()) {
@@ -59,6 +60,7 @@ impl RainApp {
     }
 
     /// All parameters, in `setParams`'s names.
+    #[wasm_bindgen(unchecked_return_type = "RainPaneParams")]
     pub fn params(&self) -> js_sys::Object {
         params_to_js(&self.pane.params())
     }

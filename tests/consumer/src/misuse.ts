@@ -8,4 +8,6 @@ export function misuse(pane: RainPaneElement): void {
   pane.setParams({ wiper: 'fast' }); // misuse: TS2322
   pane.addEventListener('ready', (e) => e.detail.bakcend); // misuse: TS2551
   pane.step('5'); // misuse: TS2345
+  pane.ready = true; // misuse: TS2540
+  pane.addDroplet(1, 2, '0.3'); // misuse: TS2345
 }

@@ -29,6 +29,17 @@ export function exercise(pane: RainPaneElement): void {
   pane.loadState(bytes);
   pane.reset(3);
   pane.releaseDelayMs = 5000;
+  // Started, its canvas, a droplet where a click would put one, drawn now.
+  const ready: boolean = pane.ready;
+  const canvas: HTMLCanvasElement | null = pane.canvas;
+  if (ready && canvas) {
+    const onGlass: boolean = pane.addDroplet(canvas.width / 2, canvas.height / 2);
+    pane.addDroplet(10, 10, 0.05);
+    void onGlass;
+  }
+  pane.redraw();
+  const f = pane.followed();
+  if (f !== null) void f.moves;
   const spec: readonly RainPaneParamSpec[] = RainPaneElement.paramSpec;
   if (!spec.some((e) => e.name === 'angle' && e.type === 'number')) throw new Error('paramSpec');
 }
