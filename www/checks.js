@@ -2,10 +2,13 @@
 // value that is not finite, out of range, of the wrong type or an unknown
 // option is refused with an Error that names it, before anything changes.
 
+/** A value as a message shows it (JSON would say null for NaN and the infinities). */
+const shown = (v) => (typeof v === 'number' && !Number.isFinite(v) ? String(v) : JSON.stringify(v));
+
 /** A finite number from a number or a numeric string, or an Error naming it. */
 export function num(name, v) {
   const x = typeof v === 'string' && v.trim() !== '' ? Number(v) : v;
-  if (typeof x !== 'number' || !Number.isFinite(x)) throw new Error(`${name} must be a finite number, not ${JSON.stringify(v)}`);
+  if (typeof x !== 'number' || !Number.isFinite(x)) throw new Error(`${name} must be a finite number, not ${shown(v)}`);
   return x;
 }
 
@@ -28,7 +31,7 @@ export function checkOptions(name, options, known) {
 export function inRange(name, v, fallback, lo, hi, { above = false, whole = false } = {}) {
   if (v === undefined) return fallback;
   const ok = typeof v === 'number' && Number.isFinite(v) && (above ? v > lo : v >= lo) && v <= hi && (!whole || Number.isInteger(v));
-  if (!ok) throw new Error(`${name} = ${JSON.stringify(v)} is invalid: expected ${whole ? 'a whole number' : 'a number'} in ${above ? `(${lo}, ${hi}]` : `${lo}..=${hi}`}`);
+  if (!ok) throw new Error(`${name} = ${shown(v)} is invalid: expected ${whole ? 'a whole number' : 'a number'} in ${above ? `(${lo}, ${hi}]` : `${lo}..=${hi}`}`);
   return v;
 }
 

@@ -104,7 +104,8 @@ test('under prefers-reduced-motion a pane draws its first frame and waits, with 
 
 for (const backend of ['webgl2', 'webgpu']) {
   test(`${backend}: render-scale="auto" lowers the scale under a tight budget and raises it back`, async () => {
-    const { page, errors } = await chromium.open(`?backend=${backend}&render-scale=auto&frame-budget=4`);
+    // A small pane: the scale takes five windows of 30 frames down and five up, and each frame costs less.
+    const { page, errors } = await chromium.open(`?backend=${backend}&render-scale=auto&frame-budget=4`, { width: 360, height: 225 });
     const scale = () => window.rainpane.stats().renderScale;
     const progress = () => window.rainpane.stats().frames;
     const full = await page.evaluate(() => Math.min(window.devicePixelRatio || 1, 2));
