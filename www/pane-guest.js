@@ -88,9 +88,11 @@ export const guestMethods = /** @satisfies {ThisType<Pane>} */ ({
         });
       }
     } else {
-      this._farTimer = setTimeout(() => this._queue(async () => {
+      const release = () => this._queue(async () => {
         if (this.app && !this._released && !(this._near && document.visibilityState !== 'hidden')) this._releaseGpu();
-      }), this.releaseDelayMs);
+      });
+      if (this.releaseDelayMs > 0) this._farTimer = setTimeout(release, this.releaseDelayMs);
+      else release();
     }
   },
 

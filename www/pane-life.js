@@ -54,7 +54,8 @@ export const lifeMethods = /** @satisfies {ThisType<Pane>} */ ({
 
   /** Runs GPU and start-up work one job at a time, in order. */
   _queue(job) {
-    this._jobs = this._jobs.then(job).catch((e) => this._fail(e));
+    this._waiting++;
+    this._jobs = this._jobs.then(job).catch((e) => this._fail(e)).finally(() => { this._waiting--; });
     return this._jobs;
   },
 

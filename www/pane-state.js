@@ -27,6 +27,8 @@ export class PaneState extends HTMLElement {
     this._kind = null;
     /** GPU and start-up work, one job at a time. @type {Promise<unknown>} */
     this._jobs = Promise.resolve();
+    /** Jobs queued and not yet done (a stuck one shows here). */
+    this._waiting = 0;
     /** Could not start; the message says why. */
     this._failed = false;
     /** The GPU device was given back while out of sight or out of the page. */

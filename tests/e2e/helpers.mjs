@@ -3,7 +3,7 @@
 // of the served www/, the pane's stats, and waits on what the page does
 // rather than on the clock (the machine may be busy).
 import { mkdirSync } from 'node:fs';
-import { after, before } from 'node:test';
+import { after, afterEach, before } from 'node:test';
 import { chromium } from 'playwright-core';
 
 export const url = process.env.RAINPANE_URL || 'http://127.0.0.1:8080/';
@@ -56,12 +56,19 @@ export const gpuProbe = () => {
 
 /**
  * One Chromium for a test file: launched before its tests, closed after.
- * `const chromium = useBrowser()`; `chromium.open(path, …)` is `open` in it,
- * `chromium.browser` the browser itself once launched.
+ * `const chromium = useBrowser()`; `chromium.open(path, …)` is `open` in it
+ * (each page it opens closes when its test ends), `chromium.browser` the
+ * browser itself once launched.
  */
 export function useBrowser() {
-  const it = { browser: null, open: (...args) => open(it.browser, ...args) };
+  const pages = [];
+  const it = {
+    browser: null,
+    open: async (...args) => { const r = await open(it.browser, ...args); pages.push(r.page); return r; },
+  };
   before(async () => { it.browser = await launch(); });
+  // A test's pages close with it: a pane left animating would slow the next test.
+  afterEach(async () => { for (const p of pages.splice(0)) await p.close().catch(() => {}); });
   after(async () => { await it.browser?.close(); });
   return it;
 }
@@ -215,7 +222,10 @@ export async function waitFrames(page, cond, { arg = null, frames = 900, what = 
 /** What a pane's lifecycle looks like from inside, for the messages of failed waits. */
 export const paneState = () => {
   const p = window.rainpane;
-  return { near: p._near, seen: p._seen, released: p._released, failed: p._failed, connected: p.isConnected, ready: p.ready, jobs: p._n };
+  return {
+    near: p._near, seen: p._seen, released: p._released, failed: p._failed, connected: p.isConnected, ready: p.ready,
+    jobsWaiting: p._waiting, frames: p._n, releaseDelayMs: p.releaseDelayMs, farTimer: p._farTimer !== undefined, visibility: document.visibilityState,
+  };
 };
 
 /** Progress for `waitFor`: the page's one pane's frames (0 before it starts). */
