@@ -148,7 +148,13 @@ pub fn package(built: bool) -> Result<PathBuf> {
 fn check_imports(out: &Path) -> Result {
     for f in MODULES.iter().filter(|f| f.ends_with(".js")) {
         let text = std::fs::read_to_string(out.join(f)).map_err(|e| format!("{f}: {e}"))?;
-        for part in text
+        // Comments aside: JSDoc names types by path (`import('./pane-parts.js')`).
+        let code: String = text
+            .lines()
+            .filter(|l| !["//", "/*", "*"].iter().any(|c| l.trim_start().starts_with(c)))
+            .collect::<Vec<_>>()
+            .join("\n");
+        for part in code
             .split(['\'', '"'])
             .filter(|p| p.starts_with("./") && (p.ends_with(".js") || p.ends_with(".mjs")))
         {
