@@ -21,14 +21,13 @@ for (const backend of ['webgl2', 'webgpu']) {
     assert.equal(far.started, false, 'a pane far below has not started');
     // Pane 2 (near, below the fold) started and drew its first frame, then rests.
     await waitFor(page, () => window.panes[4].ready && window.panes[4].stats().frames >= 1, { progress: anyProgress, what: 'a near pane drew once' });
-    const rest = await page.evaluate(async () => {
-      const p = window.panes[4];
-      const before = p.stats();
-      // Ninety of the page's frames: the pane would have stepped in each.
-      await new Promise((r) => { let k = 0; const t = () => (++k >= 90 ? r() : requestAnimationFrame(t)); requestAnimationFrame(t); });
-      const after = p.stats();
+    const before = await page.evaluate(() => window.panes[4].stats());
+    // Ninety of the page's frames: the pane would have stepped in each.
+    await animationFrames(page, 90);
+    const rest = await page.evaluate((before) => {
+      const after = window.panes[4].stats();
       return { visible: after.visible, steps: after.steps - before.steps, frames: after.frames - before.frames, time: after.time };
-    });
+    }, before);
     assert.deepEqual([rest.visible, rest.steps, rest.frames], [false, 0, 0], 'unseen: no steps, no frames');
     await page.evaluate(() => window.panes[4].scrollIntoView());
     await waitFor(page, () => window.panes[4].stats().visible && window.panes[4].stats().frames > 5, { progress: anyProgress, what: 'seen again, it runs' });
@@ -73,15 +72,15 @@ test('under prefers-reduced-motion a pane draws its first frame and waits, with 
   page.on('pageerror', (e) => errors.push(String(e)));
   await page.goto(`${process.env.RAINPANE_URL || 'http://127.0.0.1:8080/'}?backend=webgl2&render-scale=full&preset=fig11`);
   await waitFor(page, () => window.rainpane?.ready && window.rainpane.stats().frames >= 1, { progress: paneFrames, stallMs: 300000, what: 'the first frame' });
-  const r = await page.evaluate(async () => {
+  const s0 = await page.evaluate(() => window.rainpane.stats());
+  // Sixty of the page's frames: it would have stepped in each.
+  await animationFrames(page, 60);
+  const r = await page.evaluate((s0) => {
     const p = window.rainpane;
-    const s0 = p.stats();
-    // Sixty of the page's frames: it would have stepped in each.
-    await new Promise((r) => { let k = 0; const t = () => (++k >= 60 ? r() : requestAnimationFrame(t)); requestAnimationFrame(t); });
     const s1 = p.stats();
     const button = p.shadowRoot.querySelector('button.play');
     return { paused: s1.paused, steps: s1.steps - s0.steps, button: !!button && !button.hidden, tag: button?.tagName, label: button?.getAttribute('aria-label') };
-  });
+  }, s0);
   assert.equal(r.paused, true);
   assert.equal(r.steps, 0, 'no steps while it waits');
   assert.ok(r.button && r.tag === 'BUTTON' && /reduced motion/.test(r.label), JSON.stringify(r));

@@ -142,25 +142,28 @@ pub fn package(built: bool) -> Result<PathBuf> {
     Ok(tarball)
 }
 
+/// The modules `text` (a JavaScript module) names by a relative path
+/// (`./x.js`, `./x.mjs`), comments aside: JSDoc names types by path
+/// (`import('./pane-parts.js')`).
+fn relative_imports(text: &str) -> Vec<&str> {
+    text.lines()
+        .filter(|l| !["//", "/*", "*"].iter().any(|c| l.trim_start().starts_with(c)))
+        .flat_map(|l| l.split(['\'', '"']))
+        .filter(|p| p.starts_with("./") && (p.ends_with(".js") || p.ends_with(".mjs")))
+        .map(|p| p.trim_start_matches("./"))
+        .collect()
+}
+
 /// Every module the package's modules import by a relative path is in the
 /// package (a new module of the element not listed in MODULES fails here,
 /// not in a user's bundler).
 fn check_imports(out: &Path) -> Result {
     for f in MODULES.iter().filter(|f| f.ends_with(".js")) {
         let text = std::fs::read_to_string(out.join(f)).map_err(|e| format!("{f}: {e}"))?;
-        // Comments aside: JSDoc names types by path (`import('./pane-parts.js')`).
-        let code: String = text
-            .lines()
-            .filter(|l| !["//", "/*", "*"].iter().any(|c| l.trim_start().starts_with(c)))
-            .collect::<Vec<_>>()
-            .join("\n");
-        for part in code
-            .split(['\'', '"'])
-            .filter(|p| p.starts_with("./") && (p.ends_with(".js") || p.ends_with(".mjs")))
-        {
-            if !out.join(part.trim_start_matches("./")).exists() {
+        for part in relative_imports(&text) {
+            if !out.join(part).exists() {
                 return Err(format!(
-                    "{f} imports {part}, which the package does not carry (xtask/src/package.rs, MODULES)"
+                    "{f} imports ./{part}, which the package does not carry (xtask/src/package.rs, MODULES)"
                 ));
             }
         }
@@ -172,30 +175,14 @@ fn check_imports(out: &Path) -> Result {
 mod tests {
     use super::MODULES;
 
-    /// The modules `www/<file>` imports by relative path (the wasm builds
-    /// aside; comments, where JSDoc names types, too).
+    /// The modules `www/<file>` imports by relative path, the wasm builds aside.
     fn imports(file: &str) -> Vec<String> {
         let text = std::fs::read_to_string(super::root().join("www").join(file)).unwrap();
-        let code: String = text
-            .lines()
-            .filter(|l| !["//", "/*", "*"].iter().any(|c| l.trim_start().starts_with(c)))
-            .collect::<Vec<_>>()
-            .join("\n");
-        let mut out = Vec::new();
-        for quote in ['\'', '"'] {
-            for pat in ["from ", "import("] {
-                let start = format!("{pat}{quote}./");
-                let mut rest = code.as_str();
-                while let Some(at) = rest.find(&start) {
-                    rest = &rest[at + start.len()..];
-                    let name = &rest[..rest.find(quote).unwrap()];
-                    if !name.starts_with("pkg") {
-                        out.push(name.to_string());
-                    }
-                }
-            }
-        }
-        out
+        super::relative_imports(&text)
+            .into_iter()
+            .filter(|m| !m.starts_with("pkg"))
+            .map(String::from)
+            .collect()
     }
 
     #[test]
