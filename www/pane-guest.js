@@ -88,11 +88,9 @@ export const guestMethods = /** @satisfies {ThisType<Pane>} */ ({
         });
       }
     } else {
-      const release = () => this._queue(async () => {
+      this._farTimer = setTimeout(() => this._queue(async () => {
         if (this.app && !this._released && !(this._near && document.visibilityState !== 'hidden')) this._releaseGpu();
-      });
-      if (this.releaseDelayMs > 0) this._farTimer = setTimeout(release, this.releaseDelayMs);
-      else release();
+      }), this.releaseDelayMs);
     }
   },
 
