@@ -7,6 +7,7 @@ use super::{Params, Rng, SimError, Simulation};
 /// Rain and scattered water fed into the top-left 512 × 400 region of an
 /// `n × n` lattice (n ≥ 512) by the scenario's own generator, the same on
 /// every lattice: 30,000 drops in advance, then 40 a step.
+#[derive(Clone)]
 pub struct SameWater {
     pub sim: Simulation,
     rng: Rng,
