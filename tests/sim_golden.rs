@@ -74,6 +74,7 @@ fn every_state_is_bit_for_bit_the_recorded_one() {
         for _ in 0..STEPS {
             sim.step(H).unwrap();
         }
+        sim.check_books().unwrap_or_else(|e| panic!("{name}: {e}"));
         lines.push(format!(
             "{name}: {:016x} ({} wet, {} running)",
             fnv1a(&sim.snapshot()),

@@ -27,6 +27,7 @@ fn mass_ledger_holds_after_100000_steps_of_heavy_rain() {
     assert!(sim.evaporated_mass() > 1.0, "evaporated {}", sim.evaporated_mass());
     let e = ledger_error(&sim);
     assert!(e < 1e-6, "relative ledger error {e}");
+    sim.check_books().unwrap();
     // Evaporation keeps the pane from saturating.
     assert!(sim.wet_count() < 128 * 128 / 2, "wet {}", sim.wet_count());
 }

@@ -19,6 +19,7 @@ mod evaporating;
 mod feeding;
 mod fog_and_mist;
 mod journal;
+mod point_bits;
 mod reading;
 mod running;
 mod settling;
@@ -28,6 +29,7 @@ mod wiping;
 
 use journal::Journal;
 pub use journal::JournalMark;
+use point_bits::PointBits;
 pub use snapshot::SNAPSHOT_VERSION;
 use wiping::WiperState;
 
@@ -38,8 +40,9 @@ use super::shape::{contact_radius, droplet_radius};
 use super::{Params, SimError};
 
 const NONE: u32 = u32::MAX;
-/// Flag: this point's water was left behind by a running droplet (eq. 3), so
-/// it is part of a stream and takes the receding angle θ_R (§2.3).
+/// A wet point's flag in a snapshot: its water was left behind by a running
+/// droplet (eq. 3), so it is part of a stream and takes the receding angle
+/// θ_R (§2.3); `Simulation::trail` while it runs.
 const TRAIL: u8 = 1;
 
 /// Largest time step taken in one go; longer `dt`s are split into sub-steps
@@ -169,11 +172,16 @@ pub struct Simulation {
     /// Whether `set_affinity` changed the field since it was drawn from the
     /// seed (then a snapshot must carry it).
     affinity_edited: bool,
-    flags: Vec<u8>,
+    /// Eq. 3's residual water: the points left behind by a running droplet,
+    /// part of its stream (they recede at θ_R) until water joins them.
+    trail: PointBits,
     /// Index into `wet`, or NONE.
     wet_pos: Vec<u32>,
     /// The wet points (mass > 0).
     wet: Vec<u32>,
+    /// The same points, one bit each: set exactly where the mass is above
+    /// zero (kept by `mark_wet` and `mark_dry`).
+    wet_map: PointBits,
     /// Index into `runners`, or NONE.
     runner_at: Vec<u32>,
     runners: Vec<Runner>,
@@ -252,9 +260,10 @@ impl Simulation {
             mass: vec![0.0; n],
             affinity,
             affinity_edited: false,
-            flags: vec![0; n],
+            trail: PointBits::new(n),
             wet_pos: vec![NONE; n],
             wet: Vec::new(),
+            wet_map: PointBits::new(n),
             runner_at: vec![NONE; n],
             runners: Vec::new(),
             dirty: Vec::new(),
@@ -462,6 +471,7 @@ impl Simulation {
         if self.wet_pos[k] == NONE {
             self.wet_pos[k] = self.wet.len() as u32;
             self.wet.push(k as u32);
+            self.wet_map.set(k);
         }
         self.journal.touch(k);
     }
@@ -477,8 +487,42 @@ impl Simulation {
             self.wet_pos[moved] = p;
         }
         self.wet_pos[k] = NONE;
-        self.flags[k] = 0;
+        self.wet_map.clear(k);
+        self.trail.clear(k);
         self.journal.touch(k);
+    }
+
+    /// Checks the books against the masses: the wet list, its positions and
+    /// the wet map name exactly the points with water, and each running
+    /// droplet stands on water and is indexed where it stands. For tests
+    /// (it visits every point); the inner surface's lattice too.
+    #[doc(hidden)]
+    pub fn check_books(&self) -> Result<(), String> {
+        for (k, &m) in self.mass.iter().enumerate() {
+            let listed = self.wet_pos[k] != NONE;
+            if (m > 0.0) != listed || listed != self.wet_map.get(k) || !(m >= 0.0) {
+                return Err(format!(
+                    "point {k}: mass {m}, listed {listed}, mapped {}",
+                    self.wet_map.get(k)
+                ));
+            }
+            if listed && self.wet[self.wet_pos[k] as usize] as usize != k {
+                return Err(format!("point {k}: its place in the wet list holds another"));
+            }
+        }
+        for (r, run) in self.runners.iter().enumerate() {
+            let k = run.idx as usize;
+            if self.mass[k] <= 0.0 || self.runner_at[k] != r as u32 {
+                return Err(format!(
+                    "running droplet {r} at {k}: mass {}, indexed {}",
+                    self.mass[k], self.runner_at[k]
+                ));
+            }
+        }
+        match &self.inside {
+            Some(inside) => inside.check_books(),
+            None => Ok(()),
+        }
     }
 
     pub(super) fn index(&self, i: usize, j: usize) -> Option<usize> {

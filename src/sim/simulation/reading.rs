@@ -150,7 +150,7 @@ impl Simulation {
         let (velocity, angle) = if r != NONE {
             let ahead = self.water_ahead(i, j);
             (self.runners[r as usize].v, if ahead { theta_r } else { theta_a })
-        } else if self.flags[k] & TRAIL != 0 {
+        } else if self.trail.get(k) {
             (0.0, theta_r)
         } else {
             (0.0, theta)

@@ -23,7 +23,7 @@ impl Simulation {
                     i: c,
                     j: j + 1,
                     d: self.params.w1_at(k as i32) * self.affinity[row + c],
-                    wet: self.mass[row + c] > 0.0,
+                    wet: self.wet_map.get(row + c),
                 }
             })
         })
@@ -46,14 +46,17 @@ impl Simulation {
         }
         let row = (j + 1) * self.width;
         let below = row + i;
-        if self.mass[below] > 0.0 {
+        if self.wet_map.get(below) {
             return Some((i, j + 1));
         }
         let left = (i > 0).then(|| i - 1);
         let right = (i + 1 < self.width).then_some(i + 1);
-        let ml = left.map_or(0.0, |c| self.mass[row + c]);
-        let mr = right.map_or(0.0, |c| self.mass[row + c]);
-        if ml > 0.0 || mr > 0.0 {
+        let wet_at = |c: Option<usize>| c.filter(|&c| self.wet_map.get(row + c));
+        let (l, r) = (wet_at(left), wet_at(right));
+        if l.is_some() || r.is_some() {
+            // The wetter of the two; ties go left.
+            let ml = l.map_or(0.0, |c| self.mass[row + c]);
+            let mr = r.map_or(0.0, |c| self.mass[row + c]);
             let c = if ml >= mr { left.unwrap() } else { right.unwrap() };
             return Some((c, j + 1));
         }
@@ -80,9 +83,8 @@ impl Simulation {
             return false;
         }
         let row = (j + 1) * self.width;
-        (i > 0 && self.mass[row + i - 1] > 0.0)
-            || self.mass[row + i] > 0.0
-            || (i + 1 < self.width && self.mass[row + i + 1] > 0.0)
+        self.wet_map
+            .any(row + i.saturating_sub(1), row + (i + 1).min(self.width - 1))
     }
 
     pub(super) fn move_runners(&mut self, h: f32) {
@@ -166,7 +168,7 @@ impl Simulation {
         self.runner_at[k] = NONE;
         self.journal.touch(k);
         if res > 0.0 {
-            self.flags[k] |= TRAIL;
+            self.trail.set(k);
             if self.force.starts(res) {
                 self.dirty.push(k as u32);
             }
@@ -206,7 +208,7 @@ impl Simulation {
         if existing <= 0.0 {
             self.mark_wet(t);
         }
-        self.flags[t] &= !TRAIL;
+        self.trail.clear(t);
         self.journal.touch(t);
         self.take_mist_at(t);
         let q = self.runner_at[t];

@@ -36,11 +36,9 @@ impl Simulation {
         let rows = (cj - reach).max(0)..=(cj + reach).min(h - 1);
         rows.filter(move |_| i0 <= i1).flat_map(move |pj| {
             let row = pj as usize * self.width;
-            let cells = &self.mass[row + i0 as usize..=row + i1 as usize];
-            (i0..)
-                .zip(cells)
-                .filter(|(_, &m)| m > 0.0)
-                .map(move |(pi, &m)| (pi, pj, row + pi as usize, m))
+            self.wet_map
+                .ones(row + i0 as usize, row + i1 as usize)
+                .map(move |k| ((k - row) as i64, pj, k, self.mass[k]))
         })
     }
 
@@ -80,7 +78,7 @@ impl Simulation {
         }
         self.mass[winner] += gained;
         // The merged droplet is a droplet of its own, no longer part of a stream.
-        self.flags[winner] &= !TRAIL;
+        self.trail.clear(winner);
         self.journal.touch(winner);
         winner
     }
@@ -107,7 +105,7 @@ impl Simulation {
             } else {
                 ADVANCING
             }
-        } else if self.flags[k] & TRAIL != 0 {
+        } else if self.trail.get(k) {
             RECEDING
         } else {
             RESTING
@@ -126,7 +124,7 @@ impl Simulation {
             v: 0.0,
             progress: 0.0,
         });
-        self.flags[k] &= !TRAIL;
+        self.trail.clear(k);
         self.journal.touch(k);
     }
 

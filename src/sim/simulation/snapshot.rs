@@ -53,9 +53,10 @@ impl Simulation {
             mass,
             affinity,
             affinity_edited,
-            flags,
+            trail,
             wet_pos: _,
             wet,
+            wet_map: _,
             runner_at: _,
             runners,
             dirty,
@@ -98,7 +99,7 @@ impl Simulation {
         for &k in wet {
             w.u32(k);
             w.f64(mass[k as usize]);
-            w.u8(flags[k as usize]);
+            w.u8(if trail.get(k as usize) { TRAIL } else { 0 });
         }
         w.u32(runners.len() as u32);
         for r in runners {
@@ -220,8 +221,10 @@ impl Simulation {
                 return Err(bad(format!("wet point {k}: mass {m}, flags {fl}")));
             }
             self.mass[k] = m;
-            self.flags[k] = fl;
             self.mark_wet(k);
+            if fl & TRAIL != 0 {
+                self.trail.set(k);
+            }
         }
         let runners = r.count("running droplets", 12, n)?;
         for _ in 0..runners {

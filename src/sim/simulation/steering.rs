@@ -49,7 +49,7 @@ impl Simulation {
                     Move::Onto {
                         idx,
                         d: w * self.affinity[idx],
-                        wet: self.mass[idx] > 0.0,
+                        wet: self.wet_map.get(idx),
                     },
                 );
             }

@@ -4,7 +4,7 @@
 //! bead along the blade; at the end of a stroke the bead is left on the
 //! lattice where the blade stands, or drained where that is off the pane.
 
-use super::{Simulation, NONE, TRAIL};
+use super::{Simulation, NONE};
 use crate::sim::wiper::{self, WiperBlade, WiperMode, LOW_CYCLE_S};
 use crate::sim::Params;
 
@@ -214,7 +214,7 @@ impl Simulation {
         if r != NONE {
             self.remove_runner(r as usize);
         }
-        self.flags[k] &= !TRAIL;
+        self.trail.clear(k);
         self.mass[k] = keep;
         self.journal.touch(k);
         if keep <= 0.0 {
