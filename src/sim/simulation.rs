@@ -150,6 +150,10 @@ pub struct Candidate {
 struct Runner {
     /// Lattice index of the point the droplet is on.
     idx: u32,
+    /// The same point as `(i, j)`: the hot loop needs both, and a division
+    /// for each droplet each sub-step costs more than keeping them.
+    i: u32,
+    j: u32,
     /// Speed, cm/s (eq. 5 and eq. 7).
     v: f32,
     /// Progress towards the next row, in rows: carried from sub-step to
@@ -512,6 +516,12 @@ impl Simulation {
         }
         for (r, run) in self.runners.iter().enumerate() {
             let k = run.idx as usize;
+            if (run.i as usize, run.j as usize) != (k % self.width, k / self.width) {
+                return Err(format!(
+                    "running droplet {r} at {k} says it is at ({}, {})",
+                    run.i, run.j
+                ));
+            }
             if self.mass[k] <= 0.0 || self.runner_at[k] != r as u32 {
                 return Err(format!(
                     "running droplet {r} at {k}: mass {}, indexed {}",

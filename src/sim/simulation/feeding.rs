@@ -48,14 +48,18 @@ impl Simulation {
         let reach = self.reach_points(0.0);
         let (ci, cj) = (x.floor() as i64, y.floor() as i64);
         let mut best: Option<(usize, f64)> = None;
-        for (pi, pj, k, m) in self.wet_around(ci, cj, reach) {
+        self.for_wet_around(ci, cj, reach, |pi, pj, k, m| {
+            // The mass first: a point lighter than the best so far needs no radius.
+            if best.is_some_and(|(_, bm)| m <= bm) {
+                return;
+            }
             // Lattice points sit at the centres of their cells.
             let (dx, dy) = ((pi as f64 + 0.5 - x) * pitch, (pj as f64 + 0.5 - y) * pitch);
             let rc = self.contact_radius_of(k);
-            if dx * dx + dy * dy <= rc * rc && best.map_or(true, |(_, bm)| m > bm) {
+            if dx * dx + dy * dy <= rc * rc {
                 best = Some((k, m));
             }
-        }
+        });
         best.map(|(k, _)| k)
     }
 

@@ -33,37 +33,53 @@ impl PointBits {
         self.words[k >> 6] >> (k & 63) & 1 != 0
     }
 
-    /// Whether any point in `k0..=k1` is wet.
+    /// Asks for the word that holds point `k` (see `running::prefetch`).
+    #[inline(always)]
+    pub(crate) fn prefetch(&self, k: usize) {
+        super::running::prefetch(&self.words, k >> 6);
+    }
+
+    /// Whether any point in `k0..=k1` is set, for a span of at most 65
+    /// points (two words at most): eq. 2's three points ahead.
     #[inline]
-    pub(crate) fn any(&self, k0: usize, k1: usize) -> bool {
+    pub(crate) fn any_near(&self, k0: usize, k1: usize) -> bool {
+        debug_assert!(k0 <= k1 && k1 - k0 <= 64);
         let (w0, w1) = (k0 >> 6, k1 >> 6);
         let lo = !0u64 << (k0 & 63);
         let hi = !0u64 >> (63 - (k1 & 63));
         if w0 == w1 {
-            return self.words[w0] & lo & hi != 0;
+            self.words[w0] & lo & hi != 0
+        } else {
+            self.words[w0] & lo != 0 || self.words[w1] & hi != 0
         }
-        self.words[w0] & lo != 0 || self.words[w0 + 1..w1].iter().any(|&w| w != 0) || self.words[w1] & hi != 0
     }
 
-    /// The wet points in `k0..=k1`, in order.
-    pub(crate) fn ones(&self, k0: usize, k1: usize) -> impl Iterator<Item = usize> + '_ {
+    /// Calls `f` with each point set in `k0..=k1`, in order.
+    #[inline]
+    pub(crate) fn for_each_one(&self, k0: usize, k1: usize, mut f: impl FnMut(usize)) {
         let (w0, w1) = (k0 >> 6, k1 >> 6);
-        (w0..=w1).flat_map(move |w| {
-            let mut bits = self.words[w];
+        for (w, &word) in self.words[w0..=w1].iter().enumerate() {
+            let w = w0 + w;
+            let mut bits = word;
             if w == w0 {
                 bits &= !0u64 << (k0 & 63);
             }
             if w == w1 {
                 bits &= !0u64 >> (63 - (k1 & 63));
             }
-            std::iter::from_fn(move || {
-                (bits != 0).then(|| {
-                    let b = bits.trailing_zeros() as usize;
-                    bits &= bits - 1;
-                    (w << 6) + b
-                })
-            })
-        })
+            while bits != 0 {
+                f((w << 6) + bits.trailing_zeros() as usize);
+                bits &= bits - 1;
+            }
+        }
+    }
+
+    /// The points set in `k0..=k1`, in order.
+    #[cfg(test)]
+    fn ones(&self, k0: usize, k1: usize) -> Vec<usize> {
+        let mut out = Vec::new();
+        self.for_each_one(k0, k1, |k| out.push(k));
+        out
     }
 }
 
@@ -84,8 +100,10 @@ mod tests {
         for k0 in 0..n {
             for k1 in k0..n.min(k0 + 140) {
                 let want: Vec<usize> = wet.iter().copied().filter(|&k| k0 <= k && k <= k1 && k != 5).collect();
-                assert_eq!(map.ones(k0, k1).collect::<Vec<_>>(), want, "{k0}..={k1}");
-                assert_eq!(map.any(k0, k1), !want.is_empty(), "{k0}..={k1}");
+                assert_eq!(map.ones(k0, k1), want, "{k0}..={k1}");
+                if k1 - k0 <= 64 {
+                    assert_eq!(map.any_near(k0, k1), !want.is_empty(), "{k0}..={k1}");
+                }
             }
             assert_eq!(map.get(k0), wet.contains(&k0) && k0 != 5);
         }

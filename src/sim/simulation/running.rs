@@ -3,6 +3,24 @@
 
 use super::*;
 
+/// How many runners ahead `move_runners` asks for a runner's mass.
+const PREFETCH_AHEAD: usize = 8;
+
+/// Asks the CPU to bring `v[k]` into cache, without waiting for it (a hint:
+/// nothing on targets without one, such as wasm).
+#[inline(always)]
+pub(super) fn prefetch<T>(v: &[T], k: usize) {
+    #[cfg(target_arch = "x86_64")]
+    if let Some(x) = v.get(k) {
+        use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+        // SAFETY: a prefetch reads nothing and cannot fault; the pointer is
+        // to a live element besides.
+        unsafe { _mm_prefetch::<_MM_HINT_T0>((x as *const T).cast()) };
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = (v, k);
+}
+
 impl Simulation {
     /// The three points eq. 2 chooses among below `(i, j)`, with their `d`.
     /// Under another force (`sim::force`): the three around it, left of it
@@ -84,7 +102,7 @@ impl Simulation {
         }
         let row = (j + 1) * self.width;
         self.wet_map
-            .any(row + i.saturating_sub(1), row + (i + 1).min(self.width - 1))
+            .any_near(row + i.saturating_sub(1), row + (i + 1).min(self.width - 1))
     }
 
     pub(super) fn move_runners(&mut self, h: f32) {
@@ -97,8 +115,21 @@ impl Simulation {
         let inv_pitch = 1.0 / p.pitch_cm;
         let mut r = 0;
         while r < self.runners.len() {
-            let k = self.runners[r].idx as usize;
-            let (i, j) = (k % self.width, k / self.width);
+            // The runners lie anywhere on the lattice, so each one's mass is a
+            // cache miss: ask for one a few runners ahead while this one moves.
+            if let Some(ahead) = self.runners.get(r + PREFETCH_AHEAD) {
+                let k = ahead.idx as usize;
+                prefetch(&self.mass, k);
+                self.wet_map.prefetch(k + self.width);
+                if ahead.progress + ahead.v * h * inv_pitch >= 1.0 {
+                    // It moves a row this sub-step: eq. 3 weighs the affinity
+                    // where it is, eq. 2 the row below.
+                    prefetch(&self.affinity, k);
+                    prefetch(&self.affinity, k + self.width);
+                }
+            }
+            let run = self.runners[r];
+            let (k, i, j) = (run.idx as usize, run.i as usize, run.j as usize);
             let ahead = self.water_ahead(i, j);
             if self.mass[k] < mcd && !ahead {
                 if !self.slow_down(r, a_dec, h) {
@@ -110,10 +141,12 @@ impl Simulation {
             }
             let run = &mut self.runners[r];
             run.progress += run.v * h * inv_pitch;
-            let mut alive = true;
+            let (mut alive, mut at) = (true, (i, j));
             while alive && self.runners[r].progress >= 1.0 {
                 self.runners[r].progress -= 1.0;
-                alive = self.move_one_row(r);
+                let target = self.next_point(at.0, at.1);
+                alive = self.move_from(r, at, target);
+                at = target.unwrap_or(at);
             }
             if alive {
                 r += 1;
@@ -134,19 +167,18 @@ impl Simulation {
         true
     }
 
-    /// Moves runner `r` one row down (eq. 2–4, 6). Returns false if the
-    /// runner is gone from index `r` (merged, drained or stopped).
-    pub(super) fn move_one_row(&mut self, r: usize) -> bool {
-        let k = self.runners[r].idx as usize;
-        let target = self.next_point(k % self.width, k / self.width);
-        self.move_to(r, target)
+    /// Moves runner `r` to `target` as eq. 2 chose it (`None`: off the pane),
+    /// leaving eq. 3's residual water behind. Returns false if the runner is
+    /// gone from index `r` (merged, drained or stopped).
+    pub(super) fn move_to(&mut self, r: usize, target: Option<(usize, usize)>) -> bool {
+        let run = self.runners[r];
+        self.move_from(r, (run.i as usize, run.j as usize), target)
     }
 
-    /// Moves runner `r` to `target` as eq. 2 chose it (`None`: off the pane),
-    /// leaving eq. 3's residual water behind.
-    pub(super) fn move_to(&mut self, r: usize, target: Option<(usize, usize)>) -> bool {
-        let k = self.runners[r].idx as usize;
-        let (i, j) = (k % self.width, k / self.width);
+    /// `move_to` for a runner known to stand at `(i, j)`.
+    pub(super) fn move_from(&mut self, r: usize, (i, j): (usize, usize), target: Option<(usize, usize)>) -> bool {
+        let k = j * self.width + i;
+        debug_assert_eq!(k, self.runners[r].idx as usize);
         let m = self.mass[k];
         let res = residual_mass(m, self.affinity[k] as f64, &self.params);
         let moved = m - res;
@@ -230,7 +262,7 @@ impl Simulation {
         // Eq. 6 with the water met at rest (v2 = 0).
         let run = &mut self.runners[r];
         run.v = (moved * v / (moved + existing)) as f32;
-        run.idx = t as u32;
+        (run.idx, run.i, run.j) = (t as u32, ti as u32, tj as u32);
         event.target_mass_before = existing;
         event.v_after = run.v;
         self.runner_at[t] = r as u32;

@@ -28,18 +28,22 @@ impl Simulation {
 
     /// Resting droplets whose footprints touch the one at `k` merge into the
     /// largest of them. Returns where the merged droplet is.
-    /// The wet points within `reach` of lattice point `(ci, cj)` (a square,
-    /// cut at the lattice's edges), row by row: `(i, j, index, mass)`.
-    pub(super) fn wet_around(&self, ci: i64, cj: i64, reach: i64) -> impl Iterator<Item = (i64, i64, usize, f64)> + '_ {
+    /// Calls `f` with each wet point within `reach` of lattice point
+    /// `(ci, cj)` (a square, cut at the lattice's edges), row by row:
+    /// `(i, j, index, mass)`.
+    #[inline]
+    pub(super) fn for_wet_around(&self, ci: i64, cj: i64, reach: i64, mut f: impl FnMut(i64, i64, usize, f64)) {
         let (w, h) = (self.width as i64, self.height as i64);
         let (i0, i1) = ((ci - reach).max(0), (ci + reach).min(w - 1));
-        let rows = (cj - reach).max(0)..=(cj + reach).min(h - 1);
-        rows.filter(move |_| i0 <= i1).flat_map(move |pj| {
+        if i0 > i1 {
+            return;
+        }
+        for pj in (cj - reach).max(0)..=(cj + reach).min(h - 1) {
             let row = pj as usize * self.width;
-            self.wet_map
-                .ones(row + i0 as usize, row + i1 as usize)
-                .map(move |k| ((k - row) as i64, pj, k, self.mass[k]))
-        })
+            self.wet_map.for_each_one(row + i0 as usize, row + i1 as usize, |k| {
+                f((k - row) as i64, pj, k, self.mass[k])
+            });
+        }
     }
 
     pub(super) fn coalesce_at(&mut self, k: usize) -> usize {
@@ -48,16 +52,20 @@ impl Simulation {
         let reach = self.reach_points(rc_k);
         let (ci, cj) = ((k % self.width) as i64, (k / self.width) as i64);
         let mut group: Vec<usize> = Vec::new();
-        for (pi, pj, q, _) in self.wet_around(ci, cj, reach) {
+        self.for_wet_around(ci, cj, reach, |pi, pj, q, _| {
             if q == k || self.runner_at[q] != NONE {
-                continue;
+                return;
+            }
+            let (dx, dy) = ((pi - ci) as f64 * pitch, (pj - cj) as f64 * pitch);
+            let dist = (dx * dx + dy * dy).sqrt();
+            if self.surely_apart(q, dist - rc_k, dist) {
+                return;
             }
             let rc_q = self.contact_radius_of(q);
-            let (dx, dy) = ((pi - ci) as f64 * pitch, (pj - cj) as f64 * pitch);
-            if (dx * dx + dy * dy).sqrt() < rc_k + rc_q {
+            if dist < rc_k + rc_q {
                 group.push(q);
             }
-        }
+        });
         if group.is_empty() {
             return k;
         }
@@ -81,6 +89,24 @@ impl Simulation {
         self.trail.clear(winner);
         self.journal.touch(winner);
         winner
+    }
+
+    /// Whether the resting water at `q` surely has a footprint radius below
+    /// `gap` (the distance `dist` to a footprint's centre less its radius),
+    /// told from its mass without a cube root: `r_c = k·m^(1/3) < gap` where
+    /// `m < (gap/k)³`, with a margin (1e-4 on the cube, 3e-5 on the radius)
+    /// far wider than `fast_cbrt`'s error (1e-6 over the masses where that is
+    /// measured) and the rounding of `gap`. Where in doubt it says no, and
+    /// the radius is taken, so what touches is decided exactly as before.
+    #[inline]
+    fn surely_apart(&self, q: usize, gap: f64, dist: f64) -> bool {
+        let m = self.mass[q];
+        if !(gap > 1e-9 * dist && (1e-9..=1e3).contains(&m)) {
+            return false;
+        }
+        let k = self.contact_k[if self.trail.get(q) { RECEDING } else { RESTING }];
+        let g = gap / k;
+        m * (1.0 + 1e-4) < g * g * g
     }
 
     /// How many lattice points away a footprint touching one of contact radius
@@ -121,6 +147,8 @@ impl Simulation {
         self.runner_at[k] = self.runners.len() as u32;
         self.runners.push(Runner {
             idx: k as u32,
+            i: (k % self.width) as u32,
+            j: (k / self.width) as u32,
             v: 0.0,
             progress: 0.0,
         });

@@ -240,6 +240,8 @@ impl Simulation {
             self.runner_at[k] = self.runners.len() as u32;
             self.runners.push(Runner {
                 idx: k as u32,
+                i: (k % self.width) as u32,
+                j: (k / self.width) as u32,
                 v,
                 progress,
             });
