@@ -496,45 +496,6 @@ impl Simulation {
         self.journal.touch(k);
     }
 
-    /// Checks the books against the masses: the wet list, its positions and
-    /// the wet map name exactly the points with water, and each running
-    /// droplet stands on water and is indexed where it stands. For tests
-    /// (it visits every point); the inner surface's lattice too.
-    #[doc(hidden)]
-    pub fn check_books(&self) -> Result<(), String> {
-        for (k, &m) in self.mass.iter().enumerate() {
-            let listed = self.wet_pos[k] != NONE;
-            if (m > 0.0) != listed || listed != self.wet_map.get(k) || !(m >= 0.0) {
-                return Err(format!(
-                    "point {k}: mass {m}, listed {listed}, mapped {}",
-                    self.wet_map.get(k)
-                ));
-            }
-            if listed && self.wet[self.wet_pos[k] as usize] as usize != k {
-                return Err(format!("point {k}: its place in the wet list holds another"));
-            }
-        }
-        for (r, run) in self.runners.iter().enumerate() {
-            let k = run.idx as usize;
-            if (run.i as usize, run.j as usize) != (k % self.width, k / self.width) {
-                return Err(format!(
-                    "running droplet {r} at {k} says it is at ({}, {})",
-                    run.i, run.j
-                ));
-            }
-            if self.mass[k] <= 0.0 || self.runner_at[k] != r as u32 {
-                return Err(format!(
-                    "running droplet {r} at {k}: mass {}, indexed {}",
-                    self.mass[k], self.runner_at[k]
-                ));
-            }
-        }
-        match &self.inside {
-            Some(inside) => inside.check_books(),
-            None => Ok(()),
-        }
-    }
-
     pub(super) fn index(&self, i: usize, j: usize) -> Option<usize> {
         (i < self.width && j < self.height).then(|| j * self.width + i)
     }
