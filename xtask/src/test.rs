@@ -151,8 +151,12 @@ fn e2e_stage(filters: &[&str], artifacts: &std::path::Path) -> Result {
     } else {
         files.push("tests/e2e/".into());
     }
+    // Two files at a time: a test spends much of its time waiting on the
+    // page's frames, so two browsers share the two cores (measured: the
+    // suite's files in 643 s against about 750 s one at a time). Every wait
+    // is on progress, not on the clock, so a slower page only waits longer.
     run(Command::new("node")
-        .args(["--test", "--test-concurrency=1"])
+        .args(["--test", "--test-concurrency=2"])
         .args(&files)
         .env("RAINPANE_URL", format!("http://127.0.0.1:{port}/"))
         .env("RAINPANE_ARTIFACTS", artifacts)
