@@ -155,8 +155,10 @@ fn e2e_stage(filters: &[&str], artifacts: &std::path::Path) -> Result {
     // page's frames, so two browsers share the two cores (measured: the
     // suite's files in 643 s against about 750 s one at a time). Every wait
     // is on progress, not on the clock, so a slower page only waits longer.
+    let jobs = std::env::var("RAINPANE_E2E_JOBS").unwrap_or_else(|_| "2".into());
     run(Command::new("node")
-        .args(["--test", "--test-concurrency=2"])
+        .arg("--test")
+        .arg(format!("--test-concurrency={jobs}"))
         .args(&files)
         .env("RAINPANE_URL", format!("http://127.0.0.1:{port}/"))
         .env("RAINPANE_ARTIFACTS", artifacts)
