@@ -181,11 +181,7 @@ for (const backend of ['webgl2', 'webgpu']) {
   });
 }
 
-test('a hundred removals and moves and a hundred hidings leave memory and GPU devices bounded', async (t) => {
-  // Hidings where the GPU was not given back in time: a known fault (a
-  // hidden pane sometimes keeps its device; the state is in the message).
-  // The test says so as a TODO rather than failing while it is looked into.
-  const missed = [];
+test('a hundred removals and moves and a hundred hidings leave memory and GPU devices bounded', async () => {
   const { page, errors } = await chromium.open('embed.html?backend=webgl2&preset=fig11', { width: 480, height: 300 },
     () => window.rainpane?.ready && window.rainpane.stats().frames > 2, true);
   // The wasm instance's memory, from its exports (the glue's init returns them).
@@ -194,9 +190,7 @@ test('a hundred removals and moves and a hundred hidings leave memory and GPU de
     heap: performance.memory ? performance.memory.usedJSHeapSize : 0,
     live: window.__gpu.live(),
   }));
-  const drawn = () => window.rainpane.stats().frames;
   const cycle = async (kind, k) => {
-    const before = await page.evaluate(drawn);
     const release = k % 10 === 0; // every tenth time away long enough to give the GPU back
     await page.evaluate(([kind, release]) => {
       const p = window.rainpane;
@@ -207,15 +201,19 @@ test('a hundred removals and moves and a hundred hidings leave memory and GPU de
     const at = `${kind} ${k}`;
     const why = (e) => { throw new Error(`${at}: ${e.message}\n${page.logs.slice(-5).join('\n')}`); };
     if (release) {
-      await waitFrames(page, () => window.rainpane.stats().gpuReleased, { what: `${at}: the GPU given back`, state: paneState })
-        .catch((e) => { if (kind !== 'hide') throw e; missed.push(e.message.split('\n')[0]); });
+      await waitFrames(page, () => window.rainpane.stats().gpuReleased, { what: `${at}: the GPU given back`, state: paneState });
     }
-    await page.evaluate(([kind, k]) => {
+    // The frames drawn once it is back, counted from the moment it comes
+    // back: frames drawn before its observers noticed it go would otherwise
+    // pass for drawing again, and the next cycle would start on a pane
+    // that still thinks it is away.
+    const before = await page.evaluate(([kind, k]) => {
       const p = window.rainpane;
       if (kind === 'remove') (k % 2 ? document.body : document.documentElement).appendChild(p);
       else p.style.display = '';
+      return p.stats().frames;
     }, [kind, k]);
-    await waitFor(page, (n) => { const s = window.rainpane.stats(); return !s.gpuReleased && s.frames > n; }, { arg: before, progress: paneFrames, what: `${at}: drawing again` }).catch(why);
+    await waitFor(page, (n) => { const s = window.rainpane.stats(); return s.visible && !s.gpuReleased && s.frames > n; }, { arg: before, progress: paneFrames, what: `${at}: drawing again` }).catch(why);
   };
   for (let k = 0; k < 10; k++) await cycle('remove', k + 1); // warm-up
   const warm = await sample();
@@ -228,8 +226,4 @@ test('a hundred removals and moves and a hundred hidings leave memory and GPU de
   if (warm.heap) assert.ok(end.heap <= warm.heap * 2 + 16 * 2 ** 20, `JS heap bounded: ${warm.heap} → ${end.heap}`);
   assert.deepEqual(errors, []);
   await page.close();
-  if (missed.length) {
-    t.diagnostic(missed.join('\n'));
-    t.todo(`a hidden pane kept its GPU ${missed.length} of 10 times`);
-  }
 });
