@@ -99,7 +99,9 @@ export function pump(el, frame) {
   let on = true;
   if (el instanceof HTMLVideoElement && el.requestVideoFrameCallback) {
     const next = () => el.requestVideoFrameCallback(() => { if (on) { frame(); next(); } });
-    frame();
+    // Its current frame now if it has one decoded; else its first one comes
+    // with the callback.
+    if (el.readyState >= HTMLMediaElement.HAVE_CURRENT_DATA) frame();
     next();
   } else if (el instanceof HTMLImageElement) {
     frame();

@@ -151,11 +151,11 @@ fn e2e_stage(filters: &[&str], artifacts: &std::path::Path) -> Result {
     } else {
         files.push("tests/e2e/".into());
     }
-    // Two files at a time: a test spends much of its time waiting on the
-    // page's frames, so two browsers share the two cores (measured: the
-    // suite's files in 643 s against about 750 s one at a time). Every wait
-    // is on progress, not on the clock, so a slower page only waits longer.
-    let jobs = std::env::var("RAINPANE_E2E_JOBS").unwrap_or_else(|_| "2".into());
+    // One file at a time unless RAINPANE_E2E_JOBS says more: two share the
+    // two cores for a little less time (643 s against about 750 s on this
+    // project's machine), and the pages, slower then, meet races a quiet
+    // page does not (a video's first frame not yet decoded).
+    let jobs = std::env::var("RAINPANE_E2E_JOBS").unwrap_or_else(|_| "1".into());
     run(Command::new("node")
         .arg("--test")
         .arg(format!("--test-concurrency={jobs}"))

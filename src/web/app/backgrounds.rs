@@ -114,7 +114,10 @@ impl RainApp {
     /// The source's current frame into the live background, straight from
     /// the element (`copyExternalImageToTexture` on WebGPU, `texSubImage2D`
     /// on WebGL2, both through wgpu): an `HTMLVideoElement`,
-    /// `HTMLCanvasElement`, `HTMLImageElement` or `ImageBitmap`.
+    /// `HTMLCanvasElement`, `HTMLImageElement` or `ImageBitmap`. A video
+    /// with no frame decoded yet (`readyState` below `HAVE_CURRENT_DATA`,
+    /// as right after `play()` on a busy machine) gives nothing: the browser
+    /// refuses the copy, and wgpu would panic on it.
     #[wasm_bindgen(js_name = liveFrame)]
     pub fn live_frame(&mut self, source: JsValue) -> Result<(), JsError> {
         use wasm_bindgen::JsCast;
@@ -122,6 +125,9 @@ impl RainApp {
             return Err(JsError::new("no live source: call setLiveSource first"));
         };
         let source = if let Some(v) = source.dyn_ref::<web_sys::HtmlVideoElement>() {
+            if v.ready_state() < web_sys::HtmlMediaElement::HAVE_CURRENT_DATA {
+                return Ok(());
+            }
             wgpu::ExternalImageSource::HTMLVideoElement(v.clone())
         } else if let Some(c) = source.dyn_ref::<web_sys::HtmlCanvasElement>() {
             wgpu::ExternalImageSource::HTMLCanvasElement(c.clone())
