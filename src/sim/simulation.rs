@@ -161,6 +161,26 @@ struct Runner {
     progress: f32,
 }
 
+impl Runner {
+    /// A runner at lattice index `k` of a lattice `width` points wide.
+    fn at(k: usize, width: usize, v: f32, progress: f32) -> Runner {
+        let mut r = Runner {
+            idx: 0,
+            i: 0,
+            j: 0,
+            v,
+            progress,
+        };
+        r.place(k % width, k / width, width);
+        r
+    }
+
+    /// Puts it at `(i, j)`, its lattice index with it.
+    fn place(&mut self, i: usize, j: usize, width: usize) {
+        (self.idx, self.i, self.j) = ((j * width + i) as u32, i as u32, j as u32);
+    }
+}
+
 /// The lattice simulation of §2.1.
 #[derive(Clone, Debug)]
 pub struct Simulation {

@@ -262,7 +262,7 @@ impl Simulation {
         // Eq. 6 with the water met at rest (v2 = 0).
         let run = &mut self.runners[r];
         run.v = (moved * v / (moved + existing)) as f32;
-        (run.idx, run.i, run.j) = (t as u32, ti as u32, tj as u32);
+        run.place(ti, tj, self.width);
         event.target_mass_before = existing;
         event.v_after = run.v;
         self.runner_at[t] = r as u32;

@@ -145,13 +145,7 @@ impl Simulation {
 
     pub(super) fn start_runner(&mut self, k: usize) {
         self.runner_at[k] = self.runners.len() as u32;
-        self.runners.push(Runner {
-            idx: k as u32,
-            i: (k % self.width) as u32,
-            j: (k / self.width) as u32,
-            v: 0.0,
-            progress: 0.0,
-        });
+        self.runners.push(Runner::at(k, self.width, 0.0, 0.0));
         self.trail.clear(k);
         self.journal.touch(k);
     }

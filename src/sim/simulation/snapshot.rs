@@ -238,13 +238,7 @@ impl Simulation {
                 return Err(bad(format!("running droplet at {k}: speed {v}, progress {progress}")));
             }
             self.runner_at[k] = self.runners.len() as u32;
-            self.runners.push(Runner {
-                idx: k as u32,
-                i: (k % self.width) as u32,
-                j: (k / self.width) as u32,
-                v,
-                progress,
-            });
+            self.runners.push(Runner::at(k, self.width, v, progress));
         }
         let dirty = r.count("points to settle", 4, n.max(1) * 4)?;
         for _ in 0..dirty {
