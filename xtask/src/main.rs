@@ -179,7 +179,15 @@ pub(crate) fn run(cmd: &mut Command) -> Result {
     if cmd.get_current_dir().is_none() {
         cmd.current_dir(root());
     }
+    let started = std::time::Instant::now();
     let status = cmd.status().map_err(|e| format!("cannot start {shown}: {e}"))?;
+    // Each long command's time in the log: where a slow suite spends it.
+    let took = started.elapsed().as_secs_f64();
+    if took >= 5.0 {
+        let program = cmd.get_program().to_string_lossy();
+        eprintln!("xtask: {took:.0} s for {} {}", program.rsplit('/').next().unwrap_or(&program),
+            cmd.get_args().next().map(|a| a.to_string_lossy()).unwrap_or_default());
+    }
     if status.success() {
         Ok(())
     } else {

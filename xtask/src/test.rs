@@ -1,6 +1,6 @@
-//! `cargo xtask test`: every test, in order — native, wasm-bindgen-test in
-//! headless Chromium and Firefox, the end-to-end suite against the built
-//! page (Chromium, with its core on Firefox and WebKitGTK too), and the npm
+//! `cargo xtask test`: every test, in order — native, the page's build,
+//! wasm-bindgen-test in headless Chromium and Firefox, the end-to-end suite
+//! against the built page (Chromium, with its core on Firefox and WebKitGTK too), and the npm
 //! package as a user installs it.
 
 use std::path::PathBuf;
@@ -68,10 +68,8 @@ pub(crate) fn test(args: &[String]) -> Result {
             run(Command::new(cargo()).args(["test", "--workspace"]))
         })?;
     }
-    if runs("wasm") {
-        timed("wasm", &mut wasm_stage)?;
-    }
     let artifacts = root().join("artifacts").join("e2e");
+    // Before the wasm stage, whose release test build reuses its crates.
     if runs("e2e") || runs("engines") || runs("consumer") {
         timed("build and type check", &mut || {
             ensure_engines()?;
@@ -80,6 +78,9 @@ pub(crate) fn test(args: &[String]) -> Result {
             published_without_hooks()?;
             typecheck()
         })?;
+    }
+    if runs("wasm") {
+        timed("wasm", &mut wasm_stage)?;
     }
     if runs("e2e") || runs("engines") {
         timed("e2e", &mut || e2e_stage(&filters, &artifacts))?;
@@ -259,12 +260,18 @@ fn ensure_e2e_fixtures() -> Result<PathBuf> {
 /// `cmd` (cargo, or a wrapper that runs it) made to run the crate's
 /// wasm-bindgen tests (`tests/web.rs`); the caller names the driver.
 fn wasm_tests(mut cmd: Command) -> Command {
+    // The release profile and the WebGL2 build's features: the tests run
+    // against the code that ships, and reuse the crates `cargo xtask build`
+    // compiled for www/pkg-webgl (a test build of its own costs about four
+    // minutes here).
     cmd.args([
         "test",
+        "--release",
         "--target",
         WASM_TARGET,
         "-p",
         "rainpane",
+        "--no-default-features",
         "--features",
         "webgl",
         "--test",
