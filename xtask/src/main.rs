@@ -242,7 +242,11 @@ pub(crate) fn build_web(release: bool, bench: bool) -> Result {
     } else {
         None
     };
-    for (webgl, dir) in [(false, "pkg"), (true, "pkg-webgl")] {
+    // The WebGL2 build first: its wasm-bindgen and wasm-opt, the longer
+    // ones, run on a thread of their own while cargo builds the WebGPU one
+    // (cargo's last crate and link use one core of two).
+    let mut finishing = Vec::new();
+    for (webgl, dir) in [(true, "pkg-webgl"), (false, "pkg")] {
         let mut build = Command::new(cargo());
         build.args(["build", "--lib", "--target", WASM_TARGET, "-p", "rainpane"]);
         if release {
@@ -261,39 +265,53 @@ pub(crate) fn build_web(release: bool, bench: bool) -> Result {
         build.args(["--no-default-features", "--features", features]);
         run(&mut build)?;
         let profile = if release { "release" } else { "debug" };
-        let wasm = target_dir().join(WASM_TARGET).join(profile).join("rainpane.wasm");
-        let out = root().join("www").join(dir);
-        run(Command::new(cargo_bin("wasm-bindgen"))
-            // Its types beside it: `tsc` checks the element against them.
-            .args(["--target", "web", "--out-dir"])
-            .arg(&out)
-            .arg(&wasm))?;
-        let bg = out.join("rainpane_bg.wasm");
-        if let Some(opt) = &wasm_opt {
-            let level = if webgl { "-Oz" } else { "-O3" };
-            // The features rustc's wasm32 target emits by default.
-            run(Command::new(opt)
-                .arg(level)
-                .args([
-                    "--enable-bulk-memory",
-                    "--enable-nontrapping-float-to-int",
-                    "--enable-sign-ext",
-                    "--enable-mutable-globals",
-                    "--enable-reference-types",
-                    "--enable-multivalue",
-                ])
-                .arg(&bg)
-                .arg("-o")
-                .arg(&bg))?;
-        }
-        let size = std::fs::metadata(&bg).map(|m| m.len()).unwrap_or(0);
-        eprintln!(
-            "xtask: built www/{dir} ({} KB of wasm{})",
-            size / 1024,
-            if wasm_opt.is_some() { ", wasm-opt" } else { "" }
-        );
+        let built = target_dir().join(WASM_TARGET).join(profile).join("rainpane.wasm");
+        // A copy of its own: the next build writes the same file.
+        let wasm = target_dir().join(WASM_TARGET).join(profile).join(format!("rainpane-{dir}.wasm"));
+        std::fs::copy(&built, &wasm).map_err(|e| format!("{}: {e}", built.display()))?;
+        let wasm_opt = wasm_opt.clone();
+        finishing.push(std::thread::spawn(move || finish_build(&wasm, dir, webgl, wasm_opt.as_deref())));
+    }
+    for t in finishing {
+        t.join().map_err(|_| "xtask: a build's wasm-bindgen step panicked".to_string())??;
     }
     vendor_mediabunny();
+    Ok(())
+}
+
+/// A build's wasm made into www/`dir`: wasm-bindgen's glue and types, then
+/// wasm-opt where it is installed.
+fn finish_build(wasm: &Path, dir: &str, webgl: bool, wasm_opt: Option<&Path>) -> Result {
+    let out = root().join("www").join(dir);
+    run(Command::new(cargo_bin("wasm-bindgen"))
+        // Its types beside it: `tsc` checks the element against them.
+        .args(["--target", "web", "--out-name", "rainpane", "--out-dir"])
+        .arg(&out)
+        .arg(wasm))?;
+    let bg = out.join("rainpane_bg.wasm");
+    if let Some(opt) = wasm_opt {
+        let level = if webgl { "-Oz" } else { "-O3" };
+        // The features rustc's wasm32 target emits by default.
+        run(Command::new(opt)
+            .arg(level)
+            .args([
+                "--enable-bulk-memory",
+                "--enable-nontrapping-float-to-int",
+                "--enable-sign-ext",
+                "--enable-mutable-globals",
+                "--enable-reference-types",
+                "--enable-multivalue",
+            ])
+            .arg(&bg)
+            .arg("-o")
+            .arg(&bg))?;
+    }
+    let size = std::fs::metadata(&bg).map(|m| m.len()).unwrap_or(0);
+    eprintln!(
+        "xtask: built www/{dir} ({} KB of wasm{})",
+        size / 1024,
+        if wasm_opt.is_some() { ", wasm-opt" } else { "" }
+    );
     Ok(())
 }
 

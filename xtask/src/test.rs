@@ -152,11 +152,12 @@ fn e2e_stage(filters: &[&str], artifacts: &std::path::Path) -> Result {
     } else {
         files.push("tests/e2e/".into());
     }
-    // One file at a time unless RAINPANE_E2E_JOBS says more: two share the
-    // two cores for a little less time (643 s against about 750 s on this
-    // project's machine), and the pages, slower then, meet races a quiet
-    // page does not (a video's first frame not yet decoded).
-    let jobs = std::env::var("RAINPANE_E2E_JOBS").unwrap_or_else(|_| "1".into());
+    // Two files at a time unless RAINPANE_E2E_JOBS says otherwise: the
+    // stage is bound by the CPU (SwiftShader draws every frame), but one
+    // file leaves a core idle while a page loads or a browser starts (695 s
+    // against 804 s for one at a time on this project's 2-core machine;
+    // docs/testing.md). The slower pages are the harder test.
+    let jobs = std::env::var("RAINPANE_E2E_JOBS").unwrap_or_else(|_| "2".into());
     run(Command::new("node")
         .arg("--test")
         .arg(format!("--test-concurrency={jobs}"))
