@@ -185,8 +185,11 @@ pub(crate) fn run(cmd: &mut Command) -> Result {
     let took = started.elapsed().as_secs_f64();
     if took >= 5.0 {
         let program = cmd.get_program().to_string_lossy();
-        eprintln!("xtask: {took:.0} s for {} {}", program.rsplit('/').next().unwrap_or(&program),
-            cmd.get_args().next().map(|a| a.to_string_lossy()).unwrap_or_default());
+        eprintln!(
+            "xtask: {took:.0} s for {} {}",
+            program.rsplit('/').next().unwrap_or(&program),
+            cmd.get_args().next().map(|a| a.to_string_lossy()).unwrap_or_default()
+        );
     }
     if status.success() {
         Ok(())
@@ -264,16 +267,21 @@ pub(crate) fn build_web(release: bool, bench: bool) -> Result {
         };
         build.args(["--no-default-features", "--features", features]);
         run(&mut build)?;
-        let profile = if release { "release" } else { "debug" };
-        let built = target_dir().join(WASM_TARGET).join(profile).join("rainpane.wasm");
+        let built_in = target_dir()
+            .join(WASM_TARGET)
+            .join(if release { "release" } else { "debug" });
+        let built = built_in.join("rainpane.wasm");
         // A copy of its own: the next build writes the same file.
-        let wasm = target_dir().join(WASM_TARGET).join(profile).join(format!("rainpane-{dir}.wasm"));
+        let wasm = built_in.join(format!("rainpane-{dir}.wasm"));
         std::fs::copy(&built, &wasm).map_err(|e| format!("{}: {e}", built.display()))?;
         let wasm_opt = wasm_opt.clone();
-        finishing.push(std::thread::spawn(move || finish_build(&wasm, dir, webgl, wasm_opt.as_deref())));
+        finishing.push(std::thread::spawn(move || {
+            finish_build(&wasm, dir, webgl, wasm_opt.as_deref())
+        }));
     }
     for t in finishing {
-        t.join().map_err(|_| "xtask: a build's wasm-bindgen step panicked".to_string())??;
+        t.join()
+            .map_err(|_| "xtask: a build's wasm-bindgen step panicked".to_string())??;
     }
     vendor_mediabunny();
     Ok(())
