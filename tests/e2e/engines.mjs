@@ -1,14 +1,15 @@
 // The three browser engines behind one small interface, for the tests that
 // run on each (engines.test.mjs): Chromium (Debian's, by playwright-core),
 // Firefox ESR (WebDriver BiDi, by puppeteer-core) and WebKitGTK's
-// MiniBrowser (classic W3C WebDriver: WebKitWebDriver, spoken to here with
-// fetch). A page offers evaluate(fn, arg) (fn may be async; what it returns
+// MiniBrowser (classic W3C WebDriver: WebKitWebDriver, spoken to here over
+// plain HTTP). A page offers evaluate(fn, arg) (fn may be async; what it returns
 // must be JSON), waitFor(fn, arg, what), screenshot(file) and close();
 // open(path, size, base) opens base + path (the suite's server by default).
 // Firefox and WebKit draw into an Xvfb display started here (Mesa's
 // llvmpipe behind WebGL2, no GPU).
 import { spawn } from 'node:child_process';
 import { existsSync, writeFileSync } from 'node:fs';
+import { request } from 'node:http';
 import { launch as launchChromium, url } from './helpers.mjs';
 
 export const ENGINES = ['chromium', 'firefox', 'webkit'];
@@ -98,46 +99,77 @@ async function firefox() {
   };
 }
 
+/** Thrown where an engine stops answering: its process is stuck, not the page's test. */
+export class EngineHung extends Error {}
+
+/**
+ * One WebDriver command as JSON over plain HTTP, with no time limit but
+ * `limitMs`: past it the engine counts as stuck (EngineHung). fetch is not
+ * used because its own headers timeout (300 s) would end a long script
+ * call with nothing but "fetch failed".
+ */
+function wdRequest(base, method, path, body, limitMs) {
+  return new Promise((resolve, reject) => {
+    const data = body === undefined ? undefined : JSON.stringify(body);
+    const req = request(base + path, { method, headers: { 'content-type': 'application/json', ...(data ? { 'content-length': Buffer.byteLength(data) } : {}) } }, (res) => {
+      let text = '';
+      res.setEncoding('utf8');
+      res.on('data', (c) => { text += c; });
+      res.on('end', () => {
+        let j;
+        try { j = JSON.parse(text); } catch { return reject(new Error(`WebDriver ${method} ${path}: HTTP ${res.statusCode}, not JSON: ${text.slice(0, 200)}`)); }
+        if (res.statusCode >= 400) return reject(new Error(`WebDriver ${method} ${path}: ${j.value?.message || JSON.stringify(j.value)}`));
+        resolve(j.value);
+      });
+    });
+    req.setTimeout(limitMs, () => req.destroy(new EngineHung(`WebKit did not answer ${method} ${path.replace(/^\/session\/[^/]+/, '')} in ${Math.round(limitMs / 1000)} s: its web process is stuck`)));
+    req.on('error', reject);
+    req.end(data);
+  });
+}
+
+/** The longest one script call may take in WebKit (RAINPANE_WEBKIT_SCRIPT_MS to try the harness); a check's own waits are shorter. */
+const SCRIPT_MS = Number(process.env.RAINPANE_WEBKIT_SCRIPT_MS) || 240000;
+
 async function webkit() {
   const port = 4400 + Math.floor(Math.random() * 500);
-  const driver = spawn(WEBKIT_DRIVER, [`--port=${port}`], { stdio: process.env.RAINPANE_WEBKIT_LOG ? 'inherit' : 'ignore', env: { ...process.env, DISPLAY: await display() } });
+  // A process group of its own, so that a stuck MiniBrowser and its web
+  // process go with the driver.
+  const driver = spawn(WEBKIT_DRIVER, [`--port=${port}`], { detached: true, stdio: process.env.RAINPANE_WEBKIT_LOG ? 'inherit' : 'ignore', env: { ...process.env, DISPLAY: await display() } });
+  const kill = () => { try { process.kill(-driver.pid, 'SIGKILL'); } catch { /* gone already */ } };
+  process.on('exit', kill);
   const base = `http://127.0.0.1:${port}`;
-  const wd = async (method, path, body) => {
-    const r = await fetch(base + path, { method, headers: { 'content-type': 'application/json' }, body: body === undefined ? undefined : JSON.stringify(body) });
-    const j = await r.json();
-    if (!r.ok) throw new Error(`WebDriver ${method} ${path}: ${j.value?.message || JSON.stringify(j.value)}`);
-    return j.value;
-  };
-  await poll(() => fetch(`${base}/status`).then(() => true, () => false), 'WebKitWebDriver', 20000);
+  const wd = (method, path, body, limitMs = 60000) => wdRequest(base, method, path, body, limitMs);
+  await poll(() => wd('GET', '/status', undefined, 5000).then(() => true, () => false), 'WebKitWebDriver', 20000);
   const s = await wd('POST', '/session', {
     capabilities: { alwaysMatch: { 'webkitgtk:browserOptions': { binary: MINIBROWSER, args: ['--automation'] } } },
-  });
+  }, 120000);
   const sid = s.sessionId;
-  await wd('POST', `/session/${sid}/timeouts`, { script: 600000, pageLoad: 300000 });
+  await wd('POST', `/session/${sid}/timeouts`, { script: SCRIPT_MS, pageLoad: 120000 });
   const evaluate = async (fn, arg) => {
     const script = `const done = arguments[arguments.length - 1];
       Promise.resolve().then(() => ${call(fn)}(arguments[0]))
         .then((v) => done({ ok: v === undefined ? null : v }), (e) => done({ err: String((e && e.message) || e) }));`;
-    const r = await wd('POST', `/session/${sid}/execute/async`, { script, args: [arg ?? null] });
+    const r = await wd('POST', `/session/${sid}/execute/async`, { script, args: [arg ?? null] }, SCRIPT_MS + 30000);
     if (r && 'err' in r) throw new Error(r.err);
     return r?.ok;
   };
   return {
     version: `WebKitGTK ${s.capabilities.browserVersion} (MiniBrowser)`,
     async open(path, size, base = url) {
-      await wd('POST', `/session/${sid}/window/rect`, { width: size.width, height: size.height }).catch(() => {});
-      await wd('POST', `/session/${sid}/url`, { url: base + path });
+      await wd('POST', `/session/${sid}/window/rect`, { width: size.width, height: size.height }).catch((e) => { if (e instanceof EngineHung) throw e; });
+      await wd('POST', `/session/${sid}/url`, { url: base + path }, 150000);
       return {
         errors: [],
         evaluate,
-        waitFor: (fn, arg, what, limitMs = 240000) => poll(() => evaluate(fn, arg).catch(() => false), what, limitMs),
+        waitFor: (fn, arg, what, limitMs = 240000) => poll(() => evaluate(fn, arg).catch((e) => { if (e instanceof EngineHung) throw e; return false; }), what, limitMs),
         screenshot: async (file) => writeFileSync(file, Buffer.from(await wd('GET', `/session/${sid}/screenshot`), 'base64')),
         close: () => wd('POST', `/session/${sid}/url`, { url: 'about:blank' }),
       };
     },
     async close() {
-      await wd('DELETE', `/session/${sid}`).catch(() => {});
-      driver.kill();
+      await wd('DELETE', `/session/${sid}`, undefined, 20000).catch(() => {});
+      kill();
     },
   };
 }

@@ -12,7 +12,7 @@
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync, writeFileSync, readFileSync } from 'node:fs';
-import { ENGINES, launchEngine, stopDisplay } from './engines.mjs';
+import { ENGINES, EngineHung, launchEngine, stopDisplay } from './engines.mjs';
 import { out } from './helpers.mjs';
 
 const ONLY = process.env.RAINPANE_ENGINES ? process.env.RAINPANE_ENGINES.split(',') : ENGINES;
@@ -57,16 +57,30 @@ for (const engine of ONLY) describe(engine, () => {
   let browser = null;
   let page = null;
   const cells = (table[engine] ||= {});
-  const check = (name, f) => test(`${engine}: ${name}`, { skip: KNOWN_CRASHES[engine]?.[name]?.[0] }, async () => {
+  // An engine whose own process stops answering (EngineHung) is started
+  // afresh, and the check runs once more there; the cell says so. Any other
+  // failure, or a second hang, fails the check.
+  const check = (name, f) => test(`${engine}: ${name}`, { skip: KNOWN_CRASHES[engine]?.[name]?.[0] }, async (t) => {
     assert.ok(browser, `${engine} did not start`);
-    try {
-      cells[name] = await f();
-    } catch (e) {
-      cells[name] = `✗ ${String(e.message).split('\n')[0].slice(0, 80)}`;
-      // What the page said on its console (a Rust panic's message among it).
-      const said = await page?.evaluate(() => window.__said ?? []).catch(() => []);
-      if (said?.length) e.message += `\n  the page said: ${said.slice(-5).join('\n  ')}`;
-      throw e;
+    for (let attempt = 1; ; attempt++) {
+      try {
+        cells[name] = await f();
+        if (attempt > 1) cells[name] += ` (after a restart: ${engine}'s process hung once)`;
+        return;
+      } catch (e) {
+        if (e instanceof EngineHung && attempt === 1) {
+          t.diagnostic(`${engine} hung in "${name}" (${e.message}); started afresh, the check runs again`);
+          await Promise.race([browser.close().catch(() => {}), new Promise((r) => setTimeout(r, 30000))]);
+          browser = null;
+          await startEngine();
+          continue;
+        }
+        cells[name] = `✗ ${String(e.message).split('\n')[0].slice(0, 80)}`;
+        // What the page said on its console (a Rust panic's message among it).
+        const said = e instanceof EngineHung ? [] : await page?.evaluate(() => window.__said ?? []).catch(() => []);
+        if (said?.length) e.message += `\n  the page said: ${said.slice(-5).join('\n  ')}`;
+        throw e;
+      }
     }
   });
   const waitSteps = async (n) => {
@@ -74,7 +88,8 @@ for (const engine of ONLY) describe(engine, () => {
     await page.waitFor((t) => window.rainpane.stats().steps >= t, s + n, `${n} more steps`);
   };
 
-  before(async () => {
+  /** The engine, and the page most checks share, started and drawing. */
+  async function startEngine() {
     browser = await launchEngine(engine);
     versions[engine] = browser.version;
     page = await browser.open('embed.html?preset=fig12&seed=3&render-scale=full', SIZE);
@@ -89,7 +104,8 @@ for (const engine of ONLY) describe(engine, () => {
       return true;
     });
     await started(page, `${engine}: the pane started`);
-  });
+  }
+  before(startEngine);
   after(async () => {
     await browser?.close();
   });
@@ -326,8 +342,9 @@ for (const engine of ONLY) describe(engine, () => {
   check('element life', async () => {
     const r = await page.evaluate(async () => {
       const pane = window.rainpane;
-      const frames = (n) => new Promise((res) => { let k = 0; const f = () => (++k >= n ? res() : requestAnimationFrame(f)); requestAnimationFrame(f); });
-      const until = async (f) => { for (let k = 0; k < 6000 && !f(); k++) await new Promise((res) => setTimeout(res, 50)); return f(); };
+      // Each wait bounded well inside one script call, and what it saw kept.
+      const until = async (f, ms = 60000) => { const t0 = performance.now(); while (!f() && performance.now() - t0 < ms) await new Promise((res) => setTimeout(res, 50)); return f(); };
+      const seen = () => { const s = pane.stats(); return { steps: s.steps, frames: s.frames, gpuReleased: s.gpuReleased, visible: s.visible, connected: pane.isConnected }; };
       const s0 = pane.stats();
       // Removed and put back at once, then moved under another parent.
       pane.remove();
@@ -335,8 +352,7 @@ for (const engine of ONLY) describe(engine, () => {
       const box = document.createElement('div');
       document.body.append(box);
       box.append(pane);
-      await until(() => pane.stats().steps > s0.steps + 3);
-      const s1 = pane.stats();
+      const moved = await until(() => pane.stats().steps > s0.steps + 3);
       // Away longer than releaseDelayMs: the GPU given back, the same water when it returns.
       pane.releaseDelayMs = 100;
       pane.remove();
@@ -344,12 +360,13 @@ for (const engine of ONLY) describe(engine, () => {
       const away = pane.stats();
       box.append(pane);
       const back = await until(() => !pane.stats().gpuReleased && pane.stats().steps > away.steps + 3);
-      await frames(2);
+      const f = pane.stats().frames;
+      const drawn = await until(() => pane.stats().frames >= f + 2);
       const s2 = pane.stats();
       pane.releaseDelayMs = 3000;
-      return { moved: s1.steps > s0.steps, released, back, kept: s2.fedMass >= away.fedMass && s2.time >= away.time, backend: s2.backend };
+      return { moved, released, back, drawn, kept: s2.fedMass >= away.fedMass && s2.time >= away.time, at: seen() };
     });
-    assert.deepEqual(r, { moved: true, released: true, back: true, kept: true, backend: r.backend });
+    assert.deepEqual({ ...r, at: undefined }, { moved: true, released: true, back: true, drawn: true, kept: true, at: undefined }, JSON.stringify(r));
     return '✓';
   });
 

@@ -125,46 +125,59 @@ fn wasm_stage() -> Result {
 fn e2e_stage(filters: &[&str], artifacts: &std::path::Path) -> Result {
     let clip = ensure_e2e_fixtures()?;
     let port = spawn_server()?;
-    let mut files: Vec<String> = Vec::new();
-    if !filters.is_empty() {
-        let dir = root().join("tests").join("e2e");
-        let mut all: Vec<String> = std::fs::read_dir(&dir)
-            .map_err(|e| format!("{}: {e}", dir.display()))?
-            .filter_map(|e| e.ok()?.file_name().into_string().ok())
-            .filter(|n| n.ends_with(".test.mjs"))
-            .collect();
-        all.sort();
-        for f in filters {
-            // `!name`: every file but those that match it.
-            let picked: Vec<&String> = match f.strip_prefix('!') {
-                Some(not) => all.iter().filter(|n| !n.contains(not)).collect(),
-                None => all.iter().filter(|n| n.contains(f)).collect(),
-            };
-            if picked.is_empty() {
-                return Err(format!(
-                    "no end-to-end test file matches {f:?} (tests/e2e: {})",
-                    all.join(", ")
-                ));
-            }
-            files.extend(picked.into_iter().map(|n| format!("tests/e2e/{n}")));
+    let dir = root().join("tests").join("e2e");
+    let mut all: Vec<String> = std::fs::read_dir(&dir)
+        .map_err(|e| format!("{}: {e}", dir.display()))?
+        .filter_map(|e| e.ok()?.file_name().into_string().ok())
+        .filter(|n| n.ends_with(".test.mjs"))
+        .collect();
+    all.sort();
+    let mut files: Vec<&String> = Vec::new();
+    for f in filters {
+        // `!name`: every file but those that match it.
+        let picked: Vec<&String> = match f.strip_prefix('!') {
+            Some(not) => all.iter().filter(|n| !n.contains(not)).collect(),
+            None => all.iter().filter(|n| n.contains(f)).collect(),
+        };
+        if picked.is_empty() {
+            return Err(format!(
+                "no end-to-end test file matches {f:?} (tests/e2e: {})",
+                all.join(", ")
+            ));
         }
-        files.dedup();
-    } else {
-        files.push("tests/e2e/".into());
+        files.extend(picked);
     }
-    // Two files at a time unless RAINPANE_E2E_JOBS says otherwise: the
-    // stage is bound by the CPU (SwiftShader draws every frame), but one
-    // file leaves a core idle while a page loads or a browser starts (695 s
-    // against 804 s for one at a time on this project's 2-core machine;
-    // docs/testing.md). The slower pages are the harder test.
+    if filters.is_empty() {
+        files = all.iter().collect();
+    }
+    files.dedup();
+    // The Chromium files two at a time unless RAINPANE_E2E_JOBS says
+    // otherwise: the stage is bound by the CPU (SwiftShader draws every
+    // frame), but one file leaves a core idle while a page loads or a
+    // browser starts (695 s against 804 s for one at a time on this
+    // project's 2-core machine; docs/testing.md). The slower pages are the
+    // harder test. The three engines' file runs alone, after them: Firefox
+    // and WebKitGTK draw with llvmpipe under Xvfb and are the slowest to
+    // answer on a loaded machine.
     let jobs = std::env::var("RAINPANE_E2E_JOBS").unwrap_or_else(|_| "2".into());
-    run(Command::new("node")
-        .arg("--test")
-        .arg(format!("--test-concurrency={jobs}"))
-        .args(&files)
-        .env("RAINPANE_URL", format!("http://127.0.0.1:{port}/"))
-        .env("RAINPANE_ARTIFACTS", artifacts)
-        .env("RAINPANE_CLIP", &clip))
+    let (engines, chromium): (Vec<&String>, Vec<&String>) =
+        files.into_iter().partition(|n| n.as_str() == "engines.test.mjs");
+    let node = |files: &[&String], jobs: &str| -> Result {
+        if files.is_empty() {
+            return Ok(());
+        }
+        run(Command::new("node")
+            .arg("--test")
+            .arg(format!("--test-concurrency={jobs}"))
+            .args(files.iter().map(|n| format!("tests/e2e/{n}")))
+            .env("RAINPANE_URL", format!("http://127.0.0.1:{port}/"))
+            .env("RAINPANE_ARTIFACTS", artifacts)
+            .env("RAINPANE_CLIP", &clip))
+    };
+    // Both runs, whatever the first gives, so one failure does not hide another.
+    let first = node(&chromium, &jobs);
+    let second = node(&engines, "1");
+    first.and(second)
 }
 
 /// The element's JavaScript type-checked (www/tsconfig.json) against the
