@@ -29,6 +29,9 @@ const OPTIONS: &str = "\
 --roll D: the pane turned in its plane, °; 0
 --size WxH: the picture's size in pixels; 512x395, the paper's
 --out FILE: where the PNG goes; <preset>-<view>.png
+--antialias A: on | off: the CPU reference's anti-aliasing (optics::sampling); on with --view cpu
+--supersample N: N×N rays a pixel, averaged in linear light (the ground truth), 1..16; none
+--compare FILE: print how far the still is from the PNG in FILE (optics::image_error); none
 --frames N: a sequence of N stills, FILE-0001.png…, 1/F s apart; 1
 --fps F: the sequence's frames a second, each a step of 1/F s; 30";
 
@@ -73,7 +76,7 @@ mod still {
 
 #[cfg(not(target_arch = "wasm32"))]
 mod still {
-    use rainpane::optics::{lattice_view, Cuboid};
+    use rainpane::optics::{image_error::ImageError, lattice_view, Cuboid, Sampling};
     use rainpane::pane::param_values::Value;
     use rainpane::pane::{finger, preset_view, Background, RainPane};
     use rainpane::sim::{Preset, Simulation};
@@ -99,6 +102,10 @@ mod still {
         params: Vec<(String, Value)>,
         /// `--aperture` focuses on the glass unless `--focus` is given.
         focus_given: bool,
+        /// How the CPU reference samples a pixel.
+        sampling: Sampling,
+        sampling_given: bool,
+        compare: Option<String>,
     }
 
     impl Still {
@@ -117,6 +124,9 @@ mod still {
                 fps: 30.0,
                 params: Vec::new(),
                 focus_given: false,
+                sampling: Sampling::Antialiased,
+                sampling_given: false,
+                compare: None,
             };
             let mut it = args.iter();
             while let Some(flag) = it.next() {
@@ -131,6 +141,14 @@ mod still {
             }
             if !(s.fps.is_finite() && (1.0..=120.0).contains(&s.fps)) {
                 return Err(format!("--fps {}: expected 1..=120", s.fps).into());
+            }
+            if s.view != "cpu" {
+                if s.sampling_given {
+                    return Err(
+                        "--antialias and --supersample are the CPU reference's: use them with --view cpu".into(),
+                    );
+                }
+                s.sampling = Sampling::Centre;
             }
             Ok(s)
         }
@@ -155,6 +173,19 @@ mod still {
                     let xs: [f32; 4] = xs.try_into().map_err(|_| "expected X0,Y0,X1,Y1")?;
                     self.wipe = Some(xs);
                 }
+                "--antialias" => {
+                    self.sampling_given = true;
+                    self.sampling = match v {
+                        "on" => Sampling::Antialiased,
+                        "off" => Sampling::Centre,
+                        _ => return Err("expected on or off".into()),
+                    }
+                }
+                "--supersample" => {
+                    self.sampling_given = true;
+                    self.sampling = Sampling::parse_grid(v)?;
+                }
+                "--compare" => self.compare = Some(v.into()),
                 "--frames" => self.frames = v.parse()?,
                 "--fps" => self.fps = v.parse()?,
                 "--rule" | "--wiper" => param(&flag[2..], Value::Text(v.into())),
@@ -250,7 +281,9 @@ mod still {
                     let (w, h) = (img.width() * 2, img.height() * 2);
                     image::imageops::resize(&img, w, h, image::imageops::FilterType::Nearest)
                 }
-                None => rainpane::optics::render_reference(sim, &view, &cuboid, width, height),
+                None => {
+                    rainpane::optics::render_reference_sampled(sim, &view, &cuboid, None, width, height, s.sampling)
+                }
             })
         };
         // One still, or a sequence at a fixed step: the same run on any machine.
@@ -265,11 +298,21 @@ mod still {
                 .display()
                 .to_string()
         };
+        let mut last = None;
         for k in 0..s.frames {
             if k > 0 {
                 pane.advance(1.0 / s.fps)?;
             }
-            render(pane.simulation())?.save(path(k))?;
+            let img = render(pane.simulation())?;
+            img.save(path(k))?;
+            last = Some(img);
+        }
+        if let (Some(file), Some(img)) = (&s.compare, &last) {
+            let truth = image::open(file)
+                .map_err(|e| format!("--compare {file}: {e}"))?
+                .to_rgba8();
+            let e = ImageError::between(img, &truth).map_err(|e| format!("--compare {file}: {e}"))?;
+            println!("{}: {e}", path(s.frames - 1));
         }
         let sim = pane.simulation();
         eprintln!(

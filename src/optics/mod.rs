@@ -10,10 +10,12 @@ pub mod cuboid;
 pub mod film;
 pub mod footprints;
 pub mod fresnel;
+pub mod image_error;
 pub mod lattice_view;
 pub mod lens;
 pub mod photos;
 pub mod reference;
+pub mod sampling;
 pub mod scene;
 pub mod scene_builder;
 pub mod span_set;
@@ -27,7 +29,10 @@ pub use cap_set::{CapChange, CapSet};
 pub use caps::{cap_of, caps_from_sim, Cap, CapGrid};
 pub use cuboid::{Cuboid, CuboidError, Face, FACE_NAMES};
 pub use lattice_view::ViewMode;
-pub use reference::{pane_of, pane_point, pick, render_reference, render_reference_video, SurfaceGrids};
+pub use reference::{
+    pane_of, pane_point, pick, render_reference, render_reference_sampled, render_reference_video, SurfaceGrids,
+};
+pub use sampling::Sampling;
 pub use scene::{StreetScene, TimeOfDay};
 pub use span_set::SpanSet;
 pub use trace::{Interface, Surface, TraceInfo, Tracer};

@@ -5,6 +5,7 @@ use super::caps::{caps_from_sim, Cap, CapGrid};
 use super::compose::{self, Pyramid};
 use super::cuboid::{linear_to_srgb, Cuboid, LinearCuboid};
 use super::film::{room_light, FilmCover, FOG_CONE_RAD};
+use super::sampling::{sample_pixel, Sampling};
 use super::trace::Tracer;
 use super::view::{Pane, View};
 use crate::sim::Simulation;
@@ -72,20 +73,38 @@ pub fn render_reference_video(
     width: u32,
     height: u32,
 ) -> RgbaImage {
+    render_reference_sampled(sim, view, cuboid, video, width, height, Sampling::Centre)
+}
+
+/// As `render_reference_video`, each pixel sampled as `sampling` says
+/// (`optics::sampling`): one ray, a grid of them, or anti-aliased.
+pub fn render_reference_sampled(
+    sim: &Simulation,
+    view: &View,
+    cuboid: &Cuboid,
+    video: Option<&super::backgrounds::PhotoLook>,
+    width: u32,
+    height: u32,
+    sampling: Sampling,
+) -> RgbaImage {
     let grids = SurfaceGrids::of(sim, view);
     let pane = grids.pane;
     let linear = cuboid.linear();
+    let (width, height) = (width.max(1), height.max(1));
     let mut tracer = grids.tracer(view, &linear, sim, cuboid);
     tracer.video = video.map(|l| (l, view.eye_in_cuboid()));
-    let (width, height) = (width.max(1), height.max(1));
+    tracer.footprint = sampling.footprint(view, height);
     let mut img = RgbaImage::new(width, height);
     let enc = |v: f32| (linear_to_srgb(v) * 255.0 + 0.5) as u8;
     let cover = FilmCover::new(sim);
     let last = compose::pane_last_level(view, &pane, width, height);
     if cover.is_none() && last == 0 {
         for (x, y, px) in img.enumerate_pixels_mut() {
-            let d = view.primary_ray(x as f32, y as f32, width, height);
-            let (c, _) = tracer.trace(d);
+            let c = if sampling == Sampling::Centre {
+                tracer.trace(view.primary_ray(x as f32, y as f32, width, height)).0
+            } else {
+                sample_pixel(&tracer, sampling, x, y, width, height).colour
+            };
             *px = image::Rgba([enc(c.x), enc(c.y), enc(c.z), 255]);
         }
         return img;
@@ -94,15 +113,18 @@ pub fn render_reference_video(
     // without water, and with fog or mist that gathered over the fog's cone.
     let mut dry_tracer = Tracer::new(view, pane, &linear, |_: f32, _: f32| None);
     dry_tracer.video = tracer.video;
+    dry_tracer.footprint = tracer.footprint;
     let n = (width * height) as usize;
     let (mut water, mut dry, mut wide) = (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
     for y in 0..height {
         for x in 0..width {
             let d = view.primary_ray(x as f32, y as f32, width, height);
-            let (c, info) = tracer.trace(d);
-            let a = if info.entered_water || info.wiper { 1.0 } else { 0.0 };
-            water.push((c.clamp(Vec3::ZERO, Vec3::ONE) * a).extend(a));
-            dry.push(dry_tracer.trace(d).0);
+            water.push(sample_pixel(&tracer, sampling, x, y, width, height).water);
+            dry.push(if sampling == Sampling::Centre {
+                dry_tracer.trace(d).0
+            } else {
+                sample_pixel(&dry_tracer, sampling, x, y, width, height).colour
+            });
             wide.push(if cover.is_some() {
                 dry_tracer.trace_cone(d, FOG_CONE_RAD)
             } else {

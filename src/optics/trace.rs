@@ -57,6 +57,22 @@ pub enum Gather {
     Cone(f32),
 }
 
+/// A box filter's width as the width of the uniform disc of the same
+/// variance (`w²/12 = d²/16`).
+const BOX_AS_DISC: f32 = 1.154_700_5;
+
+/// The bundle of rays one pixel sends where the tracer filters
+/// (`Tracer::footprint`), followed to first order with the ray: its width
+/// across (cm) and the angle over which its rays spread (radians). A flat
+/// interface leaves the spread as it finds it once the ray is back in air;
+/// a droplet's curved surface of radius `r` widens it by `width·|n₁ − n₂|/(n₂·r)`
+/// where the ray goes through, by `2·width/r` where it reflects.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Beam {
+    width: f32,
+    spread: f32,
+}
+
 /// The surface a ray crossed or turned at (Fig. 6).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Surface {
@@ -148,6 +164,10 @@ pub struct Tracer<'a, Q: Fn(f32, f32) -> Option<Cap>> {
     /// `Simulation::inside`): each bulges into the room, its sphere's centre
     /// `−z0` beyond S1.
     pub inner: Option<&'a CapGrid>,
+    /// The angle one pixel subtends (radians) where each look-up gathers
+    /// the light the pixel's rays spread over (`optics::sampling`); 0, a
+    /// point.
+    pub footprint: f32,
     basis: (Vec3, Vec3, Vec3),
 }
 
@@ -223,6 +243,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
             wiper_light: Vec3::ZERO,
             video: None,
             inner: None,
+            footprint: 0.0,
             basis: view.basis(),
         }
     }
@@ -239,13 +260,14 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
     /// the ray meets one on its way out, else the cuboid (with its face), as
     /// a pinhole sees it.
     pub fn lookup(&self, p: Vec3, d: Vec3) -> (Vec3, cuboid::Face) {
-        let (c, face, _) = self.see(p, d, true, Gather::Cone(0.0));
+        let (c, face, _) = self.see(p, d, true, Gather::Cone(0.0), Beam::default());
         (c, face)
     }
 
     /// As `lookup`, gathered as `how` says for a ray that went through
-    /// water (`wet`) or not; and whether it met a wiper blade.
-    fn see(&self, p: Vec3, d: Vec3, wet: bool, how: Gather) -> (Vec3, cuboid::Face, bool) {
+    /// water (`wet`) or not, and over the pixel's `beam` where the tracer
+    /// filters (`footprint`); and whether it met a wiper blade.
+    fn see(&self, p: Vec3, d: Vec3, wet: bool, how: Gather, beam: Beam) -> (Vec3, cuboid::Face, bool) {
         let (r, u, f) = self.basis;
         let half = self.view.cuboid_half_extents;
         let o = Vec3::new(p.dot(r), p.dot(u), p.dot(f));
@@ -262,6 +284,15 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
             Gather::Lens if wet => 0.0,
             Gather::Lens => lens::disc_at_object(&self.view.camera, (p - self.view.camera.eye).length() + reach),
             Gather::Cone(angle) => angle.max(0.0) * reach,
+        };
+        // The pixel's beam where it reaches the cuboid, as the disc of the
+        // same spread (a box of width w has the variance of a disc 4w/√12
+        // across); the lens's disc and it add as variances.
+        let width = beam.width + beam.spread * reach;
+        let disc = if width > 0.0 {
+            (disc * disc + (BOX_AS_DISC * width).powi(2)).sqrt()
+        } else {
+            disc
         };
         if let Some((look, eye)) = self.video {
             // What the eye sees at the point of the cuboid the ray reaches,
@@ -283,14 +314,28 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
     /// direct look-up from the interface; the followed branch keeps the rest.
     fn blend_minor(&self, blend: bool, colour: &mut Vec3, weight: &mut f32, p: Vec3, c: &Choice, wet: bool) {
         if blend {
-            *colour += *weight * c.minor * self.see(p, c.minor_dir, wet, Gather::Lens).0;
+            *colour += *weight * c.minor * self.see(p, c.minor_dir, wet, Gather::Lens, Beam::default()).0;
             *weight *= 1.0 - c.minor;
         }
     }
 
     /// Linear RGB seen along the primary ray `d` from the eye.
     pub fn trace(&self, d: Vec3) -> (Vec3, TraceInfo) {
+        let (c, info, _) = self.trace_logged(d, None);
+        (c, info)
+    }
+
+    /// As `trace`, and the angle (radians) over which the pixel's rays
+    /// spread as they leave the pane where the tracer filters
+    /// (`footprint`; 0 where it does not).
+    pub fn trace_spread(&self, d: Vec3) -> (Vec3, TraceInfo, f32) {
         self.trace_logged(d, None)
+    }
+
+    /// As `trace_spread`, filtering over `footprint` (radians) instead of
+    /// the tracer's own: one of several rays a pixel shares.
+    pub fn trace_filtered(&self, d: Vec3, footprint: f32) -> (Vec3, TraceInfo, f32) {
+        self.walk(d, None, footprint)
     }
 
     /// What the pane without water shows along `d`, gathered over a cone of
@@ -307,17 +352,19 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
             wiper_light: self.wiper_light,
             video: self.video,
             inner: None,
+            footprint: self.footprint,
             basis: self.basis,
         };
-        let (_, info) = dry.trace_logged(d, None);
-        dry.see(info.end_pos, info.end_dir, false, Gather::Cone(angle)).0
+        let (_, info, _) = dry.trace_logged(d, None);
+        dry.see(info.end_pos, info.end_dir, false, Gather::Cone(angle), Beam::default())
+            .0
     }
 
     /// As `trace`, with every interface the ray met, in order (the ray
     /// inspector's Fig. 6): the same trace, recorded.
     pub fn trace_path(&self, d: Vec3) -> (Vec3, TraceInfo, Vec<Interface>) {
         let mut log = Vec::new();
-        let (c, info) = self.trace_logged(d, Some(&mut log));
+        let (c, info, _) = self.trace_logged(d, Some(&mut log));
         (c, info, log)
     }
 
@@ -329,7 +376,11 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
         cuboid::intersect(o, dd, self.view.cuboid_half_extents)
     }
 
-    fn trace_logged(&self, d: Vec3, log: Option<&mut Vec<Interface>>) -> (Vec3, TraceInfo) {
+    fn trace_logged(&self, d: Vec3, log: Option<&mut Vec<Interface>>) -> (Vec3, TraceInfo, f32) {
+        self.walk(d, log, self.footprint)
+    }
+
+    fn walk(&self, d: Vec3, log: Option<&mut Vec<Interface>>, footprint: f32) -> (Vec3, TraceInfo, f32) {
         let eye = self.view.camera.eye;
         let n = self.pane.n;
         let mut w = Walk {
@@ -350,6 +401,11 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
                 end_dir: d,
                 wiper: false,
             },
+            beam: Beam {
+                width: 0.0,
+                spread: footprint,
+            },
+            cap_r: 0.0,
         };
         // Eye to S1 (n·x = 0), from the room side.
         let dn = d.dot(n);
@@ -411,6 +467,10 @@ struct Walk<'t, 'l, Q: Fn(f32, f32) -> Option<Cap>> {
     pos: Vec3,
     dir: Vec3,
     info: TraceInfo,
+    /// The pixel's bundle about the ray (`Tracer::footprint`).
+    beam: Beam,
+    /// The radius of the droplet's sphere the ray meets next (at `Surface::Cap`).
+    cap_r: f32,
 }
 
 impl<Q: Fn(f32, f32) -> Option<Cap>> Walk<'_, '_, Q> {
@@ -425,6 +485,16 @@ impl<Q: Fn(f32, f32) -> Option<Cap>> Walk<'_, '_, Q> {
         let wet = self.info.entered_water;
         self.tracer
             .blend_minor(self.blend, &mut self.colour, &mut self.weight, p, &c, wet);
+        if self.beam.spread > 0.0 {
+            self.beam.width += self.beam.spread * (p - self.pos).length();
+            if surface == Surface::Cap && self.cap_r > 0.0 {
+                self.beam.spread += if c.reflected {
+                    2.0 * self.beam.width / self.cap_r
+                } else {
+                    self.beam.width * (n1 - n2).abs() / (n2 * self.cap_r)
+                };
+            }
+        }
         self.pos = p;
         self.dir = c.dir;
         if c.reflected {
@@ -445,6 +515,7 @@ impl<Q: Fn(f32, f32) -> Option<Cap>> Walk<'_, '_, Q> {
             if disc >= 0.0 && t.0 > 0.0 && t.0 < t1 {
                 let p = eye + t.0 * d;
                 let normal = ((p - centre) / cap.r).normalize();
+                self.cap_r = cap.r;
                 if !self.cross(Surface::Cap, p, normal, 1.0, glass.water_ior) {
                     return None;
                 }
@@ -536,6 +607,7 @@ impl<Q: Fn(f32, f32) -> Option<Cap>> Walk<'_, '_, Q> {
         // P3 on the droplet's surface; outward normal N.
         let p = self.pos + t_sphere.max(0.0) * self.dir;
         let normal = ((p - centre) / cap.r).normalize();
+        self.cap_r = cap.r;
         if self.cross(Surface::Cap, p, -normal, glass.water_ior, 1.0) {
             // Out of a drop on S1, the ray is in the room.
             Next::End { room: !outer }
@@ -545,14 +617,16 @@ impl<Q: Fn(f32, f32) -> Option<Cap>> Walk<'_, '_, Q> {
     }
 
     /// What the ray sees where it leaves the pane, added to what it gathered.
-    fn finish(self, room: bool) -> (Vec3, TraceInfo) {
+    fn finish(self, room: bool) -> (Vec3, TraceInfo, f32) {
         let mut info = self.info;
-        let (c, face, wiper) = self.tracer.see(self.pos, self.dir, info.entered_water, Gather::Lens);
+        let (c, face, wiper) = self
+            .tracer
+            .see(self.pos, self.dir, info.entered_water, Gather::Lens, self.beam);
         info.face = Some(face);
         info.wiper = wiper;
         info.ended_in_room = room;
         info.end_pos = self.pos;
         info.end_dir = self.dir;
-        (self.colour + self.weight * c, info)
+        (self.colour + self.weight * c, info, self.beam.spread)
     }
 }

@@ -1,0 +1,194 @@
+//! Where a pixel's rays go in the CPU reference: one through its centre
+//! (the paper's), a regular grid of them (the ground truth anti-aliasing is
+//! measured against), or anti-aliased — more rays only where the pixel
+//! straddles a droplet's edge, and every look-up into the cuboid gathered
+//! over the light the pixel's rays spread over.
+//!
+//! A pixel straddles an edge where the droplets found at its four corners
+//! differ from the one at its centre (on S2, and on S1 where drops beaded
+//! up there): each corner's ray is followed through the flat slab only,
+//! to the S2 point a ray through the glass reaches there, and the caps
+//! looked up as the full trace looks them up. Such a pixel takes an
+//! `EDGE_GRID × EDGE_GRID` grid of full traces, averaged in linear light,
+//! each filtering over its share of the pixel. The rest take the centre
+//! ray, whose look-up is gathered over the pixel's bundle of rays followed
+//! to first order through the droplet (`Tracer::footprint`); where that
+//! bundle leaves spread wider than `WIDE_SPREAD` (the rims, where rays
+//! turn from refraction to reflection within a pixel), the pixel takes the
+//! grid as well.
+
+use super::caps::Cap;
+use super::fresnel::refract;
+use super::trace::Tracer;
+use super::view::View;
+use glam::{Vec3, Vec4};
+
+/// The most rays a side `Sampling::Grid` takes a pixel (16 × 16).
+pub const MAX_GRID: u32 = 16;
+
+/// Rays a side where an anti-aliased pixel straddles an edge.
+pub const EDGE_GRID: u32 = 3;
+
+/// Where the pixel's rays leave the pane spread over more than this
+/// (radians), the first-order bundle of `Tracer::footprint` is no longer a
+/// fair stand-in for them (a rim where rays turn from refraction to
+/// reflection): the pixel takes the grid too.
+pub const WIDE_SPREAD: f32 = 0.1;
+
+/// How the CPU reference samples a pixel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Sampling {
+    /// One ray through the pixel's centre: the paper's, and what the GPU
+    /// draws.
+    Centre,
+    /// `n × n` rays on a regular grid, averaged in linear light: the same
+    /// as rendering `n` times the width and height and averaging each
+    /// `n × n` block, which is the ground truth the anti-aliasing is
+    /// measured against (`optics::image_error`).
+    Grid(u32),
+    /// Extra rays only where the pixel straddles an edge, filtered look-ups
+    /// elsewhere (this module's text).
+    Antialiased,
+}
+
+impl Sampling {
+    /// `n × n` rays a pixel, `n` in `1..=MAX_GRID`; anything else refused by name.
+    pub fn grid(n: u32) -> Result<Sampling, String> {
+        if (1..=MAX_GRID).contains(&n) {
+            Ok(Sampling::Grid(n))
+        } else {
+            Err(format!("{n} rays a side: expected 1..={MAX_GRID}"))
+        }
+    }
+
+    /// A grid's side as text (`--supersample N`): a whole number in `1..=MAX_GRID`.
+    pub fn parse_grid(text: &str) -> Result<Sampling, String> {
+        let n: u32 = text
+            .trim()
+            .parse()
+            .map_err(|_| format!("{text:?}: expected a whole number of rays a side, 1..={MAX_GRID}"))?;
+        Sampling::grid(n)
+    }
+
+    /// The angle one pixel subtends at the centre of a `height`-pixel frame
+    /// (radians), where this sampling filters its look-ups; 0 elsewhere.
+    pub fn footprint(self, view: &View, height: u32) -> f32 {
+        match self {
+            Sampling::Antialiased => 1.0 / super::lens::pixels_per_radian(&view.camera, height.max(1)),
+            _ => 0.0,
+        }
+    }
+}
+
+/// A pixel's rays averaged in linear light: the colour (each ray clamped
+/// to 0..1, as it is shown), and the water's picture (premultiplied, the
+/// share of rays that met water or a blade in alpha) for the picture in
+/// layers (`optics::compose`).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PixelRays {
+    pub colour: Vec3,
+    pub water: Vec4,
+}
+
+/// Pixel `(x, y)` of a `width × height` frame through `tracer`, sampled as
+/// `sampling` says.
+pub fn sample_pixel<Q: Fn(f32, f32) -> Option<Cap>>(
+    tracer: &Tracer<'_, Q>,
+    sampling: Sampling,
+    x: u32,
+    y: u32,
+    width: u32,
+    height: u32,
+) -> PixelRays {
+    let (px, py) = (x as f32, y as f32);
+    // A ray at `(ox, oy)` from the centre, filtering over `footprint`.
+    let ray = |ox: f32, oy: f32, footprint: f32| {
+        let d = tracer.view.primary_ray(px + ox, py + oy, width, height);
+        let (c, info, spread) = tracer.trace_filtered(d, footprint);
+        let c = c.clamp(Vec3::ZERO, Vec3::ONE);
+        let a = if info.entered_water || info.wiper { 1.0 } else { 0.0 };
+        (
+            PixelRays {
+                colour: c,
+                water: (c * a).extend(a),
+            },
+            spread,
+        )
+    };
+    // `n × n` rays, each filtering over its share of the pixel.
+    let grid = |n: u32| {
+        let mut sum = PixelRays::default();
+        for j in 0..n {
+            for i in 0..n {
+                let off = |k: u32| (k as f32 + 0.5) / n as f32 - 0.5;
+                let (r, _) = ray(off(i), off(j), tracer.footprint / n as f32);
+                sum.colour += r.colour;
+                sum.water += r.water;
+            }
+        }
+        let k = 1.0 / (n * n) as f32;
+        PixelRays {
+            colour: sum.colour * k,
+            water: sum.water * k,
+        }
+    };
+    match sampling {
+        Sampling::Centre => ray(0.0, 0.0, 0.0).0,
+        Sampling::Grid(n) => grid(n.clamp(1, MAX_GRID)),
+        Sampling::Antialiased => {
+            if straddles_edge(tracer, px, py, width, height) {
+                return grid(EDGE_GRID);
+            }
+            let (r, spread) = ray(0.0, 0.0, tracer.footprint);
+            if spread > WIDE_SPREAD {
+                return grid(EDGE_GRID);
+            }
+            r
+        }
+    }
+}
+
+/// The droplets a ray through the flat slab finds along `d`: the cap on
+/// S2 where it reaches S2 and the one on S1 where it meets S1, by their
+/// bits (None off the pane, or where it does not reach S2).
+fn caps_along<Q: Fn(f32, f32) -> Option<Cap>>(tracer: &Tracer<'_, Q>, d: Vec3) -> Option<([u32; 5], [u32; 5])> {
+    let (pane, glass) = (tracer.pane, &tracer.view.glass);
+    let eye = tracer.view.camera.eye;
+    let dn = d.dot(pane.n);
+    if dn <= 1e-6 {
+        return None;
+    }
+    let t1 = -eye.dot(pane.n) / dn;
+    let p1 = eye + t1 * d;
+    let (a1, b1) = pane.to_pane(p1);
+    if t1 <= 0.0 || !pane.contains(a1, b1) {
+        return None;
+    }
+    let g = refract(d, -pane.n, 1.0, glass.ior)?;
+    let gn = g.dot(pane.n);
+    if gn <= 1e-6 {
+        return None;
+    }
+    let p2 = p1 + ((pane.thickness_cm - p1.dot(pane.n)) / gn) * g;
+    let (a2, b2) = pane.to_pane(p2);
+    let none = [0u32; 5];
+    let outer = pane.contains(a2, b2).then(|| (tracer.caps_at)(a2, b2)).flatten();
+    let inner = tracer.inner.and_then(|grid| grid.highest_at(a1, b1));
+    Some((outer.map_or(none, |c| c.bits()), inner.map_or(none, |c| c.bits())))
+}
+
+/// Whether pixel `(px, py)` straddles a droplet's edge: the caps at its
+/// corners differ from those at its centre.
+fn straddles_edge<Q: Fn(f32, f32) -> Option<Cap>>(
+    tracer: &Tracer<'_, Q>,
+    px: f32,
+    py: f32,
+    width: u32,
+    height: u32,
+) -> bool {
+    let at = |ox: f32, oy: f32| caps_along(tracer, tracer.view.primary_ray(px + ox, py + oy, width, height));
+    let centre = at(0.0, 0.0);
+    [(-0.5, -0.5), (0.5, -0.5), (-0.5, 0.5), (0.5, 0.5)]
+        .iter()
+        .any(|&(ox, oy)| at(ox, oy) != centre)
+}
