@@ -13,6 +13,10 @@
 //! where they meet the cuboid's back face: the dark rims of the paper's
 //! droplets (Fig. 6 c, d).
 
+mod interface;
+
+pub use interface::{Interface, Surface};
+
 use super::caps::{Cap, CapGrid};
 use super::cuboid::{self, LinearCuboid};
 use super::fresnel::{reflect, reflectance, refract};
@@ -71,80 +75,6 @@ const BOX_AS_DISC: f32 = 1.154_700_5;
 struct Beam {
     width: f32,
     spread: f32,
-}
-
-/// The surface a ray crossed or turned at (Fig. 6).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Surface {
-    /// The glass's inner surface, the room's side.
-    S1,
-    /// The glass's outer surface, where the droplets sit.
-    S2,
-    /// A droplet's spherical surface (eq. 9–10), at P3.
-    Cap,
-}
-
-impl Surface {
-    pub fn name(self) -> &'static str {
-        match self {
-            Surface::S1 => "S1",
-            Surface::S2 => "S2",
-            Surface::Cap => "cap",
-        }
-    }
-}
-
-/// One interface of a traced ray, as the ray inspector shows it: where,
-/// between which media, the angles, the Fresnel shares, and which branch the
-/// paper's rule followed.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Interface {
-    pub surface: Surface,
-    /// World point (cm).
-    pub point: Vec3,
-    /// Unit normal facing the incoming ray.
-    pub normal: Vec3,
-    pub incoming: Vec3,
-    /// The direction followed on.
-    pub outgoing: Vec3,
-    /// Refractive indices before and beyond.
-    pub n1: f32,
-    pub n2: f32,
-    /// Angle of incidence, degrees.
-    pub incidence_deg: f32,
-    /// Angle of refraction, degrees; None where the light is totally
-    /// internally reflected.
-    pub refraction_deg: Option<f32>,
-    /// Fresnel reflectance R (unpolarised); T = 1 − R.
-    pub reflectance: f32,
-    /// Whether the followed branch is the reflection (R > ½ or total).
-    pub reflected: bool,
-}
-
-impl Interface {
-    fn new(surface: Surface, point: Vec3, normal: Vec3, incoming: Vec3, n1: f32, n2: f32, c: &Choice) -> Interface {
-        let cos_i = (-incoming.dot(normal)).clamp(-1.0, 1.0);
-        let sin_t = n1 / n2 * (1.0 - cos_i * cos_i).max(0.0).sqrt();
-        let r = reflectance(cos_i, n1, n2);
-        Interface {
-            surface,
-            point,
-            normal,
-            incoming,
-            outgoing: c.dir,
-            n1,
-            n2,
-            incidence_deg: cos_i.acos().to_degrees(),
-            refraction_deg: (sin_t < 1.0).then(|| sin_t.asin().to_degrees()),
-            reflectance: r,
-            reflected: c.reflected,
-        }
-    }
-
-    /// Total internal reflection.
-    pub fn tir(&self) -> bool {
-        self.refraction_deg.is_none()
-    }
 }
 
 pub struct Tracer<'a, Q: Fn(f32, f32) -> Option<Cap>> {
@@ -480,7 +410,7 @@ impl<Q: Fn(f32, f32) -> Option<Cap>> Walk<'_, '_, Q> {
     fn cross(&mut self, surface: Surface, p: Vec3, normal: Vec3, n1: f32, n2: f32) -> bool {
         let c = choose(self.dir, normal, n1, n2);
         if let Some(l) = self.log.as_deref_mut() {
-            l.push(Interface::new(surface, p, normal, self.dir, n1, n2, &c));
+            l.push(Interface::new(surface, p, normal, self.dir, n1, n2, c.dir, c.reflected));
         }
         let wet = self.info.entered_water;
         self.tracer
