@@ -47,7 +47,10 @@ cargo xtask <command>
                   --scene S --fov F --rule R --wiper M --aperture A --focus F
                   --humidity H --mist M --wipe X0,Y0,X1,Y1 --wind KMH
                   --wind-dir D --roll D --size WxH --out FILE
+                  --antialias on|off --supersample N --compare FILE
                   (src/bin/rainpane-still.rs says what each takes)
+  stills          render every still the README and docs show into
+                  www/stills/ (anti-aliased CPU reference, 512 × 395)
   package         install what is missing, build the npm package `rainpane`
                   into <target>/package/rainpane/ and pack it to
                   <target>/package/rainpane-<version>.tgz (needs npm)
@@ -67,6 +70,7 @@ fn main() -> ExitCode {
         Some("test") => test::test(&args[1..]),
         Some("bench") => no_args(&args[1..]).and_then(|()| bench()),
         Some("still") => still(&args[1..]),
+        Some("stills") => no_args(&args[1..]).and_then(|()| stills()),
         Some("package") => no_args(&args[1..]).and_then(|()| package::package(false).map(|_| ())),
         Some("help" | "--help" | "-h") => {
             print!("{USAGE}");
@@ -444,6 +448,53 @@ fn still(args: &[String]) -> Result {
     run(Command::new(cargo())
         .args(["run", "--release", "-p", "rainpane", "--bin", "rainpane-still", "--"])
         .args(args))
+}
+
+/// The stills the README and docs show (www/stills/NAME.png) and how each
+/// is made: `rainpane-still` at its defaults (512 × 395, anti-aliased).
+const STILLS: &[(&str, &str)] = &[
+    ("fig11-day", "--preset fig11 --scene day"),
+    ("fig11-night", "--preset fig11 --scene night"),
+    ("fig12-day", "--preset fig12 --scene day"),
+    ("fig12-night", "--preset fig12 --scene night"),
+    ("fig11-test", "--preset fig11 --scene test"),
+    ("fig11-night-blend", "--preset fig11 --scene night --rule blend"),
+    ("fig11-panorama", "--preset fig11 --scene street-panorama"),
+    ("fig11-photo", "--preset fig11 --scene street-photo"),
+    ("fig12-wipers", "--preset fig12 --scene day --wiper high --seconds 7.75"),
+    (
+        "fig12-wipers-night",
+        "--preset fig12 --scene night --wiper high --seconds 7.75",
+    ),
+    ("rain-focus-glass", "--preset rain --scene day --aperture 0.8"),
+    (
+        "rain-focus-street",
+        "--preset rain --scene day --aperture 0.8 --focus 1500",
+    ),
+    (
+        "rain-fog-wiped",
+        "--preset rain --scene day --humidity 1 --wipe 6,14,44,24",
+    ),
+    ("rain-mist", "--preset rain --scene day --mist 1 --seconds 60"),
+    ("fig12-wind-100kmh", "--preset fig12 --scene day --wind 100"),
+    ("fig11-turned-90", "--preset fig11 --scene day --roll 90"),
+    ("lattice-fig8", "--preset fig8 --view lattice"),
+    ("lattice-fig9", "--preset fig9 --view lattice"),
+    ("lattice-fig10", "--preset fig10 --view lattice"),
+    ("lattice-fig12", "--preset fig12 --view lattice"),
+];
+
+fn stills() -> Result {
+    run(Command::new(cargo()).args(["build", "--release", "-p", "rainpane", "--bin", "rainpane-still"]))?;
+    let bin = target_dir().join("release").join("rainpane-still");
+    let dir = root().join("www").join("stills");
+    for (name, args) in STILLS {
+        run(Command::new(&bin)
+            .args(args.split(' '))
+            .arg("--out")
+            .arg(dir.join(format!("{name}.png"))))?;
+    }
+    Ok(())
 }
 
 #[cfg(test)]
