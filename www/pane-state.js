@@ -7,7 +7,12 @@
 /** @typedef {import('./pkg/rainpane.js').RainApp} RainApp */
 /** @typedef {typeof import('./pkg/rainpane.js')} RainModule */
 
-export class PaneState extends HTMLElement {
+// On a server (Node, a framework's server build) there is no DOM: the class
+// is made over a stand-in and never defined, so that importing the element
+// there does nothing and throws nothing.
+const ElementBase = /** @type {typeof HTMLElement} */ (globalThis.HTMLElement ?? class {});
+
+export class PaneState extends ElementBase {
   /** Whether it has started (its "ready" event has fired); the methods throw until then. */
   get ready() { return this.app !== null; }
 

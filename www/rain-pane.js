@@ -73,4 +73,5 @@ export class RainPaneElement extends PaneState {
 // The parts, each a file (pane-parts.d.ts types them together as one element).
 Object.assign(RainPaneElement.prototype, lifeMethods, apiMethods, backgroundMethods, controlMethods, tiltMethods, guestMethods, exportMethods, replayMethods);
 
-if (!customElements.get('rain-pane')) customElements.define('rain-pane', RainPaneElement);
+// Defined where the module runs in a browser; on a server, nothing.
+if (globalThis.customElements && !customElements.get('rain-pane')) customElements.define('rain-pane', RainPaneElement);

@@ -36,6 +36,11 @@ try {
   sh('npm', ['ci', '--no-audit', '--no-fund']);
   sh('npm', ['install', '--no-save', '--no-audit', '--no-fund', tarball]);
 
+  step('imported on a server (Node, no DOM): nothing thrown, nothing printed');
+  const ssr = spawnSync('node', ['-e', "import('rainpane').then((m) => { if (typeof m.RainPaneElement !== 'function') process.exit(3); })"], { cwd: app, encoding: 'utf8' });
+  assert.equal(ssr.status, 0, `import('rainpane') in Node: exit ${ssr.status}\n${ssr.stdout}${ssr.stderr}`);
+  assert.equal(ssr.stdout + ssr.stderr, '', 'import(\'rainpane\') in Node printed something');
+
   step('tsc: every method and event type-checks (skipLibCheck false, the DOM library alone)');
   sh('npx', ['tsc', '-p', 'tsconfig.json']);
 
