@@ -17,6 +17,28 @@ function changes(before, after) {
 /** @typedef {import('./pane-parts.js').Pane} Pane */
 
 export const apiMethods = /** @satisfies {ThisType<Pane>} */ ({
+  /**
+   * The pane once it has started (at once if it has): each part of a page
+   * can wait for its own pane, which starts when it first comes near the
+   * viewport. Rejects with the pane's words where it cannot start.
+   */
+  whenReady() {
+    if (this.app) return Promise.resolve(this);
+    if (this._failed) return Promise.reject(new Error(this._msg.textContent || 'rain-pane cannot run here'));
+    return new Promise((resolve, reject) => {
+      const ready = () => { this.removeEventListener('error', failed); resolve(this); };
+      const failed = (/** @type {Event} */ e) => {
+        const detail = /** @type {CustomEvent<{ message: string, fatal: boolean }>} */ (e).detail;
+        if (!detail?.fatal) return;
+        this.removeEventListener('ready', ready);
+        this.removeEventListener('error', failed);
+        reject(new Error(detail.message));
+      };
+      this.addEventListener('ready', ready, { once: true });
+      this.addEventListener('error', failed);
+    });
+  },
+
   _need() {
     if (!this.app) throw new Error('rain-pane is not ready yet (wait for its "ready" event)');
     return this.app;

@@ -401,6 +401,8 @@ export declare class RainPaneElement extends HTMLElement {
   setParams(params: Partial<RainPaneParams>, options?: { source?: 'api' | 'url' }): void;
   /** Every parameter; setParams(params()) changes nothing. */
   params(): RainPaneParams;
+  /** The pane once it has started (at once if it has), for wiring each part of a page to its own pane: a pane starts when it first comes near the viewport. Rejects with the pane's words where it cannot start. */
+  whenReady(): Promise<RainPaneElement>;
   /** What the pane is doing now. */
   stats(): RainPaneStats;
   /** Stops the water (the picture stays). */

@@ -78,3 +78,23 @@ for (const backend of ['webgl2', 'webgpu']) {
     await page.close();
   });
 }
+
+// Opened at the top and never scrolled: the first step is wired to its own
+// pane as that pane starts, while the panes far below the fold still rest.
+test('the lesson from the top: step 1 plots and puts its droplet while the panes below rest', async () => {
+  const { page, errors } = await open('examples/lesson.html', { width: 1280, height: 900 },
+    () => document.querySelectorAll('rain-pane').length === 4);
+  await waitFor(page, () => window.lesson?.steps.includes(1), { progress: panesProgress, stallMs: 180000, what: 'step 1 wired to its pane' });
+  assert.ok(await page.locator('#mcs-plot svg polyline').count() >= 1, 'the m_c^s(φ) plot');
+  const fed = await page.evaluate(() => window.lesson.panes[0].stats().fedMass);
+  await page.click('#drop');
+  assert.ok(await page.evaluate((f) => window.lesson.panes[0].stats().fedMass > f + 0.19, fed), 'the 0.2 g droplet');
+  // Beyond the half viewport below it where a pane counts as near (pane-guest.js).
+  const panes = await page.evaluate(() => window.lesson.panes.map((p) => ({ id: p.id, top: Math.round(p.getBoundingClientRect().top), ready: p.ready })));
+  const far = panes.filter((p) => p.top > 1.5 * 900 + 10);
+  assert.ok(far.length >= 1, `a pane lies far below the fold: ${JSON.stringify(panes)}`);
+  assert.ok(far.every((p) => !p.ready), `far below the fold, resting: ${JSON.stringify(far)}`);
+  assert.ok(await page.locator('#rim').isDisabled(), "step 3's button waits for its pane");
+  assert.deepEqual(errors, []);
+  await page.close();
+});
