@@ -56,7 +56,18 @@ export const backgroundMethods = /** @satisfies {ThisType<Pane>} */ ({
         return r;
       }
     }));
+    if (report.some((r) => r.ok)) this._backgroundChanged();
     return report;
+  },
+
+  /**
+   * "change" for a background put in place (source 'background'), naming
+   * the scene it shows, even where the scene was already of that kind (a
+   * new photo over the last one).
+   */
+  _backgroundChanged() {
+    this._syncControls();
+    this.dispatchEvent(new CustomEvent('change', { detail: { changed: { scene: this.app.params().scene }, source: 'background' } }));
   },
 
   /**
@@ -87,7 +98,7 @@ export const backgroundMethods = /** @satisfies {ThisType<Pane>} */ ({
         } catch (e) { this._error(e); }
       });
       this._stopLive = () => { stopPump(); opened.stop(); this._stopLive = null; this._live = null; };
-      this._syncControls();
+      this._backgroundChanged();
       return { ok: true, kind: 'video', width: w, height: h };
     } catch (e) {
       const r = { ok: false, kind: /** @type {const} */ ('video'), error: e.message || String(e) };
@@ -116,7 +127,7 @@ export const backgroundMethods = /** @satisfies {ThisType<Pane>} */ ({
       else this.app.setPhoto(img.width, img.height, img.rgba, fov);
       const opt = /** @type {HTMLOptionElement | null} */ (this._panel.querySelector(`[data-k=scene] option[value=${as}]`));
       if (opt) opt.disabled = false;
-      this._syncControls();
+      this._backgroundChanged();
       return status({ file, ok: true, kind: as, width: img.width, height: img.height });
     } catch (e) {
       return status({ file, ok: false, kind, error: e.message || String(e) });

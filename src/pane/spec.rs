@@ -120,8 +120,8 @@ pub const EVENTS: &[Member] = &[
     ),
     f(
         "change",
-        "{ changed: Partial<RainPaneParams>; source: 'api' | 'panel' | 'attribute' | 'url' | 'replay' }",
-        "Parameters changed, with their new values and where the change came from.",
+        "{ changed: Partial<RainPaneParams>; source: 'api' | 'panel' | 'attribute' | 'url' | 'replay' | 'background' }",
+        "Parameters changed, with their new values and where the change came from; 'background': loadFaces, loadPanorama, loadPhoto or setBackground put a background in place (changed names its scene).",
     ),
     f(
         "facestatus",

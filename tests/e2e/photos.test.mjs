@@ -111,6 +111,11 @@ for (const backend of ['webgl2', 'webgpu']) {
     const { page, errors } = await open(`?backend=${backend}&preset=fig11`);
     const [pano, photo] = await backgrounds(page);
     const centre = () => centrePixel(page);
+    // Each background put in place says so as a "change".
+    await page.evaluate(() => {
+      window.__changes = [];
+      window.rainpane.addEventListener('change', (e) => window.__changes.push(e.detail));
+    });
     // Dropped as one file with no face in its name: 2:1, so a panorama.
     await page.locator('rain-pane input[data-a=files]').setInputFiles([pano]);
     await waitFor(page, () => window.rainpane.stats().scene === 'panorama', decoding);
@@ -129,6 +134,9 @@ for (const backend of ['webgl2', 'webgpu']) {
     assert.match(r.bad.error, /not a 360° panorama: 300×200 is 1\.500:1/);
     assert.deepEqual([r.good.ok, r.good.kind, r.good.width, r.good.height], [true, 'photo', 300, 200]);
     assert.equal((await stats(page)).scene, 'photo');
+    // The refused panorama changed nothing and said nothing.
+    assert.deepEqual(await page.evaluate(() => window.__changes.filter((d) => d.source === 'background')),
+      [{ changed: { scene: 'panorama' }, source: 'background' }, { changed: { scene: 'photo' }, source: 'background' }]);
     await waitSteps(page, 3, null, 'frames');
     await page.screenshot({ path: `${out}/background-photo-${backend}.png` });
     // The built-in street again, by name; the photo can be chosen back.

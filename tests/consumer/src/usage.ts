@@ -70,7 +70,7 @@ export function everything(pane: RainPaneElement, file: File): void {
   pane.addEventListener('error', (e) => e.detail.fatal && e.detail.message);
   pane.addEventListener('change', (e) => {
     const angle: number | undefined = e.detail.changed.angle;
-    const source: 'api' | 'panel' | 'attribute' | 'url' | 'replay' = e.detail.source;
+    const source: 'api' | 'panel' | 'attribute' | 'url' | 'replay' | 'background' = e.detail.source;
     void angle;
     void source;
   });
