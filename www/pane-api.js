@@ -39,6 +39,28 @@ export const apiMethods = /** @satisfies {ThisType<Pane>} */ ({
     });
   },
 
+  /** What the pane shows now, in words: the preset, the rain, the angle, the droplets, the running ones, the wet share, the wipers. */
+  describe() { return this._need().describe(); },
+
+  /**
+   * The canvas's description kept to what it shows, and the changes worth
+   * hearing (the rain started or stopped, the wipers, the preset, paused,
+   * fog wiped) said on the polite status line, at most once every 5 s and
+   * only when one happened. Called every few frames.
+   */
+  _speak() {
+    if (!this.app) return;
+    const text = this.app.describe();
+    if (this._described.textContent !== text) this._described.textContent = text;
+    this._news.push(...this.app.news());
+    const now = performance.now();
+    if (this._news.length && now - this._saidAt >= 5000) {
+      this._status.textContent = this._news.join(' ');
+      this._news = [];
+      this._saidAt = now;
+    }
+  },
+
   _need() {
     if (!this.app) throw new Error('rain-pane is not ready yet (wait for its "ready" event)');
     return this.app;

@@ -193,6 +193,7 @@ export const lifeMethods = /** @satisfies {ThisType<Pane>} */ ({
     // then it runs while seen (or waits, under reduced motion).
     this._resize();
     this._drawOnce();
+    this._speak();
     this._applyMotion();
     this._guestUpdate();
     // Taken out while it started: give the device back later as usual.
@@ -308,7 +309,7 @@ export const lifeMethods = /** @satisfies {ThisType<Pane>} */ ({
     this._raf = requestAnimationFrame((tt) => this._animate(tt));
     this._measureFrame(interval);
     this._followed();
-    if (((this._n = (this._n || 0) + 1) % 15) === 0) this._renderStats();
+    if (((this._n = (this._n || 0) + 1) % 15) === 0) { this._renderStats(); this._speak(); }
     if (this._n % 60 === 30) this._warmSoon();
   },
 

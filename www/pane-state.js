@@ -67,6 +67,14 @@ export class PaneState extends ElementBase {
     this._panel = null;
     /** @type {HTMLDivElement} */
     this._inspector = null;
+    /** What the pane shows in words, the canvas's description (pane-api.js `_speak`). @type {HTMLParagraphElement} */
+    this._described = null;
+    /** The polite live region: changes worth hearing, at most one line every 5 s. @type {HTMLParagraphElement} */
+    this._status = null;
+    /** Changes not yet said. @type {string[]} */
+    this._news = [];
+    /** When the status line last spoke (performance.now()). */
+    this._saidAt = -Infinity;
     // ----- a guest on the page (pane-guest.js) -----
     /** Near the viewport (started early, the GPU kept). */
     this._near = false;

@@ -9,6 +9,8 @@ canvas { width: 100%; height: 100%; display: block; touch-action: none; cursor: 
 .msg { position: absolute; left: 8px; right: 8px; top: 8px; margin: 0; padding: 8px 10px; border-radius: 6px;
        background: rgba(70, 20, 20, .92); color: #ffe2e2; white-space: pre-wrap; }
 .msg[hidden] { display: none; }
+/* Read by screen readers, not shown: the canvas's description and the status line. */
+.unseen { position: absolute; width: 1px; height: 1px; margin: -1px; padding: 0; overflow: hidden; clip-path: inset(50%); white-space: nowrap; border: 0; }
 .play { position: absolute; left: 50%; top: 50%; transform: translate(-50%, -50%); padding: 10px 18px; border-radius: 22px;
         border: 1px solid rgba(255, 255, 255, .5); background: rgba(10, 14, 18, .78); color: #fff; font: 600 16px system-ui, sans-serif;
         cursor: pointer; }

@@ -401,6 +401,8 @@ export declare class RainPaneElement extends HTMLElement {
   setParams(params: Partial<RainPaneParams>, options?: { source?: 'api' | 'url' }): void;
   /** Every parameter; setParams(params()) changes nothing. */
   params(): RainPaneParams;
+  /** What the pane shows now, in words (the canvas's description for screen readers): the preset, the rain, the glass's angle, the droplets, those running, the share of the glass wet, the wipers. */
+  describe(): string;
   /** The pane once it has started (at once if it has), for wiring each part of a page to its own pane: a pane starts when it first comes near the viewport. Rejects with the pane's words where it cannot start. */
   whenReady(): Promise<RainPaneElement>;
   /** What the pane is doing now. */

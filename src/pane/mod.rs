@@ -24,6 +24,7 @@ macro_rules! words_error {
 }
 
 pub mod background;
+pub mod describe;
 mod error;
 pub mod finger;
 pub mod follow;

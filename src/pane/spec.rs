@@ -55,6 +55,7 @@ const BACKGROUND_RESULT: &str = "Promise<RainPaneBackgroundResult>";
 pub const METHODS: &[Member] = &[
     m("setParams", &[("params", "Partial<RainPaneParams>"), ("options", "{ source?: 'api' | 'url' }")], "void", "Sets any of the parameters, all or nothing: a bad value throws an Error naming it and changes nothing. The change event names options.source (api)."),
     m("params", &[], "RainPaneParams", "Every parameter; setParams(params()) changes nothing."),
+    m("describe", &[], "string", "What the pane shows now, in words (the canvas's description for screen readers): the preset, the rain, the glass's angle, the droplets, those running, the share of the glass wet, the wipers."),
     m("whenReady", &[], "Promise<RainPaneElement>", "The pane once it has started (at once if it has), for wiring each part of a page to its own pane: a pane starts when it first comes near the viewport. Rejects with the pane's words where it cannot start."),
     m("stats", &[], "RainPaneStats", "What the pane is doing now."),
     m("pause", &[], "void", "Stops the water (the picture stays)."),

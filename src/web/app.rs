@@ -72,6 +72,8 @@ pub struct RainApp {
     frame_ms: f64,
     sim_ms: f64,
     last_error: Option<String>,
+    /// What a listener last heard about (`news`).
+    heard: Option<crate::pane::describe::Heard>,
     first_frame_ms: Option<f64>,
     gpu_done: Arc<AtomicBool>,
 }
@@ -127,6 +129,7 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
         frame_ms: 0.0,
         sim_ms: 0.0,
         last_error: None,
+        heard: None,
         first_frame_ms: None,
         gpu_done: Arc::new(AtomicBool::new(true)),
     };

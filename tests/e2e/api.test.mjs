@@ -4,7 +4,7 @@
 // the pane.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser } from './helpers.mjs';
+import { useBrowser, waitFor } from './helpers.mjs';
 
 const chromium = useBrowser();
 
@@ -89,4 +89,35 @@ test('a new preset through setParams starts its own water; its other keys apply 
   });
   assert.deepEqual(r, { preset: 'fig12', angle: 35, rain: 123, steps: true });
   assert.deepEqual(errors, []);
+});
+
+// What a screen reader meets: the canvas named and described by what it
+// shows, the description following the pane, and a polite status line,
+// there from the start, that reports the changes worth hearing.
+test('a screen reader hears what the pane shows and what changed', async () => {
+  const { page, errors } = await chromium.open('?backend=webgl2');
+  const read = () => page.evaluate(() => {
+    const root = window.rainpane.shadowRoot;
+    const c = root.querySelector('canvas');
+    const d = root.getElementById(c.getAttribute('aria-describedby'));
+    const s = root.querySelector('[role=status]');
+    return { name: c.getAttribute('aria-label'), description: d?.textContent, live: s?.getAttribute('aria-live'), status: s?.textContent, api: window.rainpane.describe() };
+  });
+  const first = await read();
+  assert.match(first.name, /Rain on a glass pane/);
+  assert.equal(first.live, 'polite', 'the status line is there from the start');
+  assert.equal(first.status, '', 'and says nothing until something changes');
+  assert.match(first.api, /droplets?, \d[\d,]* running, \d+ % of the glass wet; wipers off\./);
+  await waitFor(page, () => {
+    const root = window.rainpane.shadowRoot;
+    return root.getElementById('described').textContent === window.rainpane.describe();
+  }, { what: 'the description follows the pane' });
+  assert.ok(await page.getByRole('status').count() >= 1, 'a status role Playwright finds');
+  await page.evaluate(() => window.rainpane.setPreset('fig12', 1));
+  await waitFor(page, () => window.rainpane.shadowRoot.getElementById('described').textContent.startsWith('Fig. 12'), { what: 'the description names the new preset' });
+  await waitFor(page, () => /Now: Fig\. 12/.test(window.rainpane.shadowRoot.querySelector('[role=status]').textContent), { what: 'the status line says the preset changed' });
+  await page.evaluate(() => window.rainpane.setParams({ rainRate: 0, wiper: 'high' }));
+  await waitFor(page, () => /The rain stopped\. Wipers on, high\./.test(window.rainpane.shadowRoot.querySelector('[role=status]').textContent), { what: 'the status line says the rain stopped and the wipers started' });
+  assert.deepEqual(errors, []);
+  await page.close();
 });

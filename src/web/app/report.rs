@@ -41,6 +41,20 @@ impl RainApp {
 
 #[wasm_bindgen]
 impl RainApp {
+    /// What the pane shows, in words (`pane::describe`).
+    pub fn describe(&self) -> String {
+        self.pane.describe()
+    }
+
+    /// The changes a listener would want to hear about since the last call,
+    /// as sentences (none on the first).
+    pub fn news(&mut self) -> Vec<String> {
+        let now = self.pane.heard();
+        let said = self.heard.as_ref().map_or_else(Vec::new, |before| now.news(before));
+        self.heard = Some(now);
+        said
+    }
+
     /// The stats `pane::stats::STATS` lists (the `.d.ts`'s `RainPaneStats`,
     /// less what the element adds), those marked optional only where there
     /// is one.
