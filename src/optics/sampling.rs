@@ -6,9 +6,10 @@
 //!
 //! A pixel straddles an edge where the droplets found at its four corners
 //! differ from the one at its centre (on S2, and on S1 where drops beaded
-//! up there): each corner's ray is followed through the flat slab only,
-//! to the S2 point a ray through the glass reaches there, and the caps
-//! looked up as the full trace looks them up. Such a pixel takes an
+//! up there), or a wiper blade is met at some of them and not at others:
+//! each corner's ray is followed through the flat slab only, to the S2
+//! point a ray through the glass reaches there, and the caps looked up as
+//! the full trace looks them up. Such a pixel takes an
 //! `EDGE_GRID × EDGE_GRID` grid of full traces, averaged in linear light,
 //! each filtering over its share of the pixel. The rest take the centre
 //! ray, whose look-up is gathered over the pixel's bundle of rays followed
@@ -148,10 +149,14 @@ pub fn sample_pixel<Q: Fn(f32, f32) -> Option<Cap>>(
     }
 }
 
-/// The droplets a ray through the flat slab finds along `d`: the cap on
-/// S2 where it reaches S2 and the one on S1 where it meets S1, by their
-/// bits (None off the pane, or where it does not reach S2).
-fn caps_along<Q: Fn(f32, f32) -> Option<Cap>>(tracer: &Tracer<'_, Q>, d: Vec3) -> Option<([u32; 5], [u32; 5])> {
+/// What a ray through the flat slab finds along `d`: the cap on S2 where
+/// it reaches S2 and the one on S1 where it meets S1, by their bits, and
+/// which part of a wiper blade it goes on to meet (None off the pane, or where
+/// it does not reach S2).
+fn caps_along<Q: Fn(f32, f32) -> Option<Cap>>(
+    tracer: &Tracer<'_, Q>,
+    d: Vec3,
+) -> Option<([u32; 5], [u32; 5], Option<[u32; 3]>)> {
     let (pane, glass) = (tracer.pane, &tracer.view.glass);
     let eye = tracer.view.camera.eye;
     let dn = d.dot(pane.n);
@@ -174,11 +179,19 @@ fn caps_along<Q: Fn(f32, f32) -> Option<Cap>>(tracer: &Tracer<'_, Q>, d: Vec3) -
     let none = [0u32; 5];
     let outer = pane.contains(a2, b2).then(|| (tracer.caps_at)(a2, b2)).flatten();
     let inner = tracer.inner.and_then(|grid| grid.highest_at(a1, b1));
-    Some((outer.map_or(none, |c| c.bits()), inner.map_or(none, |c| c.bits())))
+    // Out of a flat slab the ray goes on along `d`; the rubber and the arm
+    // tell apart by their light.
+    let blade = super::wipers::wiper_hit(&pane, &tracer.wipers, tracer.wiper_light, p2, d)
+        .map(|c| c.to_array().map(f32::to_bits));
+    Some((
+        outer.map_or(none, |c| c.bits()),
+        inner.map_or(none, |c| c.bits()),
+        blade,
+    ))
 }
 
-/// Whether pixel `(px, py)` straddles a droplet's edge: the caps at its
-/// corners differ from those at its centre.
+/// Whether pixel `(px, py)` straddles a droplet's or a wiper blade's edge:
+/// what its corners find differs from what its centre finds.
 fn straddles_edge<Q: Fn(f32, f32) -> Option<Cap>>(
     tracer: &Tracer<'_, Q>,
     px: f32,
