@@ -100,11 +100,8 @@ pub fn render_reference_sampled(
     let last = compose::pane_last_level(view, &pane, width, height);
     if cover.is_none() && last == 0 {
         for (x, y, px) in img.enumerate_pixels_mut() {
-            let c = if sampling == Sampling::Centre {
-                tracer.trace(view.primary_ray(x as f32, y as f32, width, height)).0
-            } else {
-                sample_pixel(&tracer, sampling, x, y, width, height).colour
-            };
+            // Clamped or not, the same sRGB: linear_to_srgb clamps.
+            let c = sample_pixel(&tracer, sampling, x, y, width, height).colour;
             *px = image::Rgba([enc(c.x), enc(c.y), enc(c.z), 255]);
         }
         return img;
@@ -120,11 +117,8 @@ pub fn render_reference_sampled(
         for x in 0..width {
             let d = view.primary_ray(x as f32, y as f32, width, height);
             water.push(sample_pixel(&tracer, sampling, x, y, width, height).water);
-            dry.push(if sampling == Sampling::Centre {
-                dry_tracer.trace(d).0
-            } else {
-                sample_pixel(&dry_tracer, sampling, x, y, width, height).colour
-            });
+            // The dry glass passes at most the light that reaches it: 0..1.
+            dry.push(sample_pixel(&dry_tracer, sampling, x, y, width, height).colour);
             wide.push(if cover.is_some() {
                 dry_tracer.trace_cone(d, FOG_CONE_RAD)
             } else {

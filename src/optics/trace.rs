@@ -255,15 +255,10 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
         (c, info)
     }
 
-    /// As `trace`, and the angle (radians) over which the pixel's rays
-    /// spread as they leave the pane where the tracer filters
-    /// (`footprint`; 0 where it does not).
-    pub fn trace_spread(&self, d: Vec3) -> (Vec3, TraceInfo, f32) {
-        self.trace_logged(d, None)
-    }
-
-    /// As `trace_spread`, filtering over `footprint` (radians) instead of
-    /// the tracer's own: one of several rays a pixel shares.
+    /// As `trace`, filtering over `footprint` (radians) instead of the
+    /// tracer's own (one of several rays a pixel shares), and the angle over
+    /// which the pixel's rays spread as they leave the pane (0 where it
+    /// does not filter).
     pub fn trace_filtered(&self, d: Vec3, footprint: f32) -> (Vec3, TraceInfo, f32) {
         self.walk(d, None, footprint)
     }

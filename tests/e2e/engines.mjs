@@ -170,6 +170,7 @@ async function webkit() {
     async close() {
       await wd('DELETE', `/session/${sid}`, undefined, 20000).catch(() => {});
       kill();
+      process.off('exit', kill);
     },
   };
 }
