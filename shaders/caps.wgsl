@@ -8,7 +8,9 @@
 struct CapsUniforms {
     // Pane size (cm) and texel size (cm) in a (across) and b (down).
     pane_texel: vec4<f32>,
-    // x: height (cm) that maps to depth 0.
+    // x: height (cm) that maps to depth 0; y: how far beyond its footprint
+    // a texel keeps a cap (cm): half a texel's diagonal at least, more where
+    // the trace anti-aliases (src/optics/coverage.rs).
     misc: vec4<f32>,
 };
 
@@ -28,12 +30,12 @@ fn vs(@builtin(vertex_index) vi: u32, @location(0) cap: vec4<f32>) -> VsOut {
     );
     let r = cap.z;
     let z0 = cap.w;
-    // Only the footprint on S2 is kept, widened by half a texel's diagonal
-    // (the fragment discards the rest, and rays meet a cap only through
-    // it), so the quad need not cover more: every texel centre within that
-    // reach lies in it, and the texels it covers are the pass's cost.
+    // Only the footprint on S2 is kept, widened by `misc.y` (the fragment
+    // discards the rest, and rays meet a cap only through it), so the quad
+    // need not cover more: every texel centre within that reach lies in
+    // it, and the texels it covers are the pass's cost.
     let foot = sqrt(max(r * r - z0 * z0, 0.0));
-    let extent = foot + 0.5 * length(u.pane_texel.zw) * 1.001;
+    let extent = foot + u.misc.y * 1.001;
     let p = cap.xy + corners[vi % 6u] * extent;
     var out: VsOut;
     out.pos = vec4<f32>(p.x / u.pane_texel.x * 2.0 - 1.0, 1.0 - p.y / u.pane_texel.y * 2.0, 0.0, 1.0);
@@ -55,7 +57,8 @@ fn fs(in: VsOut) -> FsOut {
     let z0 = in.cap.w;
     // Every texel nearest to a point of the footprint keeps a cap (the
     // trace reads one texel, the nearest): the footprint widened by half a
-    // texel's diagonal. Depths [0, ½] are the caps' surfaces over their
+    // texel's diagonal, or as far as the anti-aliasing looks for the drop
+    // that covers part of a pixel. Depths [0, ½] are the caps' surfaces over their
     // footprints, the highest winning (the union); (½, 1) the widening,
     // which only a texel no footprint covers keeps, for the footprint
     // whose edge is nearest. So a texel on a footprint's edge finds that
@@ -63,7 +66,7 @@ fn fs(in: VsOut) -> FsOut {
     // caps tie only where their surfaces or edges meet exactly.
     let foot2 = max(r * r - z0 * z0, 0.0);
     let foot = sqrt(foot2);
-    let widen = 0.5 * length(u.pane_texel.zw);
+    let widen = u.misc.y;
     let reach = foot + widen;
     if (d2 > reach * reach) {
         discard;

@@ -8,6 +8,7 @@
 // entry points; the renderer appends its parts (WGSL has no includes):
 // shaders/pane/lookup.wgsl (what a ray sees: Fresnel, the cuboid, the
 // wipers), shaders/pane/trace.wgsl (the droplets and the ray of Fig. 6),
+// shaders/pane/cover.wgsl (anti-aliasing: a droplet's share of a pixel),
 // shaders/pane/compose.wgsl (the picture in layers), after
 // shaders/common.wgsl (the full-screen `vs`, `encode_srgb`). The draws:
 // - `fs_dry` (or `fs_dry_wide`, with the fog's cone too), only when the
@@ -25,7 +26,7 @@
 struct PaneUniforms {
     eye: vec4<f32>,      // xyz eye (cm); w tan(fov_y / 2)
     right: vec4<f32>,    // xyz camera right; w aspect
-    up: vec4<f32>,       // xyz camera up; w unused (the ray rule is FRESNEL_BLEND)
+    up: vec4<f32>,       // xyz camera up; w 1 = anti-aliased (with ANTIALIAS)
     fwd: vec4<f32>,      // xyz camera forward; w 1 = encode sRGB in the shader
     pane_u: vec4<f32>,   // xyz across the pane; w pane width (cm)
     pane_v: vec4<f32>,   // xyz down the slope; w pane height (cm)
@@ -83,12 +84,20 @@ override INNER_CAPS: bool = false;
 override VIDEO: bool = true;
 override LENS: bool = true;
 override WIPERS: bool = true;
+// Anti-aliased (optics::Sampling::Covered) where u.up.w says so: false
+// leaves its code out, as one ray through each pixel's centre.
+override ANTIALIAS: bool = true;
+
+// The primary ray through the point `xy` of the target (pixels).
+fn ray_at(xy: vec2<f32>) -> vec3<f32> {
+    let size = u.sizes.xy;
+    let x = (2.0 * xy.x / size.x - 1.0) * u.eye.w * u.right.w;
+    let y = (1.0 - 2.0 * xy.y / size.y) * u.eye.w;
+    return normalize(u.fwd.xyz + x * u.right.xyz + y * u.up.xyz);
+}
 
 fn primary_ray(pos: vec4<f32>) -> vec3<f32> {
-    let size = u.sizes.xy;
-    let x = (2.0 * pos.x / size.x - 1.0) * u.eye.w * u.right.w;
-    let y = (1.0 - 2.0 * pos.y / size.y) * u.eye.w;
-    return normalize(u.fwd.xyz + x * u.right.xyz + y * u.up.xyz);
+    return ray_at(pos.xy);
 }
 
 fn shade(c: vec3<f32>) -> vec3<f32> {
@@ -101,7 +110,7 @@ fn shade(c: vec3<f32>) -> vec3<f32> {
 
 @fragment
 fn fs_dry(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
-    return vec4<f32>(shade(trace(primary_ray(pos), false).rgb), 1.0);
+    return vec4<f32>(shade(trace(primary_ray(pos), false, footprint()).rgb), 1.0);
 }
 
 struct DryOut {
@@ -113,10 +122,10 @@ struct DryOut {
 // where the ray leaves the glass (optics::Tracer::trace_cone).
 @fragment
 fn fs_dry_wide(@builtin(position) pos: vec4<f32>) -> DryOut {
-    let t = trace_to(primary_ray(pos), false);
+    let t = trace_to(primary_ray(pos), false, footprint());
     var out: DryOut;
     out.dry = vec4<f32>(shade(t.c.rgb), 1.0);
-    out.wide = vec4<f32>(shade(lookup(t.pos, t.dir, false, u.film.y)), 1.0);
+    out.wide = vec4<f32>(shade(lookup(t.pos, t.dir, false, u.film.y, vec2<f32>(0.0))), 1.0);
     return out;
 }
 
@@ -135,10 +144,17 @@ fn vs_span(@location(0) corner: vec2<u32>) -> @builtin(position) vec4<f32> {
 
 @fragment
 fn fs(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
-    let t = trace(primary_ray(pos), true);
-    // The transparent layer: premultiplied, clear where the ray met no water.
-    let a = select(1.0, t.w, u.half.w > 0.5);
-    return vec4<f32>(shade(t.rgb) * a, a);
+    let s = sample_pixel(pos);
+    var c = s.c.rgb;
+    // The transparent layer: premultiplied, clear where the ray met no
+    // water (and beside the part of the pixel a droplet covers).
+    var a = 1.0;
+    if (u.half.w > 0.5) {
+        a = s.c.w * s.share;
+    } else if (ANTIALIAS & (s.share < 1.0)) {
+        c = s.share * clamp(c, vec3<f32>(0.0), vec3<f32>(1.0)) + (1.0 - s.share) * dry_at(pos);
+    }
+    return vec4<f32>(shade(c) * a, a);
 }
 
 // The picture of the water alone: premultiplied linear colour, coverage in
@@ -146,6 +162,7 @@ fn fs(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
 // the pane without water.
 @fragment
 fn fs_layer(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
-    let t = trace(primary_ray(pos), true);
-    return vec4<f32>(clamp(t.rgb, vec3<f32>(0.0), vec3<f32>(1.0)) * t.w, t.w);
+    let s = sample_pixel(pos);
+    let a = s.c.w * s.share;
+    return vec4<f32>(clamp(s.c.rgb, vec3<f32>(0.0), vec3<f32>(1.0)) * a, a);
 }

@@ -31,7 +31,7 @@ fn shaders() -> Vec<(String, String)> {
             };
             src.push_str(&read(&name));
             if name == "pane.wgsl" {
-                for part in ["lookup", "trace", "compose"] {
+                for part in ["lookup", "trace", "cover", "compose"] {
                     src.push_str(&read(&format!("pane/{part}.wgsl")));
                 }
             }

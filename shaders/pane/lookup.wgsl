@@ -125,8 +125,10 @@ fn face_texel_cm(k: i32, size0: vec2<f32>) -> f32 {
 // Linear RGB of the cuboid seen from world point p along d, gathered over
 // the disc the lens blurs it to (src/optics/lens.rs; none for rays through
 // water, `wet`: their image lies at the pane) or, with `cone` > 0, over a
-// cone of that angle from p (the fog's scattering).
-fn lookup(p: vec3<f32>, d: vec3<f32>, wet: bool, cone: f32) -> vec3<f32> {
+// cone of that angle from p (the fog's scattering); anti-aliased, over the
+// pixel's beam too (x its width at p, cm; y its spread, rad: trace.rs's
+// Beam), the two discs adding as variances.
+fn lookup(p: vec3<f32>, d: vec3<f32>, wet: bool, cone: f32, beam: vec2<f32>) -> vec3<f32> {
     let o = vec3<f32>(dot(p, u.right.xyz), dot(p, u.up.xyz), dot(p, u.fwd.xyz));
     let dd = vec3<f32>(dot(d, u.right.xyz), dot(d, u.up.xyz), dot(d, u.fwd.xyz));
     let half = u.half.xyz;
@@ -139,6 +141,11 @@ fn lookup(p: vec3<f32>, d: vec3<f32>, wet: bool, cone: f32) -> vec3<f32> {
     if (LENS && ((cone <= 0.0) & !wet & (u.lens.x > 0.0))) {
         let z = length(p - u.eye.xyz) + t;
         disc = u.lens.x * abs(z / u.lens.y - 1.0);
+    }
+    if (ANTIALIAS) {
+        // A box of width w as the disc of the same variance (BOX_AS_DISC).
+        let w = 1.1547005 * (beam.x + beam.y * t);
+        disc = select(disc, sqrt(disc * disc + w * w), w > 0.0);
     }
     if (VIDEO && u.video.w > 0.5) {
         // What the eye sees at the point of the cuboid the ray reaches.
@@ -174,7 +181,7 @@ fn lookup(p: vec3<f32>, d: vec3<f32>, wet: bool, cone: f32) -> vec3<f32> {
     let size = select(pair.xy, pair.zw, (k & 1) == 1);
     // LENS spelt out: without it disc is 0 · t, which a compiler may not fold
     // (t could be infinite), so the blurred path would stay in the pinhole's.
-    if ((LENS | (cone > 0.0)) & (disc > 0.0)) {
+    if ((LENS | ANTIALIAS | (cone > 0.0)) & (disc > 0.0)) {
         return face_at_level(k, size, st, level_for_disc(disc / face_texel_cm(k, size)));
     }
     // The pinhole's look-up: one sample of level 0 (software rasterisers
@@ -194,45 +201,60 @@ const ARM_HEIGHT: f32 = 1.2;
 const ARM_HALF_WIDTH: f32 = 0.6;
 const ARM_ALBEDO: vec3<f32> = vec3<f32>(0.100, 0.105, 0.115);
 
-// Whether pane point ab is on blade k's strip from radius r0 to r1.
-fn on_strip(k: i32, ab: vec2<f32>, r0: f32, r1: f32, half_width: f32) -> bool {
-    let w = u.wipers[k];
-    let dir = vec2<f32>(w.z, -w.w);
-    let rel = ab - w.xy;
+// How much of a box `w` across about pane point ab lies on blade k's strip
+// from radius r0 to r1: each edge's share as a straight edge's, multiplied
+// (wipers::strip_cover); for w 0, 1 on the strip and 0 off it.
+fn strip_share(k: i32, ab: vec2<f32>, r0: f32, r1: f32, half_width: f32, w: f32) -> f32 {
+    let bl = u.wipers[k];
+    let dir = vec2<f32>(bl.z, -bl.w);
+    let rel = ab - bl.xy;
     let along = dot(rel, dir);
     let across = -rel.x * dir.y + rel.y * dir.x;
-    return (along >= r0) & (along <= r1) & (abs(across) <= half_width);
+    let inside = vec2<f32>(half_width - abs(across), min(along - r0, r1 - along));
+    if (w <= 0.0) {
+        return select(0.0, 1.0, all(inside >= vec2<f32>(0.0)));
+    }
+    let e = clamp(vec2<f32>(0.5) + inside / w, vec2<f32>(0.0), vec2<f32>(1.0));
+    return e.x * e.y;
 }
 
-// Whether the ray from p along d, on its way out of the glass, crosses the
-// plane `height` above S2 on any blade's strip from r0 to r1.
-fn meets_strip(p: vec3<f32>, d: vec3<f32>, height: f32, r0: f32, r1: f32, half_width: f32) -> bool {
+// How much of the ray's beam from p along d, on its way out of the glass,
+// the strips `height` above S2 from r0 to r1 cover where it crosses their
+// plane (any blade's: the most of them).
+fn meets_strip(p: vec3<f32>, d: vec3<f32>, height: f32, r0: f32, r1: f32, half_width: f32, beam: vec2<f32>) -> f32 {
     let n = u.pane_n.xyz;
     let dn = dot(d, n);
     let plane = u.pane_n.w + height;
     let pn = dot(p, n);
     if ((dn <= 1e-6) | (pn > plane)) {
-        return false;
+        return 0.0;
     }
-    let ab = to_pane(p + ((plane - pn) / dn) * d);
-    var hit = false;
+    let t = (plane - pn) / dn;
+    let ab = to_pane(p + t * d);
+    let w = beam.x + beam.y * t;
+    var share = 0.0;
     for (var k = 0; k < i32(u.wiper.z); k = k + 1) {
-        hit = hit | on_strip(k, ab, r0, r1, half_width);
+        share = max(share, strip_share(k, ab, r0, r1, half_width, w));
     }
-    return hit;
+    return share;
 }
 
-// What the ray from p along d sees: a blade where it meets one leaving the
-// glass (never in the pane without water: the blades move every frame),
-// else the cuboid; w is 1 on a blade (opaque in the transparent layer).
-fn see(p: vec3<f32>, d: vec3<f32>, water: bool, wet: bool) -> vec4<f32> {
+// What the ray from p along d sees: the blades where it meets them leaving
+// the glass (never in the pane without water: the blades move every
+// frame), over its beam, else the cuboid; w how much of the beam the
+// blades cover (opaque in the transparent layer).
+fn see(p: vec3<f32>, d: vec3<f32>, water: bool, wet: bool, beam: vec2<f32>) -> vec4<f32> {
+    var blade = vec3<f32>(0.0);
+    var share = 0.0;
     if (WIPERS && (water & (u.wiper.z > 0.5) & (dot(p, u.pane_n.xyz) >= 0.5 * u.pane_n.w))) {
-        if (meets_strip(p, d, RUBBER_HEIGHT, u.wiper.x - u.wiper.y, u.wiper.x, RUBBER_HALF_WIDTH)) {
-            return vec4<f32>(RUBBER_ALBEDO * u.wiper_light.rgb, 1.0);
-        }
-        if (meets_strip(p, d, ARM_HEIGHT, 0.0, u.wiper.x, ARM_HALF_WIDTH)) {
-            return vec4<f32>(ARM_ALBEDO * u.wiper_light.rgb, 1.0);
+        // The rubber, nearer the glass, covers the arm.
+        let rubber = meets_strip(p, d, RUBBER_HEIGHT, u.wiper.x - u.wiper.y, u.wiper.x, RUBBER_HALF_WIDTH, beam);
+        let arm = meets_strip(p, d, ARM_HEIGHT, 0.0, u.wiper.x, ARM_HALF_WIDTH, beam);
+        blade = (rubber * RUBBER_ALBEDO + (1.0 - rubber) * arm * ARM_ALBEDO) * u.wiper_light.rgb;
+        share = rubber + (1.0 - rubber) * arm;
+        if (share >= 1.0) {
+            return vec4<f32>(blade, 1.0);
         }
     }
-    return vec4<f32>(lookup(p, d, wet, 0.0), 0.0);
+    return vec4<f32>(blade + (1.0 - share) * lookup(p, d, wet, 0.0, beam), share);
 }

@@ -69,7 +69,7 @@ fn to_world(ab: vec2<f32>, h: f32) -> vec3<f32> {
 // interface; the followed branch keeps the rest.
 fn blend_minor(blend: bool, colour: ptr<function, vec3<f32>>, weight: ptr<function, f32>, p: vec3<f32>, c: Choice, water: bool, wet: bool) {
     if (blend) {
-        *colour += *weight * c.minor * see(p, c.minor_dir, water, wet).rgb;
+        *colour += *weight * c.minor * see(p, c.minor_dir, water, wet, vec2<f32>(0.0)).rgb;
         *weight *= 1.0 - c.minor;
     }
 }
@@ -93,11 +93,13 @@ struct Traced {
     dir: vec3<f32>,
 };
 
-fn trace(d0: vec3<f32>, water: bool) -> vec4<f32> {
-    return trace_to(d0, water).c;
+// `footprint`: the angle one pixel subtends where the look-ups gather the
+// light the pixel's rays spread over (anti-aliased; 0, one ray).
+fn trace(d0: vec3<f32>, water: bool, footprint: f32) -> vec4<f32> {
+    return trace_to(d0, water, footprint).c;
 }
 
-fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
+fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
     let eye = u.eye.xyz;
     let n = u.pane_n.xyz;
     let thick = u.pane_n.w;
@@ -111,6 +113,9 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
     var medium = AIR;
     var cap: CapHit;
     var wet = false;
+    // The pixel's beam about the ray (optics::trace::Beam): its width (cm)
+    // and spread (rad), widened by the droplets' curved surfaces.
+    var beam = vec2<f32>(0.0, footprint);
 
     // Rays that miss the pane see the cuboid directly.
     let dn0 = dot(d0, n);
@@ -158,6 +163,12 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
         }
         let c = choose(d0, nrm, 1.0, n2);
         blend_minor(blend, &colour, &weight, p, c, water, wet);
+        if (ANTIALIAS) {
+            beam.x += beam.y * length(p - eye);
+            if (beyond == WATER_IN) {
+                beam.y += select(beam.x * (n2 - 1.0) / (n2 * hit.r), 2.0 * beam.x / hit.r, c.reflected);
+            }
+        }
         pos = p;
         dir = c.dir;
         if (c.reflected) {
@@ -211,6 +222,13 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
         let out = select(!hit.found, !at_plane, wet_now);
         let c = choose(dir, nrm, n1, n2);
         blend_minor(blend, &colour, &weight, p, c, water, wet);
+        if (ANTIALIAS) {
+            beam.x += beam.y * length(p - pos);
+            // Through a droplet's sphere, or reflected inside it.
+            if (wet_now & !at_plane) {
+                beam.y += select(beam.x * abs(n1 - n2) / (n2 * cap.r), 2.0 * beam.x / cap.r, c.reflected);
+            }
+        }
         pos = p;
         dir = c.dir;
         // Reflected, the ray stays where it is (S1 from the air, the only
@@ -227,7 +245,7 @@ fn trace_to(d0: vec3<f32>, water: bool) -> Traced {
             }
         }
     }
-    let last = see(pos, dir, water, wet);
+    let last = see(pos, dir, water, wet, beam);
     var out: Traced;
     out.c = vec4<f32>(colour + weight * last.rgb, max(select(0.0, 1.0, wet), last.w));
     out.pos = pos;

@@ -29,7 +29,7 @@ const OPTIONS: &str = "\
 --roll D: the pane turned in its plane, °; 0
 --size WxH: the picture's size in pixels; 512x395, the paper's
 --out FILE: where the PNG goes; <preset>-<view>.png
---antialias A: on | off: the CPU reference's anti-aliasing (optics::sampling); on with --view cpu
+--antialias A: on | covered | off: the anti-aliasing (optics::sampling: on, extra rays at the edges; covered, one ray and the drops' share of each pixel, as the GPU draws it); on
 --supersample N: N×N rays a pixel, averaged in linear light (the ground truth), 1..16; none
 --compare FILE: print how far the still is from the PNG in FILE (optics::image_error); none
 --frames N: a sequence of N stills, FILE-0001.png…, 1/F s apart; 1
@@ -142,13 +142,17 @@ mod still {
             if !(s.fps.is_finite() && (1.0..=120.0).contains(&s.fps)) {
                 return Err(format!("--fps {}: expected 1..=120", s.fps).into());
             }
-            if s.view != "cpu" {
-                if s.sampling_given {
-                    return Err(
-                        "--antialias and --supersample are the CPU reference's: use them with --view cpu".into(),
-                    );
+            match s.view.as_str() {
+                "cpu" => {}
+                // The GPU anti-aliases as Sampling::Covered does, or not.
+                "gpu" if matches!(s.sampling, Sampling::Grid(_)) => {
+                    return Err("--supersample is the CPU reference's: use it with --view cpu".into());
                 }
-                s.sampling = Sampling::Centre;
+                "gpu" => {}
+                _ if s.sampling_given => {
+                    return Err("--antialias and --supersample draw the pane: use them with --view cpu or gpu".into());
+                }
+                _ => s.sampling = Sampling::Centre,
             }
             Ok(s)
         }
@@ -178,7 +182,8 @@ mod still {
                     self.sampling = match v {
                         "on" => Sampling::Antialiased,
                         "off" => Sampling::Centre,
-                        _ => return Err("expected on or off".into()),
+                        "covered" => Sampling::Covered,
+                        _ => return Err("expected on, off or covered".into()),
                     }
                 }
                 "--supersample" => {
@@ -266,7 +271,11 @@ mod still {
         let view = pane.preset_view().clone();
         let (width, height) = s.size;
         let mut off = match s.view.as_str() {
-            "gpu" => Some(rainpane::render::Offscreen::new()?),
+            "gpu" => {
+                let mut off = rainpane::render::Offscreen::new()?;
+                off.renderer().set_antialias(s.sampling != Sampling::Centre);
+                Some(off)
+            }
             "lattice" | "cpu" => None,
             other => return Err(format!("unknown view {other:?}").into()),
         };

@@ -161,4 +161,30 @@ impl CapGrid {
         }
         best.map(|(c, _)| c)
     }
+
+    /// The cap the caps texture names at `(a, b)` (`shaders/caps.wgsl`):
+    /// the highest there, or where none covers the point, the one whose
+    /// footprint's edge is nearest, if within `reach` (cm).
+    pub fn near(&self, a: f32, b: f32, reach: f32) -> Option<&Cap> {
+        if let Some(c) = self.highest_at(a, b) {
+            return Some(c);
+        }
+        let c = (a / self.cell).floor() as i64;
+        let r = (b / self.cell).floor() as i64;
+        let k = 1 + (reach / self.cell).ceil() as i64;
+        let mut best: Option<(&Cap, f32)> = None;
+        for rr in (r - k).max(0)..=(r + k).min(self.rows as i64 - 1) {
+            for cc in (c - k).max(0)..=(c + k).min(self.cols as i64 - 1) {
+                let i = rr as usize * self.cols + cc as usize;
+                for &n in &self.items[self.start[i] as usize..self.start[i + 1] as usize] {
+                    let cap = &self.caps[n as usize];
+                    let gap = ((a - cap.a).powi(2) + (b - cap.b).powi(2)).sqrt() - cap.foot;
+                    if gap <= reach && best.map_or(true, |(_, g)| gap < g) {
+                        best = Some((cap, gap));
+                    }
+                }
+            }
+        }
+        best.map(|(c, _)| c)
+    }
 }

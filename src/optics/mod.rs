@@ -6,6 +6,7 @@ pub mod backgrounds;
 pub mod cap_set;
 pub mod caps;
 pub mod compose;
+pub mod coverage;
 pub mod cuboid;
 pub mod film;
 pub mod footprints;

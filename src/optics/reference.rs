@@ -59,6 +59,8 @@ impl SurfaceGrids {
         let mut tracer = Tracer::new(view, self.pane, linear, |a, b| self.outer.highest_at(a, b).copied())
             .with_wipers(sim.wiper_blades(), super::wipers::sky_light(cuboid));
         tracer.inner = self.inner.as_ref();
+        tracer.outer = Some(&self.outer);
+        tracer.cover_reach = super::coverage::COVER_PITCHES * sim.params().pitch_cm;
         tracer
     }
 }

@@ -17,12 +17,19 @@
 //! bundle leaves spread wider than `WIDE_SPREAD` (the rims, where rays
 //! turn from refraction to reflection within a pixel), the pixel takes the
 //! grid as well.
+//!
+//! Or covered, as the GPU draws it (`Sampling::Covered`): one ray a pixel,
+//! its look-ups filtered the same way, and where a droplet's footprint
+//! covers only part of the pixel, that share found from the footprint's
+//! circle (`optics::coverage`), the ray moved into it, and the rest of the
+//! pixel the pane without water.
 
 use super::caps::Cap;
+use super::coverage::{cover, slab_points, Covered, PixelOnGlass};
 use super::fresnel::refract;
 use super::trace::Tracer;
 use super::view::View;
-use glam::{Vec3, Vec4};
+use glam::{Vec2, Vec3, Vec4};
 
 /// The most rays a side `Sampling::Grid` takes a pixel (16 × 16).
 pub const MAX_GRID: u32 = 16;
@@ -50,6 +57,9 @@ pub enum Sampling {
     /// Extra rays only where the pixel straddles an edge, filtered look-ups
     /// elsewhere (this module's text).
     Antialiased,
+    /// One ray, filtered look-ups, a droplet's share of the pixel from its
+    /// footprint (this module's text): what the GPU draws anti-aliased.
+    Covered,
 }
 
 impl Sampling {
@@ -75,7 +85,9 @@ impl Sampling {
     /// (radians), where this sampling filters its look-ups; 0 elsewhere.
     pub fn footprint(self, view: &View, height: u32) -> f32 {
         match self {
-            Sampling::Antialiased => 1.0 / super::lens::pixels_per_radian(&view.camera, height.max(1)),
+            Sampling::Antialiased | Sampling::Covered => {
+                1.0 / super::lens::pixels_per_radian(&view.camera, height.max(1))
+            }
             _ => 0.0,
         }
     }
@@ -107,7 +119,7 @@ pub fn sample_pixel<Q: Fn(f32, f32) -> Option<Cap>>(
         let d = tracer.view.primary_ray(px + ox, py + oy, width, height);
         let (c, info, spread) = tracer.trace_filtered(d, footprint);
         let c = c.clamp(Vec3::ZERO, Vec3::ONE);
-        let a = if info.entered_water || info.wiper { 1.0 } else { 0.0 };
+        let a = if info.entered_water { 1.0 } else { info.blade_share };
         (
             PixelRays {
                 colour: c,
@@ -146,7 +158,73 @@ pub fn sample_pixel<Q: Fn(f32, f32) -> Option<Cap>>(
             }
             r
         }
+        Sampling::Covered => {
+            let centre = || ray(0.0, 0.0, tracer.footprint).0;
+            let Some(covered) = covered(tracer, px, py, width, height) else {
+                return centre();
+            };
+            if covered.share >= 1.0 {
+                return centre();
+            }
+            let o = covered.offset;
+            let wet = ray(o.x, o.y, tracer.footprint * covered.share.sqrt()).0;
+            let d = tracer.view.primary_ray(px, py, width, height);
+            let dry = tracer.trace_dry(d, tracer.footprint).clamp(Vec3::ZERO, Vec3::ONE);
+            let k = covered.share;
+            PixelRays {
+                colour: k * wet.colour + (1.0 - k) * dry,
+                water: k * wet.water,
+            }
+        }
     }
+}
+
+/// The droplet that covers most of pixel `(px, py)` where it covers part
+/// of it, on S2 or on S1 (`optics::coverage`); None where none is near, or
+/// the pixel's rays miss the glass.
+fn covered<Q: Fn(f32, f32) -> Option<Cap>>(
+    tracer: &Tracer<'_, Q>,
+    px: f32,
+    py: f32,
+    width: u32,
+    height: u32,
+) -> Option<Covered> {
+    let (pane, view) = (&tracer.pane, tracer.view);
+    let at = |ox: f32, oy: f32| {
+        slab_points(
+            pane,
+            view.glass.ior,
+            view.camera.eye,
+            view.primary_ray(px + ox, py + oy, width, height),
+        )
+    };
+    let (c, l, r, t, b) = (
+        at(0.0, 0.0)?,
+        at(-0.5, 0.0)?,
+        at(0.5, 0.0)?,
+        at(0.0, -0.5)?,
+        at(0.0, 0.5)?,
+    );
+    let on = |pick: fn(&(Vec2, Vec2)) -> Vec2| PixelOnGlass {
+        p: pick(&c),
+        e1: pick(&r) - pick(&l),
+        e2: pick(&b) - pick(&t),
+    };
+    let (s1, s2) = (on(|p| p.0), on(|p| p.1));
+    let reach = tracer.cover_reach;
+    let outer = tracer
+        .outer
+        .and_then(|g| g.near(s2.p.x, s2.p.y, reach))
+        .map(|cap| cover(cap, &s2));
+    let inner = tracer
+        .inner
+        .and_then(|g| g.near(s1.p.x, s1.p.y, reach))
+        .map(|cap| cover(cap, &s1));
+    match (outer, inner) {
+        (Some(o), Some(i)) => Some(if i.share > o.share { i } else { o }),
+        (o, i) => o.or(i),
+    }
+    .filter(|c| c.share > 0.0)
 }
 
 /// What a ray through the flat slab finds along `d`: the cap on S2 where

@@ -46,6 +46,9 @@ pub struct TraceInfo {
     pub end_dir: Vec3,
     /// Whether its final look-up met a wiper blade.
     pub wiper: bool,
+    /// How much of the ray's bundle the blades cover (`optics::sampling`;
+    /// 1 or 0 for a ray alone, as `wiper`).
+    pub blade_share: f32,
 }
 
 /// How a look-up gathers the cuboid around the point a ray reaches.
@@ -98,6 +101,12 @@ pub struct Tracer<'a, Q: Fn(f32, f32) -> Option<Cap>> {
     /// the light the pixel's rays spread over (`optics::sampling`); 0, a
     /// point.
     pub footprint: f32,
+    /// The caps on S2 as a grid, where anti-aliasing asks which cap lies
+    /// near a point (`optics::coverage`); None, only what `caps_at` finds.
+    pub outer: Option<&'a CapGrid>,
+    /// How far beyond a footprint's edge `outer` and `inner` name its cap
+    /// there (cm, `optics::coverage::COVER_PITCHES`).
+    pub cover_reach: f32,
     basis: (Vec3, Vec3, Vec3),
 }
 
@@ -174,6 +183,8 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
             video: None,
             inner: None,
             footprint: 0.0,
+            outer: None,
+            cover_reach: 0.0,
             basis: view.basis(),
         }
     }
@@ -196,16 +207,39 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
 
     /// As `lookup`, gathered as `how` says for a ray that went through
     /// water (`wet`) or not, and over the pixel's `beam` where the tracer
-    /// filters (`footprint`); and whether it met a wiper blade.
-    fn see(&self, p: Vec3, d: Vec3, wet: bool, how: Gather, beam: Beam) -> (Vec3, cuboid::Face, bool) {
+    /// filters (`footprint`); and how much of the beam wiper blades cover
+    /// (0 or 1 for a ray alone).
+    fn see(&self, p: Vec3, d: Vec3, wet: bool, how: Gather, beam: Beam) -> (Vec3, cuboid::Face, f32) {
         let (r, u, f) = self.basis;
         let half = self.view.cuboid_half_extents;
         let o = Vec3::new(p.dot(r), p.dot(u), p.dot(f));
         let dd = Vec3::new(d.dot(r), d.dot(u), d.dot(f));
         let (face, s, t) = cuboid::intersect(o, dd, half);
-        if let Some(c) = super::wipers::wiper_hit(&self.pane, &self.wipers, self.wiper_light, p, d) {
-            return (c, face, true);
+        let (blade, share) = super::wipers::wiper_cover(&self.pane, &self.wipers, self.wiper_light, p, d, |t| {
+            beam.width + beam.spread * t
+        });
+        if share >= 1.0 {
+            return (blade, face, 1.0);
         }
+        let (c, face) = self.see_cuboid(p, wet, how, beam, (face, s, t));
+        if share > 0.0 {
+            return (blade + (1.0 - share) * c, face, share);
+        }
+        (c, face, 0.0)
+    }
+
+    /// The cuboid at `(face, s, t)`, reached from `p`, as `see` gathers it.
+    fn see_cuboid(
+        &self,
+        p: Vec3,
+        wet: bool,
+        how: Gather,
+        beam: Beam,
+        (face, s, t): (cuboid::Face, f32, f32),
+    ) -> (Vec3, cuboid::Face) {
+        let (r, u, f) = self.basis;
+        let half = self.view.cuboid_half_extents;
+        let o = Vec3::new(p.dot(r), p.dot(u), p.dot(f));
         let q = cuboid::face_point(face, s, t, half);
         // The disc gathered at the cuboid, cm: the lens's for rays whose
         // object is the cuboid, the fog's cone from the ray's last interface.
@@ -229,7 +263,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
             // the disc as the eye sees it there.
             let to = q - eye;
             let texels = disc / to.length() * look.texels_per_radian();
-            return (look.colour_gathered(to.normalize(), texels).truncate(), face, false);
+            return (look.colour_gathered(to.normalize(), texels).truncate(), face);
         }
         let lf = &self.cuboid.faces[face as usize];
         let level = if disc > 0.0 {
@@ -237,7 +271,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
         } else {
             0.0
         };
-        (self.cuboid.sample_level(face, s, t, level).truncate(), face, false)
+        (self.cuboid.sample_level(face, s, t, level).truncate(), face)
     }
 
     /// `RayRule::FresnelBlend`: the weaker branch's share `min(R, T)` as a
@@ -263,6 +297,27 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
         self.walk(d, None, footprint)
     }
 
+    /// What the pane without water and without blades shows along `d`,
+    /// filtering over `footprint` (radians): the renderer's picture of the
+    /// dry pane (`fs_dry`).
+    pub fn trace_dry(&self, d: Vec3, footprint: f32) -> Vec3 {
+        let dry = Tracer {
+            view: self.view,
+            pane: self.pane,
+            cuboid: self.cuboid,
+            caps_at: |_: f32, _: f32| None,
+            wipers: Vec::new(),
+            wiper_light: self.wiper_light,
+            video: self.video,
+            inner: None,
+            footprint,
+            outer: None,
+            cover_reach: 0.0,
+            basis: self.basis,
+        };
+        dry.walk(d, None, footprint).0
+    }
+
     /// What the pane without water shows along `d`, gathered over a cone of
     /// `angle` radians where the ray leaves the glass: the light fog on S1
     /// scatters forward (`optics::film`). The Fresnel blend's weaker
@@ -278,6 +333,8 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
             video: self.video,
             inner: None,
             footprint: self.footprint,
+            outer: None,
+            cover_reach: 0.0,
             basis: self.basis,
         };
         let (_, info, _) = dry.trace_logged(d, None);
@@ -325,6 +382,7 @@ impl<'a, Q: Fn(f32, f32) -> Option<Cap>> Tracer<'a, Q> {
                 end_pos: eye,
                 end_dir: d,
                 wiper: false,
+                blade_share: 0.0,
             },
             beam: Beam {
                 width: 0.0,
@@ -544,11 +602,12 @@ impl<Q: Fn(f32, f32) -> Option<Cap>> Walk<'_, '_, Q> {
     /// What the ray sees where it leaves the pane, added to what it gathered.
     fn finish(self, room: bool) -> (Vec3, TraceInfo, f32) {
         let mut info = self.info;
-        let (c, face, wiper) = self
+        let (c, face, blades) = self
             .tracer
             .see(self.pos, self.dir, info.entered_water, Gather::Lens, self.beam);
         info.face = Some(face);
-        info.wiper = wiper;
+        info.wiper = blades > 0.0;
+        info.blade_share = blades;
         info.ended_in_room = room;
         info.end_pos = self.pos;
         info.end_dir = self.dir;

@@ -95,6 +95,60 @@ pub fn wiper_hit(pane: &Pane, blades: &[WiperBlade], sky: Vec3, p: Vec3, d: Vec3
     None
 }
 
+/// As `wiper_hit`, for a ray standing for a bundle `width(t)` across
+/// (cm) at distance `t` along it (`optics::sampling`): the colour of the
+/// blades it meets, and how much of the bundle they cover (0 where none;
+/// 1, and `wiper_hit`'s answer, where the bundle is a line). A strip
+/// covers its share of a box that wide about the crossing point, edge by
+/// edge; the rubber, nearer, covers the arm.
+pub fn wiper_cover(
+    pane: &Pane,
+    blades: &[WiperBlade],
+    sky: Vec3,
+    p: Vec3,
+    d: Vec3,
+    width: impl Fn(f32) -> f32,
+) -> (Vec3, f32) {
+    if blades.is_empty() || p.dot(pane.n) < 0.5 * pane.thickness_cm {
+        return (Vec3::ZERO, 0.0);
+    }
+    let (mut colour, mut share) = (Vec3::ZERO, 0.0);
+    for strip in [&RUBBER, &ARM] {
+        let dn = d.dot(pane.n);
+        let plane = pane.thickness_cm + strip.height_cm;
+        let pn = p.dot(pane.n);
+        if dn <= 1e-6 || pn > plane {
+            continue;
+        }
+        let t = (plane - pn) / dn;
+        let (a, b) = pane.to_pane(p + t * d);
+        let w = width(t);
+        let covered = blades
+            .iter()
+            .map(|bl| strip_cover(bl, strip, a, b, w))
+            .fold(0.0, f32::max);
+        colour += (1.0 - share) * covered * strip.albedo * sky;
+        share += (1.0 - share) * covered;
+    }
+    (colour, share)
+}
+
+/// How much of a box `w` across about pane point `(a, b)` lies on `strip`
+/// of `blade`: each edge's share as a straight edge's, multiplied; for `w`
+/// 0, `on_strip` as 1 or 0.
+fn strip_cover(blade: &WiperBlade, strip: &Strip, a: f32, b: f32, w: f32) -> f32 {
+    if w <= 0.0 {
+        return if on_strip(blade, strip, a, b) { 1.0 } else { 0.0 };
+    }
+    let (da, db) = blade.dir();
+    let (x, y) = (a - blade.pivot_a, b - blade.pivot_b);
+    let along = x * da + y * db;
+    let across = -x * db + y * da;
+    let (r0, r1) = extent(blade, strip);
+    let edge = |inside: f32| (0.5 + inside / w).clamp(0.0, 1.0);
+    edge(strip.half_width_cm - across.abs()) * edge((along - r0).min(r1 - along))
+}
+
 /// Discs on S2 (centre a, b and radius, cm) that cover every point where a
 /// ray from `eye` through dry glass leaves S2 and then meets a blade: the
 /// strips' points pulled back along the line of sight to S2, with room for

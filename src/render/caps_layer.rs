@@ -32,7 +32,7 @@ struct Plan {
     full: bool,
     clears: u32,
     caps: u32,
-    pane: [u32; 2],
+    pane: [u32; 3],
 }
 
 /// One caps texture (the droplets on S2, or those on S1) and its depth.
@@ -43,12 +43,12 @@ pub(super) struct CapsLayer {
     vertices: wgpu::Buffer,
     clear_corners: wgpu::Buffer,
     /// The pane the texture's caps were drawn over (None: a new texture).
-    drawn_pane: Option<[u32; 2]>,
+    drawn_pane: Option<[u32; 3]>,
     next: Option<Plan>,
     /// Each slot's tiles (`tile_box`), for the texel and size they were
     /// found for.
     boxes: Vec<Option<[usize; 4]>>,
-    boxes_for: Option<([u32; 2], (u32, u32))>,
+    boxes_for: Option<([u32; 3], (u32, u32))>,
     tile_slots: Vec<Vec<u32>>,
     /// Caps drawn in the last frame.
     pub(super) drawn: u32,
@@ -56,11 +56,11 @@ pub(super) struct CapsLayer {
 
 /// The tiles (first and last across, first and last down) of a cap's
 /// texels with one to spare each way: the quad the caps pass draws for it
-/// (its footprint widened by half a texel's diagonal), or None when it lies
-/// off the texture (or has a NaN edge: then only full redraws draw it).
-fn tile_box(c: &Cap, texel: (f32, f32), size: (u32, u32)) -> Option<[usize; 4]> {
+/// (its footprint widened by `widen`), or None when it lies off the
+/// texture (or has a NaN edge: then only full redraws draw it).
+fn tile_box(c: &Cap, texel: (f32, f32), size: (u32, u32), widen: f32) -> Option<[usize; 4]> {
     let Cap { a, b, r, z0, .. } = *c;
-    let reach = (r * r - z0 * z0).max(0.0).sqrt() + 0.5 * (texel.0.hypot(texel.1)) * 1.001;
+    let reach = (r * r - z0 * z0).max(0.0).sqrt() + widen * 1.001;
     let lo = |p: f32, t: f32| (p / t).floor() - 1.0;
     let hi = |p: f32, t: f32| (p / t).floor() + 1.0;
     let (x0, x1) = (lo(a - reach, texel.0), hi(a + reach, texel.0));
@@ -88,7 +88,7 @@ fn box_tiles([x0, x1, y0, y1]: [usize; 4], across: usize) -> impl Iterator<Item 
 struct Draw<'r, I> {
     full: bool,
     runs: &'r [f32],
-    pane: [u32; 2],
+    pane: [u32; 3],
     slots: I,
 }
 
@@ -141,13 +141,21 @@ impl CapsLayer {
         true
     }
 
-    /// Plans the next draw of `set`'s caps over a pane of `pane_cm`:
-    /// nothing when the texture holds them already (or will, once the
-    /// planned draw is recorded), the tiles where they changed when it
-    /// holds the caps before this update, else all.
-    pub(super) fn plan(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, set: &CapSet, pane_cm: (f32, f32)) {
+    /// Plans the next draw of `set`'s caps over a pane of `pane_cm`, each
+    /// kept `widen` cm beyond its footprint (`shaders/caps.wgsl`): nothing
+    /// when the texture holds them already (or will, once the planned draw
+    /// is recorded), the tiles where they changed when it holds the caps
+    /// before this update, else all.
+    pub(super) fn plan(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        set: &CapSet,
+        pane_cm: (f32, f32),
+        widen: f32,
+    ) {
         let size = self.size;
-        let pane = [pane_cm.0.to_bits(), pane_cm.1.to_bits()];
+        let pane = [pane_cm.0.to_bits(), pane_cm.1.to_bits(), widen.to_bits()];
         let texel = (pane_cm.0 / size.0 as f32, pane_cm.1 / size.1 as f32);
         // The slots' tiles, kept with the slots, and each tile's slots.
         let tiles = (size.0.div_ceil(TILE) as usize, size.1.div_ceil(TILE) as usize);
@@ -157,7 +165,7 @@ impl CapsLayer {
             self.boxes.extend(
                 set.slots()
                     .iter()
-                    .map(|c| c.as_ref().and_then(|c| tile_box(c, texel, size))),
+                    .map(|c| c.as_ref().and_then(|c| tile_box(c, texel, size, widen))),
             );
             self.tile_slots.iter_mut().for_each(Vec::clear);
             self.tile_slots.resize_with(tiles.0 * tiles.1, Vec::new);
@@ -172,7 +180,7 @@ impl CapsLayer {
             let mut old = Vec::with_capacity(set.changes().len());
             for ch in set.changes() {
                 let slot = ch.slot as usize;
-                let new = ch.new.as_ref().and_then(|c| tile_box(c, texel, size));
+                let new = ch.new.as_ref().and_then(|c| tile_box(c, texel, size, widen));
                 let was = std::mem::replace(&mut self.boxes[slot], new);
                 for t in was.iter().flat_map(|b| box_tiles(*b, tiles.0)) {
                     let list = &mut self.tile_slots[t];
@@ -243,7 +251,7 @@ impl CapsLayer {
     }
 
     /// The whole texture drawn again.
-    fn plan_full(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, set: &CapSet, pane: [u32; 2]) {
+    fn plan_full(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, set: &CapSet, pane: [u32; 3]) {
         let all = 0..set.slots().len() as u32;
         let draw = Draw {
             full: true,

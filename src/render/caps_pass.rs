@@ -123,6 +123,7 @@ impl CapsPass {
         pane: &Pane,
         outer: &CapSet,
         inner: &CapSet,
+        cover_reach: f32,
     ) -> bool {
         let max = device.limits().max_texture_dimension_2d.min(2048);
         self.size = (
@@ -133,11 +134,14 @@ impl CapsPass {
             self.outer.resize(device, self.format, self.size) | self.inner.resize(device, self.format, self.size);
         self.texel = (pane.width_cm / self.size.0 as f32, pane.height_cm / self.size.1 as f32);
         let pane_cm = (pane.width_cm, pane.height_cm);
-        self.outer.plan(device, queue, outer, pane_cm);
-        self.inner.plan(device, queue, inner, pane_cm);
+        // Each texel nearest a footprint's point keeps its cap: half a
+        // texel's diagonal; anti-aliased, as far as `cover_reach` too.
+        let widen = (0.5 * self.texel.0.hypot(self.texel.1)).max(cover_reach);
+        self.outer.plan(device, queue, outer, pane_cm, widen);
+        self.inner.plan(device, queue, inner, pane_cm, widen);
         let u = CapsUniforms {
             pane_texel: [pane.width_cm, pane.height_cm, self.texel.0, self.texel.1],
-            misc: [CAPS_MAX_HEIGHT, 0.0, 0.0, 0.0],
+            misc: [CAPS_MAX_HEIGHT, widen, 0.0, 0.0],
         };
         if self.written != Some(u) {
             queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&u));

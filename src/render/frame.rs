@@ -23,9 +23,14 @@ impl Renderer {
         }
         let (device, queue) = (&self.device, &self.queue);
         let (outer, inner) = (&self.outer_caps, &self.inner_caps);
+        let reach = if self.antialias {
+            crate::optics::coverage::COVER_PITCHES * sim.params().pitch_cm
+        } else {
+            0.0
+        };
         let mut rebind = self
             .caps
-            .prepare(device, queue, (sim.width(), sim.height()), &pane, outer, inner);
+            .prepare(device, queue, (sim.width(), sim.height()), &pane, outer, inner, reach);
         let size = (self.width, self.height);
         if self.dry.resize(device, self.format, size) {
             self.compose.resize(device, &self.sampler, self.format, size);
@@ -51,6 +56,7 @@ impl Renderer {
             video: self.background.video.is_some(),
             lens: view.camera.aperture_cm > 0.0,
             wipers: !blades.is_empty(),
+            antialias: self.antialias,
         };
         let blade_marks = footprints::blade_marks(&pane, &blades, view.camera.eye).collect();
         let spans = SpanSources {
@@ -126,7 +132,7 @@ impl Renderer {
         let mut uniforms = PaneUniforms {
             eye: [e.x, e.y, e.z, tan],
             right: [r.x, r.y, r.z, self.width as f32 / self.height as f32],
-            up: [u.x, u.y, u.z, 0.0],
+            up: [u.x, u.y, u.z, flag(self.antialias)],
             fwd: [f.x, f.y, f.z, flag(!self.format.is_srgb())],
             pane_u: [pane.u.x, pane.u.y, pane.u.z, pane.width_cm],
             pane_v: [pane.v.x, pane.v.y, pane.v.z, pane.height_cm],

@@ -74,6 +74,7 @@ pub const PANE_WGSL: &str = concat!(
     include_str!("../../shaders/pane.wgsl"),
     include_str!("../../shaders/pane/lookup.wgsl"),
     include_str!("../../shaders/pane/trace.wgsl"),
+    include_str!("../../shaders/pane/cover.wgsl"),
     include_str!("../../shaders/pane/compose.wgsl"),
 );
 pub const LATTICE_WGSL: &str = concat!(
@@ -149,6 +150,9 @@ pub struct Renderer {
     /// Transparent where the glass is dry (premultiplied alpha): a layer of
     /// drops over whatever lies under the canvas.
     transparent: bool,
+    /// Anti-aliased as `optics::Sampling::Covered` samples (else one ray
+    /// through each pixel's centre, `Sampling::Centre`).
+    antialias: bool,
     sampler: wgpu::Sampler,
     /// Bound in the dry pass where the textures it draws into would be (a
     /// texture can't be sampled and drawn to in one pass).
@@ -244,6 +248,7 @@ impl Renderer {
             height: 1,
             mode: ViewMode::Rendered,
             transparent: false,
+            antialias: false,
             sampler,
             stand_in,
             background,
@@ -404,6 +409,17 @@ impl Renderer {
 
     pub fn transparent(&self) -> bool {
         self.transparent
+    }
+
+    /// Each pixel anti-aliased (`optics::Sampling::Covered`) or one ray
+    /// through its centre (`Sampling::Centre`, the default).
+    pub fn set_antialias(&mut self, on: bool) {
+        self.redraw |= self.antialias != on;
+        self.antialias = on;
+    }
+
+    pub fn antialias(&self) -> bool {
+        self.antialias
     }
 
     pub fn mode(&self) -> ViewMode {

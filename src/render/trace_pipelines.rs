@@ -38,10 +38,12 @@ pub(super) struct TraceFeatures {
     pub lens: bool,
     /// Wiper blades on the glass.
     pub wipers: bool,
+    /// Anti-aliased (`optics::Sampling::Covered`).
+    pub antialias: bool,
 }
 
 impl TraceFeatures {
-    pub fn constants(self) -> [(&'static str, f64); 5] {
+    pub fn constants(self) -> [(&'static str, f64); 6] {
         let f = |b: bool| if b { 1.0 } else { 0.0 };
         [
             ("FRESNEL_BLEND", f(self.blend)),
@@ -49,6 +51,7 @@ impl TraceFeatures {
             ("VIDEO", f(self.video)),
             ("LENS", f(self.lens)),
             ("WIPERS", f(self.wipers)),
+            ("ANTIALIAS", f(self.antialias)),
         ]
     }
 }

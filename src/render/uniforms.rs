@@ -38,7 +38,7 @@ uniforms! {
         eye: Vec4,
         /// xyz the camera's right; w the aspect.
         right: Vec4,
-        /// xyz the camera's up; w unused (the ray rule is a pipeline constant).
+        /// xyz the camera's up; w 1 = anti-aliased (`optics::Sampling::Covered`).
         up: Vec4,
         /// xyz the camera's forward; w 1 = encode sRGB in the shader.
         fwd: Vec4,
@@ -105,7 +105,8 @@ uniforms! {
     CapsUniforms {
         /// xy the pane (cm), zw a texel (cm), in a (across) and b (down).
         pane_texel: Vec4,
-        /// x the height (cm) that maps to depth 0.
+        /// x the height (cm) that maps to depth 0, y how far beyond its
+        /// footprint a texel keeps a cap (cm).
         misc: Vec4,
     }
 }

@@ -1,0 +1,104 @@
+//! How much of a pixel a droplet covers, from the cap's footprint: the
+//! anti-aliasing of the droplets' silhouettes (`optics::sampling`), the
+//! same in the CPU reference and on the GPU (`shaders/pane/cover.wgsl`).
+//!
+//! The pixel's rays are followed through the flat slab to S2 (and S1): its
+//! centre lands at `p`, its sides `e1` (one pixel across) and `e2` (one
+//! down) apart, a parallelogram on the glass. A footprint is a disc; over a
+//! pixel its rim is nearly straight, so the share of the parallelogram
+//! inside it is that of a straight edge at the rim's distance, the
+//! parallelogram `|e1·n̂| + |e2·n̂|` wide along the rim's normal `n̂` (and no
+//! more than the disc's own area, for drops smaller than the pixel). The
+//! pixel's one traced ray then goes through the middle of the covered part,
+//! and the rest of the pixel shows the pane without water there.
+
+use super::caps::Cap;
+use super::fresnel::refract;
+use super::view::Pane;
+use glam::{Vec2, Vec3};
+
+/// How far beyond a footprint's edge (in lattice pitches) the caps texture
+/// still names the cap (`shaders/caps.wgsl`'s band, `CapGrid::near`): as
+/// far as a pixel's half-width reaches on the glass at the sizes a page
+/// draws, so a dry pixel centre finds the drop that covers part of it.
+pub const COVER_PITCHES: f32 = 1.0;
+
+/// Where the ray along `d` from `eye` crosses S1 and S2 of the flat slab
+/// (pane cm): None where it misses the pane or runs along it.
+pub fn slab_points(pane: &Pane, glass_ior: f32, eye: Vec3, d: Vec3) -> Option<(Vec2, Vec2)> {
+    let dn = d.dot(pane.n);
+    if dn <= 1e-6 {
+        return None;
+    }
+    let t1 = -eye.dot(pane.n) / dn;
+    if t1 <= 0.0 {
+        return None;
+    }
+    let p1 = eye + t1 * d;
+    let g = refract(d, -pane.n, 1.0, glass_ior)?;
+    let gn = g.dot(pane.n);
+    if gn <= 1e-6 {
+        return None;
+    }
+    let p2 = p1 + ((pane.thickness_cm - p1.dot(pane.n)) / gn) * g;
+    let on = |p: Vec3| Vec2::from(pane.to_pane(p));
+    Some((on(p1), on(p2)))
+}
+
+/// A pixel on one surface of the glass: its centre's point and its sides.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PixelOnGlass {
+    pub p: Vec2,
+    pub e1: Vec2,
+    pub e2: Vec2,
+}
+
+/// A cap's share of a pixel, and the pixel offset (from its centre, in
+/// pixels) of the ray through the middle of the part it covers.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Covered {
+    pub share: f32,
+    pub offset: Vec2,
+}
+
+/// `cap`'s share of `pixel` (this module's text).
+pub fn cover(cap: &Cap, pixel: &PixelOnGlass) -> Covered {
+    let c = Vec2::new(cap.a, cap.b);
+    let v = pixel.p - c;
+    let s = v.length();
+    let n = if s > 1e-7 { v / s } else { Vec2::X };
+    let half = 0.5 * (pixel.e1.dot(n).abs() + pixel.e2.dot(n).abs());
+    let area = pixel.e1.perp_dot(pixel.e2).abs();
+    let foot = cap.foot;
+    if half <= 0.0 || area <= 0.0 {
+        let inside = s <= foot;
+        return Covered {
+            share: if inside { 1.0 } else { 0.0 },
+            offset: Vec2::ZERO,
+        };
+    }
+    let lo = s - half;
+    let edge = ((foot - lo) / (2.0 * half)).clamp(0.0, 1.0);
+    let disc = std::f32::consts::PI * foot * foot / area;
+    let share = edge.min(disc);
+    if share >= 1.0 || share <= 0.0 {
+        return Covered {
+            share,
+            offset: Vec2::ZERO,
+        };
+    }
+    // The covered part along n̂, from lo to the rim (or the pixel's far
+    // side); its middle, inside the disc.
+    let hi = (s + half).min(foot);
+    let mid = (0.5 * (lo.max(-foot) + hi)).clamp(-foot, foot);
+    let target = c + n * mid;
+    // Pixel offsets (x, y) with p + x·e1 + y·e2 = target.
+    let det = pixel.e1.perp_dot(pixel.e2);
+    let dv = target - pixel.p;
+    let x = dv.perp_dot(pixel.e2) / det;
+    let y = pixel.e1.perp_dot(dv) / det;
+    Covered {
+        share,
+        offset: Vec2::new(x.clamp(-0.5, 0.5), y.clamp(-0.5, 0.5)),
+    }
+}
