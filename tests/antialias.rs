@@ -119,3 +119,84 @@ fn the_measure_counts_what_it_says() {
     assert_eq!(e.p99, 30.0);
     assert!(ImageError::between(&a, &image::RgbaImage::new(5, 5)).is_err());
 }
+
+/// A footprint's share of a pixel (`optics::coverage::cover`) against the
+/// share counted on a fine grid over the pixel's parallelogram on the
+/// glass, for rims crossing the pixel at every angle and pixels sheared as
+/// an oblique view shears them, and for drops smaller than the pixel; and
+/// the moved ray lands inside the footprint.
+#[test]
+fn a_footprints_share_of_a_pixel_is_the_share_it_covers() {
+    use glam::Vec2;
+    use rainpane::optics::caps::Cap;
+    use rainpane::optics::coverage::{cover, PixelOnGlass};
+    let counted = |cap: &Cap, px: &PixelOnGlass| {
+        let n = 200;
+        let mut inside = 0;
+        for j in 0..n {
+            for i in 0..n {
+                let (x, y) = ((i as f32 + 0.5) / n as f32 - 0.5, (j as f32 + 0.5) / n as f32 - 0.5);
+                let q = px.p + x * px.e1 + y * px.e2;
+                inside += ((q - Vec2::new(cap.a, cap.b)).length() <= cap.foot) as u32;
+            }
+        }
+        inside as f32 / (n * n) as f32
+    };
+    let mut worst: f32 = 0.0;
+    for (k, shear) in [0.0f32, 0.3, 0.6].iter().enumerate() {
+        for step in 0..24 {
+            let angle = step as f32 * std::f32::consts::TAU / 24.0;
+            for offset in [-0.4f32, -0.15, 0.0, 0.2, 0.45] {
+                // A drop 0.5 cm across; the pixel 0.04 cm wide, its centre
+                // `offset` pixels from the rim.
+                let cap = Cap::new(3.0, 2.0, 0.3, 1.2);
+                let e1 = Vec2::new(0.04, 0.0);
+                let e2 = Vec2::new(shear * 0.04, 0.04 + 0.01 * k as f32);
+                let dir = Vec2::new(angle.cos(), angle.sin());
+                let pixel = PixelOnGlass {
+                    p: Vec2::new(cap.a, cap.b) + dir * (cap.foot + offset * 0.04),
+                    e1,
+                    e2,
+                };
+                let c = cover(&cap, &pixel);
+                let truth = counted(&cap, &pixel);
+                worst = worst.max((c.share - truth).abs());
+                if c.share > 0.0 && c.share < 1.0 {
+                    let q = pixel.p + c.offset.x * e1 + c.offset.y * e2;
+                    assert!(
+                        (q - Vec2::new(cap.a, cap.b)).length() <= cap.foot,
+                        "moved ray off the drop"
+                    );
+                }
+            }
+        }
+    }
+    assert!(worst < 0.05, "share off by {worst}");
+    // A drop a tenth of the pixel across, inside it: its area's share.
+    let tiny = Cap::new(1.0, 1.0, 0.002, 1.2);
+    let pixel = PixelOnGlass {
+        p: Vec2::new(1.001, 1.0),
+        e1: Vec2::new(0.04, 0.0),
+        e2: Vec2::new(0.0, 0.04),
+    };
+    let c = cover(&tiny, &pixel);
+    assert!((c.share - counted(&tiny, &pixel)).abs() < 0.002, "{}", c.share);
+}
+
+/// The GPU's way (`Sampling::Covered`): nearer the truth than one ray a
+/// pixel, and its figures printed beside the grid's.
+#[test]
+fn covered_pixels_are_nearer_the_truth_than_one_ray() {
+    let pane = pane(Preset::Rain);
+    let (sim, view, cuboid) = (pane.simulation(), pane.preset_view(), pane.cuboid());
+    let (w, h) = (320, 180);
+    let truth = render_reference_sampled(sim, view, cuboid, None, w, h, Sampling::Grid(4));
+    let off =
+        |s: Sampling| ImageError::between(&render_reference_sampled(sim, view, cuboid, None, w, h, s), &truth).unwrap();
+    let (one, covered) = (off(Sampling::Centre), off(Sampling::Covered));
+    eprintln!("rain: one ray {one}; covered {covered}");
+    assert!(
+        covered.mean < 0.6 * one.mean && covered.p99 < 0.5 * one.p99 && covered.over16 < 0.5 * one.over16,
+        "covered {covered}, one ray {one}"
+    );
+}

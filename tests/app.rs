@@ -180,6 +180,7 @@ fn pane_state() -> PaneState<'static> {
         mode: ViewMode::Affinity,
         scene: "night",
         transparent: true,
+        antialias: false,
         aperture: 0.4,
         focus: 80.0,
     }

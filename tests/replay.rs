@@ -24,6 +24,7 @@ fn settings(preset: Preset) -> PaneState<'static> {
         mode: ViewMode::Rendered,
         scene: "day",
         transparent: false,
+        antialias: true,
         aperture: 0.0,
         focus: 100.0,
     }

@@ -37,16 +37,33 @@ struct Cover {
     offset: vec2<f32>,
 };
 
+// The share of a parallelogram on the near side of a straight edge x beyond
+// its centre, its sides reaching wa and wb across the edge:
+// coverage::straight_edge, the sum of two boxes' distribution.
+fn straight_edge(x: f32, wa: f32, wb: f32) -> f32 {
+    let a = max(wa, wb);
+    let b = min(wa, wb);
+    let t = clamp(x + 0.5 * (a + b), 0.0, a + b);
+    let ab2 = max(2.0 * a * b, 1e-30);
+    var f = (t - 0.5 * b) / max(a, 1e-30);
+    f = select(f, t * t / ab2, t < b);
+    f = select(f, 1.0 - (a + b - t) * (a + b - t) / ab2, t > a);
+    f = select(f, t / max(a, 1e-30), b <= 1e-6 * a);
+    return clamp(f, 0.0, 1.0);
+}
+
 // The share of the pixel whose centre lands at p, its sides e1 and e2 apart,
 // that the footprint of radius `foot` about `centre` covers: coverage::cover.
 fn cover_of(centre: vec2<f32>, foot: f32, p: vec2<f32>, e1: vec2<f32>, e2: vec2<f32>) -> Cover {
     let v = p - centre;
     let s = length(v);
     let n = select(vec2<f32>(1.0, 0.0), v / s, s > 1e-7);
-    let half = 0.5 * (abs(dot(e1, n)) + abs(dot(e2, n)));
+    let wa = abs(dot(e1, n));
+    let wb = abs(dot(e2, n));
+    let half = 0.5 * (wa + wb);
     let det = e1.x * e2.y - e1.y * e2.x;
     let lo = s - half;
-    let edge = clamp((foot - lo) / (2.0 * half), 0.0, 1.0);
+    let edge = straight_edge(foot - s, wa, wb);
     let disc = 3.14159265 * foot * foot / abs(det);
     var out: Cover;
     out.share = min(edge, disc);

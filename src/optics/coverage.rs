@@ -6,9 +6,10 @@
 //! centre lands at `p`, its sides `e1` (one pixel across) and `e2` (one
 //! down) apart, a parallelogram on the glass. A footprint is a disc; over a
 //! pixel its rim is nearly straight, so the share of the parallelogram
-//! inside it is that of a straight edge at the rim's distance, the
-//! parallelogram `|e1·n̂| + |e2·n̂|` wide along the rim's normal `n̂` (and no
-//! more than the disc's own area, for drops smaller than the pixel). The
+//! inside it is that of a straight edge at the rim's distance: along the
+//! rim's normal `n̂` the parallelogram's area spreads as a trapezoid, the
+//! sum of two boxes `|e1·n̂|` and `|e2·n̂|` wide (and no more than the
+//! disc's own area, for drops smaller than the pixel). The
 //! pixel's one traced ray then goes through the middle of the covered part,
 //! and the rest of the pixel shows the pane without water there.
 
@@ -67,7 +68,8 @@ pub fn cover(cap: &Cap, pixel: &PixelOnGlass) -> Covered {
     let v = pixel.p - c;
     let s = v.length();
     let n = if s > 1e-7 { v / s } else { Vec2::X };
-    let half = 0.5 * (pixel.e1.dot(n).abs() + pixel.e2.dot(n).abs());
+    let (wa, wb) = (pixel.e1.dot(n).abs(), pixel.e2.dot(n).abs());
+    let half = 0.5 * (wa + wb);
     let area = pixel.e1.perp_dot(pixel.e2).abs();
     let foot = cap.foot;
     if half <= 0.0 || area <= 0.0 {
@@ -78,7 +80,7 @@ pub fn cover(cap: &Cap, pixel: &PixelOnGlass) -> Covered {
         };
     }
     let lo = s - half;
-    let edge = ((foot - lo) / (2.0 * half)).clamp(0.0, 1.0);
+    let edge = straight_edge(foot - s, wa, wb);
     let disc = std::f32::consts::PI * foot * foot / area;
     let share = edge.min(disc);
     if share >= 1.0 || share <= 0.0 {
@@ -100,5 +102,27 @@ pub fn cover(cap: &Cap, pixel: &PixelOnGlass) -> Covered {
     Covered {
         share,
         offset: Vec2::new(x.clamp(-0.5, 0.5), y.clamp(-0.5, 0.5)),
+    }
+}
+
+/// The share of a parallelogram on the near side of a straight edge `x`
+/// beyond its centre, where along the edge's normal its sides reach `wa`
+/// and `wb` across: the distribution of the sum of two boxes that wide,
+/// `P(z ≤ x)`.
+pub fn straight_edge(x: f32, wa: f32, wb: f32) -> f32 {
+    let (a, b) = (wa.max(wb), wa.min(wb));
+    let t = x + 0.5 * (a + b);
+    if t <= 0.0 {
+        0.0
+    } else if t >= a + b {
+        1.0
+    } else if b <= 1e-6 * a {
+        t / a
+    } else if t < b {
+        t * t / (2.0 * a * b)
+    } else if t <= a {
+        (t - 0.5 * b) / a
+    } else {
+        1.0 - (a + b - t).powi(2) / (2.0 * a * b)
     }
 }

@@ -81,6 +81,7 @@ pub enum Place {
     View,
     Scene,
     Transparent,
+    Antialias,
     Aperture,
     Focus,
     /// The element's own (its attribute, not `setParams`), with its default.
@@ -517,6 +518,12 @@ pub const TABLE: &[Spec] = &[
     )
     .attr("transparent", "transparent")
     .at(Place::Transparent),
+    p(
+        "antialias",
+        Kind::Boolean,
+        "Each pixel anti-aliased: the droplets' share of it from their footprints, its look-ups over its rays' spread (else one ray through its centre, the paper's)",
+    )
+    .at(Place::Antialias),
     p(
         "aperture",
         number("cm", 0.0, MAX_APERTURE_CM as f64),

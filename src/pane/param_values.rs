@@ -80,6 +80,7 @@ pub struct PaneSettings {
     pub mode: Option<ViewMode>,
     pub scene: Option<String>,
     pub transparent: Option<bool>,
+    pub antialias: Option<bool>,
     /// The lens (`optics::lens`): aperture and focus, cm.
     pub aperture: Option<f32>,
     pub focus: Option<f32>,
@@ -261,6 +262,7 @@ pub fn apply(key: &str, v: &Value, p: &mut Params, settings: &mut PaneSettings) 
         Place::View => settings.mode = ViewMode::from_name(name),
         Place::Scene => settings.scene = Some(name.to_string()),
         Place::Transparent => settings.transparent = Some(flag),
+        Place::Antialias => settings.antialias = Some(flag),
         Place::Aperture => settings.aperture = Some(num),
         Place::Focus => settings.focus = Some(num),
         // The scope was checked above: the element's own are not set here.
@@ -277,6 +279,7 @@ pub struct PaneState<'a> {
     pub mode: ViewMode,
     pub scene: &'a str,
     pub transparent: bool,
+    pub antialias: bool,
     pub aperture: f32,
     pub focus: f32,
 }
@@ -313,6 +316,7 @@ pub fn values(p: &Params, pane: &PaneState) -> Vec<(&'static str, Value)> {
                 Place::View => t(pane.mode.name()),
                 Place::Scene => t(pane.scene),
                 Place::Transparent => Value::Bool(pane.transparent),
+                Place::Antialias => Value::Bool(pane.antialias),
                 Place::Aperture => n(pane.aperture),
                 Place::Focus => n(pane.focus),
                 Place::Element(_) => Value::Other("the element's own".into()),

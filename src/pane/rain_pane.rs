@@ -41,6 +41,8 @@ pub struct RainPane {
     pub(super) mode: ViewMode,
     /// Transparent where the glass is dry.
     pub(super) transparent: bool,
+    /// Each pixel anti-aliased (`optics::Sampling::Covered`).
+    pub(super) antialias: bool,
     /// The drawing's size in pixels (the view is fitted to its aspect).
     pub(super) size: (u32, u32),
     pub(super) rained_on: RainedOn,
@@ -69,6 +71,7 @@ impl RainPane {
                 mode: ViewMode::Rendered,
                 scene: background.name(),
                 transparent: false,
+                antialias: true,
                 aperture: view.camera.aperture_cm,
                 focus: view.camera.focus_cm,
             },
@@ -87,6 +90,7 @@ impl RainPane {
             paused: false,
             mode: ViewMode::Rendered,
             transparent: false,
+            antialias: true,
             size: (1, 1),
             rained_on: RainedOn::default(),
             log,
@@ -114,6 +118,11 @@ impl RainPane {
     }
     pub fn transparent(&self) -> bool {
         self.transparent
+    }
+
+    /// Anti-aliased (`optics::Sampling::Covered`), as the page draws by default.
+    pub fn antialias(&self) -> bool {
+        self.antialias
     }
     pub fn paused(&self) -> bool {
         self.paused
@@ -168,6 +177,7 @@ impl RainPane {
             mode: self.mode,
             scene: self.background.name(),
             transparent: self.transparent,
+            antialias: self.antialias,
             aperture: self.view.camera.aperture_cm,
             focus: self.view.camera.focus_cm,
         }

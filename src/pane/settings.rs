@@ -43,6 +43,9 @@ impl RainPane {
         if let Some(on) = extra.transparent {
             self.transparent = on;
         }
+        if let Some(on) = extra.antialias {
+            self.antialias = on;
+        }
         if let Some(b) = background.filter(|&b| b != self.background) {
             self.live = None;
             self.background = b;

@@ -160,6 +160,7 @@ impl RainApp {
         let Some(gpu) = &mut self.gpu else { return };
         gpu.renderer.set_mode(self.pane.mode());
         gpu.set_transparent(self.pane.transparent());
+        gpu.renderer.set_antialias(self.pane.antialias());
         let live = self.pane.live_source();
         if live != self.live_shown {
             match live {
