@@ -521,7 +521,7 @@ pub const TABLE: &[Spec] = &[
     p(
         "antialias",
         Kind::Boolean,
-        "Each pixel anti-aliased: the droplets' share of it from their footprints, its look-ups over its rays' spread (else one ray through its centre, the paper's)",
+        "Each pixel anti-aliased: the droplets' share of it from their footprints, its look-ups over its rays' spread (else one ray through its centre, the paper's); the frame costs more",
     )
     .at(Place::Antialias),
     p(

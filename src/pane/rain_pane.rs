@@ -71,7 +71,7 @@ impl RainPane {
                 mode: ViewMode::Rendered,
                 scene: background.name(),
                 transparent: false,
-                antialias: true,
+                antialias: false,
                 aperture: view.camera.aperture_cm,
                 focus: view.camera.focus_cm,
             },
@@ -90,7 +90,7 @@ impl RainPane {
             paused: false,
             mode: ViewMode::Rendered,
             transparent: false,
-            antialias: true,
+            antialias: false,
             size: (1, 1),
             rained_on: RainedOn::default(),
             log,
@@ -120,7 +120,8 @@ impl RainPane {
         self.transparent
     }
 
-    /// Anti-aliased (`optics::Sampling::Covered`), as the page draws by default.
+    /// Anti-aliased (`optics::Sampling::Covered`); off by default (its
+    /// frame costs more: docs/performance.md).
     pub fn antialias(&self) -> bool {
         self.antialias
     }

@@ -177,7 +177,7 @@ pub fn defaults() -> Vec<(&'static str, Value)> {
         mode: ViewMode::Rendered,
         scene: DEFAULT_BACKGROUND.name(),
         transparent: false,
-        antialias: true,
+        antialias: false,
         aperture: view.camera.aperture_cm,
         focus: view.camera.focus_cm,
     };

@@ -52,6 +52,9 @@ pub(super) struct CapsLayer {
     tile_slots: Vec<Vec<u32>>,
     /// Caps drawn in the last frame.
     pub(super) drawn: u32,
+    /// How far beyond its footprint a texel keeps a cap (cm): a change
+    /// draws the texture again in full.
+    pub(super) widen: f32,
 }
 
 /// The tiles (first and last across, first and last down) of a cap's
@@ -107,6 +110,7 @@ impl CapsLayer {
             boxes_for: None,
             tile_slots: Vec::new(),
             drawn: 0,
+            widen: 0.0,
         }
     }
 
@@ -146,15 +150,8 @@ impl CapsLayer {
     /// when the texture holds them already (or will, once the planned draw
     /// is recorded), the tiles where they changed when it holds the caps
     /// before this update, else all.
-    pub(super) fn plan(
-        &mut self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        set: &CapSet,
-        pane_cm: (f32, f32),
-        widen: f32,
-    ) {
-        let size = self.size;
+    pub(super) fn plan(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, set: &CapSet, pane_cm: (f32, f32)) {
+        let (size, widen) = (self.size, self.widen);
         let pane = [pane_cm.0.to_bits(), pane_cm.1.to_bits(), widen.to_bits()];
         let texel = (pane_cm.0 / size.0 as f32, pane_cm.1 / size.1 as f32);
         // The slots' tiles, kept with the slots, and each tile's slots.

@@ -137,8 +137,9 @@ impl CapsPass {
         // Each texel nearest a footprint's point keeps its cap: half a
         // texel's diagonal; anti-aliased, as far as `cover_reach` too.
         let widen = (0.5 * self.texel.0.hypot(self.texel.1)).max(cover_reach);
-        self.outer.plan(device, queue, outer, pane_cm, widen);
-        self.inner.plan(device, queue, inner, pane_cm, widen);
+        (self.outer.widen, self.inner.widen) = (widen, widen);
+        self.outer.plan(device, queue, outer, pane_cm);
+        self.inner.plan(device, queue, inner, pane_cm);
         let u = CapsUniforms {
             pane_texel: [pane.width_cm, pane.height_cm, self.texel.0, self.texel.1],
             misc: [CAPS_MAX_HEIGHT, widen, 0.0, 0.0],

@@ -105,6 +105,51 @@ function printSwitches(rows) {
   console.log('| backend | part switched on | steady frame ms | longest of the next 10, made when first needed | steady ms | longest, made ahead when idle | pipelines made ahead |\n|---|---|---|---|---|---|---|');
   for (const r of rows) console.log(`| ${r.backend} | ${r.part} | ${r.steadyMs.toFixed(1)} | ${r.coldMs.toFixed(1)} | ${r.aheadSteadyMs.toFixed(1)} | ${r.aheadMs.toFixed(1)} | ${r.madeAhead} |`);
 }
+// Anti-aliasing's cost (docs/performance.md): the frame at 1280×720 with
+// 2,000 and 10,000 droplets on both backends, anti-aliased against one ray
+// a pixel, alternated in rounds in one run (this VM's speed drifts), and the
+// peer at 2,000 between the rounds; every frame drawn.
+async function antialiasRows(rounds = 3) {
+  const rows = [];
+  const peers = [];
+  for (let k = 0; k < rounds; k++) {
+    for (const backend of ['webgpu', 'webgl2']) {
+      for (const drops of [2000, 10000]) {
+        for (const aa of k % 2 ? [1, 0] : [0, 1]) {
+          const r = await bench(`case=frame&backend=${backend}&w=1280&h=720&drops=${drops}&frames=${frames}&warm=10&antialias=${aa}`);
+          rows.push({ round: k, backend, drops, aa, droplets: r.droplets, medianMs: r.medianMs });
+          console.error(`round ${k} ${backend} ${drops} antialias=${aa}: ${r.medianMs.toFixed(1)} ms`);
+        }
+      }
+    }
+    try {
+      const pr = await bench(`w=1280&h=720&drops=2000&frames=${frames}&warm=10`, 900000, 'peer.html');
+      peers.push(pr.medianMs);
+      console.error(`round ${k} peer: ${pr.droplets} drops, ${pr.medianMs.toFixed(1)} ms`);
+    } catch (e) {
+      console.error(`round ${k} peer: failed: ${e.message || e}`);
+    }
+  }
+  return { rows, peers };
+}
+if (process.env.BENCH_ONLY === 'antialias') {
+  const { rows, peers } = await antialiasRows(Number(process.env.BENCH_ROUNDS || 3));
+  const med = (a) => { const b = [...a].sort((x, y) => x - y); return b[Math.floor((b.length - 1) / 2)]; };
+  const peer = peers.length ? med(peers) : NaN;
+  console.log(`frames a row: ${frames}; the peer (raindrop-fx, 2,000 asked) median of rounds: ${peer.toFixed(1)} ms (${peers.map((x) => x.toFixed(1)).join(', ')})`);
+  console.log('| backend | droplets | one ray: median ms (rounds) | anti-aliased | anti-aliased / one ray | anti-aliased / peer |\n|---|---|---|---|---|---|');
+  for (const backend of ['webgpu', 'webgl2']) {
+    for (const drops of [2000, 10000]) {
+      const at = (aa) => rows.filter((r) => r.backend === backend && r.drops === drops && r.aa === aa).map((r) => r.medianMs);
+      const [one, aa] = [at(0), at(1)];
+      const ratios = one.map((x, k) => aa[k] / x);
+      console.log(`| ${backend} | ${rows.find((r) => r.backend === backend && r.drops === drops).droplets} | ${med(one).toFixed(1)} (${one.map((x) => x.toFixed(1)).join(', ')}) | ${med(aa).toFixed(1)} (${aa.map((x) => x.toFixed(1)).join(', ')}) | ${med(ratios).toFixed(3)} | ${(med(aa) / peer).toFixed(2)} |`);
+    }
+  }
+  await browser.close();
+  process.exit(0);
+}
+
 if (process.env.BENCH_ONLY === 'switch') {
   printSwitches(await switches());
   await browser.close();
