@@ -20,7 +20,8 @@ fn slab_at(d: vec3<f32>) -> Slab {
     // Into the glass through S1, whose normal facing the ray is −n.
     let eta = 1.0 / u.optics.x;
     let k = 1.0 - eta * eta * (1.0 - dn * dn);
-    let g = normalize(eta * d - (eta * dn - sqrt(max(k, 0.0))) * n);
+    // (Unit, as d is: no normalize.)
+    let g = eta * d - (eta * dn - sqrt(max(k, 0.0))) * n;
     let gn = dot(g, n);
     let p2 = p1 + ((u.pane_n.w - dot(p1, n)) / gn) * g;
     var s: Slab;
@@ -88,12 +89,13 @@ fn cover_at(xy: vec2<f32>) -> Cover {
     var out: Cover;
     out.share = 1.0;
     out.offset = vec2<f32>(0.0);
+    // The pixel's sides on the glass from the quad's neighbours (the CPU
+    // takes the rays through the middles of the sides: the same to second
+    // order, and four rays through the slab cheaper).
     let c = slab_at(ray_at(xy));
-    let l = slab_at(ray_at(xy - vec2<f32>(0.5, 0.0)));
-    let r = slab_at(ray_at(xy + vec2<f32>(0.5, 0.0)));
-    let t = slab_at(ray_at(xy - vec2<f32>(0.0, 0.5)));
-    let b = slab_at(ray_at(xy + vec2<f32>(0.0, 0.5)));
-    if (!(c.ok & l.ok & r.ok & t.ok & b.ok)) {
+    let e1 = mat2x2<f32>(dpdxFine(c.s1), dpdxFine(c.s2));
+    let e2 = mat2x2<f32>(dpdyFine(c.s1), dpdyFine(c.s2));
+    if (!c.ok) {
         return out;
     }
     let texel = u.optics.zw;
@@ -105,14 +107,14 @@ fn cover_at(xy: vec2<f32>) -> Cover {
     best.offset = vec2<f32>(0.0);
     if (k2.z > 0.0) {
         let centre = (vec2<f32>(q2) + vec2<f32>(0.5)) * texel + k2.xy;
-        best = cover_of(centre, sqrt(max(k2.z * k2.z - k2.w * k2.w, 0.0)), c.s2, r.s2 - l.s2, b.s2 - t.s2);
+        best = cover_of(centre, sqrt(max(k2.z * k2.z - k2.w * k2.w, 0.0)), c.s2, e1[1], e2[1]);
     }
     if (INNER_CAPS) {
         let q1 = clamp(vec2<i32>(floor(c.s1 / texel)), vec2<i32>(0), last);
         let k1 = textureLoad(caps_in, q1, 0);
         if (k1.z > 0.0) {
             let centre = (vec2<f32>(q1) + vec2<f32>(0.5)) * texel + k1.xy;
-            let inner = cover_of(centre, sqrt(max(k1.z * k1.z - k1.w * k1.w, 0.0)), c.s1, r.s1 - l.s1, b.s1 - t.s1);
+            let inner = cover_of(centre, sqrt(max(k1.z * k1.z - k1.w * k1.w, 0.0)), c.s1, e1[0], e2[0]);
             if (inner.share > best.share) {
                 best = inner;
             }
@@ -151,7 +153,14 @@ fn sample_pixel(pos: vec4<f32>) -> Sampled {
     return s;
 }
 
-// The pane without water at `pos`, in linear light.
+// The pane without water at `pos`, in linear light: the sRGB curve's
+// inverse fitted (least squares in c and √c, within 0.2/255 of the exact
+// curve once encoded again, over 8-bit values) above its linear toe, as
+// pow costs an exp2 and a log2 a channel in every lane.
 fn dry_at(pos: vec4<f32>) -> vec3<f32> {
-    return load_linear(dry, vec2<i32>(pos.xy));
+    let c = textureLoad(dry, vec2<i32>(pos.xy), 0).rgb;
+    let r = sqrt(c);
+    let fit = c * (0.10749723 + c * (1.2321177 + 0.3539967 * c)) - c * r * (0.3937713 + 0.29809342 * c);
+    let linear = select(fit, c / 12.92, c <= vec3<f32>(0.04045));
+    return select(c, linear, u.fwd.w > 0.5);
 }

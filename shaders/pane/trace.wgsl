@@ -223,7 +223,8 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
         let c = choose(dir, nrm, n1, n2);
         blend_minor(blend, &colour, &weight, p, c, water, wet);
         if (ANTIALIAS) {
-            beam.x += beam.y * length(p - pos);
+            // `dir` is a unit vector: the step's length is its t.
+            beam.x += beam.y * select(max(t_sphere, 0.0), t_plane, at_plane);
             // Through a droplet's sphere, or reflected inside it.
             if (wet_now & !at_plane) {
                 beam.y += select(beam.x * abs(n1 - n2) / (n2 * cap.r), 2.0 * beam.x / cap.r, c.reflected);

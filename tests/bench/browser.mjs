@@ -109,12 +109,16 @@ function printSwitches(rows) {
 // 2,000 and 10,000 droplets on both backends, anti-aliased against one ray
 // a pixel, alternated in rounds in one run (this VM's speed drifts), and the
 // peer at 2,000 between the rounds; every frame drawn.
+// BENCH_BACKENDS and BENCH_DROPS (comma-separated) narrow it; BENCH_PEER=0
+// leaves the peer out.
+const listEnv = (name, all) => (process.env[name] ? process.env[name].split(',').map((x) => (typeof all[0] === 'number' ? Number(x) : x)) : all);
 async function antialiasRows(rounds = 3) {
   const rows = [];
   const peers = [];
+  const [backends, counts] = [listEnv('BENCH_BACKENDS', ['webgpu', 'webgl2']), listEnv('BENCH_DROPS', [2000, 10000])];
   for (let k = 0; k < rounds; k++) {
-    for (const backend of ['webgpu', 'webgl2']) {
-      for (const drops of [2000, 10000]) {
+    for (const backend of backends) {
+      for (const drops of counts) {
         for (const aa of k % 2 ? [1, 0] : [0, 1]) {
           const r = await bench(`case=frame&backend=${backend}&w=1280&h=720&drops=${drops}&frames=${frames}&warm=10&antialias=${aa}`);
           rows.push({ round: k, backend, drops, aa, droplets: r.droplets, medianMs: r.medianMs });
@@ -122,6 +126,7 @@ async function antialiasRows(rounds = 3) {
         }
       }
     }
+    if (process.env.BENCH_PEER === '0') continue;
     try {
       const pr = await bench(`w=1280&h=720&drops=2000&frames=${frames}&warm=10`, 900000, 'peer.html');
       peers.push(pr.medianMs);
@@ -138,8 +143,8 @@ if (process.env.BENCH_ONLY === 'antialias') {
   const peer = peers.length ? med(peers) : NaN;
   console.log(`frames a row: ${frames}; the peer (raindrop-fx, 2,000 asked) median of rounds: ${peer.toFixed(1)} ms (${peers.map((x) => x.toFixed(1)).join(', ')})`);
   console.log('| backend | droplets | one ray: median ms (rounds) | anti-aliased | anti-aliased / one ray | anti-aliased / peer |\n|---|---|---|---|---|---|');
-  for (const backend of ['webgpu', 'webgl2']) {
-    for (const drops of [2000, 10000]) {
+  for (const backend of listEnv('BENCH_BACKENDS', ['webgpu', 'webgl2'])) {
+    for (const drops of listEnv('BENCH_DROPS', [2000, 10000])) {
       const at = (aa) => rows.filter((r) => r.backend === backend && r.drops === drops && r.aa === aa).map((r) => r.medianMs);
       const [one, aa] = [at(0), at(1)];
       const ratios = one.map((x, k) => aa[k] / x);
