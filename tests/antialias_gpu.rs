@@ -75,26 +75,7 @@ fn the_wipers_anti_aliased_match_the_reference() {
 /// (as tests/render_gpu.rs makes it).
 #[test]
 fn fog_beaded_on_the_inside_anti_aliased_matches_the_reference() {
-    let mut sim = Preset::Fig11.build(1);
-    let mut p = sim.params().clone();
-    p.humidity = 1.0;
-    sim.set_params(p).unwrap();
-    for _ in 0..60 * 30 {
-        sim.step(1.0 / 30.0).unwrap();
-    }
-    let (ex, ey) = (25.0f32, 18.0f32);
-    for k in 0..32 {
-        let a = std::f32::consts::PI * (0.1 + 0.8 * ((k % 16) as f32 + (k / 16) as f32 / 2.0) / 16.0);
-        let (sx, sy) = (ex + 20.0 * a.cos(), ey - 15.0 * a.sin().abs());
-        for s in 0..30 {
-            let at = |t: f32| (sx + t * (ex - sx), sy + t * (ey - sy));
-            let ((x0, y0), (x1, y1)) = (at(s as f32 / 30.0), at((s + 1) as f32 / 30.0));
-            sim.wipe_fog(x0, y0, x1, y1, 0.75).unwrap();
-        }
-    }
-    for _ in 0..30 {
-        sim.step(1.0 / 30.0).unwrap();
-    }
+    let sim = common::gpu::fog_beaded_inside();
     let inside = sim.inside().map_or(0, |s| s.wet_count());
     assert!(inside >= 20, "{inside} droplets inside");
     let view = View::windowpane();

@@ -469,27 +469,7 @@ fn gpu_matches_reference_with_fog_wiped_by_a_finger_and_mist() {
 
 #[test]
 fn gpu_matches_reference_with_droplets_on_the_inner_surface() {
-    let mut sim = sim_after(Preset::Fig11, 12.0);
-    let mut p = sim.params().clone();
-    p.humidity = 1.0;
-    sim.set_params(p).unwrap();
-    for _ in 0..60 * 30 {
-        sim.step(1.0 / 30.0).unwrap();
-    }
-    // Strokes fanning in: their ridges bead up inside, and gather.
-    let (ex, ey) = (25.0f32, 18.0f32);
-    for k in 0..32 {
-        let a = std::f32::consts::PI * (0.1 + 0.8 * ((k % 16) as f32 + (k / 16) as f32 / 2.0) / 16.0);
-        let (sx, sy) = (ex + 20.0 * a.cos(), ey - 15.0 * a.sin().abs());
-        for s in 0..30 {
-            let at = |t: f32| (sx + t * (ex - sx), sy + t * (ey - sy));
-            let ((x0, y0), (x1, y1)) = (at(s as f32 / 30.0), at((s + 1) as f32 / 30.0));
-            sim.wipe_fog(x0, y0, x1, y1, 0.75).unwrap();
-        }
-    }
-    for _ in 0..30 {
-        sim.step(1.0 / 30.0).unwrap();
-    }
+    let sim = common::gpu::fog_beaded_inside();
     let inside = sim.inside().expect("droplets inside");
     assert!(inside.wet_count() >= 20, "{} droplets inside", inside.wet_count());
     let view = View::windowpane();
