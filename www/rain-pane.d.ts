@@ -379,6 +379,8 @@ export interface RainPaneAttributes {
   'rule'?: 'paper' | 'blend';
   /** Clear where the glass is dry: drops over the page. @default false */
   'transparent'?: boolean | '';
+  /** Each pixel anti-aliased: the droplets' share of it from their footprints, its look-ups over its rays' spread (else one ray through its centre, the paper's); the frame costs more. @default false */
+  'antialias'?: boolean | '';
   /** The lens's diameter (0 = the paper's pinhole): cm in 0..=10. @default 0.4 */
   'aperture'?: number | string;
   /** Where the lens is focused, from the eye: cm in 1..=100000. @default 50 */

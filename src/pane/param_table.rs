@@ -523,6 +523,7 @@ pub const TABLE: &[Spec] = &[
         Kind::Boolean,
         "Each pixel anti-aliased: the droplets' share of it from their footprints, its look-ups over its rays' spread (else one ray through its centre, the paper's); the frame costs more",
     )
+    .attr("antialias", "antialias")
     .at(Place::Antialias),
     p(
         "aperture",
