@@ -38,6 +38,12 @@ export function exercise(pane: RainPaneElement): void {
     void onGlass;
   }
   pane.redraw();
+  // What it shows, in words (a screen reader's description), and a promise
+  // of the pane once it has started.
+  const words: string = pane.describe();
+  void words;
+  const started: Promise<RainPaneElement> = pane.whenReady();
+  started.then((ready) => ready.setParams({ antialias: false, transparent: false })).catch(() => {});
   const f = pane.followed();
   if (f !== null) void f.moves;
   const spec: readonly RainPaneParamSpec[] = RainPaneElement.paramSpec;
