@@ -55,15 +55,17 @@ pub fn extent(blade: &WiperBlade, strip: &Strip) -> (f32, f32) {
 }
 
 /// Where a ray leaving the glass at world point `p` along `d` crosses
-/// `strip`'s plane, in pane coordinates; None if it does not go that way.
-fn cross(pane: &Pane, strip: &Strip, p: Vec3, d: Vec3) -> Option<(f32, f32)> {
+/// `strip`'s plane: how far along the ray, and the point in pane
+/// coordinates; None if it does not go that way.
+fn cross(pane: &Pane, strip: &Strip, p: Vec3, d: Vec3) -> Option<(f32, (f32, f32))> {
     let dn = d.dot(pane.n);
     let plane = pane.thickness_cm + strip.height_cm;
     let pn = p.dot(pane.n);
     if dn <= 1e-6 || pn > plane {
         return None;
     }
-    Some(pane.to_pane(p + ((plane - pn) / dn) * d))
+    let t = (plane - pn) / dn;
+    Some((t, pane.to_pane(p + t * d)))
 }
 
 /// Whether pane point `(a, b)` is on `strip` of `blade`.
@@ -80,19 +82,9 @@ pub fn on_strip(blade: &WiperBlade, strip: &Strip, a: f32, b: f32) -> bool {
 /// if it leaves the glass outwards (from S2 or a droplet) and meets one,
 /// under the light `sky` (`sky_light`).
 pub fn wiper_hit(pane: &Pane, blades: &[WiperBlade], sky: Vec3, p: Vec3, d: Vec3) -> Option<Vec3> {
-    // Rays that go back into the room, or start there, never meet them.
-    if blades.is_empty() || p.dot(pane.n) < 0.5 * pane.thickness_cm {
-        return None;
-    }
-    // The rubber is nearer the glass, so an outgoing ray meets it first.
-    for strip in [&RUBBER, &ARM] {
-        if let Some((a, b)) = cross(pane, strip, p, d) {
-            if blades.iter().any(|bl| on_strip(bl, strip, a, b)) {
-                return Some(strip.albedo * sky);
-            }
-        }
-    }
-    None
+    // A ray alone: a bundle no wider than a line, each strip met or not.
+    let (colour, share) = wiper_cover(pane, blades, sky, p, d, |_| 0.0);
+    (share > 0.0).then_some(colour)
 }
 
 /// As `wiper_hit`, for a ray standing for a bundle `width(t)` across
@@ -114,14 +106,9 @@ pub fn wiper_cover(
     }
     let (mut colour, mut share) = (Vec3::ZERO, 0.0);
     for strip in [&RUBBER, &ARM] {
-        let dn = d.dot(pane.n);
-        let plane = pane.thickness_cm + strip.height_cm;
-        let pn = p.dot(pane.n);
-        if dn <= 1e-6 || pn > plane {
+        let Some((t, (a, b))) = cross(pane, strip, p, d) else {
             continue;
-        }
-        let t = (plane - pn) / dn;
-        let (a, b) = pane.to_pane(p + t * d);
+        };
         let w = width(t);
         let covered = blades
             .iter()
