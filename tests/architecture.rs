@@ -1,5 +1,6 @@
 //! The crate's shape, checked from its sources: the layers' dependencies
-//! point one way (sim ← optics ← pane, optics ← render, everything ← web),
+//! point one way (decode ← optics, sim ← optics ← pane, optics ← render,
+//! everything ← web; `src/decode` is the photo decoder's crate),
 //! the browser and GPU crates stay in their layers, no two files import
 //! each other round a circle, and files and functions stay a readable size.
 
@@ -12,18 +13,20 @@ const MAX_FN_LINES: usize = 100;
 
 /// Each layer and the layers it must not name.
 const LAYERS: &[(&str, &[&str])] = &[
+    ("decode", &["sim", "optics", "pane", "render", "web"]),
     ("sim", &["optics", "pane", "render", "web"]),
     ("optics", &["pane", "render", "web"]),
     ("pane", &["render", "web"]),
     ("render", &["pane", "web"]),
 ];
 
-/// Crates only some layers may use.
+/// Crates only some layers (or modules, `decode::web`) may use: the browser
+/// glue is the pane's `web` and the decoding worker's one call.
 const CRATES: &[(&str, &[&str])] = &[
     ("wgpu", &["render", "web", "bin"]),
-    ("wasm_bindgen", &["web"]),
+    ("wasm_bindgen", &["web", "decode::web"]),
     ("web_sys", &["web"]),
-    ("js_sys", &["web"]),
+    ("js_sys", &["web", "decode::web"]),
 ];
 
 struct File {
@@ -252,7 +255,9 @@ fn the_layers_depend_one_way_and_the_crates_stay_in_theirs() {
         }
         for (krate, allowed) in CRATES {
             let used = f.code.contains(&format!("{krate}::"));
-            if used && !allowed.contains(&layer.as_str()) {
+            let place = f.module.join("::");
+            let inside = |a: &&str| *a == layer.as_str() || place == *a || place.starts_with(&format!("{a}::"));
+            if used && !allowed.iter().any(inside) {
                 wrong.push(format!("{}: uses {krate}", f.path.display()));
             }
         }

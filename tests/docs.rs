@@ -22,7 +22,7 @@ fn tree(dir: &str, exts: &[&str]) -> Vec<String> {
             let p = e.unwrap().path();
             let name = p.file_name().unwrap().to_string_lossy().into_owned();
             if p.is_dir() {
-                if !["node_modules", "pkg", "pkg-webgl", "vendor", "target"].contains(&name.as_str()) {
+                if !["node_modules", "pkg", "pkg-webgl", "pkg-decode", "vendor", "target"].contains(&name.as_str()) {
                     walk(base, &p, exts, out);
                 }
             } else if exts.iter().any(|x| name.ends_with(x)) {

@@ -8,9 +8,9 @@
 use naga::back::glsl;
 use naga::valid::{Capabilities, ValidationFlags, Validator};
 
-/// Each shader as the renderer compiles it: common.wgsl before the
-/// full-screen shaders, pane.wgsl's parts after it.
-fn shaders() -> Vec<(String, String)> {
+/// Each shader's sources as the renderer puts them together: common.wgsl
+/// before the full-screen shaders, pane.wgsl's parts after it.
+fn sources() -> Vec<(String, String)> {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
     let read = |name: &str| std::fs::read_to_string(dir.join(name)).unwrap();
     let mut names: Vec<_> = std::fs::read_dir(&dir)
@@ -40,18 +40,41 @@ fn shaders() -> Vec<(String, String)> {
         .collect()
 }
 
+/// Each shader as the renderer compiles it, the text it ships.
+fn shaders() -> Vec<(String, String)> {
+    sources()
+        .into_iter()
+        .map(|(name, _)| {
+            let embedded = match name.as_str() {
+                "caps.wgsl" => rainpane::render::CAPS_WGSL,
+                "lattice.wgsl" => rainpane::render::LATTICE_WGSL,
+                "mip.wgsl" => rainpane::render::MIP_WGSL,
+                _ => rainpane::render::PANE_WGSL,
+            };
+            (name, embedded.to_string())
+        })
+        .collect()
+}
+
+/// The embedded shaders are the files, every line of code in its order,
+/// without comments and indentation (`build.rs`), and half their size.
 #[test]
 fn every_shader_is_embedded_by_the_renderer() {
-    let names: Vec<_> = shaders().into_iter().map(|(n, _)| n).collect();
+    let names: Vec<_> = sources().into_iter().map(|(n, _)| n).collect();
     assert_eq!(names, ["caps.wgsl", "lattice.wgsl", "mip.wgsl", "pane.wgsl"]);
-    for (name, src) in shaders() {
-        let embedded = match name.as_str() {
-            "caps.wgsl" => rainpane::render::CAPS_WGSL,
-            "lattice.wgsl" => rainpane::render::LATTICE_WGSL,
-            "mip.wgsl" => rainpane::render::MIP_WGSL,
-            _ => rainpane::render::PANE_WGSL,
-        };
-        assert_eq!(embedded, src, "{name}");
+    for ((name, src), (_, shipped)) in sources().into_iter().zip(shaders()) {
+        let code: Vec<&str> = src
+            .lines()
+            .map(|l| l.split("//").next().unwrap().trim())
+            .filter(|l| !l.is_empty())
+            .collect();
+        assert_eq!(shipped.lines().collect::<Vec<_>>(), code, "{name}");
+        assert!(
+            shipped.len() * 10 < src.len() * 7,
+            "{name}: {} of {} bytes",
+            shipped.len(),
+            src.len()
+        );
     }
 }
 

@@ -1,10 +1,10 @@
 // Decodes photos off the main thread, so large ones never stall the
-// animation: PNG and JPEG with the project's wasm (the `image` crate under
-// its limits, EXIF orientation honoured), WebP with the browser's own
-// decoder (every browser with WebGPU or WebGL2 has one; the image crate's
-// would add 57 KB gzip to the page). Messages: { id, bytes } in,
+// animation: PNG and JPEG with the decoder's own small wasm (rainpane-decode:
+// the `image` crate under its limits, EXIF orientation honoured), which only
+// this worker loads; WebP with the browser's own decoder (every browser with
+// WebGPU or WebGL2 has one). Messages: { id, bytes } in,
 // { id, width, height, rgba } or { id, error } out.
-import init, { decodePhoto } from './pkg/rainpane.js';
+import init, { decodePhoto } from './pkg-decode/rainpane.js';
 
 const ready = init();
 const MAX_SIDE = 8192;

@@ -1,5 +1,5 @@
 // Photos and panoramas decoded off the main thread, in a worker running the
-// WebGPU build's decodePhoto (the image crate under its limits), so large
+// decoder's wasm (decodePhoto: the image crate under its limits), so large
 // images never stall the animation; and the bytes of a File, a Blob or a URL.
 
 /** The bytes of a File, a Blob or a URL. */

@@ -5,7 +5,11 @@
 // into RainPaneElement's prototype; `this` is the element (pane-parts.d.ts).
 
 import { num } from './checks.js';
-import { droplet, legend, sideView } from './inspector.js';
+
+/** @type {Promise<typeof import('./inspector.js')> | null} */
+let drawings = null;
+/** inspector.js (Fig. 6's side view, the droplet's moves), loaded when first shown. */
+const inspector = () => (drawings ||= import('./inspector.js'));
 
 /** The keys of `after` whose values differ from `before`'s. */
 function changes(before, after) {
@@ -127,7 +131,7 @@ export const apiMethods = /** @satisfies {ThisType<Pane>} */ ({
   /** What the pane is doing now (rain-pane.d.ts's RainPaneStats lists every field). */
   stats() {
     const cpu = [...this._cpu].sort((a, b) => a - b);
-    return { ...this._need().stats(), visible: this._visible(), renderScale: this._renderScale(), scaleBy: this._scaleBy || 'cadence', cpuMs: cpu.length ? cpu[cpu.length >> 1] : 0 };
+    return { ...this._need().stats(), visible: this._visible(), renderScale: this._renderScale(), scaleBy: this._scaleBy || 'cadence', cpuMs: cpu.length ? cpu[cpu.length >> 1] : 0, firstFrame: this._firstFrame() };
   },
 
   /**
@@ -140,9 +144,11 @@ export const apiMethods = /** @satisfies {ThisType<Pane>} */ ({
   inspectRay(x, y) {
     const ray = this._need().inspectRay(num('x', x), num('y', y));
     if (this.hasAttribute('inspect')) {
-      this._inspector.querySelector('.view').innerHTML = sideView(ray);
-      this._inspector.querySelector('.legend').innerHTML = legend(ray);
-      this._inspector.hidden = false;
+      inspector().then(({ sideView, legend }) => {
+        this._inspector.querySelector('.view').innerHTML = sideView(ray);
+        this._inspector.querySelector('.legend').innerHTML = legend(ray);
+        this._inspector.hidden = false;
+      });
     }
     this.dispatchEvent(new CustomEvent('inspect', { detail: ray }));
     return ray;
@@ -180,8 +186,10 @@ export const apiMethods = /** @satisfies {ThisType<Pane>} */ ({
 
   _showFollow(f) {
     if (this.hasAttribute('inspect')) {
-      this._inspector.querySelector('.follow').innerHTML = droplet(f);
-      this._inspector.hidden = false;
+      inspector().then(({ droplet }) => {
+        this._inspector.querySelector('.follow').innerHTML = droplet(f);
+        this._inspector.hidden = false;
+      });
     }
     this.dispatchEvent(new CustomEvent('follow', { detail: f }));
   },

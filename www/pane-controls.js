@@ -5,7 +5,11 @@
 import { FACES } from './pane-backgrounds.js';
 import { num } from './checks.js';
 import { PARAMS, VISITOR_SCENES } from './param-spec.js';
-import { Ledger, allPlots } from './plots.js';
+
+/** @type {typeof import('./plots.js') | null} */
+let plotting = null;
+/** plots.js, loaded when the plots are first opened. */
+let loadingPlots = null;
 
 const P = Object.fromEntries(PARAMS.map((p) => [p.name, p]));
 // The panel's controls, from the parameter table (src/pane/param_table.rs).
@@ -162,8 +166,12 @@ export const controlMethods = /** @satisfies {ThisType<Pane>} */ ({
   _renderStats() {
     const plots = /** @type {HTMLDetailsElement | null} */ (this._panel.querySelector('[data-plots]'));
     if (plots?.open && this.app) {
-      this._ledger ||= new Ledger();
-      plots.querySelector('.plots').innerHTML = allPlots(this.app.plotData(), this._ledger).join('');
+      if (plotting) {
+        this._ledger ||= new plotting.Ledger();
+        plots.querySelector('.plots').innerHTML = plotting.allPlots(this.app.plotData(), this._ledger).join('');
+      } else {
+        loadingPlots ||= import('./plots.js').then((m) => { plotting = m; this._renderStats(); });
+      }
     }
     const dl = this._panel.querySelector('.stats');
     if (!dl || !this.app) return;

@@ -59,6 +59,29 @@ export const lifeMethods = /** @satisfies {ThisType<Pane>} */ ({
     return this._jobs;
   },
 
+  /**
+   * Where the time to the first frame went (stats().firstFrame): the page's
+   * and the element's modules until the pane began to start; the build's
+   * wasm downloaded (from the browser's resource timing; null where it does
+   * not name the file, as a bundler's renamed one) and compiled; then the
+   * app's own parts. Null before the first frame.
+   * @returns {import('./rain-pane.js').RainPaneStats['firstFrame']}
+   */
+  _firstFrame() {
+    const parts = this.app?.startupMs();
+    const t = this._startup;
+    if (!parts || !t) return null;
+    const dir = this._kind === 'webgl' ? '/pkg-webgl/' : '/pkg/';
+    const wasm = performance.getEntriesByType('resource').filter((e) => e.name.includes(dir) && e.name.endsWith('_bg.wasm')).pop();
+    const fetched = wasm ? Math.max(t.begin, /** @type {PerformanceResourceTiming} */ (wasm).responseEnd) : null;
+    return {
+      modulesMs: t.begin,
+      fetchMs: fetched === null ? null : fetched - t.begin,
+      compileMs: t.loaded - (fetched ?? t.begin),
+      ...parts,
+    };
+  },
+
   /** Steps and draws each animation frame while the pane is seen; its time does not run on while it rests. */
   _run() {
     if (!this.isConnected || !this.app || this._raf || this._failed || this._released || !this._visible()) return;
@@ -158,10 +181,13 @@ export const lifeMethods = /** @satisfies {ThisType<Pane>} */ ({
     };
     const canvas = this._stage.querySelector('canvas');
     this._sizeCanvas(canvas);
+    const begin = performance.now();
+    let loaded = begin;
     if (backend !== 'webgl2' && navigator.gpu) {
       try {
         this.module = await loadModule('webgpu');
         this._kind = 'webgpu';
+        loaded = performance.now();
         this.app = await this.module.createApp(canvas, { ...options, backend: 'webgpu' });
       } catch (e) {
         console.info('rainpane: WebGPU not usable here, using WebGL2:', e.message || e);
@@ -174,10 +200,12 @@ export const lifeMethods = /** @satisfies {ThisType<Pane>} */ ({
     if (!this.app) {
       this.module = await loadModule('webgl');
       this._kind = 'webgl';
+      loaded = performance.now();
       let c = this._stage.querySelector('canvas');
       if (c.dataset.used) c = this._freshCanvas(c);
       this.app = await this.module.createApp(c, { ...options, backend: 'webgl2' });
     }
+    this._startup = { begin, loaded, created: performance.now() };
     this._adoptCanvas();
     // Attributes override the preset's own values where given.
     const p = {};

@@ -30,6 +30,8 @@ export class PaneState extends ElementBase {
     this.releaseDelayMs = 3000;
     /** Which build is loaded. @type {'webgpu' | 'webgl' | null} */
     this._kind = null;
+    /** When the start began, its build was ready and its app made (performance.now()). @type {{ begin: number, loaded: number, created: number } | null} */
+    this._startup = null;
     /** GPU and start-up work, one job at a time. @type {Promise<unknown>} */
     this._jobs = Promise.resolve();
     /** Jobs queued and not yet done (a stuck one shows here). */

@@ -59,7 +59,7 @@ export const PARAMS = Object.freeze([
 ]);
 
 /** The fields of stats(). */
-export const STATS = Object.freeze(["backend", "fps", "weathering", "weatheredMs", "weatheredAtMs", "frameMs", "simMs", "running", "wetPoints", "totalMass", "fedMass", "drainedMass", "evaporatedMass", "fogMass", "fogCondensed", "fogEvaporated", "fogWiped", "mistMass", "glassDistance", "steps", "time", "paused", "preset", "wiperPhase", "wiperBead", "scene", "sceneReady", "width", "height", "seed", "lost", "lostReason", "frames", "gpuMs", "framesDrawn", "recoveries", "gpuReleased", "tracedPixels", "pixels", "capsDrawn", "dryDraws", "lastError", "firstFrameMs", "visible", "renderScale", "cpuMs", "scaleBy"]);
+export const STATS = Object.freeze(["backend", "fps", "weathering", "weatheredMs", "weatheredAtMs", "frameMs", "simMs", "running", "wetPoints", "totalMass", "fedMass", "drainedMass", "evaporatedMass", "fogMass", "fogCondensed", "fogEvaporated", "fogWiped", "mistMass", "glassDistance", "steps", "time", "paused", "preset", "wiperPhase", "wiperBead", "scene", "sceneReady", "width", "height", "seed", "lost", "lostReason", "frames", "gpuMs", "framesDrawn", "recoveries", "gpuReleased", "tracedPixels", "pixels", "capsDrawn", "dryDraws", "lastError", "firstFrameMs", "visible", "renderScale", "cpuMs", "firstFrame", "scaleBy"]);
 
 /** The backgrounds a pane starts with (`scene`), made without the visitor. */
 export const BUILT_IN_SCENES = Object.freeze(["day", "night", "test"]);

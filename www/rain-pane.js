@@ -44,8 +44,7 @@ import { backgroundMethods } from './pane-backgrounds.js';
 import { controlMethods } from './pane-controls.js';
 import { tiltMethods } from './tilt.js';
 import { guestMethods } from './pane-guest.js';
-import { exportMethods } from './pane-export.js';
-import { replayMethods } from './pane-replay.js';
+import { laterMethods } from './pane-later.js';
 import { PARAMS } from './param-spec.js';
 import { BY_ATTRIBUTE } from './param-attributes.js';
 
@@ -73,8 +72,9 @@ export class RainPaneElement extends PaneState {
   }
 }
 
-// The parts, each a file (pane-parts.d.ts types them together as one element).
-Object.assign(RainPaneElement.prototype, lifeMethods, apiMethods, backgroundMethods, controlMethods, tiltMethods, guestMethods, exportMethods, replayMethods);
+// The parts, each a file (pane-parts.d.ts types them together as one element);
+// pictures, clips and replays load when first used (pane-later.js).
+Object.assign(RainPaneElement.prototype, lifeMethods, apiMethods, backgroundMethods, controlMethods, tiltMethods, guestMethods, laterMethods);
 
 // Defined where the module runs in a browser; on a server, nothing.
 if (globalThis.customElements && !customElements.get('rain-pane')) customElements.define('rain-pane', RainPaneElement);

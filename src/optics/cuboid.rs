@@ -67,7 +67,7 @@ impl fmt::Display for CuboidError {
 impl std::error::Error for CuboidError {}
 
 /// Largest face, pixels a side.
-pub const MAX_FACE: u32 = 8192;
+pub const MAX_FACE: u32 = rainpane_decode::MAX_SIDE;
 
 /// Six face images, sRGB, each at a resolution of its own.
 #[derive(Clone, Debug)]

@@ -67,23 +67,24 @@ pub(super) const WATER_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16
 
 /// The WGSL sources as the renderer compiles them (WGSL has no includes:
 /// `common.wgsl` goes before the full-screen shaders, pane.wgsl's parts
-/// after it), validated by naga in a native test.
-pub const CAPS_WGSL: &str = include_str!("../../shaders/caps.wgsl");
+/// after it), without their comments (`build.rs`), validated by naga in a
+/// native test.
+pub const CAPS_WGSL: &str = include_str!(concat!(env!("OUT_DIR"), "/shaders/caps.wgsl"));
 pub const PANE_WGSL: &str = concat!(
-    include_str!("../../shaders/common.wgsl"),
-    include_str!("../../shaders/pane.wgsl"),
-    include_str!("../../shaders/pane/lookup.wgsl"),
-    include_str!("../../shaders/pane/trace.wgsl"),
-    include_str!("../../shaders/pane/cover.wgsl"),
-    include_str!("../../shaders/pane/compose.wgsl"),
+    include_str!(concat!(env!("OUT_DIR"), "/shaders/common.wgsl")),
+    include_str!(concat!(env!("OUT_DIR"), "/shaders/pane.wgsl")),
+    include_str!(concat!(env!("OUT_DIR"), "/shaders/pane/lookup.wgsl")),
+    include_str!(concat!(env!("OUT_DIR"), "/shaders/pane/trace.wgsl")),
+    include_str!(concat!(env!("OUT_DIR"), "/shaders/pane/cover.wgsl")),
+    include_str!(concat!(env!("OUT_DIR"), "/shaders/pane/compose.wgsl")),
 );
 pub const LATTICE_WGSL: &str = concat!(
-    include_str!("../../shaders/common.wgsl"),
-    include_str!("../../shaders/lattice.wgsl")
+    include_str!(concat!(env!("OUT_DIR"), "/shaders/common.wgsl")),
+    include_str!(concat!(env!("OUT_DIR"), "/shaders/lattice.wgsl"))
 );
 pub const MIP_WGSL: &str = concat!(
-    include_str!("../../shaders/common.wgsl"),
-    include_str!("../../shaders/mip.wgsl")
+    include_str!(concat!(env!("OUT_DIR"), "/shaders/common.wgsl")),
+    include_str!(concat!(env!("OUT_DIR"), "/shaders/mip.wgsl"))
 );
 
 /// Caps texels per lattice pitch: four, so a texel is 0.05 cm at the default

@@ -32,9 +32,7 @@ fn err(e: impl std::fmt::Display) -> JsError {
     JsError::new(&e.to_string())
 }
 
-fn now_ms() -> f64 {
-    web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now())
-}
+use super::now_ms;
 
 /// A lost device needs this many frames drawn after it started for WebGPU
 /// to be tried again; a device lost sooner sends the next try to WebGL2.
@@ -75,6 +73,9 @@ pub struct RainApp {
     /// What a listener last heard about (`news`).
     heard: Option<crate::pane::describe::Heard>,
     first_frame_ms: Option<f64>,
+    /// Where the start-up's time went, ms: the pane and its scene's first
+    /// face, the adapter and device, the pipelines, the first frame's call.
+    startup: [f64; 4],
     gpu_done: Arc<AtomicBool>,
 }
 
@@ -110,8 +111,11 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
     let background = Background::from_name(&scene_name)
         .filter(|b| b.built_in())
         .ok_or_else(|| JsError::new(&format!("scene {scene_name:?}: expected day, night or test")))?;
+    let began = now_ms();
+    let pane = RainPane::new(preset, seed, background).map_err(err)?;
     let mut app = RainApp {
-        pane: RainPane::new(preset, seed, background).map_err(err)?,
+        startup: [now_ms() - began, 0.0, 0.0, 0.0],
+        pane,
         canvas,
         gpu: None,
         live_shown: None,
@@ -136,6 +140,9 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
     let conn = connect(app.canvas.clone(), app.webgpu_failed, backend == "webgpu")
         .await
         .map_err(|e| JsError::new(&e))?;
+    if let Some(gpu) = &conn.gpu {
+        app.startup[1..3].copy_from_slice(&gpu.made_ms);
+    }
     app.attach(conn);
     Ok(app)
 }
@@ -337,6 +344,7 @@ impl RainApp {
         self.frames += 1;
         if self.first_frame_ms.is_none() {
             self.first_frame_ms = Some(now_ms());
+            self.startup[3] = now_ms() - t0;
         }
         if let Ok(mut e) = self.gpu_error.lock() {
             if let Some(msg) = e.take() {

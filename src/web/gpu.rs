@@ -41,6 +41,8 @@ pub(crate) struct Gpu {
     pub(crate) alpha_modes: Vec<wgpu::CompositeAlphaMode>,
     /// The GPU's own time for a frame, where the device has timestamp queries.
     pub(crate) timer: Option<crate::render::GpuTimer>,
+    /// How long its adapter and device, and then its pipelines, took, ms.
+    pub(crate) made_ms: [f64; 2],
 }
 
 impl Gpu {
@@ -148,6 +150,7 @@ async fn finish_gpu(
     surface: wgpu::Surface<'static>,
     backend: &'static str,
 ) -> Result<Gpu, String> {
+    let asked = super::now_ms();
     let adapter = instance
         .request_adapter(&wgpu::RequestAdapterOptions {
             power_preference: wgpu::PowerPreference::HighPerformance,
@@ -188,9 +191,11 @@ async fn finish_gpu(
     };
     surface.configure(&device, &config);
     let f32_ok = crate::render::caps_float32_supported(&adapter);
+    let made = super::now_ms();
     let renderer = Renderer::new(&device, &queue, format, f32_ok);
     let timer = crate::render::GpuTimer::new(&device, &queue);
     Ok(Gpu {
+        made_ms: [made - asked, super::now_ms() - made],
         timer,
         surface,
         device,

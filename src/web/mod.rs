@@ -45,6 +45,11 @@ fn start() {
     console_error_panic_hook::set_once();
 }
 
+/// The page's clock: ms since the navigation's start.
+pub(crate) fn now_ms() -> f64 {
+    web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now())
+}
+
 pub(crate) fn finite(name: &str, v: f64, lo: f64, hi: f64) -> Result<f64, JsError> {
     if v.is_finite() && v >= lo && v <= hi {
         Ok(v)

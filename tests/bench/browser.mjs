@@ -7,6 +7,7 @@
 // playwright-core is installed once, for the e2e tests.
 import { chromium } from '../e2e/node_modules/playwright-core/index.mjs';
 import { gzipSync } from 'node:zlib';
+import { DOWNLOAD_KB } from '../e2e/budgets.mjs';
 import { writeFileSync, mkdirSync, copyFileSync } from 'node:fs';
 import { dirname } from 'node:path';
 
@@ -168,6 +169,7 @@ for (const n of [512, 1024, 2048]) result.sim.push({ case: 'same water', n, ...(
 // 2. Start-up and what a visitor downloads, per backend: cold loads.
 for (const backend of ['webgpu', 'webgl2']) {
   const times = [];
+  const parts = [];
   let files = {};
   for (let k = 0; k < 5; k++) {
     const ctx = await browser.newContext({ viewport: { width: 1280, height: 720 } });
@@ -178,13 +180,18 @@ for (const backend of ['webgpu', 'webgl2']) {
     });
     await page.goto(`${url}?backend=${backend}`);
     await page.waitForFunction(() => window.rainpane?.app?.stats().firstFrameMs > 0, null, { timeout: 120000, polling: 50 });
-    times.push(await page.evaluate(() => window.rainpane.app.stats().firstFrameMs));
+    const s = await page.evaluate(() => window.rainpane.stats());
+    times.push(s.firstFrameMs);
+    parts.push(s.firstFrame);
     await page.waitForTimeout(300);
     files = got;
     await ctx.close();
   }
   times.sort((a, b) => a - b);
-  result.startup[backend] = { medianMs: times[2], allMs: times };
+  // Each part's median over the loads (where the first frame's time went).
+  const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
+  const breakdown = Object.fromEntries(Object.keys(parts[0] || {}).map((k) => [k, median(parts.map((p) => p[k] ?? NaN))]));
+  result.startup[backend] = { medianMs: times[2], allMs: times, breakdown };
   const list = Object.entries(files).map(([path, b]) => ({ path, raw: b.length, gzip: gzipSync(b, { level: 9 }).length }));
   result.sizes[backend] = { files: list, raw: list.reduce((s, f) => s + f.raw, 0), gzip: list.reduce((s, f) => s + f.gzip, 0) };
 }
@@ -251,9 +258,13 @@ console.log(`budget: 2048² within 1.3× of 512² for the same water (wasm): ${f
 console.log('\n## start-up (navigation to first frame, median of 5 cold loads) and download\n');
 console.log('| backend | first frame ms | downloaded raw KB | gzip KB |\n|---|---|---|---|');
 for (const b of ['webgpu', 'webgl2']) console.log(`| ${b} | ${f(result.startup[b].medianMs, 0)} | ${f(result.sizes[b].raw / 1024, 0)} | ${f(result.sizes[b].gzip / 1024, 0)} |`);
-for (const b of ['webgpu', 'webgl2']) console.log(`budget: first frame within 1.5 s (${b}): ${f(result.startup[b].medianMs, 0)} ms — ${verdict(result.startup[b].medianMs <= 1500)}`);
-console.log(`budget: WebGPU path ≤ 400 KB gzip: ${f(result.sizes.webgpu.gzip / 1024, 0)} KB — ${verdict(result.sizes.webgpu.gzip <= 400 * 1024)}`);
-console.log(`budget: WebGL2 path ≤ 1.2 MB gzip: ${f(result.sizes.webgl2.gzip / 1024, 0)} KB — ${verdict(result.sizes.webgl2.gzip <= 1.2 * 1024 * 1024)}`);
+for (const b of ['webgpu', 'webgl2']) console.log(`first frame (${b}), medians of its parts, ms: ${Object.entries(result.startup[b].breakdown).map(([k, v]) => `${k.replace(/Ms$/, '')} ${f(v, 0)}`).join(', ')}`);
+for (const b of ['webgpu', 'webgl2']) console.log(`budget: first frame within 1.0 s (${b}): ${f(result.startup[b].medianMs, 0)} ms — ${verdict(result.startup[b].medianMs <= 1000)}`);
+// The suite's budgets (tests/e2e/budgets.mjs), and the goals beyond them.
+for (const [b, goal] of [['webgpu', 250], ['webgl2', 900]]) {
+  const kb = result.sizes[b].gzip / 1024;
+  console.log(`budget: ${b} path ≤ ${DOWNLOAD_KB[b]} KB gzip: ${f(kb, 0)} KB — ${verdict(kb <= DOWNLOAD_KB[b])}; goal ≤ ${goal} KB — ${verdict(kb <= goal)}`);
+}
 console.log(`\n## frame time in the page (frame's work to GPU completion, ${frames} frames after 10 warm-up)\n`);
 console.log('| backend | size | droplets | median ms | p95 ms | simulation ms | rendering ms | pixels traced |\n|---|---|---|---|---|---|---|---|');
 for (const r of result.frame) console.log(`| ${r.backend} | ${r.w}×${r.h} | ${r.droplets} | ${f(r.medianMs, 1)} | ${f(r.p95Ms, 1)} | ${f(r.simMedianMs, 2)} | ${f(r.renderMedianMs, 1)} | ${f(100 * r.tracedShare, 0)}% |`);

@@ -41,7 +41,8 @@ for (const backend of ['webgl2', 'webgpu']) {
     assert.equal((await stats(page)).fedMass, before, 'no water added in inspect mode');
     const got = await page.evaluate(() => window.lastRay && window.lastRay.enteredWater);
     assert.equal(got, true);
-    assert.ok(await page.locator('rain-pane .inspector svg').isVisible());
+    // Drawn once inspector.js has loaded (it loads when first shown).
+    await page.locator('rain-pane .inspector svg').waitFor({ state: 'visible' });
     await page.screenshot({ path: `${out}/inspector-${backend}.png` });
     assert.deepEqual(errors, []);
     await page.close();

@@ -28,7 +28,8 @@ cargo xtask <command>
                   --debug) and serve www/ on http://127.0.0.1:N (8080);
                   --no-build serves www/ as it was last built
   build [--debug] install what is missing and build the wasm demo into
-                  www/pkg (WebGPU) and www/pkg-webgl (with the WebGL2 fallback)
+                  www/pkg (WebGPU), www/pkg-webgl (with the WebGL2 fallback)
+                  and www/pkg-decode (the photo-decoding worker's)
   test [--only STAGE] [FILE…]
                   install what is missing and run every test: native, then
                   wasm-bindgen-test in headless Chromium and Firefox, then the
@@ -233,14 +234,18 @@ fn npm_ci(dir: &Path) -> bool {
         .is_ok()
 }
 
-/// Builds the two wasm packages the page's loader chooses between:
-/// `www/pkg` (WebGPU only, small) and `www/pkg-webgl` (with the WebGL2
-/// fallback: wgpu's GL backend and naga's GLSL writer, about 3 MB more
-/// before compression). Release builds then go through wasm-opt: `-O3` for
-/// the WebGPU build, `-Oz` for the WebGL2 one, whose download budget needs
-/// it (RAINPANE_WASM_OPT=0 skips it, for quick rebuilds).
-/// The two wasm builds into www/pkg and www/pkg-webgl: `release` or debug,
-/// and with the bench's hook (`bench`) or as published.
+/// The WebGL2 build's Cargo profile: its dependencies built for size.
+pub(crate) const WEBGL_PROFILE: &str = "wasm-webgl";
+
+/// The page's wasm packages: `www/pkg` (WebGPU only, small), `www/pkg-webgl`
+/// (with the WebGL2 fallback: wgpu's GL backend and naga, about 3 MB more
+/// before compression) for the page's loader to choose between, and
+/// `www/pkg-decode` (rainpane-decode: the photo codecs), which only the
+/// decoding worker loads. `release` or debug, and with the bench's hook
+/// (`bench`) or as published. Release builds then go through wasm-opt
+/// (RAINPANE_WASM_OPT=0 skips it, for quick rebuilds): `-O3` for the
+/// WebGPU build and the decoder, `-Oz` for the WebGL2 one, whose download
+/// budget needs it.
 pub(crate) fn build_web(release: bool, bench: bool) -> Result {
     ensure_wasm_target()?;
     ensure_wasm_bindgen()?;
@@ -250,38 +255,42 @@ pub(crate) fn build_web(release: bool, bench: bool) -> Result {
         None
     };
     // The WebGL2 build first: its wasm-bindgen and wasm-opt, the longer
-    // ones, run on a thread of their own while cargo builds the WebGPU one
+    // ones, run on a thread of their own while cargo builds the next one
     // (cargo's last crate and link use one core of two).
     let mut finishing = Vec::new();
-    for (webgl, dir) in [(true, "pkg-webgl"), (false, "pkg")] {
+    // Each: its folder, package, features, profile (Cargo.toml) and
+    // wasm-opt level.
+    let builds = [
+        (
+            "pkg-webgl",
+            "rainpane",
+            if bench { "webgl,bench" } else { "webgl" },
+            WEBGL_PROFILE,
+            "-Oz",
+        ),
+        ("pkg", "rainpane", if bench { "bench" } else { "" }, "release", "-O3"),
+        ("pkg-decode", "rainpane-decode", "wasm", "release", "-O3"),
+    ];
+    for (dir, package, features, profile, level) in builds {
+        let profile = if release { profile } else { "debug" };
         let mut build = Command::new(cargo());
-        build.args(["build", "--lib", "--target", WASM_TARGET, "-p", "rainpane"]);
+        build.args(["build", "--lib", "--target", WASM_TARGET, "-p", package]);
         if release {
-            build.arg("--release");
+            build.args(["--profile", profile]);
         }
-        // Image codecs only where the page uses them: PNG and JPEG in pkg/,
-        // whose wasm the decoding worker runs for every photo; none in the
-        // WebGL2 build; WebP nowhere (the worker hands it to the browser's
-        // own decoder, which saves 57 KB gzip on the WebGPU path).
-        let features = match (webgl, bench) {
-            (true, false) => "webgl",
-            (true, true) => "webgl,bench",
-            (false, false) => "photos",
-            (false, true) => "photos,bench",
-        };
-        build.args(["--no-default-features", "--features", features]);
+        // No image codecs in the pane's builds: the worker decodes.
+        build.arg("--no-default-features");
+        if !features.is_empty() {
+            build.args(["--features", features]);
+        }
         run(&mut build)?;
-        let built_in = target_dir()
-            .join(WASM_TARGET)
-            .join(if release { "release" } else { "debug" });
-        let built = built_in.join("rainpane.wasm");
-        // A copy of its own: the next build writes the same file.
+        let built_in = target_dir().join(WASM_TARGET).join(profile);
+        let built = built_in.join(format!("{}.wasm", package.replace('-', "_")));
+        // A copy of its own: the next build of the package writes the same file.
         let wasm = built_in.join(format!("rainpane-{dir}.wasm"));
         std::fs::copy(&built, &wasm).map_err(|e| format!("{}: {e}", built.display()))?;
-        let wasm_opt = wasm_opt.clone();
-        finishing.push(std::thread::spawn(move || {
-            finish_build(&wasm, dir, webgl, wasm_opt.as_deref())
-        }));
+        let wasm_opt = wasm_opt.clone().map(|bin| (bin, level));
+        finishing.push(std::thread::spawn(move || finish_build(&wasm, dir, wasm_opt)));
     }
     for t in finishing {
         t.join()
@@ -292,8 +301,8 @@ pub(crate) fn build_web(release: bool, bench: bool) -> Result {
 }
 
 /// A build's wasm made into www/`dir`: wasm-bindgen's glue and types, then
-/// wasm-opt where it is installed.
-fn finish_build(wasm: &Path, dir: &str, webgl: bool, wasm_opt: Option<&Path>) -> Result {
+/// wasm-opt at its level where it is installed.
+fn finish_build(wasm: &Path, dir: &str, wasm_opt: Option<(PathBuf, &str)>) -> Result {
     let out = root().join("www").join(dir);
     run(Command::new(cargo_bin("wasm-bindgen"))
         // Its types beside it: `tsc` checks the element against them.
@@ -301,8 +310,7 @@ fn finish_build(wasm: &Path, dir: &str, webgl: bool, wasm_opt: Option<&Path>) ->
         .arg(&out)
         .arg(wasm))?;
     let bg = out.join("rainpane_bg.wasm");
-    if let Some(opt) = wasm_opt {
-        let level = if webgl { "-Oz" } else { "-O3" };
+    if let Some((opt, level)) = &wasm_opt {
         // The features rustc's wasm32 target emits by default.
         run(Command::new(opt)
             .arg(level)
@@ -390,8 +398,11 @@ fn serve(args: &[String]) -> Result {
         build_web(release, false)?;
     } else if !root().join("www/pkg/rainpane_bg.wasm").exists()
         || !root().join("www/pkg-webgl/rainpane_bg.wasm").exists()
+        || !root().join("www/pkg-decode/rainpane_bg.wasm").exists()
     {
-        return Err("--no-build: www/pkg and www/pkg-webgl are not built yet (cargo xtask build)".into());
+        return Err(
+            "--no-build: www/pkg, www/pkg-webgl and www/pkg-decode are not built yet (cargo xtask build)".into(),
+        );
     }
     let listener =
         TcpListener::bind(("127.0.0.1", port)).map_err(|e| format!("cannot listen on 127.0.0.1:{port}: {e}"))?;

@@ -1,6 +1,6 @@
 //! `cargo xtask package`: the npm package `rainpane` in
 //! `<target>/package/rainpane/` and its tarball
-//! `<target>/package/rainpane-<version>.tgz` (`npm pack`): both wasm builds
+//! `<target>/package/rainpane-<version>.tgz` (`npm pack`): the wasm builds
 //! (release, wasm-opt), the element and its modules, the decoding worker,
 //! the types and the custom-elements manifest (made from the parameter
 //! table, `src/pane/spec.rs`), a package.json and a README for npm users.
@@ -9,7 +9,7 @@ use super::{build_web, ensure_e2e_node, output, root, run, target_dir, Result};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// The page's files the element needs, beside `pkg/` and `pkg-webgl/`.
+/// The page's files the element needs, beside the wasm builds (`BUILDS`).
 const MODULES: &[&str] = &[
     "rain-pane.js",
     "pane-state.js",
@@ -29,6 +29,7 @@ const MODULES: &[&str] = &[
     "decode.js",
     "decode-worker.js",
     "url-state.js",
+    "pane-later.js",
     "pane-export.js",
     "pane-replay.js",
     "vendor/mediabunny.min.mjs",
@@ -37,6 +38,8 @@ const MODULES: &[&str] = &[
     "react.d.ts",
     "custom-elements.json",
 ];
+/// The wasm builds: the pane's two and the decoding worker's.
+const BUILDS: &[&str] = &["pkg", "pkg-webgl", "pkg-decode"];
 /// Of each wasm build: its JavaScript and its wasm.
 const BUILD_FILES: &[&str] = &["rainpane.js", "rainpane_bg.wasm"];
 
@@ -64,7 +67,14 @@ fn package_json(version: &str) -> String {
     let files: Vec<&str> = MODULES
         .iter()
         .copied()
-        .chain(["pkg/", "pkg-webgl/", "LICENSE-MIT", "LICENSE-APACHE", "NOTICE.md"])
+        .chain([
+            "pkg/",
+            "pkg-webgl/",
+            "pkg-decode/",
+            "LICENSE-MIT",
+            "LICENSE-APACHE",
+            "NOTICE.md",
+        ])
         .collect();
     let json = serde_json::json!({
         "name": "rainpane",
@@ -110,7 +120,7 @@ pub fn package(built: bool) -> Result<PathBuf> {
     for f in MODULES {
         copy(&www.join(f), &out.join(f))?;
     }
-    for dir in ["pkg", "pkg-webgl"] {
+    for dir in BUILDS {
         for f in BUILD_FILES {
             copy(&www.join(dir).join(f), &out.join(dir).join(f))?;
         }

@@ -205,7 +205,7 @@ fn typecheck() -> Result {
     // The probe: www's modules and types in a scratch folder, one of them wrong.
     let probe = target_dir().join("typecheck-probe");
     let _ = std::fs::remove_dir_all(&probe);
-    for sub in ["", "pkg", "pkg-webgl", "vendor"] {
+    for sub in ["", "pkg", "pkg-webgl", "pkg-decode", "vendor"] {
         std::fs::create_dir_all(probe.join(sub)).map_err(|e| format!("{}: {e}", probe.display()))?;
         for e in std::fs::read_dir(www.join(sub))
             .map_err(|e| format!("www/{sub}: {e}"))?
@@ -274,13 +274,14 @@ fn ensure_e2e_fixtures() -> Result<PathBuf> {
 /// `cmd` (cargo, or a wrapper that runs it) made to run the crate's
 /// wasm-bindgen tests (`tests/web.rs`); the caller names the driver.
 fn wasm_tests(mut cmd: Command) -> Command {
-    // The release profile and the WebGL2 build's features: the tests run
-    // against the code that ships, and reuse the crates `cargo xtask build`
-    // compiled for www/pkg-webgl (a test build of its own costs about four
-    // minutes here).
+    // The wasm builds' profile and the WebGL2 build's features: the tests
+    // run against the code that ships, and reuse the crates `cargo xtask
+    // build` compiled for www/pkg-webgl (a test build of its own costs about
+    // four minutes here).
     cmd.args([
         "test",
-        "--release",
+        "--profile",
+        super::WEBGL_PROFILE,
         "--target",
         WASM_TARGET,
         "-p",

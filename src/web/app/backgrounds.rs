@@ -9,19 +9,6 @@ use crate::optics::photos::decode_photo;
 use crate::optics::Face;
 use crate::pane::background::rgba_image;
 
-/// Decodes a photo with the `image` crate (limits, EXIF orientation,
-/// conversions): `{ width, height, rgba: Uint8Array }`, or a thrown Error
-/// naming what is wrong. Used by the page's decoding worker.
-#[wasm_bindgen(js_name = decodePhoto, unchecked_return_type = "{ width: number; height: number; rgba: Uint8Array }")]
-pub fn decode_photo_js(bytes: &[u8]) -> Result<js_sys::Object, JsError> {
-    let img = decode_photo(bytes).map_err(err)?;
-    let o = js_sys::Object::new();
-    crate::web::set(&o, "width", &img.width().into());
-    crate::web::set(&o, "height", &img.height().into());
-    crate::web::set(&o, "rgba", &js_sys::Uint8Array::from(img.as_raw().as_slice()).into());
-    Ok(o)
-}
-
 /// The face a file name stands for (`px`, `negx`, `front`, `top.jpg`, …), if any.
 #[wasm_bindgen(js_name = faceForFileName)]
 pub fn face_for_file_name(name: &str) -> Option<String> {
@@ -68,8 +55,10 @@ impl RainApp {
         Ok(())
     }
 
-    /// Decodes and sets one face in one call (simple pages; the main page
-    /// decodes in a worker instead so large photos do not stall it).
+    /// Decodes and sets one face in one call. Deprecated: the pane's wasm
+    /// builds carry no codecs, so it refuses every photo by name; pages
+    /// decode with `decodePhoto` from www/pkg-decode (the worker's wasm)
+    /// and call `setFace`.
     #[wasm_bindgen(js_name = loadFace)]
     pub fn load_face(&mut self, face: &str, bytes: &[u8]) -> Result<(), JsError> {
         let img = decode_photo(bytes).map_err(|e| JsError::new(&format!("{face}: {e}")))?;

@@ -58,7 +58,9 @@ impl RainApp {
     /// The stats `pane::stats::STATS` lists (the `.d.ts`'s `RainPaneStats`,
     /// less what the element adds), those marked optional only where there
     /// is one.
-    #[wasm_bindgen(unchecked_return_type = "Omit<RainPaneStats, 'visible' | 'renderScale' | 'scaleBy' | 'cpuMs'>")]
+    #[wasm_bindgen(
+        unchecked_return_type = "Omit<RainPaneStats, 'visible' | 'renderScale' | 'scaleBy' | 'cpuMs' | 'firstFrame'>"
+    )]
     pub fn stats(&self) -> js_sys::Object {
         let o = js_sys::Object::new();
         for (k, v) in self.pane.stats(&self.host_stats()) {
@@ -77,5 +79,27 @@ impl RainApp {
     #[wasm_bindgen(unchecked_return_type = "RainPaneParams")]
     pub fn params(&self) -> js_sys::Object {
         params_to_js(&self.pane.params())
+    }
+}
+
+#[wasm_bindgen]
+impl RainApp {
+    /// Where `createApp` and the first frame spent their time, ms:
+    /// `{ sceneMs, deviceMs, pipelinesMs, drawMs }` (the pane with its
+    /// scene's first face; the adapter and device; the pipelines; the first
+    /// frame's call), or undefined before the first frame.
+    #[wasm_bindgen(js_name = startupMs, unchecked_return_type = "{ sceneMs: number; deviceMs: number; pipelinesMs: number; drawMs: number } | undefined")]
+    pub fn startup_ms(&self) -> JsValue {
+        if self.first_frame_ms.is_none() {
+            return JsValue::UNDEFINED;
+        }
+        let o = js_sys::Object::new();
+        for (k, v) in ["sceneMs", "deviceMs", "pipelinesMs", "drawMs"]
+            .into_iter()
+            .zip(self.startup)
+        {
+            crate::web::set(&o, k, &v.into());
+        }
+        o.into()
     }
 }
