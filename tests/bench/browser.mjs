@@ -162,9 +162,10 @@ if (process.env.BENCH_ONLY === 'switch') {
   process.exit(0);
 }
 
-// 1. The simulation step in wasm.
-result.sim.push({ case: 'heavy rain', n: 1024, ...(await bench('case=sim&kind=heavy&steps=600')) });
-for (const n of [512, 1024, 2048]) result.sim.push({ case: 'same water', n, ...(await bench(`case=sim&kind=same&n=${n}&steps=240`)) });
+// 1. The simulation step in wasm (BENCH_ONLY=startup leaves it out, and
+// runs only section 2).
+if (process.env.BENCH_ONLY !== 'startup') result.sim.push({ case: 'heavy rain', n: 1024, ...(await bench('case=sim&kind=heavy&steps=600')) });
+if (process.env.BENCH_ONLY !== 'startup') for (const n of [512, 1024, 2048]) result.sim.push({ case: 'same water', n, ...(await bench(`case=sim&kind=same&n=${n}&steps=240`)) });
 
 // 2. Start-up and what a visitor downloads, per backend: cold loads.
 for (const backend of ['webgpu', 'webgl2']) {
@@ -194,6 +195,16 @@ for (const backend of ['webgpu', 'webgl2']) {
   result.startup[backend] = { medianMs: times[2], allMs: times, breakdown };
   const list = Object.entries(files).map(([path, b]) => ({ path, raw: b.length, gzip: gzipSync(b, { level: 9 }).length }));
   result.sizes[backend] = { files: list, raw: list.reduce((s, f) => s + f.raw, 0), gzip: list.reduce((s, f) => s + f.gzip, 0) };
+}
+
+if (process.env.BENCH_ONLY === 'startup') {
+  const f = (x, d = 0) => (typeof x === 'number' ? x.toFixed(d) : String(x));
+  for (const b of ['webgpu', 'webgl2']) {
+    const st = result.startup[b];
+    console.log(`${b}: first frame median ${f(st.medianMs)} ms (${st.allMs.map((x) => f(x)).join(', ')}); ${Object.entries(st.breakdown).map(([k, v]) => `${k.replace(/Ms$/, '')} ${f(v)}`).join(', ')}; ${f(result.sizes[b].gzip / 1024, 1)} KB gzip`);
+  }
+  await browser.close();
+  process.exit(0);
 }
 
 // 3. Frame time per size: the peer, raindrop-fx (WebGL2, its only backend),
