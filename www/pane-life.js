@@ -64,22 +64,25 @@ export const lifeMethods = /** @satisfies {ThisType<Pane>} */ ({
    * and the element's modules until the pane began to start; the build's
    * wasm downloaded (from the browser's resource timing; null where it does
    * not name the file, as a bundler's renamed one) and compiled; then the
-   * app's own parts. Null before the first frame.
+   * app's own parts. Null before the first frame; found once, the pane's
+   * first start's.
    * @returns {import('./rain-pane.js').RainPaneStats['firstFrame']}
    */
   _firstFrame() {
-    const parts = this.app?.startupMs();
     const t = this._startup;
-    if (!parts || !t) return null;
+    if (!t || t.parts) return t?.parts ?? null;
+    const parts = this.app?.startupMs();
+    if (!parts) return null;
     const dir = this._kind === 'webgl' ? '/pkg-webgl/' : '/pkg/';
     const wasm = performance.getEntriesByType('resource').filter((e) => e.name.includes(dir) && e.name.endsWith('_bg.wasm')).pop();
     const fetched = wasm ? Math.max(t.begin, /** @type {PerformanceResourceTiming} */ (wasm).responseEnd) : null;
-    return {
+    t.parts = {
       modulesMs: t.begin,
       fetchMs: fetched === null ? null : fetched - t.begin,
       compileMs: t.loaded - (fetched ?? t.begin),
       ...parts,
     };
+    return t.parts;
   },
 
   /** Steps and draws each animation frame while the pane is seen; its time does not run on while it rests. */
@@ -205,7 +208,7 @@ export const lifeMethods = /** @satisfies {ThisType<Pane>} */ ({
       if (c.dataset.used) c = this._freshCanvas(c);
       this.app = await this.module.createApp(c, { ...options, backend: 'webgl2' });
     }
-    this._startup = { begin, loaded, created: performance.now() };
+    this._startup = { begin, loaded, parts: null };
     this._adoptCanvas();
     // Attributes override the preset's own values where given.
     const p = {};

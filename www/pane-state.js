@@ -30,7 +30,7 @@ export class PaneState extends ElementBase {
     this.releaseDelayMs = 3000;
     /** Which build is loaded. @type {'webgpu' | 'webgl' | null} */
     this._kind = null;
-    /** When the start began, its build was ready and its app made (performance.now()). @type {{ begin: number, loaded: number, created: number } | null} */
+    /** When the start began and its build was ready (performance.now()), and the first frame's parts once found. @type {{ begin: number, loaded: number, parts: import('./rain-pane.js').RainPaneStats['firstFrame'] } | null} */
     this._startup = null;
     /** GPU and start-up work, one job at a time. @type {Promise<unknown>} */
     this._jobs = Promise.resolve();

@@ -130,12 +130,23 @@ const fn positive(unit: &'static str, max: f64) -> Kind {
     }
 }
 
+/// A row's doc as a build keeps it: the native builds, which write the
+/// page's generated files from it; the wasm builds read no doc, and leave
+/// the text out of their download.
+pub(crate) const fn shipped(doc: &'static str) -> &'static str {
+    if cfg!(target_arch = "wasm32") {
+        ""
+    } else {
+        doc
+    }
+}
+
 const fn p(name: &'static str, kind: Kind, doc: &'static str) -> Spec {
     Spec {
         name,
         kind,
         scope: Scope::Params,
-        doc,
+        doc: shipped(doc),
         attribute: None,
         url: None,
         control: None,

@@ -54,7 +54,7 @@ const fn s(name: &'static str, ts: &'static str, doc: &'static str, read: Read) 
     Stat {
         name,
         ts,
-        doc,
+        doc: super::param_table::shipped(doc),
         optional: false,
         read,
     }
@@ -64,7 +64,7 @@ const fn sometimes(name: &'static str, ts: &'static str, doc: &'static str, read
     Stat {
         name,
         ts,
-        doc,
+        doc: super::param_table::shipped(doc),
         optional: true,
         read,
     }
