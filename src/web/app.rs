@@ -343,8 +343,9 @@ impl RainApp {
         }
         self.frames += 1;
         if self.first_frame_ms.is_none() {
-            self.first_frame_ms = Some(now_ms());
-            self.startup[3] = now_ms() - t0;
+            let now = now_ms();
+            self.first_frame_ms = Some(now);
+            self.startup[3] = now - t0;
         }
         if let Ok(mut e) = self.gpu_error.lock() {
             if let Some(msg) = e.take() {

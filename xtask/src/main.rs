@@ -237,6 +237,10 @@ fn npm_ci(dir: &Path) -> bool {
 /// The WebGL2 build's Cargo profile: its dependencies built for size.
 pub(crate) const WEBGL_PROFILE: &str = "wasm-webgl";
 
+/// The wasm builds' folders under www/, as `build_web` makes them: the
+/// pane's two and the decoding worker's.
+pub(crate) const BUILDS: [&str; 3] = ["pkg-webgl", "pkg", "pkg-decode"];
+
 /// The page's wasm packages: `www/pkg` (WebGPU only, small), `www/pkg-webgl`
 /// (with the WebGL2 fallback: wgpu's GL backend and naga, about 3 MB more
 /// before compression) for the page's loader to choose between, and
@@ -258,20 +262,19 @@ pub(crate) fn build_web(release: bool, bench: bool) -> Result {
     // ones, run on a thread of their own while cargo builds the next one
     // (cargo's last crate and link use one core of two).
     let mut finishing = Vec::new();
-    // Each: its folder, package, features, profile (Cargo.toml) and
-    // wasm-opt level.
+    // Each, for its folder in BUILDS: its package, features, profile
+    // (Cargo.toml) and wasm-opt level.
     let builds = [
         (
-            "pkg-webgl",
             "rainpane",
             if bench { "webgl,bench" } else { "webgl" },
             WEBGL_PROFILE,
             "-Oz",
         ),
-        ("pkg", "rainpane", if bench { "bench" } else { "" }, "release", "-O3"),
-        ("pkg-decode", "rainpane-decode", "wasm", "release", "-O3"),
+        ("rainpane", if bench { "bench" } else { "" }, "release", "-O3"),
+        ("rainpane-decode", "wasm", "release", "-O3"),
     ];
-    for (dir, package, features, profile, level) in builds {
+    for (dir, (package, features, profile, level)) in BUILDS.into_iter().zip(builds) {
         let profile = if release { profile } else { "debug" };
         let mut build = Command::new(cargo());
         build.args(["build", "--lib", "--target", WASM_TARGET, "-p", package]);
@@ -396,13 +399,11 @@ fn serve(args: &[String]) -> Result {
     }
     if build {
         build_web(release, false)?;
-    } else if !root().join("www/pkg/rainpane_bg.wasm").exists()
-        || !root().join("www/pkg-webgl/rainpane_bg.wasm").exists()
-        || !root().join("www/pkg-decode/rainpane_bg.wasm").exists()
+    } else if let Some(dir) = BUILDS
+        .iter()
+        .find(|d| !root().join("www").join(d).join("rainpane_bg.wasm").exists())
     {
-        return Err(
-            "--no-build: www/pkg, www/pkg-webgl and www/pkg-decode are not built yet (cargo xtask build)".into(),
-        );
+        return Err(format!("--no-build: www/{dir} is not built yet (cargo xtask build)"));
     }
     let listener =
         TcpListener::bind(("127.0.0.1", port)).map_err(|e| format!("cannot listen on 127.0.0.1:{port}: {e}"))?;

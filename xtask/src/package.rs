@@ -5,7 +5,7 @@
 //! the types and the custom-elements manifest (made from the parameter
 //! table, `src/pane/spec.rs`), a package.json and a README for npm users.
 
-use super::{build_web, ensure_e2e_node, output, root, run, target_dir, Result};
+use super::{build_web, ensure_e2e_node, output, root, run, target_dir, Result, BUILDS};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -38,8 +38,6 @@ const MODULES: &[&str] = &[
     "react.d.ts",
     "custom-elements.json",
 ];
-/// The wasm builds: the pane's two and the decoding worker's.
-const BUILDS: &[&str] = &["pkg", "pkg-webgl", "pkg-decode"];
 /// Of each wasm build: its JavaScript and its wasm.
 const BUILD_FILES: &[&str] = &["rainpane.js", "rainpane_bg.wasm"];
 
@@ -64,17 +62,11 @@ fn copy(from: &Path, to: &Path) -> Result {
 }
 
 fn package_json(version: &str) -> String {
-    let files: Vec<&str> = MODULES
+    let files: Vec<String> = MODULES
         .iter()
-        .copied()
-        .chain([
-            "pkg/",
-            "pkg-webgl/",
-            "pkg-decode/",
-            "LICENSE-MIT",
-            "LICENSE-APACHE",
-            "NOTICE.md",
-        ])
+        .map(|m| m.to_string())
+        .chain(BUILDS.iter().map(|d| format!("{d}/")))
+        .chain(["LICENSE-MIT", "LICENSE-APACHE", "NOTICE.md"].map(String::from))
         .collect();
     let json = serde_json::json!({
         "name": "rainpane",

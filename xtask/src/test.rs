@@ -205,7 +205,7 @@ fn typecheck() -> Result {
     // The probe: www's modules and types in a scratch folder, one of them wrong.
     let probe = target_dir().join("typecheck-probe");
     let _ = std::fs::remove_dir_all(&probe);
-    for sub in ["", "pkg", "pkg-webgl", "pkg-decode", "vendor"] {
+    for sub in ["", "vendor"].into_iter().chain(super::BUILDS) {
         std::fs::create_dir_all(probe.join(sub)).map_err(|e| format!("{}: {e}", probe.display()))?;
         for e in std::fs::read_dir(www.join(sub))
             .map_err(|e| format!("www/{sub}: {e}"))?
