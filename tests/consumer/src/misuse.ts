@@ -10,4 +10,5 @@ export function misuse(pane: RainPaneElement): void {
   pane.step('5'); // misuse: TS2345
   pane.ready = true; // misuse: TS2540
   pane.addDroplet(1, 2, '0.3'); // misuse: TS2345
+  const ms: number | null = pane.stats().firstFrame.fetchMs; // misuse: TS2531
 }

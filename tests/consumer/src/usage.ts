@@ -21,7 +21,10 @@ export function exercise(pane: RainPaneElement): void {
   const by: 'gpu' | 'cadence' = s.scaleBy;
   void frames;
   void backend;
-  void [seen, scale, cpu, drawn, gpuMs, by];
+  // Where the time to the first frame went (null before it).
+  const scene: number | undefined = s.firstFrame?.sceneMs;
+  const fetched: number | null | undefined = s.firstFrame?.fetchMs;
+  void [seen, scale, cpu, drawn, gpuMs, by, scene, fetched];
   pane.pause();
   pane.step(5);
   pane.play();
