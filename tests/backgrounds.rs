@@ -306,3 +306,20 @@ fn the_built_in_street_builds_its_front_face_first_and_whole() {
     );
     assert!(w == 256 && share < 0.5);
 }
+
+#[test]
+fn the_street_around_a_sharp_front_is_the_quick_street_with_that_front() {
+    use rainpane::optics::scene_builder::SceneBuilder;
+    use rainpane::optics::{StreetScene, TimeOfDay};
+    for time in [TimeOfDay::Day, TimeOfDay::Night] {
+        let scene = StreetScene::new(time, 400.0);
+        let front = SceneBuilder::new(scene, half(), 256).front().clone();
+        let around = scene.cuboid_around(front.clone(), half(), 64).unwrap();
+        let mut quick = scene.cuboid(half(), 64);
+        quick.set_face(Face::Front, front).unwrap();
+        for f in Face::ALL {
+            assert_eq!(around.face(f), quick.face(f), "{time:?}: face {f:?}");
+        }
+        assert_eq!(around.face(Face::Front).width(), 256);
+    }
+}

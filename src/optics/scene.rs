@@ -79,9 +79,45 @@ const TREE_X: f32 = 600.0;
 const TREE_EVERY: f32 = 1700.0;
 const CAR_X: f32 = 300.0;
 
+/// The nearest surface along a ray so far: `seen` is shaded only once it
+/// is known to be the nearest (shading a facade, a crown or the wet road
+/// costs several noise look-ups, the road a second ray).
 struct Hit {
     t: f32,
-    colour: Vec3,
+    seen: Seen,
+}
+
+/// What a ray reached, not yet shaded.
+enum Seen {
+    Colour(Vec3),
+    /// A facade: `facade`'s arguments.
+    Facade {
+        side: i64,
+        k: i64,
+        along: f32,
+        y: f32,
+        top: f32,
+        base: Vec3,
+    },
+    /// A tree's crown at `p`, its centre at height `centre_y`.
+    Crown {
+        p: Vec3,
+        centre_y: f32,
+    },
+    /// The wet road at `p`, reached along `d`.
+    Ground {
+        p: Vec3,
+        d: Vec3,
+    },
+}
+
+impl Hit {
+    fn colour(t: f32, colour: Vec3) -> Hit {
+        Hit {
+            t,
+            seen: Seen::Colour(colour),
+        }
+    }
 }
 
 impl StreetScene {
@@ -154,39 +190,77 @@ impl StreetScene {
     /// The first surface along `o + t·d` outdoors, shaded; `depth` limits the
     /// wet road's reflection to one bounce.
     fn outdoor(&self, o: Vec3, d: Vec3, depth: u32) -> Vec3 {
-        let mut best: Option<Hit> = None;
-        let mut consider = |h: Option<Hit>| {
+        // The nearest of the facades, the street's end, the cars, the
+        // trees and lamps and the road, in that order where two are as near.
+        let consider = |best: &mut Option<Hit>, h: Option<Hit>| {
             if let Some(h) = h {
                 if h.t > 1e-3 && best.as_ref().map_or(true, |b| h.t < b.t) {
-                    best = Some(h);
+                    *best = Some(h);
                 }
             }
         };
-        consider(self.hit_facades(o, d));
-        consider(self.hit_end(o, d));
-        consider(self.hit_cars(o, d));
-        consider(self.hit_spheres(o, d));
+        let mut best: Option<Hit> = None;
+        consider(&mut best, self.hit_facades(o, d));
+        let facade_t = best.as_ref().map(|h| h.t);
+        consider(&mut best, self.hit_cars(o, d));
+        consider(&mut best, self.hit_spheres(o, d));
         if depth == 0 {
-            consider(self.hit_ground(o, d));
+            consider(&mut best, self.hit_ground(o, d));
         } else if d.y < 0.0 {
             // Reflections see the road as plain dark asphalt.
             let t = (self.ground_y() - o.y) / d.y;
-            consider(Some(Hit {
-                t,
-                colour: rgb(22, 23, 25),
-            }));
+            consider(&mut best, Some(Hit::colour(t, rgb(22, 23, 25))));
+        }
+        // The street's end is second in that order, and looked at last: its
+        // skyline needs noise, and something nearer usually hides it.
+        if d.z > 1e-6 {
+            let t = (STREET_END - o.z) / d.z;
+            let nearer = match &best {
+                None => true,
+                Some(b) => t < b.t || (t == b.t && facade_t != Some(b.t)),
+            };
+            if t > 1e-3 && nearer {
+                if let Some(h) = self.hit_end(o, d) {
+                    best = Some(h);
+                }
+            }
         }
         let t_hit = best.as_ref().map_or(f32::INFINITY, |h| h.t);
         let mut c = match best {
             Some(h) => {
                 // Rain haze: far things fade into the sky's colour.
                 let fog = 1.0 - (-h.t / 6000.0).exp();
-                h.colour.lerp(self.haze(), fog * 0.85)
+                self.shade(h.seen).lerp(self.haze(), fog * 0.85)
             }
             None => self.sky(d),
         };
         c += self.lamp_glow(o, d, t_hit);
         c
+    }
+
+    /// The colour of what a ray reached.
+    fn shade(&self, seen: Seen) -> Vec3 {
+        match seen {
+            Seen::Colour(c) => c,
+            Seen::Facade {
+                side,
+                k,
+                along,
+                y,
+                top,
+                base,
+            } => self.facade(side, k, along, y, top, base),
+            Seen::Crown { p, centre_y } => {
+                let n = fbm(self.seed ^ 51, Vec2::new(p.x + p.y, p.z - p.y) / 40.0, 3);
+                let g = rgb(52, 78, 40).lerp(rgb(92, 120, 58), n);
+                if self.night() {
+                    g * 0.05
+                } else {
+                    g * (0.5 + 0.55 * ((p.y - centre_y) / 185.0 + 0.5).clamp(0.0, 1.0))
+                }
+            }
+            Seen::Ground { p, d } => self.ground(p, d),
+        }
     }
 
     fn haze(&self) -> Vec3 {
@@ -202,7 +276,14 @@ impl StreetScene {
             return None;
         }
         let t = (self.ground_y() - o.y) / d.y;
-        let p = o + t * d;
+        Some(Hit {
+            t,
+            seen: Seen::Ground { p: o + t * d, d },
+        })
+    }
+
+    /// The wet road at `p`, seen along `d`.
+    fn ground(&self, p: Vec3, d: Vec3) -> Vec3 {
         let x = p.x.abs();
         let night = self.night();
         let grain = fbm(self.seed ^ 3, Vec2::new(p.x, p.z) / 60.0, 2);
@@ -237,10 +318,7 @@ impl StreetScene {
         let r = Vec3::new(d.x, -d.y, d.z);
         let ripple = (noise(self.seed ^ 9, Vec2::new(p.x, p.z) / 25.0) - 0.5) * 0.08;
         let refl = self.outdoor(p, (r + Vec3::new(ripple, 0.0, ripple)).normalize(), 1);
-        Some(Hit {
-            t,
-            colour: lit.lerp(refl, mirror),
-        })
+        lit.lerp(refl, mirror)
     }
 
     fn lamp_light(&self, p: Vec3) -> Vec3 {
@@ -282,7 +360,6 @@ impl StreetScene {
         let col = (along / 320.0).floor() as i64;
         let row = ((y - self.ground_y() - 150.0) / 330.0).floor() as i64;
         let in_window = (95.0..225.0).contains(&u) && (80.0..240.0).contains(&v) && row >= 0 && y < h - 120.0;
-        let grime = fbm(self.seed ^ 11, Vec2::new(along, y) / 90.0, 2);
         if in_window {
             let r = hash(self.seed ^ 99, side * 100_000 + col, k * 1000 + row);
             if night {
@@ -297,6 +374,7 @@ impl StreetScene {
             return if r < 0.08 { rgb(200, 180, 140) } else { glass };
         }
         let frame = (85.0..235.0).contains(&u) && (70.0..250.0).contains(&v) && row >= 0 && y < h - 110.0;
+        let grime = fbm(self.seed ^ 11, Vec2::new(along, y) / 90.0, 2);
         let mut c = base * (0.8 + 0.35 * grime);
         if frame {
             c = rgb(200, 198, 192) * 0.7;
@@ -337,11 +415,18 @@ impl StreetScene {
         if gap && along > BLOCK - 350.0 {
             // An alley between buildings: shadowed depth.
             let c = if self.night() { rgb(4, 4, 6) } else { rgb(40, 40, 42) };
-            return Some(Hit { t, colour: c });
+            return Some(Hit::colour(t, c));
         }
         Some(Hit {
             t,
-            colour: self.facade(s, k, along, p.y, top, base),
+            seen: Seen::Facade {
+                side: s,
+                k,
+                along,
+                y: p.y,
+                top,
+                base,
+            },
         })
     }
 
@@ -372,7 +457,7 @@ impl StreetScene {
         } else {
             rgb(120, 126, 134)
         };
-        Some(Hit { t, colour: c })
+        Some(Hit::colour(t, c))
     }
 
     fn hit_cars(&self, o: Vec3, d: Vec3) -> Option<Hit> {
@@ -423,7 +508,7 @@ impl StreetScene {
                     }
                 }
                 if best.as_ref().map_or(true, |b| t < b.t) {
-                    best = Some(Hit { t, colour: col });
+                    best = Some(Hit::colour(t, col));
                 }
             }
         }
@@ -432,7 +517,7 @@ impl StreetScene {
 
     fn hit_spheres(&self, o: Vec3, d: Vec3) -> Option<Hit> {
         let mut best: Option<Hit> = None;
-        let mut test = |c: Vec3, r: f32, colour: &dyn Fn(Vec3) -> Vec3| {
+        let mut test = |c: Vec3, r: f32, seen: &dyn Fn(Vec3) -> Seen| {
             let oc = o - c;
             let b = oc.dot(d);
             let q = oc.dot(oc) - r * r;
@@ -443,7 +528,7 @@ impl StreetScene {
             let t = -b - disc.sqrt();
             if t > 1e-3 && best.as_ref().map_or(true, |h| t < h.t) {
                 let p = o + t * d;
-                best = Some(Hit { t, colour: colour(p) });
+                best = Some(Hit { t, seen: seen(p) });
             }
         };
         let night = self.night();
@@ -467,16 +552,7 @@ impl StreetScene {
                         continue;
                     }
                     let c = Vec3::new(side * TREE_X, self.ground_y() + 470.0, kz * TREE_EVERY + 400.0 * side);
-                    let seed = self.seed;
-                    test(c, 185.0, &|p: Vec3| {
-                        let n = fbm(seed ^ 51, Vec2::new(p.x + p.y, p.z - p.y) / 40.0, 3);
-                        let g = rgb(52, 78, 40).lerp(rgb(92, 120, 58), n);
-                        if night {
-                            g * 0.05
-                        } else {
-                            g * (0.5 + 0.55 * ((p.y - c.y) / 185.0 + 0.5).clamp(0.0, 1.0))
-                        }
-                    });
+                    test(c, 185.0, &|p: Vec3| Seen::Crown { p, centre_y: c.y });
                     let trunk = if night { rgb(4, 3, 2) } else { rgb(58, 44, 34) };
                     post(
                         side * TREE_X,
@@ -503,11 +579,7 @@ impl StreetScene {
                     post(side * LAMP_X, lz, 9.0, ground + LAMP_H + 20.0, pole, &mut posts);
                     let c = Vec3::new(side * (LAMP_X - 60.0), self.ground_y() + LAMP_H, lz);
                     test(c, 28.0, &|_| {
-                        if night {
-                            rgb(255, 236, 200)
-                        } else {
-                            rgb(210, 210, 200)
-                        }
+                        Seen::Colour(if night { rgb(255, 236, 200) } else { rgb(210, 210, 200) })
                     });
                 }
             }
@@ -590,9 +662,6 @@ fn hit_post(o: Vec3, d: Vec3, ground: f32, post: Post, best: &mut Option<Hit>) {
     if t > 1e-3 && y > ground && y < top && best.as_ref().map_or(true, |h| t < h.t) {
         // Lit from one side, so the posts read as round.
         let nx = (ox + t * d.x) / r;
-        *best = Some(Hit {
-            t,
-            colour: colour * (0.6 + 0.4 * nx.abs()),
-        });
+        *best = Some(Hit::colour(t, colour * (0.6 + 0.4 * nx.abs())));
     }
 }

@@ -2,7 +2,7 @@
 //! can show what a dry pane sees sharp from its first frame and keep
 //! animating while the rest is made.
 
-use super::cuboid::{face_point, face_sizes, linear_to_srgb, Cuboid, Face};
+use super::cuboid::{face_point, face_sizes, linear_to_srgb, Cuboid, CuboidError, Face};
 use super::scene::StreetScene;
 use glam::Vec3;
 use image::{Rgba, RgbaImage};
@@ -105,5 +105,22 @@ impl StreetScene {
     /// The six faces, projected from the cuboid's centre (all at once).
     pub fn cuboid(&self, half: Vec3, front_width: u32) -> Cuboid {
         SceneBuilder::new(*self, half, front_width).finish()
+    }
+
+    /// The cuboid with `front` as its front face and the other five made
+    /// at the sizes `front_width` gives them: a sharp front over a quick
+    /// pass of the rest, the front not made twice.
+    pub fn cuboid_around(&self, front: RgbaImage, half: Vec3, front_width: u32) -> Result<Cuboid, CuboidError> {
+        let mut b = SceneBuilder::new(*self, half, front_width);
+        // The front is built first: skip it.
+        b.face = 1;
+        b.row = 0;
+        let faces = {
+            while !b.step(1 << 20) {}
+            let mut faces: [RgbaImage; 6] = b.faces.try_into().expect("six faces");
+            faces[Face::Front as usize] = front;
+            faces
+        };
+        Cuboid::from_faces(faces)
     }
 }

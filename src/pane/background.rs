@@ -142,11 +142,9 @@ impl RainPane {
             Background::Day | Background::Night => {
                 let scene = self.background.street(self.preset).expect("a street");
                 let mut builder = SceneBuilder::new(scene, half, STREET_FRONT);
-                let mut quick = scene.cuboid(half, QUICK_FRONT);
-                quick
-                    .set_face(Face::Front, builder.front().clone())
+                self.cuboid = scene
+                    .cuboid_around(builder.front().clone(), half, QUICK_FRONT)
                     .expect("the front face is within the limits");
-                self.cuboid = quick;
                 self.builder = Some(builder);
             }
             Background::Test => {

@@ -8,10 +8,13 @@ use super::resources::{cleared, colour_pass, plain_texture, render_pipeline, Pip
 use super::uniforms::PaneUniforms;
 
 pub(super) struct DryPass {
-    /// Per ray rule, [the paper's, the Fresnel blend]: alone, and with the
-    /// fog's cone.
-    pipelines: [wgpu::RenderPipeline; 2],
-    wide_pipelines: [wgpu::RenderPipeline; 2],
+    /// Per [alone, with the fog's cone] and ray rule [the paper's, the
+    /// Fresnel blend], made when first drawn or ahead (`make_next`): a
+    /// first frame waits only for its own.
+    pipelines: [[Option<wgpu::RenderPipeline>; 2]; 2],
+    module: wgpu::ShaderModule,
+    layout: wgpu::BindGroupLayout,
+    format: wgpu::TextureFormat,
     pub(super) view: wgpu::TextureView,
     pub(super) size: (u32, u32),
     /// What it was drawn from (None: draw it).
@@ -27,27 +30,11 @@ impl DryPass {
         layout: &wgpu::BindGroupLayout,
         format: wgpu::TextureFormat,
     ) -> DryPass {
-        let blends = [[("FRESNEL_BLEND", 0.0)], [("FRESNEL_BLEND", 1.0)]];
-        let pipeline = |label, fs, targets: &[wgpu::TextureFormat], constants: &[(&str, f64)]| {
-            render_pipeline(
-                device,
-                layout,
-                PipelineSpec {
-                    constants,
-                    ..PipelineSpec::full_screen(label, module, fs, targets)
-                },
-            )
-        };
         DryPass {
-            pipelines: blends.map(|c| pipeline("pane without water", "fs_dry", &[format], &c)),
-            wide_pipelines: blends.map(|c| {
-                pipeline(
-                    "pane without water, and through fog",
-                    "fs_dry_wide",
-                    &[format, format],
-                    &c,
-                )
-            }),
+            pipelines: Default::default(),
+            module: module.clone(),
+            layout: layout.clone(),
+            format,
             view: plain_texture(device, "pane without water", format, (1, 1)),
             size: (1, 1),
             key: None,
@@ -67,6 +54,41 @@ impl DryPass {
         true
     }
 
+    /// The pipeline for the fog's cone or not (`wide`) and the ray rule
+    /// (`blend`), made now if it is not yet.
+    fn pipeline(&mut self, device: &wgpu::Device, wide: bool, blend: bool) -> &wgpu::RenderPipeline {
+        let (module, layout, format) = (&self.module, &self.layout, self.format);
+        self.pipelines[wide as usize][blend as usize].get_or_insert_with(|| {
+            let constants = [("FRESNEL_BLEND", if blend { 1.0 } else { 0.0 })];
+            let (one, two) = ([format], [format, format]);
+            let spec = if wide {
+                PipelineSpec::full_screen("pane without water, and through fog", module, "fs_dry_wide", &two)
+            } else {
+                PipelineSpec::full_screen("pane without water", module, "fs_dry", &one)
+            };
+            render_pipeline(
+                device,
+                layout,
+                PipelineSpec {
+                    constants: &constants,
+                    ..spec
+                },
+            )
+        })
+    }
+
+    /// Makes one pipeline not yet made, if any.
+    pub(super) fn make_next(&mut self, device: &wgpu::Device) {
+        if let Some(i) = (0..4).find(|&i| self.pipelines[i / 2][i % 2].is_none()) {
+            self.pipeline(device, i / 2 == 1, i % 2 == 1);
+        }
+    }
+
+    /// How many of its pipelines are not made yet.
+    pub(super) fn left(&self) -> usize {
+        self.pipelines.iter().flatten().filter(|p| p.is_none()).count()
+    }
+
     /// Due again if `uniforms` (as far as it reads them) or the rule changed.
     pub(super) fn prepare(&mut self, uniforms: &PaneUniforms, blend: bool) {
         let key = (uniforms.dry_key(), blend);
@@ -84,6 +106,7 @@ impl DryPass {
     /// Draws it if due, and `wide` (the fog's cone) with it when given.
     pub(super) fn record(
         &mut self,
+        device: &wgpu::Device,
         enc: &mut wgpu::CommandEncoder,
         bind: &wgpu::BindGroup,
         wide: Option<&wgpu::TextureView>,
@@ -94,18 +117,17 @@ impl DryPass {
         }
         self.stale = false;
         self.draws += 1;
+        self.pipeline(device, wide.is_some(), blend);
         let both = [
             cleared(&self.view, wgpu::Color::BLACK),
             wide.and_then(|w| cleared(w, wgpu::Color::BLACK)),
         ];
         let colour = if wide.is_some() { &both[..] } else { &both[..1] };
-        let pipelines = if wide.is_some() {
-            &self.wide_pipelines
-        } else {
-            &self.pipelines
-        };
+        let pipeline = self.pipelines[wide.is_some() as usize][blend as usize]
+            .as_ref()
+            .expect("made above");
         let mut pass = colour_pass(enc, "pane without water", colour);
-        pass.set_pipeline(&pipelines[blend as usize]);
+        pass.set_pipeline(pipeline);
         pass.set_bind_group(0, bind, &[]);
         pass.draw(0..3, 0..1);
     }

@@ -100,7 +100,7 @@ impl Renderer {
         self.caps.record(enc);
         // With fog or mist, what the pane shows through the fog's cone too.
         let wide = self.compose.film_on().then_some(&self.compose.layers.wide);
-        self.dry.record(enc, &self.groups.dry, wide, self.blend);
+        self.dry.record(&self.device, enc, &self.groups.dry, wide, self.blend);
         if self.layered {
             {
                 let mut pass = self.compose.water_picture_pass(enc);

@@ -12,7 +12,10 @@ use crate::optics::lattice_view;
 use crate::sim::Simulation;
 
 pub(super) struct LatticePass {
-    pipeline: wgpu::RenderPipeline,
+    /// Made when first drawn or ahead (`make`): a pane that starts in the
+    /// view through the glass does not wait for it.
+    pipeline: Option<wgpu::RenderPipeline>,
+    format: wgpu::TextureFormat,
     layout: wgpu::BindGroupLayout,
     uniforms: wgpu::Buffer,
     /// The image's texture, its bind group and size (points), once made.
@@ -22,22 +25,35 @@ pub(super) struct LatticePass {
 
 impl LatticePass {
     pub(super) fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> LatticePass {
-        let module = shader_module(device, "lattice.wgsl", LATTICE_WGSL);
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("lattice"),
             entries: &[uniform_entry(0, wgpu::ShaderStages::FRAGMENT), texture_entry(1, false)],
         });
         LatticePass {
-            pipeline: render_pipeline(
-                device,
-                &layout,
-                PipelineSpec::full_screen("lattice", &module, "fs", &[format]),
-            ),
+            pipeline: None,
+            format,
             layout,
             uniforms: uniform_buffer::<LatticeUniforms>(device, "lattice uniforms"),
             image: None,
             pixels: Vec::new(),
         }
+    }
+
+    /// Makes its pipeline if it is not yet; true if it was already made.
+    pub(super) fn make(&mut self, device: &wgpu::Device) -> bool {
+        if self.pipeline.is_some() {
+            return true;
+        }
+        let module = shader_module(device, "lattice.wgsl", LATTICE_WGSL);
+        let targets = [self.format];
+        let spec = PipelineSpec::full_screen("lattice", &module, "fs", &targets);
+        self.pipeline = Some(render_pipeline(device, &self.layout, spec));
+        false
+    }
+
+    /// Whether its pipeline is made.
+    pub(super) fn made(&self) -> bool {
+        self.pipeline.is_some()
     }
 
     /// The image for `mode` (mass, or affinity), uploaded for a target of
@@ -51,6 +67,7 @@ impl LatticePass {
         size: (u32, u32),
         encode: bool,
     ) {
+        self.make(device);
         match mode {
             ViewMode::Mass => lattice_view::mass_rgba(sim, &mut self.pixels),
             _ => lattice_view::affinity_rgba(sim, &mut self.pixels),
@@ -79,12 +96,12 @@ impl LatticePass {
 
     /// The image into `target`, cleared to `clear` around it.
     pub(super) fn record(&self, enc: &mut wgpu::CommandEncoder, target: &wgpu::TextureView, clear: wgpu::Color) {
-        let Some((_, bind, _)) = &self.image else {
+        let (Some((_, bind, _)), Some(pipeline)) = (&self.image, &self.pipeline) else {
             return;
         };
         let colour = [cleared(target, clear)];
         let mut pass = colour_pass(enc, "lattice", &colour);
-        pass.set_pipeline(&self.pipeline);
+        pass.set_pipeline(pipeline);
         pass.set_bind_group(0, bind, &[]);
         pass.draw(0..3, 0..1);
     }

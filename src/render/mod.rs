@@ -436,11 +436,18 @@ impl Renderer {
     }
 
     /// Makes ahead, between frames, one of the pipelines the next frames
-    /// may switch to (a lens, fog, the wipers, a video turned on or off), so
-    /// the frame that first uses it does not wait for its compiling; how
-    /// many are left (0: all made). A page calls it when idle.
+    /// may switch to (a lens, fog, the wipers, a video turned on or off, the
+    /// Fresnel blend, a teaching view), so the frame that first uses it does
+    /// not wait for its compiling; how many are left (0: all made). A page
+    /// calls it when idle.
     pub fn warm_up(&mut self) -> usize {
-        self.trace.make_next_pipeline(&self.device, self.trace_target())
+        let target = self.trace_target();
+        if self.trace.pipelines_left(target) > 0 {
+            self.trace.make_next_pipeline(&self.device, target);
+        } else if self.lattice.make(&self.device) {
+            self.dry.make_next(&self.device);
+        }
+        self.trace.pipelines_left(target) + self.dry.left() + usize::from(!self.lattice.made())
     }
 
     /// What the trace draws into this frame: the water's own picture when
@@ -451,6 +458,12 @@ impl Renderer {
         } else {
             trace_pipelines::TraceTarget::Screen
         }
+    }
+
+    /// How many of the pipelines made when first used are made: the
+    /// trace's, the pane without water's and the teaching views'.
+    pub fn pipelines_made(&self) -> usize {
+        self.trace.pipelines_made() + 4 - self.dry.left() + usize::from(self.lattice.made())
     }
 
     /// How many of the trace's pipelines are made (one per set of features

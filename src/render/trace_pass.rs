@@ -153,6 +153,12 @@ impl TracePass {
         self.pipelines.make_next(device, target, self.features)
     }
 
+    /// How many pipelines the next frames may switch to from `target` are
+    /// not made yet.
+    pub(super) fn pipelines_left(&self, target: TraceTarget) -> usize {
+        self.pipelines.left(target, self.features)
+    }
+
     pub(super) fn pipelines_made(&self) -> usize {
         self.pipelines.count()
     }

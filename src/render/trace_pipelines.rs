@@ -120,6 +120,14 @@ impl TracePipelines {
         left.len().saturating_sub(1)
     }
 
+    /// How many of the pipelines a frame may switch to from `which` with
+    /// `features` are not made yet.
+    pub fn left(&self, which: TraceTarget, features: TraceFeatures) -> usize {
+        next_ones(which, features)
+            .filter(|k| !self.made.contains_key(k))
+            .count()
+    }
+
     /// How many pipelines are made.
     pub fn count(&self) -> usize {
         self.made.len()
