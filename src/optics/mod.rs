@@ -19,6 +19,7 @@ pub mod reference;
 pub mod sampling;
 pub mod scene;
 pub mod scene_builder;
+pub mod seen;
 pub mod span_set;
 pub mod test_pattern;
 pub mod trace;

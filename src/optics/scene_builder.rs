@@ -6,6 +6,7 @@ use super::cuboid::{face_point, face_sizes, linear_to_srgb, Cuboid, CuboidError,
 use super::scene::StreetScene;
 use glam::Vec3;
 use image::{Rgba, RgbaImage};
+use std::ops::Range;
 
 /// The order faces are built in: the front first, since a dry pane shows
 /// only it (the others are seen through droplets and off their rims), so a
@@ -53,13 +54,10 @@ impl SceneBuilder {
         while self.face < 6 && budget > 0 {
             let f = BUILD_ORDER[self.face];
             let (w, h) = self.sizes[f as usize];
-            let img = &mut self.faces[f as usize];
             let y = self.row;
             for x in 0..w {
-                let p = face_point(f, (x as f32 + 0.5) / w as f32, (y as f32 + 0.5) / h as f32, self.half);
-                let c = self.scene.radiance(p.normalize());
-                let e = |v: f32| self.lut[(v.clamp(0.0, 1.0) * 4095.0 + 0.5) as usize];
-                img.put_pixel(x, y, Rgba([e(c.x), e(c.y), e(c.z), 255]));
+                let c = self.texel(f, x, y, (w, h));
+                self.faces[f as usize].put_pixel(x, y, c);
             }
             budget -= w as i64;
             self.row += 1;
@@ -69,6 +67,32 @@ impl SceneBuilder {
             }
         }
         self.face >= 6
+    }
+
+    /// Texel `(x, y)` of face `f` of `size` texels: the street seen from
+    /// the cuboid's centre through its middle.
+    fn texel(&self, f: Face, x: u32, y: u32, (w, h): (u32, u32)) -> Rgba<u8> {
+        let p = face_point(f, (x as f32 + 0.5) / w as f32, (y as f32 + 0.5) / h as f32, self.half);
+        let c = self.scene.radiance(p.normalize());
+        let e = |v: f32| self.lut[(v.clamp(0.0, 1.0) * 4095.0 + 0.5) as usize];
+        Rgba([e(c.x), e(c.y), e(c.z), 255])
+    }
+
+    /// The front face for a first frame: at full size, the texels `cols ×
+    /// rows` (what the frame sees through dry glass: `seen::front_seen`)
+    /// made as the finished face has them, the rest the nearest texel of
+    /// `quick` (the same face made smaller). Nothing is built towards the
+    /// finished street.
+    pub fn front_within(&self, quick: &RgbaImage, cols: Range<u32>, rows: Range<u32>) -> RgbaImage {
+        let (w, h) = self.sizes[Face::Front as usize];
+        let (qw, qh) = quick.dimensions();
+        RgbaImage::from_fn(w, h, |x, y| {
+            if cols.contains(&x) && rows.contains(&y) {
+                self.texel(Face::Front, x, y, (w, h))
+            } else {
+                *quick.get_pixel((x * qw / w).min(qw - 1), (y * qh / h).min(qh - 1))
+            }
+        })
     }
 
     /// Share of texels built, 0..=1.

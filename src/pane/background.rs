@@ -6,10 +6,13 @@
 use super::error::refuse;
 use super::preset_view::{eye_height, view_for, STREET_FRONT};
 use super::{PaneError, RainPane};
+use crate::optics::cuboid::face_sizes;
 use crate::optics::cuboid::{face_from_file_name, MAX_FACE};
 use crate::optics::scene_builder::SceneBuilder;
+use crate::optics::seen::front_seen;
 use crate::optics::{Cuboid, Face, StreetScene, TimeOfDay};
 use crate::sim::Preset;
+use std::ops::Range;
 
 /// Front-face width of the built-in street's first picture. The first frame
 /// has the front face at full resolution (a dry pane shows only it) over a
@@ -142,9 +145,21 @@ impl RainPane {
             Background::Day | Background::Night => {
                 let scene = self.background.street(self.preset).expect("a street");
                 let mut builder = SceneBuilder::new(scene, half, STREET_FRONT);
-                self.cuboid = scene
-                    .cuboid_around(builder.front().clone(), half, QUICK_FRONT)
-                    .expect("the front face is within the limits");
+                self.partial_front = self.front_seen();
+                self.cuboid = match self.partial_front.clone() {
+                    // Sharp where the frame sees the front through dry glass.
+                    Some((cols, rows)) => {
+                        let mut quick = scene.cuboid(half, QUICK_FRONT);
+                        let front = builder.front_within(quick.face(Face::Front), cols, rows);
+                        quick
+                            .set_face(Face::Front, front)
+                            .expect("the front face is within the limits");
+                        quick
+                    }
+                    None => scene
+                        .cuboid_around(builder.front().clone(), half, QUICK_FRONT)
+                        .expect("the front face is within the limits"),
+                };
                 self.builder = Some(builder);
             }
             Background::Test => {
@@ -182,8 +197,45 @@ impl RainPane {
         true
     }
 
+    /// The front face's texels the pane's frame sees through dry glass
+    /// (`seen::front_seen`), once its size is known; as for a frame a
+    /// quarter the size, so that the render scale may come down that far
+    /// and stay within them.
+    fn front_seen(&self) -> Option<(Range<u32>, Range<u32>)> {
+        if !self.sized {
+            return None;
+        }
+        let (w, h) = self.size;
+        let view = self.view_at(w, h);
+        let front = face_sizes(STREET_FRONT, view.cuboid_half_extents)[Face::Front as usize];
+        front_seen(&view, (w / 4).max(1), (h / 4).max(1), front)
+    }
+
+    /// The frame is now `width × height`: the front face is made whole now
+    /// if the first frame's sharp part does not cover what this one sees.
+    pub(super) fn front_for_size(&mut self) {
+        let Some((cols, rows)) = self.partial_front.clone() else {
+            return;
+        };
+        let covered = self.front_seen().is_some_and(|(c, r)| {
+            c.start >= cols.start && c.end <= cols.end && r.start >= rows.start && r.end <= rows.end
+        });
+        if covered {
+            return;
+        }
+        self.partial_front = None;
+        if let Some(b) = &mut self.builder {
+            let front = b.front().clone();
+            self.cuboid
+                .set_face(Face::Front, front)
+                .expect("the front face is within the limits");
+            self.cuboid_dirty = true;
+        }
+    }
+
     /// Builds the rest of the built-in street at once.
     pub fn finish_scene(&mut self) {
+        self.partial_front = None;
         if let Some(b) = self.builder.take() {
             self.cuboid = b.finish();
             self.cuboid_dirty = true;

@@ -13,6 +13,7 @@ use super::{finger, view_for, Background, ViewMode, VisitorBackground};
 use crate::optics::scene_builder::SceneBuilder;
 use crate::optics::{Cuboid, View};
 use crate::sim::{Preset, Simulation};
+use std::ops::Range;
 
 /// What a pane starts as where nothing else is asked for: the rained-on
 /// window from seed 1 in front of the street by day.
@@ -30,6 +31,10 @@ pub struct RainPane {
     pub(super) cuboid: Cuboid,
     /// The built-in street's remaining faces, made a slice per frame.
     pub(super) builder: Option<SceneBuilder>,
+    /// The front face's columns and rows made sharp for the first frame,
+    /// the rest scaled up from the quick pass, until the street is
+    /// finished; None when the front is whole.
+    pub(super) partial_front: Option<(Range<u32>, Range<u32>)>,
     /// The cuboid changed since the drawer last took it.
     pub(super) cuboid_dirty: bool,
     /// The visitor's panorama or photo, if one was given.
@@ -43,8 +48,10 @@ pub struct RainPane {
     pub(super) transparent: bool,
     /// Each pixel anti-aliased (`optics::Sampling::Covered`).
     pub(super) antialias: bool,
-    /// The drawing's size in pixels (the view is fitted to its aspect).
+    /// The drawing's size in pixels (the view is fitted to its aspect),
+    /// and whether it was given yet.
     pub(super) size: (u32, u32),
+    pub(super) sized: bool,
     pub(super) rained_on: RainedOn,
     /// The run since the last reset, as its actions…
     pub(super) log: RunLog,
@@ -56,6 +63,28 @@ impl RainPane {
     /// `preset` from `seed` in front of `background` (a built-in one: day,
     /// night or test), its weathering (the `rain` preset) to come.
     pub fn new(preset: Preset, seed: u64, background: Background) -> Result<RainPane, PaneError> {
+        Self::starting(preset, seed, background, None)
+    }
+
+    /// As `new`, drawn at `width × height`: the built-in street's front face
+    /// is first made sharp only where that frame sees it through dry glass
+    /// (the rest follows a slice per frame, as the other faces do).
+    pub fn sized(
+        preset: Preset,
+        seed: u64,
+        background: Background,
+        width: u32,
+        height: u32,
+    ) -> Result<RainPane, PaneError> {
+        Self::starting(preset, seed, background, Some((width, height)))
+    }
+
+    fn starting(
+        preset: Preset,
+        seed: u64,
+        background: Background,
+        size: Option<(u32, u32)>,
+    ) -> Result<RainPane, PaneError> {
         if !background.built_in() {
             return refuse(format!("scene {:?}: expected day, night or test", background.name()));
         }
@@ -83,6 +112,7 @@ impl RainPane {
             background,
             cuboid: Cuboid::test_pattern(16),
             builder: None,
+            partial_front: None,
             cuboid_dirty: true,
             visitor: None,
             live: None,
@@ -91,7 +121,8 @@ impl RainPane {
             mode: ViewMode::Rendered,
             transparent: false,
             antialias: false,
-            size: (1, 1),
+            size: size.map_or((1, 1), |(w, h)| (w.max(1), h.max(1))),
+            sized: size.is_some(),
             rained_on: RainedOn::default(),
             log,
             no_log: None,
@@ -157,7 +188,13 @@ impl RainPane {
 
     /// The drawing's size, whatever draws it (never zero).
     pub fn set_size(&mut self, width: u32, height: u32) {
-        self.size = (width.max(1), height.max(1));
+        let size = (width.max(1), height.max(1));
+        let changed = !self.sized || size != self.size;
+        self.size = size;
+        self.sized = true;
+        if changed {
+            self.front_for_size();
+        }
     }
 
     /// The cuboid, if it changed since the drawer last took it.

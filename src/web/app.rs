@@ -112,7 +112,7 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
         .filter(|b| b.built_in())
         .ok_or_else(|| JsError::new(&format!("scene {scene_name:?}: expected day, night or test")))?;
     let began = now_ms();
-    let pane = RainPane::new(preset, seed, background).map_err(err)?;
+    let pane = RainPane::sized(preset, seed, background, canvas.width(), canvas.height()).map_err(err)?;
     let mut app = RainApp {
         startup: [now_ms() - began, 0.0, 0.0, 0.0],
         pane,

@@ -1,16 +1,15 @@
-//! The built-in street's faces made on the CPU, natively: what a page's
-//! first frame waits for (the front face at full resolution over a quick
-//! pass of the others) and the whole cuboid, by day and by night, median of
-//! 7 runs. The browser's figure is `stats().firstFrame.sceneMs`
+//! The built-in street's faces made on the CPU, natively, median of 7 runs:
+//! what a page's first frame waits for at 1280 × 720 (`RainPane::sized`:
+//! the front face sharp where the frame sees it, the rest from a quick
+//! pass), the same with the whole front face (`RainPane::new`, a pane whose
+//! frame is not known yet), and the finished street, by day and by night.
+//! The browser's figure is `stats().firstFrame.sceneMs`
 //! (`BENCH_ONLY=startup`); this one shows the same work without a browser.
 //!
 //! `cargo bench --bench scene`.
 
-use rainpane::optics::scene_builder::SceneBuilder;
-use rainpane::optics::{StreetScene, TimeOfDay};
-use rainpane::pane::background::QUICK_FRONT;
 use rainpane::pane::preset_view::STREET_FRONT;
-use rainpane::pane::view_for;
+use rainpane::pane::{view_for, Background, RainPane};
 use rainpane::sim::Preset;
 use std::time::Instant;
 
@@ -32,18 +31,19 @@ fn time(mut f: impl FnMut()) -> f64 {
 
 fn main() {
     let half = view_for(Preset::Rain).cuboid_half_extents;
-    println!("| street | first frame's faces ms | whole cuboid ms |");
-    println!("|---|---|---|");
-    for time_of_day in [TimeOfDay::Day, TimeOfDay::Night] {
-        let scene = StreetScene::new(time_of_day, 400.0);
-        let first = time(|| {
-            let mut b = SceneBuilder::new(scene, half, STREET_FRONT);
-            let front = b.front().clone();
-            std::hint::black_box(scene.cuboid_around(front, half, QUICK_FRONT).unwrap());
+    println!("| street | first frame at 1280 × 720 ms | with the whole front ms | finished ms |");
+    println!("|---|---|---|---|");
+    for background in [Background::Day, Background::Night] {
+        let sized = time(|| {
+            std::hint::black_box(RainPane::sized(Preset::Rain, 1, background, 1280, 720).unwrap());
         });
         let whole = time(|| {
-            std::hint::black_box(scene.cuboid(half, STREET_FRONT));
+            std::hint::black_box(RainPane::new(Preset::Rain, 1, background).unwrap());
         });
-        println!("| {time_of_day:?} | {first:.1} | {whole:.1} |");
+        let street = background.street(Preset::Rain).unwrap();
+        let finished = time(|| {
+            std::hint::black_box(street.cuboid(half, STREET_FRONT));
+        });
+        println!("| {} | {sized:.1} | {whole:.1} | {finished:.1} |", background.name());
     }
 }
