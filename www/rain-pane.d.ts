@@ -196,7 +196,7 @@ export interface RainPaneStats {
   renderScale: number;
   /** The frame call's main-thread milliseconds (simulation step included), median of the last 60 frames */
   cpuMs: number;
-  /** Where the time to the first frame (firstFrameMs) went, ms: the page's and the element's modules until the pane began to start, the wasm build's download (null where the browser does not name the file) and compile after it, the pane with its scene's first face, the adapter and device, the pipelines, the first frame's call; null before it */
+  /** Where the time to the first frame (firstFrameMs) went, ms: the page's and the element's modules until the pane began to start, the wasm build's download (null where the browser does not name the file) and compile after it, the pane with the first frame's scene (the street's front face sharp where the frame sees it, the rest from a quick pass), the adapter and device, the pipelines, the first frame's call; null before it */
   firstFrame: { modulesMs: number; fetchMs: number | null; compileMs: number; sceneMs: number; deviceMs: number; pipelinesMs: number; drawMs: number } | null;
   /** What the automatic render scale measures: "gpu" (timestamp queries) or "cadence" (the frame interval) */
   scaleBy: 'gpu' | 'cadence';

@@ -163,7 +163,7 @@ pub const ELEMENT_STATS: &[Member] = &[
     f(
         "firstFrame",
         "{ modulesMs: number; fetchMs: number | null; compileMs: number; sceneMs: number; deviceMs: number; pipelinesMs: number; drawMs: number } | null",
-        "Where the time to the first frame (firstFrameMs) went, ms: the page's and the element's modules until the pane began to start, the wasm build's download (null where the browser does not name the file) and compile after it, the pane with its scene's first face, the adapter and device, the pipelines, the first frame's call; null before it",
+        "Where the time to the first frame (firstFrameMs) went, ms: the page's and the element's modules until the pane began to start, the wasm build's download (null where the browser does not name the file) and compile after it, the pane with the first frame's scene (the street's front face sharp where the frame sees it, the rest from a quick pass), the adapter and device, the pipelines, the first frame's call; null before it",
     ),
     f(
         "scaleBy",

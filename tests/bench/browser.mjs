@@ -38,7 +38,7 @@ async function bench(query, timeout = 900000, pageName = 'index.html') {
 async function cpuRows() {
   const rows = [];
   for (const backend of ['webgpu', 'webgl2']) {
-    for (const [drops, extra, name] of [[2000, '', 'still'], [10000, '', 'still'], [2000, '&rainRate=1500', 'rain falling']]) {
+    for (const [drops, extra, name] of [[2000, '', 'still'], [10000, '', 'still'], [2000, '&rainRate=1500', 'rain falling'], [10000, '&rainRate=1500', 'rain falling']]) {
       const q = `case=frame&backend=${backend}&w=1280&h=720&drops=${drops}&frames=40&warm=10${extra}`;
       const due = await bench(`${q}&draw=due`);
       const every = await bench(q);

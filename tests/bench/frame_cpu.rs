@@ -1,7 +1,8 @@
 //! The CPU side of a frame, natively: the simulation's step and the
 //! renderer's `prepare` + `render` (recording and submitting, not waiting
 //! for the GPU), in the browser benchmark's scene (Fig. 11, day scene,
-//! droplets scattered at 0.003–0.07 g, 1280 × 720), median of 40 frames.
+//! droplets scattered at 0.003–0.07 g, still or with rain falling at
+//! 1,500 drops/s/m², 1280 × 720), median of 40 frames.
 //! The browser's rows (`cargo xtask bench`) are the ones the frame's budgets
 //! are for; this one shows where the time goes without a browser.
 //!
@@ -26,11 +27,16 @@ fn main() {
             return;
         }
     };
-    println!("| droplets | step ms | prepare ms | draw ms (prepare again, record, submit) |");
-    println!("|---|---|---|---|");
-    for drops in [2000, 10000] {
+    println!("| water | droplets | step ms | prepare ms | draw ms (prepare again, record, submit) |");
+    println!("|---|---|---|---|---|");
+    for (drops, rain) in [(2000, 0.0), (10000, 0.0), (2000, 1500.0), (10000, 1500.0)] {
         let mut sim = Preset::Fig11.build(1);
         sim.scatter(drops, 0.003, 0.07).unwrap();
+        let params = rainpane::sim::Params {
+            rain_rate: rain,
+            ..sim.params().clone()
+        };
+        sim.set_params(params).unwrap();
         let view = view_for(Preset::Fig11).fitted(&sim, w as f32 / h as f32);
         let cuboid = Background::Day
             .street(Preset::Fig11)
@@ -56,7 +62,8 @@ fn main() {
             rec.push((t3 - t2).as_secs_f64() * 1e3);
         }
         println!(
-            "| {} | {:.3} | {:.3} | {:.3} |",
+            "| {} | {} | {:.3} | {:.3} | {:.3} |",
+            if rain > 0.0 { "rain falling" } else { "still" },
             sim.wet_count(),
             median(step),
             median(prep),

@@ -86,7 +86,7 @@ impl RainApp {
 impl RainApp {
     /// Where `createApp` and the first frame spent their time, ms:
     /// `{ sceneMs, deviceMs, pipelinesMs, drawMs }` (the pane with its
-    /// scene's first face; the adapter and device; the pipelines; the first
+    /// first frame's scene; the adapter and device; the pipelines; the first
     /// frame's call), or undefined before the first frame.
     #[wasm_bindgen(js_name = startupMs, unchecked_return_type = "{ sceneMs: number; deviceMs: number; pipelinesMs: number; drawMs: number } | undefined")]
     pub fn startup_ms(&self) -> JsValue {
