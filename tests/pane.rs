@@ -325,3 +325,29 @@ fn the_inspectors_report_the_traced_ray_and_the_followed_droplets_rows() {
     let plots = p.plot_data().to_value();
     assert!(plots.get("ledger").and_then(|l| l.get("fed")).is_some());
 }
+
+#[test]
+fn the_first_frames_sharp_front_follows_the_frame_and_the_lens() {
+    use rainpane::optics::Face;
+    let finished = {
+        let mut p = RainPane::new(Preset::Rain, 1, Background::Day).unwrap();
+        p.finish_scene();
+        p.cuboid().face(Face::Front).clone()
+    };
+    let sharp = |p: &RainPane| p.cuboid().face(Face::Front) == &finished;
+    let mut p = RainPane::sized(Preset::Rain, 1, Background::Day, 640, 360).unwrap();
+    assert!(!sharp(&p), "only what the frame sees is made sharp first");
+    assert!(p.take_cuboid().is_some(), "the drawer takes the first frame's faces");
+    // The render scale halved: the same view, pixels twice as wide, within.
+    p.set_size(320, 180);
+    assert!(p.take_cuboid().is_none() && !sharp(&p));
+    // A lens that blurs the street more reaches further: the front is made whole.
+    p.set_params(pairs(&[("aperture", num(3.0))])).unwrap();
+    assert!(p.take_cuboid().is_some() && sharp(&p));
+    // So does a frame of another shape, which sees more of the street.
+    let mut q = RainPane::sized(Preset::Rain, 1, Background::Day, 640, 360).unwrap();
+    q.set_size(360, 640);
+    assert!(sharp(&q));
+    // A pane not yet sized makes its front whole from the start.
+    assert!(sharp(&RainPane::new(Preset::Rain, 1, Background::Day).unwrap()));
+}

@@ -145,7 +145,7 @@ impl RainPane {
             Background::Day | Background::Night => {
                 let scene = self.background.street(self.preset).expect("a street");
                 let mut builder = SceneBuilder::new(scene, half, STREET_FRONT);
-                self.partial_front = self.front_seen();
+                self.partial_front = self.front_seen(4);
                 self.cuboid = match self.partial_front.clone() {
                     // Sharp where the frame sees the front through dry glass.
                     Some((cols, rows)) => {
@@ -198,28 +198,31 @@ impl RainPane {
     }
 
     /// The front face's texels the pane's frame sees through dry glass
-    /// (`seen::front_seen`), once its size is known; as for a frame a
-    /// quarter the size, so that the render scale may come down that far
-    /// and stay within them.
-    fn front_seen(&self) -> Option<(Range<u32>, Range<u32>)> {
+    /// (`seen::front_seen`), once its size is known; as for a frame
+    /// `slack` times smaller, whose pixels reach further (the first frame's
+    /// are made for a quarter, so that the render scale may come down that
+    /// far and stay within them).
+    fn front_seen(&self, slack: u32) -> Option<(Range<u32>, Range<u32>)> {
         if !self.sized {
             return None;
         }
         let (w, h) = self.size;
         let view = self.view_at(w, h);
         let front = face_sizes(STREET_FRONT, view.cuboid_half_extents)[Face::Front as usize];
-        front_seen(&view, (w / 4).max(1), (h / 4).max(1), front)
+        front_seen(&view, (w / slack).max(1), (h / slack).max(1), front)
     }
 
-    /// The frame is now `width × height`: the front face is made whole now
-    /// if the first frame's sharp part does not cover what this one sees.
-    pub(super) fn front_for_size(&mut self) {
+    /// Keeps the first frame's sharp part of the front face over what the
+    /// frame sees, whatever changed since (its size, the view, the lens):
+    /// where it no longer covers it, the front face is made whole now.
+    pub(super) fn keep_front_seen(&mut self) {
         let Some((cols, rows)) = self.partial_front.clone() else {
             return;
         };
-        let covered = self.front_seen().is_some_and(|(c, r)| {
-            c.start >= cols.start && c.end <= cols.end && r.start >= rows.start && r.end <= rows.end
-        });
+        let covered = self.builder.is_some()
+            && self.front_seen(1).is_some_and(|(c, r)| {
+                c.start >= cols.start && c.end <= cols.end && r.start >= rows.start && r.end <= rows.end
+            });
         if covered {
             return;
         }

@@ -193,12 +193,13 @@ impl RainPane {
         self.size = size;
         self.sized = true;
         if changed {
-            self.front_for_size();
+            self.keep_front_seen();
         }
     }
 
     /// The cuboid, if it changed since the drawer last took it.
     pub fn take_cuboid(&mut self) -> Option<&Cuboid> {
+        self.keep_front_seen();
         std::mem::take(&mut self.cuboid_dirty).then_some(&self.cuboid)
     }
 
