@@ -78,6 +78,23 @@ async function chromium() {
   };
 }
 
+/**
+ * The page's viewport. puppeteer sends a screen-orientation override beside
+ * it, which Firefox ESR 140's WebDriver BiDi does not know (ESR 153's does):
+ * there, the viewport alone.
+ */
+async function firefoxViewport(page, size) {
+  try {
+    await page.setViewport(size);
+  } catch (e) {
+    if (!/unknown command|unsupported operation/.test(String(e?.message))) throw e;
+    await page.mainFrame().browsingContext.setViewport({
+      viewport: { width: size.width, height: size.height },
+      devicePixelRatio: size.deviceScaleFactor ?? null,
+    });
+  }
+}
+
 async function firefox() {
   const puppeteer = (await import('puppeteer-core')).default;
   const browser = await puppeteer.launch({
@@ -92,7 +109,7 @@ async function firefox() {
     version: `Firefox ${(await browser.version()).replace(/^firefox\//, '')}`,
     async open(path, size, base = url) {
       const page = await browser.newPage();
-      await page.setViewport(size);
+      await firefoxViewport(page, size);
       return driven(page, base + path);
     },
     close: () => browser.close(),
