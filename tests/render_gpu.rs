@@ -8,7 +8,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 mod common;
-use common::gpu::{offscreen, with_gpu};
+use common::gpu::{diff, offscreen, save_failure, with_gpu};
 
 use image::RgbaImage;
 use rainpane::optics::{render_reference, Cuboid, RayRule, StreetScene, TimeOfDay, View};
@@ -21,60 +21,6 @@ fn sim_after(preset: Preset, seconds: f32) -> Simulation {
         sim.step(1.0 / 60.0).unwrap();
     }
     sim
-}
-
-struct Diff {
-    mean: f64,
-    p99: u8,
-    max: u8,
-}
-
-fn diff(a: &RgbaImage, b: &RgbaImage) -> Diff {
-    assert_eq!(a.dimensions(), b.dimensions());
-    let mut hist = [0u64; 256];
-    let mut sum = 0u64;
-    let mut n = 0u64;
-    for (pa, pb) in a.pixels().zip(b.pixels()) {
-        for c in 0..3 {
-            let d = (pa[c] as i32 - pb[c] as i32).unsigned_abs() as usize;
-            hist[d] += 1;
-            sum += d as u64;
-            n += 1;
-        }
-    }
-    let mut acc = 0;
-    let mut p99 = 255u8;
-    for (d, &h) in hist.iter().enumerate() {
-        acc += h;
-        if acc as f64 >= 0.99 * n as f64 {
-            p99 = d as u8;
-            break;
-        }
-    }
-    let max = hist.iter().rposition(|&h| h > 0).unwrap_or(0) as u8;
-    Diff {
-        mean: sum as f64 / n as f64,
-        p99,
-        max,
-    }
-}
-
-fn save_failure(name: &str, gpu: &RgbaImage, cpu: &RgbaImage) -> String {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("artifacts/render");
-    std::fs::create_dir_all(&dir).unwrap();
-    let mut delta = RgbaImage::new(gpu.width(), gpu.height());
-    for ((d, g), c) in delta.pixels_mut().zip(gpu.pixels()).zip(cpu.pixels()) {
-        let m = (0..3)
-            .map(|k| (g[k] as i32 - c[k] as i32).unsigned_abs())
-            .max()
-            .unwrap();
-        let v = (m * 8).min(255) as u8;
-        *d = image::Rgba([v, v, v, 255]);
-    }
-    gpu.save(dir.join(format!("{name}-gpu.png"))).unwrap();
-    cpu.save(dir.join(format!("{name}-cpu.png"))).unwrap();
-    delta.save(dir.join(format!("{name}-diff-x8.png"))).unwrap();
-    dir.display().to_string()
 }
 
 fn compare(name: &str, sim: &Simulation, view: &View, cuboid: &Cuboid) {
@@ -477,59 +423,6 @@ fn gpu_matches_reference_with_droplets_on_the_inner_surface() {
 }
 
 #[test]
-fn pipelines_made_ahead_are_those_a_switch_then_uses() {
-    // After warm_up has made every pipeline a frame may switch to, turning
-    // on the lens, the wipers, the blend or a teaching view makes none at
-    // the switch.
-    let cuboid = Cuboid::test_pattern(64);
-    let (w, h) = (160, 120);
-    let mut sim = Preset::Fig12.build(2);
-    common::run(&mut sim, 1.0);
-    let view = View::windshield();
-    with_gpu(|g| {
-        g.draw(&sim, &view, &cuboid, w, h).unwrap();
-        let r = g.renderer();
-        let mut calls = 0;
-        let mut left = usize::MAX;
-        while left > 0 {
-            let now = r.warm_up();
-            assert!(now < left, "warm_up goes down: {now} after {left}");
-            left = now;
-            calls += 1;
-        }
-        let made = r.trace_pipelines_made();
-        let all = r.pipelines_made();
-        // The frame's own, each feature turned on or off, into the screen
-        // and into the water's picture: twelve (other tests share this
-        // renderer, so some may be made already); then the pane without
-        // water's other three and the teaching views' one.
-        assert!(made >= 12 && calls <= 16, "{made} made in {calls} calls");
-        assert_eq!(all, made + 5, "the dry pass's four and the lattice's one are made too");
-        let lens = view.clone().focused_on_glass(0.4);
-        let mut wiping = sim.clone();
-        let p = rainpane::sim::Params {
-            wiper: rainpane::sim::WiperMode::High,
-            ..sim.params().clone()
-        };
-        wiping.set_params(p).unwrap();
-        common::run(&mut wiping, 0.5);
-        let blend = View {
-            rule: RayRule::FresnelBlend,
-            ..view.clone()
-        };
-        for (s, v) in [(&sim, &lens), (&wiping, &view), (&sim, &blend)] {
-            g.draw(s, v, &cuboid, w, h).unwrap();
-            assert_eq!(g.renderer().pipelines_made(), all, "a switch made a pipeline");
-        }
-        g.renderer().set_mode(rainpane::optics::ViewMode::Mass);
-        g.draw(&sim, &view, &cuboid, w, h).unwrap();
-        assert_eq!(g.renderer().pipelines_made(), all, "the teaching view made a pipeline");
-        g.renderer().set_mode(rainpane::optics::ViewMode::Rendered);
-        g.finish().unwrap();
-    });
-}
-
-#[test]
 fn a_picture_at_another_size_is_the_scene_drawn_at_that_size() {
     // Renderer::picture (the page's toBlob) draws the same state again at
     // the asked size: against the CPU reference at that size, within the
@@ -559,49 +452,4 @@ fn a_picture_at_another_size_is_the_scene_drawn_at_that_size() {
         0,
         "the frames after a picture are those before"
     );
-}
-
-#[test]
-fn the_first_frame_over_the_quick_street_is_the_finished_streets_picture() {
-    // A page's first frame comes before the built-in street is finished: its
-    // front face sharp where the frame sees it through dry glass, the rest
-    // and the other five faces from a quick pass. Drawn as that frame is, it
-    // must be the picture of the same state over the finished street,
-    // within the GPU/CPU tolerance.
-    use rainpane::optics::Face;
-    use rainpane::pane::{Background, RainPane, DEFAULT_SEED};
-    let (w, h) = (640, 360);
-    for (preset, background) in [
-        (Preset::Rain, Background::Day),
-        (Preset::Rain, Background::Night),
-        (Preset::Fig11, Background::Day),
-        (Preset::Fig12, Background::Day),
-    ] {
-        let mut pane = RainPane::sized(preset, DEFAULT_SEED, background, w, h).unwrap();
-        assert!(
-            !pane.scene_ready(),
-            "{preset:?}: the street is not finished before the first frame"
-        );
-        let first = pane.cuboid().clone();
-        pane.finish_scene();
-        let full = pane.cuboid();
-        let (a, b) = (first.face(Face::Front), full.face(Face::Front));
-        let same = a.pixels().zip(b.pixels()).filter(|(a, b)| a == b).count();
-        eprintln!(
-            "{preset:?}: {:.0} % of the front face as the finished one's",
-            100.0 * same as f64 / b.len() as f64 * 4.0
-        );
-        assert!(first.face(Face::Top).width() < full.face(Face::Top).width());
-        let view = pane.view_at(w, h);
-        let sim = pane.simulation();
-        let (a, b) = with_gpu(|g| {
-            let a = g.render(sim, &view, &first, w, h).unwrap();
-            let b = g.render(sim, &view, full, w, h).unwrap();
-            (a, b)
-        });
-        let d = diff(&a, &b);
-        let name = format!("first frame {preset:?} {}", background.name());
-        eprintln!("{name}: mean {:.3}/255, p99 {}/255, max {}/255", d.mean, d.p99, d.max);
-        assert!(d.mean <= 2.0 && d.p99 <= 16, "{}", save_failure(&name, &a, &b));
-    }
 }

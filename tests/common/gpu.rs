@@ -2,6 +2,7 @@
 //! machine has no GPU (`cargo xtask test` installs Debian's
 //! mesa-vulkan-drivers), and one kept for a whole test binary.
 
+use image::RgbaImage;
 use rainpane::render::Offscreen;
 use std::sync::Mutex;
 
@@ -52,4 +53,62 @@ pub fn fog_beaded_inside() -> rainpane::sim::Simulation {
         sim.step(1.0 / 30.0).unwrap();
     }
     sim
+}
+
+/// How far one picture is from another: per channel, the mean absolute
+/// difference, its 99th percentile and its largest, /255.
+pub struct Diff {
+    pub mean: f64,
+    pub p99: u8,
+    pub max: u8,
+}
+
+pub fn diff(a: &RgbaImage, b: &RgbaImage) -> Diff {
+    assert_eq!(a.dimensions(), b.dimensions());
+    let mut hist = [0u64; 256];
+    let mut sum = 0u64;
+    let mut n = 0u64;
+    for (pa, pb) in a.pixels().zip(b.pixels()) {
+        for c in 0..3 {
+            let d = (pa[c] as i32 - pb[c] as i32).unsigned_abs() as usize;
+            hist[d] += 1;
+            sum += d as u64;
+            n += 1;
+        }
+    }
+    let mut acc = 0;
+    let mut p99 = 255u8;
+    for (d, &h) in hist.iter().enumerate() {
+        acc += h;
+        if acc as f64 >= 0.99 * n as f64 {
+            p99 = d as u8;
+            break;
+        }
+    }
+    let max = hist.iter().rposition(|&h| h > 0).unwrap_or(0) as u8;
+    Diff {
+        mean: sum as f64 / n as f64,
+        p99,
+        max,
+    }
+}
+
+/// Leaves the two pictures and their difference ×8 in `artifacts/render/`;
+/// the folder, for the failure's message.
+pub fn save_failure(name: &str, gpu: &RgbaImage, cpu: &RgbaImage) -> String {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("artifacts/render");
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut delta = RgbaImage::new(gpu.width(), gpu.height());
+    for ((d, g), c) in delta.pixels_mut().zip(gpu.pixels()).zip(cpu.pixels()) {
+        let m = (0..3)
+            .map(|k| (g[k] as i32 - c[k] as i32).unsigned_abs())
+            .max()
+            .unwrap();
+        let v = (m * 8).min(255) as u8;
+        *d = image::Rgba([v, v, v, 255]);
+    }
+    gpu.save(dir.join(format!("{name}-gpu.png"))).unwrap();
+    cpu.save(dir.join(format!("{name}-cpu.png"))).unwrap();
+    delta.save(dir.join(format!("{name}-diff-x8.png"))).unwrap();
+    dir.display().to_string()
 }
