@@ -138,13 +138,9 @@ impl StreetScene {
         let mut b = SceneBuilder::new(*self, half, front_width);
         // The front is built first: skip it.
         b.face = 1;
-        b.row = 0;
-        let faces = {
-            while !b.step(1 << 20) {}
-            let mut faces: [RgbaImage; 6] = b.faces.try_into().expect("six faces");
-            faces[Face::Front as usize] = front;
-            faces
-        };
+        while !b.step(1 << 20) {}
+        let mut faces: [RgbaImage; 6] = b.faces.try_into().expect("six faces");
+        faces[Face::Front as usize] = front;
         Cuboid::from_faces(faces)
     }
 }

@@ -84,9 +84,12 @@ impl DryPass {
         }
     }
 
-    /// How many of its pipelines are not made yet.
+    /// How many of its pipelines are made, and not yet.
+    pub(super) fn made(&self) -> usize {
+        self.pipelines.iter().flatten().filter(|p| p.is_some()).count()
+    }
     pub(super) fn left(&self) -> usize {
-        self.pipelines.iter().flatten().filter(|p| p.is_none()).count()
+        self.pipelines.iter().flatten().count() - self.made()
     }
 
     /// Due again if `uniforms` (as far as it reads them) or the rule changed.

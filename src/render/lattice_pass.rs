@@ -39,16 +39,15 @@ impl LatticePass {
         }
     }
 
-    /// Makes its pipeline if it is not yet; true if it was already made.
-    pub(super) fn make(&mut self, device: &wgpu::Device) -> bool {
+    /// Makes its pipeline if it is not yet.
+    pub(super) fn make(&mut self, device: &wgpu::Device) {
         if self.pipeline.is_some() {
-            return true;
+            return;
         }
         let module = shader_module(device, "lattice.wgsl", LATTICE_WGSL);
         let targets = [self.format];
         let spec = PipelineSpec::full_screen("lattice", &module, "fs", &targets);
         self.pipeline = Some(render_pipeline(device, &self.layout, spec));
-        false
     }
 
     /// Whether its pipeline is made.

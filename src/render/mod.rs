@@ -444,7 +444,9 @@ impl Renderer {
         let target = self.trace_target();
         if self.trace.pipelines_left(target) > 0 {
             self.trace.make_next_pipeline(&self.device, target);
-        } else if self.lattice.make(&self.device) {
+        } else if !self.lattice.made() {
+            self.lattice.make(&self.device);
+        } else {
             self.dry.make_next(&self.device);
         }
         self.trace.pipelines_left(target) + self.dry.left() + usize::from(!self.lattice.made())
@@ -463,7 +465,7 @@ impl Renderer {
     /// How many of the pipelines made when first used are made: the
     /// trace's, the pane without water's and the teaching views'.
     pub fn pipelines_made(&self) -> usize {
-        self.trace.pipelines_made() + 4 - self.dry.left() + usize::from(self.lattice.made())
+        self.trace.pipelines_made() + self.dry.made() + usize::from(self.lattice.made())
     }
 
     /// How many of the trace's pipelines are made (one per set of features
