@@ -208,6 +208,11 @@ pub struct Simulation {
     wet_map: PointBits,
     /// Index into `runners`, or NONE.
     runner_at: Vec<u32>,
+    /// The same points, one bit each: set exactly where a droplet runs (kept
+    /// by `put_runner` and `lift_runner`). The loops over resting water
+    /// (evaporation, coalescence, landing rain) ask it instead of the 4 MiB
+    /// of indices at 1024², whose misses were their largest cost.
+    runner_map: PointBits,
     runners: Vec<Runner>,
     /// Points fed since the last sub-step: checked for coalescence and eq. 1.
     dirty: Vec<u32>,
@@ -289,6 +294,7 @@ impl Simulation {
             wet: Vec::new(),
             wet_map: PointBits::new(n),
             runner_at: vec![NONE; n],
+            runner_map: PointBits::new(n),
             runners: Vec::new(),
             dirty: Vec::new(),
             sources: Vec::new(),

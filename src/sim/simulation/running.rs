@@ -197,7 +197,7 @@ impl Simulation {
         let affinity = self.affinity[k];
         // Eq. 3: what stays behind is part of the stream.
         self.mass[k] = res;
-        self.runner_at[k] = NONE;
+        self.lift_runner(k);
         self.journal.touch(k);
         if res > 0.0 {
             self.trail.set(k);
@@ -243,7 +243,11 @@ impl Simulation {
         self.trail.clear(t);
         self.journal.touch(t);
         self.take_mist_at(t);
-        let q = self.runner_at[t];
+        let q = if self.runner_map.get(t) {
+            self.runner_at[t]
+        } else {
+            NONE
+        };
         if q != NONE {
             // Eq. 6: two running droplets merge, momentum conserved.
             let my_progress = self.runners[r].progress;
@@ -265,7 +269,7 @@ impl Simulation {
         run.place(ti, tj, self.width);
         event.target_mass_before = existing;
         event.v_after = run.v;
-        self.runner_at[t] = r as u32;
+        self.put_runner(t, r);
         if let Some(log) = &mut self.moves {
             log.push(event);
         }
