@@ -38,8 +38,15 @@ impl Simulation {
         if i0 > i1 {
             return;
         }
-        for pj in (cj - reach).max(0)..=(cj + reach).min(h - 1) {
+        let (j0, j1) = ((cj - reach).max(0), (cj + reach).min(h - 1));
+        for pj in j0..=j1 {
             let row = pj as usize * self.width;
+            // The next row's masses asked for while this one is read: rows
+            // lie a lattice's width apart, too far for the CPU to guess.
+            if pj < j1 {
+                super::running::prefetch(&self.mass, row + self.width + i0 as usize);
+                super::running::prefetch(&self.mass, row + self.width + i1 as usize);
+            }
             self.wet_map.for_each_one(row + i0 as usize, row + i1 as usize, |k| {
                 f((k - row) as i64, pj, k, self.mass[k])
             });
