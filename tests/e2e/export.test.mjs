@@ -130,7 +130,8 @@ const readClip = async (blob) => {
 
 for (const backend of ['webgl2', 'webgpu']) {
   test(`record makes a clip frame by frame at a fixed step, the same twice, the pane going on as it was (${backend})`, async () => {
-    const { page, errors } = await chromium.open(`embed.html?backend=${backend}&preset=fig12&seed=3`);
+    // The clip has its own size; the pane's canvas, drawn meanwhile, need not be large.
+    const { page, errors } = await chromium.open(`embed.html?backend=${backend}&preset=fig12&seed=3`, { width: 480, height: 300 });
     await waitSteps(page, 30);
     const r = await page.evaluate(async ({ decodeSrc, readSrc }) => {
       const decode = eval(decodeSrc);
