@@ -15,6 +15,7 @@
 //! in its plane or wind over it, the moves follow the force instead
 //! (`sim::force`), and water drains through whichever edge it points out of.
 
+mod cbrt;
 mod evaporating;
 mod feeding;
 mod fog_and_mist;
@@ -27,6 +28,7 @@ mod snapshot;
 mod steering;
 mod wiping;
 
+use cbrt::fast_cbrt;
 use journal::Journal;
 pub use journal::JournalMark;
 use point_bits::PointBits;
@@ -536,24 +538,6 @@ impl Simulation {
     }
 }
 
-/// Cube root for the hot loops (footprint radii): an exponent-halving first
-/// guess refined by two Newton steps, relative error below 1e-6 over
-/// 1e-9..1e3 g, several times cheaper than the correctly rounded `f64::cbrt`
-/// (which profiling showed was most of a step's time).
-#[inline]
-fn fast_cbrt(x: f64) -> f64 {
-    if x <= 0.0 {
-        return 0.0;
-    }
-    let bits = x.to_bits();
-    // Divide the biased exponent (and mantissa, as a linear guess) by three.
-    let mut y = f64::from_bits(bits / 3 + 0x2A9F_7893_782D_A1CE);
-    y = (2.0 * y + x / (y * y)) * (1.0 / 3.0);
-    y = (2.0 * y + x / (y * y)) * (1.0 / 3.0);
-    y = (2.0 * y + x / (y * y)) * (1.0 / 3.0);
-    y
-}
-
 fn check_mass(what: &'static str, m: f32) -> Result<(), SimError> {
     if m.is_finite() && m > 0.0 && m <= 1.0e3 {
         Ok(())
@@ -587,20 +571,5 @@ pub fn residual_mass(m: f64, f: f64, p: &Params) -> f64 {
         w2 * f * (m - lo) + lo
     } else {
         f * m_max
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    #[test]
-    fn fast_cbrt_is_accurate() {
-        let mut x = 1e-9;
-        while x < 1e3 {
-            let e = (super::fast_cbrt(x) / x.cbrt() - 1.0).abs();
-            assert!(e < 1e-6, "cbrt({x}): relative error {e}");
-            x *= 1.37;
-        }
-        assert_eq!(super::fast_cbrt(0.0), 0.0);
-        assert_eq!(super::fast_cbrt(-1.0), 0.0);
     }
 }

@@ -26,8 +26,6 @@ impl Simulation {
         self.dirty = dirty;
     }
 
-    /// Resting droplets whose footprints touch the one at `k` merge into the
-    /// largest of them. Returns where the merged droplet is.
     /// Calls `f` with each wet point within `reach` of lattice point
     /// `(ci, cj)` (a square, cut at the lattice's edges), row by row:
     /// `(i, j, index, mass)`.
@@ -39,20 +37,26 @@ impl Simulation {
             return;
         }
         let (j0, j1) = ((cj - reach).max(0), (cj + reach).min(h - 1));
+        // Every row's masses asked for before any is read: rows lie a
+        // lattice's width apart, too far for the CPU to guess, and misses
+        // that wait together cost about one.
         for pj in j0..=j1 {
             let row = pj as usize * self.width;
-            // The next row's masses asked for while this one is read: rows
-            // lie a lattice's width apart, too far for the CPU to guess.
-            if pj < j1 {
-                super::running::prefetch(&self.mass, row + self.width + i0 as usize);
-                super::running::prefetch(&self.mass, row + self.width + i1 as usize);
+            for k in (row + i0 as usize..=row + i1 as usize).step_by(8) {
+                super::running::prefetch(&self.mass, k);
             }
+            super::running::prefetch(&self.mass, row + i1 as usize);
+        }
+        for pj in j0..=j1 {
+            let row = pj as usize * self.width;
             self.wet_map.for_each_one(row + i0 as usize, row + i1 as usize, |k| {
                 f((k - row) as i64, pj, k, self.mass[k])
             });
         }
     }
 
+    /// Resting droplets whose footprints touch the one at `k` merge into the
+    /// largest of them. Returns where the merged droplet is.
     pub(super) fn coalesce_at(&mut self, k: usize) -> usize {
         let pitch = self.params.pitch_cm as f64;
         let rc_k = self.contact_radius_of(k);
