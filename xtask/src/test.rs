@@ -151,6 +151,7 @@ fn e2e_stage(filters: &[&str], artifacts: &std::path::Path) -> Result {
         files = all.iter().collect();
     }
     files.dedup();
+    files.sort_by_key(|n| longest_first(n));
     // The Chromium files two at a time unless RAINPANE_E2E_JOBS says
     // otherwise: the stage is bound by the CPU (SwiftShader draws every
     // frame), but one file leaves a core idle while a page loads or a
@@ -178,6 +179,29 @@ fn e2e_stage(filters: &[&str], artifacts: &std::path::Path) -> Result {
     let first = node(&chromium, &jobs);
     let second = node(&engines, "1");
     first.and(second)
+}
+
+/// The Chromium files that take longest, in that order: started first, so
+/// that the two at a time end together rather than one running on alone
+/// (the seconds of a fresh clone's run on 2026-12-24 here, two at a
+/// time: guest 364, export 122, soak 100, replay 100, examples 74; the
+/// rest under 63 each, about 1,250 in all). Started in name order, the
+/// files took 625 s, guest's last tests running with the other slot idle.
+/// The rest follow in name order.
+const LONGEST_FIRST: [&str; 5] = [
+    "guest.test.mjs",
+    "export.test.mjs",
+    "soak.test.mjs",
+    "replay.test.mjs",
+    "examples.test.mjs",
+];
+
+/// Where a file goes in the order the end-to-end files start.
+fn longest_first(name: &str) -> usize {
+    LONGEST_FIRST
+        .iter()
+        .position(|n| *n == name)
+        .unwrap_or(LONGEST_FIRST.len())
 }
 
 /// The element's JavaScript type-checked (www/tsconfig.json) against the
@@ -294,4 +318,26 @@ fn wasm_tests(mut cmd: Command) -> Command {
     ])
     .env("PATH", path_with_cargo_bin());
     cmd
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_longest_files_exist_and_start_first() {
+        let dir = root().join("tests").join("e2e");
+        for n in LONGEST_FIRST {
+            assert!(
+                dir.join(n).is_file(),
+                "tests/e2e/{n} (named in LONGEST_FIRST) is not there"
+            );
+        }
+        let mut files = vec!["api.test.mjs", "soak.test.mjs", "guest.test.mjs", "zzz.test.mjs"];
+        files.sort_by_key(|n| longest_first(n));
+        assert_eq!(
+            files,
+            ["guest.test.mjs", "soak.test.mjs", "api.test.mjs", "zzz.test.mjs"]
+        );
+    }
 }
