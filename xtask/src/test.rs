@@ -185,7 +185,7 @@ fn e2e_stage(filters: &[&str], artifacts: &std::path::Path) -> Result {
 /// that the two at a time end together rather than one running on alone
 /// (the seconds of a fresh clone's run on 2026-12-24 here, two at a
 /// time: guest 364, export 122, soak 100, replay 100, examples 74; the
-/// rest under 63 each, about 1,250 in all). Started in name order, the
+/// rest under 63 each, about 1,130 in all). Started in name order, the
 /// files took 625 s, guest's last tests running with the other slot idle.
 /// The rest follow in name order.
 const LONGEST_FIRST: [&str; 5] = [
