@@ -15,7 +15,6 @@
 //! in its plane or wind over it, the moves follow the force instead
 //! (`sim::force`), and water drains through whichever edge it points out of.
 
-mod cbrt;
 mod evaporating;
 mod feeding;
 mod fog_and_mist;
@@ -28,7 +27,6 @@ mod snapshot;
 mod steering;
 mod wiping;
 
-use cbrt::fast_cbrt;
 use journal::Journal;
 pub use journal::JournalMark;
 use point_bits::PointBits;
@@ -210,11 +208,6 @@ pub struct Simulation {
     wet_map: PointBits,
     /// Index into `runners`, or NONE.
     runner_at: Vec<u32>,
-    /// The same points, one bit each: set exactly where a droplet runs (kept
-    /// by `put_runner` and `lift_runner`). The loops over resting water
-    /// (evaporation, coalescence, landing rain) ask it instead of the 4 MiB
-    /// of indices at 1024², whose misses were their largest cost.
-    runner_map: PointBits,
     runners: Vec<Runner>,
     /// Points fed since the last sub-step: checked for coalescence and eq. 1.
     dirty: Vec<u32>,
@@ -296,7 +289,6 @@ impl Simulation {
             wet: Vec::new(),
             wet_map: PointBits::new(n),
             runner_at: vec![NONE; n],
-            runner_map: PointBits::new(n),
             runners: Vec::new(),
             dirty: Vec::new(),
             sources: Vec::new(),
@@ -538,6 +530,24 @@ impl Simulation {
     }
 }
 
+/// Cube root for the hot loops (footprint radii): an exponent-halving first
+/// guess refined by three Newton steps, relative error below 1e-6 over
+/// 1e-9..1e3 g, several times cheaper than the correctly rounded `f64::cbrt`
+/// (which profiling showed was most of a step's time).
+#[inline]
+fn fast_cbrt(x: f64) -> f64 {
+    if x <= 0.0 {
+        return 0.0;
+    }
+    let bits = x.to_bits();
+    // Divide the biased exponent (and mantissa, as a linear guess) by three.
+    let mut y = f64::from_bits(bits / 3 + 0x2A9F_7893_782D_A1CE);
+    y = (2.0 * y + x / (y * y)) * (1.0 / 3.0);
+    y = (2.0 * y + x / (y * y)) * (1.0 / 3.0);
+    y = (2.0 * y + x / (y * y)) * (1.0 / 3.0);
+    y
+}
+
 fn check_mass(what: &'static str, m: f32) -> Result<(), SimError> {
     if m.is_finite() && m > 0.0 && m <= 1.0e3 {
         Ok(())
@@ -571,5 +581,20 @@ pub fn residual_mass(m: f64, f: f64, p: &Params) -> f64 {
         w2 * f * (m - lo) + lo
     } else {
         f * m_max
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn fast_cbrt_is_accurate() {
+        let mut x = 1e-9;
+        while x < 1e3 {
+            let e = (super::fast_cbrt(x) / x.cbrt() - 1.0).abs();
+            assert!(e < 1e-6, "cbrt({x}): relative error {e}");
+            x *= 1.37;
+        }
+        assert_eq!(super::fast_cbrt(0.0), 0.0);
+        assert_eq!(super::fast_cbrt(-1.0), 0.0);
     }
 }

@@ -3,11 +3,6 @@
 
 use super::*;
 
-/// How many wet points ahead the visit asks for a point's mass: the list is
-/// in no order of the lattice's, so each visit would otherwise wait on
-/// memory.
-const PREFETCH_AHEAD: usize = 8;
-
 impl Simulation {
     pub(super) fn evaporate(&mut self, h: f32) {
         let rate = self.params.evaporation_rate as f64;
@@ -25,11 +20,8 @@ impl Simulation {
                 pos = 0;
             }
             let k = self.wet[pos] as usize;
-            if let Some(&ahead) = self.wet.get(pos + PREFETCH_AHEAD) {
-                super::running::prefetch(&self.mass, ahead as usize);
-            }
             visited += 1;
-            if self.runner_map.get(k) {
+            if self.runner_at[k] != NONE {
                 pos += 1;
                 continue;
             }

@@ -81,8 +81,8 @@ impl Simulation {
         if old <= 0.0 {
             self.mark_wet(k);
         }
-        if self.runner_map.get(k) {
-            let r = self.runner_at[k];
+        let r = self.runner_at[k];
+        if r != NONE {
             let run = &mut self.runners[r as usize];
             run.v = (old * run.v as f64 / (old + m)) as f32;
         } else {

@@ -168,7 +168,7 @@ impl Simulation {
 
     /// Checks the books against the masses: the wet list, its positions and
     /// the wet map name exactly the points with water, and each running
-    /// droplet stands on water and is indexed (and mapped) where it stands. For tests
+    /// droplet stands on water and is indexed where it stands. For tests
     /// (it visits every point); the inner surface's lattice too.
     #[doc(hidden)]
     pub fn check_books(&self) -> Result<(), String> {
@@ -182,13 +182,6 @@ impl Simulation {
             }
             if listed && self.wet[self.wet_pos[k] as usize] as usize != k {
                 return Err(format!("point {k}: its place in the wet list holds another"));
-            }
-            if self.runner_map.get(k) != (self.runner_at[k] != NONE) {
-                return Err(format!(
-                    "point {k}: runner index {}, runner map {}",
-                    self.runner_at[k],
-                    self.runner_map.get(k)
-                ));
             }
         }
         for (r, run) in self.runners.iter().enumerate() {

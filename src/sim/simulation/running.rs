@@ -197,7 +197,7 @@ impl Simulation {
         let affinity = self.affinity[k];
         // Eq. 3: what stays behind is part of the stream.
         self.mass[k] = res;
-        self.lift_runner(k);
+        self.runner_at[k] = NONE;
         self.journal.touch(k);
         if res > 0.0 {
             self.trail.set(k);
@@ -243,11 +243,7 @@ impl Simulation {
         self.trail.clear(t);
         self.journal.touch(t);
         self.take_mist_at(t);
-        let q = if self.runner_map.get(t) {
-            self.runner_at[t]
-        } else {
-            NONE
-        };
+        let q = self.runner_at[t];
         if q != NONE {
             // Eq. 6: two running droplets merge, momentum conserved.
             let my_progress = self.runners[r].progress;
@@ -269,7 +265,7 @@ impl Simulation {
         run.place(ti, tj, self.width);
         event.target_mass_before = existing;
         event.v_after = run.v;
-        self.put_runner(t, r);
+        self.runner_at[t] = r as u32;
         if let Some(log) = &mut self.moves {
             log.push(event);
         }

@@ -11,12 +11,12 @@ impl Simulation {
         let mut dirty = std::mem::take(&mut self.dirty);
         for &k in &dirty {
             let k = k as usize;
-            if self.mass[k] <= 0.0 || self.runner_map.get(k) {
+            if self.mass[k] <= 0.0 || self.runner_at[k] != NONE {
                 continue;
             }
             let k = if self.params.coalesce { self.coalesce_at(k) } else { k };
             // Eq. 1: runs only above the static critical mass.
-            if !self.runner_map.get(k) && self.force.starts(self.mass[k]) {
+            if self.runner_at[k] == NONE && self.force.starts(self.mass[k]) {
                 self.start_runner(k);
             }
         }
@@ -36,18 +36,7 @@ impl Simulation {
         if i0 > i1 {
             return;
         }
-        let (j0, j1) = ((cj - reach).max(0), (cj + reach).min(h - 1));
-        // Every row's masses asked for before any is read: rows lie a
-        // lattice's width apart, too far for the CPU to guess, and misses
-        // that wait together cost about one.
-        for pj in j0..=j1 {
-            let row = pj as usize * self.width;
-            for k in (row + i0 as usize..=row + i1 as usize).step_by(8) {
-                super::running::prefetch(&self.mass, k);
-            }
-            super::running::prefetch(&self.mass, row + i1 as usize);
-        }
-        for pj in j0..=j1 {
+        for pj in (cj - reach).max(0)..=(cj + reach).min(h - 1) {
             let row = pj as usize * self.width;
             self.wet_map.for_each_one(row + i0 as usize, row + i1 as usize, |k| {
                 f((k - row) as i64, pj, k, self.mass[k])
@@ -64,7 +53,7 @@ impl Simulation {
         let (ci, cj) = ((k % self.width) as i64, (k / self.width) as i64);
         let mut group: Vec<usize> = Vec::new();
         self.for_wet_around(ci, cj, reach, |pi, pj, q, _| {
-            if q == k || self.runner_map.get(q) {
+            if q == k || self.runner_at[q] != NONE {
                 return;
             }
             let (dx, dy) = ((pi - ci) as f64 * pitch, (pj - cj) as f64 * pitch);
@@ -135,7 +124,7 @@ impl Simulation {
 
     /// Which contact angle the water at `k` has (see `Droplet::contact_angle`).
     pub(super) fn angle_kind(&self, k: usize) -> usize {
-        if self.runner_map.get(k) {
+        if self.runner_at[k] != NONE {
             let (i, j) = (k % self.width, k / self.width);
             if self.water_ahead(i, j) {
                 RECEDING
@@ -155,7 +144,7 @@ impl Simulation {
     }
 
     pub(super) fn start_runner(&mut self, k: usize) {
-        self.put_runner(k, self.runners.len());
+        self.runner_at[k] = self.runners.len() as u32;
         self.runners.push(Runner::at(k, self.width, 0.0, 0.0));
         self.trail.clear(k);
         self.journal.touch(k);
@@ -163,23 +152,11 @@ impl Simulation {
 
     pub(super) fn remove_runner(&mut self, r: usize) {
         let gone = self.runners.swap_remove(r);
-        self.lift_runner(gone.idx as usize);
+        self.runner_at[gone.idx as usize] = NONE;
         self.journal.touch(gone.idx as usize);
         if r < self.runners.len() {
             let moved = self.runners[r].idx as usize;
             self.runner_at[moved] = r as u32;
         }
-    }
-
-    /// Running droplet `r` now stands at `k`.
-    pub(super) fn put_runner(&mut self, k: usize, r: usize) {
-        self.runner_at[k] = r as u32;
-        self.runner_map.set(k);
-    }
-
-    /// No running droplet stands at `k` any more.
-    pub(super) fn lift_runner(&mut self, k: usize) {
-        self.runner_at[k] = NONE;
-        self.runner_map.clear(k);
     }
 }

@@ -58,7 +58,6 @@ impl Simulation {
             wet,
             wet_map: _,
             runner_at: _,
-            runner_map: _,
             runners,
             dirty,
             sources,
@@ -238,7 +237,7 @@ impl Simulation {
             if !(v.is_finite() && v >= 0.0 && progress.is_finite() && progress >= 0.0) {
                 return Err(bad(format!("running droplet at {k}: speed {v}, progress {progress}")));
             }
-            self.put_runner(k, self.runners.len());
+            self.runner_at[k] = self.runners.len() as u32;
             self.runners.push(Runner::at(k, self.width, v, progress));
         }
         let dirty = r.count("points to settle", 4, n.max(1) * 4)?;
