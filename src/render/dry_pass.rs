@@ -84,10 +84,12 @@ impl DryPass {
         }
     }
 
-    /// How many of its pipelines are made, and not yet.
+    /// How many of its pipelines are made.
     pub(super) fn made(&self) -> usize {
         self.pipelines.iter().flatten().filter(|p| p.is_some()).count()
     }
+
+    /// How many of its pipelines are not made yet.
     pub(super) fn left(&self) -> usize {
         self.pipelines.iter().flatten().count() - self.made()
     }

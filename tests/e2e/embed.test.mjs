@@ -3,7 +3,7 @@
 // with the basic controls below the picture, and a phone's touch screen.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { out, panesProgress, stats, url, useBrowser, waitFor, waitSteps } from './helpers.mjs';
+import { SMALL, out, panesProgress, stats, url, useBrowser, waitFor, waitSteps } from './helpers.mjs';
 
 const chromium = useBrowser();
 const { open } = chromium;
@@ -22,7 +22,7 @@ test('embed.html takes its settings from the URL', async () => {
 
 for (const backend of ['webgl2', 'webgpu']) {
   test(`${backend}: the transparent layer is clear on dry glass and covers the drops`, async () => {
-    const { page, errors } = await open(`embed.html?backend=${backend}&preset=fig11&transparent=1&page=%23d04080`, { width: 480, height: 300 });
+    const { page, errors } = await open(`embed.html?backend=${backend}&preset=fig11&transparent=1&page=%23d04080`, SMALL);
     const p = await page.evaluate(() => window.rainpane.params());
     assert.equal(p.transparent, true);
     // A big droplet in the middle, paused, drawn and read back in one task.

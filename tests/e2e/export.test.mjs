@@ -6,7 +6,7 @@
 // and the pane goes on. Both backends.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, waitSteps, out } from './helpers.mjs';
+import { SMALL, out, useBrowser, waitSteps } from './helpers.mjs';
 import { writeFileSync, mkdirSync } from 'node:fs';
 
 const chromium = useBrowser();
@@ -130,8 +130,7 @@ const readClip = async (blob) => {
 
 for (const backend of ['webgl2', 'webgpu']) {
   test(`record makes a clip frame by frame at a fixed step, the same twice, the pane going on as it was (${backend})`, async () => {
-    // The clip has its own size; the pane's canvas, drawn meanwhile, need not be large.
-    const { page, errors } = await chromium.open(`embed.html?backend=${backend}&preset=fig12&seed=3`, { width: 480, height: 300 });
+    const { page, errors } = await chromium.open(`embed.html?backend=${backend}&preset=fig12&seed=3`, SMALL);
     await waitSteps(page, 30);
     const r = await page.evaluate(async ({ decodeSrc, readSrc }) => {
       const decode = eval(decodeSrc);

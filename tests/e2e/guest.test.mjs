@@ -7,7 +7,7 @@
 // both backends where it matters.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { animationFrames, launch, open, paneFrames, paneState, useBrowser, waitFor, waitFrames } from './helpers.mjs';
+import { SMALL, animationFrames, launch, open, paneFrames, paneState, useBrowser, waitFor, waitFrames } from './helpers.mjs';
 
 const chromium = useBrowser();
 const anyProgress = () => window.panes.filter((p) => p.ready).reduce((n, p) => n + p.stats().frames + 1, 0);
@@ -182,7 +182,7 @@ for (const backend of ['webgl2', 'webgpu']) {
 }
 
 test('a hundred removals and moves and a hundred hidings leave memory and GPU devices bounded', async () => {
-  const { page, errors } = await chromium.open('embed.html?backend=webgl2&preset=fig11', { width: 480, height: 300 },
+  const { page, errors } = await chromium.open('embed.html?backend=webgl2&preset=fig11', SMALL,
     () => window.rainpane?.ready && window.rainpane.stats().frames > 2, true);
   // The wasm instance's memory, from its exports (the glue's init returns them).
   const sample = () => page.evaluate(async () => ({

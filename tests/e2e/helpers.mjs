@@ -84,6 +84,13 @@ export function fullScale(path) {
   return `${page}?${query ? `${query}&` : ''}render-scale=full`;
 }
 
+/**
+ * A small pane's viewport, for tests whose checks have their own sizes (a
+ * ledger, toBlob's and a clip's pictures) or need no large canvas: software
+ * rendering draws every frame, so a smaller page is a shorter test.
+ */
+export const SMALL = Object.freeze({ width: 480, height: 300 });
+
 export async function open(browser, path = '', size = { width: 720, height: 450 }, ready = () => window.rainpane && window.rainpane.ready, probe = false) {
   const page = await browser.newPage({ viewport: size });
   const errors = [];

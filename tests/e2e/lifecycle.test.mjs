@@ -5,13 +5,13 @@
 // stay bounded (counted from outside the app by helpers.gpuProbe).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { animationFrames, launch, open as openIn, out, paneState, stats, waitFrames, waitSteps } from './helpers.mjs';
+import { SMALL, animationFrames, launch, open as openIn, out, paneState, stats, waitFrames, waitSteps } from './helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
 after(async () => { await browser?.close(); });
 
-const open = (path, size = { width: 480, height: 300 }) =>
+const open = (path, size = SMALL) =>
   openIn(browser, path, size, () => window.rainpane && window.rainpane.ready && window.rainpane.stats().frames > 2, true);
 const live = (page) => page.evaluate(() => window.__gpu.live());
 const frames = (page, n) => waitSteps(page, n, null, 'frames');

@@ -8,7 +8,7 @@
 // backends.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, waitSteps, waitFor, panesProgress, out } from './helpers.mjs';
+import { SMALL, out, panesProgress, useBrowser, waitFor, waitSteps } from './helpers.mjs';
 import { writeFileSync, mkdirSync } from 'node:fs';
 
 const chromium = useBrowser();
@@ -23,10 +23,6 @@ const picture = async (pane) => {
   g.drawImage(bmp, 0, 0);
   return Array.from(g.getImageData(0, 0, bmp.width, bmp.height).data);
 };
-
-// The panes at 480×300: what is compared is the ledger and toBlob's
-// pictures at their own size, so the canvas need not be larger.
-const SIZE = { width: 480, height: 300 };
 
 const ledger = (s) => Object.fromEntries(LEDGER.map((k) => [k, s[k]]));
 
@@ -61,7 +57,7 @@ async function liveRun(page) {
 
 for (const backend of ['webgl2', 'webgpu']) {
   test(`a replayed log reaches the same ledger and pixels (${backend})`, async () => {
-    const { page, errors } = await chromium.open(`embed.html?backend=${backend}&preset=rain&seed=4`, SIZE);
+    const { page, errors } = await chromium.open(`embed.html?backend=${backend}&preset=rain&seed=4`, SMALL);
     const run = await liveRun(page);
     assert.ok(run.dropped, 'the droplet landed on the pane');
     const names = new Set(run.log.actions.map((a) => a[0]));
@@ -99,13 +95,13 @@ for (const backend of ['webgl2', 'webgpu']) {
 }
 
 test('a share link replays the same run on a fresh page; damaged links and logs are refused by name', async () => {
-  const { page, errors } = await chromium.open('index.html?backend=webgl2&preset=rain&seed=4', SIZE);
+  const { page, errors } = await chromium.open('index.html?backend=webgl2&preset=rain&seed=4', SMALL);
   const run = await liveRun(page);
   const link = await page.evaluate(() => window.rainpane.shareLink());
   assert.match(link, /#run=[A-Za-z0-9_-]+$/);
   const at = new URL(link);
   assert.match(at.search, /render-scale=full/, 'the link keeps the element\'s own settings');
-  const fresh = await chromium.open(at.pathname.slice(1) + at.search + at.hash, SIZE);
+  const fresh = await chromium.open(at.pathname.slice(1) + at.search + at.hash, SMALL);
   await waitFor(fresh.page, (steps) => { const s = window.rainpane.stats(); return s.paused && s.steps === steps && s.sceneReady; },
     { arg: run.stats.steps, progress: panesProgress, what: 'the linked run replayed' });
   const linked = await fresh.page.evaluate(async (src) => ({ stats: window.rainpane.stats(), pixels: await eval(src)(window.rainpane) }), String(picture));

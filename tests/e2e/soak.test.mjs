@@ -7,7 +7,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { writeFileSync } from 'node:fs';
-import { launch, open, out, stats, waitFor, waitSteps } from './helpers.mjs';
+import { SMALL, launch, open, out, stats, waitFor, waitSteps } from './helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -17,7 +17,7 @@ const median = (v) => { const s = [...v].sort((a, b) => a - b); return s[s.lengt
 
 for (const backend of ['webgl2', 'webgpu']) {
   test(`${backend}: an hour of heavy rain, memory bounded and frames steady`, async () => {
-    const { page, errors } = await open(browser, `embed.html?backend=${backend}&preset=rain`, { width: 480, height: 300 },
+    const { page, errors } = await open(browser, `embed.html?backend=${backend}&preset=rain`, SMALL,
       () => window.rainpane && window.rainpane.ready && window.rainpane.stats().frames > 2);
     // From the rained-on window (minutes of rain made in its first frames).
     await waitFor(page, () => window.rainpane.stats().weathering === 1, { progress: () => window.rainpane.stats().weathering, what: 'the rained-on window' });
