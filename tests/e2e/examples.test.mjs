@@ -70,7 +70,8 @@ for (const backend of ['webgl2', 'webgpu']) {
     const rim = await page.evaluate(() => window.lesson.rim);
     assert.ok(rim && rim.events.some((e) => e.tir), 'a ray near the rim, totally reflected');
     assert.match(await page.locator('#rim-out').textContent(), /total internal reflection/);
-    assert.ok(await page.locator('#rims').evaluate((p) => !p.shadowRoot.querySelector('.inspector').hidden));
+    // The side view is drawn once the inspector's module has loaded (on first use).
+    await waitFor(page, () => !document.querySelector('#rims').shadowRoot.querySelector('.inspector').hidden, { progress: panesProgress, what: 'the inspector shown' });
     // Drawn by a timer once a second, however late the timer runs.
     await waitFor(page, () => document.querySelector('#ledger-plot svg') !== null, { progress: panesProgress, what: 'the ledger plot' });
     await page.screenshot({ path: `${out}/lesson-${backend}.png`, fullPage: true });
