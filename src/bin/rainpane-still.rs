@@ -161,7 +161,7 @@ mod still {
             let mut param = |name: &str, value: Value| self.params.push((name.into(), value));
             let number = |v: &str| -> Result<Value> { Ok(Value::Number(v.parse()?)) };
             match flag {
-                "--preset" => self.preset = Preset::from_name(v).ok_or("unknown preset")?,
+                "--preset" => self.preset = rainpane::pane::checks::preset_named(v)?,
                 "--seconds" => self.seconds = Some(v.parse()?),
                 "--seed" => self.seed = v.parse()?,
                 "--view" => self.view = v.into(),

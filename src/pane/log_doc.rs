@@ -11,6 +11,7 @@
 //! What comes back is checked for its shape here (each refusal names the
 //! field) and for its values by `pane::replay`.
 
+use super::checks::whole_seed;
 use super::param_values::Value;
 use super::run_log::{Action, LogError, RunLog, LOG_VERSION, MAX_ACTIONS, MODEL_VERSION};
 use crate::sim::Preset;
@@ -61,9 +62,6 @@ fn whole(v: f64, max: f64) -> Option<u32> {
     (v.is_finite() && v.fract() == 0.0 && (0.0..=max).contains(&v)).then_some(v as u32)
 }
 
-/// The largest seed a page can give exactly (2^53 − 1).
-const MAX_SEED: f64 = 9_007_199_254_740_991.0;
-
 /// The log the page gave, its shape checked.
 pub fn from_value(o: &Value) -> Result<RunLog, LogError> {
     if !matches!(o, Value::Map(_)) {
@@ -97,7 +95,7 @@ pub fn from_value(o: &Value) -> Result<RunLog, LogError> {
         return refuse(format!("unknown preset {name:?}"));
     };
     let seed = get("seed").as_f64().unwrap_or(f64::NAN);
-    if !(seed.is_finite() && seed >= 0.0 && seed.fract() == 0.0 && seed <= MAX_SEED) {
+    if whole_seed(seed).is_none() {
         return refuse(format!("seed = {seed}: expected a whole number >= 0"));
     }
     let Value::Map(params) = get("params") else {

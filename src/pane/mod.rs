@@ -24,10 +24,12 @@ macro_rules! words_error {
 }
 
 pub mod background;
+pub mod checks;
 pub mod describe;
 mod error;
 pub mod finger;
 pub mod follow;
+pub mod frames;
 pub mod log_doc;
 pub mod param_table;
 pub mod param_values;

@@ -13,8 +13,10 @@ use web_sys::HtmlCanvasElement;
 
 use crate::optics::{Cuboid, View};
 use crate::pane::background::SCENE_TEXELS_PER_FRAME;
-use crate::pane::{Background, RainPane, DEFAULT_BACKGROUND, DEFAULT_PRESET, DEFAULT_SEED};
-use crate::sim::{Preset, Simulation};
+use crate::pane::checks::{built_in_scene, preset_named, seed_of};
+use crate::pane::frames::FrameLog;
+use crate::pane::{RainPane, DEFAULT_BACKGROUND, DEFAULT_PRESET, DEFAULT_SEED};
+use crate::sim::Simulation;
 
 mod backgrounds;
 mod export;
@@ -34,10 +36,6 @@ fn err(e: impl std::fmt::Display) -> JsError {
 
 use super::now_ms;
 
-/// A lost device needs this many frames drawn after it started for WebGPU
-/// to be tried again; a device lost sooner sends the next try to WebGL2.
-const FRAMES_TO_TRUST_WEBGPU: u64 = 3;
-
 #[wasm_bindgen]
 pub struct RainApp {
     /// The pane and its rules (`pane::RainPane`); the rest is the GPU host.
@@ -47,35 +45,18 @@ pub struct RainApp {
     /// The live background the renderer has a texture for, as the pane's
     /// `live_source` was when last synced.
     live_shown: Option<(u32, u32, f32)>,
-    /// WebGPU is not tried again: the page asked for WebGL2, or WebGPU did
-    /// not start (or was lost before it drew `FRAMES_TO_TRUST_WEBGPU` frames).
-    webgpu_failed: bool,
+    /// The frames and devices counted (`pane::frames`).
+    log: FrameLog,
     /// The current device's loss flag and reason (new ones for each device,
     /// so an old device's late callback cannot mark the new one lost).
     lost: Arc<AtomicBool>,
     lost_reason: Arc<Mutex<Option<String>>>,
     gpu_error: Arc<Mutex<Option<String>>>,
-    /// Frames shown in all (drawn, or kept where nothing changed), and
-    /// frames drawn since the current device started.
-    frames: u64,
-    device_frames: u64,
-    /// Frames that drew (the others showed the same picture again).
-    frames_drawn: u64,
     /// The GPU's own time for the latest frame timed (`gpuTime`).
     gpu_ms: Option<f64>,
-    recoveries: u32,
-    /// Why the last device that was replaced was lost.
-    last_loss: Option<String>,
-    fps: f64,
-    frame_ms: f64,
-    sim_ms: f64,
     last_error: Option<String>,
     /// What a listener last heard about (`news`).
     heard: Option<crate::pane::describe::Heard>,
-    first_frame_ms: Option<f64>,
-    /// Where the start-up's time went, ms: the pane and its scene's first
-    /// face, the adapter and device, the pipelines, the first frame's call.
-    startup: [f64; 4],
     gpu_done: Arc<AtomicBool>,
 }
 
@@ -96,52 +77,34 @@ pub async fn create_app(canvas: HtmlCanvasElement, options: JsValue) -> Result<R
             "backend {backend:?}: expected auto, webgpu or webgl2"
         )));
     }
-    let preset_name = get("preset")
-        .and_then(|v| v.as_string())
-        .unwrap_or_else(|| DEFAULT_PRESET.name().into());
-    let preset =
-        Preset::from_name(&preset_name).ok_or_else(|| JsError::new(&format!("unknown preset {preset_name:?}")))?;
+    let text = |k: &str, default: &str| get(k).and_then(|v| v.as_string()).unwrap_or_else(|| default.into());
+    let preset = preset_named(&text("preset", DEFAULT_PRESET.name())).map_err(err)?;
     let seed = match get("seed") {
-        Some(v) => super::seed_of(v.as_f64().ok_or_else(|| JsError::new("seed must be a number"))?)?,
+        Some(v) => seed_of(v.as_f64().ok_or_else(|| JsError::new("seed must be a number"))?).map_err(err)?,
         None => DEFAULT_SEED,
     };
-    let scene_name = get("scene")
-        .and_then(|v| v.as_string())
-        .unwrap_or_else(|| DEFAULT_BACKGROUND.name().into());
-    let background = Background::from_name(&scene_name)
-        .filter(|b| b.built_in())
-        .ok_or_else(|| JsError::new(&format!("scene {scene_name:?}: expected day, night or test")))?;
+    let background = built_in_scene(&text("scene", DEFAULT_BACKGROUND.name())).map_err(err)?;
     let began = now_ms();
     let pane = RainPane::sized(preset, seed, background, canvas.width(), canvas.height()).map_err(err)?;
     let mut app = RainApp {
-        startup: [now_ms() - began, 0.0, 0.0, 0.0],
+        log: FrameLog::new(now_ms() - began, backend == "webgl2"),
         pane,
         canvas,
         gpu: None,
         live_shown: None,
-        webgpu_failed: backend == "webgl2",
         lost: Arc::new(AtomicBool::new(false)),
         lost_reason: Arc::new(Mutex::new(None)),
         gpu_error: Arc::new(Mutex::new(None)),
-        frames: 0,
-        device_frames: 0,
-        frames_drawn: 0,
         gpu_ms: None,
-        recoveries: 0,
-        last_loss: None,
-        fps: 0.0,
-        frame_ms: 0.0,
-        sim_ms: 0.0,
         last_error: None,
         heard: None,
-        first_frame_ms: None,
         gpu_done: Arc::new(AtomicBool::new(true)),
     };
-    let conn = connect(app.canvas.clone(), app.webgpu_failed, backend == "webgpu")
+    let conn = connect(app.canvas.clone(), app.log.webgpu_failed, backend == "webgpu")
         .await
         .map_err(|e| JsError::new(&e))?;
     if let Some(gpu) = &conn.gpu {
-        app.startup[1..3].copy_from_slice(&gpu.made_ms);
+        app.log.device_made(gpu.made_ms);
     }
     app.attach(conn);
     Ok(app)
@@ -181,7 +144,7 @@ impl RainApp {
     /// Takes a device made by `connect` (its canvas may be a fresh one).
     fn attach(&mut self, conn: GpuConnection) {
         self.canvas = conn.canvas;
-        self.webgpu_failed |= conn.webgpu_failed;
+        self.log.webgpu_failed |= conn.webgpu_failed;
         if let Some(gpu) = conn.gpu {
             self.install(gpu);
         }
@@ -190,7 +153,7 @@ impl RainApp {
     fn install(&mut self, gpu: Gpu) {
         self.lost = Arc::new(AtomicBool::new(false));
         self.lost_reason = Arc::new(Mutex::new(None));
-        self.device_frames = 0;
+        self.log.device_started();
         let (lost, reason) = (self.lost.clone(), self.lost_reason.clone());
         gpu.device.set_device_lost_callback(move |r, msg| {
             if let Ok(mut s) = reason.lock() {
@@ -261,15 +224,12 @@ impl RainApp {
     /// `attachGpu`; the simulation carries on where it was.
     #[wasm_bindgen(js_name = beginRecovery)]
     pub fn begin_recovery(&mut self) -> bool {
-        if let Some(g) = self.gpu.take() {
-            if g.backend == "webgpu" && self.lost() && self.device_frames < FRAMES_TO_TRUST_WEBGPU {
-                self.webgpu_failed = true;
-            }
-            self.recoveries += 1;
-            let reason = self.lost_reason.lock().ok().and_then(|r| r.clone());
-            self.last_loss = Some(reason.unwrap_or_else(|| format!("{} context lost", g.backend)));
-        }
-        !self.webgpu_failed
+        let Some(g) = self.gpu.take() else {
+            return !self.log.webgpu_failed;
+        };
+        let reason = self.lost_reason.lock().ok().and_then(|r| r.clone());
+        let why = reason.unwrap_or_else(|| format!("{} context lost", g.backend));
+        self.log.device_replaced(g.backend == "webgpu", self.lost(), why)
     }
 
     /// Takes the device `connectGpu` made (the connection is used up).
@@ -304,20 +264,12 @@ impl RainApp {
     /// GPU is lost.
     pub fn frame(&mut self, dt: f64) -> Result<bool, JsError> {
         let dt = super::finite("dt", dt, 0.0, f64::MAX)?;
-        if dt > 0.0 {
-            let inst = 1.0 / dt.max(1e-3);
-            self.fps = if self.fps == 0.0 {
-                inst
-            } else {
-                self.fps * 0.95 + inst * 0.05
-            };
-        }
+        self.log.begin(dt);
         let t0 = now_ms();
         self.pane.tick(dt).map_err(err)?;
-        let t1 = now_ms();
-        self.sim_ms = self.sim_ms * 0.9 + (t1 - t0) * 0.1;
+        self.log.simulated(now_ms() - t0);
         // After the first frame: that one shows the fresh preset at once.
-        if self.frames > 0 {
+        if self.log.frames > 0 {
             self.pane.weather(dt, &now_ms);
         }
         if self.lost.load(Ordering::SeqCst) {
@@ -332,20 +284,11 @@ impl RainApp {
         gpu.renderer.prepare(self.pane.simulation(), &view);
         // Nothing the picture shows changed: the canvas keeps the last frame
         // (a canvas not drawn to is not cleared), and nothing is submitted.
-        if gpu.renderer.due() {
-            if !gpu.draw(&self.gpu_done) {
-                return Ok(true);
-            }
-            self.frames_drawn += 1;
-            self.device_frames += 1;
-        } else {
+        let drew = gpu.renderer.due();
+        if !drew {
             gpu.renderer.keep_last();
-        }
-        self.frames += 1;
-        if self.first_frame_ms.is_none() {
-            let now = now_ms();
-            self.first_frame_ms = Some(now);
-            self.startup[3] = now - t0;
+        } else if !gpu.draw(&self.gpu_done) {
+            return Ok(true);
         }
         if let Ok(mut e) = self.gpu_error.lock() {
             if let Some(msg) = e.take() {
@@ -353,7 +296,7 @@ impl RainApp {
                 self.last_error = Some(msg);
             }
         }
-        self.frame_ms = self.frame_ms * 0.9 + (now_ms() - t0) * 0.1;
+        self.log.shown(drew, t0, now_ms());
         Ok(true)
     }
 
@@ -393,7 +336,7 @@ impl RainApp {
     #[wasm_bindgen(js_name = warmPipelines)]
     pub fn warm_pipelines(&mut self) -> u32 {
         match &mut self.gpu {
-            Some(g) if self.frames > 0 => g.renderer.warm_up() as u32,
+            Some(g) if self.log.frames > 0 => g.renderer.warm_up() as u32,
             _ => 0,
         }
     }

@@ -60,16 +60,6 @@ pub(crate) fn finite(name: &str, v: f64, lo: f64, hi: f64) -> Result<f64, JsErro
     }
 }
 
-pub(crate) fn seed_of(seed: f64) -> Result<u64, JsError> {
-    if seed.is_finite() && seed >= 0.0 && seed.fract() == 0.0 && seed <= 9_007_199_254_740_991.0 {
-        Ok(seed as u64)
-    } else {
-        Err(JsError::new(&format!(
-            "seed = {seed} is invalid: expected a whole number >= 0"
-        )))
-    }
-}
-
 pub(crate) fn set(o: &js_sys::Object, k: &str, v: &JsValue) {
     // Reflect::set only fails on frozen objects or proxies; ours is neither.
     let _ = js_sys::Reflect::set(o, &k.into(), v);

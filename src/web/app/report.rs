@@ -16,25 +16,21 @@ impl RainApp {
         let renderer = self.gpu.as_ref().map(|g| &g.renderer);
         let (traced, pixels) = renderer.map_or((0, 0), |r| r.traced_pixels());
         let reason = self.lost_reason.lock().ok().and_then(|r| r.clone());
+        // The log's first frame is on performance.now(), which counts from
+        // the navigation's start.
+        let logged = self.log.host_stats();
         HostStats {
             backend: self.gpu.as_ref().map_or("none", |g| g.backend),
-            fps: self.fps,
-            frame_ms: self.frame_ms,
-            sim_ms: self.sim_ms,
             lost: self.lost.load(Ordering::SeqCst),
-            lost_reason: reason.or_else(|| self.last_loss.clone()),
-            frames: self.frames,
-            frames_drawn: self.frames_drawn,
+            lost_reason: reason.or(logged.lost_reason.clone()),
             gpu_ms: self.gpu_ms,
-            recoveries: self.recoveries,
             gpu_released: self.gpu.is_none(),
             traced_pixels: traced,
             pixels,
             caps_drawn: renderer.map_or(0, |r| r.caps_drawn()) as u64,
             dry_draws: renderer.map_or(0, |r| r.dry_draws()),
             last_error: self.last_error.clone(),
-            // performance.now() counts from the navigation's start.
-            first_frame_ms: self.first_frame_ms,
+            ..logged
         }
     }
 }
@@ -90,13 +86,13 @@ impl RainApp {
     /// frame's call), or undefined before the first frame.
     #[wasm_bindgen(js_name = startupMs, unchecked_return_type = "{ sceneMs: number; deviceMs: number; pipelinesMs: number; drawMs: number } | undefined")]
     pub fn startup_ms(&self) -> JsValue {
-        if self.first_frame_ms.is_none() {
+        if self.log.first_frame_ms.is_none() {
             return JsValue::UNDEFINED;
         }
         let o = js_sys::Object::new();
         for (k, v) in ["sceneMs", "deviceMs", "pipelinesMs", "drawMs"]
             .into_iter()
-            .zip(self.startup)
+            .zip(self.log.startup)
         {
             crate::web::set(&o, k, &v.into());
         }

@@ -4,7 +4,7 @@
 use wasm_bindgen::prelude::*;
 
 use super::{err, RainApp};
-use crate::sim::Preset;
+use crate::pane::checks::{preset_named, seed_of};
 
 #[wasm_bindgen]
 impl RainApp {
@@ -25,17 +25,15 @@ impl RainApp {
 
     /// The same preset again from `seed`, keeping the parameters set on it.
     pub fn reset(&mut self, seed: f64) -> Result<(), JsError> {
-        let seed = crate::web::seed_of(seed)?;
-        self.pane.reset(seed).map_err(err)
+        self.pane.reset(seed_of(seed).map_err(err)?).map_err(err)
     }
 
     /// Another of the paper's figures (`fig8` … `fig12`, `rain`), its own
     /// parameters and view.
     #[wasm_bindgen(js_name = setPreset)]
     pub fn set_preset(&mut self, name: &str, seed: f64) -> Result<(), JsError> {
-        let preset = Preset::from_name(name).ok_or_else(|| JsError::new(&format!("unknown preset {name:?}")))?;
-        let seed = crate::web::seed_of(seed)?;
-        self.pane.set_preset(preset, seed);
+        let preset = preset_named(name).map_err(err)?;
+        self.pane.set_preset(preset, seed_of(seed).map_err(err)?);
         Ok(())
     }
 }
