@@ -5,6 +5,8 @@ export type RainPaneScene = 'day' | 'night' | 'test' | 'photos' | 'panorama' | '
 export type RainPaneView = 'rendered' | 'mass' | 'affinity';
 export type RainPaneRule = 'paper' | 'blend';
 export type RainPaneWiper = 'off' | 'intermittent' | 'low' | 'high';
+export type RainPaneCoating = 'paper' | 'treated' | 'superhydrophobic' | 'custom';
+export type RainPaneRetention = 'paper' | 'furmidge';
 export type RainPaneBackend = 'auto' | 'webgpu' | 'webgl2';
 export type RainPaneControls = 'none' | 'basic' | 'full';
 export type RainPaneTilt = 'off' | 'device';
@@ -22,6 +24,10 @@ export interface RainPaneParams {
   rainRate: number;
   /** The lattice's pitch: cm in 0.01..=10. @default 0.2 */
   pitch: number;
+  /** What the glass is coated with: its retention, contact angles and residual water (later keys may change them). @default "paper" */
+  coating: RainPaneCoating;
+  /** How the contact line holds a droplet: the paper's constant, or Furmidge's law from θ_A and θ_R. @default "paper" */
+  retention: RainPaneRetention;
   /** Eq. 1: the static critical mass m_c^s(90°): g above 0, up to 1000. @default 0.15 */
   mcs: number;
   /** Eq. 7: the dynamic critical mass m_c^d(90°): g above 0, up to 1000. @default 0.08 */
@@ -361,6 +367,8 @@ export interface RainPaneAttributes {
   'angle'?: number | string;
   /** Raindrops landing a second per square metre: drops/s/m² in 0..=1000000. @default 400 */
   'rain-rate'?: number | string;
+  /** What the glass is coated with: its retention, contact angles and residual water (later keys may change them). @default "paper" */
+  'coating'?: 'paper' | 'treated' | 'superhydrophobic' | 'custom';
   /** The windshield's wipers. @default "off" */
   'wiper'?: 'off' | 'intermittent' | 'low' | 'high';
   /** Fog inside the pane, 0..1 (a finger wipes it): a value in 0..=1. @default 0 */

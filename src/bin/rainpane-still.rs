@@ -19,6 +19,7 @@ const OPTIONS: &str = "\
 --fov F: a photo's horizontal field of view, °; 60
 --rule R: paper | blend; paper
 --wiper M: off | intermittent | low | high; off
+--coating C: paper | treated | superhydrophobic: the glass's coating (sim::coating); the preset's
 --aperture A: the lens's diameter, cm, focused on the glass (0: a pinhole); the preset's
 --focus F: cm from the eye; the preset's
 --humidity H: fog inside, 0..1; 0
@@ -193,7 +194,7 @@ mod still {
                 "--compare" => self.compare = Some(v.into()),
                 "--frames" => self.frames = v.parse()?,
                 "--fps" => self.fps = v.parse()?,
-                "--rule" | "--wiper" => param(&flag[2..], Value::Text(v.into())),
+                "--rule" | "--wiper" | "--coating" => param(&flag[2..], Value::Text(v.into())),
                 "--aperture" => param("aperture", number(v)?),
                 "--focus" => {
                     param("focus", number(v)?);

@@ -6,7 +6,8 @@
 //! docs/api.md's table are all made from it (`pane::spec`).
 
 use crate::optics::lens::{MAX_APERTURE_CM, MAX_FOCUS_CM, MIN_FOCUS_CM};
-use crate::sim::{Params, MAX_TURN_DEG, MAX_WIND_KMH};
+use crate::sim::coating::{CUSTOM, PAPER_GLASS, SUPERHYDROPHOBIC, TREATED};
+use crate::sim::{Params, Retention, MAX_TURN_DEG, MAX_WIND_KMH};
 
 /// A parameter's type.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -75,6 +76,8 @@ pub enum Place {
     Flag(fn(&mut Params) -> &mut bool),
     W1,
     Wiper,
+    Coating,
+    Retention,
     WiperBlades,
     Preset,
     Rule,
@@ -204,6 +207,24 @@ pub const WIPERS: &[(&str, &str)] = &[
     ("low", "low (45 a minute)"),
     ("high", "high (65 a minute)"),
 ];
+/// `sim::coating`'s rows, and what reads back where the values are no
+/// coating's (setting it changes nothing).
+pub const COATINGS: &[(&str, &str)] = &[
+    (PAPER_GLASS.name, PAPER_GLASS.doc),
+    (TREATED.name, TREATED.doc),
+    (SUPERHYDROPHOBIC.name, SUPERHYDROPHOBIC.doc),
+    (CUSTOM, "angles or residual water of your own"),
+];
+pub const RETENTIONS: &[(&str, &str)] = &[
+    (
+        Retention::Paper.name(),
+        "the paper's: one grip for every droplet (eq. 1, 7)",
+    ),
+    (
+        Retention::Furmidge.name(),
+        "Furmidge's law: the grip grows with the contact width",
+    ),
+];
 pub const VIEWS: &[(&str, &str)] = &[
     ("rendered", "rendered (§3)"),
     ("mass", "mass mᵢⱼ (Figs. 8–10)"),
@@ -306,6 +327,20 @@ pub const TABLE: &[Spec] = &[
     .at(Place::Number(|p| &mut p.rain_rate)),
     p("pitch", number("cm", 0.01, 10.0), "The lattice's pitch")
     .at(Place::Number(|p| &mut p.pitch_cm)),
+    p(
+        "coating",
+        Kind::Mode(COATINGS),
+        "What the glass is coated with: its retention, contact angles and residual water (later keys may change them)",
+    )
+    .attr("coating", "coating")
+    .select(Panel::Full, "Glass")
+    .at(Place::Coating),
+    p(
+        "retention",
+        Kind::Mode(RETENTIONS),
+        "How the contact line holds a droplet: the paper's constant, or Furmidge's law from θ_A and θ_R",
+    )
+    .at(Place::Retention),
     p(
         "mcs",
         positive("g", 1.0e3),

@@ -9,7 +9,8 @@
 use super::param_table::{spec, Kind, Place, Scope, Spec, TABLE};
 use super::ViewMode;
 use crate::optics::RayRule;
-use crate::sim::{Params, Preset, WiperMode};
+use crate::sim::coating::{Coating, CUSTOM};
+use crate::sim::{Params, Preset, Retention, WiperMode};
 
 /// A value as the page gives it.
 #[derive(Clone, Debug, PartialEq)]
@@ -256,6 +257,12 @@ pub fn apply(key: &str, v: &Value, p: &mut Params, settings: &mut PaneSettings) 
         Place::Flag(at) => *at(p) = flag,
         Place::W1 => p.w1 = triple,
         Place::Wiper => p.wiper = WiperMode::from_name(name).expect("a wiper mode of the table"),
+        Place::Coating => {
+            if let Some(c) = Coating::from_name(name) {
+                c.apply(p);
+            }
+        }
+        Place::Retention => p.retention = Retention::from_name(name).expect("a retention of the table"),
         Place::WiperBlades => p.wiper_blades = whole as u8,
         Place::Preset => settings.preset = Preset::from_name(name),
         Place::Rule => settings.rule = RayRule::from_name(name),
@@ -310,6 +317,8 @@ pub fn values(p: &Params, pane: &PaneState) -> Vec<(&'static str, Value)> {
                 Place::Flag(at) => Value::Bool(*at(&mut q)),
                 Place::W1 => Value::List(p.w1.iter().map(|&w| n(w)).collect()),
                 Place::Wiper => t(p.wiper.name()),
+                Place::Coating => t(Coating::of(p).map_or(CUSTOM, |c| c.name)),
+                Place::Retention => t(p.retention.name()),
                 Place::WiperBlades => Value::Number(p.wiper_blades as f64),
                 Place::Preset => t(pane.preset.name()),
                 Place::Rule => t(pane.rule.name()),

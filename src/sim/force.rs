@@ -40,8 +40,13 @@
 //! point it leaves), and is closed where the edge lies along `F`, as the
 //! sides are in the paper.
 //!
-//! With `roll_deg = 0` and `wind_kmh = 0` the simulation does not use any of
-//! this: it runs the paper's arithmetic exactly (`Params::paper_force`).
+//! Under Furmidge's retention (`sim::retention`) the grip in eq. 1 and 7
+//! grows with the droplet, `G m^(1/3)` for `m_c^s(90°) g`, and the rules
+//! above compare `|F|` with it.
+//!
+//! With `roll_deg = 0`, `wind_kmh = 0` and the paper's retention the
+//! simulation does not use any of this: it runs the paper's arithmetic
+//! exactly (`Params::paper_force`).
 //!
 //! # Calibration of the drag
 //! `C` (the drag coefficient with the boundary layer's slowing of the air
@@ -55,8 +60,9 @@
 //! (25.7 m/s at 10 µL, 11.9 m/s at 100 µL); measured ones fall more slowly,
 //! since a bigger drop's longer contact line also holds it more strongly.
 
+use super::retention::grip_per_mass_1_3;
 use super::shape::droplet_radius;
-use super::Params;
+use super::{Params, Retention};
 
 /// g, cm/s².
 pub const GRAVITY: f64 = 981.0;
@@ -81,6 +87,13 @@ pub fn cross_section_per_mass_2_3(contact_angle_deg: f32) -> f64 {
     let theta = contact_angle_deg.to_radians() as f64;
     let r1 = droplet_radius(1.0, contact_angle_deg.to_radians()) as f64;
     r1 * r1 * (theta - theta.sin() * theta.cos())
+}
+
+/// The most a droplet can weigh and still rest under gravity alone and
+/// Furmidge's retention where the pane's slope is `s` (`sin φ`):
+/// `m g s = G m^(1/3)` at `m = (G / (g s))^(3/2)`; infinite on a level pane.
+pub fn furmidge_critical_mass(p: &Params, s: f64) -> f64 {
+    (grip_per_mass_1_3(p) / (GRAVITY * s)).powf(1.5)
 }
 
 /// The drag coefficient `C`, from the calibration point (module docs).
@@ -115,10 +128,14 @@ pub struct Force {
     wind: [f64; 2],
     /// `ĝ`: where a droplet heads when the forces cancel.
     down: [f64; 2],
-    /// `m_c^s(90°) g` and `m_c^d(90°) g`, dyn.
+    /// `m_c^s(90°) g` and `m_c^d(90°) g`, dyn; under Furmidge's retention
+    /// the grips per `g^(1/3)`.
     hold_static: f64,
     hold_dynamic: f64,
     windy: bool,
+    furmidge: bool,
+    /// The heaviest droplet that can rest, g (at most 2).
+    largest_resting: f64,
 }
 
 /// What the generalised eq. 1, 2, 5 and 7 need of one droplet's force.
@@ -143,18 +160,55 @@ impl Force {
         let u = p.wind_kmh as f64 / 3.6 * 100.0;
         let per = 0.5 * AIR_DENSITY * drag_coefficient() * cross_section_per_mass_2_3(p.contact_angle_deg) * u * u;
         let w = direction(p.wind_dir_deg);
+        let furmidge = p.retention == Retention::Furmidge;
+        let windy = p.wind_kmh > 0.0;
+        let (hold_static, hold_dynamic) = if furmidge {
+            let grip = grip_per_mass_1_3(p);
+            let kinetic = p.dynamic_critical_mass as f64 / p.static_critical_mass as f64;
+            (grip, grip * kinetic)
+        } else {
+            (
+                p.static_critical_mass as f64 * GRAVITY,
+                p.dynamic_critical_mass as f64 * GRAVITY,
+            )
+        };
+        // Wind against gravity may hold up heavier droplets.
+        let largest_resting = if windy {
+            2.0
+        } else if furmidge {
+            furmidge_critical_mass(p, p.sin_phi() as f64).min(2.0)
+        } else {
+            p.static_critical_mass_at().min(2.0) as f64
+        };
         Force {
             mcs_phi: p.static_critical_mass_at() as f64,
             mcd_phi: p.dynamic_critical_mass_at() as f64,
             sin_phi: p.sin_phi(),
-            paper: p.paper_force(),
+            paper: p.paper_force() && !furmidge,
             gravity: [g * down[0], g * down[1]],
             wind: [per * w[0], per * w[1]],
             down,
-            hold_static: p.static_critical_mass as f64 * GRAVITY,
-            hold_dynamic: p.dynamic_critical_mass as f64 * GRAVITY,
-            windy: p.wind_kmh > 0.0,
+            hold_static,
+            hold_dynamic,
+            windy,
+            furmidge,
+            largest_resting,
         }
+    }
+
+    /// The contact line's grip on `m` grams from one of the two holds.
+    fn grip(&self, hold: f64, m: f64) -> f64 {
+        if self.furmidge {
+            hold * m.max(0.0).cbrt()
+        } else {
+            hold
+        }
+    }
+
+    /// The heaviest droplet that can rest on this pane, g (at most 2):
+    /// how far coalescence need look for a droplet's neighbours.
+    pub fn largest_resting(&self) -> f64 {
+        self.largest_resting
     }
 
     /// Whether the paper's own arithmetic applies (no roll, no wind).
@@ -206,8 +260,8 @@ impl Force {
 
     /// Eq. 1: whether resting water of `m` grams starts to run.
     pub fn starts(&self, m: f64) -> bool {
-        if self.windy {
-            self.heading(m).magnitude > self.hold_static
+        if self.windy || self.furmidge {
+            self.heading(m).magnitude > self.grip(self.hold_static, m)
         } else {
             m > self.mcs_phi
         }
@@ -216,8 +270,8 @@ impl Force {
     /// Eq. 7's condition on the force (beside no water ahead): `|F|` below
     /// the dynamic retention.
     pub fn slows(&self, m: f64, h: &Heading) -> bool {
-        if self.windy {
-            h.magnitude < self.hold_dynamic
+        if self.windy || self.furmidge {
+            h.magnitude < self.grip(self.hold_dynamic, m)
         } else {
             m < self.mcd_phi
         }
@@ -300,6 +354,16 @@ mod tests {
         let (small, big) = (critical_speed_ms(&p, 0.01), critical_speed_ms(&p, 0.1));
         assert!(small > 20.0 && small < 30.0, "10 µL: {small} m/s");
         assert!(big > 10.0 && big < 14.0, "100 µL: {big} m/s");
+    }
+
+    #[test]
+    fn furmidges_critical_mass_falls_with_the_slope_as_its_power_minus_three_halves() {
+        let p = Params::paper_table1();
+        let (m90, m30) = (furmidge_critical_mass(&p, 1.0), furmidge_critical_mass(&p, 0.5));
+        assert!((m30 / m90 - 2f64.powf(1.5)).abs() < 1e-9);
+        // At the threshold the weight equals the grip.
+        let g = grip_per_mass_1_3(&p) * m90.cbrt();
+        assert!((m90 * GRAVITY - g).abs() < 1e-9 * g);
     }
 
     #[test]

@@ -6,11 +6,13 @@
 //! No GPU, no browser, no clock: time arrives as `dt`, randomness from a seed.
 
 mod affinity;
+pub mod coating;
 mod error;
 pub mod film;
 pub mod force;
 mod params;
 pub mod presets;
+pub mod retention;
 mod rng;
 pub mod scenarios;
 mod shape;
@@ -22,6 +24,7 @@ pub use error::SimError;
 pub use film::Film;
 pub use params::{Params, DEFAULT_PITCH_CM, MAX_TURN_DEG, MAX_WIND_KMH};
 pub use presets::{Preset, Weathering};
+pub use retention::Retention;
 pub use rng::{hash01, mix64, Rng};
 pub use shape::{cap_height, cap_volume, contact_radius, droplet_radius};
 pub use simulation::{

@@ -19,6 +19,7 @@
 //!   `w1(φ, ±1) = 1 − (1 − w1(90°, ±1)) · sin φ`, `w1(φ, 0) = w1(90°, 0)`;
 //! - at φ = 0 nothing runs (the critical masses are infinite).
 
+pub use super::retention::Retention;
 pub use super::wiper_mode::WiperMode;
 use super::SimError;
 
@@ -64,6 +65,9 @@ pub struct Params {
     /// θ_R, degrees: receding contact angle, for the droplets that follow a
     /// running one, i.e. a stream (§2.3). `0 < θ_R < θ_A`.
     pub receding_angle_deg: f32,
+    /// Beyond the paper: how the contact line holds a droplet, the paper's
+    /// constant or Furmidge's law from the angles (`sim::retention`).
+    pub retention: Retention,
 
     /// Mean of the affinity `f_ij` (Fig. 1), 0..=1. The paper gives no
     /// distribution for `f`; see the `affinity` field's docs in `sim` for the
@@ -183,6 +187,7 @@ impl Params {
             contact_angle_deg: 60.0,
             advancing_angle_deg: 70.0,
             receding_angle_deg: 50.0,
+            retention: Retention::Paper,
             // Not in Table 1. Chosen so that Fig. 8's heavier droplets run
             // further in every column (rank correlation ≥ 0.9 at every seed
             // tested) while eq. 2 still turns about two rows in five (Fig. 9–11).

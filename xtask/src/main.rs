@@ -490,6 +490,14 @@ const STILLS: &[(&str, &str)] = &[
     ("rain-mist", "--preset rain --scene day --mist 1 --seconds 60"),
     ("fig12-wind-100kmh", "--preset fig12 --scene day --wind 100"),
     ("fig11-turned-90", "--preset fig11 --scene day --roll 90"),
+    (
+        "fig12-coating-paper",
+        "--preset fig12 --scene day --seconds 8 --coating paper",
+    ),
+    (
+        "fig12-coating-treated",
+        "--preset fig12 --scene day --seconds 8 --coating treated",
+    ),
     ("lattice-fig8", "--preset fig8 --view lattice"),
     ("lattice-fig9", "--preset fig9 --view lattice"),
     ("lattice-fig10", "--preset fig10 --view lattice"),

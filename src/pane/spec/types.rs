@@ -20,6 +20,8 @@ pub fn dts() -> String {
         ("RainPaneView", "view"),
         ("RainPaneRule", "rule"),
         ("RainPaneWiper", "wiper"),
+        ("RainPaneCoating", "coating"),
+        ("RainPaneRetention", "retention"),
         ("RainPaneBackend", "backend"),
         ("RainPaneControls", "controls"),
         ("RainPaneTilt", "tilt"),
@@ -34,13 +36,9 @@ pub fn dts() -> String {
     o.push_str("/** Every parameter setParams takes and params() returns. */\nexport interface RainPaneParams {\n");
     for s in TABLE.iter().filter(|s| s.scope == Scope::Params) {
         doc_comment(&mut o, "  ", &param_doc(s, &defaults));
-        let ty = match s.name {
-            "preset" => "RainPanePreset".to_string(),
-            "scene" => "RainPaneScene".into(),
-            "view" => "RainPaneView".into(),
-            "rule" => "RainPaneRule".into(),
-            "wiper" => "RainPaneWiper".into(),
-            _ => ts_type(&s.kind),
+        let ty = match modes.iter().find(|(_, name)| *name == s.name) {
+            Some((ty, _)) => ty.to_string(),
+            None => ts_type(&s.kind),
         };
         let _ = writeln!(o, "  {}: {ty};", s.name);
     }

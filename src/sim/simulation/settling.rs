@@ -112,13 +112,7 @@ impl Simulation {
     /// How many lattice points away a footprint touching one of contact radius
     /// `rc` may sit, bounded by the largest droplet that can rest here.
     pub(super) fn reach_points(&self, rc: f64) -> i64 {
-        // Wind against gravity may hold up heavier droplets.
-        let biggest = if self.force.is_windy() {
-            2.0
-        } else {
-            self.params.static_critical_mass_at().min(2.0)
-        };
-        let rc_max = self.contact_k[RESTING] * fast_cbrt(biggest as f64);
+        let rc_max = self.contact_k[RESTING] * fast_cbrt(self.force.largest_resting());
         (((rc + rc_max) / self.params.pitch_cm as f64).ceil() as i64).clamp(1, MAX_REACH)
     }
 

@@ -16,7 +16,8 @@
 //! | 1 (+…) | version 2: whether there is fog or mist (then its clocks, ledger and wet points) |
 //!
 //! Version 3 adds the force in the plane (roll, wind speed and direction)
-//! after the other parameters.
+//! after the other parameters; version 4 the retention (`sim::retention`)
+//! after those.
 //! | 8 | FNV-1a 64 of everything before |
 //!
 //! `restore` refuses anything it cannot vouch for — another file, another
@@ -35,7 +36,7 @@ use param_fields::{read_params, write_params};
 
 const MAGIC: &[u8; 12] = b"RAINPANE.SIM";
 /// The snapshot format this build writes and reads.
-pub const SNAPSHOT_VERSION: u32 = 3;
+pub const SNAPSHOT_VERSION: u32 = 4;
 /// The oldest format this build still reads (version 1 had no fog or mist).
 const OLDEST_READ: u32 = 1;
 

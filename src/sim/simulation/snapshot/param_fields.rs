@@ -3,7 +3,7 @@
 //! walk the same list, so the two cannot disagree.
 
 use super::codec::{bad, Reader, Writer};
-use crate::sim::{Params, SimError, WiperMode};
+use crate::sim::{Params, Retention, SimError, WiperMode};
 
 /// Where one parameter lives, by its type in the bytes.
 enum Field<'a> {
@@ -11,6 +11,7 @@ enum Field<'a> {
     Bool(&'a mut bool),
     U8(&'a mut u8),
     Wiper(&'a mut WiperMode),
+    Retention(&'a mut Retention),
 }
 
 /// The parameters in the snapshot's order, each with the version that
@@ -33,6 +34,7 @@ fn fields(p: &mut Params) -> Vec<(&'static str, u32, Field<'_>)> {
         contact_angle_deg,
         advancing_angle_deg,
         receding_angle_deg,
+        retention,
         affinity_mean,
         affinity_contrast,
         affinity_scale_cm,
@@ -57,6 +59,7 @@ fn fields(p: &mut Params) -> Vec<(&'static str, u32, Field<'_>)> {
     } = p;
     let [w1_left, w1_ahead, w1_right] = w1;
     use Field::{Bool, Wiper, F32, U8};
+    let grip = Field::Retention(retention);
     vec![
         ("angle", 1, F32(angle_deg)),
         ("pitch", 1, F32(pitch_cm)),
@@ -95,6 +98,7 @@ fn fields(p: &mut Params) -> Vec<(&'static str, u32, Field<'_>)> {
         ("roll", 3, F32(roll_deg)),
         ("wind speed", 3, F32(wind_kmh)),
         ("wind direction", 3, F32(wind_dir_deg)),
+        ("retention", 4, grip),
     ]
 }
 
@@ -106,6 +110,7 @@ pub(super) fn write_params(w: &mut Writer, p: &Params) {
             Field::Bool(v) => w.u8(*v as u8),
             Field::U8(v) => w.u8(*v),
             Field::Wiper(v) => w.u8(v.code()),
+            Field::Retention(v) => w.u8(v.code()),
         }
     }
 }
@@ -125,6 +130,10 @@ pub(super) fn read_params(r: &mut Reader, version: u32) -> Result<Params, SimErr
             Field::Wiper(v) => {
                 let mode = r.u8(what)?;
                 *v = WiperMode::from_code(mode).ok_or_else(|| bad(format!("wiper mode {mode}")))?;
+            }
+            Field::Retention(v) => {
+                let code = r.u8(what)?;
+                *v = Retention::from_code(code).ok_or_else(|| bad(format!("retention {code}")))?;
             }
         }
     }
