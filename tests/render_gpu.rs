@@ -13,6 +13,7 @@ use common::gpu::{diff, offscreen, save_failure, with_gpu};
 use image::RgbaImage;
 use rainpane::optics::{render_reference, Cuboid, RayRule, StreetScene, TimeOfDay, View};
 use rainpane::render::ViewMode;
+use rainpane::sim::coating::{Coating, TREATED};
 use rainpane::sim::{Preset, Simulation};
 
 fn sim_after(preset: Preset, seconds: f32) -> Simulation {
@@ -71,6 +72,35 @@ fn gpu_matches_reference_windshield_default_scene() {
     let sim = sim_after(Preset::Fig12, 6.0);
     let view = View::windshield();
     compare("fig12-day", &sim, &view, &day(&view, 120.0));
+}
+
+/// `preset` on `coating` after `seconds`.
+fn coated_after(preset: Preset, coating: Coating, seconds: f32) -> Simulation {
+    let mut sim = preset.build(1);
+    let mut p = sim.params().clone();
+    coating.apply(&mut p);
+    sim.set_params(p).unwrap();
+    for _ in 0..(seconds * 60.0) as usize {
+        sim.step(1.0 / 60.0).unwrap();
+    }
+    sim
+}
+
+#[test]
+fn gpu_matches_reference_beads_past_a_half_sphere_on_treated_glass() {
+    // θ = 105°: each cap more than half a sphere (both draw it over its
+    // contact circle, 0.97 of the sphere's width).
+    let sim = coated_after(Preset::Fig10, TREATED, 0.0);
+    assert!(sim.droplets().all(|d| d.contact_angle > std::f32::consts::FRAC_PI_2));
+    compare(
+        "fig10-treated-test",
+        &sim,
+        &View::windowpane(),
+        &Cuboid::test_pattern(256),
+    );
+    let sim = coated_after(Preset::Fig12, TREATED, 6.0);
+    let view = View::windshield();
+    compare("fig12-treated-day", &sim, &view, &day(&view, 120.0));
 }
 
 #[test]
