@@ -306,10 +306,12 @@ mod from_the_page {
         p.set_params(before.iter().map(|(k, v)| (k.to_string(), v.clone())).collect())
             .unwrap();
         assert_eq!((p.params(), p.simulation().snapshot()), (before, water));
+        assert!(p.describe().contains("treated to repel water"), "{}", p.describe());
         // An angle changed afterwards keeps the coating's retention.
         set(&mut p, &[("thetaR", Value::Number(90.0))]).unwrap();
         assert_eq!(read(&p, "coating"), text("custom"));
         assert_eq!(p.simulation().params().retention, Retention::Furmidge);
+        assert!(p.describe().contains("The glass repels water."), "{}", p.describe());
         // "custom" is what reads back; setting it changes nothing.
         let before = p.params();
         set(&mut p, &[("coating", text("custom"))]).unwrap();

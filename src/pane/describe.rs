@@ -4,7 +4,8 @@
 //! looked.
 
 use super::RainPane;
-use crate::sim::WiperMode;
+use crate::sim::coating::{Coating, TREATED};
+use crate::sim::{Retention, WiperMode};
 
 /// Rain rates (drops a second per square metre) that the words name:
 /// below `LIGHT_RAIN` light rain, from `HEAVY_RAIN` heavy rain. Chosen
@@ -39,7 +40,8 @@ fn grouped(n: usize) -> String {
 impl RainPane {
     /// What the pane shows, in a sentence or two: the preset, the rain, the
     /// glass's angle, the droplets (those running among them, and the share
-    /// of the glass that is wet), the wipers, fog, and whether it is paused.
+    /// of the glass that is wet), the wipers, a coating that repels water,
+    /// fog, and whether it is paused.
     pub fn describe(&self) -> String {
         let sim = &self.sim;
         let p = sim.params();
@@ -65,6 +67,11 @@ impl RainPane {
             share,
             p.wiper.name()
         );
+        if Coating::of(p) == Some(TREATED) {
+            s += " The glass is treated to repel water.";
+        } else if p.retention == Retention::Furmidge {
+            s += " The glass repels water.";
+        }
         if p.humidity > 0.0 {
             s += " Fogged inside.";
         }
