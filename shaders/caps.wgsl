@@ -34,8 +34,10 @@ fn vs(@builtin(vertex_index) vi: u32, @location(0) cap: vec4<f32>) -> VsOut {
     // discards the rest, and rays meet a cap only through it), so the quad
     // need not cover more: every texel centre within that reach lies in
     // it, and the texels it covers are the pass's cost.
+    // A bead past 90° (z0 > 0) keeps its texels out to its sphere's
+    // shadow, where rays leaving S2 may meet its overhang.
     let foot = sqrt(max(r * r - z0 * z0, 0.0));
-    let extent = foot + u.misc.y * 1.001;
+    let extent = max(foot + u.misc.y * 1.001, select(0.0, r * 1.001, z0 > 0.0));
     let p = cap.xy + corners[vi % 6u] * extent;
     var out: VsOut;
     out.pos = vec4<f32>(p.x / u.pane_texel.x * 2.0 - 1.0, 1.0 - p.y / u.pane_texel.y * 2.0, 0.0, 1.0);
@@ -67,7 +69,7 @@ fn fs(in: VsOut) -> FsOut {
     let foot2 = max(r * r - z0 * z0, 0.0);
     let foot = sqrt(foot2);
     let widen = u.misc.y;
-    let reach = foot + widen;
+    let reach = max(foot + widen, select(0.0, r, z0 > 0.0));
     if (d2 > reach * reach) {
         discard;
     }

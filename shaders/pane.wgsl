@@ -84,6 +84,9 @@ override INNER_CAPS: bool = false;
 override VIDEO: bool = true;
 override LENS: bool = true;
 override WIPERS: bool = true;
+// Beads past 90° (z0 > 0), whose spheres overhang the glass beyond their
+// footprints: a ray leaving S2 under one may meet it from below.
+override OVERHANG: bool = false;
 // Anti-aliased (optics::Sampling::Covered) where u.up.w says so: false
 // leaves its code out, as one ray through each pixel's centre.
 override ANTIALIAS: bool = true;

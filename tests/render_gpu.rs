@@ -13,7 +13,7 @@ use common::gpu::{diff, offscreen, save_failure, with_gpu};
 use image::RgbaImage;
 use rainpane::optics::{render_reference, Cuboid, RayRule, StreetScene, TimeOfDay, View};
 use rainpane::render::ViewMode;
-use rainpane::sim::coating::{Coating, TREATED};
+use rainpane::sim::coating::{Coating, SUPERHYDROPHOBIC, TREATED};
 use rainpane::sim::{Preset, Simulation};
 
 fn sim_after(preset: Preset, seconds: f32) -> Simulation {
@@ -88,8 +88,8 @@ fn coated_after(preset: Preset, coating: Coating, seconds: f32) -> Simulation {
 
 #[test]
 fn gpu_matches_reference_beads_past_a_half_sphere_on_treated_glass() {
-    // θ = 105°: each cap more than half a sphere (both draw it over its
-    // contact circle, 0.97 of the sphere's width).
+    // θ = 105°: each cap more than half a sphere, wider than its contact
+    // circle, its silhouette the sphere's equator.
     let sim = coated_after(Preset::Fig10, TREATED, 0.0);
     assert!(sim.droplets().all(|d| d.contact_angle > std::f32::consts::FRAC_PI_2));
     compare(
@@ -101,6 +101,19 @@ fn gpu_matches_reference_beads_past_a_half_sphere_on_treated_glass() {
     let sim = coated_after(Preset::Fig12, TREATED, 6.0);
     let view = View::windshield();
     compare("fig12-treated-day", &sim, &view, &day(&view, 120.0));
+}
+
+#[test]
+fn gpu_matches_reference_superhydrophobic_beads() {
+    let sim = coated_after(Preset::Fig10, SUPERHYDROPHOBIC, 0.0);
+    compare(
+        "fig10-superhydrophobic-test",
+        &sim,
+        &View::windowpane(),
+        &Cuboid::test_pattern(256),
+    );
+    let view = View::windowpane();
+    compare("fig10-superhydrophobic-day", &sim, &view, &day(&view, 400.0));
 }
 
 #[test]
@@ -482,4 +495,76 @@ fn a_picture_at_another_size_is_the_scene_drawn_at_that_size() {
         0,
         "the frames after a picture are those before"
     );
+}
+
+/// One bead of 0.5 g in the pane's middle at contact angle `theta_deg`
+/// (held by the paper's retention, below a critical mass of 2 g), and the
+/// reference's and the GPU's pictures of it and of the dry glass.
+fn bead(theta_deg: f32) -> (RgbaImage, RgbaImage, RgbaImage) {
+    let p = rainpane::sim::Params {
+        contact_angle_deg: theta_deg,
+        advancing_angle_deg: theta_deg + 2.0,
+        receding_angle_deg: theta_deg - 3.0,
+        static_critical_mass: 2.0,
+        dynamic_critical_mass: 1.0,
+        ..rainpane::sim::Params::paper_table1()
+    };
+    p.validate().unwrap();
+    let dry = Simulation::new(200, 200, p.clone(), 1).unwrap();
+    let mut sim = dry.clone();
+    sim.add_water(100, 100, 0.5).unwrap();
+    sim.step(1.0 / 60.0).unwrap();
+    assert_eq!(sim.running_count(), 0);
+    let (view, cuboid) = (View::windowpane(), Cuboid::test_pattern(256));
+    let (w, h) = (1024, 790);
+    let cpu = render_reference(&sim, &view, &cuboid, w, h);
+    let gpu = with_gpu(|g| g.render(&sim, &view, &cuboid, w, h)).unwrap();
+    (cpu, gpu, render_reference(&dry, &view, &cuboid, w, h))
+}
+
+/// How many pixels across the middle row differ from the dry glass.
+fn drawn_width(img: &RgbaImage, dry: &RgbaImage) -> usize {
+    let y = img.height() / 2;
+    (0..img.width())
+        .filter(|&x| {
+            let (a, b) = (img.get_pixel(x, y).0, dry.get_pixel(x, y).0);
+            (0..3).any(|c| a[c].abs_diff(b[c]) > 8)
+        })
+        .count()
+}
+
+#[test]
+fn a_bead_past_90_degrees_is_drawn_out_to_its_spheres_width_on_both_paths() {
+    // 0.5 g: at 90° a half sphere 1.24 cm wide; at 160° a sphere 0.99 cm
+    // wide standing on a contact circle of 0.34 cm.
+    let (cpu90, gpu90, dry) = bead(90.0);
+    let (cpu160, gpu160, _) = bead(160.0);
+    if std::env::var_os("RAINPANE_SAVE_RENDERS").is_some() {
+        save_failure("bead-dry", &dry, &cpu90);
+        save_failure("bead-160", &gpu160, &cpu160);
+    }
+    let (w90, w160) = (drawn_width(&cpu90, &dry), drawn_width(&cpu160, &dry));
+    let ratio = w160 as f64 / w90 as f64;
+    assert!(
+        (0.69..0.89).contains(&ratio),
+        "160° against 90°: {w160} and {w90} pixels (sphere 0.79, contact circle 0.27)"
+    );
+    for (name, gpu, cpu) in [("bead-90", &gpu90, &cpu90), ("bead-160", &gpu160, &cpu160)] {
+        let d = diff(gpu, cpu);
+        eprintln!(
+            "{name}: mean {:.3}/255, p99 {}/255, max {}/255; width {}",
+            d.mean,
+            d.p99,
+            d.max,
+            drawn_width(gpu, &dry)
+        );
+        if d.mean > 2.0 || d.p99 > 16 {
+            let dir = save_failure(name, gpu, cpu);
+            panic!(
+                "{name}: GPU differs from the reference: mean {:.3}, p99 {} (images in {dir})",
+                d.mean, d.p99
+            );
+        }
+    }
+    assert!(drawn_width(&gpu160, &dry).abs_diff(w160) <= 2);
 }

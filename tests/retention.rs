@@ -3,7 +3,7 @@
 //! size window of beads in wind, the ledger, and the paper's glass as it was.
 #![cfg(not(target_arch = "wasm32"))]
 
-use rainpane::sim::coating::{Coating, PAPER_GLASS, TREATED};
+use rainpane::sim::coating::{Coating, PAPER_GLASS, SUPERHYDROPHOBIC, TREATED};
 use rainpane::sim::force::{cross_section_per_mass_2_3, drag_coefficient, AIR_DENSITY, GRAVITY};
 use rainpane::sim::retention::{grip_per_mass_1_3, FURMIDGE_K, SURFACE_TENSION};
 use rainpane::sim::*;
@@ -83,6 +83,12 @@ fn on_treated_glass_the_critical_angle_falls_as_the_mass_to_the_minus_two_thirds
     // A 20 µL bead slides at about 16° (the coating's docs).
     let a20 = critical_angle(TREATED, 0.02);
     assert!((15.0..17.0).contains(&a20), "20 µL at {a20}°");
+}
+
+#[test]
+fn superhydrophobic_beads_roll_at_a_degree_or_less() {
+    let a = critical_angle(SUPERHYDROPHOBIC, 0.02);
+    assert!(a <= 1.0, "20 µL at {a}°");
 }
 
 #[test]
@@ -213,7 +219,7 @@ fn the_critical_speeds_in_the_docs_are_the_models() {
 
 #[test]
 fn the_ledger_holds_on_treated_glass_with_rain_wind_and_wipers() {
-    for (coating, seed) in [(TREATED, 3), (PAPER_GLASS, 5)] {
+    for (coating, seed) in [(TREATED, 3), (SUPERHYDROPHOBIC, 4), (PAPER_GLASS, 5)] {
         let mut sim = Preset::Fig12.build(seed);
         let mut p = Params {
             wind_kmh: 80.0,

@@ -5,7 +5,7 @@ export type RainPaneScene = 'day' | 'night' | 'test' | 'photos' | 'panorama' | '
 export type RainPaneView = 'rendered' | 'mass' | 'affinity';
 export type RainPaneRule = 'paper' | 'blend';
 export type RainPaneWiper = 'off' | 'intermittent' | 'low' | 'high';
-export type RainPaneCoating = 'paper' | 'treated' | 'custom';
+export type RainPaneCoating = 'paper' | 'treated' | 'superhydrophobic' | 'custom';
 export type RainPaneRetention = 'paper' | 'furmidge';
 export type RainPaneBackend = 'auto' | 'webgpu' | 'webgl2';
 export type RainPaneControls = 'none' | 'basic' | 'full';
@@ -368,7 +368,7 @@ export interface RainPaneAttributes {
   /** Raindrops landing a second per square metre: drops/s/m² in 0..=1000000. @default 400 */
   'rain-rate'?: number | string;
   /** What the glass is coated with: its retention, contact angles and residual water (later keys may change them). @default "paper" */
-  'coating'?: 'paper' | 'treated' | 'custom';
+  'coating'?: 'paper' | 'treated' | 'superhydrophobic' | 'custom';
   /** The windshield's wipers. @default "off" */
   'wiper'?: 'off' | 'intermittent' | 'low' | 'high';
   /** Fog inside the pane, 0..1 (a finger wipes it): a value in 0..=1. @default 0 */

@@ -80,6 +80,8 @@ const AIR: i32 = 0;
 const GLASS: i32 = 1;
 const WATER: i32 = 2;
 const WATER_IN: i32 = 3;
+// In the air just beyond S2, under a bead's overhang (OVERHANG).
+const UNDER: i32 = 4;
 
 // One interface per iteration, so the shader has two look-up sites (the
 // Fresnel blend's and the final one) instead of one per branch: software
@@ -192,6 +194,8 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
         // medium: software rasterisers run every branch for every lane.
         // Without droplets on S1, `outer` is a constant and its selects fold.
         let wet_now = medium != GLASS;
+        // Under a bead's overhang: its sphere from outside, or the street.
+        let under = OVERHANG & (medium == UNDER);
         let outer = !INNER_CAPS || (medium != WATER_IN);
         let dn = dot(dir, n);
         // (Written so that a NaN direction stops here too, as in trace.rs.)
@@ -207,19 +211,38 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
         let oc = pos - centre;
         let bq = dot(oc, dir);
         let cq = dot(oc, oc) - cap.r * cap.r;
-        let t_sphere = select(3.0e38, -bq + sqrt(max(bq * bq - cq, 0.0)), wet_now);
-        let at_plane = t_plane < t_sphere;
+        var t_sphere = select(3.0e38, -bq + sqrt(max(bq * bq - cq, 0.0)), wet_now);
+        // From outside, the near root: none where the ray misses it.
+        let near = -bq - sqrt(max(bq * bq - cq, 0.0));
+        let missed = under & !((bq * bq - cq >= 0.0) & (near > 0.0));
+        if (OVERHANG) {
+            t_sphere = select(t_sphere, select(near, 0.0, missed), under);
+        }
+        let at_plane = (t_plane < t_sphere) & !under;
         let p = pos + select(max(t_sphere, 0.0), t_plane, at_plane) * dir;
-        let nrm = select(-normalize((p - centre) / cap.r), select(n, -n, dn > 0.0), at_plane);
+        var nrm = select(select(-1.0, 1.0, under) * normalize((p - centre) / cap.r), select(n, -n, dn > 0.0), at_plane);
         // A drop beyond the plane, from the glass (the texel is read
         // whatever the ray meets: a branch around it would cost more).
         let ab = pane_at(p, pu, pv);
         var hit = cap_at(ab, INNER_CAPS && !to_s2, texel, last_texel);
+        // Out of S2 beside a footprint, under the sphere of the bead the
+        // texel names (optics::caps::CapGrid::standing_or_over).
+        let dv = ab - hit.centre;
+        let overhung = OVERHANG & !wet_now & to_s2 & water & !hit.found & (hit.z0 > 0.0)
+            & (dot(dv, dv) <= hit.r * hit.r) & in_pane(ab, pu, pv);
         hit.found = hit.found & !wet_now & water & (to_s2 | inner) & in_pane(ab, pu, pv);
-        let n1 = select(glass_ior, water_ior, wet_now);
-        let n2 = select(select(1.0, water_ior, hit.found), select(1.0, glass_ior, at_plane), wet_now);
-        let beyond = select(select(WATER_IN, WATER, to_s2), GLASS, wet_now);
-        let out = select(!hit.found, !at_plane, wet_now);
+        var n1 = select(glass_ior, water_ior, wet_now);
+        var n2 = select(select(1.0, water_ior, hit.found), select(1.0, glass_ior, at_plane), wet_now);
+        var beyond = select(select(WATER_IN, WATER, to_s2), GLASS, wet_now);
+        var out = select(!hit.found, !at_plane, wet_now);
+        if (OVERHANG) {
+            // Missed, the ray goes on unturned: head-on between equal indices.
+            nrm = select(nrm, -dir, missed);
+            n1 = select(n1, 1.0, under);
+            n2 = select(n2, select(water_ior, 1.0, missed), under);
+            beyond = select(select(beyond, UNDER, overhung), WATER, under);
+            out = select(out & !overhung, missed, under);
+        }
         let c = choose(dir, nrm, n1, n2);
         blend_minor(blend, &colour, &weight, p, c, water, wet);
         if (ANTIALIAS) {
@@ -238,8 +261,11 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
             if (out) {
                 done = true;
             } else {
-                if ((beyond == WATER) | (beyond == WATER_IN)) {
+                // Into a bead from under its overhang: the bead it was under.
+                if (!under & ((beyond == WATER) | (beyond == WATER_IN) | (beyond == UNDER))) {
                     cap = hit;
+                }
+                if ((beyond == WATER) | (beyond == WATER_IN)) {
                     wet = true;
                 }
                 medium = beyond;

@@ -48,6 +48,11 @@ impl Cap {
         }
     }
 
+    /// Whether `(a, b)` lies on its footprint.
+    pub fn covers(&self, a: f32, b: f32) -> bool {
+        (a - self.a).powi(2) + (b - self.b).powi(2) <= self.foot * self.foot
+    }
+
     /// Height of the cap's surface above S2 at `(a, b)`, if the point is on
     /// its footprint.
     pub fn height_at(&self, a: f32, b: f32) -> Option<f32> {
@@ -154,6 +159,35 @@ impl CapGrid {
                     if let Some(h) = cap.height_at(a, b) {
                         if best.map_or(true, |(_, bh)| h > bh) {
                             best = Some((cap, h));
+                        }
+                    }
+                }
+            }
+        }
+        best.map(|(c, _)| c)
+    }
+
+    /// The cap standing at `(a, b)` (`highest_at`), or else a bead past 90°
+    /// whose sphere overhangs the point, the one whose footprint's edge is
+    /// nearest: a ray leaving S2 there into the air may meet it from below
+    /// (as the caps texture names it, `shaders/caps.wgsl`).
+    pub fn standing_or_over(&self, a: f32, b: f32) -> Option<&Cap> {
+        if let Some(c) = self.highest_at(a, b) {
+            return Some(c);
+        }
+        let c = (a / self.cell).floor() as i64;
+        let r = (b / self.cell).floor() as i64;
+        let mut best: Option<(&Cap, f32)> = None;
+        for rr in (r - 1).max(0)..=(r + 1).min(self.rows as i64 - 1) {
+            for cc in (c - 1).max(0)..=(c + 1).min(self.cols as i64 - 1) {
+                let k = rr as usize * self.cols + cc as usize;
+                for &n in &self.items[self.start[k] as usize..self.start[k + 1] as usize] {
+                    let cap = &self.caps[n as usize];
+                    let d2 = (a - cap.a).powi(2) + (b - cap.b).powi(2);
+                    if cap.z0 > 0.0 && d2 <= cap.r * cap.r {
+                        let gap = d2.sqrt() - cap.foot;
+                        if best.map_or(true, |(_, g)| gap < g) {
+                            best = Some((cap, gap));
                         }
                     }
                 }

@@ -117,7 +117,8 @@ pub fn quad(view: &View, pane: &Pane, c: &Cap, width: u32, height: u32) -> [Vec2
         Vec2::new(-1.0, 1.0),
         Vec2::new(1.0, 1.0),
     ];
-    let h = c.foot + SLACK_CM;
+    // A bead past 90° is seen out to its sphere's shadow (`Cap::extent`).
+    let h = c.extent() + SLACK_CM;
     let centre = pane.to_world(c.a, c.b, pane.thickness_cm);
     // The S1 point for the centre: first on the straight line to it.
     let dn = (centre - eye).dot(n);

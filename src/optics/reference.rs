@@ -56,8 +56,10 @@ impl SurfaceGrids {
         sim: &Simulation,
         cuboid: &Cuboid,
     ) -> Tracer<'a, impl Fn(f32, f32) -> Option<Cap> + 'a> {
-        let mut tracer = Tracer::new(view, self.pane, linear, |a, b| self.outer.highest_at(a, b).copied())
-            .with_wipers(sim.wiper_blades(), super::wipers::sky_light(cuboid));
+        let mut tracer = Tracer::new(view, self.pane, linear, |a, b| {
+            self.outer.standing_or_over(a, b).copied()
+        })
+        .with_wipers(sim.wiper_blades(), super::wipers::sky_light(cuboid));
         tracer.inner = self.inner.as_ref();
         tracer.outer = Some(&self.outer);
         tracer.cover_reach = super::coverage::COVER_PITCHES * sim.params().pitch_cm;

@@ -486,6 +486,12 @@ impl<Q: Fn(f32, f32) -> Option<Cap>> Walk<'_, '_, Q> {
             (true, true) => (t.caps_at)(a, b),
             (true, false) => t.inner_cap(a, b).map(|(cap, _)| cap),
         };
+        // A bead past 90° overhangs the glass beyond its footprint: there
+        // the ray leaves S2 into the air under it, and may meet it from below.
+        let (cap, over) = match cap {
+            Some(c) if toward_s2 && !c.covers(a, b) => (None, Some(c)),
+            c => (c, None),
+        };
         let n2 = if cap.is_some() { glass.water_ior } else { 1.0 };
         let (surface, normal) = if toward_s2 { (Surface::S2, -n) } else { (Surface::S1, n) };
         if !self.cross(surface, p, normal, glass.ior, n2) {
@@ -500,8 +506,30 @@ impl<Q: Fn(f32, f32) -> Option<Cap>> Walk<'_, '_, Q> {
                     Medium::WaterIn(cap)
                 })
             }
-            None => Next::End { room: !toward_s2 },
+            None => match over {
+                Some(c) => self.under_overhang(c),
+                None => Next::End { room: !toward_s2 },
+            },
         }
+    }
+
+    /// In the air just beyond S2, under bead `cap`'s overhang: into it
+    /// through its sphere where the ray meets it, else out to the street.
+    fn under_overhang(&mut self, cap: Cap) -> Next {
+        let t = self.tracer;
+        let centre = t.pane.to_world(cap.a, cap.b, t.pane.thickness_cm + cap.z0);
+        let (roots, disc) = sphere_roots(self.pos, self.dir, centre, cap.r);
+        if disc < 0.0 || roots.0 <= 0.0 {
+            return Next::End { room: false };
+        }
+        let p = self.pos + roots.0 * self.dir;
+        let normal = ((p - centre) / cap.r).normalize();
+        self.cap_r = cap.r;
+        if !self.cross(Surface::Cap, p, normal, 1.0, t.view.glass.water_ior) {
+            return Next::End { room: false };
+        }
+        self.info.entered_water = true;
+        Next::Go(Medium::Water(cap))
     }
 
     /// In a droplet on S2 (`outer`), or on S1 in the room: back into the

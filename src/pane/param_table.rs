@@ -6,7 +6,7 @@
 //! docs/api.md's table are all made from it (`pane::spec`).
 
 use crate::optics::lens::{MAX_APERTURE_CM, MAX_FOCUS_CM, MIN_FOCUS_CM};
-use crate::sim::coating::{CUSTOM, PAPER_GLASS, TREATED};
+use crate::sim::coating::{CUSTOM, PAPER_GLASS, SUPERHYDROPHOBIC, TREATED};
 use crate::sim::{Params, Retention, MAX_TURN_DEG, MAX_WIND_KMH};
 
 /// A parameter's type.
@@ -212,6 +212,7 @@ pub const WIPERS: &[(&str, &str)] = &[
 pub const COATINGS: &[(&str, &str)] = &[
     (PAPER_GLASS.name, PAPER_GLASS.doc),
     (TREATED.name, TREATED.doc),
+    (SUPERHYDROPHOBIC.name, SUPERHYDROPHOBIC.doc),
     (CUSTOM, "angles or residual water of your own"),
 ];
 pub const RETENTIONS: &[(&str, &str)] = &[

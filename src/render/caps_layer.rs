@@ -63,7 +63,8 @@ pub(super) struct CapsLayer {
 /// texture (or has a NaN edge: then only full redraws draw it).
 fn tile_box(c: &Cap, texel: (f32, f32), size: (u32, u32), widen: f32) -> Option<[usize; 4]> {
     let Cap { a, b, r, z0, .. } = *c;
-    let reach = (r * r - z0 * z0).max(0.0).sqrt() + widen * 1.001;
+    // As shaders/caps.wgsl: a bead past 90° out to its sphere's shadow.
+    let reach = ((r * r - z0 * z0).max(0.0).sqrt() + widen * 1.001).max(if z0 > 0.0 { r * 1.001 } else { 0.0 });
     let lo = |p: f32, t: f32| (p / t).floor() - 1.0;
     let hi = |p: f32, t: f32| (p / t).floor() + 1.0;
     let (x0, x1) = (lo(a - reach, texel.0), hi(a + reach, texel.0));

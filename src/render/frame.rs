@@ -57,6 +57,11 @@ impl Renderer {
             lens: view.camera.aperture_cm > 0.0,
             wipers: !blades.is_empty(),
             antialias: self.antialias,
+            // A cap's sphere stands above S2 (z0 > 0) where its angle is past 90°.
+            overhang: {
+                let p = sim.params();
+                p.contact_angle_deg.max(p.advancing_angle_deg).max(p.receding_angle_deg) > 90.0
+            },
         };
         let blade_marks = footprints::blade_marks(&pane, &blades, view.camera.eye).collect();
         let spans = SpanSources {

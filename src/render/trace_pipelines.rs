@@ -40,10 +40,12 @@ pub(super) struct TraceFeatures {
     pub wipers: bool,
     /// Anti-aliased (`optics::Sampling::Covered`).
     pub antialias: bool,
+    /// Beads past 90°, overhanging the glass beyond their footprints.
+    pub overhang: bool,
 }
 
 impl TraceFeatures {
-    pub fn constants(self) -> [(&'static str, f64); 6] {
+    pub fn constants(self) -> [(&'static str, f64); 7] {
         let f = |b: bool| if b { 1.0 } else { 0.0 };
         [
             ("FRESNEL_BLEND", f(self.blend)),
@@ -52,6 +54,7 @@ impl TraceFeatures {
             ("LENS", f(self.lens)),
             ("WIPERS", f(self.wipers)),
             ("ANTIALIAS", f(self.antialias)),
+            ("OVERHANG", f(self.overhang)),
         ]
     }
 }

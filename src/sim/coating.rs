@@ -14,10 +14,9 @@
 //!   `m_max` = 0.1 mg a point (`m_min` = 0.01 mg, `w2` = 0.01): chosen, not
 //!   measured, so that a bead loses under 0.5 % of its mass a row and runs
 //!   off without a stream behind it, leaving specks a running bead sweeps up.
-//!
-//! A superhydrophobic coating (θ over 150°) waits for the renderer to draw
-//! the part of a bead that overhangs its contact circle: at 160° the circle
-//! is a third of the bead's width.
+//! - **Superhydrophobic** (textured coatings, θ over 150°, almost no
+//!   hysteresis): θ = 160°, θ_A = 162°, θ_R = 157°; a 20 µL bead rolls at
+//!   under 1°. Residual water a tenth of the treated glass's.
 
 use super::{Params, Retention};
 
@@ -49,7 +48,15 @@ pub const TREATED: Coating = Coating {
     residual: [1.0e-5, 1.0e-4, 0.01],
 };
 
-pub const COATINGS: [Coating; 2] = [PAPER_GLASS, TREATED];
+pub const SUPERHYDROPHOBIC: Coating = Coating {
+    name: "superhydrophobic",
+    doc: "superhydrophobic (θ 160°)",
+    retention: Retention::Furmidge,
+    angles_deg: [160.0, 162.0, 157.0],
+    residual: [1.0e-6, 1.0e-5, 0.01],
+};
+
+pub const COATINGS: [Coating; 3] = [PAPER_GLASS, TREATED, SUPERHYDROPHOBIC];
 
 /// What `Coating::of` reads where the values are no coating's.
 pub const CUSTOM: &str = "custom";
