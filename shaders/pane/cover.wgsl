@@ -107,14 +107,15 @@ fn cover_at(xy: vec2<f32>) -> Cover {
     best.offset = vec2<f32>(0.0);
     if (k2.z > 0.0) {
         let centre = (vec2<f32>(q2) + vec2<f32>(0.5)) * texel + k2.xy;
-        best = cover_of(centre, sqrt(max(k2.z * k2.z - k2.w * k2.w, 0.0)), c.s2, e1[1], e2[1]);
+        // A bead past 90° (w > 0) is seen out to its sphere's equator.
+        best = cover_of(centre, select(sqrt(max(k2.z * k2.z - k2.w * k2.w, 0.0)), k2.z, k2.w > 0.0), c.s2, e1[1], e2[1]);
     }
     if (INNER_CAPS) {
         let q1 = clamp(vec2<i32>(floor(c.s1 / texel)), vec2<i32>(0), last);
         let k1 = textureLoad(caps_in, q1, 0);
         if (k1.z > 0.0) {
             let centre = (vec2<f32>(q1) + vec2<f32>(0.5)) * texel + k1.xy;
-            let inner = cover_of(centre, sqrt(max(k1.z * k1.z - k1.w * k1.w, 0.0)), c.s1, e1[0], e2[0]);
+            let inner = cover_of(centre, select(sqrt(max(k1.z * k1.z - k1.w * k1.w, 0.0)), k1.z, k1.w > 0.0), c.s1, e1[0], e2[0]);
             if (inner.share > best.share) {
                 best = inner;
             }

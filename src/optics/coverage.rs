@@ -71,7 +71,8 @@ pub fn cover(cap: &Cap, pixel: &PixelOnGlass) -> Covered {
     let (wa, wb) = (pixel.e1.dot(n).abs(), pixel.e2.dot(n).abs());
     let half = 0.5 * (wa + wb);
     let area = pixel.e1.perp_dot(pixel.e2).abs();
-    let foot = cap.foot;
+    // A bead past 90° is seen out to its sphere's equator (`Cap::extent`).
+    let foot = cap.extent();
     if half <= 0.0 || area <= 0.0 {
         let inside = s <= foot;
         return Covered {
