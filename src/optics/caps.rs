@@ -146,24 +146,32 @@ impl CapGrid {
         &self.caps
     }
 
-    /// The cap whose surface is highest at `(a, b)`, if any covers it.
-    pub fn highest_at(&self, a: f32, b: f32) -> Option<&Cap> {
+    /// Calls `f` with each cap whose centre lies in the cells within `k` of
+    /// the one holding `(a, b)`, row by row.
+    #[inline]
+    fn around<'g>(&'g self, a: f32, b: f32, k: i64, mut f: impl FnMut(&'g Cap)) {
         let c = (a / self.cell).floor() as i64;
         let r = (b / self.cell).floor() as i64;
-        let mut best: Option<(&Cap, f32)> = None;
-        for rr in (r - 1).max(0)..=(r + 1).min(self.rows as i64 - 1) {
-            for cc in (c - 1).max(0)..=(c + 1).min(self.cols as i64 - 1) {
-                let k = rr as usize * self.cols + cc as usize;
-                for &n in &self.items[self.start[k] as usize..self.start[k + 1] as usize] {
-                    let cap = &self.caps[n as usize];
-                    if let Some(h) = cap.height_at(a, b) {
-                        if best.map_or(true, |(_, bh)| h > bh) {
-                            best = Some((cap, h));
-                        }
-                    }
+        for rr in (r - k).max(0)..=(r + k).min(self.rows as i64 - 1) {
+            for cc in (c - k).max(0)..=(c + k).min(self.cols as i64 - 1) {
+                let i = rr as usize * self.cols + cc as usize;
+                for &n in &self.items[self.start[i] as usize..self.start[i + 1] as usize] {
+                    f(&self.caps[n as usize]);
                 }
             }
         }
+    }
+
+    /// The cap whose surface is highest at `(a, b)`, if any covers it.
+    pub fn highest_at(&self, a: f32, b: f32) -> Option<&Cap> {
+        let mut best: Option<(&Cap, f32)> = None;
+        self.around(a, b, 1, |cap| {
+            if let Some(h) = cap.height_at(a, b) {
+                if best.map_or(true, |(_, bh)| h > bh) {
+                    best = Some((cap, h));
+                }
+            }
+        });
         best.map(|(c, _)| c)
     }
 
@@ -175,24 +183,16 @@ impl CapGrid {
         if let Some(c) = self.highest_at(a, b) {
             return Some(c);
         }
-        let c = (a / self.cell).floor() as i64;
-        let r = (b / self.cell).floor() as i64;
         let mut best: Option<(&Cap, f32)> = None;
-        for rr in (r - 1).max(0)..=(r + 1).min(self.rows as i64 - 1) {
-            for cc in (c - 1).max(0)..=(c + 1).min(self.cols as i64 - 1) {
-                let k = rr as usize * self.cols + cc as usize;
-                for &n in &self.items[self.start[k] as usize..self.start[k + 1] as usize] {
-                    let cap = &self.caps[n as usize];
-                    let d2 = (a - cap.a).powi(2) + (b - cap.b).powi(2);
-                    if cap.z0 > 0.0 && d2 <= cap.r * cap.r {
-                        let gap = d2.sqrt() - cap.foot;
-                        if best.map_or(true, |(_, g)| gap < g) {
-                            best = Some((cap, gap));
-                        }
-                    }
+        self.around(a, b, 1, |cap| {
+            let d2 = (a - cap.a).powi(2) + (b - cap.b).powi(2);
+            if cap.z0 > 0.0 && d2 <= cap.r * cap.r {
+                let gap = d2.sqrt() - cap.foot;
+                if best.map_or(true, |(_, g)| gap < g) {
+                    best = Some((cap, gap));
                 }
             }
-        }
+        });
         best.map(|(c, _)| c)
     }
 
@@ -203,22 +203,14 @@ impl CapGrid {
         if let Some(c) = self.highest_at(a, b) {
             return Some(c);
         }
-        let c = (a / self.cell).floor() as i64;
-        let r = (b / self.cell).floor() as i64;
         let k = 1 + (reach / self.cell).ceil() as i64;
         let mut best: Option<(&Cap, f32)> = None;
-        for rr in (r - k).max(0)..=(r + k).min(self.rows as i64 - 1) {
-            for cc in (c - k).max(0)..=(c + k).min(self.cols as i64 - 1) {
-                let i = rr as usize * self.cols + cc as usize;
-                for &n in &self.items[self.start[i] as usize..self.start[i + 1] as usize] {
-                    let cap = &self.caps[n as usize];
-                    let gap = ((a - cap.a).powi(2) + (b - cap.b).powi(2)).sqrt() - cap.foot;
-                    if gap <= reach && best.map_or(true, |(_, g)| gap < g) {
-                        best = Some((cap, gap));
-                    }
-                }
+        self.around(a, b, k, |cap| {
+            let gap = ((a - cap.a).powi(2) + (b - cap.b).powi(2)).sqrt() - cap.foot;
+            if gap <= reach && best.map_or(true, |(_, g)| gap < g) {
+                best = Some((cap, gap));
             }
-        }
+        });
         best.map(|(c, _)| c)
     }
 }

@@ -1,5 +1,5 @@
 // End-to-end: the example pages: two elements on one page (teaching.html)
-// and the lesson (lesson.html), whose four panes start one after another.
+// and the lesson (lesson.html), whose six panes start one after another.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { out, panesProgress, useBrowser, waitFor, waitSteps } from './helpers.mjs';
@@ -21,7 +21,7 @@ test('two elements embed on one page, each independent', async () => {
   await page.close();
 });
 
-// The lesson's four panes start on the page's one thread: the wasm build is
+// The lesson's first four panes start on the page's one thread: the wasm build is
 // compiled, then each pane makes its GPU pipelines (WGSL translated and
 // compiled by SwiftShader), while the panes already started draw their
 // frames in software. On a busy machine that takes minutes, not seconds; so
@@ -35,7 +35,7 @@ const drawn = (k) => document.querySelectorAll('rain-pane')[k].stats().frames >=
 for (const backend of ['webgl2', 'webgpu']) {
   test(`${backend}: the lesson page: its three steps through the public API, with live plots`, async () => {
     const { page, errors } = await open(`examples/lesson.html?backend=${backend}`, { width: 1000, height: 1600 },
-      () => document.querySelectorAll('rain-pane').length === 4);
+      () => document.querySelectorAll('rain-pane').length === PANES + 2);
     // Clicks wait for the buttons to hold still over two animation frames, and
     // a frame draws four panes in software.
     page.setDefaultTimeout(120000);
@@ -74,6 +74,20 @@ for (const backend of ['webgl2', 'webgpu']) {
     await waitFor(page, () => !document.querySelector('#rims').shadowRoot.querySelector('.inspector').hidden, { progress: panesProgress, what: 'the inspector shown' });
     // Drawn by a timer once a second, however late the timer runs.
     await waitFor(page, () => document.querySelector('#ledger-plot svg') !== null, { progress: panesProgress, what: 'the ledger plot' });
+    // 4. Below the fold: the two coatings' panes start once scrolled to.
+    await page.locator('#coat-run').scrollIntoViewIfNeeded();
+    for (const k of [PANES, PANES + 1]) {
+      await waitFor(page, started, { arg: k, progress: panesProgress, stallMs: 180000, what: `the lesson's pane ${k} started` });
+      await waitFor(page, drawn, { arg: k, progress: panesProgress, what: `the lesson's pane ${k} drew a frame` });
+    }
+    await waitFor(page, () => window.lesson.steps.includes(4), { progress: panesProgress, what: 'step 4 wired' });
+    assert.deepEqual(await page.evaluate(() => ['paper-glass', 'treated-glass'].map((id) => document.getElementById(id).params().coating)), ['paper', 'treated']);
+    await page.click('#coat-run');
+    const { paper, treated } = await page.evaluate(() => window.lesson.coatings);
+    assert.ok(paper.fedMass > 0.1 && Math.abs(treated.fedMass / paper.fedMass - 1) < 0.2, `rain on both: ${paper.fedMass} and ${treated.fedMass} g`);
+    assert.ok(treated.drainedMass > paper.drainedMass + 0.1, `treated glass sheds the rain: ${treated.drainedMass} g against ${paper.drainedMass} g`);
+    assert.ok(treated.totalMass < paper.totalMass, `and keeps less of it: ${treated.totalMass} g against ${paper.totalMass} g`);
+    assert.match(await page.locator('#coat-note').textContent(), /treated glass/);
     await page.screenshot({ path: `${out}/lesson-${backend}.png`, fullPage: true });
     assert.deepEqual(errors, []);
     await page.close();
