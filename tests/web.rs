@@ -68,15 +68,24 @@ fn read_canvas(src: &web_sys::HtmlCanvasElement) -> Vec<u8> {
 }
 
 async fn app_matches_reference(backend: &str) -> RainApp {
+    app_on_glass_matches_reference(backend, "fig11", "paper", 600.0).await
+}
+
+/// `preset` on `coating`'s glass after `steps` steps, against the CPU
+/// reference.
+async fn app_on_glass_matches_reference(backend: &str, preset: &str, coating: &str, steps: f64) -> RainApp {
     let (w, h) = (256u32, 198u32);
     let c = canvas(w, h);
-    let mut app = create_app_for_tests(c, backend, "fig11", "test")
+    let mut app = create_app_for_tests(c, backend, preset, "test")
         .await
         .unwrap_or_else(|e| panic!("{backend}: {e}"));
     assert_eq!(app.backend(), backend);
+    let o = js_sys::Object::new();
+    js_sys::Reflect::set(&o, &"coating".into(), &coating.into()).unwrap();
+    app.set_params(o.into()).map_err(|_| "coating").unwrap();
     app.resize(w as f64, h as f64).map_err(|_| "resize").unwrap();
     // Let the preset's water run a while, then stop it for the comparison.
-    app.step(600.0).map_err(|_| "step").unwrap();
+    app.step(steps).map_err(|_| "step").unwrap();
     app.pause();
     assert!(app.simulation().wet_count() >= 200);
     for _ in 0..3 {
@@ -117,6 +126,20 @@ async fn webgl2_app_renders_what_the_reference_renders() {
         .as_string()
         .unwrap();
     assert_eq!(backend, "webgl2");
+}
+
+/// Beads past 90° (a superhydrophobic coating, θ = 160°: each bead more
+/// than half a sphere, seen out to its equator) on WebGL2, and on WebGPU
+/// where the engine has it.
+#[wasm_bindgen_test]
+async fn beads_past_90_degrees_render_what_the_reference_renders() {
+    // Fig. 10's water scattered in advance, a step in: on this glass it all
+    // runs at once, and is soon gone.
+    app_on_glass_matches_reference("webgl2", "fig10", "superhydrophobic", 1.0).await;
+    let gpu = js_sys::Reflect::get(&web_sys::window().unwrap().navigator(), &"gpu".into()).unwrap();
+    if !gpu.is_undefined() {
+        app_on_glass_matches_reference("webgpu", "fig10", "superhydrophobic", 1.0).await;
+    }
 }
 
 /// Where the engine has WebGPU (feature detection, not the user agent):
