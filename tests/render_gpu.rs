@@ -538,6 +538,7 @@ fn a_bead_past_90_degrees_is_drawn_out_to_its_spheres_width_on_both_paths() {
     // 0.5 g: at 90° a half sphere 1.24 cm wide; at 160° a sphere 0.99 cm
     // wide standing on a contact circle of 0.34 cm.
     let (cpu90, gpu90, dry) = bead(90.0);
+    let (cpu110, gpu110, _) = bead(110.0);
     let (cpu160, gpu160, _) = bead(160.0);
     if std::env::var_os("RAINPANE_SAVE_RENDERS").is_some() {
         save_failure("bead-dry", &dry, &cpu90);
@@ -549,7 +550,7 @@ fn a_bead_past_90_degrees_is_drawn_out_to_its_spheres_width_on_both_paths() {
         (0.69..0.89).contains(&ratio),
         "160° against 90°: {w160} and {w90} pixels (sphere 0.79, contact circle 0.27)"
     );
-    for (name, gpu, cpu) in [("bead-90", &gpu90, &cpu90), ("bead-160", &gpu160, &cpu160)] {
+    for (name, gpu, cpu) in [("bead-90", &gpu90, &cpu90), ("bead-110", &gpu110, &cpu110), ("bead-160", &gpu160, &cpu160)] {
         let d = diff(gpu, cpu);
         eprintln!(
             "{name}: mean {:.3}/255, p99 {}/255, max {}/255; width {}",
