@@ -28,6 +28,7 @@ test('two elements embed on one page, each independent', async () => {
 // each pane's start and first frame are awaited on their own, failing only
 // when the page stops making progress, and simulated time is driven with
 // step(), never waited for.
+// The first four (steps 1–3); the two of step 4 lie below the fold.
 const PANES = 4;
 const started = (k) => Boolean(document.querySelectorAll('rain-pane')[k]?.ready);
 const drawn = (k) => document.querySelectorAll('rain-pane')[k].stats().frames >= 1;
@@ -35,7 +36,7 @@ const drawn = (k) => document.querySelectorAll('rain-pane')[k].stats().frames >=
 for (const backend of ['webgl2', 'webgpu']) {
   test(`${backend}: the lesson page: its three steps through the public API, with live plots`, async () => {
     const { page, errors } = await open(`examples/lesson.html?backend=${backend}`, { width: 1000, height: 1600 },
-      () => document.querySelectorAll('rain-pane').length === PANES + 2);
+      () => document.querySelectorAll('rain-pane').length === 6);
     // Clicks wait for the buttons to hold still over two animation frames, and
     // a frame draws four panes in software.
     page.setDefaultTimeout(120000);
@@ -98,7 +99,7 @@ for (const backend of ['webgl2', 'webgpu']) {
 // pane as that pane starts, while the panes far below the fold still rest.
 test('the lesson from the top: step 1 plots and puts its droplet while the panes below rest', async () => {
   const { page, errors } = await open('examples/lesson.html', { width: 1280, height: 900 },
-    () => document.querySelectorAll('rain-pane').length === 4);
+    () => document.querySelectorAll('rain-pane').length === 6);
   await waitFor(page, () => window.lesson?.steps.includes(1), { progress: panesProgress, stallMs: 180000, what: 'step 1 wired to its pane' });
   assert.ok(await page.locator('#mcs-plot svg polyline').count() >= 1, 'the m_c^s(φ) plot');
   const fed = await page.evaluate(() => window.lesson.panes[0].stats().fedMass);
