@@ -498,6 +498,10 @@ const STILLS: &[(&str, &str)] = &[
         "fig12-coating-treated",
         "--preset fig12 --scene day --seconds 8 --coating treated",
     ),
+    (
+        "fig12-treated-100kmh",
+        "--preset fig12 --scene day --seconds 8 --coating treated --wind 100",
+    ),
     ("lattice-fig8", "--preset fig8 --view lattice"),
     ("lattice-fig9", "--preset fig9 --view lattice"),
     ("lattice-fig10", "--preset fig10 --view lattice"),
