@@ -550,7 +550,11 @@ fn a_bead_past_90_degrees_is_drawn_out_to_its_spheres_width_on_both_paths() {
         (0.69..0.89).contains(&ratio),
         "160° against 90°: {w160} and {w90} pixels (sphere 0.79, contact circle 0.27)"
     );
-    for (name, gpu, cpu) in [("bead-90", &gpu90, &cpu90), ("bead-110", &gpu110, &cpu110), ("bead-160", &gpu160, &cpu160)] {
+    for (name, gpu, cpu) in [
+        ("bead-90", &gpu90, &cpu90),
+        ("bead-110", &gpu110, &cpu110),
+        ("bead-160", &gpu160, &cpu160),
+    ] {
         let d = diff(gpu, cpu);
         eprintln!(
             "{name}: mean {:.3}/255, p99 {}/255, max {}/255; width {}",
