@@ -97,6 +97,9 @@ pub fn cap_of(d: &crate::sim::Droplet, seed: u64, pitch: f32) -> Option<Cap> {
 /// surface is highest at a point (the union of overlapping caps, §2.3).
 pub struct CapGrid {
     caps: Vec<Cap>,
+    /// Whether any cap is past 90° (its sphere overhangs its footprint):
+    /// else `standing_or_over` has no overhang to look for.
+    overhangs: bool,
     cell: f32,
     cols: usize,
     rows: usize,
@@ -133,6 +136,7 @@ impl CapGrid {
             fill[k] += 1;
         }
         CapGrid {
+            overhangs: caps.iter().any(|c| c.z0 > 0.0),
             caps,
             cell,
             cols,
@@ -180,8 +184,9 @@ impl CapGrid {
     /// nearest: a ray leaving S2 there into the air may meet it from below
     /// (as the caps texture names it, `shaders/caps.wgsl`).
     pub fn standing_or_over(&self, a: f32, b: f32) -> Option<&Cap> {
-        if let Some(c) = self.highest_at(a, b) {
-            return Some(c);
+        let standing = self.highest_at(a, b);
+        if standing.is_some() || !self.overhangs {
+            return standing;
         }
         let mut best: Option<(&Cap, f32)> = None;
         self.around(a, b, 1, |cap| {

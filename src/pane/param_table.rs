@@ -270,7 +270,7 @@ pub const TABLE: &[Spec] = &[
         "seed",
         Kind::Integer {
             min: 0.0,
-            max: 9_007_199_254_740_991.0,
+            max: super::checks::MAX_SEED,
         },
         "The random seed the water starts from (reset(seed) later)",
     )
