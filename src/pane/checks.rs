@@ -6,8 +6,7 @@ use super::error::{refuse, PaneError};
 use super::Background;
 use crate::sim::Preset;
 
-/// The largest seed a page can give exactly (2^53 − 1).
-pub const MAX_SEED: f64 = 9_007_199_254_740_991.0;
+pub use super::param_table::MAX_SEED;
 
 /// A seed: a whole number in `0..=MAX_SEED`.
 pub fn whole_seed(seed: f64) -> Option<u64> {

@@ -252,6 +252,9 @@ pub const TILTS: &[(&str, &str)] = &[("off", "off"), ("device", "from how the ph
 pub const MOTIONS: &[(&str, &str)] = &[("auto", "as the visitor's system asks"), ("always", "always running")];
 pub const SCALES: &[(&str, &str)] = &[("auto", "within the frame budget"), ("full", "the device's pixels")];
 
+/// The largest seed a page can give exactly (2^53 − 1).
+pub const MAX_SEED: f64 = 9_007_199_254_740_991.0;
+
 const DEG: &str = "°";
 const TURN: f64 = MAX_TURN_DEG as f64;
 
@@ -270,7 +273,7 @@ pub const TABLE: &[Spec] = &[
         "seed",
         Kind::Integer {
             min: 0.0,
-            max: super::checks::MAX_SEED,
+            max: MAX_SEED,
         },
         "The random seed the water starts from (reset(seed) later)",
     )
