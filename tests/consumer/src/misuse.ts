@@ -6,6 +6,7 @@ export function misuse(pane: RainPaneElement): void {
   pane.setParams({ angle: '35' }); // misuse: TS2322
   pane.setParams({ angel: 35 }); // misuse: TS2561
   pane.setParams({ wiper: 'fast' }); // misuse: TS2322
+  pane.setParams({ coating: 'teflon' }); // misuse: TS2322
   pane.addEventListener('ready', (e) => e.detail.bakcend); // misuse: TS2551
   pane.step('5'); // misuse: TS2345
   pane.ready = true; // misuse: TS2540

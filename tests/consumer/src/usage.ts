@@ -8,6 +8,7 @@ export function exercise(pane: RainPaneElement): void {
   pane.setParams(p); // a round trip: changes nothing
   pane.setParams({ angle: 80, rainRate: 900, wiper: 'off', w1: [0.8, 1, 0.8], view: 'rendered', rule: 'paper' });
   pane.setParams({ humidity: 0.2 }, { source: 'url' });
+  pane.setParams({ coating: 'treated', retention: 'furmidge', thetaR: 90 });
   const s: RainPaneStats = pane.stats();
   const frames: number = s.frames;
   const backend: 'webgpu' | 'webgl2' | 'none' = s.backend;
