@@ -44,7 +44,12 @@
 //! grows with the droplet, `G m^(1/3)` for `m_c^s(90°) g`, and the rules
 //! above compare `|F|` with it.
 //!
-//! With `roll_deg = 0`, `wind_kmh = 0` and the paper's retention the
+//! On curved glass (`sim::curve`) gravity's share is each lattice point's
+//! own: `g sin φ(i, j) · ĝ(i, j)` from the glass's normal there, and the
+//! rules above take it point by point; a move's advance along `F̂` is its
+//! length on the glass (`Heading::stretch`).
+//!
+//! With `roll_deg = 0`, `wind_kmh = 0`, flat glass and the paper's retention the
 //! simulation does not use any of this: it runs the paper's arithmetic
 //! exactly (`Params::paper_force`).
 //!
@@ -60,9 +65,11 @@
 //! (25.7 m/s at 10 µL, 11.9 m/s at 100 µL); measured ones fall more slowly,
 //! since a bigger drop's longer contact line also holds it more strongly.
 
+use super::curve::{world_down, Patch};
 use super::retention::grip_per_mass_1_3;
 use super::shape::droplet_radius;
 use super::{Params, Retention};
+use std::sync::Arc;
 
 /// g, cm/s².
 pub const GRAVITY: f64 = 981.0;
@@ -136,6 +143,8 @@ pub struct Force {
     furmidge: bool,
     /// The heaviest droplet that can rest, g (at most 2).
     largest_resting: f64,
+    /// Curved glass: its patch and world down in the pane's frame.
+    curved: Option<(Arc<Patch>, [f64; 3])>,
 }
 
 /// What the generalised eq. 1, 2, 5 and 7 need of one droplet's force.
@@ -151,6 +160,9 @@ pub struct Heading {
     pub angle_deg: f64,
     /// The neighbour nearest `F̂` (index into `NEIGHBOURS`).
     pub nearest: usize,
+    /// One lattice step along `i` and along `j` on the glass, in pitches
+    /// (1 but where a curved pane's cells shrink).
+    pub stretch: [f64; 2],
 }
 
 impl Force {
@@ -193,7 +205,45 @@ impl Force {
             windy,
             furmidge,
             largest_resting,
+            curved: None,
         }
+    }
+
+    /// The force field of `p` over a `width × height` lattice: on curved
+    /// glass gravity's share is each point's own.
+    pub fn over(p: &Params, width: usize, height: usize) -> Force {
+        let mut f = Force::new(p);
+        let Some(patch) = Patch::new(p, width, height) else {
+            return f;
+        };
+        let down = world_down(p);
+        f.paper = false;
+        // The flattest point holds the heaviest resting droplet; a coarse
+        // grid with the edges finds it on these smooth shapes.
+        let lines = |n: usize| (0..n).step_by(8).chain([n - 1]);
+        let flattest = lines(width)
+            .flat_map(|i| lines(height).map(move |j| (i, j)))
+            .map(|(i, j)| {
+                let (g, _) = patch.gravity_at(i, j, down);
+                g[0].hypot(g[1])
+            })
+            .fold(f64::INFINITY, f64::min);
+        if !f.windy {
+            f.largest_resting = if flattest < 1e-9 {
+                2.0
+            } else if f.furmidge {
+                furmidge_critical_mass(p, flattest).min(2.0)
+            } else {
+                (p.static_critical_mass as f64 / flattest).min(2.0)
+            };
+        }
+        f.curved = Some((Arc::new(patch), down));
+        f
+    }
+
+    /// The glass's patch, where it is curved.
+    pub fn patch(&self) -> Option<&Patch> {
+        self.curved.as_ref().map(|(p, _)| p.as_ref())
     }
 
     /// The contact line's grip on `m` grams from one of the two holds.
@@ -224,11 +274,58 @@ impl Force {
 
     /// `F` on a droplet of `m` grams, dyn, as (i, j).
     pub fn on(&self, m: f64) -> [f64; 2] {
+        self.on_with(self.gravity, m)
+    }
+
+    /// `heading` at lattice point `(i, j)`: on curved glass, with that
+    /// point's own share of gravity.
+    #[inline]
+    pub fn heading_at(&self, i: usize, j: usize, m: f64) -> Heading {
+        let Some((patch, down)) = &self.curved else {
+            return self.heading(m);
+        };
+        let (g, stretch) = patch.gravity_at(i, j, *down);
+        let local = [GRAVITY * g[0], GRAVITY * g[1]];
+        let f = if self.windy {
+            self.on_with(local, m)
+        } else {
+            [local[0] * m, local[1] * m]
+        };
+        let magnitude = f[0].hypot(f[1]);
+        let dir = if magnitude > 1e-12 {
+            [f[0] / magnitude, f[1] / magnitude]
+        } else {
+            self.down
+        };
+        let s = if self.windy {
+            if m > 0.0 {
+                magnitude / (m * GRAVITY)
+            } else {
+                0.0
+            }
+        } else {
+            g[0].hypot(g[1])
+        };
+        Heading {
+            stretch,
+            ..Self::heading_of(dir, magnitude, s)
+        }
+    }
+
+    /// `F` on `m` grams with gravity's share `gravity` (dyn per g) and
+    /// this wind.
+    fn on_with(&self, gravity: [f64; 2], m: f64) -> [f64; 2] {
         let m23 = if m > 0.0 { m.cbrt() * m.cbrt() } else { 0.0 };
-        [
-            self.gravity[0] * m + self.wind[0] * m23,
-            self.gravity[1] * m + self.wind[1] * m23,
-        ]
+        [gravity[0] * m + self.wind[0] * m23, gravity[1] * m + self.wind[1] * m23]
+    }
+
+    /// Eq. 1 at `(i, j)`: whether resting water of `m` grams starts to run.
+    pub fn starts_at(&self, i: usize, j: usize, m: f64) -> bool {
+        if self.curved.is_some() {
+            self.heading_at(i, j, m).magnitude > self.grip(self.hold_static, m)
+        } else {
+            self.starts(m)
+        }
     }
 
     pub fn heading(&self, m: f64) -> Heading {
@@ -247,6 +344,10 @@ impl Force {
             let s = self.sin_phi as f64;
             (self.down, m * GRAVITY * s, s)
         };
+        Self::heading_of(dir, magnitude, s)
+    }
+
+    fn heading_of(dir: [f64; 2], magnitude: f64, s: f64) -> Heading {
         let angle_deg = dir[0].atan2(dir[1]).to_degrees();
         let nearest = ((angle_deg / 45.0).round() as i64).rem_euclid(8) as usize;
         Heading {
@@ -255,6 +356,7 @@ impl Force {
             s,
             angle_deg,
             nearest,
+            stretch: [1.0, 1.0],
         }
     }
 
@@ -270,7 +372,7 @@ impl Force {
     /// Eq. 7's condition on the force (beside no water ahead): `|F|` below
     /// the dynamic retention.
     pub fn slows(&self, m: f64, h: &Heading) -> bool {
-        if self.windy || self.furmidge {
+        if self.windy || self.furmidge || self.curved.is_some() {
             h.magnitude < self.grip(self.hold_dynamic, m)
         } else {
             m < self.mcd_phi
@@ -315,7 +417,7 @@ pub fn delta_deg(h: &Heading, n: usize) -> f64 {
 /// How far a move to neighbour `n` advances along `F̂`, in pitches.
 pub fn advance(h: &Heading, n: usize) -> f32 {
     let (di, dj) = NEIGHBOURS[n];
-    (di as f64 * h.dir[0] + dj as f64 * h.dir[1]) as f32
+    (di as f64 * h.stretch[0] * h.dir[0] + dj as f64 * h.stretch[1] * h.dir[1]) as f32
 }
 
 #[cfg(test)]

@@ -7,6 +7,7 @@
 
 mod affinity;
 pub mod coating;
+pub mod curve;
 mod error;
 pub mod film;
 pub mod force;
@@ -21,6 +22,7 @@ pub mod sounds;
 pub mod wiper;
 mod wiper_mode;
 
+pub use curve::{Curve, CurveAxis, Patch};
 pub use error::SimError;
 pub use film::Film;
 pub use params::{Params, DEFAULT_PITCH_CM, MAX_TURN_DEG, MAX_WIND_KMH};

@@ -19,6 +19,7 @@
 //!   `w1(φ, ±1) = 1 − (1 − w1(90°, ±1)) · sin φ`, `w1(φ, 0) = w1(90°, 0)`;
 //! - at φ = 0 nothing runs (the critical masses are infinite).
 
+pub use super::curve::{Curve, CurveAxis};
 pub use super::retention::Retention;
 pub use super::wiper_mode::WiperMode;
 use super::SimError;
@@ -143,6 +144,17 @@ pub struct Params {
     /// The wind's direction on the pane, degrees, in `roll_deg`'s
     /// convention: 180 = up the pane, as over a windshield.
     pub wind_dir_deg: f32,
+
+    /// Beyond the paper: the glass's shape (`sim::curve`). Flat in Table 1
+    /// and by default.
+    pub curve: Curve,
+    /// A cylinder's radius, or a windshield's across the glass (its wrap),
+    /// cm.
+    pub curve_radius_cm: f32,
+    /// Which way a cylinder's axis runs on the pane.
+    pub curve_axis: CurveAxis,
+    /// A windshield's radius down the glass (its crown), cm.
+    pub crown_radius_cm: f32,
 }
 
 /// The fastest air over the glass `wind_kmh` takes, km/h.
@@ -212,6 +224,10 @@ impl Params {
             roll_deg: 0.0,
             wind_kmh: 0.0,
             wind_dir_deg: 180.0,
+            curve: Curve::Flat,
+            curve_radius_cm: 150.0,
+            curve_axis: CurveAxis::Down,
+            crown_radius_cm: 800.0,
         }
     }
 
@@ -249,7 +265,7 @@ impl Params {
     /// lattice, no wind. Then the simulation runs the paper's arithmetic
     /// exactly (`sim::force` covers the rest).
     pub fn paper_force(&self) -> bool {
-        self.roll_deg == 0.0 && self.wind_kmh == 0.0
+        self.roll_deg == 0.0 && self.wind_kmh == 0.0 && self.curve == Curve::Flat
     }
 
     pub(crate) fn sin_phi(&self) -> f32 {
@@ -318,12 +334,13 @@ impl Params {
     }
 
     /// Each number's bounds, in the order they are checked.
-    fn bounds(&self) -> [(&'static str, f32, Bound); 34] {
+    fn bounds(&self) -> [(&'static str, f32, Bound); 36] {
         use Bound::{In, Positive};
         const ANGLE: Bound = In(1.0, 179.0, "degrees in 1..=179");
         const UNIT: Bound = In(0.0, 1.0, "a value in 0..=1");
         const ACCEL: Bound = In(0.0, 1.0e4, "cm/s² in 0..=10000");
         const TURN: Bound = In(-3600.0, 3600.0, "finite degrees in -3600..=3600");
+        const RADIUS: Bound = In(1.0, 1.0e6, "cm in 1..=1000000");
         [
             ("angle_deg", self.angle_deg, In(0.0, 90.0, "degrees in 0..=90")),
             ("pitch_cm", self.pitch_cm, In(0.01, 10.0, "cm in 0.01..=10")),
@@ -388,6 +405,8 @@ impl Params {
             ("roll_deg", self.roll_deg, TURN),
             ("wind_kmh", self.wind_kmh, In(0.0, 500.0, "km/h in 0..=500")),
             ("wind_dir_deg", self.wind_dir_deg, TURN),
+            ("curve_radius_cm", self.curve_radius_cm, RADIUS),
+            ("crown_radius_cm", self.crown_radius_cm, RADIUS),
         ]
     }
 

@@ -234,7 +234,8 @@ impl Simulation {
         let affinity = affinity::generate(width, height, &params, seed);
         let wipers = WiperState::new(&params);
         let contact_k = contact_constants(&params);
-        let force = Force::new(&params);
+        super::curve::check_fit(&params, width, height)?;
+        let force = Force::over(&params, width, height);
         Ok(Simulation {
             width,
             height,
@@ -309,6 +310,7 @@ impl Simulation {
         }
         let pitch = params.pitch_cm;
         super::wiper::check_fit(&params, self.width as f32 * pitch, self.height as f32 * pitch)?;
+        super::curve::check_fit(&params, self.width, self.height)?;
         // New blades: what the old ones carry is left where they stand.
         // A new mode starts at once: no pause left over from intermittent.
         if params.wiper != self.params.wiper {
@@ -330,7 +332,7 @@ impl Simulation {
         }
         self.params = params;
         self.contact_k = contact_constants(&self.params);
-        self.force = Force::new(&self.params);
+        self.force = Force::over(&self.params, self.width, self.height);
         if field_changed {
             self.affinity = affinity::generate(self.width, self.height, &self.params, self.seed);
             self.affinity_edited = false;

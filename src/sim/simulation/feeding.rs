@@ -16,15 +16,36 @@ impl Simulation {
         }
         if self.params.rain_rate > 0.0 {
             let (w_cm, h_cm) = self.size_cm();
-            let area_m2 = (w_cm as f64 * h_cm as f64) * 1e-4;
+            let mut area_m2 = (w_cm as f64 * h_cm as f64) * 1e-4;
+            // Rain per square metre of glass: a curved pane's own area.
+            if let Some(patch) = self.force.patch() {
+                area_m2 *= patch.area_share();
+            }
             let count = self.rng.poisson(self.params.rain_rate as f64 * area_m2 * h as f64);
             let (lo, hi) = (self.params.rain_mass_min as f64, self.params.rain_mass_max as f64);
             for _ in 0..count {
-                let x = self.rng.next_f64() * self.width as f64;
-                let y = self.rng.next_f64() * self.height as f64;
+                let (x, y) = self.landing_point();
                 let m = self.rng.log_uniform(lo, hi);
                 self.rain_drop(x, y, m);
                 self.hear_impact(x, y, m, h);
+            }
+        }
+    }
+
+    /// Where a raindrop lands, in lattice coordinates: uniform over the
+    /// glass, so where a curved pane's cells shrink fewer land in each.
+    fn landing_point(&mut self) -> (f64, f64) {
+        loop {
+            let x = self.rng.next_f64() * self.width as f64;
+            let y = self.rng.next_f64() * self.height as f64;
+            let (i, j) = ((x as usize).min(self.width - 1), (y as usize).min(self.height - 1));
+            let area = self
+                .force
+                .patch()
+                .filter(|p| p.is_stretched())
+                .map(|p| p.cell_area(i, j));
+            if area.map_or(true, |a| self.rng.next_f64() < a) {
+                return (x, y);
             }
         }
     }

@@ -201,7 +201,7 @@ impl Simulation {
         self.journal.touch(k);
         if res > 0.0 {
             self.trail.set(k);
-            if self.force.starts(res) {
+            if self.force.starts_at(i, j, res) {
                 self.dirty.push(k as u32);
             }
         } else {

@@ -16,7 +16,7 @@ impl Simulation {
             }
             let k = if self.params.coalesce { self.coalesce_at(k) } else { k };
             // Eq. 1: runs only above the static critical mass.
-            if self.runner_at[k] == NONE && self.force.starts(self.mass[k]) {
+            if self.runner_at[k] == NONE && self.force.starts_at(k % self.width, k / self.width, self.mass[k]) {
                 self.start_runner(k);
             }
         }

@@ -17,7 +17,8 @@
 //!
 //! Version 3 adds the force in the plane (roll, wind speed and direction)
 //! after the other parameters; version 4 the retention (`sim::retention`)
-//! after those.
+//! after those; version 5 the glass's curve (`sim::curve`: its shape, radius,
+//! axis and crown) after that. Older snapshots load as flat glass.
 //! | 8 | FNV-1a 64 of everything before |
 //!
 //! `restore` refuses anything it cannot vouch for — another file, another
@@ -36,7 +37,7 @@ use param_fields::{read_params, write_params};
 
 const MAGIC: &[u8; 12] = b"RAINPANE.SIM";
 /// The snapshot format this build writes and reads.
-pub const SNAPSHOT_VERSION: u32 = 4;
+pub const SNAPSHOT_VERSION: u32 = 5;
 /// The oldest format this build still reads (version 1 had no fog or mist).
 const OLDEST_READ: u32 = 1;
 

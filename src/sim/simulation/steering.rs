@@ -29,7 +29,7 @@ pub(super) struct Choice {
 
 impl Simulation {
     pub(super) fn heading_at(&self, k: usize) -> Heading {
-        self.force.heading(self.mass[k])
+        self.force.heading_at(k % self.width, k / self.width, self.mass[k])
     }
 
     /// The moves left of `F`, nearest it and right of it, each with its

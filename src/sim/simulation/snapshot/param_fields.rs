@@ -3,7 +3,7 @@
 //! walk the same list, so the two cannot disagree.
 
 use super::codec::{bad, Reader, Writer};
-use crate::sim::{Params, Retention, SimError, WiperMode};
+use crate::sim::{Curve, CurveAxis, Params, Retention, SimError, WiperMode};
 
 /// Where one parameter lives, by its type in the bytes.
 enum Field<'a> {
@@ -12,6 +12,8 @@ enum Field<'a> {
     U8(&'a mut u8),
     Wiper(&'a mut WiperMode),
     Retention(&'a mut Retention),
+    Curve(&'a mut Curve),
+    Axis(&'a mut CurveAxis),
 }
 
 /// The parameters in the snapshot's order, each with the version that
@@ -56,6 +58,10 @@ fn fields(p: &mut Params) -> Vec<(&'static str, u32, Field<'_>)> {
         roll_deg,
         wind_kmh,
         wind_dir_deg,
+        curve,
+        curve_radius_cm,
+        curve_axis,
+        crown_radius_cm,
     } = p;
     let [w1_left, w1_ahead, w1_right] = w1;
     use Field::{Bool, Wiper, F32, U8};
@@ -99,6 +105,10 @@ fn fields(p: &mut Params) -> Vec<(&'static str, u32, Field<'_>)> {
         ("wind speed", 3, F32(wind_kmh)),
         ("wind direction", 3, F32(wind_dir_deg)),
         ("retention", 4, grip),
+        ("curve", 5, Field::Curve(curve)),
+        ("curve radius", 5, F32(curve_radius_cm)),
+        ("curve axis", 5, Field::Axis(curve_axis)),
+        ("crown radius", 5, F32(crown_radius_cm)),
     ]
 }
 
@@ -111,6 +121,8 @@ pub(super) fn write_params(w: &mut Writer, p: &Params) {
             Field::U8(v) => w.u8(*v),
             Field::Wiper(v) => w.u8(v.code()),
             Field::Retention(v) => w.u8(v.code()),
+            Field::Curve(v) => w.u8(v.code()),
+            Field::Axis(v) => w.u8(v.code()),
         }
     }
 }
@@ -134,6 +146,14 @@ pub(super) fn read_params(r: &mut Reader, version: u32) -> Result<Params, SimErr
             Field::Retention(v) => {
                 let code = r.u8(what)?;
                 *v = Retention::from_code(code).ok_or_else(|| bad(format!("retention {code}")))?;
+            }
+            Field::Curve(v) => {
+                let code = r.u8(what)?;
+                *v = Curve::from_code(code).ok_or_else(|| bad(format!("curve {code}")))?;
+            }
+            Field::Axis(v) => {
+                let code = r.u8(what)?;
+                *v = CurveAxis::from_code(code).ok_or_else(|| bad(format!("curve axis {code}")))?;
             }
         }
     }
