@@ -21,12 +21,16 @@
 //! `ρ² + (R / R') y² = R²` (a straight line for a cylinder) in the plane
 //! through the axis.
 //!
-//! The lattice lies on the glass: a point's meridian coordinate is its arc
-//! length along the meridian from the centre and its ring coordinate the
-//! arc along the centre's ring, so a cylinder's lattice is exactly the flat
-//! pane's rolled up (every cell `pitch × pitch`), and on a windshield the
-//! cells along a ring shrink as `ρ / R` away from the centre's ring
-//! (`Frame::stretch`; 0.4 % at the car preset's corners).
+//! The lattice lies on the glass: a point's ring coordinate `u` is the arc
+//! along the centre's ring (the ring angle `α = u / R`) and its meridian
+//! coordinate `v` sets the ellipse's angle `t = v / B` (below), so a
+//! cylinder's lattice is exactly the flat pane's rolled up (every cell
+//! `pitch × pitch`), and on a windshield the cells shrink away from the
+//! centre, along a ring as `ρ / R = cos t` and along the meridian as
+//! `√(cos² t + (R/B)² sin² t)` (`Frame::stretch`; under 0.5 % at the car
+//! preset's corners). Both ways the map from glass to lattice and back is in
+//! closed form, so the tracer on the GPU finds a point's lattice
+//! coordinates as the simulation lays them.
 //!
 //! The pane's inclination `angle_deg` and roll `roll_deg` turn the whole
 //! patch: `angle_deg` is the centre's tangent plane's, and at every lattice
@@ -142,13 +146,15 @@ pub struct Frame {
 }
 
 /// One lattice line along the meridian: `ρ / R`, the meridian's unit
-/// tangent `(dρ/ds, dy/ds)`, and the point's `y` and `ρ`.
+/// tangent `(dρ/ds, dy/ds)`, the point's `y`, and one pitch of the lattice
+/// along the meridian there, in pitches.
 #[derive(Clone, Copy, Debug)]
 struct MeridianPoint {
     rho: f64,
     d_rho: f64,
     d_y: f64,
     y: f64,
+    stretch: f64,
 }
 
 /// The curved glass over a lattice (module docs). `None` for flat glass.
@@ -191,7 +197,7 @@ impl Patch {
             })
             .collect();
         let meridian = meridian(ring_radius, other, n_mer, pitch);
-        let area_share = meridian.iter().map(|m| m.rho).sum::<f64>() / n_mer as f64;
+        let area_share = meridian.iter().map(|m| m.rho * m.stretch).sum::<f64>() / n_mer as f64;
         Some(Patch {
             rings_down,
             ring_radius,
@@ -224,7 +230,11 @@ impl Patch {
             along_i: swap(along_i),
             along_j: swap(along_j),
             normal: swap(normal),
-            stretch: if self.rings_down { [1.0, mp.rho] } else { [mp.rho, 1.0] },
+            stretch: if self.rings_down {
+                [mp.stretch, mp.rho]
+            } else {
+                [mp.rho, mp.stretch]
+            },
         }
     }
 
@@ -266,75 +276,39 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 
 /// The meridian's lattice lines: the ellipse `ρ = R cos t`,
 /// `y = B sin t` with `B = √(R R')` (its radius of curvature at `t = 0` is
-/// `R'`), sampled by arc length from the centre; a straight line where `R'`
-/// is infinite.
+/// `R'`), the line `v` cm from the centre at `t = v / B`; a straight line
+/// where `R'` is infinite.
 fn meridian(r: f64, r2: f64, count: usize, pitch: f64) -> Vec<MeridianPoint> {
-    let at = |t: f64, b: f64| {
-        let (st, ct) = t.sin_cos();
-        let speed = (r * r * st * st + b * b * ct * ct).sqrt();
-        MeridianPoint {
-            rho: ct,
-            d_rho: -r * st / speed,
-            d_y: b * ct / speed,
-            y: b * st,
-        }
-    };
-    if r2.is_infinite() {
-        return (0..count)
-            .map(|n| MeridianPoint {
-                rho: 1.0,
-                d_rho: 0.0,
-                d_y: 1.0,
-                y: offset(n, count, pitch),
-            })
-            .collect();
-    }
-    let b = (r * r2).sqrt();
-    // t(s) by RK4 on dt/ds = 1 / |dP/dt|, outwards from the centre; the
-    // meridian is symmetric, so each |s| is walked once.
-    let dt_ds = |t: f64| 1.0 / (r * r * t.sin().powi(2) + b * b * t.cos().powi(2)).sqrt();
-    let step = pitch / 8.0;
-    let (mut s, mut t) = (0.0f64, 0.0f64);
-    let mut half: Vec<(f64, f64)> = Vec::new();
-    let mut targets: Vec<f64> = (0..count).map(|n| offset(n, count, pitch).abs()).collect();
-    targets.sort_by(f64::total_cmp);
-    targets.dedup();
-    for goal in targets {
-        while s < goal {
-            let h = step.min(goal - s);
-            let k1 = dt_ds(t);
-            let k2 = dt_ds(t + 0.5 * h * k1);
-            let k3 = dt_ds(t + 0.5 * h * k2);
-            let k4 = dt_ds(t + h * k3);
-            t += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-            s += h;
-        }
-        half.push((goal, t));
-    }
     (0..count)
         .map(|n| {
             let v = offset(n, count, pitch);
-            let (_, t) = half[half.partition_point(|&(g, _)| g < v.abs())];
-            at(t.copysign(v), b)
+            if r2.is_infinite() {
+                return MeridianPoint {
+                    rho: 1.0,
+                    d_rho: 0.0,
+                    d_y: 1.0,
+                    y: v,
+                    stretch: 1.0,
+                };
+            }
+            let b = (r * r2).sqrt();
+            let (st, ct) = (v / b).sin_cos();
+            let speed = (r * r * st * st + b * b * ct * ct).sqrt();
+            MeridianPoint {
+                rho: ct,
+                d_rho: -r * st / speed,
+                d_y: b * ct / speed,
+                y: b * st,
+                stretch: speed / b,
+            }
         })
         .collect()
 }
 
-/// The quarter meridian's arc length, cm: how far the glass may reach from
-/// the centre along it before it faces sideways.
+/// How far the glass may reach from the centre along the meridian, cm,
+/// before it faces sideways (`t = π/2`).
 fn quarter_meridian(r: f64, r2: f64) -> f64 {
-    if r2.is_infinite() {
-        return f64::INFINITY;
-    }
-    let b = (r * r2).sqrt();
-    let n = 2048;
-    let h = FRAC_PI_2 / n as f64;
-    (0..n)
-        .map(|k| {
-            let t = (k as f64 + 0.5) * h;
-            (r * r * t.sin().powi(2) + b * b * t.cos().powi(2)).sqrt() * h
-        })
-        .sum()
+    (r * r2).sqrt() * MAX_TURN
 }
 
 /// Refuses a shape the pane cannot take: a radius so small that the glass
