@@ -8,6 +8,7 @@ pub mod caps;
 pub mod compose;
 pub mod coverage;
 pub mod cuboid;
+pub mod curved_slab;
 pub mod film;
 pub mod footprints;
 pub mod fresnel;
@@ -30,6 +31,7 @@ pub use backgrounds::BackgroundError;
 pub use cap_set::{CapChange, CapSet};
 pub use caps::{cap_of, caps_from_sim, Cap, CapGrid};
 pub use cuboid::{Cuboid, CuboidError, Face, FACE_NAMES};
+pub use curved_slab::CurvedSlab;
 pub use lattice_view::ViewMode;
 pub use reference::{
     pane_of, pane_point, pick, render_reference, render_reference_sampled, render_reference_video, SurfaceGrids,

@@ -4,6 +4,7 @@
 use super::caps::{caps_from_sim, Cap, CapGrid};
 use super::compose::{self, Pyramid};
 use super::cuboid::{linear_to_srgb, Cuboid, LinearCuboid};
+use super::curved_slab::CurvedSlab;
 use super::film::{room_light, FilmCover, FOG_CONE_RAD};
 use super::sampling::{sample_pixel, Sampling};
 use super::trace::Tracer;
@@ -16,10 +17,12 @@ use image::RgbaImage;
 /// less): the element's `toBlob` and `record` check against it too.
 pub const MAX_PICTURE: u32 = 4096;
 
-/// The pane of `sim` (its angle and lattice size) with the view's glass.
+/// The pane of `sim` (its angle, lattice size and curve) with the view's
+/// glass.
 pub fn pane_of(sim: &Simulation, view: &View) -> Pane {
     let (w, h) = sim.size_cm();
-    Pane::new(sim.params().angle_deg, w, h, view.glass.thickness_cm)
+    let t = view.glass.thickness_cm;
+    Pane::new(sim.params().angle_deg, w, h, t).with_curve(CurvedSlab::of(sim.params(), t))
 }
 
 /// Renders the view through the pane with `sim`'s droplets, by the paper's
@@ -169,15 +172,7 @@ pub fn pick(sim: &Simulation, view: &View, x: f32, y: f32, width: u32, height: u
 pub fn pane_point(sim: &Simulation, view: &View, x: f32, y: f32, width: u32, height: u32) -> Option<(f32, f32)> {
     let pane = pane_of(sim, view);
     let d = view.primary_ray(x - 0.5, y - 0.5, width.max(1), height.max(1));
-    let e = view.camera.eye;
-    let dn = d.dot(pane.n);
-    if dn <= 1e-6 {
-        return None;
-    }
-    let t = -e.dot(pane.n) / dn;
-    let (a, b) = pane.to_pane(e + t * d);
-    if t <= 0.0 || !pane.contains(a, b) {
-        return None;
-    }
-    Some((a, b))
+    let (_, p1) = pane.enter(view.camera.eye, d)?;
+    let (a, b) = pane.to_pane(p1);
+    pane.contains(a, b).then_some((a, b))
 }

@@ -11,8 +11,10 @@
 //! - `n = (0, cos φ, sin φ)` its outward normal, towards the scene.
 //!
 //! S1, the inner surface, is the plane `n·x = 0`; S2, the outer surface with
-//! the droplets on it, is `n·x = thickness`.
+//! the droplets on it, is `n·x = thickness`. Curved glass bends both about
+//! the pane's centre (`optics::curved_slab`), S1 still through the origin.
 
+use super::curved_slab::CurvedSlab;
 use glam::Vec3;
 
 /// The camera: the paper's pinhole, or a thin lens (`optics::lens`).
@@ -161,9 +163,7 @@ impl View {
     /// pane's plane S1 (None if it never does): the depth of the glass and
     /// the water for the lens.
     pub fn pane_distance(&self, pane: &Pane, d: Vec3) -> Option<f32> {
-        let dn = d.dot(pane.n);
-        let t = -self.camera.eye.dot(pane.n) / dn;
-        (dn > 1e-6 && t > 0.0).then_some(t)
+        pane.enter(self.camera.eye, d).map(|(t, _)| t)
     }
 
     /// The same view focused on the glass's centre, with a lens of
@@ -227,6 +227,8 @@ pub struct Pane {
     pub height_cm: f32,
     /// Slab thickness, cm.
     pub thickness_cm: f32,
+    /// Curved glass's slab; None for the paper's flat plate.
+    pub curve: Option<CurvedSlab>,
 }
 
 impl Pane {
@@ -239,20 +241,76 @@ impl Pane {
             width_cm,
             height_cm,
             thickness_cm,
+            curve: None,
+        }
+    }
+
+    /// The same pane bent to `curve`.
+    pub fn with_curve(self, curve: Option<CurvedSlab>) -> Pane {
+        Pane { curve, ..self }
+    }
+
+    /// A world point in the pane's frame (across, down, out).
+    fn local(&self, p: Vec3) -> Vec3 {
+        Vec3::new(p.dot(self.u), p.dot(self.v), p.dot(self.n))
+    }
+
+    fn world(&self, l: Vec3) -> Vec3 {
+        l.x * self.u + l.y * self.v + l.z * self.n
+    }
+
+    /// Where the ray from the eye `e` along `d` meets S1 from the room:
+    /// its distance and the point (not yet checked against the pane's
+    /// edges).
+    pub fn enter(&self, e: Vec3, d: Vec3) -> Option<(f32, Vec3)> {
+        if let Some(c) = self.curve {
+            let t = c.hit(self.local(e), self.local(d), 0.0)?;
+            return Some((t, e + t * d));
+        }
+        let dn = d.dot(self.n);
+        let t = -e.dot(self.n) / dn;
+        (dn > 1e-6 && t > 0.0).then(|| (t, e + t * d))
+    }
+
+    /// Where `o + t·d` next meets the surface `h` above S1 (S1 at 0, S2 at
+    /// the thickness), `t` past the point it stands on.
+    pub fn hit(&self, o: Vec3, d: Vec3, h: f32) -> Option<f32> {
+        if let Some(c) = self.curve {
+            return c.hit(self.local(o), self.local(d), h);
+        }
+        let dn = d.dot(self.n);
+        let t = (h - o.dot(self.n)) / dn;
+        (dn.abs() > 1e-7 && t > 0.0).then_some(t)
+    }
+
+    /// The outward unit normal at `p` of the surface `h` above S1.
+    pub fn normal_at(&self, p: Vec3, h: f32) -> Vec3 {
+        match self.curve {
+            Some(c) => self.world(c.normal(self.local(p), h)),
+            None => self.n,
         }
     }
 
     /// Pane coordinates `(a, b)` (cm from the top-left corner, `a` across,
-    /// `b` down) of a world point.
+    /// `b` down) of a world point: on curved glass, the lattice's own, of
+    /// the point of S2 below or above it.
     pub fn to_pane(&self, p: Vec3) -> (f32, f32) {
+        if let Some(c) = self.curve {
+            let (x, y) = c.to_lattice(self.local(p));
+            return (x + 0.5 * self.width_cm, y + 0.5 * self.height_cm);
+        }
         (
             p.dot(self.u) + 0.5 * self.width_cm,
             p.dot(self.v) + 0.5 * self.height_cm,
         )
     }
 
-    /// The world point at pane coordinates `(a, b)` and height `h` above S1.
+    /// The world point at pane coordinates `(a, b)` and height `h` above S1
+    /// (on curved glass, along S2's normal there).
     pub fn to_world(&self, a: f32, b: f32, h: f32) -> Vec3 {
+        if let Some(c) = self.curve {
+            return self.world(c.from_lattice(a - 0.5 * self.width_cm, b - 0.5 * self.height_cm, h));
+        }
         (a - 0.5 * self.width_cm) * self.u + (b - 0.5 * self.height_cm) * self.v + h * self.n
     }
 
