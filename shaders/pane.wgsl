@@ -9,7 +9,8 @@
 // shaders/pane/lookup.wgsl (what a ray sees: Fresnel, the cuboid, the
 // wipers), shaders/pane/trace.wgsl (the droplets and the ray of Fig. 6),
 // shaders/pane/cover.wgsl (anti-aliasing: a droplet's share of a pixel),
-// shaders/pane/compose.wgsl (the picture in layers), after
+// shaders/pane/compose.wgsl (the picture in layers), shaders/pane/curve.wgsl
+// (curved glass: the slab's two quadrics and the lattice on them), after
 // shaders/common.wgsl (the full-screen `vs`, `encode_srgb`). The draws:
 // - `fs_dry` (or `fs_dry_wide`, with the fog's cone too), only when the
 //   view, the scene or the size change: the pane without water;
@@ -45,6 +46,7 @@ struct PaneUniforms {
     film: vec4<f32>,                 // x 1 = fog or mist on, y the fog's cone (rad), z the fog's backscatter share, w the mist's rim share
     room: vec4<f32>,                 // rgb the room's light on the glass (linear)
     face_last: array<vec4<f32>, 2>,  // per face its last mip level
+    curve: vec4<f32>,                // curved glass: x S2's ring radius (cm, 0 = flat), y its meridian radius (0 = a cylinder), z 1 = rings down the pane
 };
 
 @group(0) @binding(0) var<uniform> u: PaneUniforms;
@@ -90,6 +92,9 @@ override OVERHANG: bool = false;
 // Anti-aliased (optics::Sampling::Covered) where u.up.w says so: false
 // leaves its code out, as one ray through each pixel's centre.
 override ANTIALIAS: bool = true;
+// Curved glass (shaders/pane/curve.wgsl) where u.curve.x says so: false
+// leaves its code out, the flat slab's planes alone.
+override CURVED: bool = true;
 
 // The primary ray through the point `xy` of the target (pixels).
 fn ray_at(xy: vec2<f32>) -> vec3<f32> {

@@ -31,7 +31,7 @@ fn sources() -> Vec<(String, String)> {
             };
             src.push_str(&read(&name));
             if name == "pane.wgsl" {
-                for part in ["lookup", "trace", "cover", "compose"] {
+                for part in ["lookup", "trace", "cover", "compose", "curve"] {
                     src.push_str(&read(&format!("pane/{part}.wgsl")));
                 }
             }

@@ -32,8 +32,14 @@ fn fs_compose(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     }
     let d = primary_ray(pos);
     let n = u.pane_n.xyz;
-    let dn = dot(d, n);
-    let t1 = -dot(u.eye.xyz, n) / max(dn, 1e-6);
+    var dn = dot(d, n);
+    var t1 = -dot(u.eye.xyz, n) / max(dn, 1e-6);
+    if (CURVED) {
+        if (curved_on()) {
+            t1 = slab_hit(u.eye.xyz, d, 0.0);
+            dn = select(0.0, 1.0, t1 < NO_HIT);
+        }
+    }
     let p1 = u.eye.xyz + t1 * d;
     let ab1 = to_pane(p1);
     let on = (dn > 1e-6) & (t1 > 0.0) & on_pane(ab1);
@@ -50,8 +56,15 @@ fn fs_compose(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
         let wide_c = load_linear(wide, px);
         let pane_size = vec2<f32>(u.pane_u.w, u.pane_v.w);
         // The mist where the ray meets S2 after S1's refraction.
-        let c1 = choose(d, -n, 1.0, u.optics.x);
-        let p2 = p1 + (u.pane_n.w / max(dot(c1.dir, n), 1e-6)) * c1.dir;
+        var c1 = choose(d, -n, 1.0, u.optics.x);
+        var p2 = p1 + (u.pane_n.w / max(dot(c1.dir, n), 1e-6)) * c1.dir;
+        if (CURVED) {
+            if (curved_on()) {
+                c1 = choose(d, -slab_normal(p1, 0.0), 1.0, u.optics.x);
+                let t2 = slab_hit(p1, c1.dir, u.pane_n.w);
+                p2 = p1 + select(0.0, t2, t2 < NO_HIT) * c1.dir;
+            }
+        }
         let mist = textureSampleLevel(film, face_sampler, to_pane(p2) / pane_size, 0.0).g;
         let mist_look = mix(wide_c, u.room.rgb, u.film.w);
         c = mix(base, mist_look, mist);

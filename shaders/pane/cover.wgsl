@@ -9,7 +9,7 @@ struct Slab {
     s2: vec2<f32>,   // and S2, through the flat slab
 };
 
-// Where the ray along d from the eye crosses S1 and S2 of the flat slab:
+// Where the ray along d from the eye crosses S1 and S2 of the slab:
 // coverage::slab_points.
 fn slab_at(d: vec3<f32>) -> Slab {
     let n = u.pane_n.xyz;
@@ -26,6 +26,22 @@ fn slab_at(d: vec3<f32>) -> Slab {
     let p2 = p1 + ((u.pane_n.w - dot(p1, n)) / gn) * g;
     var s: Slab;
     s.ok = (dn > 1e-6) & (t1 > 0.0) & (k > 0.0) & (gn > 1e-6);
+    if (CURVED) {
+        if (curved_on()) {
+            // Pane::s2_through on curved glass.
+            let c1 = slab_hit(eye, d, 0.0);
+            let q1 = eye + c1 * d;
+            let m = -slab_normal(q1, 0.0);
+            let ci = -dot(d, m);
+            let kc = 1.0 - eta * eta * (1.0 - ci * ci);
+            let gc = eta * d + (eta * ci - sqrt(max(kc, 0.0))) * m;
+            let c2 = slab_hit(q1, gc, u.pane_n.w);
+            s.ok = (c1 < NO_HIT) & (kc > 0.0) & (c2 < NO_HIT);
+            s.s1 = slab_to_pane(q1);
+            s.s2 = slab_to_pane(q1 + c2 * gc);
+            return s;
+        }
+    }
     s.s1 = to_pane(p1);
     s.s2 = to_pane(p2);
     return s;

@@ -226,10 +226,16 @@ fn meets_strip(p: vec3<f32>, d: vec3<f32>, height: f32, r0: f32, r1: f32, half_w
     let dn = dot(d, n);
     let plane = u.pane_n.w + height;
     let pn = dot(p, n);
-    if ((dn <= 1e-6) | (pn > plane)) {
+    var t = (plane - pn) / dn;
+    if (CURVED && curved_on()) {
+        // The strips follow the curve, their height above S2.
+        t = slab_hit(p, d, plane);
+        if ((slab_height(p) > plane) | (t >= NO_HIT)) {
+            return 0.0;
+        }
+    } else if ((dn <= 1e-6) | (pn > plane)) {
         return 0.0;
     }
-    let t = (plane - pn) / dn;
     let ab = to_pane(p + t * d);
     let w = beam.x + beam.y * t;
     var share = 0.0;
@@ -246,7 +252,7 @@ fn meets_strip(p: vec3<f32>, d: vec3<f32>, height: f32, r0: f32, r1: f32, half_w
 fn see(p: vec3<f32>, d: vec3<f32>, water: bool, wet: bool, beam: vec2<f32>) -> vec4<f32> {
     var blade = vec3<f32>(0.0);
     var share = 0.0;
-    if (WIPERS && (water & (u.wiper.z > 0.5) & (dot(p, u.pane_n.xyz) >= 0.5 * u.pane_n.w))) {
+    if (WIPERS && (water & (u.wiper.z > 0.5) & (height_of(p) >= 0.5 * u.pane_n.w))) {
         // The rubber, nearer the glass, covers the arm.
         let rubber = meets_strip(p, d, RUBBER_HEIGHT, u.wiper.x - u.wiper.y, u.wiper.x, RUBBER_HALF_WIDTH, beam);
         let arm = meets_strip(p, d, ARM_HEIGHT, 0.0, u.wiper.x, ARM_HALF_WIDTH, beam);

@@ -47,8 +47,38 @@ fn world_at(ab: vec2<f32>, h: f32, pu: vec4<f32>, pv: vec4<f32>, n: vec3<f32>) -
     return (ab.x - 0.5 * pu.w) * pu.xyz + (ab.y - 0.5 * pv.w) * pv.xyz + h * n;
 }
 
+// On curved glass (CURVED, u.curve), the lattice's own coordinates and
+// points (shaders/pane/curve.wgsl); the flat pane's frame else.
+fn pane_pt(p: vec3<f32>, pu: vec4<f32>, pv: vec4<f32>) -> vec2<f32> {
+    if (CURVED) {
+        if (curved_on()) {
+            return slab_to_pane(p);
+        }
+    }
+    return pane_at(p, pu, pv);
+}
+
+fn world_pt(ab: vec2<f32>, h: f32, pu: vec4<f32>, pv: vec4<f32>, n: vec3<f32>) -> vec3<f32> {
+    if (CURVED) {
+        if (curved_on()) {
+            return slab_to_world(ab, h);
+        }
+    }
+    return world_at(ab, h, pu, pv, n);
+}
+
 fn to_pane(p: vec3<f32>) -> vec2<f32> {
-    return pane_at(p, u.pane_u, u.pane_v);
+    return pane_pt(p, u.pane_u, u.pane_v);
+}
+
+// How far p lies above S1.
+fn height_of(p: vec3<f32>) -> f32 {
+    if (CURVED) {
+        if (curved_on()) {
+            return slab_height(p);
+        }
+    }
+    return dot(p, u.pane_n.xyz);
 }
 
 // `&` and `|` on bools, not `&&` and `||`, wherever both sides are cheap
@@ -60,7 +90,7 @@ fn on_pane(ab: vec2<f32>) -> bool {
 }
 
 fn to_world(ab: vec2<f32>, h: f32) -> vec3<f32> {
-    return world_at(ab, h, u.pane_u, u.pane_v, u.pane_n.xyz);
+    return world_pt(ab, h, u.pane_u, u.pane_v, u.pane_n.xyz);
 }
 
 // ----- the ray of Fig. 6 (src/optics/trace.rs) --------------------------------
@@ -120,10 +150,14 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
     var beam = vec2<f32>(0.0, footprint);
 
     // Rays that miss the pane see the cuboid directly.
+    let curved = CURVED && curved_on();
     let dn0 = dot(d0, n);
     var done = dn0 <= 1e-6;
     var t1 = 0.0;
-    if (!done) {
+    if (curved) {
+        t1 = slab_hit(eye, d0, 0.0);
+        done = (t1 >= NO_HIT) | !on_pane(slab_to_pane(eye + t1 * d0));
+    } else if (!done) {
         t1 = -dot(eye, n) / dn0;
         done = (t1 <= 0.0) | !on_pane(to_pane(eye + t1 * d0));
     }
@@ -140,6 +174,9 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
     if (!done) {
         var p = eye + t1 * d0;
         var nrm = -n;
+        if (curved) {
+            nrm = -slab_normal(p, 0.0);
+        }
         var n2 = glass_ior;
         var beyond = GLASS;
         var hit: CapHit;
@@ -147,9 +184,9 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
         // Reflected off S1, the ray goes back to the eye's side. A drop
         // on S1 first, where the ray meets its sphere before the plane.
         if (inner) {
-            let h = cap_at(pane_at(p, pu, pv), true, texel, last_texel);
+            let h = cap_at(pane_pt(p, pu, pv), true, texel, last_texel);
             if (h.found) {
-                let centre = world_at(h.centre, -h.z0, pu, pv, n);
+                let centre = world_pt(h.centre, -h.z0, pu, pv, n);
                 let oc = eye - centre;
                 let bq = dot(oc, d0);
                 let disc = bq * bq - (dot(oc, oc) - h.r * h.r);
@@ -199,15 +236,26 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
         let outer = !INNER_CAPS || (medium != WATER_IN);
         let dn = dot(dir, n);
         // (Written so that a NaN direction stops here too, as in trace.rs.)
-        if (!wet_now & !(abs(dn) > 1e-7)) {
+        if (!curved & !wet_now & !(abs(dn) > 1e-7)) {
             break;
         }
         // The plane: S2 for the glass going out and for a drop on S2.
-        let to_s2 = select(dn > 0.0, outer, wet_now);
+        var to_s2 = select(dn > 0.0, outer, wet_now);
         let towards = select(dn > 1e-7, dn < -1e-7, to_s2) | !wet_now;
-        let t_plane = select(3.0e38, (select(0.0, thick, to_s2) - dot(pos, n)) / dn, towards);
+        var t_plane = select(3.0e38, (select(0.0, thick, to_s2) - dot(pos, n)) / dn, towards);
+        if (curved) {
+            // Curved, the nearer of S2 and S1 from the glass; the surface
+            // a drop stands on from inside it.
+            let ts2 = slab_hit(pos, dir, thick);
+            let ts1 = slab_hit(pos, dir, 0.0);
+            to_s2 = select(ts2 <= ts1, outer, wet_now);
+            t_plane = select(ts1, ts2, to_s2);
+            if (!wet_now & (t_plane >= NO_HIT)) {
+                break;
+            }
+        }
         // The sphere, from inside: its far root (a drop only).
-        let centre = world_at(cap.centre, select(-cap.z0, thick + cap.z0, outer), pu, pv, n);
+        let centre = world_pt(cap.centre, select(-cap.z0, thick + cap.z0, outer), pu, pv, n);
         let oc = pos - centre;
         let bq = dot(oc, dir);
         let cq = dot(oc, oc) - cap.r * cap.r;
@@ -220,10 +268,15 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
         }
         let at_plane = (t_plane < t_sphere) & !under;
         let p = pos + select(max(t_sphere, 0.0), t_plane, at_plane) * dir;
-        var nrm = select(select(-1.0, 1.0, under) * normalize((p - centre) / cap.r), select(n, -n, dn > 0.0), at_plane);
+        var plane_n = select(n, -n, dn > 0.0);
+        if (curved) {
+            let ng = slab_normal(p, select(0.0, thick, to_s2));
+            plane_n = select(ng, -ng, dot(dir, ng) > 0.0);
+        }
+        var nrm = select(select(-1.0, 1.0, under) * normalize((p - centre) / cap.r), plane_n, at_plane);
         // A drop beyond the plane, from the glass (the texel is read
         // whatever the ray meets: a branch around it would cost more).
-        let ab = pane_at(p, pu, pv);
+        let ab = pane_pt(p, pu, pv);
         var hit = cap_at(ab, INNER_CAPS && !to_s2, texel, last_texel);
         // Out of S2 beside a footprint, under the sphere of the bead the
         // texel names (optics::caps::CapGrid::standing_or_over).

@@ -139,9 +139,14 @@ pub fn film_along(view: &View, pane: &Pane, cover: &FilmCover, d: Vec3) -> (f32,
     if !pane.contains(a1, b1) {
         return (0.0, 0.0);
     }
-    let n = pane.n;
-    let dir = super::trace::followed(d, -n, 1.0, view.glass.ior);
-    let p2 = p1 + (pane.thickness_cm / dir.dot(n).max(1e-6)) * dir;
+    let p2 = if pane.curve.is_some() {
+        let dir = super::trace::followed(d, -pane.normal_at(p1, 0.0), 1.0, view.glass.ior);
+        p1 + pane.hit(p1, dir, pane.thickness_cm).unwrap_or(0.0) * dir
+    } else {
+        let n = pane.n;
+        let dir = super::trace::followed(d, -n, 1.0, view.glass.ior);
+        p1 + (pane.thickness_cm / dir.dot(n).max(1e-6)) * dir
+    };
     let (a2, b2) = pane.to_pane(p2);
     (cover.at(a1, b1).0, cover.at(a2, b2).1)
 }

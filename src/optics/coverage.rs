@@ -14,7 +14,6 @@
 //! and the rest of the pixel shows the pane without water there.
 
 use super::caps::Cap;
-use super::fresnel::refract;
 use super::view::Pane;
 use glam::{Vec2, Vec3};
 
@@ -24,24 +23,11 @@ use glam::{Vec2, Vec3};
 /// draws, so a dry pixel centre finds the drop that covers part of it.
 pub const COVER_PITCHES: f32 = 1.0;
 
-/// Where the ray along `d` from `eye` crosses S1 and S2 of the flat slab
+/// Where the ray along `d` from `eye` crosses S1 and S2 of the slab
 /// (pane cm): None where it misses the pane or runs along it.
 pub fn slab_points(pane: &Pane, glass_ior: f32, eye: Vec3, d: Vec3) -> Option<(Vec2, Vec2)> {
-    let dn = d.dot(pane.n);
-    if dn <= 1e-6 {
-        return None;
-    }
-    let t1 = -eye.dot(pane.n) / dn;
-    if t1 <= 0.0 {
-        return None;
-    }
-    let p1 = eye + t1 * d;
-    let g = refract(d, -pane.n, 1.0, glass_ior)?;
-    let gn = g.dot(pane.n);
-    if gn <= 1e-6 {
-        return None;
-    }
-    let p2 = p1 + ((pane.thickness_cm - p1.dot(pane.n)) / gn) * g;
+    let (_, p1) = pane.enter(eye, d)?;
+    let (p2, _) = pane.s2_through(p1, d, glass_ior)?;
     let on = |p: Vec3| Vec2::from(pane.to_pane(p));
     Some((on(p1), on(p2)))
 }

@@ -147,6 +147,15 @@ impl CurvedSlab {
         }
     }
 
+    /// How far `p` lies above S1 along the glass's normal (exact for a
+    /// cylinder; for a windshield, measured on the ring through it).
+    pub fn height(&self, p: Vec3) -> f32 {
+        let q = self.ring_first(p);
+        let r = self.ring_r;
+        let zc = q.z - self.thickness + r;
+        q.x.hypot(zc) - (r - self.thickness)
+    }
+
     /// The point at lattice coordinates `(x, y)` (cm from the centre) and
     /// height `h` above S1, along S2's normal there.
     pub fn from_lattice(&self, x: f32, y: f32, h: f32) -> Vec3 {

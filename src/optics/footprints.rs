@@ -17,7 +17,6 @@
 //! outside the disc.
 
 use super::caps::Cap;
-use super::fresnel::refract;
 use super::view::{Pane, View};
 use crate::sim::WiperBlade;
 use glam::{Vec2, Vec3};
@@ -62,12 +61,7 @@ pub fn blade_marks(pane: &Pane, blades: &[WiperBlade], eye: Vec3) -> impl Iterat
 /// The point where the ray `d` from the eye, refracted at S1, meets S2.
 fn s2_of(view: &View, pane: &Pane, p1: Vec3) -> Option<Vec3> {
     let d = (p1 - view.camera.eye).normalize();
-    let t = refract(d, -pane.n, 1.0, view.glass.ior)?;
-    let tn = t.dot(pane.n);
-    if tn <= 1e-6 {
-        return None;
-    }
-    Some(p1 + ((pane.thickness_cm - p1.dot(pane.n)) / tn) * t)
+    pane.s2_through(p1, d, view.glass.ior).map(|(p2, _)| p2)
 }
 
 /// The S1 point whose refracted ray meets S2 at `p2`, from a first guess:
@@ -78,7 +72,12 @@ fn s1_for(view: &View, pane: &Pane, p2: Vec3, guess: Vec3, steps: usize) -> Opti
     for _ in 0..steps {
         let q2 = s2_of(view, pane, p1)?;
         let miss = p2 - q2;
-        p1 += miss - miss.dot(pane.n) * pane.n;
+        let n = pane.normal_at(p1, 0.0);
+        p1 += miss - miss.dot(n) * n;
+        if pane.curve.is_some() {
+            // Back onto the curved S1, along the line of sight.
+            p1 = pane.enter(view.camera.eye, (p1 - view.camera.eye).normalize())?.1;
+        }
     }
     Some(p1)
 }
@@ -122,8 +121,11 @@ pub fn quad(view: &View, pane: &Pane, c: &Cap, width: u32, height: u32) -> [Vec2
     let centre = pane.to_world(c.a, c.b, pane.thickness_cm);
     // The S1 point for the centre: first on the straight line to it.
     let dn = (centre - eye).dot(n);
-    let guess = eye + (-eye.dot(n) / dn) * (centre - eye);
-    let solved = if dn > 1e-6 {
+    let guess = match pane.curve {
+        Some(_) => pane.enter(eye, (centre - eye).normalize()).map_or(centre, |(_, p)| p),
+        None => eye + (-eye.dot(n) / dn) * (centre - eye),
+    };
+    let solved = if dn > 1e-6 || pane.curve.is_some() {
         s1_for(view, pane, centre, guess, 2).and_then(|p1c| {
             let mut q = [Vec2::ZERO; 4];
             for (k, (sa, sb)) in [(-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0), (1.0, 1.0)]

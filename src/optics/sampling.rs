@@ -26,7 +26,6 @@
 
 use super::caps::Cap;
 use super::coverage::{cover, slab_points, Covered, PixelOnGlass};
-use super::fresnel::refract;
 use super::trace::Tracer;
 use super::view::View;
 use glam::{Vec2, Vec3, Vec4};
@@ -227,7 +226,7 @@ fn covered<Q: Fn(f32, f32) -> Option<Cap>>(
     .filter(|c| c.share > 0.0)
 }
 
-/// What a ray through the flat slab finds along `d`: the cap on S2 where
+/// What a ray through the slab finds along `d`: the cap on S2 where
 /// it reaches S2 and the one on S1 where it meets S1, by their bits, and
 /// which part of a wiper blade it goes on to meet (None off the pane, or where
 /// it does not reach S2).
@@ -237,22 +236,12 @@ fn caps_along<Q: Fn(f32, f32) -> Option<Cap>>(
 ) -> Option<([u32; 5], [u32; 5], Option<[u32; 3]>)> {
     let (pane, glass) = (tracer.pane, &tracer.view.glass);
     let eye = tracer.view.camera.eye;
-    let dn = d.dot(pane.n);
-    if dn <= 1e-6 {
-        return None;
-    }
-    let t1 = -eye.dot(pane.n) / dn;
-    let p1 = eye + t1 * d;
+    let (_, p1) = pane.enter(eye, d)?;
     let (a1, b1) = pane.to_pane(p1);
-    if t1 <= 0.0 || !pane.contains(a1, b1) {
+    if !pane.contains(a1, b1) {
         return None;
     }
-    let g = refract(d, -pane.n, 1.0, glass.ior)?;
-    let gn = g.dot(pane.n);
-    if gn <= 1e-6 {
-        return None;
-    }
-    let p2 = p1 + ((pane.thickness_cm - p1.dot(pane.n)) / gn) * g;
+    let (p2, _) = pane.s2_through(p1, d, glass.ior)?;
     let (a2, b2) = pane.to_pane(p2);
     let none = [0u32; 5];
     let outer = pane.contains(a2, b2).then(|| (tracer.caps_at)(a2, b2)).flatten();

@@ -15,6 +15,7 @@
 //! the pane's centre (`optics::curved_slab`), S1 still through the origin.
 
 use super::curved_slab::CurvedSlab;
+use super::fresnel::refract;
 use glam::Vec3;
 
 /// The camera: the paper's pinhole, or a thin lens (`optics::lens`).
@@ -281,6 +282,31 @@ impl Pane {
         let dn = d.dot(self.n);
         let t = (h - o.dot(self.n)) / dn;
         (dn.abs() > 1e-7 && t > 0.0).then_some(t)
+    }
+
+    /// How far world point `p` lies above S1, along the glass's normal.
+    pub fn height(&self, p: Vec3) -> f32 {
+        match self.curve {
+            Some(c) => c.height(self.local(p)),
+            None => p.dot(self.n),
+        }
+    }
+
+    /// The ray from the eye that met S1 at `p1` along `d`, refracted into
+    /// glass of index `ior`: where it meets S2 and its direction in the
+    /// glass. None where it runs along the glass.
+    pub fn s2_through(&self, p1: Vec3, d: Vec3, ior: f32) -> Option<(Vec3, Vec3)> {
+        if self.curve.is_some() {
+            let g = refract(d, -self.normal_at(p1, 0.0), 1.0, ior)?;
+            let t = self.hit(p1, g, self.thickness_cm)?;
+            return Some((p1 + t * g, g));
+        }
+        let g = refract(d, -self.n, 1.0, ior)?;
+        let gn = g.dot(self.n);
+        if gn <= 1e-6 {
+            return None;
+        }
+        Some((p1 + ((self.thickness_cm - p1.dot(self.n)) / gn) * g, g))
     }
 
     /// The outward unit normal at `p` of the surface `h` above S1.

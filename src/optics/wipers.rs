@@ -58,6 +58,15 @@ pub fn extent(blade: &WiperBlade, strip: &Strip) -> (f32, f32) {
 /// `strip`'s plane: how far along the ray, and the point in pane
 /// coordinates; None if it does not go that way.
 fn cross(pane: &Pane, strip: &Strip, p: Vec3, d: Vec3) -> Option<(f32, (f32, f32))> {
+    if pane.curve.is_some() {
+        // The strip follows the curve, its height above S2.
+        let h = pane.thickness_cm + strip.height_cm;
+        if pane.height(p) > h {
+            return None;
+        }
+        let t = pane.hit(p, d, h)?;
+        return Some((t, pane.to_pane(p + t * d)));
+    }
     let dn = d.dot(pane.n);
     let plane = pane.thickness_cm + strip.height_cm;
     let pn = p.dot(pane.n);
@@ -101,7 +110,7 @@ pub fn wiper_cover(
     d: Vec3,
     width: impl Fn(f32) -> f32,
 ) -> (Vec3, f32) {
-    if blades.is_empty() || p.dot(pane.n) < 0.5 * pane.thickness_cm {
+    if blades.is_empty() || pane.height(p) < 0.5 * pane.thickness_cm {
         return (Vec3::ZERO, 0.0);
     }
     let (mut colour, mut share) = (Vec3::ZERO, 0.0);
@@ -153,7 +162,7 @@ pub fn footprints(pane: &Pane, blades: &[WiperBlade], eye: Vec3) -> Vec<(f32, f3
                 let (a, b) = (blade.pivot_a + r * da, blade.pivot_b + r * db);
                 let q = pane.to_world(a, b, pane.thickness_cm + strip.height_cm);
                 let d = (q - eye).normalize();
-                let dn = d.dot(pane.n);
+                let dn = d.dot(pane.normal_at(q, pane.thickness_cm + strip.height_cm));
                 if dn <= 1e-3 {
                     continue;
                 }

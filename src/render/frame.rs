@@ -57,6 +57,7 @@ impl Renderer {
             lens: view.camera.aperture_cm > 0.0,
             wipers: !blades.is_empty(),
             antialias: self.antialias,
+            curved: pane.curve.is_some(),
             // A cap's sphere stands above S2 (z0 > 0) where its angle is past 90°.
             overhang: {
                 let p = sim.params();
@@ -168,6 +169,10 @@ impl Renderer {
             let tan_y = v.tan_x * v.size.1 as f32 / v.size.0 as f32;
             uniforms.video = [v.tan_x, tan_y, (v.mips - 1) as f32, 1.0];
             uniforms.video_eye = [e.x, e.y, e.z, v.size.0 as f32 / (2.0 * v.tan_x)];
+        }
+        if let Some(c) = pane.curve {
+            let meridian = if c.meridian_r.is_finite() { c.meridian_r } else { 0.0 };
+            uniforms.curve = [c.ring_r, meridian, if c.rings_down { 1.0 } else { 0.0 }, 0.0];
         }
         for (w, b) in uniforms.wipers.iter_mut().zip(blades) {
             *w = [b.pivot_a, b.pivot_b, b.angle_rad.cos(), b.angle_rad.sin()];

@@ -77,6 +77,7 @@ pub const PANE_WGSL: &str = concat!(
     include_str!(concat!(env!("OUT_DIR"), "/shaders/pane/trace.wgsl")),
     include_str!(concat!(env!("OUT_DIR"), "/shaders/pane/cover.wgsl")),
     include_str!(concat!(env!("OUT_DIR"), "/shaders/pane/compose.wgsl")),
+    include_str!(concat!(env!("OUT_DIR"), "/shaders/pane/curve.wgsl")),
 );
 pub const LATTICE_WGSL: &str = concat!(
     include_str!(concat!(env!("OUT_DIR"), "/shaders/common.wgsl")),

@@ -42,10 +42,12 @@ pub(super) struct TraceFeatures {
     pub antialias: bool,
     /// Beads past 90°, overhanging the glass beyond their footprints.
     pub overhang: bool,
+    /// Curved glass (`optics::CurvedSlab`).
+    pub curved: bool,
 }
 
 impl TraceFeatures {
-    pub fn constants(self) -> [(&'static str, f64); 7] {
+    pub fn constants(self) -> [(&'static str, f64); 8] {
         let f = |b: bool| if b { 1.0 } else { 0.0 };
         [
             ("FRESNEL_BLEND", f(self.blend)),
@@ -55,6 +57,7 @@ impl TraceFeatures {
             ("WIPERS", f(self.wipers)),
             ("ANTIALIAS", f(self.antialias)),
             ("OVERHANG", f(self.overhang)),
+            ("CURVED", f(self.curved)),
         ]
     }
 }

@@ -79,6 +79,10 @@ uniforms! {
         room: Vec4,
         /// Per face its last mip level.
         face_last: [Vec4; 2],
+        /// Curved glass (`optics::CurvedSlab`): x S2's ring radius (cm, 0 =
+        /// flat), y its meridian radius (cm, 0 = a cylinder), z 1 = the rings
+        /// run down the pane.
+        curve: Vec4,
     }
 }
 
