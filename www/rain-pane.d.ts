@@ -28,6 +28,14 @@ export interface RainPaneParams {
   coating: RainPaneCoating;
   /** How the contact line holds a droplet: the paper's constant, or Furmidge's law from θ_A and θ_R. @default "paper" */
   retention: RainPaneRetention;
+  /** The glass's shape: the paper's flat plate, a cylinder, or a windshield curved both ways. @default "flat" */
+  curve: 'flat' | 'cylinder' | 'windshield';
+  /** A cylinder's radius, or a windshield's across the glass (at least the pane's half-width ÷ 90°): cm in 1..=1000000. @default 150 */
+  curveRadius: number;
+  /** Which way a cylinder's axis runs on the pane. @default "down" */
+  curveAxis: 'down' | 'across';
+  /** A windshield's radius down the glass: cm in 1..=1000000. @default 800 */
+  crownRadius: number;
   /** Eq. 1: the static critical mass m_c^s(90°): g above 0, up to 1000. @default 0.15 */
   mcs: number;
   /** Eq. 7: the dynamic critical mass m_c^d(90°): g above 0, up to 1000. @default 0.08 */
@@ -391,6 +399,14 @@ export interface RainPaneAttributes {
   'rain-rate'?: number | string;
   /** What the glass is coated with: its retention, contact angles and residual water (later keys may change them). @default "paper" */
   'coating'?: 'paper' | 'treated' | 'superhydrophobic' | 'custom';
+  /** The glass's shape: the paper's flat plate, a cylinder, or a windshield curved both ways. @default "flat" */
+  'curve'?: 'flat' | 'cylinder' | 'windshield';
+  /** A cylinder's radius, or a windshield's across the glass (at least the pane's half-width ÷ 90°): cm in 1..=1000000. @default 150 */
+  'curve-radius'?: number | string;
+  /** Which way a cylinder's axis runs on the pane. @default "down" */
+  'curve-axis'?: 'down' | 'across';
+  /** A windshield's radius down the glass: cm in 1..=1000000. @default 800 */
+  'crown-radius'?: number | string;
   /** The windshield's wipers. @default "off" */
   'wiper'?: 'off' | 'intermittent' | 'low' | 'high';
   /** Fog inside the pane, 0..1 (a finger wipes it): a value in 0..=1. @default 0 */

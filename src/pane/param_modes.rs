@@ -2,7 +2,7 @@
 //! each a page name and what it shows, in the order the panel lists them.
 
 use crate::sim::coating::{CUSTOM, PAPER_GLASS, SUPERHYDROPHOBIC, TREATED};
-use crate::sim::Retention;
+use crate::sim::{Curve, CurveAxis, Retention};
 
 pub const PRESETS: &[(&str, &str)] = &[
     ("rain", "Rainy window (Table 1 with rain)"),
@@ -35,6 +35,15 @@ pub const RETENTIONS: &[(&str, &str)] = &[
         Retention::Furmidge.name(),
         "Furmidge's law: the grip grows with the contact width",
     ),
+];
+pub const CURVES: &[(&str, &str)] = &[
+    (Curve::Flat.name(), "flat: the paper's plate"),
+    (Curve::Cylinder.name(), "a cylinder: a bus's or a train's window"),
+    (Curve::Windshield.name(), "curved both ways: a car's windshield"),
+];
+pub const CURVE_AXES: &[(&str, &str)] = &[
+    (CurveAxis::Down.name(), "down the pane: the glass curves across it"),
+    (CurveAxis::Across.name(), "across the pane: a crest along it"),
 ];
 pub const VIEWS: &[(&str, &str)] = &[
     ("rendered", "rendered (§3)"),

@@ -79,6 +79,8 @@ pub enum Place {
     Wiper,
     Coating,
     Retention,
+    Curve,
+    CurveAxis,
     WiperBlades,
     Preset,
     Rule,
@@ -292,6 +294,37 @@ pub const TABLE: &[Spec] = &[
         "How the contact line holds a droplet: the paper's constant, or Furmidge's law from θ_A and θ_R",
     )
     .at(Place::Retention),
+    // Curved glass (`sim::curve`).
+    p(
+        "curve",
+        Kind::Mode(CURVES),
+        "The glass's shape: the paper's flat plate, a cylinder, or a windshield curved both ways",
+    )
+    .attr("curve", "curve")
+    .select(Panel::Full, "Glass shape")
+    .at(Place::Curve),
+    p(
+        "curveRadius",
+        number("cm", 1.0, 1.0e6),
+        "A cylinder's radius, or a windshield's across the glass (at least the pane's half-width ÷ 90°)",
+    )
+    .attr("curve-radius", "curve-r")
+    .control(Panel::Full, "Curve radius (cm)", 20.0, 1000.0, 5.0)
+    .at(Place::Number(|p| &mut p.curve_radius_cm)),
+    p(
+        "curveAxis",
+        Kind::Mode(CURVE_AXES),
+        "Which way a cylinder's axis runs on the pane",
+    )
+    .attr("curve-axis", "curve-axis")
+    .at(Place::CurveAxis),
+    p(
+        "crownRadius",
+        number("cm", 1.0, 1.0e6),
+        "A windshield's radius down the glass",
+    )
+    .attr("crown-radius", "crown-r")
+    .at(Place::Number(|p| &mut p.crown_radius_cm)),
     p(
         "mcs",
         positive("g", 1.0e3),

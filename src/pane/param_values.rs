@@ -10,7 +10,7 @@ use super::param_table::{spec, Kind, Place, Scope, Spec, TABLE};
 use super::ViewMode;
 use crate::optics::RayRule;
 use crate::sim::coating::{Coating, CUSTOM};
-use crate::sim::{Params, Preset, Retention, WiperMode};
+use crate::sim::{Curve, CurveAxis, Params, Preset, Retention, WiperMode};
 
 /// A value as the page gives it.
 #[derive(Clone, Debug, PartialEq)]
@@ -263,6 +263,8 @@ pub fn apply(key: &str, v: &Value, p: &mut Params, settings: &mut PaneSettings) 
             }
         }
         Place::Retention => p.retention = Retention::from_name(name).expect("a retention of the table"),
+        Place::Curve => p.curve = Curve::from_name(name).expect("a curve of the table"),
+        Place::CurveAxis => p.curve_axis = CurveAxis::from_name(name).expect("a curve axis of the table"),
         Place::WiperBlades => p.wiper_blades = whole as u8,
         Place::Preset => settings.preset = Preset::from_name(name),
         Place::Rule => settings.rule = RayRule::from_name(name),
@@ -319,6 +321,8 @@ pub fn values(p: &Params, pane: &PaneState) -> Vec<(&'static str, Value)> {
                 Place::Wiper => t(p.wiper.name()),
                 Place::Coating => t(Coating::of(p).map_or(CUSTOM, |c| c.name)),
                 Place::Retention => t(p.retention.name()),
+                Place::Curve => t(p.curve.name()),
+                Place::CurveAxis => t(p.curve_axis.name()),
                 Place::WiperBlades => Value::Number(p.wiper_blades as f64),
                 Place::Preset => t(pane.preset.name()),
                 Place::Rule => t(pane.rule.name()),

@@ -74,7 +74,8 @@ impl RainPane {
             }
             None => None,
         };
-        params.validate()?;
+        // Checked on the lattice it goes to, before anything changes.
+        fresh.as_ref().map_or(&self.sim, |(_, sim)| sim).check_params(&params)?;
         let background = self.background_for(extra.scene.as_deref())?;
         let new_run = fresh.is_some();
         if let Some((preset, sim)) = fresh {

@@ -303,14 +303,11 @@ impl Simulation {
     /// Changing `affinity_*` or `pitch_cm` draws the affinity field anew from
     /// the seed (replacing any `set_affinity` edits).
     pub fn set_params(&mut self, params: Params) -> Result<(), SimError> {
-        params.validate()?;
+        self.check_params(&params)?;
         // The same parameters again change nothing (a page's round trip).
         if params == self.params {
             return Ok(());
         }
-        let pitch = params.pitch_cm;
-        super::wiper::check_fit(&params, self.width as f32 * pitch, self.height as f32 * pitch)?;
-        super::curve::check_fit(&params, self.width, self.height)?;
         // New blades: what the old ones carry is left where they stand.
         // A new mode starts at once: no pause left over from intermittent.
         if params.wiper != self.params.wiper {
@@ -341,6 +338,15 @@ impl Simulation {
         self.dirty.extend(self.wet.iter().copied());
         self.journal.forget_all();
         Ok(())
+    }
+
+    /// Whether `set_params(params)` would take them: each value in range,
+    /// and the wipers and the glass's curve fitting this lattice.
+    pub fn check_params(&self, params: &Params) -> Result<(), SimError> {
+        params.validate()?;
+        let pitch = params.pitch_cm;
+        super::wiper::check_fit(params, self.width as f32 * pitch, self.height as f32 * pitch)?;
+        super::curve::check_fit(params, self.width, self.height)
     }
 
     /// Adds a source of Fig. 9, fed first at the next step.
