@@ -47,6 +47,7 @@ struct PaneUniforms {
     room: vec4<f32>,                 // rgb the room's light on the glass (linear)
     face_last: array<vec4<f32>, 2>,  // per face its last mip level
     curve: vec4<f32>,                // curved glass: x S2's ring radius (cm, 0 = flat), y its meridian radius (0 = a cylinder), z 1 = rings down the pane
+    surround: vec4<f32>,             // rgb what the eye sees beside the glass (linear: a car's body); w 1 = there is one
 };
 
 @group(0) @binding(0) var<uniform> u: PaneUniforms;

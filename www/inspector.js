@@ -75,7 +75,7 @@ export function droplet(f) {
   if (!f.following) return '';
   const head = f.left
     ? '<p>The droplet ran off the bottom of the pane.</p>'
-    : `<p>Droplet at (${f.i}, ${f.j}): m ${fmt(f.mass, 3)} g; m<sub>c</sub><sup>s</sup>(φ) ${fmt(f.mcs, 3)} g, m<sub>c</sub><sup>d</sup>(φ) ${fmt(f.mcd, 3)} g (eq. 1, 7);
+    : `<p>Droplet at (${f.i}, ${f.j}): m ${fmt(f.mass, 3)} g; the glass at φ ${fmt(f.phiDeg)}° here, the force on it ${fmt(f.forceDyn, 1)} dyn at ${fmt(f.forceDeg)}° from down the pane; m<sub>c</sub><sup>s</sup>(φ) ${fmt(f.mcs, 3)} g, m<sub>c</sub><sup>d</sup>(φ) ${fmt(f.mcd, 3)} g (eq. 1, 7);
        ${f.running ? `running at ${fmt(f.velocity, 2)} cm/s` : 'resting'}; contact angle ${fmt(f.contactAngleDeg)}°</p>`;
   const rows = f.moves.slice(-6).map((m) => {
     const cands = m.candidates.map((c, k) => (c ? `${k === m.chosen ? '<b>' : ''}${['↙', '↓', '↘'][k]} ${fmt(c.d, 3)}${c.wet ? ' wet' : ''}${k === m.chosen ? '</b>' : ''}` : '—')).join(' · ');

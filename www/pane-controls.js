@@ -150,12 +150,13 @@ export const controlMethods = /** @satisfies {ThisType<Pane>} */ ({
     if (seed) seed.value = s.seed;
     const scene = q('[data-k=scene]');
     if (scene) scene.value = s.scene;
-    // Wipers belong to the windshield (Fig. 12), or wherever they were set.
+    // Wipers belong to the windshields (Fig. 12, the car), or wherever they were set.
+    const windshield = p.preset === 'fig12' || p.preset === 'car';
     const wipers = q('[data-windshield]');
-    if (wipers) wipers.hidden = p.preset !== 'fig12' && p.wiper === 'off';
-    // The car's speed, likewise: on the windshield, or wherever wind was set.
+    if (wipers) wipers.hidden = !windshield && p.wiper === 'off';
+    // The car's speed, likewise: on a windshield or a bus, or wherever wind was set.
     const wind = q('[data-wind]');
-    if (wind) wind.hidden = p.preset !== 'fig12' && p.windSpeed === 0;
+    if (wind) wind.hidden = !windshield && p.preset !== 'bus' && p.windSpeed === 0;
     for (const o of /** @type {NodeListOf<HTMLOutputElement>} */ (this._panel.querySelectorAll('output[data-o]'))) {
       const spec = P[o.dataset.o];
       if (spec?.control && typeof p[spec.name] === 'number') o.textContent = `${p[spec.name].toFixed(decimals(spec))}${spec.unit === '°' ? '°' : ''}`;

@@ -1,6 +1,6 @@
 // Made from src/pane/param_table.rs and src/pane/spec.rs by `RAINPANE_BLESS=1 cargo test --test spec`: edit those, not this.
 
-export type RainPanePreset = 'rain' | 'fig8' | 'fig9' | 'fig10' | 'fig11' | 'fig12';
+export type RainPanePreset = 'rain' | 'fig8' | 'fig9' | 'fig10' | 'fig11' | 'fig12' | 'car' | 'bus';
 export type RainPaneScene = 'day' | 'night' | 'test' | 'photos' | 'panorama' | 'photo' | 'video';
 export type RainPaneView = 'rendered' | 'mass' | 'affinity';
 export type RainPaneRule = 'paper' | 'blend';
@@ -317,6 +317,11 @@ export interface RainPaneReplayed {
 /** A followed droplet and its moves (§2). */
 export interface RainPaneFollow {
   mass: number;
+  /** The glass's slope where the droplet is, degrees (curved glass: its own there). */
+  phiDeg: number;
+  /** The force on it (gravity's share and the wind), dyn, and its direction, degrees from down the pane. */
+  forceDyn: number;
+  forceDeg: number;
   mcs: number;
   mcd: number;
   running: boolean;
@@ -370,7 +375,7 @@ export interface RainPaneEventMap {
 /** Its attributes, as HTML gives them (strings; a boolean by its presence). */
 export interface RainPaneAttributes {
   /** One of the paper's figures, or the rainy window; a new one starts its own water. @default "rain" */
-  'preset'?: 'rain' | 'fig8' | 'fig9' | 'fig10' | 'fig11' | 'fig12';
+  'preset'?: 'rain' | 'fig8' | 'fig9' | 'fig10' | 'fig11' | 'fig12' | 'car' | 'bus';
   /** The random seed the water starts from (reset(seed) later): a whole number in 0..=9007199254740991. @default 1 */
   'seed'?: number | string;
   /** Which GPU path draws it. @default "auto" */

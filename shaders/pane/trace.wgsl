@@ -162,6 +162,8 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
         done = (t1 <= 0.0) | !on_pane(to_pane(eye + t1 * d0));
     }
 
+    // Beside the glass: the view's surround, where it has one.
+    let beside = done;
     // The pane's frame and the caps texels, read from the uniforms once.
     let pu = u.pane_u;
     let pv = u.pane_v;
@@ -328,6 +330,10 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
     let last = see(pos, dir, water, wet, beam);
     var out: Traced;
     out.c = vec4<f32>(colour + weight * last.rgb, max(select(0.0, 1.0, wet), last.w));
+    if (beside & (u.surround.w > 0.5)) {
+        // View::surround_seen: lighter looking up than down.
+        out.c = vec4<f32>(u.surround.rgb * (0.75 + 0.5 * d0.y), 1.0);
+    }
     out.pos = pos;
     out.dir = dir;
     return out;

@@ -94,6 +94,10 @@ pub struct View {
     /// front face lies beyond the pane, parallel to the projection plane.
     pub cuboid_half_extents: Vec3,
     pub rule: RayRule,
+    /// What the eye sees where its ray misses the glass (linear RGB): a
+    /// car's body round its windshield, a bus's window frame, so the glass's
+    /// outline reads; None, the scene beyond (the paper's figures).
+    pub surround: Option<Vec3>,
 }
 
 impl View {
@@ -114,6 +118,7 @@ impl View {
             glass: Glass::default(),
             cuboid_half_extents: Vec3::new(800.0, 600.0, 1000.0),
             rule: RayRule::OneDirection,
+            surround: None,
         }
     }
 
@@ -133,7 +138,38 @@ impl View {
             glass: Glass::default(),
             cuboid_half_extents: Vec3::new(800.0, 600.0, 1000.0),
             rule: RayRule::OneDirection,
+            surround: None,
         }
+    }
+
+    /// From a driver's seat, left of the centre, through a car's whole
+    /// windshield raked at 30°: the roof's lining above it, the dashboard
+    /// below and the pillars beside it in the car's dark trim.
+    pub fn driver() -> View {
+        let mut v = View::windshield();
+        v.camera.eye = Vec3::new(-14.0, 0.0, -60.0);
+        v.camera.fov_y_deg = 50.0;
+        v.camera.focus_cm = v.camera.eye.length();
+        v.surround = Some(Vec3::new(0.035, 0.034, 0.036));
+        v
+    }
+
+    /// From a bus's seat, 45 cm from its side window, the window's frame
+    /// round it.
+    pub fn passenger() -> View {
+        let mut v = View::windowpane();
+        v.camera.eye = Vec3::new(0.0, -4.0, -45.0);
+        v.camera.fov_y_deg = 64.0;
+        v.camera.focus_cm = v.camera.eye.length();
+        v.surround = Some(Vec3::new(0.10, 0.10, 0.095));
+        v
+    }
+
+    /// What the eye sees along `d` where it misses the glass, if the view
+    /// has a surround: its colour, lighter looking up (the roof's lining)
+    /// than down (the dashboard). `shaders/pane/trace.wgsl` does the same.
+    pub fn surround_seen(&self, d: Vec3) -> Option<Vec3> {
+        self.surround.map(|c| c * (0.75 + 0.5 * d.y))
     }
 
     /// This view with its field of view narrowed, if need be, so that a
@@ -145,7 +181,12 @@ impl View {
         let mut v = self.clone();
         let (w, h) = sim.size_cm();
         let phi = sim.params().angle_deg;
-        if (phi - 90.0).abs() > 1e-3 || self.camera.forward.normalize().dot(Vec3::Z) < 0.999 || !(aspect > 0.0) {
+        // A framed view shows its frame.
+        if self.surround.is_some()
+            || (phi - 90.0).abs() > 1e-3
+            || self.camera.forward.normalize().dot(Vec3::Z) < 0.999
+            || !(aspect > 0.0)
+        {
             return v;
         }
         let d = -self.camera.eye.z;

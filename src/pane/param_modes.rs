@@ -11,6 +11,8 @@ pub const PRESETS: &[(&str, &str)] = &[
     ("fig10", "Fig. 10 — random water in advance"),
     ("fig11", "Fig. 11 — windowpane, 90°, Table 1"),
     ("fig12", "Fig. 12 — windshield, 35°, rain"),
+    ("car", "Car — a curved windshield at 50 km/h, wipers on"),
+    ("bus", "Bus — a side window curved across"),
 ];
 pub const WIPERS: &[(&str, &str)] = &[
     ("off", "off"),

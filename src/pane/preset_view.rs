@@ -17,18 +17,20 @@ pub const STREET_FRONT: u32 = 1024;
 pub fn view_for(preset: Preset) -> View {
     match preset {
         Preset::Fig12 => View::windshield(),
+        Preset::Car => View::driver(),
+        Preset::Bus => View::passenger(),
         Preset::Rain => View::windowpane().focused_on_glass(RAIN_APERTURE_CM),
         _ => View::windowpane(),
     }
 }
 
-/// The eye's height above the street (cm): a driver's for the windshield,
-/// an upstairs window's for the others.
+/// The eye's height above the street (cm): a driver's for the windshields,
+/// a bus passenger's, an upstairs window's for the others.
 pub fn eye_height(preset: Preset) -> f32 {
-    if preset == Preset::Fig12 {
-        120.0
-    } else {
-        400.0
+    match preset {
+        Preset::Fig12 | Preset::Car => 120.0,
+        Preset::Bus => 250.0,
+        _ => 400.0,
     }
 }
 

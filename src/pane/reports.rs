@@ -113,13 +113,18 @@ impl RainPane {
     }
 
     /// The followed droplet, its moves marked as read: `{ following, i, j,
-    /// mass, mcs, mcd, running, velocity, contactAngleDeg, left, moves: [{
+    /// phiDeg, forceDyn, forceDeg, mass, mcs, mcd, running, velocity,
+    /// contactAngleDeg, left, moves: [{
     /// from: [i, j], to: [i, j] | null, massBefore, residual, moved, vBefore,
     /// vAfter, affinity, waterAhead, candidates: [{ i, j, d, wet } | null ×
     /// 3] (k = −1, 0, +1; under a roll or wind: left of the force, along it,
     /// right of it), chosen (0, 1, 2: which candidate) }] }`, masses in g,
-    /// speeds in cm/s, `mcs` and `mcd` the critical masses m_c^s(φ), m_c^d(φ)
-    /// of eq. 1 and 7.
+    /// speeds in cm/s, `phiDeg` the glass's slope where the droplet is (the
+    /// pane's φ, or the curved glass's own there), `mcs` and `mcd` the
+    /// critical masses m_c^s(φ), m_c^d(φ) of eq. 1 and 7 at that slope,
+    /// `forceDyn` and `forceDeg` the force on it (gravity's share and the
+    /// wind, dyn) and its direction, degrees from down the lattice towards
+    /// `+i`.
     pub fn followed_report(&mut self) -> Value {
         self.mark_follow_read();
         let sim = &self.sim;
@@ -127,14 +132,29 @@ impl RainPane {
             return obj(vec![("following", Value::Bool(false))]);
         };
         let p = sim.params();
+        // The critical masses where the droplet is: the pane's φ on flat
+        // glass, the glass's own slope there on curved glass.
+        let (at_i, at_j) = f.at.unwrap_or((0, 0));
+        let phi = sim.slope_deg_at(at_i, at_j);
+        let s = phi.to_radians().sin();
+        let at_phi = |m90: f32| if s > 1e-6 { m90 as f64 / s } else { f64::INFINITY };
+        let (mcs, mcd) = if p.curve == crate::sim::Curve::Flat {
+            (p.static_critical_mass_at() as f64, p.dynamic_critical_mass_at() as f64)
+        } else {
+            (at_phi(p.static_critical_mass), at_phi(p.dynamic_critical_mass))
+        };
         let mut out = vec![
             ("following", Value::Bool(true)),
-            ("mcs", n(p.static_critical_mass_at())),
-            ("mcd", n(p.dynamic_critical_mass_at())),
+            ("mcs", n(mcs)),
+            ("mcd", n(mcd)),
             ("left", Value::Bool(f.at.is_none())),
         ];
         if let Some((i, j)) = f.at {
+            let force = sim.force_at(i, j);
             out.extend([
+                ("phiDeg", n(phi)),
+                ("forceDyn", n(force.magnitude)),
+                ("forceDeg", n(force.angle_deg)),
                 ("i", n(i as f64)),
                 ("j", n(j as f64)),
                 ("mass", n(sim.mass(i, j))),

@@ -170,6 +170,9 @@ impl Renderer {
             uniforms.video = [v.tan_x, tan_y, (v.mips - 1) as f32, 1.0];
             uniforms.video_eye = [e.x, e.y, e.z, v.size.0 as f32 / (2.0 * v.tan_x)];
         }
+        if let Some(c) = view.surround {
+            uniforms.surround = [c.x, c.y, c.z, 1.0];
+        }
         if let Some(c) = pane.curve {
             let meridian = if c.meridian_r.is_finite() { c.meridian_r } else { 0.0 };
             uniforms.curve = [c.ring_r, meridian, if c.rings_down { 1.0 } else { 0.0 }, 0.0];

@@ -83,6 +83,9 @@ uniforms! {
         /// flat), y its meridian radius (cm, 0 = a cylinder), z 1 = the rings
         /// run down the pane.
         curve: Vec4,
+        /// rgb what the eye sees where it misses the glass (`View::surround`,
+        /// linear); w 1 = there is one.
+        surround: Vec4,
     }
 }
 

@@ -27,16 +27,26 @@ pub enum Preset {
     /// A vertical window in the rain: Table 1 plus rain, joining, coalescence
     /// and evaporation. The demo's default.
     Rain,
+    /// Beyond the paper: a car's windshield curved both ways, raked at 30°,
+    /// at 50 km/h in the rain with the wipers on (Kaneda, Ikeda and
+    /// Yamashita 1999 took the model to windshields; `sim::curve`).
+    Car,
+    /// Beyond the paper: a bus's side window curved across the glass (a
+    /// cylinder of 90 cm about an upright axis), the bus under way in the
+    /// rain.
+    Bus,
 }
 
 impl Preset {
-    pub const ALL: [Preset; 6] = [
+    pub const ALL: [Preset; 8] = [
         Preset::Fig8,
         Preset::Fig9,
         Preset::Fig10,
         Preset::Fig11,
         Preset::Fig12,
         Preset::Rain,
+        Preset::Car,
+        Preset::Bus,
     ];
 
     /// Short name for URLs and the page: `fig8` … `fig12`, `rain`.
@@ -48,6 +58,8 @@ impl Preset {
             Preset::Fig11 => "fig11",
             Preset::Fig12 => "fig12",
             Preset::Rain => "rain",
+            Preset::Car => "car",
+            Preset::Bus => "bus",
         }
     }
 
@@ -64,6 +76,8 @@ impl Preset {
             Preset::Fig11 => "Fig. 11 — windowpane, 90°, Table 1",
             Preset::Fig12 => "Fig. 12 — windshield, 35°, rain",
             Preset::Rain => "Rainy window — Table 1 with rain",
+            Preset::Car => "Car — a curved windshield at 50 km/h, wipers on",
+            Preset::Bus => "Bus — a side window curved across, under way",
         }
     }
 
@@ -76,6 +90,8 @@ impl Preset {
             Preset::Fig11 => 20.0,
             Preset::Fig12 => 8.0,
             Preset::Rain => 30.0,
+            Preset::Car => 8.0,
+            Preset::Bus => 20.0,
         }
     }
 
@@ -84,6 +100,29 @@ impl Preset {
             Preset::Fig8 | Preset::Fig9 | Preset::Fig10 | Preset::Fig11 => Params::paper_table1(),
             Preset::Fig12 => Params::windshield(),
             Preset::Rain => Params::windowpane_rain(),
+            Preset::Car => Params {
+                angle_deg: 30.0,
+                rain_rate: 1200.0,
+                wiper: super::WiperMode::Low,
+                wiper_length_cm: 44.0,
+                wiper_blade_cm: 34.0,
+                wind_kmh: 50.0,
+                wind_dir_deg: 180.0,
+                curve: super::Curve::Windshield,
+                curve_radius_cm: 200.0,
+                crown_radius_cm: 800.0,
+                ..Params::windshield()
+            },
+            Preset::Bus => Params {
+                rain_rate: 800.0,
+                // The air runs back along the bus's side, to the left.
+                wind_kmh: 30.0,
+                wind_dir_deg: -90.0,
+                curve: super::Curve::Cylinder,
+                curve_axis: super::CurveAxis::Down,
+                curve_radius_cm: 90.0,
+                ..Params::windowpane_rain()
+            },
         }
     }
 
@@ -94,6 +133,8 @@ impl Preset {
             // without meeting (at 18 apart a heavy one sometimes ran into
             // its neighbour's stream and ended with it).
             Preset::Fig8 => (224, 128),
+            // 92 × 50 cm of windshield.
+            Preset::Car => (460, 250),
             _ => (256, 198),
         }
     }
@@ -140,11 +181,11 @@ impl Preset {
                 let count = width * height / 200;
                 sim.scatter(count, 0.01, 0.2)?;
             }
-            Preset::Fig12 => {
+            Preset::Fig12 | Preset::Car => {
                 let count = width * height / 60;
                 sim.scatter(count, 0.002, 0.12)?;
             }
-            Preset::Rain => {
+            Preset::Rain | Preset::Bus => {
                 let count = width * height / 80;
                 sim.scatter(count, 0.002, 0.06)?;
             }

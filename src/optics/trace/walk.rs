@@ -37,11 +37,11 @@ impl<Q: Fn(f32, f32) -> Option<Cap>> Tracer<'_, Q> {
         };
         // Eye to S1 (n·x = 0, or its curve), from the room side.
         let Some((t1, p1)) = self.pane.enter(eye, d) else {
-            return w.finish(true);
+            return w.beside_the_glass();
         };
         let (a1, b1) = self.pane.to_pane(p1);
         if !self.pane.contains(a1, b1) {
-            return w.finish(true);
+            return w.beside_the_glass();
         }
         w.info.hit_pane = true;
         let Some(mut medium) = w.onto_s1(p1, t1) else {
@@ -289,6 +289,15 @@ impl<Q: Fn(f32, f32) -> Option<Cap>> Walk<'_, '_, Q> {
             Next::End { room: !outer }
         } else {
             Next::Go(here)
+        }
+    }
+
+    /// A primary ray that misses the glass: the view's surround where it has
+    /// one (a car's body, a window's frame), else the scene.
+    fn beside_the_glass(self) -> (Vec3, TraceInfo, f32) {
+        match self.tracer.view.surround_seen(self.dir) {
+            Some(c) => (c, self.info, self.beam.spread),
+            None => self.finish(true),
         }
     }
 

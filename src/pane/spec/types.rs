@@ -220,6 +220,11 @@ export interface RainPaneReplayed {
 /** A followed droplet and its moves (§2). */
 export interface RainPaneFollow {
   mass: number;
+  /** The glass's slope where the droplet is, degrees (curved glass: its own there). */
+  phiDeg: number;
+  /** The force on it (gravity's share and the wind), dyn, and its direction, degrees from down the pane. */
+  forceDyn: number;
+  forceDeg: number;
   mcs: number;
   mcd: number;
   running: boolean;

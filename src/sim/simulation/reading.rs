@@ -32,6 +32,26 @@ impl Simulation {
         )
     }
 
+    /// The glass's inclination at `(i, j)` from the horizontal, degrees: the
+    /// pane's `angle_deg` on flat glass, the local one on curved glass.
+    pub fn slope_deg_at(&self, i: usize, j: usize) -> f64 {
+        let (i, j) = (i.min(self.width - 1), j.min(self.height - 1));
+        match self.force.patch() {
+            Some(patch) => {
+                let (g, _) = patch.gravity_at(i, j, crate::sim::curve::world_down(&self.params));
+                g[0].hypot(g[1]).min(1.0).asin().to_degrees()
+            }
+            None => self.params.angle_deg as f64,
+        }
+    }
+
+    /// The force on the water at `(i, j)` as eq. 1, 2, 5 and 7 weigh it
+    /// (`sim::force`): gravity's share there and the wind.
+    pub fn force_at(&self, i: usize, j: usize) -> crate::sim::force::Heading {
+        let (i, j) = (i.min(self.width - 1), j.min(self.height - 1));
+        self.force.heading_at(i, j, self.mass[j * self.width + i])
+    }
+
     /// `m_ij`, g; 0 outside the lattice.
     pub fn mass(&self, i: usize, j: usize) -> f32 {
         self.index(i, j).map_or(0.0, |k| self.mass[k] as f32)
