@@ -181,3 +181,35 @@ fn a_droplet_on_curved_glass_is_seen_where_it_stands() {
     let flat = Pane::new(90.0, pane.width_cm, pane.height_cm, 0.5).to_world(a, b, 0.5);
     assert!((flat - top).length() > 1.0, "the glass has turned: {flat} vs {top}");
 }
+
+/// A cylinder of very large radius and no water shows what the flat pane
+/// shows, within the GPU/CPU tolerance (mean 2/255, 99th percentile 16/255).
+#[test]
+fn a_dry_cylinder_of_very_large_radius_shows_what_the_flat_pane_shows() {
+    let view = View::windowpane();
+    let cuboid = StreetScene::new(TimeOfDay::Day, 400.0).cuboid(view.cuboid_half_extents, 256);
+    let picture = |p: Params| render_reference(&Simulation::new(256, 198, p, 1).unwrap(), &view, &cuboid, 256, 198);
+    let flat = picture(Params::paper_table1());
+    let curved = picture(bus(90.0, 1.0e6));
+    let mut hist = [0u64; 256];
+    let (mut sum, mut n) = (0u64, 0u64);
+    for (a, b) in flat.as_raw().chunks(4).zip(curved.as_raw().chunks(4)) {
+        for k in 0..3 {
+            let d = (a[k] as i32 - b[k] as i32).unsigned_abs() as usize;
+            hist[d] += 1;
+            sum += d as u64;
+            n += 1;
+        }
+    }
+    let mut acc = 0;
+    let p99 = hist
+        .iter()
+        .position(|&c| {
+            acc += c;
+            acc as f64 >= 0.99 * n as f64
+        })
+        .unwrap();
+    let mean = sum as f64 / n as f64;
+    eprintln!("a 10 km cylinder against the flat pane, dry: mean {mean:.3}/255, p99 {p99}/255");
+    assert!(mean <= 2.0 && p99 <= 16, "mean {mean}, p99 {p99}");
+}

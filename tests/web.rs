@@ -152,6 +152,17 @@ async fn beads_past_90_degrees_render_what_the_reference_renders() {
     app_on_glass_matches_reference(BACKEND, "fig10", "superhydrophobic", 1.0).await;
 }
 
+/// The car: a windshield curved both ways, its water running under the
+/// wipers and a head wind, the car's body round it, on the build's backend.
+#[wasm_bindgen_test]
+async fn a_curved_windshield_renders_what_the_reference_renders() {
+    if BACKEND == "webgpu" && !engine_has_webgpu() {
+        return;
+    }
+    let app = app_on_glass_matches_reference(BACKEND, "car", "paper", 240.0).await;
+    assert!(app.simulation().params().curve == rainpane::sim::Curve::Windshield);
+}
+
 /// Where the engine has WebGPU: the WebGPU app against the reference;
 /// where it has none, asking for WebGPU is refused in words.
 #[cfg(feature = "webgpu")]

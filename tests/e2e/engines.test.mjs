@@ -281,6 +281,31 @@ for (const engine of ONLY) describe(engine, () => {
     return '✓';
   });
 
+  check('curved glass', async () => {
+    // The car: a windshield curved both ways, the car's body round it.
+    await page.evaluate(() => window.rainpane.setParams({ preset: 'car' }));
+    await waitSteps(5);
+    const r = await page.evaluate(async (src) => {
+      const pane = window.rainpane;
+      const { px, w, h } = await eval(src)(await pane.toBlob({ width: 320, height: 180 }));
+      const mean = (x0, y0, x1, y1) => {
+        let s = 0, n = 0;
+        for (let y = Math.floor(y0 * h); y < y1 * h; y++) for (let x = Math.floor(x0 * w); x < x1 * w; x++) {
+          const k = 4 * (y * w + x);
+          s += (px[k] + px[k + 1] + px[k + 2]) / 3; n++;
+        }
+        return s / n;
+      };
+      const p = pane.params();
+      const out = { curve: p.curve, corner: mean(0, 0, 0.15, 0.12), middle: mean(0.4, 0.35, 0.6, 0.55) };
+      pane.setParams({ preset: 'fig12' });
+      return out;
+    }, DECODE);
+    assert.equal(r.curve, 'windshield');
+    assert.ok(r.middle > r.corner + 40, `the street through the glass (${r.middle}) over the car's trim (${r.corner})`);
+    return '✓ car';
+  });
+
   check('inspector', async () => {
     const ray = await page.evaluate(() => { const c = window.rainpane.canvas; const r = window.rainpane.inspectRay(c.width / 2, c.height / 2); return { hit: r.hitPane, events: r.events.length }; });
     assert.ok(ray.hit && ray.events > 0, JSON.stringify(ray));
@@ -447,7 +472,7 @@ for (const engine of ONLY) describe(engine, () => {
   });
 });
 
-const ROWS = ['backend', 'setParams', 'still pane', 'photo upload', 'panorama', 'live canvas', 'video', 'transparent layer', 'lens', 'fog', 'wipers',
+const ROWS = ['backend', 'setParams', 'still pane', 'photo upload', 'panorama', 'live canvas', 'video', 'transparent layer', 'lens', 'fog', 'wipers', 'curved glass',
   'inspector', 'picture', 'clip', 'sound', 'replay', 'element life', 'lost WebGL context', 'lesson page', 'backend=webgpu'];
 
 after(() => {
