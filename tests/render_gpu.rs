@@ -118,6 +118,12 @@ fn gpu_matches_reference_through_a_windshield_curved_both_ways() {
     compare("fig12-car-test", &sim, &View::windshield(), &Cuboid::test_pattern(256));
 }
 
+#[test]
+fn gpu_matches_reference_from_the_drivers_seat() {
+    let sim = sim_after(Preset::Car, 4.0);
+    compare("car-driver-test", &sim, &View::driver(), &Cuboid::test_pattern(256));
+}
+
 fn coated_after(preset: Preset, coating: Coating, seconds: f32) -> Simulation {
     let mut sim = preset.build(1);
     let mut p = sim.params().clone();

@@ -8,6 +8,34 @@
 const SELF_HIT_CM: f32 = 1.0e-3;
 const NO_HIT: f32 = 3.0e38;
 
+// sin, cos and atan of our own: WGSL allows the built-in sin and cos an
+// absolute error of 2⁻¹¹ (and atan2 thousands of ULP), and software
+// rasterisers use it — 0.1 cm on a ring of 2 m, more than a small
+// droplet. These hold to about 1e-7 for the glass's angles, within ±π/2
+// (`sim::curve::check_fit`): Taylor series, and atan on an argument halved
+// twice (atan z = 2 atan(z / (1 + √(1 + z²)))).
+fn sin_glass(x: f32) -> f32 {
+    let x2 = x * x;
+    return x * (1.0 + x2 * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0 + x2 * (1.0 / 362880.0 + x2 * (-1.0 / 39916800.0))))));
+}
+
+fn cos_glass(x: f32) -> f32 {
+    let x2 = x * x;
+    return 1.0 + x2 * (-0.5 + x2 * (1.0 / 24.0 + x2 * (-1.0 / 720.0 + x2 * (1.0 / 40320.0 + x2 * (-1.0 / 3628800.0 + x2 * (1.0 / 479001600.0))))));
+}
+
+// atan(y / x) for x > 0.
+fn atan_glass(y: f32, x: f32) -> f32 {
+    let z = y / x;
+    // Halved twice: |z| below tan(π/8) for |y/x| ≤ 1, and the series'
+    // terms fall fast for any z the glass gives.
+    let h1 = z / (1.0 + sqrt(1.0 + z * z));
+    let h2 = h1 / (1.0 + sqrt(1.0 + h1 * h1));
+    let w = h2 * h2;
+    let s = h2 * (1.0 + w * (-1.0 / 3.0 + w * (1.0 / 5.0 + w * (-1.0 / 7.0 + w * (1.0 / 9.0 + w * (-1.0 / 11.0 + w * (1.0 / 13.0)))))));
+    return 4.0 * s;
+}
+
 fn curved_on() -> bool {
     return u.curve.x > 0.0;
 }
@@ -80,16 +108,16 @@ fn slab_to_pane(p: vec3<f32>) -> vec2<f32> {
     let r = rb.x;
     let b = rb.y;
     let zc = q.z - u.pane_n.w + r;
-    let along = r * atan2(q.x, zc);
+    let along = r * atan_glass(q.x, zc);
     var v = q.y;
     if (b > 0.0) {
         // Newton's method for the foot of the normal on the meridian's
         // ellipse (R cos t, B sin t).
         let rho = length(vec2<f32>(q.x, zc));
-        var t = atan2(q.y / b, rho / r);
+        var t = atan_glass(q.y / b, rho / r);
         for (var k = 0; k < 2; k = k + 1) {
-            let st = sin(t);
-            let ct = cos(t);
+            let st = sin_glass(t);
+            let ct = cos_glass(t);
             let ex = rho - r * ct;
             let ey = q.y - b * st;
             let f = -ex * r * st + ey * b * ct;
@@ -110,15 +138,15 @@ fn slab_to_world(ab: vec2<f32>, h: f32) -> vec3<f32> {
     let rb = slab_radii(u.pane_n.w);
     let r = rb.x;
     let b = rb.y;
-    let sa = sin(uv.x / r);
-    let ca = cos(uv.x / r);
+    let sa = sin_glass(uv.x / r);
+    let ca = cos_glass(uv.x / r);
     var rho = r;
     var my = uv.y;
     var d_rho = 0.0;
     var d_y = 1.0;
     if (b > 0.0) {
-        let st = sin(uv.y / b);
-        let ct = cos(uv.y / b);
+        let st = sin_glass(uv.y / b);
+        let ct = cos_glass(uv.y / b);
         let speed = sqrt(r * r * st * st + b * b * ct * ct);
         rho = r * ct;
         my = b * st;

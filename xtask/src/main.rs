@@ -542,6 +542,8 @@ const STILLS: &[(&str, &str)] = &[
         "fig12-treated-100kmh",
         "--preset fig12 --scene day --seconds 8 --coating treated --wind 100",
     ),
+    ("car-day", "--preset car --scene day"),
+    ("bus-day", "--preset bus --scene day"),
     ("lattice-fig8", "--preset fig8 --view lattice"),
     ("lattice-fig9", "--preset fig9 --view lattice"),
     ("lattice-fig10", "--preset fig10 --view lattice"),
