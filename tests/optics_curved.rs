@@ -3,6 +3,8 @@
 //! simulation's, and the caps standing on the curve.
 #![cfg(not(target_arch = "wasm32"))]
 
+mod common;
+use common::gpu::diff;
 use glam::{DVec3, Vec3};
 use rainpane::optics::*;
 use rainpane::sim::{Curve, CurveAxis, Params, Patch, Simulation};
@@ -191,25 +193,8 @@ fn a_dry_cylinder_of_very_large_radius_shows_what_the_flat_pane_shows() {
     let picture = |p: Params| render_reference(&Simulation::new(256, 198, p, 1).unwrap(), &view, &cuboid, 256, 198);
     let flat = picture(Params::paper_table1());
     let curved = picture(bus(90.0, 1.0e6));
-    let mut hist = [0u64; 256];
-    let (mut sum, mut n) = (0u64, 0u64);
-    for (a, b) in flat.as_raw().chunks(4).zip(curved.as_raw().chunks(4)) {
-        for k in 0..3 {
-            let d = (a[k] as i32 - b[k] as i32).unsigned_abs() as usize;
-            hist[d] += 1;
-            sum += d as u64;
-            n += 1;
-        }
-    }
-    let mut acc = 0;
-    let p99 = hist
-        .iter()
-        .position(|&c| {
-            acc += c;
-            acc as f64 >= 0.99 * n as f64
-        })
-        .unwrap();
-    let mean = sum as f64 / n as f64;
+    let d = diff(&flat, &curved);
+    let (mean, p99) = (d.mean, d.p99);
     eprintln!("a 10 km cylinder against the flat pane, dry: mean {mean:.3}/255, p99 {p99}/255");
     assert!(mean <= 2.0 && p99 <= 16, "mean {mean}, p99 {p99}");
 }
