@@ -96,6 +96,9 @@ override ANTIALIAS: bool = true;
 // Curved glass (shaders/pane/curve.wgsl) where u.curve.x says so: false
 // leaves its code out, the flat slab's planes alone.
 override CURVED: bool = true;
+// Curved glass whose meridian curves too (a windshield, u.curve.y): false
+// leaves the ellipse's code out (a cylinder's meridian is straight).
+override CROWN: bool = true;
 
 // The primary ray through the point `xy` of the target (pixels).
 fn ray_at(xy: vec2<f32>) -> vec3<f32> {

@@ -40,34 +40,61 @@ fn curved_on() -> bool {
     return u.curve.x > 0.0;
 }
 
-// Pane coordinates in ring-first order (ring, meridian, out), and back.
-fn ring_first(p: vec3<f32>) -> vec3<f32> {
-    return select(p, p.yxz, u.curve.z > 0.5);
+// The curved slab's frame and radii, read from the uniforms once (software
+// rasterisers load and bounds-check a uniform at every use).
+struct Bent {
+    u: vec3<f32>,
+    v: vec3<f32>,
+    n: vec3<f32>,
+    half: vec2<f32>,   // half the pane's width and height, cm
+    thick: f32,
+    r: f32,            // S2's ring radius R
+    r2: f32,           // its meridian radius R' (0: a cylinder)
+    down: bool,        // the rings run down the pane
+};
+
+fn bent() -> Bent {
+    var s: Bent;
+    s.u = u.pane_u.xyz;
+    s.v = u.pane_v.xyz;
+    s.n = u.pane_n.xyz;
+    s.half = 0.5 * vec2<f32>(u.pane_u.w, u.pane_v.w);
+    s.thick = u.pane_n.w;
+    s.r = u.curve.x;
+    s.r2 = u.curve.y;
+    s.down = u.curve.z > 0.5;
+    return s;
 }
 
-// A world point in the pane's frame (across, down, out), and back.
-fn to_local(p: vec3<f32>) -> vec3<f32> {
-    return vec3<f32>(dot(p, u.pane_u.xyz), dot(p, u.pane_v.xyz), dot(p, u.pane_n.xyz));
+// A world point in the pane's frame, ring-first (ring, meridian, out), and
+// back.
+fn b_local(s: Bent, p: vec3<f32>) -> vec3<f32> {
+    let l = vec3<f32>(dot(p, s.u), dot(p, s.v), dot(p, s.n));
+    return select(l, l.yxz, s.down);
 }
 
-fn to_global(l: vec3<f32>) -> vec3<f32> {
-    return l.x * u.pane_u.xyz + l.y * u.pane_v.xyz + l.z * u.pane_n.xyz;
+fn b_global(s: Bent, q: vec3<f32>) -> vec3<f32> {
+    let l = select(q, q.yxz, s.down);
+    return l.x * s.u + l.y * s.v + l.z * s.n;
 }
 
 // The rings' radius and the meridian's B (0: straight) at height h above S1.
-fn slab_radii(h: f32) -> vec2<f32> {
-    let shift = h - u.pane_n.w;
-    let r = u.curve.x + shift;
-    let b = select(sqrt(max(r * (u.curve.y + shift), 0.0)), 0.0, u.curve.y <= 0.0);
+fn b_radii(s: Bent, h: f32) -> vec2<f32> {
+    let shift = h - s.thick;
+    let r = s.r + shift;
+    var b = 0.0;
+    if (CROWN) {
+        b = select(sqrt(max(r * (s.r2 + shift), 0.0)), 0.0, s.r2 <= 0.0);
+    }
     return vec2<f32>(r, b);
 }
 
 // CurvedSlab::hit: the nearest t past the point o stands on where o + t·d
 // meets the surface h above S1 on its front; NO_HIT where it does not.
-fn slab_hit(o_w: vec3<f32>, d_w: vec3<f32>, h: f32) -> f32 {
-    let o = ring_first(to_local(o_w));
-    let d = ring_first(to_local(d_w));
-    let rb = slab_radii(h);
+fn b_hit(s: Bent, o_w: vec3<f32>, d_w: vec3<f32>, h: f32) -> f32 {
+    let o = b_local(s, o_w);
+    let d = b_local(s, d_w);
+    let rb = b_radii(s, h);
     let kr = 1.0 / rb.x;
     let km = select(rb.x / (rb.y * rb.y), 0.0, rb.y <= 0.0);
     let oz = o.z - h;
@@ -85,75 +112,93 @@ fn slab_hit(o_w: vec3<f32>, d_w: vec3<f32>, h: f32) -> f32 {
 }
 
 // The outward unit normal at p of the surface h above S1.
-fn slab_normal(p: vec3<f32>, h: f32) -> vec3<f32> {
-    let q = ring_first(to_local(p));
-    let rb = slab_radii(h);
+fn b_normal(s: Bent, p: vec3<f32>, h: f32) -> vec3<f32> {
+    let q = b_local(s, p);
+    let rb = b_radii(s, h);
     let km = select(rb.x / (rb.y * rb.y), 0.0, rb.y <= 0.0);
-    let g = normalize(vec3<f32>(q.x / rb.x, q.y * km, (q.z - h) / rb.x + 1.0));
-    return to_global(ring_first(g));
+    return b_global(s, normalize(vec3<f32>(q.x / rb.x, q.y * km, (q.z - h) / rb.x + 1.0)));
 }
 
 // How far p lies above S1 along the glass's normal.
-fn slab_height(p: vec3<f32>) -> f32 {
-    let q = ring_first(to_local(p));
-    let r = u.curve.x;
-    return length(vec2<f32>(q.x, q.z - u.pane_n.w + r)) - (r - u.pane_n.w);
+fn b_height(s: Bent, p: vec3<f32>) -> f32 {
+    let q = b_local(s, p);
+    return length(vec2<f32>(q.x, q.z - s.thick + s.r)) - (s.r - s.thick);
 }
 
 // Pane coordinates (cm from the top-left corner) of a point on or near the
 // slab: those of the point of S2 whose normal goes through it.
-fn slab_to_pane(p: vec3<f32>) -> vec2<f32> {
-    let q = ring_first(to_local(p));
-    let rb = slab_radii(u.pane_n.w);
-    let r = rb.x;
-    let b = rb.y;
-    let zc = q.z - u.pane_n.w + r;
+fn b_to_pane(s: Bent, p: vec3<f32>) -> vec2<f32> {
+    let q = b_local(s, p);
+    let r = s.r;
+    let zc = q.z - s.thick + r;
     let along = r * atan_glass(q.x, zc);
     var v = q.y;
-    if (b > 0.0) {
-        // Newton's method for the foot of the normal on the meridian's
-        // ellipse (R cos t, B sin t).
-        let rho = length(vec2<f32>(q.x, zc));
-        var t = atan_glass(q.y / b, rho / r);
-        for (var k = 0; k < 2; k = k + 1) {
-            let st = sin_glass(t);
-            let ct = cos_glass(t);
+    if (CROWN) {
+        let b = b_radii(s, s.thick).y;
+        if (b > 0.0) {
+            // The point's own angle on the meridian's ellipse (R cos t, B sin t),
+            // then one Newton step for the foot of its normal there.
+            let rho = length(vec2<f32>(q.x, zc));
+            let k = length(vec2<f32>(q.y / b, rho / r));
+            let st = q.y / b / k;
+            let ct = rho / r / k;
             let ex = rho - r * ct;
             let ey = q.y - b * st;
             let f = -ex * r * st + ey * b * ct;
             let df = -(r * r * st * st + b * b * ct * ct) - ex * r * ct - ey * b * st;
-            t = t - f / df;
+            v = b * (atan_glass(q.y / b, rho / r) - f / df);
         }
-        v = b * t;
     }
-    let l = select(vec2<f32>(along, v), vec2<f32>(v, along), u.curve.z > 0.5);
-    return l + 0.5 * vec2<f32>(u.pane_u.w, u.pane_v.w);
+    let l = select(vec2<f32>(along, v), vec2<f32>(v, along), s.down);
+    return l + s.half;
 }
 
 // The world point at pane coordinates ab and height h above S1, along S2's
 // normal there.
-fn slab_to_world(ab: vec2<f32>, h: f32) -> vec3<f32> {
-    let l = ab - 0.5 * vec2<f32>(u.pane_u.w, u.pane_v.w);
-    let uv = select(l, l.yx, u.curve.z > 0.5);
-    let rb = slab_radii(u.pane_n.w);
-    let r = rb.x;
-    let b = rb.y;
+fn b_to_world(s: Bent, ab: vec2<f32>, h: f32) -> vec3<f32> {
+    let l = ab - s.half;
+    let uv = select(l, l.yx, s.down);
+    let r = s.r;
     let sa = sin_glass(uv.x / r);
     let ca = cos_glass(uv.x / r);
     var rho = r;
     var my = uv.y;
     var d_rho = 0.0;
     var d_y = 1.0;
-    if (b > 0.0) {
-        let st = sin_glass(uv.y / b);
-        let ct = cos_glass(uv.y / b);
-        let speed = sqrt(r * r * st * st + b * b * ct * ct);
-        rho = r * ct;
-        my = b * st;
-        d_rho = -r * st / speed;
-        d_y = b * ct / speed;
+    if (CROWN) {
+        let b = b_radii(s, s.thick).y;
+        if (b > 0.0) {
+            let st = sin_glass(uv.y / b);
+            let ct = cos_glass(uv.y / b);
+            let speed = sqrt(r * r * st * st + b * b * ct * ct);
+            rho = r * ct;
+            my = b * st;
+            d_rho = -r * st / speed;
+            d_y = b * ct / speed;
+        }
     }
-    let s2 = vec3<f32>(rho * sa, my, rho * ca - r + u.pane_n.w);
+    let s2 = vec3<f32>(rho * sa, my, rho * ca - r + s.thick);
     let nn = vec3<f32>(d_y * sa, -d_rho, d_y * ca);
-    return to_global(ring_first(s2 + (h - u.pane_n.w) * nn));
+    return b_global(s, s2 + (h - s.thick) * nn);
+}
+
+// The same, reading the uniforms (the cover, compose and look-up code).
+fn slab_hit(o: vec3<f32>, d: vec3<f32>, h: f32) -> f32 {
+    return b_hit(bent(), o, d, h);
+}
+
+fn slab_normal(p: vec3<f32>, h: f32) -> vec3<f32> {
+    return b_normal(bent(), p, h);
+}
+
+fn slab_height(p: vec3<f32>) -> f32 {
+    return b_height(bent(), p);
+}
+
+fn slab_to_pane(p: vec3<f32>) -> vec2<f32> {
+    return b_to_pane(bent(), p);
+}
+
+fn slab_to_world(ab: vec2<f32>, h: f32) -> vec3<f32> {
+    return b_to_world(bent(), ab, h);
 }

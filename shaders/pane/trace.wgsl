@@ -151,12 +151,19 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
 
     // Rays that miss the pane see the cuboid directly.
     let curved = CURVED && curved_on();
+    // Curved glass's frame, and the world centre of the drop's sphere the
+    // ray is in (made once, where the ray enters the drop).
+    var s: Bent;
+    var cap_w = vec3<f32>(0.0);
+    if (curved) {
+        s = bent();
+    }
     let dn0 = dot(d0, n);
     var done = dn0 <= 1e-6;
     var t1 = 0.0;
     if (curved) {
-        t1 = slab_hit(eye, d0, 0.0);
-        done = (t1 >= NO_HIT) | !on_pane(slab_to_pane(eye + t1 * d0));
+        t1 = b_hit(s, eye, d0, 0.0);
+        done = (t1 >= NO_HIT) | !on_pane(b_to_pane(s, eye + t1 * d0));
     } else if (!done) {
         t1 = -dot(eye, n) / dn0;
         done = (t1 <= 0.0) | !on_pane(to_pane(eye + t1 * d0));
@@ -177,7 +184,7 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
         var p = eye + t1 * d0;
         var nrm = -n;
         if (curved) {
-            nrm = -slab_normal(p, 0.0);
+            nrm = -b_normal(s, p, 0.0);
         }
         var n2 = glass_ior;
         var beyond = GLASS;
@@ -186,9 +193,16 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
         // Reflected off S1, the ray goes back to the eye's side. A drop
         // on S1 first, where the ray meets its sphere before the plane.
         if (inner) {
-            let h = cap_at(pane_pt(p, pu, pv), true, texel, last_texel);
+            var ab1 = pane_at(p, pu, pv);
+            if (curved) {
+                ab1 = b_to_pane(s, p);
+            }
+            let h = cap_at(ab1, true, texel, last_texel);
             if (h.found) {
-                let centre = world_pt(h.centre, -h.z0, pu, pv, n);
+                var centre = world_at(h.centre, -h.z0, pu, pv, n);
+                if (curved) {
+                    centre = b_to_world(s, h.centre, -h.z0);
+                }
                 let oc = eye - centre;
                 let bq = dot(oc, d0);
                 let disc = bq * bq - (dot(oc, oc) - h.r * h.r);
@@ -199,6 +213,7 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
                     n2 = water_ior;
                     beyond = WATER_IN;
                     hit = h;
+                    cap_w = centre;
                 }
             }
         }
@@ -246,18 +261,30 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
         let towards = select(dn > 1e-7, dn < -1e-7, to_s2) | !wet_now;
         var t_plane = select(3.0e38, (select(0.0, thick, to_s2) - dot(pos, n)) / dn, towards);
         if (curved) {
-            // Curved, the nearer of S2 and S1 from the glass; the surface
-            // a drop stands on from inside it.
-            let ts2 = slab_hit(pos, dir, thick);
-            let ts1 = slab_hit(pos, dir, 0.0);
-            to_s2 = select(ts2 <= ts1, outer, wet_now);
-            t_plane = select(ts1, ts2, to_s2);
-            if (!wet_now & (t_plane >= NO_HIT)) {
+            // Curved: from the glass, the other surface than the one the
+            // ray stands on (the same one again where a grazing ray misses
+            // it inside a convex shell); from a drop, the surface it
+            // stands on (optics::trace::walk).
+            var h = select(thick, 0.0, b_height(s, pos) > 0.5 * thick);
+            if (wet_now) {
+                h = select(0.0, thick, outer);
+            }
+            var tp = b_hit(s, pos, dir, h);
+            if (!wet_now & (tp >= NO_HIT)) {
+                h = thick - h;
+                tp = b_hit(s, pos, dir, h);
+            }
+            if (!wet_now & (tp >= NO_HIT)) {
                 break;
             }
+            to_s2 = h > 0.5 * thick;
+            t_plane = tp;
         }
         // The sphere, from inside: its far root (a drop only).
-        let centre = world_pt(cap.centre, select(-cap.z0, thick + cap.z0, outer), pu, pv, n);
+        var centre = world_at(cap.centre, select(-cap.z0, thick + cap.z0, outer), pu, pv, n);
+        if (curved) {
+            centre = cap_w;
+        }
         let oc = pos - centre;
         let bq = dot(oc, dir);
         let cq = dot(oc, oc) - cap.r * cap.r;
@@ -272,13 +299,16 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
         let p = pos + select(max(t_sphere, 0.0), t_plane, at_plane) * dir;
         var plane_n = select(n, -n, dn > 0.0);
         if (curved) {
-            let ng = slab_normal(p, select(0.0, thick, to_s2));
+            let ng = b_normal(s, p, select(0.0, thick, to_s2));
             plane_n = select(ng, -ng, dot(dir, ng) > 0.0);
         }
         var nrm = select(select(-1.0, 1.0, under) * normalize((p - centre) / cap.r), plane_n, at_plane);
         // A drop beyond the plane, from the glass (the texel is read
         // whatever the ray meets: a branch around it would cost more).
-        let ab = pane_pt(p, pu, pv);
+        var ab = pane_at(p, pu, pv);
+        if (curved) {
+            ab = b_to_pane(s, p);
+        }
         var hit = cap_at(ab, INNER_CAPS && !to_s2, texel, last_texel);
         // Out of S2 beside a footprint, under the sphere of the bead the
         // texel names (optics::caps::CapGrid::standing_or_over).
@@ -319,6 +349,9 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
                 // Into a bead from under its overhang: the bead it was under.
                 if (!under & ((beyond == WATER) | (beyond == WATER_IN) | (beyond == UNDER))) {
                     cap = hit;
+                    if (curved) {
+                        cap_w = b_to_world(s, hit.centre, select(-hit.z0, thick + hit.z0, beyond != WATER_IN));
+                    }
                 }
                 if ((beyond == WATER) | (beyond == WATER_IN)) {
                     wet = true;

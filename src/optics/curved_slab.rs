@@ -126,19 +126,18 @@ impl CurvedSlab {
         let v = if straight {
             q.y
         } else {
-            // The foot of the normal through the point on the meridian's
-            // ellipse E(t) = (R cos t, B sin t): Newton's method on
-            // (P − E)·E' = 0 from the point's own angle.
+            // The point's own angle on the meridian's ellipse E(t) =
+            // (R cos t, B sin t), then one Newton step on (P − E)·E' = 0 for
+            // the foot of its normal (its sine and cosine from the point,
+            // as the shader takes them).
             let (rho, y) = (q.x.hypot(zc), q.y);
-            let mut t = (y / b).atan2(rho / r);
-            for _ in 0..2 {
-                let (st, ct) = t.sin_cos();
-                let (ex, ey) = (rho - r * ct, y - b * st);
-                let f = -ex * r * st + ey * b * ct;
-                let df = -(r * r * st * st + b * b * ct * ct) - ex * r * ct - ey * b * st;
-                t -= f / df;
-            }
-            b * t
+            let t = (y / b).atan2(rho / r);
+            let k = (y / b).hypot(rho / r);
+            let (st, ct) = (y / b / k, rho / r / k);
+            let (ex, ey) = (rho - r * ct, y - b * st);
+            let f = -ex * r * st + ey * b * ct;
+            let df = -(r * r * st * st + b * b * ct * ct) - ex * r * ct - ey * b * st;
+            b * (t - f / df)
         };
         if self.rings_down {
             (v, u)

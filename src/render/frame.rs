@@ -58,6 +58,7 @@ impl Renderer {
             wipers: !blades.is_empty(),
             antialias: self.antialias,
             curved: pane.curve.is_some(),
+            crown: pane.curve.is_some_and(|c| c.meridian_r.is_finite()),
             // A cap's sphere stands above S2 (z0 > 0) where its angle is past 90°.
             overhang: {
                 let p = sim.params();

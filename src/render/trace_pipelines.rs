@@ -44,10 +44,12 @@ pub(super) struct TraceFeatures {
     pub overhang: bool,
     /// Curved glass (`optics::CurvedSlab`).
     pub curved: bool,
+    /// Curved glass whose meridian curves too (a windshield's crown).
+    pub crown: bool,
 }
 
 impl TraceFeatures {
-    pub fn constants(self) -> [(&'static str, f64); 8] {
+    pub fn constants(self) -> [(&'static str, f64); 9] {
         let f = |b: bool| if b { 1.0 } else { 0.0 };
         [
             ("FRESNEL_BLEND", f(self.blend)),
@@ -58,6 +60,7 @@ impl TraceFeatures {
             ("ANTIALIAS", f(self.antialias)),
             ("OVERHANG", f(self.overhang)),
             ("CURVED", f(self.curved)),
+            ("CROWN", f(self.crown)),
         ]
     }
 }

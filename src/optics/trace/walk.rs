@@ -160,13 +160,15 @@ impl<Q: Fn(f32, f32) -> Option<Cap>> Walk<'_, '_, Q> {
         let (n, thick, glass) = (t.pane.n, t.pane.thickness_cm, &t.view.glass);
         let dn = self.dir.dot(n);
         let (p, toward_s2) = if t.pane.curve.is_some() {
-            // The nearer of the two curved surfaces.
+            // Curved: the other surface than the one the ray stands on, or
+            // the same one again where a grazing ray misses the other
+            // inside a convex shell (the shader does the same).
             let (pos, dir) = (self.pos, self.dir);
-            match (t.pane.hit(pos, dir, thick), t.pane.hit(pos, dir, 0.0)) {
-                (Some(t2), Some(t1)) if t1 < t2 => (pos + t1 * dir, false),
-                (Some(t2), _) => (pos + t2 * dir, true),
-                (None, Some(t1)) => (pos + t1 * dir, false),
-                (None, None) => return Next::Stuck,
+            let other = if t.pane.height(pos) > 0.5 * thick { 0.0 } else { thick };
+            let hit = |h: f32| t.pane.hit(pos, dir, h).map(|tt| (pos + tt * dir, h > 0.5 * thick));
+            match hit(other).or_else(|| hit(thick - other)) {
+                Some(found) => found,
+                None => return Next::Stuck,
             }
         } else if dn > 1e-7 {
             (self.pos + ((thick - self.pos.dot(n)) / dn) * self.dir, true)
