@@ -24,12 +24,10 @@ fn cos_glass(x: f32) -> f32 {
     return 1.0 + x2 * (-0.5 + x2 * (1.0 / 24.0 + x2 * (-1.0 / 720.0 + x2 * (1.0 / 40320.0 + x2 * (-1.0 / 3628800.0 + x2 * (1.0 / 479001600.0))))));
 }
 
-// atan(y / x) for x > 0.
+// atan(y / x) for x > 0: the argument halved twice, below tan(π/8) for
+// the glass's turns of up to 90°.
 fn atan_glass(y: f32, x: f32) -> f32 {
-    let z = y / x;
-    // Halved twice: |z| below tan(π/8) for |y/x| ≤ 1, and the series'
-    // terms fall fast for any z the glass gives.
-    let h1 = z / (1.0 + sqrt(1.0 + z * z));
+    let h1 = y / (x + sqrt(x * x + y * y));
     let h2 = h1 / (1.0 + sqrt(1.0 + h1 * h1));
     let w = h2 * h2;
     let s = h2 * (1.0 + w * (-1.0 / 3.0 + w * (1.0 / 5.0 + w * (-1.0 / 7.0 + w * (1.0 / 9.0 + w * (-1.0 / 11.0 + w * (1.0 / 13.0)))))));
@@ -51,6 +49,9 @@ struct Bent {
     r: f32,            // S2's ring radius R
     r2: f32,           // its meridian radius R' (0: a cylinder)
     down: bool,        // the rings run down the pane
+    k1: vec2<f32>,     // S1's quadric: κ_r and κ_m (b_quadric)
+    k2: vec2<f32>,     // S2's
+    b: f32,            // S2's meridian B (0: straight)
 };
 
 fn bent() -> Bent {
@@ -63,6 +64,9 @@ fn bent() -> Bent {
     s.r = u.curve.x;
     s.r2 = u.curve.y;
     s.down = u.curve.z > 0.5;
+    s.k1 = b_quadric(s, 0.0);
+    s.k2 = b_quadric(s, s.thick);
+    s.b = b_radii(s, s.thick).y;
     return s;
 }
 
@@ -89,14 +93,30 @@ fn b_radii(s: Bent, h: f32) -> vec2<f32> {
     return vec2<f32>(r, b);
 }
 
+// The quadric's κ_r = 1/R_h and κ_m = R_h/B_h² (0: straight) of the
+// surface h above S1.
+fn b_quadric(s: Bent, h: f32) -> vec2<f32> {
+    let rb = b_radii(s, h);
+    return vec2<f32>(1.0 / rb.x, select(rb.x / (rb.y * rb.y), 0.0, rb.y <= 0.0));
+}
+
 // CurvedSlab::hit: the nearest t past the point o stands on where o + t·d
 // meets the surface h above S1 on its front; NO_HIT where it does not.
 fn b_hit(s: Bent, o_w: vec3<f32>, d_w: vec3<f32>, h: f32) -> f32 {
+    return b_hit_k(s, o_w, d_w, h, b_quadric(s, h));
+}
+
+// The same on S1 (false) or S2, their quadrics made once.
+fn b_hit_at(s: Bent, o_w: vec3<f32>, d_w: vec3<f32>, on_s2: bool) -> f32 {
+    return b_hit_k(s, o_w, d_w, select(0.0, s.thick, on_s2), select(s.k1, s.k2, on_s2));
+}
+
+fn b_hit_k(s: Bent, o_w: vec3<f32>, d_w: vec3<f32>, h: f32, k: vec2<f32>) -> f32 {
     let o = b_local(s, o_w);
     let d = b_local(s, d_w);
-    let rb = b_radii(s, h);
-    let kr = 1.0 / rb.x;
-    let km = select(rb.x / (rb.y * rb.y), 0.0, rb.y <= 0.0);
+    let kr = k.x;
+    let km = k.y;
+    let r = 1.0 / kr;
     let oz = o.z - h;
     let a = kr * (d.x * d.x + d.z * d.z) + km * d.y * d.y;
     let bh = kr * (o.x * d.x + oz * d.z) + km * o.y * d.y + d.z;
@@ -105,18 +125,25 @@ fn b_hit(s: Bent, o_w: vec3<f32>, d_w: vec3<f32>, h: f32) -> f32 {
     let q = -(bh + select(-1.0, 1.0, bh >= 0.0) * sqrt(max(disc, 0.0)));
     let t1 = select(NO_HIT, q / a, a != 0.0);
     let t2 = select(NO_HIT, c / q, q != 0.0);
-    let ok1 = (t1 > SELF_HIT_CM) & (t1 < NO_HIT) & (oz + t1 * d.z + rb.x > 0.0);
-    let ok2 = (t2 > SELF_HIT_CM) & (t2 < NO_HIT) & (oz + t2 * d.z + rb.x > 0.0);
+    let ok1 = (t1 > SELF_HIT_CM) & (t1 < NO_HIT) & (oz + t1 * d.z + r > 0.0);
+    let ok2 = (t2 > SELF_HIT_CM) & (t2 < NO_HIT) & (oz + t2 * d.z + r > 0.0);
     let best = min(select(NO_HIT, t1, ok1), select(NO_HIT, t2, ok2));
     return select(NO_HIT, best, disc >= 0.0);
 }
 
 // The outward unit normal at p of the surface h above S1.
 fn b_normal(s: Bent, p: vec3<f32>, h: f32) -> vec3<f32> {
+    return b_normal_k(s, p, h, b_quadric(s, h));
+}
+
+// The same on S1 (false) or S2.
+fn b_normal_at(s: Bent, p: vec3<f32>, on_s2: bool) -> vec3<f32> {
+    return b_normal_k(s, p, select(0.0, s.thick, on_s2), select(s.k1, s.k2, on_s2));
+}
+
+fn b_normal_k(s: Bent, p: vec3<f32>, h: f32, k: vec2<f32>) -> vec3<f32> {
     let q = b_local(s, p);
-    let rb = b_radii(s, h);
-    let km = select(rb.x / (rb.y * rb.y), 0.0, rb.y <= 0.0);
-    return b_global(s, normalize(vec3<f32>(q.x / rb.x, q.y * km, (q.z - h) / rb.x + 1.0)));
+    return b_global(s, normalize(vec3<f32>(q.x * k.x, q.y * k.y, (q.z - h) * k.x + 1.0)));
 }
 
 // How far p lies above S1 along the glass's normal.
@@ -134,7 +161,7 @@ fn b_to_pane(s: Bent, p: vec3<f32>) -> vec2<f32> {
     let along = r * atan_glass(q.x, zc);
     var v = q.y;
     if (CROWN) {
-        let b = b_radii(s, s.thick).y;
+        let b = s.b;
         if (b > 0.0) {
             // The point's own angle on the meridian's ellipse (R cos t, B sin t),
             // then one Newton step for the foot of its normal there.
@@ -166,7 +193,7 @@ fn b_to_world(s: Bent, ab: vec2<f32>, h: f32) -> vec3<f32> {
     var d_rho = 0.0;
     var d_y = 1.0;
     if (CROWN) {
-        let b = b_radii(s, s.thick).y;
+        let b = s.b;
         if (b > 0.0) {
             let st = sin_glass(uv.y / b);
             let ct = cos_glass(uv.y / b);

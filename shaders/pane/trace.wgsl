@@ -155,6 +155,8 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
     // ray is in (made once, where the ray enters the drop).
     var s: Bent;
     var cap_w = vec3<f32>(0.0);
+    // Which surface the ray stands on (where it is in the glass).
+    var on_s2 = false;
     if (curved) {
         s = bent();
     }
@@ -162,7 +164,7 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
     var done = dn0 <= 1e-6;
     var t1 = 0.0;
     if (curved) {
-        t1 = b_hit(s, eye, d0, 0.0);
+        t1 = b_hit_at(s, eye, d0, false);
         done = (t1 >= NO_HIT) | !on_pane(b_to_pane(s, eye + t1 * d0));
     } else if (!done) {
         t1 = -dot(eye, n) / dn0;
@@ -184,7 +186,7 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
         var p = eye + t1 * d0;
         var nrm = -n;
         if (curved) {
-            nrm = -b_normal(s, p, 0.0);
+            nrm = -b_normal_at(s, p, false);
         }
         var n2 = glass_ior;
         var beyond = GLASS;
@@ -265,19 +267,19 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
             // ray stands on (the same one again where a grazing ray misses
             // it inside a convex shell); from a drop, the surface it
             // stands on (optics::trace::walk).
-            var h = select(thick, 0.0, b_height(s, pos) > 0.5 * thick);
+            var to2 = !on_s2;
             if (wet_now) {
-                h = select(0.0, thick, outer);
+                to2 = outer;
             }
-            var tp = b_hit(s, pos, dir, h);
+            var tp = b_hit_at(s, pos, dir, to2);
             if (!wet_now & (tp >= NO_HIT)) {
-                h = thick - h;
-                tp = b_hit(s, pos, dir, h);
+                to2 = !to2;
+                tp = b_hit_at(s, pos, dir, to2);
             }
             if (!wet_now & (tp >= NO_HIT)) {
                 break;
             }
-            to_s2 = h > 0.5 * thick;
+            to_s2 = to2;
             t_plane = tp;
         }
         // The sphere, from inside: its far root (a drop only).
@@ -299,7 +301,7 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
         let p = pos + select(max(t_sphere, 0.0), t_plane, at_plane) * dir;
         var plane_n = select(n, -n, dn > 0.0);
         if (curved) {
-            let ng = b_normal(s, p, select(0.0, thick, to_s2));
+            let ng = b_normal_at(s, p, to_s2);
             plane_n = select(ng, -ng, dot(dir, ng) > 0.0);
         }
         var nrm = select(select(-1.0, 1.0, under) * normalize((p - centre) / cap.r), plane_n, at_plane);
@@ -340,6 +342,9 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
         }
         pos = p;
         dir = c.dir;
+        if (at_plane) {
+            on_s2 = to_s2;
+        }
         // Reflected, the ray stays where it is (S1 from the air, the only
         // reflection that ends a ray, comes before the loop).
         if (!c.reflected) {
