@@ -231,6 +231,34 @@ pub fn quad_bands(q: &[Vec2], width: u32, height: u32, mut f: impl FnMut(usize, 
     }
 }
 
+/// Sorts extents by where they start (heapsort: the merge below needs no
+/// more order than that, and the standard library's sort for these pairs
+/// costs 13 KB of wasm where this costs a few hundred bytes).
+fn sort_by_start(v: &mut [(f32, f32)]) {
+    let less = |a: &(f32, f32), b: &(f32, f32)| a.0.total_cmp(&b.0).is_lt();
+    let sift = |v: &mut [(f32, f32)], mut root: usize, end: usize| loop {
+        let mut child = 2 * root + 1;
+        if child >= end {
+            return;
+        }
+        if child + 1 < end && less(&v[child], &v[child + 1]) {
+            child += 1;
+        }
+        if !less(&v[root], &v[child]) {
+            return;
+        }
+        v.swap(root, child);
+        root = child;
+    };
+    for start in (0..v.len() / 2).rev() {
+        sift(v, start, v.len());
+    }
+    for end in (1..v.len()).rev() {
+        v.swap(0, end);
+        sift(v, 0, end);
+    }
+}
+
 /// Band `b`'s spans from the extents of the quads that cross it (sorted
 /// here), appended to `out` as `spans` makes them; the pixels they cover.
 pub fn band_spans(b: usize, extents: &mut [(f32, f32)], width: u32, height: u32, out: &mut Vec<[u16; 2]>) -> u64 {
@@ -238,7 +266,7 @@ pub fn band_spans(b: usize, extents: &mut [(f32, f32)], width: u32, height: u32,
         return 0;
     }
     let w = width as f32;
-    extents.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    sort_by_start(extents);
     let y0 = b as u32 * SPAN_ROWS;
     let y1 = (y0 + SPAN_ROWS).min(height);
     let mut covered = 0u64;

@@ -45,7 +45,7 @@ impl Cuboid {
         let size = size.clamp(16, 8192);
         let faces = Face::ALL.map(|f| {
             let [r, g, b] = TEST_COLOURS[f as usize];
-            let name: Vec<char> = f.name().to_uppercase().chars().collect();
+            let name: Vec<char> = f.name().to_ascii_uppercase().chars().collect();
             let scale = (size / (6 * name.len() as u32 + 2)).max(1);
             let text_w = scale * 6 * name.len() as u32;
             let (tx, ty) = ((size - text_w.min(size)) / 2, size / 2 - (7 * scale) / 2);

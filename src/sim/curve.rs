@@ -242,7 +242,6 @@ impl Patch {
     /// lattice's `i` and `j`, in units of g (its length is the local
     /// `sin φ`), for world down `g` in the pane's frame (`world_down`); and
     /// the point's stretch.
-    #[inline]
     pub fn gravity_at(&self, i: usize, j: usize, g: [f64; 3]) -> ([f64; 2], [f64; 2]) {
         let f = self.frame(i, j);
         ([dot(g, f.along_i), dot(g, f.along_j)], f.stretch)

@@ -279,7 +279,6 @@ impl Force {
 
     /// `heading` at lattice point `(i, j)`: on curved glass, with that
     /// point's own share of gravity.
-    #[inline]
     pub fn heading_at(&self, i: usize, j: usize, m: f64) -> Heading {
         let Some((patch, down)) = &self.curved else {
             return self.heading(m);
