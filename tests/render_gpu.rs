@@ -8,44 +8,13 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 mod common;
-use common::gpu::{diff, offscreen, save_failure, with_gpu};
+use common::gpu::{compare, day, diff, offscreen, save_failure, sim_after, with_gpu};
 
 use image::RgbaImage;
 use rainpane::optics::{render_reference, Cuboid, RayRule, StreetScene, TimeOfDay, View};
 use rainpane::render::ViewMode;
 use rainpane::sim::coating::{Coating, SUPERHYDROPHOBIC, TREATED};
-use rainpane::sim::{Curve, CurveAxis, Params, Preset, Simulation};
-
-fn sim_after(preset: Preset, seconds: f32) -> Simulation {
-    let mut sim = preset.build(1);
-    for _ in 0..(seconds * 60.0) as usize {
-        sim.step(1.0 / 60.0).unwrap();
-    }
-    sim
-}
-
-fn compare(name: &str, sim: &Simulation, view: &View, cuboid: &Cuboid) {
-    assert!(sim.wet_count() >= 200, "{name}: {} droplets", sim.wet_count());
-    let (w, h) = (512, 395);
-    let gpu = with_gpu(|g| g.render(sim, view, cuboid, w, h)).unwrap();
-    let cpu = render_reference(sim, view, cuboid, w, h);
-    let d = diff(&gpu, &cpu);
-    eprintln!("{name}: mean {:.3}/255, p99 {}/255, max {}/255", d.mean, d.p99, d.max);
-    if std::env::var_os("RAINPANE_SAVE_RENDERS").is_some() {
-        save_failure(name, &gpu, &cpu);
-    }
-    if d.mean > 2.0 || d.p99 > 16 {
-        let dir = save_failure(name, &gpu, &cpu);
-        panic!(
-            "{name}: GPU differs from the reference: mean {:.3}/255, p99 {}/255 (images in {dir})",
-            d.mean, d.p99
-        );
-    }
-}
-
-fn day(view: &View, eye: f32) -> Cuboid {
-    StreetScene::new(TimeOfDay::Day, eye).cuboid(view.cuboid_half_extents, 768)
-}
+use rainpane::sim::{Preset, Simulation};
 
 #[test]
 fn gpu_matches_reference_windowpane_test_pattern() {
@@ -75,55 +44,6 @@ fn gpu_matches_reference_windshield_default_scene() {
 }
 
 /// `preset` on `coating` after `seconds`.
-/// `preset` on curved glass from the start, after `seconds`.
-fn curved_after(preset: Preset, curve: Params, seconds: f32) -> Simulation {
-    let mut sim = preset.build(1);
-    let p = sim.params().clone();
-    sim.set_params(Params {
-        curve: curve.curve,
-        curve_radius_cm: curve.curve_radius_cm,
-        curve_axis: curve.curve_axis,
-        crown_radius_cm: curve.crown_radius_cm,
-        ..p
-    })
-    .unwrap();
-    for _ in 0..(seconds * 60.0) as usize {
-        sim.step(1.0 / 60.0).unwrap();
-    }
-    sim
-}
-
-#[test]
-fn gpu_matches_reference_through_a_bus_window_curved_across() {
-    let bus = Params {
-        curve: Curve::Cylinder,
-        curve_axis: CurveAxis::Down,
-        curve_radius_cm: 40.0,
-        ..Params::paper_table1()
-    };
-    let sim = curved_after(Preset::Fig11, bus, 12.0);
-    let view = View::windowpane();
-    compare("fig11-bus-day", &sim, &view, &day(&view, 400.0));
-}
-
-#[test]
-fn gpu_matches_reference_through_a_windshield_curved_both_ways() {
-    let car = Params {
-        curve: Curve::Windshield,
-        curve_radius_cm: 150.0,
-        crown_radius_cm: 600.0,
-        ..Params::paper_table1()
-    };
-    let sim = curved_after(Preset::Fig12, car, 6.0);
-    compare("fig12-car-test", &sim, &View::windshield(), &Cuboid::test_pattern(256));
-}
-
-#[test]
-fn gpu_matches_reference_from_the_drivers_seat() {
-    let sim = sim_after(Preset::Car, 4.0);
-    compare("car-driver-test", &sim, &View::driver(), &Cuboid::test_pattern(256));
-}
-
 fn coated_after(preset: Preset, coating: Coating, seconds: f32) -> Simulation {
     let mut sim = preset.build(1);
     let mut p = sim.params().clone();

@@ -3,7 +3,9 @@
 //! mesa-vulkan-drivers), and one kept for a whole test binary.
 
 use image::RgbaImage;
+use rainpane::optics::{render_reference, Cuboid, StreetScene, TimeOfDay, View};
 use rainpane::render::Offscreen;
+use rainpane::sim::{Preset, Simulation};
 use std::sync::Mutex;
 
 /// A fresh offscreen renderer, or a panic that says what to install.
@@ -111,4 +113,41 @@ pub fn save_failure(name: &str, gpu: &RgbaImage, cpu: &RgbaImage) -> String {
     cpu.save(dir.join(format!("{name}-cpu.png"))).unwrap();
     delta.save(dir.join(format!("{name}-diff-x8.png"))).unwrap();
     dir.display().to_string()
+}
+
+/// `preset` after `seconds` of steps of 1/60 s.
+pub fn sim_after(preset: Preset, seconds: f32) -> Simulation {
+    let mut sim = preset.build(1);
+    for _ in 0..(seconds * 60.0) as usize {
+        sim.step(1.0 / 60.0).unwrap();
+    }
+    sim
+}
+
+/// The GPU's picture of `sim` against the CPU reference's, 512 × 395: the
+/// mean difference at most 2/255 and the 99th percentile at most 16/255;
+/// the pictures left in `artifacts/render/` where they differ more (or
+/// always, with `RAINPANE_SAVE_RENDERS`).
+pub fn compare(name: &str, sim: &Simulation, view: &View, cuboid: &Cuboid) {
+    assert!(sim.wet_count() >= 200, "{name}: {} droplets", sim.wet_count());
+    let (w, h) = (512, 395);
+    let gpu = with_gpu(|g| g.render(sim, view, cuboid, w, h)).unwrap();
+    let cpu = render_reference(sim, view, cuboid, w, h);
+    let d = diff(&gpu, &cpu);
+    eprintln!("{name}: mean {:.3}/255, p99 {}/255, max {}/255", d.mean, d.p99, d.max);
+    if std::env::var_os("RAINPANE_SAVE_RENDERS").is_some() {
+        save_failure(name, &gpu, &cpu);
+    }
+    if d.mean > 2.0 || d.p99 > 16 {
+        let dir = save_failure(name, &gpu, &cpu);
+        panic!(
+            "{name}: GPU differs from the reference: mean {:.3}/255, p99 {}/255 (images in {dir})",
+            d.mean, d.p99
+        );
+    }
+}
+
+/// The built-in day street for `view`, the eye `eye` cm above it.
+pub fn day(view: &View, eye: f32) -> Cuboid {
+    StreetScene::new(TimeOfDay::Day, eye).cuboid(view.cuboid_half_extents, 768)
 }
