@@ -14,13 +14,15 @@
 // shaders/common.wgsl (the full-screen `vs`, `encode_srgb`). The draws:
 // - `fs_dry` (or `fs_dry_wide`, with the fog's cone too), only when the
 //   view, the scene or the size change: the pane without water;
+// - `fs_s2` with it on curved glass: each pixel's way to S2, where `fs`
+//   and `fs_layer` take the ray up;
 // - `vs_span` + `fs`, every frame: the full trace over the screen spans
 //   whose rays can meet water (src/optics/footprints.rs chooses them), so
 //   a frame's cost follows the water on the pane, not the canvas's size;
 // - `vs_span` + `fs_copy`, every frame: that texture over the rest;
 // - with the lens out of focus at the glass, or fog or mist: `fs_layer`
 //   over the spans into the water's picture, then `fs_compose` full screen.
-// Within WebGL2's limits: no storage buffers, ten sampled textures, one
+// Within WebGL2's limits: no storage buffers, nine sampled textures, one
 // uniform buffer, textureSampleLevel only (the faces are sampled in
 // non-uniform control flow).
 
@@ -71,6 +73,9 @@ struct PaneUniforms {
 // The droplets on the inner surface S1 (fog beaded up), as `caps` holds
 // those on S2; their spheres' centres lie −z0 beyond S1.
 @group(0) @binding(9) var caps_in: texture_2d<f32>;
+// Curved glass: each pixel's dry ray as far as S2 (`fs_s2`), where the
+// spans' trace takes it up (FROM_S2); a stand-in texel else.
+@group(0) @binding(10) var s2_start: texture_2d<f32>;
 
 const MAX_EVENTS: i32 = 8;
 
@@ -99,6 +104,11 @@ override CURVED: bool = true;
 // Curved glass whose meridian curves too (a windshield, u.curve.y): false
 // leaves the ellipse's code out (a cylinder's meridian is straight).
 override CROWN: bool = true;
+// Curved glass's spans begin at S2 from `s2_start` (a float32 texture the
+// device can draw into; one ray a pixel, through its centre): the two
+// quadric meetings and the lattice point a pixel's ray reaches S2 by are
+// the same, water or not, frame after frame.
+override FROM_S2: bool = false;
 
 // The primary ray through the point `xy` of the target (pixels).
 fn ray_at(xy: vec2<f32>) -> vec3<f32> {
@@ -134,11 +144,18 @@ struct DryOut {
 // where the ray leaves the glass (optics::Tracer::trace_cone).
 @fragment
 fn fs_dry_wide(@builtin(position) pos: vec4<f32>) -> DryOut {
-    let t = trace_to(primary_ray(pos), false, footprint());
+    let t = trace_to(primary_ray(pos), false, footprint(), NO_START);
     var out: DryOut;
     out.dry = vec4<f32>(shade(t.c.rgb), 1.0);
     out.wide = vec4<f32>(shade(lookup(t.pos, t.dir, false, u.film.y, vec2<f32>(0.0))), 1.0);
     return out;
+}
+
+// Curved glass: where each pixel's dry ray meets S1 and S2 (`s2_way`),
+// drawn with the pane without water.
+@fragment
+fn fs_s2(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
+    return s2_way(primary_ray(pos));
 }
 
 @fragment

@@ -112,8 +112,13 @@ fn b_hit_at(s: Bent, o_w: vec3<f32>, d_w: vec3<f32>, on_s2: bool) -> f32 {
 }
 
 fn b_hit_k(s: Bent, o_w: vec3<f32>, d_w: vec3<f32>, h: f32, k: vec2<f32>) -> f32 {
-    let o = b_local(s, o_w);
-    let d = b_local(s, d_w);
+    return b_hit_local(b_local(s, o_w), b_local(s, d_w), h, k);
+}
+
+// The same from o along d in the pane's frame (`b_local`): the trace's
+// loop takes a point and a direction there once for every surface it
+// meets them with (software rasterisers run every step in every lane).
+fn b_hit_local(o: vec3<f32>, d: vec3<f32>, h: f32, k: vec2<f32>) -> f32 {
     let kr = k.x;
     let km = k.y;
     let r = 1.0 / kr;
@@ -142,8 +147,12 @@ fn b_normal_at(s: Bent, p: vec3<f32>, on_s2: bool) -> vec3<f32> {
 }
 
 fn b_normal_k(s: Bent, p: vec3<f32>, h: f32, k: vec2<f32>) -> vec3<f32> {
-    let q = b_local(s, p);
-    return b_global(s, normalize(vec3<f32>(q.x * k.x, q.y * k.y, (q.z - h) * k.x + 1.0)));
+    return b_global(s, b_normal_l(b_local(s, p), h, k));
+}
+
+// The same at q, both in the pane's frame.
+fn b_normal_l(q: vec3<f32>, h: f32, k: vec2<f32>) -> vec3<f32> {
+    return normalize(vec3<f32>(q.x * k.x, q.y * k.y, (q.z - h) * k.x + 1.0));
 }
 
 // How far p lies above S1 along the glass's normal.
@@ -155,17 +164,32 @@ fn b_height(s: Bent, p: vec3<f32>) -> f32 {
 // Pane coordinates (cm from the top-left corner) of a point on or near the
 // slab: those of the point of S2 whose normal goes through it.
 fn b_to_pane(s: Bent, p: vec3<f32>) -> vec2<f32> {
-    let q = b_local(s, p);
+    return b_pane_pt(s, b_local(s, p)).ab;
+}
+
+// A point's place on the lattice, and the angles it stands at on the ring
+// and on the meridian (sin, cos, angle), from which `b_local_near` finds
+// the places near it without sines and cosines of their own.
+struct PanePt {
+    ab: vec2<f32>,
+    ring: vec3<f32>,
+    meridian: vec3<f32>,
+};
+
+// `b_to_pane` of q in the pane's frame.
+fn b_pane_pt(s: Bent, q: vec3<f32>) -> PanePt {
     let r = s.r;
     let zc = q.z - s.thick + r;
-    let along = r * atan_glass(q.x, zc);
+    let rho = length(vec2<f32>(q.x, zc));
+    var pt: PanePt;
+    pt.ring = vec3<f32>(q.x / rho, zc / rho, atan_glass(q.x, zc));
+    pt.meridian = vec3<f32>(0.0, 1.0, 0.0);
     var v = q.y;
     if (CROWN) {
         let b = s.b;
         if (b > 0.0) {
             // The point's own angle on the meridian's ellipse (R cos t, B sin t),
             // then one Newton step for the foot of its normal there.
-            let rho = length(vec2<f32>(q.x, zc));
             let k = length(vec2<f32>(q.y / b, rho / r));
             let st = q.y / b / k;
             let ct = rho / r / k;
@@ -173,21 +197,62 @@ fn b_to_pane(s: Bent, p: vec3<f32>) -> vec2<f32> {
             let ey = q.y - b * st;
             let f = -ex * r * st + ey * b * ct;
             let df = -(r * r * st * st + b * b * ct * ct) - ex * r * ct - ey * b * st;
-            v = b * (atan_glass(q.y / b, rho / r) - f / df);
+            pt.meridian = vec3<f32>(st, ct, atan_glass(q.y / b, rho / r));
+            v = b * (pt.meridian.z - f / df);
         }
     }
-    let l = select(vec2<f32>(along, v), vec2<f32>(v, along), s.down);
-    return l + s.half;
+    let l = select(vec2<f32>(r * pt.ring.z, v), vec2<f32>(v, r * pt.ring.z), s.down);
+    pt.ab = l + s.half;
+    return pt;
 }
 
 // The world point at pane coordinates ab and height h above S1, along S2's
 // normal there.
 fn b_to_world(s: Bent, ab: vec2<f32>, h: f32) -> vec3<f32> {
+    let uv = b_uv(s, ab);
+    let ring = vec2<f32>(sin_glass(uv.x / s.r), cos_glass(uv.x / s.r));
+    var meridian = vec2<f32>(0.0, 1.0);
+    if (CROWN) {
+        meridian = vec2<f32>(sin_glass(uv.y / s.b), cos_glass(uv.y / s.b));
+    }
+    return b_global(s, b_place(s, uv, ring, meridian, h));
+}
+
+// The same in the pane's frame for ab near the point `pt` (a droplet's
+// centre from where the ray enters it): its angles turned from the
+// point's by the small difference, to the same precision.
+fn b_local_near(s: Bent, pt: PanePt, ab: vec2<f32>, h: f32) -> vec3<f32> {
+    let uv = b_uv(s, ab);
+    var meridian = vec2<f32>(0.0, 1.0);
+    if (CROWN) {
+        meridian = turned(pt.meridian, uv.y / s.b);
+    }
+    return b_place(s, uv, turned(pt.ring, uv.x / s.r), meridian, h);
+}
+
+// (sin, cos) of the angle `to` from those of an angle `near` it (sin,
+// cos, the angle): the sum's formulas, the difference's own by its series
+// (below 0.1 rad across a droplet, the terms left out under 1e-9).
+fn turned(near: vec3<f32>, to: f32) -> vec2<f32> {
+    let d = to - near.z;
+    let d2 = d * d;
+    let sd = d * (1.0 + d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0)));
+    let cd = 1.0 + d2 * (-0.5 + d2 * (1.0 / 24.0 - d2 * (1.0 / 720.0)));
+    return vec2<f32>(near.x * cd + near.y * sd, near.y * cd - near.x * sd);
+}
+
+// Pane coordinates as (ring, meridian) cm from the pane's centre.
+fn b_uv(s: Bent, ab: vec2<f32>) -> vec2<f32> {
     let l = ab - s.half;
-    let uv = select(l, l.yx, s.down);
+    return select(l, l.yx, s.down);
+}
+
+// The point h above S1 at the ring's and the meridian's angles given by
+// their (sin, cos), in the pane's frame (the meridian's only on a crown).
+fn b_place(s: Bent, uv: vec2<f32>, ring: vec2<f32>, meridian: vec2<f32>, h: f32) -> vec3<f32> {
     let r = s.r;
-    let sa = sin_glass(uv.x / r);
-    let ca = cos_glass(uv.x / r);
+    let sa = ring.x;
+    let ca = ring.y;
     var rho = r;
     var my = uv.y;
     var d_rho = 0.0;
@@ -195,8 +260,8 @@ fn b_to_world(s: Bent, ab: vec2<f32>, h: f32) -> vec3<f32> {
     if (CROWN) {
         let b = s.b;
         if (b > 0.0) {
-            let st = sin_glass(uv.y / b);
-            let ct = cos_glass(uv.y / b);
+            let st = meridian.x;
+            let ct = meridian.y;
             let speed = sqrt(r * r * st * st + b * b * ct * ct);
             rho = r * ct;
             my = b * st;
@@ -206,7 +271,7 @@ fn b_to_world(s: Bent, ab: vec2<f32>, h: f32) -> vec3<f32> {
     }
     let s2 = vec3<f32>(rho * sa, my, rho * ca - r + s.thick);
     let nn = vec3<f32>(d_y * sa, -d_rho, d_y * ca);
-    return b_global(s, s2 + (h - s.thick) * nn);
+    return s2 + (h - s.thick) * nn;
 }
 
 // The same, reading the uniforms (the cover, compose and look-up code).

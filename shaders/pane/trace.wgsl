@@ -128,10 +128,30 @@ struct Traced {
 // `footprint`: the angle one pixel subtends where the look-ups gather the
 // light the pixel's rays spread over (anti-aliased; 0, one ray).
 fn trace(d0: vec3<f32>, water: bool, footprint: f32) -> vec4<f32> {
-    return trace_to(d0, water, footprint).c;
+    return trace_to(d0, water, footprint, NO_START).c;
 }
 
-fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
+// On curved glass, how a ray from the eye along d0 reaches S2 without
+// water: x its t to S1 (< 0: beside the pane), y the t from there to S2
+// in the glass (< 0: reflected off S1, or leaving it without meeting S2).
+// The first steps of `trace_to`, the same operations on the same values.
+const NO_START: vec4<f32> = vec4<f32>(-1.0, -1.0, 0.0, 0.0);
+
+fn s2_way(d0: vec3<f32>) -> vec4<f32> {
+    let s = bent();
+    let eye = u.eye.xyz;
+    let t1 = b_hit_at(s, eye, d0, false);
+    if ((t1 >= NO_HIT) | !on_pane(b_to_pane(s, eye + t1 * d0))) {
+        return NO_START;
+    }
+    let p = eye + t1 * d0;
+    let c = choose(d0, -b_normal_at(s, p, false), 1.0, u.optics.x);
+    let t2 = b_hit_local(b_local(s, p), b_local(s, c.dir), s.thick, s.k2);
+    return vec4<f32>(t1, select(t2, -1.0, c.reflected | (t2 >= NO_HIT)), 0.0, 0.0);
+}
+
+// `start`: the ray's way to S2 (`s2_way`) where it is known, else NO_START.
+fn trace_to(d0: vec3<f32>, water: bool, footprint: f32, start: vec4<f32>) -> Traced {
     let eye = u.eye.xyz;
     let n = u.pane_n.xyz;
     let thick = u.pane_n.w;
@@ -163,9 +183,19 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
     let dn0 = dot(d0, n);
     var done = dn0 <= 1e-6;
     var t1 = 0.0;
+    // Its way to S2 known: begun there, the meetings and the lattice point
+    // taken as they are.
+    // (FROM_S2: every pixel's way is known, and none of it is worked out
+    // here; beside the pane where it meets no S1 on it.)
+    var primed = curved & (start.y >= 0.0);
     if (curved) {
-        t1 = b_hit_at(s, eye, d0, false);
-        done = (t1 >= NO_HIT) | !on_pane(b_to_pane(s, eye + t1 * d0));
+        if (FROM_S2) {
+            t1 = start.x;
+            done = start.x < 0.0;
+        } else {
+            t1 = b_hit_at(s, eye, d0, false);
+            done = (t1 >= NO_HIT) | !on_pane(b_to_pane(s, eye + t1 * d0));
+        }
     } else if (!done) {
         t1 = -dot(eye, n) / dn0;
         done = (t1 <= 0.0) | !on_pane(to_pane(eye + t1 * d0));
@@ -239,6 +269,15 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
             medium = beyond;
         }
     }
+    // Into a drop on S1 instead, the way is not the dry one.
+    primed = primed & (medium == GLASS);
+    // Curved: the walk in the pane's frame (`b_local`: a turn about the
+    // pane's centre), and back to the world's after it.
+    if (curved) {
+        pos = b_local(s, pos);
+        dir = b_local(s, dir);
+        cap_w = b_local(s, cap_w);
+    }
     for (var e = 1; (e <= MAX_EVENTS) & !done; e = e + 1) {
         // The next interface: its point, the normal facing the ray, the two
         // indices, the medium beyond it, and whether beyond it is the air.
@@ -271,13 +310,17 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
             if (wet_now) {
                 to2 = outer;
             }
-            var tp = b_hit_at(s, pos, dir, to2);
-            if (!wet_now & (tp >= NO_HIT)) {
-                to2 = !to2;
-                tp = b_hit_at(s, pos, dir, to2);
-            }
-            if (!wet_now & (tp >= NO_HIT)) {
-                break;
+            var tp = start.y;
+            if (!(primed & (e == 1))) {
+                let t12 = vec2<f32>(b_hit_local(pos, dir, 0.0, s.k1), b_hit_local(pos, dir, thick, s.k2));
+                tp = select(t12.x, t12.y, to2);
+                if (!wet_now & (tp >= NO_HIT)) {
+                    to2 = !to2;
+                    tp = select(t12.x, t12.y, to2);
+                }
+                if (!wet_now & (tp >= NO_HIT)) {
+                    break;
+                }
             }
             to_s2 = to2;
             t_plane = tp;
@@ -300,16 +343,19 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
         let at_plane = (t_plane < t_sphere) & !under;
         let p = pos + select(max(t_sphere, 0.0), t_plane, at_plane) * dir;
         var plane_n = select(n, -n, dn > 0.0);
-        if (curved) {
-            let ng = b_normal_at(s, p, to_s2);
+        if (curved & at_plane) {
+            let ng = b_normal_l(p, select(0.0, thick, to_s2), select(s.k1, s.k2, to_s2));
             plane_n = select(ng, -ng, dot(dir, ng) > 0.0);
         }
         var nrm = select(select(-1.0, 1.0, under) * normalize((p - centre) / cap.r), plane_n, at_plane);
         // A drop beyond the plane, from the glass (the texel is read
         // whatever the ray meets: a branch around it would cost more).
+        // (From a drop, the ray meets no cap: its point is not wanted.)
         var ab = pane_at(p, pu, pv);
-        if (curved) {
-            ab = b_to_pane(s, p);
+        var pt: PanePt;
+        if (curved & !wet_now) {
+            pt = b_pane_pt(s, p);
+            ab = pt.ab;
         }
         var hit = cap_at(ab, INNER_CAPS && !to_s2, texel, last_texel);
         // Out of S2 beside a footprint, under the sphere of the bead the
@@ -331,7 +377,15 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
             out = select(out & !overhung, missed, under);
         }
         let c = choose(dir, nrm, n1, n2);
-        blend_minor(blend, &colour, &weight, p, c, water, wet);
+        if (blend) {
+            var cw = c;
+            var pw = p;
+            if (curved) {
+                cw.minor_dir = b_global(s, c.minor_dir);
+                pw = b_global(s, p);
+            }
+            blend_minor(blend, &colour, &weight, pw, cw, water, wet);
+        }
         if (ANTIALIAS) {
             // `dir` is a unit vector: the step's length is its t.
             beam.x += beam.y * select(max(t_sphere, 0.0), t_plane, at_plane);
@@ -355,7 +409,7 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
                 if (!under & ((beyond == WATER) | (beyond == WATER_IN) | (beyond == UNDER))) {
                     cap = hit;
                     if (curved) {
-                        cap_w = b_to_world(s, hit.centre, select(-hit.z0, thick + hit.z0, beyond != WATER_IN));
+                        cap_w = b_local_near(s, pt, hit.centre, select(-hit.z0, thick + hit.z0, beyond != WATER_IN));
                     }
                 }
                 if ((beyond == WATER) | (beyond == WATER_IN)) {
@@ -364,6 +418,10 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32) -> Traced {
                 medium = beyond;
             }
         }
+    }
+    if (curved) {
+        pos = b_global(s, pos);
+        dir = b_global(s, dir);
     }
     let last = see(pos, dir, water, wet, beam);
     var out: Traced;

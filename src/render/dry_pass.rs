@@ -2,10 +2,15 @@
 //! shaders/pane.wgsl) into a texture at the target's size, drawn only when
 //! what it shows changes (the view, the scene, the size: its uniforms'
 //! `dry_key`) or a video background's frame comes. With fog or mist,
-//! `fs_dry_wide` draws what the pane shows through the fog's cone too.
+//! `fs_dry_wide` draws what the pane shows through the fog's cone too. On
+//! curved glass `fs_s2` draws with it each pixel's way to S2 (float32, 8
+//! bytes a pixel), where the spans' trace takes the ray up.
 
 use super::resources::{cleared, colour_pass, plain_texture, render_pipeline, PipelineSpec};
 use super::uniforms::PaneUniforms;
+
+/// A pixel's way to S2: its t to S1, the t on to S2.
+const S2_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rg32Float;
 
 pub(super) struct DryPass {
     /// Per [alone, with the fog's cone] and ray rule [the paper's, the
@@ -17,6 +22,13 @@ pub(super) struct DryPass {
     format: wgpu::TextureFormat,
     pub(super) view: wgpu::TextureView,
     pub(super) size: (u32, u32),
+    /// Each pixel's way to S2 on curved glass (`fs_s2`), at `s2_size`: the
+    /// target's size while it is drawn, one texel else.
+    pub(super) s2: wgpu::TextureView,
+    s2_size: (u32, u32),
+    s2_pipeline: Option<wgpu::RenderPipeline>,
+    /// The device draws into float32 textures (else no way to S2 is kept).
+    float32: bool,
     /// What it was drawn from (None: draw it).
     key: Option<(PaneUniforms, bool)>,
     pub(super) stale: bool,
@@ -29,8 +41,13 @@ impl DryPass {
         module: &wgpu::ShaderModule,
         layout: &wgpu::BindGroupLayout,
         format: wgpu::TextureFormat,
+        float32: bool,
     ) -> DryPass {
         DryPass {
+            s2: plain_texture(device, "way to S2", S2_FORMAT, (1, 1)),
+            s2_size: (1, 1),
+            s2_pipeline: None,
+            float32,
             pipelines: Default::default(),
             module: module.clone(),
             layout: layout.clone(),
@@ -52,6 +69,22 @@ impl DryPass {
         self.view = plain_texture(device, "pane without water", format, size);
         self.key = None;
         true
+    }
+
+    /// Keeps each pixel's way to S2 (on curved glass, where the device
+    /// draws into float32) or not, at the size of the pane without water:
+    /// whether its texture is a new one (to bind again), and whether the
+    /// spans' trace may begin at S2.
+    pub(super) fn keep_s2(&mut self, device: &wgpu::Device, curved: bool) -> (bool, bool) {
+        let on = curved && self.float32;
+        let size = if on { self.size } else { (1, 1) };
+        if size == self.s2_size {
+            return (false, on);
+        }
+        self.s2_size = size;
+        self.s2 = plain_texture(device, "way to S2", S2_FORMAT, size);
+        self.key = None;
+        (true, on)
     }
 
     /// The pipeline for the fog's cone or not (`wide`) and the ray rule
@@ -131,9 +164,28 @@ impl DryPass {
         let pipeline = self.pipelines[wide.is_some() as usize][blend as usize]
             .as_ref()
             .expect("made above");
-        let mut pass = colour_pass(enc, "pane without water", colour);
-        pass.set_pipeline(pipeline);
-        pass.set_bind_group(0, bind, &[]);
-        pass.draw(0..3, 0..1);
+        {
+            let mut pass = colour_pass(enc, "pane without water", colour);
+            pass.set_pipeline(pipeline);
+            pass.set_bind_group(0, bind, &[]);
+            pass.draw(0..3, 0..1);
+        }
+        if self.s2_size != (1, 1) {
+            let (module, layout) = (&self.module, &self.layout);
+            let pipeline = self.s2_pipeline.get_or_insert_with(|| {
+                let spec = PipelineSpec::full_screen("way to S2", module, "fs_s2", &[S2_FORMAT]);
+                render_pipeline(device, layout, spec)
+            });
+            // (Every texel is drawn; one that were not would read as no way.)
+            let none = wgpu::Color {
+                r: -1.0,
+                ..wgpu::Color::BLACK
+            };
+            let target = [cleared(&self.s2, none)];
+            let mut pass = colour_pass(enc, "way to S2", &target);
+            pass.set_pipeline(pipeline);
+            pass.set_bind_group(0, bind, &[]);
+            pass.draw(0..3, 0..1);
+        }
     }
 }

@@ -36,6 +36,9 @@ impl Renderer {
             self.compose.resize(device, &self.sampler, self.format, size);
             rebind = true;
         }
+        // (Anti-aliased, a pixel's rays leave from about its centre.)
+        let (s2_rebind, from_s2) = self.dry.keep_s2(device, pane.curve.is_some() && !self.antialias);
+        rebind |= s2_rebind;
         let (film_rebind, film_changed) = self.compose.prepare_film(device, queue, sim);
         rebind |= film_rebind;
         let mut changed = film_changed || self.caps.planned();
@@ -59,6 +62,7 @@ impl Renderer {
             antialias: self.antialias,
             curved: pane.curve.is_some(),
             crown: pane.curve.is_some_and(|c| c.meridian_r.is_finite()),
+            from_s2,
             // A cap's sphere stands above S2 (z0 > 0) where its angle is past 90°.
             overhang: {
                 let p = sim.params();

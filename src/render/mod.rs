@@ -225,7 +225,7 @@ impl Renderer {
         let bindings = PaneBindings::new(&device);
         let background = BackgroundTextures::new(&device, &queue, &sampler);
         let caps = CapsPass::new(&device, caps_float32);
-        let dry = DryPass::new(&device, &pane, &bindings.layout, format);
+        let dry = DryPass::new(&device, &pane, &bindings.layout, format, caps_float32);
         let trace = TracePass::new(&device, &pane, &bindings.layout, format);
         let compose = ComposePass::new(&device, &pane, &bindings.layout, &sampler, format);
         let lattice = LatticePass::new(&device, format);
@@ -279,7 +279,7 @@ impl Renderer {
             dry,
             compose,
         } = sources;
-        let textures = |dry, water, wide| PaneTextures {
+        let textures = |dry, water, wide, s2| PaneTextures {
             caps: &caps.outer.view,
             faces: &background.faces.view,
             sampler,
@@ -289,20 +289,25 @@ impl Renderer {
             wide,
             film: compose.film_view(),
             caps_in: &caps.inner.view,
+            s2,
         };
         let layers = &compose.layers;
         PaneGroups {
             trace: bindings.group(
                 device,
                 "trace",
-                &textures(&dry.view, &compose.water_stand_in, &layers.wide),
+                &textures(&dry.view, &compose.water_stand_in, &layers.wide, &dry.s2),
             ),
             dry: bindings.group(
                 device,
                 "pane without water",
-                &textures(stand_in, &compose.water_stand_in, stand_in),
+                &textures(stand_in, &compose.water_stand_in, stand_in, stand_in),
             ),
-            compose: bindings.group(device, "layers", &textures(&dry.view, &layers.water, &layers.wide)),
+            compose: bindings.group(
+                device,
+                "layers",
+                &textures(&dry.view, &layers.water, &layers.wide, &dry.s2),
+            ),
         }
     }
 

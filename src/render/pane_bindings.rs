@@ -1,7 +1,8 @@
 //! The pane shader's bindings (shaders/pane.wgsl), shared by the passes
 //! that draw with it: the uniforms, the caps on S2 and S1, the faces and
 //! their sampler, the pane without water, a video background, the water's
-//! picture, the pane through the fog's cone, the fog and the mist.
+//! picture, the pane through the fog's cone, the fog and the mist, the
+//! rays' way to S2 on curved glass.
 
 use super::resources::{texture_entry, uniform_buffer, uniform_entry};
 use super::uniforms::PaneUniforms;
@@ -18,6 +19,7 @@ pub(super) struct PaneTextures<'a> {
     pub wide: &'a wgpu::TextureView,
     pub film: &'a wgpu::TextureView,
     pub caps_in: &'a wgpu::TextureView,
+    pub s2: &'a wgpu::TextureView,
 }
 
 pub(super) struct PaneBindings {
@@ -49,6 +51,7 @@ impl PaneBindings {
             texture_entry(7, false),
             texture_entry(8, true),
             texture_entry(9, false),
+            texture_entry(10, false),
         ];
         PaneBindings {
             layout: device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -97,6 +100,7 @@ impl PaneBindings {
             tex(7, t.wide),
             tex(8, t.film),
             tex(9, t.caps_in),
+            tex(10, t.s2),
         ];
         device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some(label),

@@ -46,10 +46,13 @@ pub(super) struct TraceFeatures {
     pub curved: bool,
     /// Curved glass whose meridian curves too (a windshield's crown).
     pub crown: bool,
+    /// Curved glass's rays begun at S2, the way the pane without water
+    /// found (`dry_pass`).
+    pub from_s2: bool,
 }
 
 impl TraceFeatures {
-    pub fn constants(self) -> [(&'static str, f64); 9] {
+    pub fn constants(self) -> [(&'static str, f64); 10] {
         let f = |b: bool| if b { 1.0 } else { 0.0 };
         [
             ("FRESNEL_BLEND", f(self.blend)),
@@ -61,6 +64,7 @@ impl TraceFeatures {
             ("OVERHANG", f(self.overhang)),
             ("CURVED", f(self.curved)),
             ("CROWN", f(self.crown)),
+            ("FROM_S2", f(self.from_s2)),
         ]
     }
 }
