@@ -156,19 +156,28 @@ if (process.env.BENCH_ONLY === 'antialias') {
   process.exit(0);
 }
 
-// Curved glass against flat at the same droplet count: the car preset's
-// windshield (200 / 800 cm, raked at 30°) and the flat pane at 30°, every
-// frame drawn, alternated in rounds in one run.
+// Curved glass against flat at the same droplet count, every frame drawn,
+// alternated in rounds in one run, two ways: the presets as a page gets
+// them (`car`, its windshield seen from the driver's seat with its wipers
+// and head wind, against `rain`, the flat pane; no rain falling, so that
+// the count holds, and their own water topped up to the same count), and the same pane and view (Fig. 11 raked at 30°)
+// flat and curved as the car's windshield (200 / 800 cm).
+// BENCH_PAIRS=presets|pane picks one.
+const CURVE_PAIRS = [
+  { name: 'presets: car / rain', flat: '&preset=rain&rainRate=0&total=1', curved: '&preset=car&rainRate=0&total=1' },
+  { name: 'the same pane: windshield / flat', flat: '&angle=30', curved: '&angle=30&curve=windshield&curveRadius=200&crownRadius=800' },
+].filter((p) => !process.env.BENCH_PAIRS || p.name.startsWith(process.env.BENCH_PAIRS === 'pane' ? 'the same' : 'presets'));
 async function curveRows(rounds = 3) {
   const rows = [];
-  const shape = '&curve=windshield&curveRadius=200&crownRadius=800';
   for (let k = 0; k < rounds; k++) {
-    for (const backend of listEnv('BENCH_BACKENDS', ['webgpu', 'webgl2'])) {
-      for (const drops of listEnv('BENCH_DROPS', [2000, 10000])) {
-        for (const curved of k % 2 ? [true, false] : [false, true]) {
-          const r = await bench(`case=frame&backend=${backend}&w=1280&h=720&drops=${drops}&frames=${frames}&warm=10&angle=30${curved ? shape : ''}`);
-          rows.push({ round: k, backend, drops, curved, droplets: r.droplets, medianMs: r.medianMs });
-          console.error(`round ${k} ${backend} ${drops} ${curved ? 'curved' : 'flat'}: ${r.droplets} droplets, ${r.medianMs.toFixed(1)} ms`);
+    for (const pair of CURVE_PAIRS) {
+      for (const backend of listEnv('BENCH_BACKENDS', ['webgpu', 'webgl2'])) {
+        for (const drops of listEnv('BENCH_DROPS', [2000, 10000])) {
+          for (const curved of k % 2 ? [true, false] : [false, true]) {
+            const r = await bench(`case=frame&backend=${backend}&w=1280&h=720&drops=${drops}&frames=${frames}&warm=10${curved ? pair.curved : pair.flat}`);
+            rows.push({ round: k, pair: pair.name, backend, drops, curved, droplets: r.droplets, medianMs: r.medianMs });
+            console.error(`round ${k} ${pair.name} ${backend} ${drops} ${curved ? 'curved' : 'flat'}: ${r.droplets} droplets, ${r.medianMs.toFixed(1)} ms`);
+          }
         }
       }
     }
@@ -178,14 +187,16 @@ async function curveRows(rounds = 3) {
 if (process.env.BENCH_ONLY === 'curve') {
   const rows = await curveRows(Number(process.env.BENCH_ROUNDS || 3));
   const med = (a) => { const b = [...a].sort((x, y) => x - y); return b[Math.floor((b.length - 1) / 2)]; };
-  console.log(`frames a row: ${frames}\n| backend | droplets (flat / curved) | flat: median ms (rounds) | curved | curved / flat (median of rounds) | budget ≤ 1.3× |\n|---|---|---|---|---|---|`);
-  for (const backend of listEnv('BENCH_BACKENDS', ['webgpu', 'webgl2'])) {
-    for (const drops of listEnv('BENCH_DROPS', [2000, 10000])) {
-      const at = (c) => rows.filter((r) => r.backend === backend && r.drops === drops && r.curved === c);
-      const [flat, curved] = [at(false), at(true)];
-      const ratio = med(curved.map((r, k) => r.medianMs / flat[k].medianMs));
-      const ms = (xs) => `${med(xs.map((r) => r.medianMs)).toFixed(1)} (${xs.map((r) => r.medianMs.toFixed(1)).join(', ')})`;
-      console.log(`| ${backend} | ${flat[0].droplets} / ${curved[0].droplets} | ${ms(flat)} | ${ms(curved)} | ${ratio.toFixed(3)} | ${ratio <= 1.3 ? 'pass' : 'falls short'} |`);
+  console.log(`frames a row: ${frames}\n| compared | backend | droplets (flat / curved) | flat: median ms (rounds) | curved | curved / flat (median of rounds) | budget ≤ 1.3× |\n|---|---|---|---|---|---|---|`);
+  for (const pair of CURVE_PAIRS) {
+    for (const backend of listEnv('BENCH_BACKENDS', ['webgpu', 'webgl2'])) {
+      for (const drops of listEnv('BENCH_DROPS', [2000, 10000])) {
+        const at = (c) => rows.filter((r) => r.pair === pair.name && r.backend === backend && r.drops === drops && r.curved === c);
+        const [flat, curved] = [at(false), at(true)];
+        const ratio = med(curved.map((r, k) => r.medianMs / flat[k].medianMs));
+        const ms = (xs) => `${med(xs.map((r) => r.medianMs)).toFixed(1)} (${xs.map((r) => r.medianMs.toFixed(1)).join(', ')})`;
+        console.log(`| ${pair.name} | ${backend} | ${flat[0].droplets} / ${curved[0].droplets} | ${ms(flat)} | ${ms(curved)} | ${ratio.toFixed(3)} | ${ratio <= 1.3 ? 'pass' : 'falls short'} |`);
+      }
     }
   }
   await browser.close();
