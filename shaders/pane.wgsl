@@ -155,7 +155,7 @@ fn fs_dry_wide(@builtin(position) pos: vec4<f32>) -> DryOut {
 // drawn with the pane without water.
 @fragment
 fn fs_s2(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
-    return s2_way(primary_ray(pos));
+    return vec4<f32>(s2_way(primary_ray(pos)), 0.0, 0.0);
 }
 
 @fragment

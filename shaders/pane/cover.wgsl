@@ -168,7 +168,7 @@ fn sample_pixel(pos: vec4<f32>) -> Sampled {
     // The pixel's centre ray reaches S2 the way `fs_s2` found.
     var start = NO_START;
     if (FROM_S2 & all(cv.offset == vec2<f32>(0.0))) {
-        start = textureLoad(s2_start, vec2<i32>(pos.xy), 0);
+        start = textureLoad(s2_start, vec2<i32>(pos.xy), 0).xy;
     }
     s.c = trace_to(ray_at(pos.xy + cv.offset), true, fp * sqrt(cv.share), start).c;
     s.share = cv.share;

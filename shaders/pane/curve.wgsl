@@ -212,7 +212,7 @@ fn b_to_world(s: Bent, ab: vec2<f32>, h: f32) -> vec3<f32> {
     let uv = b_uv(s, ab);
     let ring = vec2<f32>(sin_glass(uv.x / s.r), cos_glass(uv.x / s.r));
     var meridian = vec2<f32>(0.0, 1.0);
-    if (CROWN) {
+    if (CROWN & (s.b > 0.0)) {
         meridian = vec2<f32>(sin_glass(uv.y / s.b), cos_glass(uv.y / s.b));
     }
     return b_global(s, b_place(s, uv, ring, meridian, h));
@@ -224,7 +224,7 @@ fn b_to_world(s: Bent, ab: vec2<f32>, h: f32) -> vec3<f32> {
 fn b_local_near(s: Bent, pt: PanePt, ab: vec2<f32>, h: f32) -> vec3<f32> {
     let uv = b_uv(s, ab);
     var meridian = vec2<f32>(0.0, 1.0);
-    if (CROWN) {
+    if (CROWN & (s.b > 0.0)) {
         meridian = turned(pt.meridian, uv.y / s.b);
     }
     return b_place(s, uv, turned(pt.ring, uv.x / s.r), meridian, h);

@@ -135,9 +135,9 @@ fn trace(d0: vec3<f32>, water: bool, footprint: f32) -> vec4<f32> {
 // water: x its t to S1 (< 0: beside the pane), y the t from there to S2
 // in the glass (< 0: reflected off S1, or leaving it without meeting S2).
 // The first steps of `trace_to`, the same operations on the same values.
-const NO_START: vec4<f32> = vec4<f32>(-1.0, -1.0, 0.0, 0.0);
+const NO_START: vec2<f32> = vec2<f32>(-1.0, -1.0);
 
-fn s2_way(d0: vec3<f32>) -> vec4<f32> {
+fn s2_way(d0: vec3<f32>) -> vec2<f32> {
     let s = bent();
     let eye = u.eye.xyz;
     let t1 = b_hit_at(s, eye, d0, false);
@@ -147,11 +147,11 @@ fn s2_way(d0: vec3<f32>) -> vec4<f32> {
     let p = eye + t1 * d0;
     let c = choose(d0, -b_normal_at(s, p, false), 1.0, u.optics.x);
     let t2 = b_hit_local(b_local(s, p), b_local(s, c.dir), s.thick, s.k2);
-    return vec4<f32>(t1, select(t2, -1.0, c.reflected | (t2 >= NO_HIT)), 0.0, 0.0);
+    return vec2<f32>(t1, select(t2, -1.0, c.reflected | (t2 >= NO_HIT)));
 }
 
 // `start`: the ray's way to S2 (`s2_way`) where it is known, else NO_START.
-fn trace_to(d0: vec3<f32>, water: bool, footprint: f32, start: vec4<f32>) -> Traced {
+fn trace_to(d0: vec3<f32>, water: bool, footprint: f32, start: vec2<f32>) -> Traced {
     let eye = u.eye.xyz;
     let n = u.pane_n.xyz;
     let thick = u.pane_n.w;
@@ -183,10 +183,9 @@ fn trace_to(d0: vec3<f32>, water: bool, footprint: f32, start: vec4<f32>) -> Tra
     let dn0 = dot(d0, n);
     var done = dn0 <= 1e-6;
     var t1 = 0.0;
-    // Its way to S2 known: begun there, the meetings and the lattice point
-    // taken as they are.
-    // (FROM_S2: every pixel's way is known, and none of it is worked out
-    // here; beside the pane where it meets no S1 on it.)
+    // Its way to S2 known, the two meetings are taken as they are (FROM_S2:
+    // every pixel's way is known, and the S1 meeting is not worked out
+    // here; beside the pane where it meets no S1 on it).
     var primed = curved & (start.y >= 0.0);
     if (curved) {
         if (FROM_S2) {

@@ -27,6 +27,10 @@ pub(super) struct DryPass {
     pub(super) s2: wgpu::TextureView,
     s2_size: (u32, u32),
     s2_pipeline: Option<wgpu::RenderPipeline>,
+    /// Due again: the view, the pane or the size changed, not just the
+    /// scene behind the glass (a video's frame), which the way to S2
+    /// does not see.
+    s2_stale: bool,
     /// The device draws into float32 textures (else no way to S2 is kept).
     float32: bool,
     /// What it was drawn from (None: draw it).
@@ -47,6 +51,7 @@ impl DryPass {
             s2: plain_texture(device, "way to S2", S2_FORMAT, (1, 1)),
             s2_size: (1, 1),
             s2_pipeline: None,
+            s2_stale: false,
             float32,
             pipelines: Default::default(),
             module: module.clone(),
@@ -83,7 +88,7 @@ impl DryPass {
         }
         self.s2_size = size;
         self.s2 = plain_texture(device, "way to S2", S2_FORMAT, size);
-        self.key = None;
+        self.s2_stale = true;
         (true, on)
     }
 
@@ -133,6 +138,7 @@ impl DryPass {
         if self.key != Some(key) {
             self.key = Some(key);
             self.stale = true;
+            self.s2_stale = true;
         }
     }
 
@@ -150,6 +156,7 @@ impl DryPass {
         wide: Option<&wgpu::TextureView>,
         blend: bool,
     ) {
+        self.record_s2(device, enc, bind);
         if !self.stale {
             return;
         }
@@ -164,13 +171,16 @@ impl DryPass {
         let pipeline = self.pipelines[wide.is_some() as usize][blend as usize]
             .as_ref()
             .expect("made above");
-        {
-            let mut pass = colour_pass(enc, "pane without water", colour);
-            pass.set_pipeline(pipeline);
-            pass.set_bind_group(0, bind, &[]);
-            pass.draw(0..3, 0..1);
-        }
-        if self.s2_size != (1, 1) {
+        let mut pass = colour_pass(enc, "pane without water", colour);
+        pass.set_pipeline(pipeline);
+        pass.set_bind_group(0, bind, &[]);
+        pass.draw(0..3, 0..1);
+    }
+
+    /// Draws each pixel's way to S2 if it is kept and due.
+    fn record_s2(&mut self, device: &wgpu::Device, enc: &mut wgpu::CommandEncoder, bind: &wgpu::BindGroup) {
+        if self.s2_stale && self.s2_size != (1, 1) {
+            self.s2_stale = false;
             let (module, layout) = (&self.module, &self.layout);
             let pipeline = self.s2_pipeline.get_or_insert_with(|| {
                 let spec = PipelineSpec::full_screen("way to S2", module, "fs_s2", &[S2_FORMAT]);
