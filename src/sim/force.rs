@@ -128,6 +128,9 @@ pub struct Force {
     mcd_phi: f64,
     /// `sin φ`, as the paper's f32.
     sin_phi: f32,
+    /// Eq. 2's `w1(φ, k)` for k = −1, 0, 1 (`Params::w1_at`), taken once
+    /// rather than a sine at every move.
+    w1_phi: [f32; 3],
     paper: bool,
     /// `g sin φ · ĝ`, cm/s² (times the mass: dyn).
     gravity: [f64; 2],
@@ -196,6 +199,7 @@ impl Force {
             mcs_phi: p.static_critical_mass_at() as f64,
             mcd_phi: p.dynamic_critical_mass_at() as f64,
             sin_phi: p.sin_phi(),
+            w1_phi: [-1, 0, 1].map(|k| p.w1_at(k)),
             paper: p.paper_force() && !furmidge,
             gravity: [g * down[0], g * down[1]],
             wind: [per * w[0], per * w[1]],
@@ -262,8 +266,15 @@ impl Force {
     }
 
     /// Whether the paper's own arithmetic applies (no roll, no wind).
+    #[inline]
     pub fn is_paper(&self) -> bool {
         self.paper
+    }
+
+    /// Eq. 2's `w1(φ, k)` for `k` in {−1, 0, 1}, as `Params::w1_at` gives it.
+    #[inline]
+    pub fn w1_at(&self, k: i32) -> f32 {
+        self.w1_phi[(k + 1) as usize]
     }
 
     /// Whether there is wind (resting droplets may then be heavier than
@@ -319,6 +330,7 @@ impl Force {
     }
 
     /// Eq. 1 at `(i, j)`: whether resting water of `m` grams starts to run.
+    #[inline]
     pub fn starts_at(&self, i: usize, j: usize, m: f64) -> bool {
         if self.curved.is_some() {
             self.heading_at(i, j, m).magnitude > self.grip(self.hold_static, m)
@@ -360,6 +372,7 @@ impl Force {
     }
 
     /// Eq. 1: whether resting water of `m` grams starts to run.
+    #[inline]
     pub fn starts(&self, m: f64) -> bool {
         if self.windy || self.furmidge {
             self.heading(m).magnitude > self.grip(self.hold_static, m)

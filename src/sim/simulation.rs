@@ -198,6 +198,9 @@ pub struct Simulation {
     inside: Option<Box<Simulation>>,
     /// The points whose water changed, for readers (`journal`).
     journal: Journal,
+    /// Room for the droplets one coalescence merges, kept so that a sub-step
+    /// asks the allocator for none (empty between calls).
+    group: Vec<usize>,
 }
 
 const RESTING: usize = 0;
@@ -269,6 +272,7 @@ impl Simulation {
             film: None,
             inside: None,
             journal: Journal::new(),
+            group: Vec::new(),
         })
     }
 

@@ -69,6 +69,9 @@ impl Simulation {
         let pitch = self.params.pitch_cm as f64;
         let reach = self.reach_points(0.0);
         let (ci, cj) = (x.floor() as i64, y.floor() as i64);
+        // The widest of the three contact angles' footprints, for the test
+        // that needs no radius.
+        let k_widest = self.contact_k.iter().copied().fold(0.0, f64::max);
         let mut best: Option<(usize, f64)> = None;
         self.for_wet_around(ci, cj, reach, |pi, pj, k, m| {
             // The mass first: a point lighter than the best so far needs no radius.
@@ -77,6 +80,11 @@ impl Simulation {
             }
             // Lattice points sit at the centres of their cells.
             let (dx, dy) = ((pi as f64 + 0.5 - x) * pitch, (pj as f64 + 0.5 - y) * pitch);
+            let dist = (dx * dx + dy * dy).sqrt();
+            // Nor does water too light to reach `(x, y)` at any angle.
+            if settling::radius_surely_below(m, k_widest, dist, dist) {
+                return;
+            }
             let rc = self.contact_radius_of(k);
             if dx * dx + dy * dy <= rc * rc {
                 best = Some((k, m));

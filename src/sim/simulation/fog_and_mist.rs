@@ -72,6 +72,7 @@ impl Simulation {
     /// Water arriving at point `k` takes up the mist under its footprint:
     /// it joins the lattice's water there (and is counted as fed from the
     /// mist).
+    #[inline]
     pub(super) fn take_mist_at(&mut self, k: usize) {
         let Some(film) = self.film.as_mut() else {
             return;

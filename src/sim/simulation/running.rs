@@ -40,7 +40,7 @@ impl Simulation {
                 Candidate {
                     i: c,
                     j: j + 1,
-                    d: self.params.w1_at(k as i32) * self.affinity[row + c],
+                    d: self.force.w1_at(k as i32) * self.affinity[row + c],
                     wet: self.wet_map.get(row + c),
                 }
             })
@@ -55,6 +55,7 @@ impl Simulation {
     /// water ahead it takes the largest `d = w1(φ, k) · f_{i+k, j+1}`
     /// (ties: straight down, then left). Under another force, the same
     /// around it (`steering.rs`).
+    #[inline]
     pub fn next_point(&self, i: usize, j: usize) -> Option<(usize, usize)> {
         if !self.force.is_paper() {
             return self.steer(i, j).to.map(|t| (t % self.width, t / self.width));
@@ -79,10 +80,10 @@ impl Simulation {
             return Some((c, j + 1));
         }
         let mut best = i;
-        let mut best_d = self.params.w1_at(0) * self.affinity[below];
+        let mut best_d = self.force.w1_at(0) * self.affinity[below];
         for (c, k) in [(left, -1), (right, 1)] {
             if let Some(c) = c {
-                let d = self.params.w1_at(k) * self.affinity[row + c];
+                let d = self.force.w1_at(k) * self.affinity[row + c];
                 if d > best_d {
                     best_d = d;
                     best = c;
@@ -93,6 +94,7 @@ impl Simulation {
     }
 
     /// Whether any of the three points below `(i, j)` holds water.
+    #[inline(always)]
     pub(super) fn water_ahead(&self, i: usize, j: usize) -> bool {
         if !self.force.is_paper() {
             return self.water_ahead_steered(i, j);
@@ -189,12 +191,20 @@ impl Simulation {
             return false;
         }
         // What eq. 2 weighed, for the move log only (teaching, tests).
-        let (candidates, water_ahead) = if self.moves.is_some() {
-            (self.candidates(i, j), self.water_ahead(i, j))
-        } else {
-            ([None; 3], false)
-        };
-        let affinity = self.affinity[k];
+        let mut event = self.moves.is_some().then(|| MoveEvent {
+            from: (i, j),
+            to: target,
+            mass_before: m,
+            residual: res,
+            moved,
+            v_before: self.runners[r].v,
+            target_mass_before: 0.0,
+            target_v_before: 0.0,
+            v_after: self.runners[r].v,
+            affinity: self.affinity[k],
+            water_ahead: self.water_ahead(i, j),
+            candidates: self.candidates(i, j),
+        });
         // Eq. 3: what stays behind is part of the stream.
         self.mass[k] = res;
         self.runner_at[k] = NONE;
@@ -208,27 +218,10 @@ impl Simulation {
             self.mass[k] = 0.0;
             self.mark_dry(k);
         }
-        let v_before = self.runners[r].v;
-        let mut event = MoveEvent {
-            from: (i, j),
-            to: target,
-            mass_before: m,
-            residual: res,
-            moved,
-            v_before,
-            target_mass_before: 0.0,
-            target_v_before: 0.0,
-            v_after: v_before,
-            affinity,
-            water_ahead,
-            candidates,
-        };
         let Some((ti, tj)) = target else {
             // Off the bottom edge: drained.
             self.drained += moved;
-            if let Some(log) = &mut self.moves {
-                log.push(event);
-            }
+            self.log_move(event);
             self.remove_runner(r);
             return false;
         };
@@ -243,19 +236,23 @@ impl Simulation {
         self.trail.clear(t);
         self.journal.touch(t);
         self.take_mist_at(t);
+        if let Some(e) = &mut event {
+            e.target_mass_before = existing;
+        }
         let q = self.runner_at[t];
         if q != NONE {
             // Eq. 6: two running droplets merge, momentum conserved.
             let my_progress = self.runners[r].progress;
             let other = &mut self.runners[q as usize];
-            event.target_mass_before = existing;
-            event.target_v_before = other.v;
+            let v_other = other.v;
             other.v = ((existing * other.v as f64 + moved * v) / (existing + moved)) as f32;
             other.progress = other.progress.max(my_progress);
-            event.v_after = other.v;
-            if let Some(log) = &mut self.moves {
-                log.push(event);
+            let v_after = other.v;
+            if let Some(e) = &mut event {
+                e.target_v_before = v_other;
+                e.v_after = v_after;
             }
+            self.log_move(event);
             self.remove_runner(r);
             return false;
         }
@@ -263,12 +260,20 @@ impl Simulation {
         let run = &mut self.runners[r];
         run.v = (moved * v / (moved + existing)) as f32;
         run.place(ti, tj, self.width);
-        event.target_mass_before = existing;
-        event.v_after = run.v;
+        let v_after = run.v;
         self.runner_at[t] = r as u32;
-        if let Some(log) = &mut self.moves {
-            log.push(event);
+        if let Some(e) = &mut event {
+            e.v_after = v_after;
         }
+        self.log_move(event);
         true
+    }
+
+    /// Keeps a move for the log, when one is kept.
+    #[inline]
+    fn log_move(&mut self, event: Option<MoveEvent>) {
+        if let (Some(log), Some(e)) = (&mut self.moves, event) {
+            log.push(e);
+        }
     }
 }

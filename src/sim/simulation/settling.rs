@@ -51,7 +51,7 @@ impl Simulation {
         let rc_k = self.contact_radius_of(k);
         let reach = self.reach_points(rc_k);
         let (ci, cj) = ((k % self.width) as i64, (k / self.width) as i64);
-        let mut group: Vec<usize> = Vec::new();
+        let mut group = std::mem::take(&mut self.group);
         self.for_wet_around(ci, cj, reach, |pi, pj, q, _| {
             if q == k || self.runner_at[q] != NONE {
                 return;
@@ -67,6 +67,7 @@ impl Simulation {
             }
         });
         if group.is_empty() {
+            self.group = group;
             return k;
         }
         let mut winner = k;
@@ -84,6 +85,8 @@ impl Simulation {
                 self.mark_dry(q);
             }
         }
+        group.clear();
+        self.group = group;
         self.mass[winner] += gained;
         // The merged droplet is a droplet of its own, no longer part of a stream.
         self.trail.clear(winner);
@@ -92,21 +95,12 @@ impl Simulation {
     }
 
     /// Whether the resting water at `q` surely has a footprint radius below
-    /// `gap` (the distance `dist` to a footprint's centre less its radius),
-    /// told from its mass without a cube root: `r_c = k·m^(1/3) < gap` where
-    /// `m < (gap/k)³`, with a margin (1e-4 on the cube, 3e-5 on the radius)
-    /// far wider than `fast_cbrt`'s error (1e-6 over the masses where that is
-    /// measured) and the rounding of `gap`. Where in doubt it says no, and
-    /// the radius is taken, so what touches is decided exactly as before.
+    /// `gap` (the distance `dist` to a footprint's centre less its radius):
+    /// `radius_surely_below` with its own contact angle.
     #[inline]
     fn surely_apart(&self, q: usize, gap: f64, dist: f64) -> bool {
-        let m = self.mass[q];
-        if !(gap > 1e-9 * dist && (1e-9..=1e3).contains(&m)) {
-            return false;
-        }
         let k = self.contact_k[if self.trail.get(q) { RECEDING } else { RESTING }];
-        let g = gap / k;
-        m * (1.0 + 1e-4) < g * g * g
+        radius_surely_below(self.mass[q], k, gap, dist)
     }
 
     /// How many lattice points away a footprint touching one of contact radius
@@ -153,4 +147,20 @@ impl Simulation {
             self.runner_at[moved] = r as u32;
         }
     }
+}
+
+/// Whether water of mass `m` with contact constant `k` surely has a footprint
+/// radius below `gap` (at distance `dist`), told from its mass without a cube
+/// root: `r_c = k·m^(1/3) < gap` where `m < (gap/k)³`, with a margin (1e-4 on
+/// the cube, 3e-5 on the radius) far wider than `fast_cbrt`'s error (1e-6
+/// over the masses where that is measured) and the rounding of `gap`. Where
+/// in doubt it says no, and the radius is taken, so what touches is decided
+/// exactly as with the radius.
+#[inline]
+pub(super) fn radius_surely_below(m: f64, k: f64, gap: f64, dist: f64) -> bool {
+    if !(gap > 1e-9 * dist && (1e-9..=1e3).contains(&m)) {
+        return false;
+    }
+    let g = gap / k;
+    m * (1.0 + 1e-4) < g * g * g
 }

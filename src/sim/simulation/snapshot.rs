@@ -78,6 +78,7 @@ impl Simulation {
             wipers,
             film,
             inside,
+            group: _,
             journal: _,
         } = self;
         let mut w = Writer(Vec::with_capacity(256 + wet.len() * 13 + runners.len() * 12));

@@ -78,6 +78,7 @@ impl Simulation {
     /// (the one nearest `F` first, else the wetter of the other two); with
     /// none it takes the largest `d` (ties: nearest `F`, then left of it).
     /// Where the move nearest `F` leaves the lattice, the water drains.
+    #[inline(never)] // out of line, so the paper's own moves stay small
     pub(super) fn steer(&self, i: usize, j: usize) -> Choice {
         let h = self.heading_at(j * self.width + i);
         let [left, centre, right] = self.moves_around(i, j, &h);
@@ -119,6 +120,7 @@ impl Simulation {
     }
 
     /// Whether any of the three candidates around `F` holds water.
+    #[inline(never)]
     pub(super) fn water_ahead_steered(&self, i: usize, j: usize) -> bool {
         let h = self.heading_at(j * self.width + i);
         Self::wet_ahead(&self.moves_around(i, j, &h))
@@ -130,6 +132,7 @@ impl Simulation {
 
     /// The candidates as the move log shows them: left of `F`, nearest it,
     /// right of it (`None` off the lattice).
+    #[inline(never)]
     pub(super) fn candidates_steered(&self, i: usize, j: usize) -> [Option<Candidate>; 3] {
         let h = self.heading_at(j * self.width + i);
         self.moves_around(i, j, &h).map(|(_, m)| match m {
