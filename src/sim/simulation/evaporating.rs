@@ -26,7 +26,9 @@ impl Simulation {
                 continue;
             }
             let m = self.mass[k];
-            let loss = rate * self.contact_radius_of(k) * dt;
+            // Resting water (`contact_radius_of` without asking again).
+            let kind = if self.trail.get(k) { RECEDING } else { RESTING };
+            let loss = rate * (self.contact_k[kind] * fast_cbrt(m)) * dt;
             if m - loss <= EVAP_FLOOR {
                 self.evaporated += m;
                 self.mass[k] = 0.0;

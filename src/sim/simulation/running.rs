@@ -115,6 +115,7 @@ impl Simulation {
         let (a_d, a_w, a_dec) = (p.accel_dry_at(), p.accel_wet_at(), p.decel_dry_at());
         let mcd = p.dynamic_critical_mass_at() as f64;
         let inv_pitch = 1.0 / p.pitch_cm;
+        let (width, height) = (self.width, self.height);
         let mut r = 0;
         while r < self.runners.len() {
             // The runners lie anywhere on the lattice, so each one's mass is a
@@ -132,7 +133,13 @@ impl Simulation {
             }
             let run = self.runners[r];
             let (k, i, j) = (run.idx as usize, run.i as usize, run.j as usize);
-            let ahead = self.water_ahead(i, j);
+            // `water_ahead`, the force known to be the paper's: the three
+            // points below `k` are `k + width` and its neighbours in the row.
+            let ahead = j + 1 < height
+                && self
+                    .wet_map
+                    .any_near(k + width - usize::from(i > 0), k + width + usize::from(i + 1 < width));
+            debug_assert_eq!(ahead, self.water_ahead(i, j));
             if self.mass[k] < mcd && !ahead {
                 if !self.slow_down(r, a_dec, h) {
                     continue;
