@@ -20,6 +20,11 @@ impl Simulation {
                 pos = 0;
             }
             let k = self.wet[pos] as usize;
+            // The wet points lie anywhere: ask for one a few visits ahead.
+            if let Some(&ahead) = self.wet.get(pos + 8) {
+                running::prefetch(&self.mass, ahead as usize);
+                running::prefetch(&self.runner_at, ahead as usize);
+            }
             visited += 1;
             if self.runner_at[k] != NONE {
                 pos += 1;

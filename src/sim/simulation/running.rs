@@ -129,6 +129,9 @@ impl Simulation {
                     // where it is, eq. 2 the row below.
                     prefetch(&self.affinity, k);
                     prefetch(&self.affinity, k + self.width);
+                    // Eq. 4 adds to the point below, which may hold a runner.
+                    prefetch(&self.mass, k + self.width);
+                    prefetch(&self.runner_at, k + self.width);
                 }
             }
             let run = self.runners[r];
