@@ -330,7 +330,7 @@ impl Force {
     }
 
     /// Eq. 1 at `(i, j)`: whether resting water of `m` grams starts to run.
-    #[inline]
+    #[inline(always)]
     pub fn starts_at(&self, i: usize, j: usize, m: f64) -> bool {
         if self.curved.is_some() {
             self.heading_at(i, j, m).magnitude > self.grip(self.hold_static, m)

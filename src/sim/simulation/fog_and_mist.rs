@@ -72,8 +72,14 @@ impl Simulation {
     /// Water arriving at point `k` takes up the mist under its footprint:
     /// it joins the lattice's water there (and is counted as fed from the
     /// mist).
-    #[inline]
+    #[inline(always)]
     pub(super) fn take_mist_at(&mut self, k: usize) {
+        if self.film.is_some() {
+            self.take_film_mist_at(k);
+        }
+    }
+
+    fn take_film_mist_at(&mut self, k: usize) {
         let Some(film) = self.film.as_mut() else {
             return;
         };
