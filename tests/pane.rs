@@ -389,28 +389,65 @@ fn a_shape_the_pane_cannot_take_is_refused_whole() {
     let mut p = pane(Preset::Rain);
     p.step(20).unwrap();
     let (before, water) = (p.params(), p.simulation().snapshot());
-    for bad in [
+    // Each refused naming the page's key, never the simulation's field.
+    for (bad, key) in [
         // 51 cm across cannot bend round a 10 cm radius.
-        pairs(&[
-            ("angle", num(60.0)),
-            ("curve", text("cylinder")),
-            ("curveRadius", num(10.0)),
-        ]),
-        pairs(&[("curve", text("cylinder")), ("curveRadius", num(f64::NAN))]),
-        pairs(&[("curve", text("bent"))]),
+        (
+            pairs(&[
+                ("angle", num(60.0)),
+                ("curve", text("cylinder")),
+                ("curveRadius", num(10.0)),
+            ]),
+            "curveRadius",
+        ),
+        (
+            pairs(&[("curve", text("cylinder")), ("curveRadius", num(f64::NAN))]),
+            "curveRadius",
+        ),
+        (pairs(&[("curve", text("bent"))]), "curve"),
         // A new preset and a shape it cannot take: neither.
-        pairs(&[
-            ("preset", text("fig12")),
-            ("curve", text("windshield")),
-            ("crownRadius", num(3.0)),
-        ]),
+        (
+            pairs(&[
+                ("preset", text("fig12")),
+                ("curve", text("windshield")),
+                ("crownRadius", num(3.0)),
+            ]),
+            "crownRadius",
+        ),
     ] {
         let e = p.set_params(bad.clone()).unwrap_err();
-        let named = ["curve_radius_cm", "curveRadius", "curve", "crown_radius_cm"];
-        assert!(named.iter().any(|n| e.0.contains(n)), "{bad:?}: {}", e.0);
+        assert!(e.0.contains(key), "{bad:?}: {}", e.0);
+        for field in ["curve_radius_cm", "crown_radius_cm"] {
+            assert!(!e.0.contains(field), "{bad:?} names the simulation's field: {}", e.0);
+        }
         assert_eq!(p.params(), before, "{bad:?} changed the parameters");
         assert_eq!(p.simulation().snapshot(), water, "{bad:?} changed the water");
     }
+}
+
+/// Every row that is a field of the simulation's parameters names that
+/// field truly: what the row writes is what `Params` calls by that name,
+/// so a refusal by the simulation comes back under the row's key.
+#[test]
+fn the_table_names_the_simulations_fields_it_writes() {
+    use rainpane::pane::param_table::{page_name, Place, TABLE};
+    let mut fields = 0;
+    for row in TABLE {
+        let Some(field) = row.field else { continue };
+        fields += 1;
+        assert_eq!(page_name(field), Some(row.name), "{field}");
+        // NaN written through the row: the simulation refuses it by that
+        // name (every other value valid, it names the first it finds).
+        if let Place::Number(at) = row.place {
+            let mut q = rainpane::sim::Params::windowpane_rain();
+            *at(&mut q) = f32::NAN;
+            match q.validate() {
+                Err(rainpane::sim::SimError::InvalidParam { name, .. }) => assert_eq!(name, field, "{}", row.name),
+                other => panic!("{}: NaN through the row gave {other:?}", row.name),
+            }
+        }
+    }
+    assert!(fields >= 30, "only {fields} rows name a field");
 }
 
 #[test]

@@ -9,9 +9,21 @@ pub struct PaneError(pub String);
 
 words_error!(PaneError);
 
+/// The simulation's refusal, a parameter named as the page names it
+/// (`curveRadius`, not `curve_radius_cm`).
 impl From<SimError> for PaneError {
     fn from(e: SimError) -> Self {
-        PaneError(e.to_string())
+        match e {
+            SimError::InvalidParam { name, value, expected } => PaneError(
+                SimError::InvalidParam {
+                    name: super::param_table::page_name(name).unwrap_or(name),
+                    value,
+                    expected,
+                }
+                .to_string(),
+            ),
+            e => PaneError(e.to_string()),
+        }
     }
 }
 

@@ -32,6 +32,7 @@ pub mod follow;
 pub mod frames;
 pub mod hearing;
 pub mod log_doc;
+pub mod param_kinds;
 pub mod param_modes;
 pub mod param_table;
 pub mod param_values;

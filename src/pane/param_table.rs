@@ -6,103 +6,10 @@
 //! docs/api.md's table are all made from it (`pane::spec`).
 
 use crate::optics::lens::{MAX_APERTURE_CM, MAX_FOCUS_CM, MIN_FOCUS_CM};
-use crate::sim::{Params, MAX_TURN_DEG, MAX_WIND_KMH};
+use crate::sim::{MAX_TURN_DEG, MAX_WIND_KMH};
 
+pub use super::param_kinds::*;
 pub use super::param_modes::*;
-
-/// A parameter's type.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Kind {
-    /// A number in `min..=max` (`min` itself excluded where `above_min`).
-    Number {
-        unit: &'static str,
-        min: f64,
-        max: f64,
-        above_min: bool,
-    },
-    /// A whole number in `min..=max`.
-    Integer {
-        min: f64,
-        max: f64,
-    },
-    /// Three numbers, each as `Number` (eq. 2's w1 for k = −1, 0, +1).
-    Triple {
-        min: f64,
-        max: f64,
-        above_min: bool,
-    },
-    Boolean,
-    /// One of these names (value, what it shows).
-    Mode(&'static [(&'static str, &'static str)]),
-    /// Free text (a URL or a CSS selector).
-    Text,
-}
-
-/// Where a parameter is set.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Scope {
-    /// `setParams`, `params()`, and wherever else the spec says.
-    Params,
-    /// The element only (an attribute, a URL key): how it starts.
-    Element,
-}
-
-/// Which panel shows a control for it (`controls="basic"` or `"full"`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Panel {
-    Basic,
-    Full,
-    /// The full panel's "Advanced: Table 1 parameters".
-    Advanced,
-}
-
-/// The panel's control: its label (HTML), and for numbers the range and
-/// step the control offers (within the parameter's own range).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Control {
-    pub panel: Panel,
-    pub label: &'static str,
-    pub min: f64,
-    pub max: f64,
-    pub step: f64,
-}
-
-/// Where a `setParams` parameter's value lives: a number or flag of the
-/// simulation's `Params` (reached through the function), one of its other
-/// fields, or one of the pane's own settings. `apply` writes through it and
-/// `values` reads through it, so the row is the only list of them.
-#[derive(Clone, Copy, Debug)]
-pub enum Place {
-    Number(fn(&mut Params) -> &mut f32),
-    Flag(fn(&mut Params) -> &mut bool),
-    W1,
-    Wiper,
-    Coating,
-    Retention,
-    Curve,
-    CurveAxis,
-    WiperBlades,
-    Preset,
-    Rule,
-    View,
-    Scene,
-    Transparent,
-    Antialias,
-    Aperture,
-    Focus,
-    /// The element's own (its attribute, not `setParams`), with its default.
-    Element(Given),
-}
-
-/// An element attribute's default.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Given {
-    Number(f64),
-    Bool(bool),
-    Text(&'static str),
-    /// No value: the attribute is absent.
-    None,
-}
 
 #[derive(Clone, Copy, Debug)]
 pub struct Spec {
@@ -115,6 +22,24 @@ pub struct Spec {
     pub control: Option<Control>,
     /// Where its value lives (`Place::Element` for the element's own).
     pub place: Place,
+    /// The simulation's own name for it, where it is a field of `Params`:
+    /// what the simulation's refusals name, given back to the page under
+    /// `name` (`page_name`).
+    pub field: Option<&'static str>,
+}
+
+/// A number field of `Params`, by its name and through its place.
+macro_rules! number_field {
+    ($f:ident) => {
+        (stringify!($f), Place::Number(|p| &mut p.$f))
+    };
+}
+
+/// A flag of `Params`, by its name and through its place.
+macro_rules! flag_field {
+    ($f:ident) => {
+        (stringify!($f), Place::Flag(|p| &mut p.$f))
+    };
 }
 
 const fn number(unit: &'static str, min: f64, max: f64) -> Kind {
@@ -157,6 +82,7 @@ const fn p(name: &'static str, kind: Kind, doc: &'static str) -> Spec {
         url: None,
         control: None,
         place: Place::Element(Given::None),
+        field: None,
     }
 }
 
@@ -193,6 +119,14 @@ impl Spec {
     }
     const fn at(self, place: Place) -> Spec {
         Spec { place, ..self }
+    }
+    /// A field of `Params` (`number_field!`, `flag_field!`).
+    const fn at_field(self, (field, place): (&'static str, Place)) -> Spec {
+        Spec {
+            place,
+            field: Some(field),
+            ..self
+        }
     }
 }
 
@@ -269,7 +203,7 @@ pub const TABLE: &[Spec] = &[
     )
     .attr("angle", "angle")
     .control(Panel::Basic, "Pane angle φ", 0.0, 90.0, 1.0)
-    .at(Place::Number(|p| &mut p.angle_deg)),
+    .at_field(number_field!(angle_deg)),
     p(
         "rainRate",
         number("drops/s/m²", 0.0, 1.0e6),
@@ -277,9 +211,9 @@ pub const TABLE: &[Spec] = &[
     )
     .attr("rain-rate", "rain")
     .control(Panel::Basic, "Rain", 0.0, 5000.0, 50.0)
-    .at(Place::Number(|p| &mut p.rain_rate)),
+    .at_field(number_field!(rain_rate)),
     p("pitch", number("cm", 0.01, 10.0), "The lattice's pitch")
-    .at(Place::Number(|p| &mut p.pitch_cm)),
+    .at_field(number_field!(pitch_cm)),
     p(
         "coating",
         Kind::Mode(COATINGS),
@@ -310,7 +244,7 @@ pub const TABLE: &[Spec] = &[
     )
     .attr("curve-radius", "curve-r")
     .control(Panel::Full, "Curve radius (cm)", 20.0, 1000.0, 5.0)
-    .at(Place::Number(|p| &mut p.curve_radius_cm)),
+    .at_field(number_field!(curve_radius_cm)),
     p(
         "curveAxis",
         Kind::Mode(CURVE_AXES),
@@ -324,21 +258,21 @@ pub const TABLE: &[Spec] = &[
         "A windshield's radius down the glass",
     )
     .attr("crown-radius", "crown-r")
-    .at(Place::Number(|p| &mut p.crown_radius_cm)),
+    .at_field(number_field!(crown_radius_cm)),
     p(
         "mcs",
         positive("g", 1.0e3),
         "Eq. 1: the static critical mass m_c^s(90°)",
     )
     .control(Panel::Advanced, "m<sub>c</sub><sup>s</sup>(90°) g", 0.01, 2.0, 0.01)
-    .at(Place::Number(|p| &mut p.static_critical_mass)),
+    .at_field(number_field!(static_critical_mass)),
     p(
         "mcd",
         positive("g", 1.0e3),
         "Eq. 7: the dynamic critical mass m_c^d(90°)",
     )
     .control(Panel::Advanced, "m<sub>c</sub><sup>d</sup>(90°) g", 0.01, 2.0, 0.01)
-    .at(Place::Number(|p| &mut p.dynamic_critical_mass)),
+    .at_field(number_field!(dynamic_critical_mass)),
     p(
         "w1",
         Kind::Triple {
@@ -357,9 +291,9 @@ pub const TABLE: &[Spec] = &[
         0.05,
         0.0001,
     )
-    .at(Place::Number(|p| &mut p.m_min)),
+    .at_field(number_field!(m_min)),
     p("mMax", positive("g", 1.0e3), "Eq. 3: m_max").control(Panel::Advanced, "m<sub>max</sub> g", 0.01, 1.0, 0.01)
-    .at(Place::Number(|p| &mut p.m_max)),
+    .at_field(number_field!(m_max)),
     p("w2", positive("", 1.0), "Eq. 2: the weight of water already on the way").control(
         Panel::Advanced,
         "w<sub>2</sub>",
@@ -367,28 +301,28 @@ pub const TABLE: &[Spec] = &[
         1.0,
         0.01,
     )
-    .at(Place::Number(|p| &mut p.w2)),
+    .at_field(number_field!(w2)),
     p(
         "ad",
         number("cm/s²", 0.0, 1.0e4),
         "Eq. 5: the acceleration on dry glass, a_d(90°)",
     )
     .control(Panel::Advanced, "a<sub>d</sub>(90°) cm/s²", 0.0, 50.0, 0.5)
-    .at(Place::Number(|p| &mut p.accel_dry)),
+    .at_field(number_field!(accel_dry)),
     p(
         "adPrime",
         number("cm/s²", 0.0, 1.0e4),
         "Eq. 7: the deceleration below m_c^d, a'_d",
     )
     .control(Panel::Advanced, "a'<sub>d</sub> cm/s²", 0.0, 50.0, 0.5)
-    .at(Place::Number(|p| &mut p.decel_dry)),
+    .at_field(number_field!(decel_dry)),
     p(
         "aw",
         number("cm/s²", 0.0, 1.0e4),
         "Eq. 6: the acceleration on wet glass, a_w(90°)",
     )
     .control(Panel::Advanced, "a<sub>w</sub>(90°) cm/s²", 0.0, 50.0, 0.5)
-    .at(Place::Number(|p| &mut p.accel_wet)),
+    .at_field(number_field!(accel_wet)),
     p("theta", number(DEG, 1.0, 179.0), "The contact angle θ (eq. 9–11)").control(
         Panel::Advanced,
         "θ °",
@@ -396,7 +330,7 @@ pub const TABLE: &[Spec] = &[
         120.0,
         1.0,
     )
-    .at(Place::Number(|p| &mut p.contact_angle_deg)),
+    .at_field(number_field!(contact_angle_deg)),
     p("thetaA", number(DEG, 1.0, 179.0), "The advancing contact angle θ_A").control(
         Panel::Advanced,
         "θ<sub>A</sub> °",
@@ -404,7 +338,7 @@ pub const TABLE: &[Spec] = &[
         120.0,
         1.0,
     )
-    .at(Place::Number(|p| &mut p.advancing_angle_deg)),
+    .at_field(number_field!(advancing_angle_deg)),
     p("thetaR", number(DEG, 1.0, 179.0), "The receding contact angle θ_R").control(
         Panel::Advanced,
         "θ<sub>R</sub> °",
@@ -412,40 +346,40 @@ pub const TABLE: &[Spec] = &[
         120.0,
         1.0,
     )
-    .at(Place::Number(|p| &mut p.receding_angle_deg)),
+    .at_field(number_field!(receding_angle_deg)),
     p(
         "affinityMean",
         number("", 0.0, 1.0),
         "The glass's mean affinity for water",
     )
-    .at(Place::Number(|p| &mut p.affinity_mean)),
+    .at_field(number_field!(affinity_mean)),
     p(
         "affinityContrast",
         number("", 0.0, 1.0),
         "How much the affinity varies over the glass",
     )
     .control(Panel::Advanced, "affinity contrast", 0.0, 1.0, 0.05)
-    .at(Place::Number(|p| &mut p.affinity_contrast)),
+    .at_field(number_field!(affinity_contrast)),
     p(
         "affinityScale",
         number("cm", 0.01, 1.0e4),
         "The size of the affinity's patches",
     )
-    .at(Place::Number(|p| &mut p.affinity_scale_cm)),
+    .at_field(number_field!(affinity_scale_cm)),
     p("rainMassMin", positive("g", 1.0e3), "The lightest raindrop")
-    .at(Place::Number(|p| &mut p.rain_mass_min)),
+    .at_field(number_field!(rain_mass_min)),
     p("rainMassMax", positive("g", 1.0e3), "The heaviest raindrop")
-    .at(Place::Number(|p| &mut p.rain_mass_max)),
+    .at_field(number_field!(rain_mass_max)),
     p("join", Kind::Boolean, "A raindrop landing on water joins it")
-    .at(Place::Flag(|p| &mut p.join_on_landing)),
+    .at_field(flag_field!(join_on_landing)),
     p("coalesce", Kind::Boolean, "Droplets that touch merge (§2.3)")
-    .at(Place::Flag(|p| &mut p.coalesce)),
+    .at_field(flag_field!(coalesce)),
     p(
         "evaporation",
         number("g/s/cm", 0.0, 1.0),
         "Water lost to the air along a wet path",
     )
-    .at(Place::Number(|p| &mut p.evaporation_rate)),
+    .at_field(number_field!(evaporation_rate)),
     // Wipers (Fig. 12).
     p("wiper", Kind::Mode(WIPERS), "The windshield's wipers")
         .attr("wiper", "wiper")
@@ -458,27 +392,27 @@ pub const TABLE: &[Spec] = &[
         number("cm", 1.0, 1.0e3),
         "A wiper from its pivot to its tip",
     )
-    .at(Place::Number(|p| &mut p.wiper_length_cm)),
+    .at_field(number_field!(wiper_length_cm)),
     p(
         "wiperBlade",
         number("cm", 0.5, 1.0e3),
         "The rubber's length, up to the wiper's",
     )
-    .at(Place::Number(|p| &mut p.wiper_blade_cm)),
+    .at_field(number_field!(wiper_blade_cm)),
     p("wiperSweep", number(DEG, 1.0, 180.0), "The angle a wiper sweeps")
-    .at(Place::Number(|p| &mut p.wiper_sweep_deg)),
+    .at_field(number_field!(wiper_sweep_deg)),
     p(
         "wiperPivot",
         number("cm", 0.0, 1.0e3),
         "The pivots below the pane's lower edge",
     )
-    .at(Place::Number(|p| &mut p.wiper_pivot_cm)),
+    .at_field(number_field!(wiper_pivot_cm)),
     p(
         "wiperFilm",
         number("g", 0.0, 0.1),
         "Water a blade leaves behind a centimetre",
     )
-    .at(Place::Number(|p| &mut p.wiper_film_g)),
+    .at_field(number_field!(wiper_film_g)),
     // The fog inside and the mist outside.
     p(
         "humidity",
@@ -487,7 +421,7 @@ pub const TABLE: &[Spec] = &[
     )
     .attr("humidity", "humidity")
     .control(Panel::Full, "Humidity inside (drag to wipe)", 0.0, 1.0, 0.05)
-    .at(Place::Number(|p| &mut p.humidity)),
+    .at_field(number_field!(humidity)),
     p(
         "mist",
         number("", 0.0, 1.0),
@@ -495,7 +429,7 @@ pub const TABLE: &[Spec] = &[
     )
     .attr("mist", "mist")
     .control(Panel::Full, "Mist", 0.0, 1.0, 0.05)
-    .at(Place::Number(|p| &mut p.mist)),
+    .at_field(number_field!(mist)),
     // The force in the pane's plane.
     p(
         "roll",
@@ -504,7 +438,7 @@ pub const TABLE: &[Spec] = &[
     )
     .attr("roll", "roll")
     .control(Panel::Full, "Pane turned in its plane", -180.0, 180.0, 5.0)
-    .at(Place::Number(|p| &mut p.roll_deg)),
+    .at_field(number_field!(roll_deg)),
     p(
         "windSpeed",
         number("km/h", 0.0, MAX_WIND_KMH as f64),
@@ -512,14 +446,14 @@ pub const TABLE: &[Spec] = &[
     )
     .attr("wind-speed", "wind")
     .control(Panel::Basic, "Speed (air up the glass)", 0.0, 130.0, 5.0)
-    .at(Place::Number(|p| &mut p.wind_kmh)),
+    .at_field(number_field!(wind_kmh)),
     p(
         "windDirection",
         number(DEG, -TURN, TURN),
         "The wind's way on the pane (180 = up it)",
     )
     .attr("wind-direction", "wind-dir")
-    .at(Place::Number(|p| &mut p.wind_dir_deg)),
+    .at_field(number_field!(wind_dir_deg)),
     // §3: how it is drawn.
     p("scene", Kind::Mode(SCENES), "What lies behind the pane")
         .attr("scene", "scene")
@@ -575,4 +509,10 @@ pub const TABLE: &[Spec] = &[
 /// The entry for `name`.
 pub fn spec(name: &str) -> Option<&'static Spec> {
     TABLE.iter().find(|s| s.name == name)
+}
+
+/// The page's name for the simulation's parameter `field` (`Params`' field
+/// name, as `SimError::InvalidParam` names it), where the table has one.
+pub fn page_name(field: &str) -> Option<&'static str> {
+    TABLE.iter().find(|s| s.field == Some(field)).map(|s| s.name)
 }
