@@ -139,6 +139,8 @@ export class PaneState extends ElementBase {
     this._tiltAsked = false;
     /** @type {{ angle: number, roll: number } | null} */
     this._tiltReading = null;
+    /** The latest tilt was refused (and said): the next refusals are not. */
+    this._tiltRefused = false;
     /** @type {((e: DeviceOrientationEvent) => void) | null} */
     this._onOrientation = null;
   }

@@ -73,7 +73,16 @@ export const tiltMethods = /** @satisfies {ThisType<Pane>} */ ({
     const turn = Math.abs(((t.roll - p.roll + 540) % 360) - 180);
     if (t.angle >= FLAT_DEG && turn >= STEADY_DEG) next.roll = Math.round(t.roll * 10) / 10;
     if (Object.keys(next).length === 0) return;
-    try { this.setParams(next); } catch (e) { this._error(e); }
+    try {
+      this.setParams(next);
+      this._tiltRefused = false;
+    } catch (e) {
+      // A phone held past what the pane can take (a windshield raked to its
+      // limit) sends such tilts many times a second: said once, until a
+      // tilt is taken again.
+      if (!this._tiltRefused) this._error(e);
+      this._tiltRefused = true;
+    }
   },
 
   /** iOS asks for motion access on a tap; elsewhere there is nothing to ask. */
