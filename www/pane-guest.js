@@ -12,6 +12,8 @@ const MIN_SCALE = 0.5;
 const SCALE_STEP = 0.1;
 /** Frames measured before the scale may change again. */
 const WINDOW = 30;
+/** The same where the GPU's own time is the measure: one drawn frame in four is timed (`render::gpu_timer::EVERY`). */
+const GPU_WINDOW = 8;
 const MOTIONS = ['auto', 'always'];
 const SCALES = ['auto', 'full'];
 
@@ -188,7 +190,7 @@ export const guestMethods = /** @satisfies {ThisType<Pane>} */ ({
     const sample = timed ? gpu : interval;
     if (!(sample > 0)) return;
     this._intervals.push(sample);
-    if (this._intervals.length < WINDOW) return;
+    if (this._intervals.length < (timed ? GPU_WINDOW : WINDOW)) return;
     const sorted = [...this._intervals].sort((a, b) => a - b);
     const median = sorted[sorted.length >> 1];
     this._intervals = [];

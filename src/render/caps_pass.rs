@@ -29,6 +29,9 @@ pub(super) struct CapsPass {
     pub(super) texel: (f32, f32),
     /// The uniforms the buffer holds.
     written: Option<CapsUniforms>,
+    /// The texture's largest side: the device's limit, asked once (on
+    /// WebGPU each ask is a round of calls into the browser).
+    max_side: u32,
 }
 
 impl CapsPass {
@@ -109,6 +112,7 @@ impl CapsPass {
             size: (1, 1),
             texel: (1.0, 1.0),
             written: None,
+            max_side: device.limits().max_texture_dimension_2d.min(2048),
         }
     }
 
@@ -125,7 +129,7 @@ impl CapsPass {
         inner: &CapSet,
         cover_reach: f32,
     ) -> bool {
-        let max = device.limits().max_texture_dimension_2d.min(2048);
+        let max = self.max_side;
         self.size = (
             (points.0 as u32 * CAPS_TEXELS_PER_POINT).clamp(1, max),
             (points.1 as u32 * CAPS_TEXELS_PER_POINT).clamp(1, max),

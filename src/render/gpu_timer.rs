@@ -3,13 +3,18 @@
 //! empty compute pass writes a timestamp before the frame's passes and
 //! another after them; the two are resolved, copied to a buffer that is
 //! mapped once the GPU is done, and read there. A frame's time arrives a
-//! frame or more later, so the reader gets the latest one finished.
+//! frame or more later, so the reader gets the latest one finished. One
+//! drawn frame in `EVERY` is timed: each read costs the page's thread a
+//! buffer mapping and its callback (on WebGPU about 0.15 ms of a frame's
+//! main-thread time), and the GPU's time changes slowly.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 
 /// Buffers in flight: a frame whose buffers are all still mapping is not timed.
 const READS: usize = 3;
+/// One drawn frame in this many is timed.
+pub const EVERY: u32 = 4;
 
 struct Read {
     buffer: wgpu::Buffer,
@@ -24,6 +29,8 @@ pub struct GpuTimer {
     pending: Option<usize>,
     period_ns: f32,
     latest: Arc<Mutex<Option<f64>>>,
+    /// Drawn frames since the last one timed.
+    since: u32,
 }
 
 impl GpuTimer {
@@ -58,6 +65,8 @@ impl GpuTimer {
             pending: None,
             period_ns: queue.get_timestamp_period(),
             latest: Arc::new(Mutex::new(None)),
+            // The first frame drawn is timed.
+            since: EVERY - 1,
         })
     }
 
@@ -74,8 +83,14 @@ impl GpuTimer {
 
     /// Before the frame's passes.
     pub fn begin(&mut self, enc: &mut wgpu::CommandEncoder) {
+        self.since += 1;
+        if self.since < EVERY {
+            self.pending = None;
+            return;
+        }
         self.pending = self.reads.iter().position(|r| !r.busy.load(Ordering::SeqCst));
         if self.pending.is_some() {
+            self.since = 0;
             self.mark(enc, Some(0), None);
         }
     }

@@ -45,9 +45,13 @@ fn start() {
     console_error_panic_hook::set_once();
 }
 
-/// The page's clock: ms since the navigation's start.
+/// The page's clock: ms since the navigation's start. The `Performance`
+/// object is looked up once (each lookup is two calls into the page).
 pub(crate) fn now_ms() -> f64 {
-    web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now())
+    thread_local! {
+        static CLOCK: Option<web_sys::Performance> = web_sys::window().and_then(|w| w.performance());
+    }
+    CLOCK.with(|c| c.as_ref().map_or(0.0, |p| p.now()))
 }
 
 pub(crate) fn finite(name: &str, v: f64, lo: f64, hi: f64) -> Result<f64, JsError> {
