@@ -183,7 +183,9 @@ fn the_gpu_times_a_frame_where_the_device_has_timestamp_queries() {
         view_formats: &[],
     });
     let target = target.create_view(&Default::default());
-    for _ in 0..2 {
+    // One drawn frame in `EVERY` is timed, the first among them.
+    let every = rainpane::render::GPU_TIMED_EVERY as usize;
+    for k in 0..2 * every {
         r.invalidate();
         r.prepare(&sim, &view);
         let mut enc = r.device().create_command_encoder(&Default::default());
@@ -193,6 +195,10 @@ fn the_gpu_times_a_frame_where_the_device_has_timestamp_queries() {
         r.queue().submit([enc.finish()]);
         timer.submitted();
         r.device().poll(wgpu::PollType::wait_indefinitely()).unwrap();
+        if k % every != 0 {
+            assert_eq!(timer.take(), None, "frame {k} is not timed");
+            continue;
+        }
         let ms = timer.take().expect("the frame's time, once the GPU is done");
         eprintln!("{}: a frame of {w}×{h} took {ms:.3} ms on the GPU", has.name);
         assert!(ms > 0.0 && ms < 60_000.0, "{ms} ms");

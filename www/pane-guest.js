@@ -12,7 +12,7 @@ const MIN_SCALE = 0.5;
 const SCALE_STEP = 0.1;
 /** Frames measured before the scale may change again. */
 const WINDOW = 30;
-/** The same where the GPU's own time is the measure: one drawn frame in four is timed (`render::gpu_timer::EVERY`). */
+/** The same where the GPU's own time is the measure: one drawn frame in four is timed (`render::GPU_TIMED_EVERY`). */
 const GPU_WINDOW = 8;
 const MOTIONS = ['auto', 'always'];
 const SCALES = ['auto', 'full'];

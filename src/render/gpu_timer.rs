@@ -4,7 +4,7 @@
 //! another after them; the two are resolved, copied to a buffer that is
 //! mapped once the GPU is done, and read there. A frame's time arrives a
 //! frame or more later, so the reader gets the latest one finished. One
-//! drawn frame in `EVERY` is timed: each read costs the page's thread a
+//! drawn frame in `GPU_TIMED_EVERY` is timed: each read costs the page's thread a
 //! buffer mapping and its callback (on WebGPU about 0.15 ms of a frame's
 //! main-thread time), and the GPU's time changes slowly.
 
@@ -14,7 +14,7 @@ use std::sync::{Arc, Mutex};
 /// Buffers in flight: a frame whose buffers are all still mapping is not timed.
 const READS: usize = 3;
 /// One drawn frame in this many is timed.
-pub const EVERY: u32 = 4;
+pub const GPU_TIMED_EVERY: u32 = 4;
 
 struct Read {
     buffer: wgpu::Buffer,
@@ -66,7 +66,7 @@ impl GpuTimer {
             period_ns: queue.get_timestamp_period(),
             latest: Arc::new(Mutex::new(None)),
             // The first frame drawn is timed.
-            since: EVERY - 1,
+            since: GPU_TIMED_EVERY - 1,
         })
     }
 
@@ -84,7 +84,7 @@ impl GpuTimer {
     /// Before the frame's passes.
     pub fn begin(&mut self, enc: &mut wgpu::CommandEncoder) {
         self.since += 1;
-        if self.since < EVERY {
+        if self.since < GPU_TIMED_EVERY {
             self.pending = None;
             return;
         }

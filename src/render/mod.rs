@@ -27,7 +27,7 @@ use background::BackgroundTextures;
 use caps_pass::CapsPass;
 use compose_pass::ComposePass;
 use dry_pass::DryPass;
-pub use gpu_timer::GpuTimer;
+pub use gpu_timer::{GpuTimer, GPU_TIMED_EVERY};
 use lattice_pass::LatticePass;
 use pane_bindings::{PaneBindings, PaneTextures};
 use resources::{plain_texture, shader_module};
