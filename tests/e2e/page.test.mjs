@@ -127,7 +127,8 @@ for (const backend of ['webgl2', 'webgpu']) {
     });
     assert.match(r.thrown[0], /wiper "turbo"/);
     assert.match(r.thrown[1], /wiper must be a string/);
-    assert.match(r.thrown[2], /wiper_length_cm/);
+    // The page's name for it, not the simulation's field (wiper_length_cm).
+    assert.match(r.thrown[2], /^parameter `wiperLength` = 2 is invalid/);
     assert.match(r.thrown[3], /wiperBlades/);
     assert.ok(r.same, 'nothing changed');
     // Another preset without wipers hides the control; off again.
