@@ -31,9 +31,8 @@ impl Simulation {
                 continue;
             }
             let m = self.mass[k];
-            // Resting water (`contact_radius_of` without asking again).
-            let kind = if self.trail.get(k) { RECEDING } else { RESTING };
-            let loss = rate * (self.contact_k[kind] * fast_cbrt(m)) * dt;
+            // Resting water: `contact_radius_of` without asking again.
+            let loss = rate * (self.contact_k[self.resting_kind(k)] * fast_cbrt(m)) * dt;
             if m - loss <= EVAP_FLOOR {
                 self.evaporated += m;
                 self.mass[k] = 0.0;

@@ -99,12 +99,19 @@ impl Simulation {
         if !self.force.is_paper() {
             return self.water_ahead_steered(i, j);
         }
-        if j + 1 >= self.height {
-            return false;
-        }
-        let row = (j + 1) * self.width;
-        self.wet_map
-            .any_near(row + i.saturating_sub(1), row + (i + 1).min(self.width - 1))
+        self.water_below(j * self.width + i, i, j)
+    }
+
+    /// `water_ahead` under the paper's force, for the point `k = (i, j)`:
+    /// the three points below it are `k + width` and its neighbours in that
+    /// row.
+    #[inline(always)]
+    fn water_below(&self, k: usize, i: usize, j: usize) -> bool {
+        let w = self.width;
+        j + 1 < self.height
+            && self
+                .wet_map
+                .any_near(k + w - usize::from(i > 0), k + w + usize::from(i + 1 < w))
     }
 
     pub(super) fn move_runners(&mut self, h: f32) {
@@ -115,7 +122,6 @@ impl Simulation {
         let (a_d, a_w, a_dec) = (p.accel_dry_at(), p.accel_wet_at(), p.decel_dry_at());
         let mcd = p.dynamic_critical_mass_at() as f64;
         let inv_pitch = 1.0 / p.pitch_cm;
-        let (width, height) = (self.width, self.height);
         let mut r = 0;
         while r < self.runners.len() {
             // The runners lie anywhere on the lattice, so each one's mass is a
@@ -136,13 +142,7 @@ impl Simulation {
             }
             let run = self.runners[r];
             let (k, i, j) = (run.idx as usize, run.i as usize, run.j as usize);
-            // `water_ahead`, the force known to be the paper's: the three
-            // points below `k` are `k + width` and its neighbours in the row.
-            let ahead = j + 1 < height
-                && self
-                    .wet_map
-                    .any_near(k + width - usize::from(i > 0), k + width + usize::from(i + 1 < width));
-            debug_assert_eq!(ahead, self.water_ahead(i, j));
+            let ahead = self.water_below(k, i, j);
             if self.mass[k] < mcd && !ahead {
                 if !self.slow_down(r, a_dec, h) {
                     continue;

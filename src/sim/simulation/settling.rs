@@ -99,8 +99,7 @@ impl Simulation {
     /// `radius_surely_below` with its own contact angle.
     #[inline]
     fn surely_apart(&self, q: usize, gap: f64, dist: f64) -> bool {
-        let k = self.contact_k[if self.trail.get(q) { RECEDING } else { RESTING }];
-        radius_surely_below(self.mass[q], k, gap, dist)
+        radius_surely_below(self.mass[q], self.contact_k[self.resting_kind(q)], gap, dist)
     }
 
     /// How many lattice points away a footprint touching one of contact radius
@@ -119,7 +118,16 @@ impl Simulation {
             } else {
                 ADVANCING
             }
-        } else if self.trail.get(k) {
+        } else {
+            self.resting_kind(k)
+        }
+    }
+
+    /// Which contact angle resting water at `k` has: receding where it is a
+    /// stream's residual water, else the resting angle.
+    #[inline]
+    pub(super) fn resting_kind(&self, k: usize) -> usize {
+        if self.trail.get(k) {
             RECEDING
         } else {
             RESTING
